@@ -1,0 +1,26 @@
+//! # flycrane
+//!
+//! Planning and exploring 6-D quasi-static manipulation with an aerial towed-cable system (the
+//! FlyCrane: a platform hung from three flying robots by six fixed-length cables), after
+//! Manubens, Devaurs, Ros and Cortés, *Motion planning for 6-D manipulation with aerial
+//! towed-cable systems*, RSS 2013. `DESIGN.md` pins every convention; equation numbers in
+//! the docs are the paper's.
+//!
+//! ## Module map (data flows downwards)
+//!
+//! | module | owns |
+//! |---|---|
+//! | [`model`] | the FlyCrane's mathematics: configuration, Eq. 1–8, feasibility report. No I/O. |
+//! | [`scene`] | scene files (TOML) → a validated [`scene::Scene`], errors with file:line:column and key; OBJ meshes; built-in scenes |
+//! | [`collision`] | the static obstacle world (a BVH, built once) and allocation-free per-configuration queries (parry3d) |
+//! | [`validity`] | the full verdict on one configuration: statics + bounds + collision, every violation named; what `inspect` prints |
+//!
+//! Rooms for what comes next, in the order they land: `planner` (the `Space` trait, RRT,
+//! T-RRT, smoothing, metrics), `spaces` (the FlyCrane and 2-D cost-map planning spaces),
+//! `bench`, `render` (wgpu) and `app` (the desktop viewer). The model never calls the scene
+//! or collision modules; the planner will never know what a FlyCrane is.
+
+pub mod collision;
+pub mod model;
+pub mod scene;
+pub mod validity;

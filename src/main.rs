@@ -1,0 +1,167 @@
+//! The `flycrane` command line: the glue between the library and the user (DESIGN.md §7).
+//! Exit codes: 0 success, 1 planning found no path (later subcommands), 2 bad input.
+
+use anyhow::{Context, Result, bail};
+use clap::{Parser, Subcommand};
+use flycrane::model::Configuration;
+use flycrane::scene::{self, Scene};
+use flycrane::validity::Validator;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(
+    name = "flycrane",
+    version,
+    about = "Plan and explore 6-D manipulation with the FlyCrane, an aerial towed-cable system",
+    long_about = "Plan and explore 6-D manipulation with the FlyCrane: a platform hung from three \
+flying robots by six fixed-length cables (Manubens et al., RSS 2013).\n\n\
+Angles are in degrees on the command line and in scene files. Without a SCENE, the built-in \
+Rescue scene is used.\n\nExit codes: 0 success; 2 bad input (scene file or arguments), with a \
+message naming the file, line and key, or the argument.",
+    arg_required_else_help = true
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Print the statics, validity and cost of one configuration as JSON.
+    ///
+    /// Keys: robots (3x3, m), tensions (f0, 6, N), tension_min and tension_max (6 each, N),
+    /// thrust_max (3, N), feasible (statics only), collision_free, valid (feasible, in bounds
+    /// and collision-free), cost (null where infeasible) and violations (each failed
+    /// constraint, named).
+    Inspect {
+        /// Scene file (TOML); the built-in Rescue scene if omitted.
+        scene: Option<PathBuf>,
+        /// The configuration: x,y,z (m), phi,theta,sigma (deg), a16,a23,a45 (deg). Defaults to
+        /// the scene's start.
+        #[arg(
+            long,
+            value_name = "x,y,z,phi,theta,sigma,a16,a23,a45",
+            allow_hyphen_values = true
+        )]
+        config: Option<String>,
+        /// Inspect the scene's goal instead of its start (when --config is not given).
+        #[arg(long, conflicts_with = "config")]
+        goal: bool,
+        /// Print the JSON on one line instead of indented.
+        #[arg(long)]
+        compact: bool,
+    },
+    /// Load and validate a scene; report whether its start and goal are valid and why not.
+    ///
+    /// Exits 0 when both are valid, 2 when the scene cannot be loaded or either is invalid.
+    Check {
+        /// Scene file (TOML); the built-in Rescue scene if omitted.
+        scene: Option<PathBuf>,
+    },
+}
+
+fn load_scene(path: Option<&Path>) -> Result<Scene> {
+    Ok(match path {
+        Some(p) => scene::load_file(p)?,
+        None => scene::builtin::rescue().context("the built-in Rescue scene does not load")?,
+    })
+}
+
+/// Parses `x,y,z,phi,theta,sigma,a16,a23,a45` (angles in degrees).
+fn parse_config(text: &str) -> Result<Configuration> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    if parts.len() != 9 {
+        bail!(
+            "argument --config: expected 9 comma-separated numbers x,y,z,phi,theta,sigma,a16,a23,a45, got {}",
+            parts.len()
+        );
+    }
+    let mut v = [0.0; 9];
+    for (k, p) in parts.iter().enumerate() {
+        let x: f64 = p
+            .parse()
+            .ok()
+            .filter(|x: &f64| x.is_finite())
+            .with_context(|| {
+                format!(
+                    "argument --config: item {} (\"{p}\") is not a finite number",
+                    k + 1
+                )
+            })?;
+        v[k] = x;
+    }
+    Ok(Configuration::from_degrees_slice(&v))
+}
+
+fn inspect(
+    scene: Option<&Path>,
+    config: Option<&str>,
+    goal: bool,
+    compact: bool,
+) -> Result<ExitCode> {
+    let q = config.map(parse_config).transpose()?;
+    let scene = load_scene(scene)?;
+    let q = q.unwrap_or(if goal { scene.goal } else { scene.start });
+    let report = Validator::new(&scene).inspect(&q);
+    let json = if compact {
+        serde_json::to_string(&report)?
+    } else {
+        serde_json::to_string_pretty(&report)?
+    };
+    println!("{json}");
+    Ok(ExitCode::SUCCESS)
+}
+
+fn check(scene_path: Option<&Path>) -> Result<ExitCode> {
+    let scene = load_scene(scene_path)?;
+    let validator = Validator::new(&scene);
+    println!("scene {} ({}): loaded", scene.name, scene.source);
+    if !scene.description.is_empty() {
+        println!("  {}", scene.description);
+    }
+    println!(
+        "  {} obstacle(s), load: {}, cost: {}",
+        scene.obstacles.len(),
+        scene.load.as_ref().map_or("none", |b| b.shape.kind()),
+        scene.crane.params().cost_kind.name()
+    );
+    let mut all_valid = true;
+    for (label, q) in [("start", &scene.start), ("goal", &scene.goal)] {
+        let r = validator.inspect(q);
+        if r.valid {
+            println!("{label}: valid (cost {:.6e})", r.cost.unwrap_or(f64::NAN));
+        } else {
+            all_valid = false;
+            println!("{label}: INVALID");
+            for v in &r.violations {
+                println!("  - {v}");
+            }
+        }
+    }
+    Ok(if all_valid {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(2)
+    })
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match &cli.command {
+        Command::Inspect {
+            scene,
+            config,
+            goal,
+            compact,
+        } => inspect(scene.as_deref(), config.as_deref(), *goal, *compact),
+        Command::Check { scene } => check(scene.as_deref()),
+    };
+    match result {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::from(2)
+        }
+    }
+}

@@ -1,0 +1,37 @@
+//! Scenes built into the binary: the Rescue scene is the default when no scene file is named.
+//! Its mesh files are embedded too, so the binary needs nothing beside it.
+
+use super::load::{AssetSource, load_str};
+use super::{Scene, SceneError};
+
+/// The Rescue scene's text (`scenes/rescue.toml`).
+pub const RESCUE_TOML: &str = include_str!("../../scenes/rescue.toml");
+
+/// The embedded files the built-in scenes refer to, by the path the scene file uses.
+const EMBEDDED: &[(&str, &str)] = &[
+    (
+        "../assets/footbridge.obj",
+        include_str!("../../assets/footbridge.obj"),
+    ),
+    (
+        "../assets/rubble.obj",
+        include_str!("../../assets/rubble.obj"),
+    ),
+];
+
+struct Embedded;
+
+impl AssetSource for Embedded {
+    fn read(&self, relative: &str) -> Result<String, String> {
+        EMBEDDED
+            .iter()
+            .find(|(path, _)| *path == relative)
+            .map(|(_, text)| text.to_string())
+            .ok_or_else(|| format!("{relative} is not embedded in the binary"))
+    }
+}
+
+/// The built-in Rescue scene.
+pub fn rescue() -> Result<Scene, SceneError> {
+    load_str(RESCUE_TOML, "<built-in rescue>", Some("rescue"), &Embedded)
+}

@@ -1,0 +1,137 @@
+//! Scene files (TOML, DESIGN.md §6) → a validated [`Scene`].
+//!
+//! It owns parsing ([`raw`]), validation with errors naming file, line, column and key
+//! ([`load`], [`error`], [`locate`]), the configuration bounds ([`bounds`]), OBJ meshes
+//! ([`mesh`]) and the scenes built into the binary ([`builtin`]). Files are read only here;
+//! everything downstream receives plain data.
+
+pub mod bounds;
+pub mod builtin;
+pub mod error;
+pub mod load;
+pub mod locate;
+pub mod mesh;
+pub mod raw;
+
+pub use bounds::Bounds;
+pub use error::SceneError;
+pub use load::{load_file, load_str};
+pub use mesh::TriangleMesh;
+
+use crate::model::{Configuration, Crane, Mat3, Vec3};
+use std::sync::Arc;
+
+/// A loaded, validated scene.
+#[derive(Clone, Debug)]
+pub struct Scene {
+    /// `name`, or the file's stem.
+    pub name: String,
+    /// `description` (one line; may be empty).
+    pub description: String,
+    /// Where it came from, as the user named it.
+    pub source: String,
+    /// The FlyCrane.
+    pub crane: Crane,
+    /// `robot_radius`: each robot's collision sphere, m.
+    pub robot_radius: f64,
+    /// `cable_radius`: each cable's collision capsule, m.
+    pub cable_radius: f64,
+    /// The octahedral platform's side, where the scene gave `platform_side`.
+    pub platform_side: Option<f64>,
+    /// `[bounds]`.
+    pub bounds: Bounds,
+    /// `[start]`.
+    pub start: Configuration,
+    /// `[goal]`.
+    pub goal: Configuration,
+    /// `[planner]`: the scene's planner defaults.
+    pub planner: PlannerSettings,
+    /// `[load]`: the carried object, in the platform frame.
+    pub load: Option<Body>,
+    /// `[[obstacles]]`, in the world frame, in file order.
+    pub obstacles: Vec<Body>,
+}
+
+/// The `[planner]` keys a scene may set; `None` where the scene leaves the default.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PlannerSettings {
+    /// δ, m.
+    pub step: Option<f64>,
+    /// m of the configuration distance.
+    pub edge_resolution: Option<f64>,
+    /// Probability of sampling the goal.
+    pub goal_bias: Option<f64>,
+    /// T_rate.
+    pub temperature_rate: Option<f64>,
+    /// T_init.
+    pub initial_temperature: Option<f64>,
+    /// ρ.
+    pub refinement_ratio: Option<f64>,
+    /// c_max (may be ∞).
+    pub max_cost: Option<f64>,
+    /// Wall-clock limit, s.
+    pub max_time_s: Option<f64>,
+}
+
+/// A rigid body: a shape placed by a translation and a rotation.
+#[derive(Clone, Debug)]
+pub struct Body {
+    /// The geometry, in the body's own frame.
+    pub shape: Shape,
+    /// Translation, m.
+    pub translation: Vec3,
+    /// Rotation from `rotation_deg` (XYZ Euler: `R = Rx Ry Rz`).
+    pub rotation: Mat3,
+}
+
+/// A body's geometry. Cylinders and capsules have their axis along Z.
+#[derive(Clone, Debug)]
+pub enum Shape {
+    /// `half_extents`, m.
+    Box {
+        /// Half side lengths along X, Y, Z.
+        half_extents: Vec3,
+    },
+    /// `radius`, m.
+    Sphere {
+        /// Radius.
+        radius: f64,
+    },
+    /// Axis Z.
+    Cylinder {
+        /// Radius.
+        radius: f64,
+        /// Half length along Z.
+        half_height: f64,
+    },
+    /// Axis Z: the segment from −half_height to +half_height, swept by a ball of `radius`.
+    Capsule {
+        /// Radius.
+        radius: f64,
+        /// Half length of the inner segment along Z.
+        half_height: f64,
+    },
+    /// A triangle mesh from an OBJ file (already scaled).
+    Mesh(Arc<TriangleMesh>),
+}
+
+impl Shape {
+    /// The scene-file spelling of the shape.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Shape::Box { .. } => "box",
+            Shape::Sphere { .. } => "sphere",
+            Shape::Cylinder { .. } => "cylinder",
+            Shape::Capsule { .. } => "capsule",
+            Shape::Mesh(_) => "mesh",
+        }
+    }
+}
+
+/// XYZ Euler angles in degrees to a rotation: `R = Rx(a) · Ry(b) · Rz(c)`.
+pub fn euler_xyz_deg(deg: [f64; 3]) -> Mat3 {
+    let [a, b, c] = deg.map(f64::to_radians);
+    nalgebra::Rotation3::from_axis_angle(&Vec3::x_axis(), a).into_inner()
+        * nalgebra::Rotation3::from_axis_angle(&Vec3::y_axis(), b).into_inner()
+        * nalgebra::Rotation3::from_axis_angle(&Vec3::z_axis(), c).into_inner()
+}

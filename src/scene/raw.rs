@@ -1,0 +1,138 @@
+//! The scene file as written: serde structs mirroring DESIGN.md §6 key for key. Unknown keys
+//! are refused here (`deny_unknown_fields`); values are checked in `load`.
+
+use serde::Deserialize;
+use serde::de::{self, Deserializer, SeqAccess, Visitor};
+use std::fmt;
+
+/// A number, or a list of numbers (`tension_min = 0.5` or `tension_min = [0.5, ...]`).
+#[derive(Clone, Debug, PartialEq)]
+pub enum OneOrMany {
+    /// One value for every cable or robot.
+    One(f64),
+    /// One value each.
+    Many(Vec<f64>),
+}
+
+impl<'de> Deserialize<'de> for OneOrMany {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = OneOrMany;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("a number or a list of numbers")
+            }
+            fn visit_f64<E: de::Error>(self, v: f64) -> Result<OneOrMany, E> {
+                Ok(OneOrMany::One(v))
+            }
+            fn visit_i64<E: de::Error>(self, v: i64) -> Result<OneOrMany, E> {
+                Ok(OneOrMany::One(v as f64))
+            }
+            fn visit_u64<E: de::Error>(self, v: u64) -> Result<OneOrMany, E> {
+                Ok(OneOrMany::One(v as f64))
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<OneOrMany, A::Error> {
+                let mut out = Vec::new();
+                while let Some(v) = seq.next_element::<f64>()? {
+                    out.push(v);
+                }
+                Ok(OneOrMany::Many(out))
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
+/// The whole file.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawScene {
+    pub kind: Option<String>,
+    pub name: Option<String>,
+    pub description: Option<String>,
+    pub flycrane: Option<RawCrane>,
+    pub cost: Option<RawCost>,
+    pub bounds: Option<RawBounds>,
+    pub start: Option<RawConfig>,
+    pub goal: Option<RawConfig>,
+    pub planner: Option<RawPlanner>,
+    pub load: Option<RawShape>,
+    pub obstacles: Option<Vec<RawShape>>,
+}
+
+/// `[flycrane]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawCrane {
+    pub platform_side: Option<f64>,
+    pub attachments: Option<Vec<Vec<f64>>>,
+    pub cable_length: Option<f64>,
+    pub cable_lengths: Option<Vec<f64>>,
+    pub tension_min: Option<OneOrMany>,
+    pub tension_max: Option<OneOrMany>,
+    pub load_mass: Option<f64>,
+    pub load_com: Option<Vec<f64>>,
+    pub robot_mass: Option<OneOrMany>,
+    pub max_thrust: Option<OneOrMany>,
+    pub gravity: Option<f64>,
+    pub wrench_semi_axes: Option<Vec<f64>>,
+    pub wrench_ellipsoid: Option<Vec<Vec<f64>>>,
+    pub robot_radius: Option<f64>,
+    pub cable_radius: Option<f64>,
+}
+
+/// `[cost]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawCost {
+    pub kind: Option<String>,
+}
+
+/// `[bounds]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawBounds {
+    pub position_min: Option<Vec<f64>>,
+    pub position_max: Option<Vec<f64>>,
+    pub tilt_max_deg: Option<f64>,
+    pub azimuth_deg: Option<Vec<f64>>,
+    pub torsion_deg: Option<Vec<f64>>,
+    pub alpha_deg: Option<Vec<f64>>,
+}
+
+/// `[start]` and `[goal]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawConfig {
+    pub position: Option<Vec<f64>>,
+    pub tilt_torsion_deg: Option<Vec<f64>>,
+    pub alpha_deg: Option<Vec<f64>>,
+}
+
+/// `[planner]`: this scene's defaults.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawPlanner {
+    pub step: Option<f64>,
+    pub edge_resolution: Option<f64>,
+    pub goal_bias: Option<f64>,
+    pub temperature_rate: Option<f64>,
+    pub initial_temperature: Option<f64>,
+    pub refinement_ratio: Option<f64>,
+    pub max_cost: Option<f64>,
+    pub max_time_s: Option<f64>,
+}
+
+/// `[load]` and each `[[obstacles]]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawShape {
+    pub shape: Option<String>,
+    pub half_extents: Option<Vec<f64>>,
+    pub radius: Option<f64>,
+    pub half_height: Option<f64>,
+    pub file: Option<String>,
+    pub scale: Option<f64>,
+    pub translation: Option<Vec<f64>>,
+    pub rotation_deg: Option<Vec<f64>>,
+}

@@ -1,0 +1,104 @@
+//! The full verdict on one configuration (DESIGN.md §4): statically feasible, inside the
+//! scene bounds, and collision-free — and, for `inspect`, every violated constraint named.
+//!
+//! It joins the model, the bounds and the collision world; the planning space will call
+//! [`Validator::cost_if_valid`] on its hot path, the CLI [`Validator::inspect`].
+
+use crate::collision::CollisionWorld;
+use crate::model::{Configuration, Crane, feasibility};
+use crate::scene::{Bounds, Scene};
+use serde::Serialize;
+
+/// Everything needed to judge configurations of one scene.
+#[derive(Debug)]
+pub struct Validator {
+    /// The FlyCrane.
+    pub crane: Crane,
+    /// The scene's bounds.
+    pub bounds: Bounds,
+    /// Obstacles, load and platform bodies.
+    pub world: CollisionWorld,
+}
+
+/// What `flycrane inspect` prints (DESIGN.md §7). Tension and thrust entries are `null`
+/// where the screw Jacobian is singular; `cost` is `null` where infeasible.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Inspection {
+    /// Robot positions `a_16, a_23, a_45` in the world, m.
+    pub robots: [[f64; 3]; 3],
+    /// `f0`, N.
+    pub tensions: Option<[f64; 6]>,
+    /// `t_min`, N.
+    pub tension_min: Option<[f64; 6]>,
+    /// `t_max`, N.
+    pub tension_max: Option<[f64; 6]>,
+    /// `m_ij`, N.
+    pub thrust_max: Option<[f64; 3]>,
+    /// Statically feasible (Eq. 5–7 and a regular `J`).
+    pub feasible: bool,
+    /// No contact.
+    pub collision_free: bool,
+    /// Feasible, inside the bounds and collision-free.
+    pub valid: bool,
+    /// c(q) (Eq. 8), or `null` where infeasible.
+    pub cost: Option<f64>,
+    /// Every failed constraint: statics, then bounds, then contacts.
+    pub violations: Vec<String>,
+}
+
+impl Validator {
+    /// The validator of `scene`: builds its collision world once.
+    pub fn new(scene: &Scene) -> Self {
+        Self {
+            crane: scene.crane.clone(),
+            bounds: scene.bounds,
+            world: CollisionWorld::from_scene(scene),
+        }
+    }
+
+    /// `Some(c(q))` when `q` is valid, `None` otherwise; cheapest checks first, no allocation.
+    pub fn cost_if_valid(&self, q: &Configuration) -> Option<f64> {
+        if !q.is_finite() || !self.bounds.contains(q) {
+            return None;
+        }
+        let eval = self.crane.evaluate(q);
+        let cost = eval.cost(&self.crane);
+        (cost.is_finite() && self.world.is_free(&eval.state)).then_some(cost)
+    }
+
+    /// True when `q` is valid.
+    pub fn is_valid(&self, q: &Configuration) -> bool {
+        self.cost_if_valid(q).is_some()
+    }
+
+    /// The full report on `q`.
+    pub fn inspect(&self, q: &Configuration) -> Inspection {
+        let eval = self.crane.evaluate(q);
+        let mut violations: Vec<String> = feasibility::violations(&self.crane, &eval)
+            .iter()
+            .map(ToString::to_string)
+            .collect();
+        let feasible = violations.is_empty();
+        let bounds = self.bounds.violations(q);
+        let in_bounds = bounds.is_empty();
+        violations.extend(bounds);
+        let contacts = self.world.contacts(&eval.state);
+        let collision_free = contacts.is_empty();
+        violations.extend(contacts.iter().map(ToString::to_string));
+        let statics = eval.statics.ok();
+        let cost = eval.cost(&self.crane);
+        let six = |v: &crate::model::Vec6| std::array::from_fn(|i| v[i]);
+        Inspection {
+            robots: eval.state.robots.map(|r| [r.x, r.y, r.z]),
+            tensions: statics.map(|s| six(&s.f0)),
+            tension_min: statics.map(|s| six(&s.tension_min)),
+            tension_max: statics.map(|s| six(&s.tension_max)),
+            thrust_max: statics.map(|s| s.thrust_max),
+            feasible,
+            collision_free,
+            valid: feasible && in_bounds && collision_free,
+            cost: cost.is_finite().then_some(cost),
+            violations,
+        }
+    }
+}
