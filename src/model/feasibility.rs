@@ -56,7 +56,7 @@ impl fmt::Display for Violation {
                 limit,
             } => write!(
                 f,
-                "cable {cable}: lowest tension {lowest:.3} N not above tension_min {limit:.3} N"
+                "cable {cable}: lowest tension {lowest:.2} N below tension_min {limit:.2} N"
             ),
             Violation::TensionHigh {
                 cable,
@@ -64,7 +64,7 @@ impl fmt::Display for Violation {
                 limit,
             } => write!(
                 f,
-                "cable {cable}: highest tension {highest:.3} N not below tension_max {limit:.3} N"
+                "cable {cable}: highest tension {highest:.2} N above tension_max {limit:.2} N"
             ),
             Violation::Thrust {
                 robot,
@@ -72,7 +72,7 @@ impl fmt::Display for Violation {
                 limit,
             } => write!(
                 f,
-                "robot {robot}: required thrust {required:.3} N not below max_thrust {limit:.3} N"
+                "robot {robot}: required thrust {required:.2} N above max_thrust {limit:.2} N"
             ),
         }
     }
@@ -80,6 +80,8 @@ impl fmt::Display for Violation {
 
 /// Every static constraint `eval` violates, in a fixed order: Jacobian, then cables 1–6 (low,
 /// high), then robots 1–3. Empty exactly when the configuration is statically feasible.
+// The negated comparisons are deliberate: a NaN value must count as a violation.
+#[allow(clippy::neg_cmp_op_on_partial_ord)]
 pub fn violations(crane: &Crane, eval: &Evaluation) -> Vec<Violation> {
     let s = match &eval.statics {
         Ok(s) => s,
@@ -117,4 +119,60 @@ pub fn violations(crane: &Crane, eval: &Evaluation) -> Vec<Violation> {
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{Configuration, CostKind, CraneParams, Vec3, WrenchEllipsoid};
+
+    fn crane(max_thrust: f64, tension_max: f64) -> Crane {
+        Crane::new(CraneParams {
+            attachments: CraneParams::octahedral_attachments(1.4),
+            cable_lengths: [2.0; 6],
+            tension_min: [0.5; 6],
+            tension_max: [tension_max; 6],
+            load_mass: 1.2,
+            load_com: Vec3::zeros(),
+            robot_mass: [1.145; 3],
+            max_thrust: [max_thrust; 3],
+            gravity: 9.81,
+            wrench: WrenchEllipsoid::from_semi_axes([1.0, 1.0, 1.0, 0.1, 0.1, 0.1]).unwrap(),
+            cost_kind: CostKind::Paper,
+        })
+        .unwrap()
+    }
+
+    #[test]
+    fn names_each_violated_constraint_with_its_values() {
+        let q = Configuration::from_degrees([0.0; 3], [0.0; 3], [55.0; 3]);
+        let c = crane(20.06, 10.0);
+        assert!(violations(&c, &c.evaluate(&q)).is_empty());
+        let c = crane(5.0, 3.0);
+        let v: Vec<String> = violations(&c, &c.evaluate(&q))
+            .iter()
+            .map(ToString::to_string)
+            .collect();
+        assert_eq!(v.len(), 6 + 3, "{v:?}");
+        assert!(
+            v[0].starts_with("cable 1: highest tension ")
+                && v[0].ends_with(" N above tension_max 3.00 N")
+        );
+        assert!(
+            v[6].starts_with("robot 1: required thrust ")
+                && v[6].ends_with(" N above max_thrust 5.00 N")
+        );
+    }
+
+    #[test]
+    fn a_singular_jacobian_is_one_violation() {
+        let c = crane(20.06, 10.0);
+        // α = 0 lays every cable in the platform plane: no vertical support at all.
+        let q = Configuration::from_degrees([0.0; 3], [0.0; 3], [0.0; 3]);
+        let v = violations(&c, &c.evaluate(&q));
+        assert!(
+            matches!(v.as_slice(), [Violation::SingularJacobian { .. }]),
+            "{v:?}"
+        );
+    }
 }

@@ -49,6 +49,8 @@ impl Bounds {
         out
     }
 
+    // The negated comparisons are deliberate: a NaN value must count as a violation.
+    #[allow(clippy::neg_cmp_op_on_partial_ord, clippy::needless_range_loop)]
     fn visit(&self, q: &Configuration, mut report: impl FnMut(&dyn Fn() -> String)) {
         for k in 0..3 {
             let v = q.position[k];

@@ -17,7 +17,6 @@ impl TriangleMesh {
             triangulate: true,
             ignore_points: true,
             ignore_lines: true,
-            ..Default::default()
         };
         let mut reader = std::io::Cursor::new(text.as_bytes());
         let (models, _materials) = tobj::load_obj_buf(&mut reader, &options, |_| {
