@@ -37,34 +37,45 @@ impl CostKind {
     }
 }
 
-/// c(q) from the statics; ∞ unless every factor is positive.
+/// c(q) from the statics; ∞ unless every factor is positive. Always finite and positive on a
+/// feasible configuration (clamped to the f64 range for extreme parameters).
 pub fn cost(crane: &Crane, statics: &Statics) -> f64 {
-    let p = crane.params();
-    let normalized = p.cost_kind == CostKind::Normalized;
     let mut product = 1.0;
     let mut feasible = true;
-    for k in 0..3 {
-        let mut margin = p.max_thrust[k] - statics.thrust_max[k];
-        feasible &= margin > 0.0;
-        if normalized {
-            margin /= p.max_thrust[k];
-        }
-        product *= margin;
+    for m in margins(crane, statics) {
+        feasible &= m > 0.0;
+        product *= m;
     }
-    for k in 0..6 {
-        let mut low = statics.tension_min[k] - p.tension_min[k];
-        let mut high = p.tension_max[k] - statics.tension_max[k];
-        feasible &= low > 0.0 && high > 0.0;
-        if normalized {
-            let range = p.tension_max[k] - p.tension_min[k];
-            low /= range;
-            high /= range;
-        }
-        product *= low * high;
+    if !feasible {
+        return f64::INFINITY;
     }
-    if feasible && product > 0.0 {
-        1.0 / product
-    } else {
-        f64::INFINITY
+    if product.is_normal() {
+        return (1.0 / product).clamp(f64::MIN_POSITIVE, f64::MAX);
     }
+    // The plain product under- or overflowed (extreme parameters): redo it with logarithms and
+    // clamp, so that a feasible configuration always has a finite, positive cost.
+    let log_product: f64 = margins(crane, statics).map(f64::ln).sum();
+    (-log_product).exp().clamp(f64::MIN_POSITIVE, f64::MAX)
+}
+
+/// The fifteen factors of Eq. 8 (normalized where the kind says so).
+fn margins<'a>(crane: &'a Crane, statics: &'a Statics) -> impl Iterator<Item = f64> + 'a {
+    let p = crane.params();
+    let normalized = p.cost_kind == CostKind::Normalized;
+    let thrust = (0..3).map(move |k| {
+        let m = p.max_thrust[k] - statics.thrust_max[k];
+        if normalized { m / p.max_thrust[k] } else { m }
+    });
+    let tension = (0..6).flat_map(move |k| {
+        let range = if normalized {
+            p.tension_max[k] - p.tension_min[k]
+        } else {
+            1.0
+        };
+        [
+            (statics.tension_min[k] - p.tension_min[k]) / range,
+            (p.tension_max[k] - statics.tension_max[k]) / range,
+        ]
+    });
+    thrust.chain(tension)
 }

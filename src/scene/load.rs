@@ -58,11 +58,14 @@ pub fn load_str(
         file,
         loc: Locator::new(text),
     };
-    let raw: RawScene = toml::from_str(text).map_err(|e| SceneError {
-        file: file.to_string(),
-        location: e.span().map(|s| line_column(text, s.start)),
-        key: None,
-        message: e.message().trim().to_string(),
+    let raw: RawScene = toml::from_str(text).map_err(|e| {
+        let start = e.span().map(|s| s.start);
+        SceneError {
+            file: file.to_string(),
+            location: Some(start.map_or((1, 1), |s| line_column(text, s))),
+            key: start.and_then(|s| ctx.loc.key_at(s).or_else(|| key_on_line(text, s))),
+            message: e.message().trim().to_string(),
+        }
     })?;
     match raw.kind.as_deref() {
         None | Some("flycrane") => {}
@@ -132,6 +135,20 @@ pub fn load_str(
     })
 }
 
+/// The `key` of a `key = value` line at byte `offset`, for errors toml reports before a
+/// document exists (a duplicate key, say).
+fn key_on_line(text: &str, offset: usize) -> Option<String> {
+    let start = text.get(..offset)?.rfind('\n').map_or(0, |i| i + 1);
+    let line = text[start..].lines().next()?;
+    let (key, _) = line.split_once('=')?;
+    let key = key.trim().trim_matches('"');
+    (!key.is_empty()
+        && key
+            .chars()
+            .all(|c| c.is_alphanumeric() || "_-.".contains(c)))
+    .then(|| key.to_string())
+}
+
 struct Ctx<'a> {
     file: &'a str,
     loc: Locator<'a>,
@@ -141,7 +158,8 @@ impl Ctx<'_> {
     fn err(&self, key: &str, message: impl Into<String>) -> SceneError {
         SceneError {
             file: self.file.to_string(),
-            location: self.loc.find(&parse_path(key)),
+            // A key with no place in the file (a missing table) points at the file's start.
+            location: Some(self.loc.find(&parse_path(key)).unwrap_or((1, 1))),
             key: Some(key.to_string()),
             message: message.into(),
         }

@@ -29,6 +29,52 @@ impl<'t> Locator<'t> {
         Self { text, root }
     }
 
+    /// The dotted key path of the innermost key or value that contains byte `offset`
+    /// (`obstacles[0].translation`), if any. Table headers span only their header line, so
+    /// every entry is searched and the narrowest match wins.
+    pub fn key_at(&self, offset: usize) -> Option<String> {
+        fn contains(r: &std::ops::Range<usize>, offset: usize) -> bool {
+            r.start <= offset && offset < r.end.max(r.start + 1)
+        }
+        fn consider(
+            best: &mut Option<(String, usize)>,
+            path: String,
+            r: &std::ops::Range<usize>,
+            offset: usize,
+        ) {
+            if contains(r, offset) && best.as_ref().is_none_or(|(_, len)| r.len() <= *len) {
+                *best = Some((path, r.len()));
+            }
+        }
+        fn walk(v: &DeValue<'_>, prefix: &str, offset: usize, best: &mut Option<(String, usize)>) {
+            match v {
+                DeValue::Table(t) => {
+                    for (k, val) in t.iter() {
+                        let path = if prefix.is_empty() {
+                            k.get_ref().to_string()
+                        } else {
+                            format!("{prefix}.{}", k.get_ref())
+                        };
+                        consider(best, path.clone(), &k.span(), offset);
+                        consider(best, path.clone(), &val.span(), offset);
+                        walk(val.get_ref(), &path, offset, best);
+                    }
+                }
+                DeValue::Array(a) => {
+                    for (i, item) in a.into_iter().enumerate() {
+                        let path = format!("{prefix}[{i}]");
+                        consider(best, path.clone(), &item.span(), offset);
+                        walk(item.get_ref(), &path, offset, best);
+                    }
+                }
+                _ => {}
+            }
+        }
+        let mut best = None;
+        walk(self.root.as_ref()?, "", offset, &mut best);
+        best.map(|(path, _)| path)
+    }
+
     /// 1-based line and column of the value at `path`, or of its nearest existing ancestor.
     pub fn find(&self, path: &[Seg]) -> Option<(usize, usize)> {
         let mut node = self.root.as_ref()?;
@@ -92,5 +138,14 @@ mod tests {
         );
         // A missing key falls back to its table.
         assert!(loc.find(&parse_path("flycrane.gravity")).is_some());
+        let offset = text.find("[1, 2, 3]").unwrap() + 4;
+        assert_eq!(
+            loc.key_at(offset).as_deref(),
+            Some("obstacles[1].half_extents[1]")
+        );
+        assert_eq!(
+            loc.key_at(text.find("2.0").unwrap()).as_deref(),
+            Some("flycrane.cable_length")
+        );
     }
 }

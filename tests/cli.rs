@@ -1,0 +1,475 @@
+//! The command line as users and scripts see it (DESIGN.md §7): help, `inspect`'s JSON,
+//! `--config` parsing, `check`, exit codes, and no panics.
+
+use assert_cmd::Command;
+use serde_json::Value;
+use std::collections::BTreeSet;
+use std::io::Write;
+use std::path::Path;
+use std::process::Output;
+
+fn manifest_dir() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn flycrane() -> Command {
+    let mut cmd = Command::cargo_bin("flycrane").expect("the flycrane binary is built");
+    cmd.current_dir(manifest_dir());
+    cmd
+}
+
+fn run(args: &[&str]) -> Output {
+    flycrane().args(args).output().expect("flycrane runs")
+}
+
+fn text(bytes: &[u8]) -> String {
+    String::from_utf8_lossy(bytes).into_owned()
+}
+
+fn describe(out: &Output) -> String {
+    format!(
+        "status {:?}\nstdout: {}\nstderr: {}",
+        out.status.code(),
+        text(&out.stdout),
+        text(&out.stderr)
+    )
+}
+
+fn assert_no_panic(out: &Output) {
+    assert!(
+        !text(&out.stderr).contains("panicked") && !text(&out.stdout).contains("panicked"),
+        "panicked: {}",
+        describe(out)
+    );
+    assert_ne!(out.status.code(), Some(101), "panicked: {}", describe(out));
+}
+
+fn assert_code(out: &Output, code: i32) {
+    assert_no_panic(out);
+    assert_eq!(out.status.code(), Some(code), "{}", describe(out));
+}
+
+/// Runs `inspect` with the arguments and parses its stdout as one JSON object.
+fn inspect_json(args: &[&str]) -> serde_json::Map<String, Value> {
+    let mut all = vec!["inspect"];
+    all.extend_from_slice(args);
+    let out = run(&all);
+    assert_code(&out, 0);
+    match serde_json::from_slice::<Value>(&out.stdout) {
+        Ok(Value::Object(map)) => map,
+        other => panic!("not a JSON object: {other:?}\n{}", describe(&out)),
+    }
+}
+
+/// The subcommand names listed under `Commands:` in a clap help text.
+fn listed_subcommands(help: &str) -> Vec<String> {
+    help.lines()
+        .skip_while(|l| !l.trim_start().starts_with("Commands:"))
+        .skip(1)
+        .take_while(|l| l.starts_with("  "))
+        .filter_map(|l| l.split_whitespace().next())
+        .map(str::to_string)
+        .collect()
+}
+
+const REPORT_KEYS: [&str; 10] = [
+    "robots",
+    "tensions",
+    "tension_min",
+    "tension_max",
+    "thrust_max",
+    "feasible",
+    "collision_free",
+    "valid",
+    "cost",
+    "violations",
+];
+
+#[test]
+fn help_lists_every_subcommand_and_each_subcommand_has_help() {
+    let out = run(&["--help"]);
+    assert_code(&out, 0);
+    let help = text(&out.stdout);
+    for word in ["inspect", "check", "--help", "--version"] {
+        assert!(
+            help.contains(word),
+            "`--help` does not mention {word}:\n{help}"
+        );
+    }
+    let subs = listed_subcommands(&help);
+    for needed in ["inspect", "check"] {
+        assert!(
+            subs.iter().any(|s| s == needed),
+            "`{needed}` not under Commands: {subs:?}"
+        );
+    }
+    for sub in subs.iter().filter(|s| *s != "help") {
+        let out = run(&[sub, "--help"]);
+        assert_code(&out, 0);
+        assert!(
+            text(&out.stdout).contains("Usage"),
+            "`{sub} --help`:\n{}",
+            describe(&out)
+        );
+    }
+}
+
+#[test]
+fn inspect_help_mentions_every_flag() {
+    let out = run(&["inspect", "--help"]);
+    assert_code(&out, 0);
+    let help = text(&out.stdout);
+    for word in ["--config", "--goal", "--compact", "--help", "SCENE"] {
+        assert!(
+            help.contains(word),
+            "`inspect --help` does not mention {word}:\n{help}"
+        );
+    }
+    // The JSON keys are documented in the long help.
+    for key in REPORT_KEYS {
+        assert!(
+            help.contains(key),
+            "`inspect --help` does not mention {key}"
+        );
+    }
+}
+
+#[test]
+fn check_help_mentions_scene() {
+    let out = run(&["check", "--help"]);
+    assert_code(&out, 0);
+    assert!(text(&out.stdout).contains("SCENE"), "{}", describe(&out));
+}
+
+#[test]
+fn version_exits_0() {
+    let out = run(&["--version"]);
+    assert_code(&out, 0);
+    assert!(text(&out.stdout).contains(env!("CARGO_PKG_VERSION")));
+}
+
+#[test]
+fn inspect_builtin_prints_exactly_the_documented_keys() {
+    let map = inspect_json(&[]);
+    let keys: BTreeSet<&str> = map.keys().map(String::as_str).collect();
+    let want: BTreeSet<&str> = REPORT_KEYS.into_iter().collect();
+    assert_eq!(keys, want);
+
+    let robots = map["robots"].as_array().expect("robots is a list");
+    assert_eq!(robots.len(), 3);
+    for r in robots {
+        let r = r.as_array().expect("a robot is a list");
+        assert_eq!(r.len(), 3);
+        assert!(r.iter().all(|v| v.as_f64().is_some_and(f64::is_finite)));
+    }
+    for (key, n) in [
+        ("tensions", 6),
+        ("tension_min", 6),
+        ("tension_max", 6),
+        ("thrust_max", 3),
+    ] {
+        let list = map[key]
+            .as_array()
+            .unwrap_or_else(|| panic!("{key} is a list"));
+        assert_eq!(list.len(), n, "{key}");
+        assert!(list.iter().all(|v| v.as_f64().is_some()), "{key}");
+    }
+    for key in ["feasible", "collision_free", "valid"] {
+        assert!(map[key].is_boolean(), "{key} is a boolean");
+    }
+    assert!(map["violations"].is_array());
+    // The built-in scene's start is valid: a positive cost, no violations.
+    assert_eq!(map["valid"], Value::Bool(true), "{map:?}");
+    assert!(map["cost"].as_f64().is_some_and(|c| c > 0.0), "{map:?}");
+    assert_eq!(map["violations"].as_array().map(Vec::len), Some(0));
+}
+
+#[test]
+fn inspect_compact_is_one_line_and_goal_is_inspected() {
+    let out = run(&["inspect", "--compact"]);
+    assert_code(&out, 0);
+    assert_eq!(text(&out.stdout).trim_end().lines().count(), 1);
+    let goal = inspect_json(&["--goal"]);
+    let start = inspect_json(&[]);
+    assert_ne!(goal["robots"], start["robots"]);
+}
+
+#[test]
+fn config_with_8_numbers_is_refused() {
+    let out = run(&["inspect", "--config", "0,-5,1,0,0,90,55,55"]);
+    assert_code(&out, 2);
+    assert!(text(&out.stderr).contains("--config"), "{}", describe(&out));
+    assert!(text(&out.stdout).is_empty(), "{}", describe(&out));
+}
+
+#[test]
+fn config_with_10_numbers_is_refused() {
+    let out = run(&["inspect", "--config", "0,-5,1,0,0,90,55,55,55,55"]);
+    assert_code(&out, 2);
+    assert!(text(&out.stderr).contains("--config"), "{}", describe(&out));
+}
+
+#[test]
+fn config_with_a_non_number_is_refused() {
+    for bad in [
+        "0,-5,1,0,0,ninety,55,55,55",
+        "0,-5,1,0,0,,55,55,55",
+        "0;-5;1;0;0;90;55;55;55",
+        "",
+    ] {
+        let out = run(&["inspect", "--config", bad]);
+        assert_code(&out, 2);
+        assert!(
+            text(&out.stderr).contains("--config"),
+            "--config {bad:?}: {}",
+            describe(&out)
+        );
+    }
+}
+
+#[test]
+fn config_with_nan_or_infinity_is_refused() {
+    for bad in [
+        "0,-5,1,0,0,90,55,55,nan",
+        "NaN,-5,1,0,0,90,55,55,55",
+        "0,-5,inf,0,0,90,55,55,55",
+        "0,-5,1,0,0,-infinity,55,55,55",
+        "0,-5,1e999,0,0,90,55,55,55",
+    ] {
+        let out = run(&["inspect", "--config", bad]);
+        assert_code(&out, 2);
+        assert!(
+            text(&out.stderr).contains("--config"),
+            "--config {bad:?}: {}",
+            describe(&out)
+        );
+    }
+}
+
+#[test]
+fn config_missing_its_value_is_refused() {
+    let out = run(&["inspect", "--config"]);
+    assert_code(&out, 2);
+    assert!(text(&out.stderr).contains("--config"), "{}", describe(&out));
+}
+
+#[test]
+fn config_with_negative_numbers_is_accepted() {
+    for args in [
+        ["--config", "-1,0,2,0,0,0,60,60,60"],
+        ["--config", "-1,-2,2,-10,5,-30,60,60,60"],
+        ["--config=-1,0,2,0,0,0,60,60,60", "--compact"],
+    ] {
+        let map = inspect_json(&args);
+        assert_eq!(map.len(), REPORT_KEYS.len(), "{args:?}: {map:?}");
+    }
+    // Spaces around the numbers are allowed.
+    let map = inspect_json(&["--config", "-1, 0, 2, 0, 0, 0, 60, 60, 60"]);
+    assert!(map.contains_key("valid"));
+}
+
+#[test]
+fn config_and_goal_conflict() {
+    let out = run(&["inspect", "--goal", "--config", "0,-5,1,0,0,90,55,55,55"]);
+    assert_code(&out, 2);
+}
+
+#[test]
+fn config_outside_the_bounds_is_invalid_with_a_position_violation() {
+    // The Rescue scene's position_max z is 8 m.
+    let map = inspect_json(&["--config", "0,0,20,0,0,0,55,55,55"]);
+    assert_eq!(map["valid"], Value::Bool(false), "{map:?}");
+    let violations: Vec<&str> = map["violations"]
+        .as_array()
+        .expect("violations is a list")
+        .iter()
+        .map(|v| v.as_str().expect("a violation is a string"))
+        .collect();
+    assert!(
+        violations.iter().any(|v| v.contains("position")),
+        "{violations:?}"
+    );
+}
+
+#[test]
+fn inspect_of_the_rescue_file_agrees_with_the_builtin() {
+    let from_file = inspect_json(&["scenes/rescue.toml"]);
+    let builtin = inspect_json(&[]);
+    assert_eq!(from_file, builtin);
+}
+
+#[test]
+fn check_builtin_exits_0() {
+    let out = run(&["check"]);
+    assert_code(&out, 0);
+    let stdout = text(&out.stdout);
+    assert!(stdout.contains("start: valid"), "{stdout}");
+    assert!(stdout.contains("goal: valid"), "{stdout}");
+}
+
+#[test]
+fn check_rescue_file_exits_0() {
+    let out = run(&["check", "scenes/rescue.toml"]);
+    assert_code(&out, 0);
+    let abs = manifest_dir().join("scenes/rescue.toml");
+    let out = flycrane()
+        .arg("check")
+        .arg(&abs)
+        .current_dir(std::env::temp_dir())
+        .output()
+        .expect("flycrane runs");
+    assert_code(&out, 0);
+}
+
+#[test]
+fn check_missing_file_exits_2_naming_it() {
+    for sub in ["check", "inspect"] {
+        let out = run(&[sub, "/nonexistent.toml"]);
+        assert_code(&out, 2);
+        assert!(
+            text(&out.stderr).contains("/nonexistent.toml"),
+            "{}",
+            describe(&out)
+        );
+        assert!(text(&out.stdout).is_empty(), "{}", describe(&out));
+    }
+}
+
+#[test]
+fn check_a_directory_exits_2() {
+    let out = run(&["check", "scenes"]);
+    assert_code(&out, 2);
+    assert!(text(&out.stderr).contains("scenes"), "{}", describe(&out));
+}
+
+#[test]
+fn check_a_file_that_is_not_utf8_exits_2() {
+    let mut f = tempfile::NamedTempFile::with_suffix(".toml").expect("a temporary file");
+    f.write_all(b"name = \"\xff\xfe\"\n[flycrane]\n")
+        .expect("write");
+    let path = f.path().to_str().expect("a UTF-8 path").to_string();
+    let out = run(&["check", &path]);
+    assert_code(&out, 2);
+    assert!(text(&out.stderr).contains(&path), "{}", describe(&out));
+}
+
+/// scenes/rescue.toml with its meshes pointing at the real assets (so it can live in a
+/// temporary folder) and one substitution.
+fn rescue_variant(old: &str, new: &str) -> String {
+    let text = std::fs::read_to_string(manifest_dir().join("scenes/rescue.toml"))
+        .expect("scenes/rescue.toml reads");
+    assert!(text.contains(old), "rescue.toml has no `{old}`");
+    let assets = manifest_dir().join("assets");
+    let assets = assets.to_str().expect("a UTF-8 path");
+    text.replace(old, new)
+        .replace("\"../assets/", &format!("\"{assets}/"))
+}
+
+fn temp_scene(text: &str) -> tempfile::NamedTempFile {
+    let mut f = tempfile::NamedTempFile::with_suffix(".toml").expect("a temporary file");
+    f.write_all(text.as_bytes()).expect("write the scene");
+    f
+}
+
+#[test]
+fn rescue_variant_in_a_temp_folder_is_valid() {
+    let f = temp_scene(&rescue_variant("max_thrust = 20.06", "max_thrust = 20.06"));
+    let out = flycrane()
+        .arg("check")
+        .arg(f.path())
+        .output()
+        .expect("flycrane runs");
+    assert_code(&out, 0);
+}
+
+#[test]
+fn check_statically_infeasible_start_exits_2_naming_the_constraint() {
+    let f = temp_scene(&rescue_variant("max_thrust = 20.06", "max_thrust = 0.01"));
+    let out = flycrane()
+        .arg("check")
+        .arg(f.path())
+        .output()
+        .expect("flycrane runs");
+    assert_code(&out, 2);
+    let all = format!("{}{}", text(&out.stdout), text(&out.stderr));
+    assert!(all.contains("start: INVALID"), "{}", describe(&out));
+    assert!(all.contains("max_thrust"), "{}", describe(&out));
+    assert!(all.contains("thrust"), "{}", describe(&out));
+
+    // inspect reports the same configuration as infeasible, with a null cost.
+    let path = f.path().to_str().expect("a UTF-8 path");
+    let map = inspect_json(&[path]);
+    assert_eq!(map["feasible"], Value::Bool(false), "{map:?}");
+    assert_eq!(map["valid"], Value::Bool(false), "{map:?}");
+    assert_eq!(map["cost"], Value::Null, "{map:?}");
+    let violations = map["violations"].as_array().expect("a list");
+    assert!(
+        violations
+            .iter()
+            .any(|v| v.as_str().is_some_and(|s| s.contains("thrust"))),
+        "{violations:?}"
+    );
+}
+
+/// Runs `check` and `inspect` on a Rescue variant and returns (check's stdout, inspect's JSON).
+fn check_and_inspect(scene: &str) -> (String, serde_json::Map<String, Value>) {
+    let f = temp_scene(scene);
+    let path = f.path().to_str().expect("a UTF-8 path").to_string();
+    let out = run(&["check", &path]);
+    assert_no_panic(&out);
+    (text(&out.stdout), inspect_json(&[&path]))
+}
+
+/// A valid configuration has a finite, positive cost (DESIGN.md §4), whatever the scale of
+/// the parameters.
+fn assert_valid_means_positive_cost(stdout: &str, map: &serde_json::Map<String, Value>) {
+    if map["valid"] == Value::Bool(true) {
+        let cost = map["cost"].as_f64();
+        assert!(
+            cost.is_some_and(|c| c.is_finite() && c > 0.0),
+            "valid with cost {cost:?}; check printed:\n{stdout}"
+        );
+    }
+    assert!(!stdout.contains("cost NaN"), "{stdout}");
+    assert!(!stdout.contains("cost 0.000000e0"), "{stdout}");
+}
+
+#[test]
+fn huge_tension_max_keeps_a_valid_start_with_a_positive_cost() {
+    let (stdout, map) =
+        check_and_inspect(&rescue_variant("tension_max = 10.0", "tension_max = 1e60"));
+    assert_valid_means_positive_cost(&stdout, &map);
+}
+
+#[test]
+fn huge_max_thrust_keeps_a_positive_paper_cost() {
+    let scene = rescue_variant("max_thrust = 20.06", "max_thrust = 1e200")
+        .replace("kind = \"normalized\"", "kind = \"paper\"");
+    let (stdout, map) = check_and_inspect(&scene);
+    assert_valid_means_positive_cost(&stdout, &map);
+}
+
+#[test]
+fn no_arguments_does_not_panic_and_shows_usage() {
+    let out = run(&[]);
+    assert_no_panic(&out);
+    assert!(
+        matches!(out.status.code(), Some(0 | 2)),
+        "{}",
+        describe(&out)
+    );
+    let all = format!("{}{}", text(&out.stdout), text(&out.stderr));
+    assert!(all.contains("Usage"), "{}", describe(&out));
+}
+
+#[test]
+fn unknown_subcommand_and_flag_exit_2() {
+    for args in [
+        &["frobnicate"][..],
+        &["inspect", "--frobnicate"][..],
+        &["check", "a.toml", "b.toml"][..],
+    ] {
+        let out = run(args);
+        assert_code(&out, 2);
+    }
+}
