@@ -1,0 +1,18 @@
+//! Sampling-based planning over any [`Space`]: RRT and T-RRT (Section IV-B, Algorithms 1–3).
+//!
+//! It owns the tree ([`tree`]), the transition test and its temperature ([`transition_test`]),
+//! refinement control ([`refinement_control`]) and the stepwise planner ([`trrt`]), which runs
+//! RRT or T-RRT one expansion at a time so that a caller can watch, pause and steer it. It knows
+//! nothing of FlyCranes: a space supplies sampling, distance, interpolation, cost and validity.
+
+pub mod metrics;
+pub mod refinement_control;
+pub mod space;
+pub mod transition_test;
+pub mod tree;
+pub mod trrt;
+
+pub use space::Space;
+pub use transition_test::{Transition, TransitionMode};
+pub use tree::Tree;
+pub use trrt::{Algorithm, Expansion, Params, Planner};

@@ -1,0 +1,41 @@
+//! The planning space a planner runs in: states, how to sample them, how far apart and how to
+//! move between them, and what each costs (`None` where a state is invalid).
+
+use rand_chacha::ChaCha8Rng;
+
+/// A configuration space with a cost. Distances must be a metric; the embedding must be
+/// Euclidean for that metric (`distance(a, b) = |embed(a) − embed(b)|`), so that nearest
+/// neighbours can be searched on it.
+pub trait Space: Send + Sync {
+    /// One configuration.
+    type State: Clone + Send + Sync + std::fmt::Debug;
+
+    /// A random configuration, uniform in the space's bounds (need not be valid).
+    fn sample(&self, rng: &mut ChaCha8Rng) -> Self::State;
+
+    /// The distance between two configurations.
+    fn distance(&self, a: &Self::State, b: &Self::State) -> f64;
+
+    /// The configuration a fraction `t ∈ [0, 1]` of the way from `a` to `b`.
+    fn interpolate(&self, a: &Self::State, b: &Self::State, t: f64) -> Self::State;
+
+    /// The cost of a valid configuration, or `None` where it is invalid.
+    fn cost(&self, s: &Self::State) -> Option<f64>;
+
+    /// Length of [`Space::embed`]'s output.
+    fn embedding_dim(&self) -> usize;
+
+    /// Writes the Euclidean embedding of `s` into `out` (`embedding_dim` numbers).
+    fn embed(&self, s: &Self::State, out: &mut [f64]);
+
+    /// True when every configuration from `a` to `b`, at most `resolution` apart, is valid
+    /// (`a` itself is assumed checked).
+    fn edge_valid(&self, a: &Self::State, b: &Self::State, resolution: f64) -> bool {
+        let d = self.distance(a, b);
+        let n = (d / resolution).ceil().max(1.0) as usize;
+        (1..=n).all(|k| {
+            self.cost(&self.interpolate(a, b, k as f64 / n as f64))
+                .is_some()
+        })
+    }
+}
