@@ -189,24 +189,30 @@ impl Crane {
     }
 }
 
+/// The paper's octahedral crane with quadrotor-sized parameters, for the model's unit tests.
+#[cfg(test)]
+pub(crate) fn test_params() -> CraneParams {
+    CraneParams {
+        attachments: CraneParams::octahedral_attachments(1.4),
+        cable_lengths: [2.0; 6],
+        tension_min: [0.5; 6],
+        tension_max: [10.0; 6],
+        load_mass: 1.2,
+        load_com: Vec3::zeros(),
+        robot_mass: [1.145; 3],
+        max_thrust: [20.06; 3],
+        gravity: 9.81,
+        wrench: WrenchEllipsoid::from_semi_axes([1.0, 1.0, 1.0, 0.1, 0.1, 0.1]).unwrap(),
+        cost_kind: CostKind::Paper,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     fn params() -> CraneParams {
-        CraneParams {
-            attachments: CraneParams::octahedral_attachments(1.4),
-            cable_lengths: [2.0; 6],
-            tension_min: [0.5; 6],
-            tension_max: [10.0; 6],
-            load_mass: 1.2,
-            load_com: Vec3::zeros(),
-            robot_mass: [1.145; 3],
-            max_thrust: [20.06; 3],
-            gravity: 9.81,
-            wrench: WrenchEllipsoid::from_semi_axes([1.0, 1.0, 1.0, 0.1, 0.1, 0.1]).unwrap(),
-            cost_kind: CostKind::Paper,
-        }
+        test_params()
     }
 
     #[test]

@@ -124,21 +124,14 @@ pub fn violations(crane: &Crane, eval: &Evaluation) -> Vec<Violation> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::{Configuration, CostKind, CraneParams, Vec3, WrenchEllipsoid};
+    use crate::model::crane::test_params;
+    use crate::model::{Configuration, CraneParams};
 
     fn crane(max_thrust: f64, tension_max: f64) -> Crane {
         Crane::new(CraneParams {
-            attachments: CraneParams::octahedral_attachments(1.4),
-            cable_lengths: [2.0; 6],
-            tension_min: [0.5; 6],
-            tension_max: [tension_max; 6],
-            load_mass: 1.2,
-            load_com: Vec3::zeros(),
-            robot_mass: [1.145; 3],
             max_thrust: [max_thrust; 3],
-            gravity: 9.81,
-            wrench: WrenchEllipsoid::from_semi_axes([1.0, 1.0, 1.0, 0.1, 0.1, 0.1]).unwrap(),
-            cost_kind: CostKind::Paper,
+            tension_max: [tension_max; 6],
+            ..test_params()
         })
         .unwrap()
     }

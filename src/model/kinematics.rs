@@ -122,21 +122,12 @@ impl CraneState {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::{CostKind, WrenchEllipsoid};
+    use crate::model::crane::test_params;
 
     fn params(lengths: [f64; 6]) -> CraneParams {
         CraneParams {
-            attachments: CraneParams::octahedral_attachments(1.4),
             cable_lengths: lengths,
-            tension_min: [0.5; 6],
-            tension_max: [10.0; 6],
-            load_mass: 1.2,
-            load_com: Vec3::zeros(),
-            robot_mass: [1.0; 3],
-            max_thrust: [20.0; 3],
-            gravity: 9.81,
-            wrench: WrenchEllipsoid::from_semi_axes([1.0; 6]).unwrap(),
-            cost_kind: CostKind::Paper,
+            ..test_params()
         }
     }
 
