@@ -14,12 +14,12 @@
 //! | [`scene`] | scene files (TOML) → a validated [`scene::Scene`], errors with file:line:column and key; OBJ meshes; built-in scenes |
 //! | [`collision`] | the static obstacle world (a BVH, built once) and allocation-free per-configuration queries (parry3d) |
 //! | [`planner`] | the `Space` trait, the tree, RRT and T-RRT (Algorithms 1–3), stepwise and seeded; knows nothing of FlyCranes |
-//! | [`spaces`] | planning spaces: the 2-D cost map (tests and teaching) |
+//! | [`spaces`] | planning spaces: the FlyCrane (model + collision + bounds) and the 2-D cost map (tests and teaching) |
 //! | [`validity`] | the full verdict on one configuration: statics + bounds + collision, every violation named; what `inspect` prints |
 //!
-//! Rooms for what comes next, in the order they land: smoothing and metrics in `planner`, the
-//! FlyCrane planning space in `spaces`, `bench`, `render` (wgpu) and `app` (the desktop viewer). The model never calls the scene
-//! or collision modules; the planner will never know what a FlyCrane is.
+//! Rooms for what comes next, in the order they land: smoothing in `planner`, `bench`,
+//! `render` (wgpu) and `app` (the desktop viewer). The model never calls the scene or
+//! collision modules; the planner will never know what a FlyCrane is.
 
 pub mod collision;
 pub mod model;

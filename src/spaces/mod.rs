@@ -1,7 +1,9 @@
 //! Planning spaces: implementations of [`crate::planner::Space`]. The 2-D cost map
 //! ([`costmap`]) serves the planner's own tests and, later, the teaching demos; the FlyCrane
-//! space (model + collision + bounds) comes with `flycrane plan`.
+//! space ([`flycrane`]) joins the model, the collision world and the bounds.
 
 pub mod costmap;
+pub mod flycrane;
 
 pub use costmap::{CostMap, Hill};
+pub use flycrane::FlyCraneSpace;
