@@ -202,11 +202,20 @@ fn config_with_8_numbers_is_refused() {
     assert!(text(&out.stdout).is_empty(), "{}", describe(&out));
 }
 
+/// `inspect --config BAD` exits 2 with a message naming `--config`.
+fn assert_config_refused(bad: &str) {
+    let out = run(&["inspect", "--config", bad]);
+    assert_code(&out, 2);
+    assert!(
+        text(&out.stderr).contains("--config"),
+        "--config {bad:?}: {}",
+        describe(&out)
+    );
+}
+
 #[test]
 fn config_with_10_numbers_is_refused() {
-    let out = run(&["inspect", "--config", "0,-5,1,0,0,90,55,55,55,55"]);
-    assert_code(&out, 2);
-    assert!(text(&out.stderr).contains("--config"), "{}", describe(&out));
+    assert_config_refused("0,-5,1,0,0,90,55,55,55,55");
 }
 
 #[test]
@@ -217,13 +226,7 @@ fn config_with_a_non_number_is_refused() {
         "0;-5;1;0;0;90;55;55;55",
         "",
     ] {
-        let out = run(&["inspect", "--config", bad]);
-        assert_code(&out, 2);
-        assert!(
-            text(&out.stderr).contains("--config"),
-            "--config {bad:?}: {}",
-            describe(&out)
-        );
+        assert_config_refused(bad);
     }
 }
 
@@ -236,13 +239,7 @@ fn config_with_nan_or_infinity_is_refused() {
         "0,-5,1,0,0,-infinity,55,55,55",
         "0,-5,1e999,0,0,90,55,55,55",
     ] {
-        let out = run(&["inspect", "--config", bad]);
-        assert_code(&out, 2);
-        assert!(
-            text(&out.stderr).contains("--config"),
-            "--config {bad:?}: {}",
-            describe(&out)
-        );
+        assert_config_refused(bad);
     }
 }
 
