@@ -16,14 +16,16 @@
 //! | [`planner`] | the `Space` trait, the tree, RRT and T-RRT (Algorithms 1–3), stepwise and seeded; knows nothing of FlyCranes |
 //! | [`spaces`] | planning spaces: the FlyCrane (model + collision + bounds) and the 2-D cost map (tests and teaching) |
 //! | [`validity`] | the full verdict on one configuration: statics + bounds + collision, every violation named; what `inspect` prints |
+//! | [`planning`] | one planning job on a scene (settings → planner → smoothing → metrics) and the path JSON; what `plan` runs |
 //!
-//! Rooms for what comes next, in the order they land: smoothing in `planner`, `bench`,
-//! `render` (wgpu) and `app` (the desktop viewer). The model never calls the scene or
+//! Rooms for what comes next, in the order they land: `bench`, `render` (wgpu) and `app` (the
+//! desktop viewer). The model never calls the scene or
 //! collision modules; the planner will never know what a FlyCrane is.
 
 pub mod collision;
 pub mod model;
 pub mod planner;
+pub mod planning;
 pub mod scene;
 pub mod spaces;
 pub mod validity;

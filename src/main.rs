@@ -1,5 +1,5 @@
 //! The `flycrane` command line: the glue between the library and the user (DESIGN.md §7).
-//! Exit codes: 0 success, 1 planning found no path (later subcommands), 2 bad input.
+//! Exit codes: 0 success, 1 planning found no path within its limits, 2 bad input.
 
 use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand};
@@ -9,6 +9,8 @@ use flycrane::validity::Validator;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+mod plan;
+
 #[derive(Parser)]
 #[command(
     name = "flycrane",
@@ -17,7 +19,7 @@ use std::process::ExitCode;
     long_about = "Plan and explore 6-D manipulation with the FlyCrane: a platform hung from three \
 flying robots by six fixed-length cables (Manubens et al., RSS 2013).\n\n\
 Angles are in degrees on the command line and in scene files. Without a SCENE, the built-in \
-Rescue scene is used.\n\nExit codes: 0 success; 2 bad input (scene file or arguments), with a \
+Rescue scene is used.\n\nExit codes: 0 success; 1 planning found no path within its limits; 2 bad input (scene file or arguments), with a \
 message naming the file, line and key, or the argument.",
     arg_required_else_help = true
 )]
@@ -52,6 +54,12 @@ enum Command {
         #[arg(long)]
         compact: bool,
     },
+    /// Plan a path from the scene's start to its goal, print a summary, write the path JSON.
+    ///
+    /// Exits 0 with a path, 1 when the limits ran out first ("no path found in …"), 2 on bad
+    /// input. Parameters come from the scene's [planner] table, then --set and the flags below;
+    /// `flycrane plan --list-parameters` lists them with their defaults and ranges.
+    Plan(PlanArgs),
     /// Load and validate a scene; report whether its start and goal are valid and why not.
     ///
     /// Exits 0 when both are valid, 2 when the scene cannot be loaded or either is invalid.
@@ -59,6 +67,60 @@ enum Command {
         /// Scene file (TOML); the built-in Rescue scene if omitted.
         scene: Option<PathBuf>,
     },
+}
+
+#[derive(clap::Args)]
+struct PlanArgs {
+    /// Scene file (TOML); the built-in Rescue scene if omitted.
+    scene: Option<PathBuf>,
+    /// The planner.
+    #[arg(long, value_enum, default_value = "trrt")]
+    planner: PlannerArg,
+    /// Seed of the planner's random numbers: the same seed gives the same path.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Smoothing by random shortcut after planning.
+    #[arg(long, value_enum, default_value = "length")]
+    smooth: SmoothArg,
+    /// Write the path JSON here (also when no path is found).
+    #[arg(long, value_name = "PATH.json")]
+    out: Option<PathBuf>,
+    /// Trees: 2 (a start tree and a goal tree, the default) or 1 (the paper's Algorithm 1).
+    #[arg(long, value_parser = clap::value_parser!(u8).range(1..=2))]
+    trees: Option<u8>,
+    /// Wall-clock limit in seconds (the scene's max_time_s, else 60).
+    #[arg(long, value_name = "S")]
+    max_time: Option<f64>,
+    /// Limit on expansion attempts X.
+    #[arg(long, value_name = "N")]
+    max_expansions: Option<u64>,
+    /// Set a planner parameter, e.g. --set temperature_rate=0.5 (repeatable).
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    set: Vec<String>,
+    /// Print the parameter table (name, default, range, unit, help) and exit.
+    #[arg(long)]
+    list_parameters: bool,
+    /// No progress bar and no summary (the exit code and --out still tell the result).
+    #[arg(long, short)]
+    quiet: bool,
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum PlannerArg {
+    /// Transition-based RRT (Algorithms 1-3).
+    Trrt,
+    /// RRT over valid configurations.
+    Rrt,
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum SmoothArg {
+    /// Shortcuts that make the path shorter.
+    Length,
+    /// Shortcuts that do not raise its mechanical work.
+    Cost,
+    /// No smoothing.
+    None,
 }
 
 fn load_scene(path: Option<&Path>) -> Result<Scene> {
@@ -156,6 +218,7 @@ fn main() -> ExitCode {
             compact,
         } => inspect(scene.as_deref(), config.as_deref(), *goal, *compact),
         Command::Check { scene } => check(scene.as_deref()),
+        Command::Plan(args) => plan::plan(args),
     };
     match result {
         Ok(code) => code,

@@ -6,13 +6,19 @@
 //! nothing of FlyCranes: a space supplies sampling, distance, interpolation, cost and validity.
 
 pub mod metrics;
+pub mod nearest;
+pub mod observer;
+pub mod parameters;
 pub mod refinement_control;
+pub mod smoothing;
 pub mod space;
 pub mod transition_test;
 pub mod tree;
 pub mod trrt;
 
+pub use observer::{Control, Limits, Observer, Outcome, Unobserved};
+pub use smoothing::Smoothing;
 pub use space::Space;
 pub use transition_test::{Transition, TransitionMode};
 pub use tree::Tree;
-pub use trrt::{Algorithm, Expansion, Params, Planner};
+pub use trrt::{Added, Algorithm, Counters, Expansion, Params, Planner, StartError};

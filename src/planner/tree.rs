@@ -1,6 +1,8 @@
-//! The search tree: nodes with their parent, cost and embedding, the cost range, the count of
-//! refinement nodes, and nearest-neighbour search on the embedding (a linear scan over a
-//! contiguous array; the k-d tree alternative will be chosen by benchmark).
+//! The search tree: nodes with their parent and cost, the cost range (costRange of
+//! Algorithm 2), the count of refinement nodes (Algorithm 3), and nearest-neighbour search on
+//! the nodes' embeddings ([`NearestIndex`]).
+
+use super::nearest::{NearestIndex, NearestStrategy};
 
 /// One node of the tree.
 #[derive(Clone, Debug)]
@@ -17,24 +19,29 @@ pub struct Node<S> {
 #[derive(Clone, Debug)]
 pub struct Tree<S> {
     nodes: Vec<Node<S>>,
-    embeddings: Vec<f64>,
-    dim: usize,
+    index: NearestIndex,
     min_cost: f64,
     max_cost: f64,
     refinement_nodes: usize,
 }
 
 impl<S> Tree<S> {
-    /// A tree holding only its root.
+    /// A tree holding only its root, searched with the default strategy.
     pub fn new(root: S, cost: f64, embedding: &[f64]) -> Self {
+        Self::with_strategy(root, cost, embedding, NearestStrategy::default())
+    }
+
+    /// A tree holding only its root, searched with `strategy`.
+    pub fn with_strategy(root: S, cost: f64, embedding: &[f64], strategy: NearestStrategy) -> Self {
+        let mut index = NearestIndex::new(embedding.len(), strategy);
+        index.push(embedding);
         Self {
             nodes: vec![Node {
                 state: root,
                 parent: None,
                 cost,
             }],
-            embeddings: embedding.to_vec(),
-            dim: embedding.len(),
+            index,
             min_cost: cost,
             max_cost: cost,
             refinement_nodes: 0,
@@ -50,13 +57,12 @@ impl<S> Tree<S> {
         embedding: &[f64],
         refinement: bool,
     ) -> u32 {
-        debug_assert_eq!(embedding.len(), self.dim);
         self.nodes.push(Node {
             state,
             parent: Some(parent),
             cost,
         });
-        self.embeddings.extend_from_slice(embedding);
+        self.index.push(embedding);
         self.min_cost = self.min_cost.min(cost);
         self.max_cost = self.max_cost.max(cost);
         self.refinement_nodes += refinement as usize;
@@ -100,18 +106,12 @@ impl<S> Tree<S> {
 
     /// The node nearest to `query` (an embedding) and its squared distance.
     pub fn nearest(&self, query: &[f64]) -> (u32, f64) {
-        let mut best = (0u32, f64::INFINITY);
-        for (i, e) in self.embeddings.chunks_exact(self.dim).enumerate() {
-            let mut d2 = 0.0;
-            for (a, b) in e.iter().zip(query) {
-                let t = a - b;
-                d2 += t * t;
-            }
-            if d2 < best.1 {
-                best = (i as u32, d2);
-            }
-        }
-        best
+        self.index.nearest(query)
+    }
+
+    /// The embedding of node `i`.
+    pub fn embedding(&self, i: u32) -> &[f64] {
+        self.index.embedding(i)
     }
 
     /// The states from the root to node `i`.

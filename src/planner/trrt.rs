@@ -1,14 +1,29 @@
-//! RRT and T-RRT (Algorithm 1), one expansion at a time.
+//! RRT and T-RRT (Algorithm 1), one expansion at a time, with one tree (the paper's) or two.
 //!
-//! Each [`Planner::step`] is one iteration of the main loop (one expansion attempt, X):
-//! sample (the goal with probability `goal_bias`), find the nearest node, for T-RRT apply
-//! refinement control, extend by at most δ, check the new configuration and the edge at
-//! `edge_resolution`, for T-RRT apply the transition test, add the node; after each new node
-//! within δ of the goal, try the edge to the goal (for T-RRT through the transition test).
-//! RRT accepts every valid configuration. The planner is deterministic for a seed
-//! (ChaCha8) and `Send`, so it can run on a worker thread; its parameters may be changed
-//! between steps.
+//! Each [`Planner::step`] is one iteration of the main loop (one expansion attempt, X).
+//!
+//! **One tree** (`bidirectional = false`, Algorithm 1 as printed): sample (the goal with
+//! probability `goal_bias`), find the nearest node, for T-RRT apply refinement control
+//! (Algorithm 3), extend by at most δ, check the new configuration and the edge at
+//! `edge_resolution`, for T-RRT apply the transition test (Algorithm 2), add the node; after each
+//! new node within δ of the goal, try the edge to the goal (for T-RRT through the transition
+//! test).
+//!
+//! **Two trees** (`bidirectional = true`, the bidirectional T-RRT of Devaurs, Siméon and Cortés,
+//! 2013): one tree grows from the start and one from the goal, each with its own temperature and
+//! cost range. Each iteration extends one tree toward a sample exactly as above, then greedily
+//! extends the other tree toward the new node, step by step, until it reaches it (the trees are
+//! joined and the search ends) or a step fails. A transition test judges each move in the
+//! direction its tree grows (as OMPL's BiTRRT does), so both trees follow the valleys of the
+//! cost; judging the goal tree's moves in the path's direction instead sends that tree up every
+//! ridge, and its paths measured 10–1000× more mechanical work on `scenes/open.toml`. The goal
+//! bias is not used (the other tree is the goal). RRT with two trees is RRT-Connect's
+//! extend–connect scheme.
+//!
+//! The planner is deterministic for a seed (ChaCha8) and `Send`, so it can run on a worker
+//! thread; T_rate, ρ, δ, c_max and the goal bias may be changed between steps.
 
+use super::nearest::NearestStrategy;
 use super::refinement_control::refinement_control;
 use super::space::Space;
 use super::transition_test::{Temperature, Transition, TransitionMode};
@@ -26,16 +41,29 @@ pub enum Algorithm {
     Trrt,
 }
 
-/// Planner parameters, with the paper's defaults.
+impl Algorithm {
+    /// The name used on the command line and in reports.
+    pub fn name(self) -> &'static str {
+        match self {
+            Algorithm::Rrt => "rrt",
+            Algorithm::Trrt => "trrt",
+        }
+    }
+}
+
+/// Planner parameters, with the paper's defaults (see [`crate::planner::parameters`] for the
+/// table of names, ranges and units).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Params {
     /// RRT or T-RRT.
     pub algorithm: Algorithm,
+    /// Grow a second tree from the goal (fixed when the planner is made).
+    pub bidirectional: bool,
     /// δ: the largest extension, in the space's distance.
     pub step: f64,
     /// Spacing of the configurations checked along an edge.
     pub edge_resolution: f64,
-    /// Probability of sampling the goal.
+    /// Probability of sampling the goal (one tree only).
     pub goal_bias: f64,
     /// T_rate.
     pub temperature_rate: f64,
@@ -47,12 +75,15 @@ pub struct Params {
     pub max_cost: f64,
     /// How uphill moves are judged.
     pub transition: TransitionMode,
+    /// How the nearest node is found (fixed when the planner is made).
+    pub nearest: NearestStrategy,
 }
 
 impl Default for Params {
     fn default() -> Self {
         Self {
             algorithm: Algorithm::Trrt,
+            bidirectional: true,
             step: 0.3,
             edge_resolution: 0.05,
             goal_bias: 0.05,
@@ -61,22 +92,54 @@ impl Default for Params {
             refinement_ratio: 0.1,
             max_cost: f64::INFINITY,
             transition: TransitionMode::Deterministic,
+            nearest: NearestStrategy::default(),
         }
     }
 }
 
-/// What one expansion attempt did.
+impl Params {
+    /// The paper's planner: one tree, Algorithms 1–3 as printed.
+    pub fn paper(algorithm: Algorithm) -> Self {
+        Self {
+            algorithm,
+            bidirectional: false,
+            ..Self::default()
+        }
+    }
+}
+
+/// The start tree (index 0) or the goal tree (index 1).
+pub type TreeIndex = usize;
+
+/// A node added to a tree during a step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Added {
+    /// Which tree: 0 grows from the start, 1 from the goal.
+    pub tree: TreeIndex,
+    /// The new node's index in its tree.
+    pub node: u32,
+    /// Its parent.
+    pub parent: u32,
+    /// Its cost.
+    pub cost: f64,
+    /// The transition test's verdict (T-RRT), `None` for RRT.
+    pub transition: Option<Transition>,
+}
+
+/// What the main extension of one iteration did.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Expansion {
-    /// A node was added (and, when `solved`, the goal was reached through it).
+    /// A node was added (and, when `solved`, the path was completed in this iteration).
     Added {
+        /// The tree it joined.
+        tree: TreeIndex,
         /// The new node.
         node: u32,
         /// Its parent.
         parent: u32,
         /// The transition test's verdict (T-RRT), `None` for RRT.
         transition: Option<Transition>,
-        /// True when this expansion connected the goal.
+        /// True when this iteration completed the path.
         solved: bool,
     },
     /// Refinement control refused the expansion.
@@ -85,8 +148,29 @@ pub enum Expansion {
     Invalid,
     /// The transition test refused the new configuration.
     TransitionRejected(Transition),
-    /// The goal is already reached; nothing was done.
+    /// The path is already complete; nothing was done.
     AlreadySolved,
+}
+
+/// Counters of what the planner has done so far.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Counters {
+    /// Iterations of the main loop (X).
+    pub expansions: u64,
+    /// Nodes added by any extension (the roots and the goal node excluded).
+    pub added: u64,
+    /// Transition tests passed downhill (or level).
+    pub downhill: u64,
+    /// Uphill moves accepted.
+    pub uphill_accepted: u64,
+    /// Uphill moves rejected.
+    pub uphill_rejected: u64,
+    /// Moves rejected for `c > c_max`.
+    pub above_max_cost: u64,
+    /// Expansions refused by refinement control.
+    pub refinement_rejected: u64,
+    /// Extensions that hit an invalid configuration or edge.
+    pub invalid: u64,
 }
 
 /// Why a planner cannot start.
@@ -100,17 +184,37 @@ pub enum StartError {
     InvalidGoal,
 }
 
+/// How a completed search ends.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Solution {
+    /// One tree: the goal's node in it.
+    Goal(u32),
+    /// Two trees: a start-tree node and a goal-tree node joined by a valid edge.
+    Joined { start: u32, goal: u32 },
+}
+
+/// The outcome of one extension toward a target.
+enum Extend {
+    /// A node was added.
+    Added { node: u32 },
+    /// The target is within δ of the nearest node and the edge to it passes: nothing added.
+    Reaches,
+    /// Nothing added.
+    Failed(Expansion),
+}
+
 /// A running RRT or T-RRT.
 pub struct Planner<S: Space> {
     space: S,
     params: Params,
-    tree: Tree<S::State>,
+    trees: Vec<Tree<S::State>>,
+    temperatures: Vec<Temperature>,
     goal: S::State,
     goal_cost: f64,
     rng: ChaCha8Rng,
-    temperature: Temperature,
-    expansions: u64,
-    goal_node: Option<u32>,
+    counters: Counters,
+    solution: Option<Solution>,
+    added: Vec<Added>,
     scratch: Vec<f64>,
 }
 
@@ -127,20 +231,36 @@ impl<S: Space> Planner<S> {
         let goal_cost = space.cost(&goal).ok_or(StartError::InvalidGoal)?;
         let mut scratch = vec![0.0; space.embedding_dim()];
         space.embed(&start, &mut scratch);
-        let tree = Tree::new(start, start_cost, &scratch);
+        let mut trees = vec![Tree::with_strategy(
+            start,
+            start_cost,
+            &scratch,
+            params.nearest,
+        )];
+        if params.bidirectional {
+            space.embed(&goal, &mut scratch);
+            trees.push(Tree::with_strategy(
+                goal.clone(),
+                goal_cost,
+                &scratch,
+                params.nearest,
+            ));
+        }
+        let temperature = Temperature {
+            value: params.initial_temperature,
+            rate: params.temperature_rate,
+        };
         Ok(Self {
             space,
             params,
-            tree,
+            temperatures: vec![temperature; trees.len()],
+            trees,
             goal,
             goal_cost,
             rng: ChaCha8Rng::seed_from_u64(seed),
-            temperature: Temperature {
-                value: params.initial_temperature,
-                rate: params.temperature_rate,
-            },
-            expansions: 0,
-            goal_node: None,
+            counters: Counters::default(),
+            solution: None,
+            added: Vec::new(),
             scratch,
         })
     }
@@ -155,113 +275,232 @@ impl<S: Space> Planner<S> {
         &self.params
     }
 
-    /// Changes parameters between steps (T_rate, ρ, δ, …); the temperature keeps its value.
+    /// Changes parameters between steps (T_rate, ρ, δ, c_max, goal bias, resolution, the
+    /// transition mode); the temperatures keep their values. The algorithm, the number of
+    /// trees, T_init and the nearest-neighbour strategy are fixed when the planner is made.
     pub fn set_params(&mut self, params: Params) {
-        self.params = params;
-        self.temperature.rate = params.temperature_rate;
+        let fixed = self.params;
+        self.params = Params {
+            algorithm: fixed.algorithm,
+            bidirectional: fixed.bidirectional,
+            initial_temperature: fixed.initial_temperature,
+            nearest: fixed.nearest,
+            ..params
+        };
+        for t in &mut self.temperatures {
+            t.rate = params.temperature_rate;
+        }
     }
 
-    /// The tree.
+    /// The start tree.
     pub fn tree(&self) -> &Tree<S::State> {
-        &self.tree
+        &self.trees[0]
     }
 
-    /// The current temperature T.
+    /// The trees: the start tree, then (bidirectional) the goal tree.
+    pub fn trees(&self) -> &[Tree<S::State>] {
+        &self.trees
+    }
+
+    /// Nodes in all trees (N).
+    pub fn nodes(&self) -> usize {
+        self.trees.iter().map(Tree::len).sum()
+    }
+
+    /// The start tree's temperature T.
     pub fn temperature(&self) -> f64 {
-        self.temperature.value
+        self.temperatures[0].value
+    }
+
+    /// Each tree's temperature.
+    pub fn temperatures(&self) -> Vec<f64> {
+        self.temperatures.iter().map(|t| t.value).collect()
+    }
+
+    /// Lowest and highest node cost over all trees.
+    pub fn cost_bounds(&self) -> (f64, f64) {
+        self.trees.iter().fold((f64::INFINITY, 0.0), |(lo, hi), t| {
+            let (a, b) = t.cost_bounds();
+            (lo.min(a), hi.max(b))
+        })
     }
 
     /// Expansion attempts so far (X).
     pub fn expansions(&self) -> u64 {
-        self.expansions
+        self.counters.expansions
     }
 
-    /// True once the goal is in the tree.
+    /// Everything counted so far.
+    pub fn counters(&self) -> &Counters {
+        &self.counters
+    }
+
+    /// The nodes added by the last step, in order.
+    pub fn last_added(&self) -> &[Added] {
+        &self.added
+    }
+
+    /// True once the path is complete.
     pub fn is_solved(&self) -> bool {
-        self.goal_node.is_some()
+        self.solution.is_some()
     }
 
     /// The path from start to goal, once solved.
     pub fn path(&self) -> Option<Vec<S::State>> {
-        self.goal_node
-            .map(|g| self.tree.path_to(g).into_iter().cloned().collect())
+        Some(match self.solution? {
+            Solution::Goal(g) => self.trees[0].path_to(g).into_iter().cloned().collect(),
+            Solution::Joined { start, goal } => {
+                let mut path: Vec<S::State> =
+                    self.trees[0].path_to(start).into_iter().cloned().collect();
+                path.extend(self.trees[1].path_to(goal).into_iter().rev().cloned());
+                path
+            }
+        })
     }
 
-    fn transition(&mut self, c_i: f64, c_j: f64) -> Transition {
-        let range = self.tree.cost_range();
-        self.temperature.test(
+    /// The transition test for tree `t`, moving from cost `c_i` to `c_j` along the path.
+    fn transition(&mut self, t: TreeIndex, c_i: f64, c_j: f64) -> Transition {
+        let range = self.trees[t].cost_range();
+        let verdict = self.temperatures[t].test(
             c_i,
             c_j,
             self.params.max_cost,
             range,
             self.params.transition,
             &mut self.rng,
-        )
+        );
+        let c = &mut self.counters;
+        match verdict {
+            Transition::AboveMaxCost => c.above_max_cost += 1,
+            Transition::Downhill => c.downhill += 1,
+            Transition::UphillAccepted { .. } => c.uphill_accepted += 1,
+            Transition::UphillRejected { .. } => c.uphill_rejected += 1,
+        }
+        verdict
     }
 
-    /// One iteration of Algorithm 1.
-    pub fn step(&mut self) -> Expansion {
-        if self.goal_node.is_some() {
-            return Expansion::AlreadySolved;
-        }
-        self.expansions += 1;
+    /// Extends tree `t` from node `near` toward `target` by at most δ (Algorithm 1, lines 4–9).
+    /// With `refine`, T-RRT's refinement control applies. When `target_cost` is given, the target
+    /// is a node of the other tree: within δ it is not added but reported as reached once its
+    /// edge and transition test pass.
+    fn extend(
+        &mut self,
+        t: TreeIndex,
+        near: u32,
+        target: &S::State,
+        target_cost: Option<f64>,
+        refine: bool,
+    ) -> Extend {
         let p = self.params;
-        let q_rand = if self.rng.random_range(0.0..1.0) < p.goal_bias {
-            self.goal.clone()
-        } else {
-            self.space.sample(&mut self.rng)
-        };
-        self.space.embed(&q_rand, &mut self.scratch);
-        let (near, _) = self.tree.nearest(&self.scratch);
-        let near_state = self.tree.node(near).state.clone();
-        let near_cost = self.tree.node(near).cost;
-        let d = self.space.distance(&near_state, &q_rand);
         let trrt = p.algorithm == Algorithm::Trrt;
-        if trrt
+        let tree = &self.trees[t];
+        let near_state = tree.node(near).state.clone();
+        let near_cost = tree.node(near).cost;
+        let d = self.space.distance(&near_state, target);
+        if refine
+            && trrt
             && !refinement_control(
                 d,
                 p.step,
-                self.tree.refinement_nodes(),
-                self.tree.len(),
+                tree.refinement_nodes(),
+                tree.len(),
                 p.refinement_ratio,
             )
         {
-            return Expansion::RefinementRejected;
+            self.counters.refinement_rejected += 1;
+            return Extend::Failed(Expansion::RefinementRejected);
         }
         if d <= 1e-12 {
-            return Expansion::Invalid;
+            return if target_cost.is_some() {
+                Extend::Reaches
+            } else {
+                Extend::Failed(Expansion::Invalid)
+            };
         }
-        let q_new = if d <= p.step {
-            q_rand
-        } else {
-            self.space.interpolate(&near_state, &q_rand, p.step / d)
+        let reaches = d <= p.step;
+        let (q_new, c_new) = match (reaches, target_cost) {
+            (true, Some(c)) => (target.clone(), Some(c)),
+            (true, None) => (target.clone(), self.space.cost(target)),
+            (false, _) => {
+                let q = self.space.interpolate(&near_state, target, p.step / d);
+                let c = self.space.cost(&q);
+                (q, c)
+            }
         };
-        let Some(c_new) = self.space.cost(&q_new) else {
-            return Expansion::Invalid;
+        let Some(c_new) = c_new else {
+            self.counters.invalid += 1;
+            return Extend::Failed(Expansion::Invalid);
         };
         if !self
             .space
             .edge_valid(&near_state, &q_new, p.edge_resolution)
         {
-            return Expansion::Invalid;
+            self.counters.invalid += 1;
+            return Extend::Failed(Expansion::Invalid);
         }
         let transition = if trrt {
-            let t = self.transition(near_cost, c_new);
-            if !t.accepted() {
-                return Expansion::TransitionRejected(t);
+            let verdict = self.transition(t, near_cost, c_new);
+            if !verdict.accepted() {
+                return Extend::Failed(Expansion::TransitionRejected(verdict));
             }
-            Some(t)
+            Some(verdict)
         } else {
             None
         };
+        if reaches && target_cost.is_some() {
+            return Extend::Reaches;
+        }
         let d_new = self.space.distance(&near_state, &q_new);
         self.space.embed(&q_new, &mut self.scratch);
-        let goal_distance = self.space.distance(&q_new, &self.goal);
-        let node = self
-            .tree
-            .push(q_new, near, c_new, &self.scratch, d_new < p.step);
-        let solved = goal_distance <= p.step && self.try_goal(node, c_new);
+        let node = self.trees[t].push(q_new, near, c_new, &self.scratch, d_new < p.step);
+        self.counters.added += 1;
+        self.added.push(Added {
+            tree: t,
+            node,
+            parent: near,
+            cost: c_new,
+            transition,
+        });
+        Extend::Added { node }
+    }
+
+    fn nearest(&mut self, t: TreeIndex, q: &S::State) -> u32 {
+        self.space.embed(q, &mut self.scratch);
+        self.trees[t].nearest(&self.scratch).0
+    }
+
+    /// One iteration of the main loop.
+    pub fn step(&mut self) -> Expansion {
+        self.added.clear();
+        if self.solution.is_some() {
+            return Expansion::AlreadySolved;
+        }
+        self.counters.expansions += 1;
+        if self.params.bidirectional {
+            self.step_bidirectional()
+        } else {
+            self.step_single()
+        }
+    }
+
+    fn step_single(&mut self) -> Expansion {
+        let q_rand = if self.rng.random_range(0.0..1.0) < self.params.goal_bias {
+            self.goal.clone()
+        } else {
+            self.space.sample(&mut self.rng)
+        };
+        let near = self.nearest(0, &q_rand);
+        let (node, transition) = match self.extend(0, near, &q_rand, None, true) {
+            Extend::Added { node, .. } => (node, self.added.last().and_then(|a| a.transition)),
+            Extend::Failed(e) => return e,
+            Extend::Reaches => return Expansion::Invalid,
+        };
+        let q_new = self.trees[0].node(node).state.clone();
+        let c_new = self.trees[0].node(node).cost;
+        let solved = self.space.distance(&q_new, &self.goal) <= self.params.step
+            && self.try_goal(node, c_new);
         Expansion::Added {
+            tree: 0,
             node,
             parent: near,
             transition,
@@ -269,9 +508,9 @@ impl<S: Space> Planner<S> {
         }
     }
 
-    /// Tries the edge from `node` to the goal; on success the goal joins the tree.
+    /// Tries the edge from `node` to the goal (one tree); on success the goal joins the tree.
     fn try_goal(&mut self, node: u32, c_node: f64) -> bool {
-        let from = self.tree.node(node).state.clone();
+        let from = self.trees[0].node(node).state.clone();
         let goal_distance = self.space.distance(&from, &self.goal);
         if goal_distance > 1e-12
             && !self
@@ -281,18 +520,60 @@ impl<S: Space> Planner<S> {
             return false;
         }
         if self.params.algorithm == Algorithm::Trrt
-            && !self.transition(c_node, self.goal_cost).accepted()
+            && !self.transition(0, c_node, self.goal_cost).accepted()
         {
             return false;
         }
         self.space.embed(&self.goal, &mut self.scratch);
         let goal = self.goal.clone();
         let refinement = goal_distance < self.params.step;
-        self.goal_node =
-            Some(
-                self.tree
-                    .push(goal, node, self.goal_cost, &self.scratch, refinement),
-            );
+        let g = self.trees[0].push(goal, node, self.goal_cost, &self.scratch, refinement);
+        self.solution = Some(Solution::Goal(g));
         true
+    }
+
+    fn step_bidirectional(&mut self) -> Expansion {
+        // Odd iterations grow the start tree, even ones the goal tree.
+        let a = ((self.counters.expansions + 1) % 2) as TreeIndex;
+        let b = 1 - a;
+        let q_rand = self.space.sample(&mut self.rng);
+        let near = self.nearest(a, &q_rand);
+        let node = match self.extend(a, near, &q_rand, None, true) {
+            Extend::Added { node, .. } => node,
+            Extend::Failed(e) => return e,
+            Extend::Reaches => return Expansion::Invalid,
+        };
+        let transition = self.added.last().and_then(|x| x.transition);
+        let solved = self.connect(b, a, node);
+        Expansion::Added {
+            tree: a,
+            node,
+            parent: near,
+            transition,
+            solved,
+        }
+    }
+
+    /// Greedily extends tree `b` toward node `target` of tree `a` until it is reached (the
+    /// trees are joined) or an extension fails.
+    fn connect(&mut self, b: TreeIndex, a: TreeIndex, target: u32) -> bool {
+        let q = self.trees[a].node(target).state.clone();
+        let c = self.trees[a].node(target).cost;
+        let mut near = self.nearest(b, &q);
+        loop {
+            match self.extend(b, near, &q, Some(c), false) {
+                Extend::Added { node, .. } => near = node,
+                Extend::Reaches => {
+                    let (start, goal) = if b == 0 {
+                        (near, target)
+                    } else {
+                        (target, near)
+                    };
+                    self.solution = Some(Solution::Joined { start, goal });
+                    return true;
+                }
+                Extend::Failed(_) => return false,
+            }
+        }
     }
 }

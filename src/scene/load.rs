@@ -10,6 +10,7 @@ use super::{Body, PlannerSettings, Scene, Shape, euler_xyz_deg};
 use crate::model::{
     Configuration, CostKind, Crane, CraneError, CraneParams, Mat6, Vec3, WrenchEllipsoid,
 };
+use crate::planner::parameters::PARAMETERS;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
@@ -452,61 +453,32 @@ fn planner(ctx: &Ctx, p: Option<&RawPlanner>) -> Result<PlannerSettings, SceneEr
     let Some(p) = p else {
         return Ok(PlannerSettings::default());
     };
-    // (key, value, lowest, highest, lowest allowed itself, infinity allowed)
-    let check = |name: &str,
-                 v: Option<f64>,
-                 lo: f64,
-                 hi: f64,
-                 lo_ok: bool,
-                 inf_ok: bool|
-     -> Result<Option<f64>, SceneError> {
-        let Some(v) = v else { return Ok(None) };
-        let key = format!("planner.{name}");
-        let in_range = (v > lo || (lo_ok && v == lo)) && v <= hi;
-        if v.is_nan() || (v.is_infinite() && !inf_ok) || !in_range {
-            let open = if lo_ok { "[" } else { "(" };
-            return Err(ctx.err(&key, format!("must be within {open}{lo}, {hi}], got {v}")));
-        }
-        Ok(Some(v))
-    };
-    Ok(PlannerSettings {
-        step: check("step", p.step, 0.0, f64::MAX, false, false)?,
-        edge_resolution: check(
-            "edge_resolution",
-            p.edge_resolution,
-            0.0,
-            f64::MAX,
-            false,
-            false,
-        )?,
-        goal_bias: check("goal_bias", p.goal_bias, 0.0, 1.0, true, false)?,
-        temperature_rate: check(
-            "temperature_rate",
-            p.temperature_rate,
-            0.0,
-            f64::MAX,
-            true,
-            false,
-        )?,
-        initial_temperature: check(
-            "initial_temperature",
-            p.initial_temperature,
-            0.0,
-            f64::MAX,
-            false,
-            false,
-        )?,
-        refinement_ratio: check(
-            "refinement_ratio",
-            p.refinement_ratio,
-            0.0,
-            1.0,
-            true,
-            false,
-        )?,
-        max_cost: check("max_cost", p.max_cost, 0.0, f64::INFINITY, false, true)?,
-        max_time_s: check("max_time_s", p.max_time_s, 0.0, f64::MAX, false, false)?,
-    })
+    let given = [
+        ("step", p.step),
+        ("edge_resolution", p.edge_resolution),
+        ("goal_bias", p.goal_bias),
+        ("temperature_rate", p.temperature_rate),
+        ("initial_temperature", p.initial_temperature),
+        ("refinement_ratio", p.refinement_ratio),
+        ("max_cost", p.max_cost),
+        (
+            "bidirectional",
+            p.bidirectional.map(|b| f64::from(u8::from(b))),
+        ),
+        ("max_time_s", p.max_time_s),
+        ("max_expansions", p.max_expansions),
+    ];
+    let mut values = Vec::new();
+    for spec in PARAMETERS {
+        let Some(&(_, Some(v))) = given.iter().find(|(n, _)| *n == spec.name) else {
+            continue;
+        };
+        let v = spec
+            .check(v)
+            .map_err(|m| ctx.err(&format!("planner.{}", spec.name), m))?;
+        values.push((spec.name, v));
+    }
+    Ok(PlannerSettings { values })
 }
 
 fn body(ctx: &Ctx, at: &str, s: &RawShape, assets: &dyn AssetSource) -> Result<Body, SceneError> {

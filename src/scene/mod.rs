@@ -19,6 +19,7 @@ pub use load::{load_file, load_str};
 pub use mesh::TriangleMesh;
 
 use crate::model::{Configuration, Crane, Mat3, Vec3};
+use crate::planner::parameters::Settings;
 use std::sync::Arc;
 
 /// A loaded, validated scene.
@@ -52,25 +53,32 @@ pub struct Scene {
     pub obstacles: Vec<Body>,
 }
 
-/// The `[planner]` keys a scene may set; `None` where the scene leaves the default.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+/// The `[planner]` keys a scene sets, by their names in [`crate::planner::parameters`], each
+/// checked against the table's range; the others keep the table's defaults.
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct PlannerSettings {
-    /// δ, m.
-    pub step: Option<f64>,
-    /// m of the configuration distance.
-    pub edge_resolution: Option<f64>,
-    /// Probability of sampling the goal.
-    pub goal_bias: Option<f64>,
-    /// T_rate.
-    pub temperature_rate: Option<f64>,
-    /// T_init.
-    pub initial_temperature: Option<f64>,
-    /// ρ.
-    pub refinement_ratio: Option<f64>,
-    /// c_max (may be ∞).
-    pub max_cost: Option<f64>,
-    /// Wall-clock limit, s.
-    pub max_time_s: Option<f64>,
+    /// (name, value), in the table's order.
+    pub values: Vec<(&'static str, f64)>,
+}
+
+impl PlannerSettings {
+    /// The table's defaults with this scene's values applied.
+    pub fn settings(&self) -> Settings {
+        let mut s = Settings::default();
+        for &(name, v) in &self.values {
+            // Checked when the scene was loaded.
+            let _ = s.set(name, v);
+        }
+        s
+    }
+
+    /// The value the scene sets for `name`, if any.
+    pub fn get(&self, name: &str) -> Option<f64> {
+        self.values
+            .iter()
+            .find(|(n, _)| *n == name)
+            .map(|&(_, v)| v)
+    }
 }
 
 /// A rigid body: a shape placed by a translation and a rotation.

@@ -120,7 +120,9 @@ pub struct RawPlanner {
     pub initial_temperature: Option<f64>,
     pub refinement_ratio: Option<f64>,
     pub max_cost: Option<f64>,
+    pub bidirectional: Option<bool>,
     pub max_time_s: Option<f64>,
+    pub max_expansions: Option<f64>,
 }
 
 /// `[load]` and each `[[obstacles]]`.

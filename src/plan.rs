@@ -1,0 +1,233 @@
+//! `flycrane plan`: settings from the scene and the command line, a progress bar on a
+//! terminal, a one-screen summary, the path JSON (DESIGN.md §7), exit 1 when no path is found.
+
+use super::{PlanArgs, PlannerArg, SmoothArg, load_scene};
+use anyhow::{Context, Result, bail};
+use flycrane::planner::parameters::{Kind, PARAMETERS, Settings};
+use flycrane::planner::{Algorithm, Control, Expansion, Outcome, Planner, Smoothing};
+use flycrane::planning::{self, Job, PathReport};
+use flycrane::spaces::FlyCraneSpace;
+use indicatif::{ProgressBar, ProgressStyle};
+use std::io::Write;
+use std::process::ExitCode;
+use std::time::{Duration, Instant};
+
+/// Prints the parameter table.
+fn list_parameters() {
+    println!(
+        "{:<20} {:<7} {:>9} {:<24} {:<5} help",
+        "name", "symbol", "default", "range", "unit"
+    );
+    for p in PARAMETERS {
+        let default = match p.kind {
+            Kind::Switch => (if p.default != 0.0 { "true" } else { "false" }).to_string(),
+            _ => format!("{}", p.default),
+        };
+        println!(
+            "{:<20} {:<7} {:>9} {:<24} {:<5} {}{}",
+            p.name,
+            p.symbol,
+            default,
+            p.range_text(),
+            p.unit,
+            p.help,
+            if p.live { "" } else { " (fixed once running)" }
+        );
+    }
+}
+
+/// Applies `--set NAME=VALUE` and the dedicated flags over the scene's settings.
+fn settings(args: &PlanArgs, mut s: Settings) -> Result<Settings> {
+    s.params.algorithm = match args.planner {
+        PlannerArg::Trrt => Algorithm::Trrt,
+        PlannerArg::Rrt => Algorithm::Rrt,
+    };
+    for item in &args.set {
+        let Some((name, value)) = item.split_once('=') else {
+            bail!("argument --set: expected NAME=VALUE, got \"{item}\"");
+        };
+        let (name, value) = (name.trim(), value.trim());
+        let v = match value {
+            "true" => 1.0,
+            "false" => 0.0,
+            _ => value
+                .parse::<f64>()
+                .ok()
+                .with_context(|| format!("argument --set {name}: \"{value}\" is not a number"))?,
+        };
+        s.set(name, v)
+            .map_err(|m| anyhow::anyhow!("argument --set {name}: {m}"))?;
+    }
+    if let Some(t) = args.trees {
+        s.set("bidirectional", f64::from(t == 2))
+            .map_err(|m| anyhow::anyhow!("argument --trees: {m}"))?;
+    }
+    if let Some(t) = args.max_time {
+        s.set("max_time_s", t)
+            .map_err(|m| anyhow::anyhow!("argument --max-time: {m}"))?;
+    }
+    if let Some(x) = args.max_expansions {
+        s.set("max_expansions", x as f64)
+            .map_err(|m| anyhow::anyhow!("argument --max-expansions: {m}"))?;
+    }
+    Ok(s)
+}
+
+/// A progress bar against the time limit, updated a few times a second.
+struct Progress {
+    bar: Option<ProgressBar>,
+    last: Instant,
+}
+
+impl Progress {
+    fn new(enabled: bool, limit: Option<Duration>) -> Self {
+        let bar = enabled.then(|| {
+            let bar = match limit {
+                Some(t) => {
+                    let b = ProgressBar::new(t.as_millis().max(1) as u64);
+                    if let Ok(style) =
+                        ProgressStyle::with_template("{spinner} [{elapsed_precise}] {bar:30} {msg}")
+                    {
+                        b.set_style(style);
+                    }
+                    b
+                }
+                None => ProgressBar::new_spinner(),
+            };
+            bar.enable_steady_tick(Duration::from_millis(120));
+            bar
+        });
+        Self {
+            bar,
+            last: Instant::now(),
+        }
+    }
+
+    fn update(&mut self, started: Instant, planner: &Planner<FlyCraneSpace>) {
+        let Some(bar) = &self.bar else { return };
+        if self.last.elapsed() < Duration::from_millis(100) {
+            return;
+        }
+        self.last = Instant::now();
+        bar.set_position(started.elapsed().as_millis() as u64);
+        let t: Vec<String> = planner
+            .temperatures()
+            .iter()
+            .map(|t| format!("{t:.2e}"))
+            .collect();
+        bar.set_message(format!(
+            "X {}  N {}  T {}",
+            planner.expansions(),
+            planner.nodes(),
+            t.join("/")
+        ));
+    }
+
+    fn finish(&self) {
+        if let Some(bar) = &self.bar {
+            bar.finish_and_clear();
+        }
+    }
+}
+
+/// `flycrane plan`.
+pub fn plan(args: &PlanArgs) -> Result<ExitCode> {
+    if args.list_parameters {
+        list_parameters();
+        return Ok(ExitCode::SUCCESS);
+    }
+    let scene = load_scene(args.scene.as_deref())?;
+    let mut job = Job::for_scene(&scene, Algorithm::Trrt, args.seed);
+    job.settings = settings(args, job.settings)?;
+    job.smoothing = match args.smooth {
+        SmoothArg::Length => Smoothing::Length,
+        SmoothArg::Cost => Smoothing::Cost,
+        SmoothArg::None => Smoothing::None,
+    };
+    // Open the output first: a bad path fails now, not after a minute of planning.
+    let mut out = match &args.out {
+        Some(p) => Some(
+            std::fs::File::create(p)
+                .with_context(|| format!("argument --out: cannot write {}", p.display()))?,
+        ),
+        None => None,
+    };
+    let show = !args.quiet && std::io::IsTerminal::is_terminal(&std::io::stderr());
+    let mut progress = Progress::new(show, job.settings.limits().max_time);
+    let started = Instant::now();
+    let mut observer = |p: &Planner<FlyCraneSpace>, _: &Expansion| {
+        progress.update(started, p);
+        Control::Continue
+    };
+    let run = planning::run(&scene, &job, &mut observer).map_err(|e| {
+        anyhow::anyhow!(
+            "{}: {e}; run `flycrane check` on it for the reasons",
+            scene.source
+        )
+    })?;
+    progress.finish();
+    let report = PathReport::new(&scene, &job, &run);
+    if let (Some(file), Some(path)) = (&mut out, &args.out) {
+        let json = serde_json::to_string_pretty(&report)?;
+        file.write_all(json.as_bytes())
+            .and_then(|()| file.write_all(b"\n"))
+            .with_context(|| format!("argument --out: cannot write {}", path.display()))?;
+    }
+    if !args.quiet {
+        print_summary(&report, &job, run.outcome);
+    }
+    if run.path.is_none() {
+        eprintln!(
+            "no path found in {:.1} s ({} nodes, {} expansions): stopped by {}",
+            run.time_s,
+            run.nodes,
+            run.expansions,
+            run.outcome.describe(&job.settings.limits())
+        );
+        return Ok(ExitCode::from(1));
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn print_summary(r: &PathReport, job: &Job, outcome: Outcome) {
+    let p = &job.settings.params;
+    println!(
+        "{} on {}: {} (seed {}, δ {} m, goal bias {}, T_rate {}, ρ {}, T_init {:e})",
+        r.planner,
+        r.scene,
+        if outcome == Outcome::Solved {
+            "solved"
+        } else {
+            "no path"
+        },
+        r.seed,
+        p.step,
+        if p.bidirectional {
+            "unused".to_string()
+        } else {
+            p.goal_bias.to_string()
+        },
+        p.temperature_rate,
+        p.refinement_ratio,
+        p.initial_temperature
+    );
+    let s = &r.stats;
+    println!("  t {:.3} s   N {}   X {}", s.time_s, s.nodes, s.expansions);
+    if let (Some(avg), Some(max), Some(mw), Some(ic), Some(len)) = (
+        s.avg_cost,
+        s.max_cost,
+        s.mechanical_work,
+        s.integral_cost,
+        s.length,
+    ) {
+        println!(
+            "  path ({} smoothing, {:.3} s): {} waypoints ({} before), length {:.2} m",
+            s.smoothing,
+            s.smoothing_time_s,
+            r.waypoints.len(),
+            s.raw_waypoints,
+            len
+        );
+        println!("  avgC {avg:.4e}   maxC {max:.4e}   MW {mw:.4e}   IC {ic:.4e}");
+    }
+}

@@ -1,0 +1,247 @@
+//! Nearest-neighbour search on a space's Euclidean embedding: a linear scan over a contiguous
+//! array, or a k-d tree (`kiddo`) for the embedding sizes the spaces use (R², R¹⁸, R²⁷). The
+//! planner's benchmark (`cargo bench --bench planner`) decides the default; both give the exact
+//! nearest node, and a test checks them against brute force.
+
+use kiddo::{MutableKdTree, SquaredEuclidean};
+
+/// How the nearest node is found.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum NearestStrategy {
+    /// Scan every node (fastest for small trees).
+    Linear,
+    /// A k-d tree once the tree has `threshold` nodes, a scan before that.
+    #[default]
+    KdTree,
+}
+
+/// Below this many nodes a scan beats the k-d tree (measured by `benches/planner.rs`).
+pub const KD_THRESHOLD: usize = 64;
+
+enum Kd {
+    D2(MutableKdTree<f64, 2>),
+    D18(MutableKdTree<f64, 18>),
+    D27(MutableKdTree<f64, 27>),
+}
+
+impl Kd {
+    fn new(dim: usize) -> Option<Self> {
+        match dim {
+            2 => Some(Self::D2(MutableKdTree::default())),
+            18 => Some(Self::D18(MutableKdTree::default())),
+            27 => Some(Self::D27(MutableKdTree::default())),
+            _ => None,
+        }
+    }
+
+    fn add(&mut self, e: &[f64], item: u32) -> bool {
+        fn add<const K: usize>(t: &mut MutableKdTree<f64, K>, e: &[f64], item: u32) -> bool {
+            <&[f64; K]>::try_from(e).is_ok_and(|p| t.add(p, item).is_ok())
+        }
+        match self {
+            Self::D2(t) => add(t, e, item),
+            Self::D18(t) => add(t, e, item),
+            Self::D27(t) => add(t, e, item),
+        }
+    }
+
+    fn nearest(&self, q: &[f64]) -> Option<(u32, f64)> {
+        fn nearest<const K: usize>(t: &MutableKdTree<f64, K>, q: &[f64]) -> Option<(u32, f64)> {
+            let p = <&[f64; K]>::try_from(q).ok()?;
+            if t.size() == 0 {
+                return None;
+            }
+            let r = t.query(p).nearest_one::<SquaredEuclidean<f64>>().execute();
+            Some((r.item, r.distance))
+        }
+        match self {
+            Self::D2(t) => nearest(t, q),
+            Self::D18(t) => nearest(t, q),
+            Self::D27(t) => nearest(t, q),
+        }
+    }
+}
+
+/// The embeddings of a tree's nodes, indexed for nearest-neighbour queries.
+pub struct NearestIndex {
+    dim: usize,
+    embeddings: Vec<f64>,
+    strategy: NearestStrategy,
+    kd: Option<Kd>,
+    /// Nodes the k-d tree refused (e.g. many identical points); scanned on every query.
+    overflow: Vec<u32>,
+}
+
+impl std::fmt::Debug for NearestIndex {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("NearestIndex")
+            .field("dim", &self.dim)
+            .field("len", &self.len())
+            .field("strategy", &self.strategy)
+            .field("kd", &self.kd.is_some())
+            .finish()
+    }
+}
+
+impl Clone for NearestIndex {
+    fn clone(&self) -> Self {
+        let mut out = Self::new(self.dim, self.strategy);
+        for e in self.embeddings.chunks_exact(self.dim) {
+            out.push(e);
+        }
+        out
+    }
+}
+
+impl NearestIndex {
+    /// An empty index for embeddings of `dim` numbers.
+    pub fn new(dim: usize, strategy: NearestStrategy) -> Self {
+        Self {
+            dim,
+            embeddings: Vec::new(),
+            strategy,
+            kd: None,
+            overflow: Vec::new(),
+        }
+    }
+
+    /// Number of indexed points.
+    pub fn len(&self) -> usize {
+        self.embeddings.len() / self.dim.max(1)
+    }
+
+    /// True when nothing is indexed.
+    pub fn is_empty(&self) -> bool {
+        self.embeddings.is_empty()
+    }
+
+    /// The embedding of point `i`.
+    pub fn embedding(&self, i: u32) -> &[f64] {
+        let i = i as usize * self.dim;
+        &self.embeddings[i..i + self.dim]
+    }
+
+    /// Adds the next point (its index is the previous `len`).
+    pub fn push(&mut self, e: &[f64]) {
+        debug_assert_eq!(e.len(), self.dim);
+        let item = self.len() as u32;
+        self.embeddings.extend_from_slice(e);
+        if self.strategy == NearestStrategy::KdTree && self.kd.is_none() {
+            if self.len() < KD_THRESHOLD {
+                return;
+            }
+            let Some(mut kd) = Kd::new(self.dim) else {
+                return;
+            };
+            for (i, p) in self.embeddings.chunks_exact(self.dim).enumerate() {
+                if !kd.add(p, i as u32) {
+                    self.overflow.push(i as u32);
+                }
+            }
+            self.kd = Some(kd);
+            return;
+        }
+        if let Some(kd) = &mut self.kd
+            && !kd.add(e, item)
+        {
+            self.overflow.push(item);
+        }
+    }
+
+    fn squared_distance(&self, i: u32, q: &[f64]) -> f64 {
+        self.embedding(i)
+            .iter()
+            .zip(q)
+            .map(|(a, b)| (a - b) * (a - b))
+            .sum()
+    }
+
+    /// The point nearest to `q` and its squared distance (`(0, ∞)` when empty). Ties go to the
+    /// lower index in a scan; the k-d tree may pick another of equally near points.
+    pub fn nearest(&self, q: &[f64]) -> (u32, f64) {
+        let mut best = (0u32, f64::INFINITY);
+        if let Some(found) = self.kd.as_ref().and_then(|kd| kd.nearest(q)) {
+            best = found;
+            for &i in &self.overflow {
+                let d2 = self.squared_distance(i, q);
+                if d2 < best.1 {
+                    best = (i, d2);
+                }
+            }
+            return best;
+        }
+        for (i, e) in self.embeddings.chunks_exact(self.dim).enumerate() {
+            let mut d2 = 0.0;
+            for (a, b) in e.iter().zip(q) {
+                let t = a - b;
+                d2 += t * t;
+            }
+            if d2 < best.1 {
+                best = (i as u32, d2);
+            }
+        }
+        best
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{RngExt, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    fn check(dim: usize, n: usize, strategy: NearestStrategy) {
+        let mut rng = ChaCha8Rng::seed_from_u64(dim as u64);
+        let mut index = NearestIndex::new(dim, strategy);
+        let mut points = Vec::new();
+        for _ in 0..n {
+            let p: Vec<f64> = (0..dim).map(|_| rng.random_range(-1.0..1.0)).collect();
+            index.push(&p);
+            points.push(p);
+        }
+        for _ in 0..200 {
+            let q: Vec<f64> = (0..dim).map(|_| rng.random_range(-1.2..1.2)).collect();
+            let brute = points
+                .iter()
+                .map(|p| {
+                    p.iter()
+                        .zip(&q)
+                        .map(|(a, b)| (a - b) * (a - b))
+                        .sum::<f64>()
+                })
+                .fold(f64::INFINITY, f64::min);
+            let (i, d2) = index.nearest(&q);
+            assert!(
+                (d2 - brute).abs() <= 1e-12 * brute.max(1.0),
+                "{d2} vs {brute}"
+            );
+            let again: f64 = points[i as usize]
+                .iter()
+                .zip(&q)
+                .map(|(a, b)| (a - b) * (a - b))
+                .sum();
+            assert!((again - d2).abs() <= 1e-12 * brute.max(1.0));
+        }
+    }
+
+    #[test]
+    fn kd_tree_and_scan_agree_with_brute_force() {
+        for dim in [2, 18, 27, 5] {
+            for n in [1, 10, 63, 64, 65, 3000] {
+                check(dim, n, NearestStrategy::KdTree);
+                check(dim, n, NearestStrategy::Linear);
+            }
+        }
+    }
+
+    #[test]
+    fn many_identical_points_do_not_break_the_kd_tree() {
+        let mut index = NearestIndex::new(2, NearestStrategy::KdTree);
+        for _ in 0..500 {
+            index.push(&[0.5, 0.5]);
+        }
+        index.push(&[3.0, 3.0]);
+        assert_eq!(index.nearest(&[2.9, 3.1]).0, 500);
+        assert_eq!(index.nearest(&[0.5, 0.5]).1, 0.0);
+    }
+}
