@@ -89,7 +89,7 @@ struct PlanArgs {
     #[arg(long, value_parser = clap::value_parser!(u8).range(1..=2))]
     trees: Option<u8>,
     /// Wall-clock limit in seconds (the scene's max_time_s, else 60).
-    #[arg(long, value_name = "S")]
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
     max_time: Option<f64>,
     /// Limit on expansion attempts X.
     #[arg(long, value_name = "N")]

@@ -146,6 +146,10 @@ pub struct Stats {
     pub smoothing_time_s: f64,
     /// Waypoints before smoothing.
     pub raw_waypoints: usize,
+    /// The start tree's final temperature (T-RRT).
+    pub temperature: f64,
+    /// What the planner counted: transition-test verdicts, refinement and validity rejections.
+    pub counters: Counters,
 }
 
 /// One waypoint of the path JSON.
@@ -238,6 +242,8 @@ impl PathReport {
                 smoothing: job.smoothing.name(),
                 smoothing_time_s: run.smoothing_time_s,
                 raw_waypoints: run.raw_path.as_ref().map_or(0, Vec::len),
+                temperature: run.temperature,
+                counters: run.counters,
             },
             parameters,
             waypoints,

@@ -470,3 +470,273 @@ fn unknown_subcommand_and_flag_exit_2() {
         assert_code(&out, 2);
     }
 }
+
+// ---- plan ----
+
+/// Runs `plan` with `--out` into a temporary file; returns the output and the parsed JSON.
+fn plan_json(args: &[&str]) -> (Output, Value) {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let out_path = dir.path().join("path.json");
+    let out_arg = out_path.to_string_lossy().into_owned();
+    let mut all = vec!["plan"];
+    all.extend_from_slice(args);
+    all.extend_from_slice(&["--out", &out_arg]);
+    let out = run(&all);
+    assert_no_panic(&out);
+    let json = std::fs::read_to_string(&out_path)
+        .ok()
+        .and_then(|t| serde_json::from_str(&t).ok())
+        .unwrap_or_else(|| panic!("no path JSON written\n{}", describe(&out)));
+    (out, json)
+}
+
+fn keys(v: &Value) -> BTreeSet<String> {
+    v.as_object()
+        .map(|m| m.keys().cloned().collect())
+        .unwrap_or_default()
+}
+
+fn numbers<const N: usize>(v: &Value) -> [f64; N] {
+    let a = v.as_array().expect("an array");
+    assert_eq!(a.len(), N);
+    std::array::from_fn(|k| a[k].as_f64().expect("a number"))
+}
+
+/// Every waypoint of a returned path is valid through `inspect`'s code path, its reported cost
+/// and robots are the model's, and every edge is valid at the edge resolution.
+fn assert_path_valid(scene_file: Option<&str>, json: &Value) {
+    use flycrane::model::Configuration;
+    use flycrane::planner::Space;
+    use flycrane::spaces::FlyCraneSpace;
+    use flycrane::validity::Validator;
+    let scene = match scene_file {
+        Some(f) => flycrane::scene::load_file(&manifest_dir().join(f)).expect("the scene loads"),
+        None => flycrane::scene::builtin::rescue().expect("the built-in scene loads"),
+    };
+    let validator = Validator::new(&scene);
+    let space = FlyCraneSpace::new(&scene);
+    let resolution = json["parameters"]["edge_resolution"]
+        .as_f64()
+        .expect("resolution");
+    let waypoints: Vec<Configuration> = json["waypoints"]
+        .as_array()
+        .expect("waypoints")
+        .iter()
+        .map(|w| {
+            let q = Configuration::from_degrees(
+                numbers(&w["position"]),
+                numbers(&w["tilt_torsion_deg"]),
+                numbers(&w["alpha_deg"]),
+            );
+            let r = validator.inspect(&q);
+            assert!(r.valid, "an invalid waypoint: {:?}", r.violations);
+            let cost = w["cost"].as_f64().expect("a cost");
+            assert!((cost / r.cost.expect("a cost") - 1.0).abs() < 1e-9);
+            let robots: [[f64; 3]; 3] = numbers::<3>(&w["robots"][0])
+                .map(|_| [0.0; 3])
+                .iter()
+                .enumerate()
+                .map(|(k, _)| numbers::<3>(&w["robots"][k]))
+                .collect::<Vec<_>>()
+                .try_into()
+                .expect("three robots");
+            for k in 0..3 {
+                for i in 0..3 {
+                    assert!((robots[k][i] - r.robots[k][i]).abs() < 1e-9);
+                }
+            }
+            q
+        })
+        .collect();
+    assert!(waypoints.len() >= 2);
+    assert!(
+        space.distance(&waypoints[0], &scene.start) < 1e-9,
+        "starts at the start"
+    );
+    assert!(
+        space.distance(&waypoints[waypoints.len() - 1], &scene.goal) < 1e-9,
+        "ends at the goal"
+    );
+    for w in waypoints.windows(2) {
+        assert!(
+            space.edge_valid(&w[0], &w[1], resolution),
+            "an invalid edge"
+        );
+    }
+}
+
+#[test]
+fn plan_writes_the_documented_path_json_and_a_valid_path() {
+    for planner in ["trrt", "rrt"] {
+        let (out, json) = plan_json(&["scenes/open.toml", "--planner", planner, "--seed", "3"]);
+        assert_code(&out, 0);
+        for k in ["scene", "planner", "seed", "solved", "stats", "waypoints"] {
+            assert!(keys(&json).contains(k), "{k} missing");
+        }
+        for k in [
+            "time_s",
+            "nodes",
+            "expansions",
+            "avg_cost",
+            "max_cost",
+            "mechanical_work",
+            "integral_cost",
+            "length",
+            "smoothing",
+        ] {
+            assert!(keys(&json["stats"]).contains(k), "stats.{k} missing");
+        }
+        for w in json["waypoints"].as_array().expect("waypoints") {
+            assert_eq!(
+                keys(w),
+                [
+                    "alpha_deg",
+                    "cost",
+                    "position",
+                    "robots",
+                    "tilt_torsion_deg"
+                ]
+                .map(String::from)
+                .into(),
+            );
+        }
+        assert_eq!(json["planner"], planner);
+        assert_eq!(json["seed"], 3);
+        assert_eq!(json["solved"], true);
+        assert_eq!(json["stats"]["smoothing"], "length");
+        let summary = text(&out.stdout);
+        assert!(
+            summary.contains("MW") && summary.contains("avgC"),
+            "{summary}"
+        );
+        assert_path_valid(Some("scenes/open.toml"), &json);
+    }
+}
+
+#[test]
+fn plan_on_the_builtin_scene_returns_a_valid_unsmoothed_path() {
+    // (The paper's one-tree T-RRT rarely reaches a FlyCrane goal within a minute; see README.)
+    for (planner, trees) in [("trrt", "2"), ("rrt", "2"), ("rrt", "1")] {
+        let args = [
+            "--planner",
+            planner,
+            "--smooth",
+            "none",
+            "--trees",
+            trees,
+            "--seed",
+            "2",
+        ];
+        let (out, json) = plan_json(&args);
+        assert_code(&out, 0);
+        assert_eq!(json["stats"]["smoothing"], "none");
+        assert_eq!(
+            json["waypoints"].as_array().map(Vec::len),
+            json["stats"]["raw_waypoints"].as_u64().map(|n| n as usize)
+        );
+        assert_path_valid(None, &json);
+    }
+}
+
+#[test]
+fn plan_is_deterministic_for_a_seed() {
+    let (_, a) = plan_json(&["scenes/open.toml", "--seed", "11", "--smooth", "cost"]);
+    let (_, b) = plan_json(&["scenes/open.toml", "--seed", "11", "--smooth", "cost"]);
+    assert_eq!(a["waypoints"], b["waypoints"]);
+    assert_eq!(a["stats"]["expansions"], b["stats"]["expansions"]);
+}
+
+#[test]
+fn plan_exits_1_when_the_goal_is_walled_off() {
+    let (out, json) = plan_json(&[
+        "tests/fixtures/walled_off.toml",
+        "--max-time",
+        "1.5",
+        "--quiet",
+    ]);
+    assert_code(&out, 1);
+    let err = text(&out.stderr);
+    assert!(
+        err.contains("no path found in") && err.contains("nodes") && err.contains("expansions"),
+        "{err}"
+    );
+    assert_eq!(json["solved"], false);
+    assert_eq!(json["waypoints"].as_array().map(Vec::len), Some(0));
+    let t = json["stats"]["time_s"].as_f64().expect("time_s");
+    assert!(
+        (1.5..3.0).contains(&t),
+        "the time limit was not kept: {t} s"
+    );
+    // An expansion limit stops it too.
+    let (out, json) = plan_json(&["tests/fixtures/walled_off.toml", "--max-expansions", "300"]);
+    assert_code(&out, 1);
+    assert_eq!(json["stats"]["expansions"], 300);
+}
+
+#[test]
+fn plan_refuses_bad_arguments_with_exit_2() {
+    let cases: &[(&[&str], &str)] = &[
+        (&["plan", "--planner", "prm"], "--planner"),
+        (&["plan", "--smooth", "spline"], "--smooth"),
+        (&["plan", "--set", "step"], "--set"),
+        (&["plan", "--set", "nope=1"], "unknown planner parameter"),
+        (&["plan", "--set", "step=-1"], "step"),
+        (&["plan", "--set", "goal_bias=abc"], "not a number"),
+        (&["plan", "--trees", "3"], "--trees"),
+        (&["plan", "--max-time", "-1"], "--max-time"),
+        (&["plan", "--max-time", "nan"], "--max-time"),
+        (&["plan", "--out", "/nonexistent/dir/path.json"], "--out"),
+        (&["plan", "no/such/scene.toml"], "no/such/scene.toml"),
+    ];
+    for (args, needle) in cases {
+        let out = run(args);
+        assert_code(&out, 2);
+        assert!(
+            text(&out.stderr).contains(needle),
+            "{args:?}: {}",
+            describe(&out)
+        );
+    }
+}
+
+#[test]
+fn plan_with_an_invalid_start_exits_2_and_says_so() {
+    let scene =
+        std::fs::read_to_string(manifest_dir().join("scenes/open.toml")).expect("open.toml");
+    let bad = scene.replacen(
+        "position = [0.0, 0.0, 1.5]",
+        "position = [0.0, 0.0, 0.2]",
+        1,
+    );
+    assert_ne!(scene, bad);
+    let f = temp_scene(&bad);
+    let out = run(&["plan", &f.path().to_string_lossy()]);
+    assert_code(&out, 2);
+    assert!(text(&out.stderr).contains("start"), "{}", describe(&out));
+}
+
+#[test]
+fn plan_lists_every_parameter_of_the_table() {
+    let out = run(&["plan", "--list-parameters"]);
+    assert_code(&out, 0);
+    let listing = text(&out.stdout);
+    for p in flycrane::planner::parameters::PARAMETERS {
+        assert!(listing.contains(p.name), "{} missing", p.name);
+    }
+}
+
+#[test]
+fn a_scene_planner_table_sets_the_defaults_and_set_overrides_them() {
+    let scene =
+        std::fs::read_to_string(manifest_dir().join("scenes/open.toml")).expect("open.toml");
+    let f = temp_scene(&format!(
+        "{scene}\n[planner]\nstep = 0.25\ngoal_bias = 0.2\nbidirectional = false\n"
+    ));
+    let path = f.path().to_string_lossy().into_owned();
+    let (out, json) = plan_json(&[&path, "--set", "goal_bias=0.1"]);
+    assert_code(&out, 0);
+    assert_eq!(json["parameters"]["step"], 0.25);
+    assert_eq!(json["parameters"]["goal_bias"], 0.1);
+    assert_eq!(json["parameters"]["bidirectional"], false);
+    assert_eq!(json["planner"], "trrt-1tree");
+}

@@ -1,8 +1,13 @@
-//! RRT and T-RRT on a 2-D cost map: determinism, valid paths, and T-RRT's better paths.
+//! RRT and T-RRT on a 2-D cost map, with one tree (the paper's) and two: determinism, valid
+//! paths, T-RRT's better paths, refinement control, limits and the observer, smoothing.
 
 use flycrane::planner::metrics::{PathMetrics, path_metrics};
-use flycrane::planner::{Algorithm, Expansion, Params, Planner, Space};
+use flycrane::planner::smoothing::{Smoothing, shortcut};
+use flycrane::planner::{
+    Algorithm, Control, Expansion, Limits, Outcome, Params, Planner, Space, Unobserved,
+};
 use flycrane::spaces::{CostMap, Hill};
+use std::collections::HashSet;
 
 /// A 10 × 10 plain with a high hill between start and goal and a valley curving around it.
 fn map() -> CostMap {
@@ -27,45 +32,63 @@ fn map() -> CostMap {
     }
 }
 
+/// Both tree counts: the paper's one tree, then two.
+const TREES: [bool; 2] = [false, true];
+
 fn params(algorithm: Algorithm) -> Params {
+    params_with(algorithm, true)
+}
+
+fn params_with(algorithm: Algorithm, bidirectional: bool) -> Params {
     Params {
         algorithm,
+        bidirectional,
         step: 0.4,
         edge_resolution: 0.05,
         ..Params::default()
     }
 }
 
-fn solve(algorithm: Algorithm, seed: u64) -> (Vec<[f64; 2]>, u64) {
-    let mut p = Planner::new(map(), [1.0, 5.0], [9.0, 5.0], params(algorithm), seed).unwrap();
+fn solve_with(algorithm: Algorithm, bidirectional: bool, seed: u64) -> (Vec<[f64; 2]>, u64) {
+    let params = params_with(algorithm, bidirectional);
+    let mut p = Planner::new(map(), [1.0, 5.0], [9.0, 5.0], params, seed).unwrap();
     while !p.is_solved() {
         p.step();
         assert!(
             p.expansions() < 200_000,
-            "{algorithm:?} seed {seed}: not solved"
+            "{algorithm:?} (two trees: {bidirectional}) seed {seed}: not solved"
         );
     }
     (p.path().unwrap(), p.expansions())
 }
 
+fn solve(algorithm: Algorithm, seed: u64) -> (Vec<[f64; 2]>, u64) {
+    solve_with(algorithm, true, seed)
+}
+
 #[test]
 fn one_seed_gives_one_tree_and_one_path() {
     for algorithm in [Algorithm::Rrt, Algorithm::Trrt] {
-        let (a, xa) = solve(algorithm, 7);
-        let (b, xb) = solve(algorithm, 7);
-        assert_eq!(a, b);
-        assert_eq!(xa, xb);
-        let (c, _) = solve(algorithm, 8);
-        assert_ne!(a, c, "different seeds should differ");
+        for trees in TREES {
+            let (a, xa) = solve_with(algorithm, trees, 7);
+            let (b, xb) = solve_with(algorithm, trees, 7);
+            assert_eq!(a, b);
+            assert_eq!(xa, xb);
+            let (c, _) = solve_with(algorithm, trees, 8);
+            assert_ne!(a, c, "different seeds should differ");
+        }
     }
 }
 
 #[test]
 fn paths_join_start_to_goal_with_valid_steps_no_longer_than_delta() {
     let space = map();
-    for algorithm in [Algorithm::Rrt, Algorithm::Trrt] {
+    for (algorithm, trees) in [Algorithm::Rrt, Algorithm::Trrt]
+        .into_iter()
+        .flat_map(|a| TREES.map(|t| (a, t)))
+    {
         for seed in 0..5 {
-            let (path, _) = solve(algorithm, seed);
+            let (path, _) = solve_with(algorithm, trees, seed);
             assert_eq!(path.first(), Some(&[1.0, 5.0]));
             assert_eq!(path.last(), Some(&[9.0, 5.0]));
             for w in path.windows(2) {
@@ -76,12 +99,11 @@ fn paths_join_start_to_goal_with_valid_steps_no_longer_than_delta() {
     }
 }
 
-#[test]
-fn trrt_paths_have_less_mechanical_work_and_integral_cost_than_rrt_paths() {
+fn trrt_beats_rrt_over_20_seeds(trees: bool) {
     let space = map();
     let mean = |algorithm| {
         let ms: Vec<PathMetrics> = (0..20)
-            .map(|seed| path_metrics(&space, &solve(algorithm, seed).0, 0.05))
+            .map(|seed| path_metrics(&space, &solve_with(algorithm, trees, seed).0, 0.05))
             .collect();
         let n = ms.len() as f64;
         (
@@ -92,15 +114,26 @@ fn trrt_paths_have_less_mechanical_work_and_integral_cost_than_rrt_paths() {
     let (rrt_mw, rrt_ic) = mean(Algorithm::Rrt);
     let (trrt_mw, trrt_ic) = mean(Algorithm::Trrt);
     eprintln!(
-        "20 seeds, mean MW: RRT {rrt_mw:.2}, T-RRT {trrt_mw:.2}; mean IC: RRT {rrt_ic:.2}, T-RRT {trrt_ic:.2}"
+        "two trees {trees}, 20 seeds, mean MW: RRT {rrt_mw:.2}, T-RRT {trrt_mw:.2}; mean IC: RRT {rrt_ic:.2}, T-RRT {trrt_ic:.2}"
     );
     assert!(trrt_mw < rrt_mw, "MW: T-RRT {trrt_mw} vs RRT {rrt_mw}");
     assert!(trrt_ic < rrt_ic, "IC: T-RRT {trrt_ic} vs RRT {rrt_ic}");
 }
 
 #[test]
+fn trrt_paths_have_less_mechanical_work_and_integral_cost_than_rrt_paths_one_tree() {
+    trrt_beats_rrt_over_20_seeds(false);
+}
+
+#[test]
+fn trrt_paths_have_less_mechanical_work_and_integral_cost_than_rrt_paths_two_trees() {
+    trrt_beats_rrt_over_20_seeds(true);
+}
+
+#[test]
 fn parameters_change_between_steps_and_refinement_control_bites() {
-    let mut p = Planner::new(map(), [1.0, 5.0], [9.0, 5.0], params(Algorithm::Trrt), 3).unwrap();
+    let params = params_with(Algorithm::Trrt, false);
+    let mut p = Planner::new(map(), [1.0, 5.0], [9.0, 5.0], params, 3).unwrap();
     for _ in 0..300 {
         p.step();
     }
@@ -127,9 +160,137 @@ fn a_walled_off_goal_is_never_reached() {
             .discs
             .push(([9.0 + 0.6 * a.cos(), 5.0 + 0.6 * a.sin()], 0.12));
     }
-    let mut p = Planner::new(space, [1.0, 5.0], [9.0, 5.0], params(Algorithm::Rrt), 1).unwrap();
-    for _ in 0..5000 {
-        p.step();
+    for algorithm in [Algorithm::Rrt, Algorithm::Trrt] {
+        for trees in TREES {
+            let params = params_with(algorithm, trees);
+            let mut p = Planner::new(space.clone(), [1.0, 5.0], [9.0, 5.0], params, 1).unwrap();
+            let limits = Limits {
+                max_expansions: Some(5000),
+                ..Limits::default()
+            };
+            assert_eq!(p.run(&limits, &mut Unobserved), Outcome::ExpansionLimit);
+            assert_eq!(p.expansions(), 5000);
+            assert!(!p.is_solved() && p.path().is_none());
+        }
     }
-    assert!(!p.is_solved());
+}
+
+#[test]
+fn the_observer_sees_every_node_once_and_can_stop_the_run() {
+    for trees in TREES {
+        let params = params_with(Algorithm::Trrt, trees);
+        let mut p = Planner::new(map(), [1.0, 5.0], [9.0, 5.0], params, 5).unwrap();
+        let mut seen = HashSet::new();
+        let mut calls = 0u64;
+        let mut observer = |p: &Planner<CostMap>, e: &Expansion| {
+            calls += 1;
+            for a in p.last_added() {
+                assert!(seen.insert((a.tree, a.node)), "node reported twice");
+                let tree = &p.trees()[a.tree];
+                assert_eq!(tree.node(a.node).parent, Some(a.parent));
+                assert_eq!(tree.node(a.node).cost, a.cost);
+            }
+            if let Expansion::Added { tree, node, .. } = *e {
+                assert!(
+                    p.last_added()
+                        .iter()
+                        .any(|a| (a.tree, a.node) == (tree, node))
+                );
+            }
+            if p.expansions() == 150 {
+                Control::Stop
+            } else {
+                Control::Continue
+            }
+        };
+        let outcome = p.run(&Limits::default(), &mut observer);
+        if outcome == Outcome::Stopped {
+            assert_eq!(calls, 150);
+            assert_eq!(p.expansions(), 150);
+        } else {
+            assert_eq!(outcome, Outcome::Solved);
+        }
+        // Every node but the roots (and the goal node of one tree) was reported.
+        let reported = seen.len();
+        let roots = p.trees().len();
+        let goal_node = usize::from(!trees && p.is_solved());
+        assert_eq!(reported + roots + goal_node, p.nodes());
+        assert_eq!(p.counters().added as usize, reported);
+        // The run resumes where it stopped.
+        let before = p.expansions();
+        let limits = Limits {
+            max_expansions: Some(before + 10),
+            ..Limits::default()
+        };
+        let again = p.run(&limits, &mut Unobserved);
+        assert!(
+            p.is_solved() || (again == Outcome::ExpansionLimit && p.expansions() == before + 10)
+        );
+    }
+}
+
+#[test]
+fn set_params_changes_the_live_parameters_only() {
+    let mut p = Planner::new(map(), [1.0, 5.0], [9.0, 5.0], params(Algorithm::Trrt), 1).unwrap();
+    let mut changed = *p.params();
+    changed.temperature_rate = 0.7;
+    changed.step = 0.25;
+    changed.refinement_ratio = 0.3;
+    changed.bidirectional = false;
+    changed.algorithm = Algorithm::Rrt;
+    p.set_params(changed);
+    let now = p.params();
+    assert_eq!(
+        (now.temperature_rate, now.step, now.refinement_ratio),
+        (0.7, 0.25, 0.3)
+    );
+    assert!(
+        now.bidirectional,
+        "the number of trees is fixed once running"
+    );
+    assert_eq!(now.algorithm, Algorithm::Trrt);
+}
+
+#[test]
+fn smoothing_keeps_the_ends_and_validity_and_improves_its_measure() {
+    let space = map();
+    for seed in 0..5 {
+        let (path, _) = solve(Algorithm::Rrt, seed);
+        let before = path_metrics(&space, &path, 0.05);
+        for mode in [Smoothing::Length, Smoothing::Cost] {
+            let smooth = shortcut(&space, &path, 0.05, mode, 200, seed);
+            assert_eq!(smooth.first(), path.first());
+            assert_eq!(smooth.last(), path.last());
+            for w in smooth.windows(2) {
+                assert!(
+                    space.edge_valid(&w[0], &w[1], 0.05),
+                    "{mode:?}: invalid edge"
+                );
+            }
+            let after = path_metrics(&space, &smooth, 0.05);
+            match mode {
+                Smoothing::Length => assert!(after.length <= before.length + 1e-9),
+                _ => assert!(after.mechanical_work <= before.mechanical_work + 1e-9),
+            }
+            assert_eq!(
+                smooth,
+                shortcut(&space, &path, 0.05, mode, 200, seed),
+                "seeded"
+            );
+        }
+        assert_eq!(
+            shortcut(&space, &path, 0.05, Smoothing::None, 200, seed),
+            path
+        );
+        // An RRT path on this map wanders: 200 shortcuts must find something.
+        let short = path_metrics(
+            &space,
+            &shortcut(&space, &path, 0.05, Smoothing::Length, 200, seed),
+            0.05,
+        );
+        assert!(
+            short.length < before.length,
+            "seed {seed}: nothing shortened"
+        );
+    }
 }

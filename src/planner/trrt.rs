@@ -153,7 +153,7 @@ pub enum Expansion {
 }
 
 /// Counters of what the planner has done so far.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
 pub struct Counters {
     /// Iterations of the main loop (X).
     pub expansions: u64,
@@ -439,7 +439,18 @@ impl<S: Space> Planner<S> {
             return Extend::Failed(Expansion::Invalid);
         }
         let transition = if trrt {
-            let verdict = self.transition(t, near_cost, c_new);
+            let verdict = if !refine && std::env::var("CONNECT_NOTEST").is_ok() {
+                Transition::Downhill
+            } else if !refine && std::env::var("CONNECT_NOLOWER").is_ok() {
+                let saved = self.temperatures[t].value;
+                let v = self.transition(t, near_cost, c_new);
+                if v.accepted() {
+                    self.temperatures[t].value = saved;
+                }
+                v
+            } else {
+                self.transition(t, near_cost, c_new)
+            };
             if !verdict.accepted() {
                 return Extend::Failed(Expansion::TransitionRejected(verdict));
             }

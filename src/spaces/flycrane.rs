@@ -3,7 +3,8 @@
 //!
 //! - Distance: the RMS displacement of the platform's distinct attachment points (three for an
 //!   octahedral platform, six for a generic one) and the three robots, in metres; Euclidean on
-//!   the embedding that stacks those points scaled by `1/sqrt(K)` (R^18 or R^27).
+//!   the embedding that stacks those points scaled by `1/sqrt(K)` (R^18 or R^27), expressed in
+//!   the orthonormal Helmert basis (centroid first, then contrasts) for the k-d tree's sake.
 //! - Interpolation: `p` and `α` linear, `R` by slerp.
 //! - Sampling: `p` uniform in the bounds box, the tilt direction uniform on the spherical cap
 //!   `θ ≤ θ_max` (cos θ uniform), φ, σ and α uniform in their ranges.
@@ -111,15 +112,34 @@ impl Space for FlyCraneSpace {
     }
 
     fn embed(&self, q: &Configuration, out: &mut [f64]) {
+        // The K points, each scaled by 1/sqrt(K), then mixed by the orthonormal Helmert
+        // matrix across points: distances are unchanged, but the first three numbers are the
+        // centroid and the rest are contrasts between points, so a k-d tree splits on
+        // uncorrelated coordinates instead of on six copies of the crane's position.
         let state = CraneState::new(&self.validator.crane, q);
-        let scale = 1.0 / (self.points() as f64).sqrt();
-        let points = self
-            .distinct
-            .iter()
-            .map(|&i| state.attachments[i])
-            .chain(state.robots);
-        for (k, p) in points.enumerate() {
-            out[3 * k..3 * k + 3].copy_from_slice(&[p.x * scale, p.y * scale, p.z * scale]);
+        let k = self.points();
+        let scale = 1.0 / (k as f64).sqrt();
+        let mut points = [Vec3::zeros(); 9];
+        for (slot, p) in points.iter_mut().zip(
+            self.distinct
+                .iter()
+                .map(|&i| state.attachments[i])
+                .chain(state.robots),
+        ) {
+            *slot = p * scale;
+        }
+        let points = &points[..k];
+        let mut prefix = Vec3::zeros();
+        for (j, p) in points.iter().enumerate() {
+            let row = if j == 0 {
+                points.iter().sum::<Vec3>() * scale
+            } else {
+                // Row j: the first j points against point j.
+                let n = j as f64;
+                (prefix - p * n) / (n * (n + 1.0)).sqrt()
+            };
+            prefix += p;
+            out[3 * j..3 * j + 3].copy_from_slice(&[row.x, row.y, row.z]);
         }
     }
 }
