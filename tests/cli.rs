@@ -532,18 +532,14 @@ fn assert_path_valid(scene_file: Option<&str>, json: &Value) {
             assert!(r.valid, "an invalid waypoint: {:?}", r.violations);
             let cost = w["cost"].as_f64().expect("a cost");
             assert!((cost / r.cost.expect("a cost") - 1.0).abs() < 1e-9);
-            let robots: [[f64; 3]; 3] = numbers::<3>(&w["robots"][0])
-                .map(|_| [0.0; 3])
-                .iter()
-                .enumerate()
-                .map(|(k, _)| numbers::<3>(&w["robots"][k]))
-                .collect::<Vec<_>>()
-                .try_into()
-                .expect("three robots");
-            for k in 0..3 {
-                for i in 0..3 {
-                    assert!((robots[k][i] - r.robots[k][i]).abs() < 1e-9);
-                }
+            for (k, model) in r.robots.iter().enumerate() {
+                let reported = numbers::<3>(&w["robots"][k]);
+                assert!(
+                    reported
+                        .iter()
+                        .zip(model)
+                        .all(|(a, b)| (a - b).abs() < 1e-9)
+                );
             }
             q
         })
