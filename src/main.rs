@@ -85,6 +85,10 @@ struct PlanArgs {
     /// Write the path JSON here (also when no path is found).
     #[arg(long, value_name = "PATH.json")]
     out: Option<PathBuf>,
+    /// The paper's planner: one tree (Algorithm 1 as printed) and T_rate = 0.1; --trees and
+    /// --set still apply on top.
+    #[arg(long)]
+    paper: bool,
     /// Trees: 2 (a start tree and a goal tree, the default) or 1 (the paper's Algorithm 1).
     #[arg(long, value_parser = clap::value_parser!(u8).range(1..=2))]
     trees: Option<u8>,

@@ -4,6 +4,7 @@
 use super::{PlanArgs, PlannerArg, SmoothArg, load_scene};
 use anyhow::{Context, Result, bail};
 use flycrane::planner::parameters::{Kind, PARAMETERS, Settings};
+use flycrane::planner::trrt::PAPER_TEMPERATURE_RATE;
 use flycrane::planner::{Algorithm, Control, Expansion, Outcome, Planner, Smoothing};
 use flycrane::planning::{self, Job, PathReport};
 use flycrane::spaces::FlyCraneSpace;
@@ -42,6 +43,10 @@ fn settings(args: &PlanArgs, mut s: Settings) -> Result<Settings> {
         PlannerArg::Trrt => Algorithm::Trrt,
         PlannerArg::Rrt => Algorithm::Rrt,
     };
+    if args.paper {
+        s.params.bidirectional = false;
+        s.params.temperature_rate = PAPER_TEMPERATURE_RATE;
+    }
     for item in &args.set {
         let Some((name, value)) = item.split_once('=') else {
             bail!("argument --set: expected NAME=VALUE, got \"{item}\"");

@@ -133,10 +133,12 @@ fn trrt_paths_have_less_mechanical_work_and_integral_cost_than_rrt_paths_two_tre
 #[test]
 fn parameters_change_between_steps_and_refinement_control_bites() {
     let params = params_with(Algorithm::Trrt, false);
-    let mut p = Planner::new(map(), [1.0, 5.0], [9.0, 5.0], params, 3).unwrap();
+    // The goal walled off, so that the search cannot end early.
+    let mut p = Planner::new(walled_map(), [1.0, 5.0], [9.0, 5.0], params, 3).unwrap();
     for _ in 0..300 {
         p.step();
     }
+    assert!(!p.is_solved());
     // With ρ = 0, any refinement node in the tree makes every short expansion a refusal.
     let mut strict = *p.params();
     strict.refinement_ratio = 0.0;
@@ -150,16 +152,21 @@ fn parameters_change_between_steps_and_refinement_control_bites() {
     assert_eq!(p.params().refinement_ratio, 0.0);
 }
 
-#[test]
-fn a_walled_off_goal_is_never_reached() {
+/// [`map`] with its goal still valid but walled off by a ring of overlapping discs.
+fn walled_map() -> CostMap {
     let mut space = map();
-    // The goal stays valid, but a ring of overlapping discs walls it off.
     for k in 0..24 {
         let a = std::f64::consts::TAU * k as f64 / 24.0;
         space
             .discs
             .push(([9.0 + 0.6 * a.cos(), 5.0 + 0.6 * a.sin()], 0.12));
     }
+    space
+}
+
+#[test]
+fn a_walled_off_goal_is_never_reached() {
+    let space = walled_map();
     for algorithm in [Algorithm::Rrt, Algorithm::Trrt] {
         for trees in TREES {
             let params = params_with(algorithm, trees);

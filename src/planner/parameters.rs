@@ -103,11 +103,11 @@ pub const PARAMETERS: &[Parameter] = &[
     real(
         "temperature_rate",
         "T_rate",
-        0.1,
+        1.0,
         (0.0, true),
         f64::MAX,
         "",
-        "on a rejected uphill move T is multiplied by 2^T_rate",
+        "on a rejected uphill move T is multiplied by 2^T_rate (the paper: 0.1)",
     ),
     Parameter {
         log_scale: true,

@@ -20,6 +20,9 @@
 //! bias is not used (the other tree is the goal). RRT with two trees is RRT-Connect's
 //! extend–connect scheme.
 //!
+//! Defaults: two trees and T_rate = 1.0; [`Params::paper`] is the paper's planner (one tree,
+//! T_rate = 0.1), and the command line's `--paper` selects it.
+//!
 //! The planner is deterministic for a seed (ChaCha8) and `Send`, so it can run on a worker
 //! thread; T_rate, ρ, δ, c_max and the goal bias may be changed between steps.
 
@@ -51,7 +54,12 @@ impl Algorithm {
     }
 }
 
-/// Planner parameters, with the paper's defaults (see [`crate::planner::parameters`] for the
+/// The paper's T_rate. The default is 1.0: with two trees on FlyCrane costs it solved the
+/// narrow-passage scene `scenes/slot.toml` 10 times in 10 (median 2.7 s) where 0.1 solved it
+/// in none of 4 runs of 20 s, at the same mechanical work elsewhere (README, "Planner").
+pub const PAPER_TEMPERATURE_RATE: f64 = 0.1;
+
+/// Planner parameters, with the paper's defaults except T_rate and the second tree (see [`crate::planner::parameters`] for the
 /// table of names, ranges and units).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Params {
@@ -87,7 +95,7 @@ impl Default for Params {
             step: 0.3,
             edge_resolution: 0.05,
             goal_bias: 0.05,
-            temperature_rate: 0.1,
+            temperature_rate: 1.0,
             initial_temperature: 1e-6,
             refinement_ratio: 0.1,
             max_cost: f64::INFINITY,
@@ -98,11 +106,12 @@ impl Default for Params {
 }
 
 impl Params {
-    /// The paper's planner: one tree, Algorithms 1–3 as printed.
+    /// The paper's planner: one tree, Algorithms 1–3 as printed, with the paper's T_rate = 0.1.
     pub fn paper(algorithm: Algorithm) -> Self {
         Self {
             algorithm,
             bidirectional: false,
+            temperature_rate: PAPER_TEMPERATURE_RATE,
             ..Self::default()
         }
     }
@@ -439,18 +448,7 @@ impl<S: Space> Planner<S> {
             return Extend::Failed(Expansion::Invalid);
         }
         let transition = if trrt {
-            let verdict = if !refine && std::env::var("CONNECT_NOTEST").is_ok() {
-                Transition::Downhill
-            } else if !refine && std::env::var("CONNECT_NOLOWER").is_ok() {
-                let saved = self.temperatures[t].value;
-                let v = self.transition(t, near_cost, c_new);
-                if v.accepted() {
-                    self.temperatures[t].value = saved;
-                }
-                v
-            } else {
-                self.transition(t, near_cost, c_new)
-            };
+            let verdict = self.transition(t, near_cost, c_new);
             if !verdict.accepted() {
                 return Extend::Failed(Expansion::TransitionRejected(verdict));
             }
