@@ -217,12 +217,12 @@ fn the_observer_sees_every_node_once_and_can_stop_the_run() {
         } else {
             assert_eq!(outcome, Outcome::Solved);
         }
-        // Every node but the roots (and the goal node of one tree) was reported.
+        // Every node but the roots was reported; with one tree the goal's node came last.
         let reported = seen.len();
         let roots = p.trees().len();
         let goal_node = usize::from(!trees && p.is_solved());
-        assert_eq!(reported + roots + goal_node, p.nodes());
-        assert_eq!(p.counters().added as usize, reported);
+        assert_eq!(reported + roots, p.nodes());
+        assert_eq!(p.counters().added as usize + goal_node, reported);
         // The run resumes where it stopped.
         let before = p.expansions();
         let limits = Limits {
@@ -300,4 +300,95 @@ fn smoothing_keeps_the_ends_and_validity_and_improves_its_measure() {
             "seed {seed}: nothing shortened"
         );
     }
+}
+
+#[test]
+fn the_worker_runs_pauses_steps_takes_parameters_and_hands_the_planner_back() {
+    use flycrane::planner::worker::{Command, Report, Worker};
+    use std::time::Duration;
+    let planner = Planner::new(
+        walled_map(),
+        [1.0, 5.0],
+        [9.0, 5.0],
+        params(Algorithm::Trrt),
+        2,
+    )
+    .unwrap();
+    let worker = Worker::spawn(planner, Limits::default());
+    let wait_status = |w: &Worker<CostMap>| loop {
+        match w.next(Duration::from_secs(10)) {
+            Some(Report::Status(s)) => return s,
+            Some(_) => continue,
+            None => panic!("the worker went quiet"),
+        }
+    };
+    // Paused at first: a step of 7 makes exactly 7 expansions.
+    worker.send(Command::Step(7));
+    let mut seen = 0;
+    loop {
+        let s = wait_status(&worker);
+        if !s.running && s.expansions == 7 {
+            break;
+        }
+        seen += 1;
+        assert!(seen < 100, "never reached 7 expansions: {s:?}");
+    }
+    std::thread::sleep(Duration::from_millis(50));
+    let idle: Vec<_> = worker.drain();
+    assert!(
+        idle.iter().all(|r| !matches!(r, Report::Nodes(_))),
+        "grew while paused"
+    );
+    // Running grows the tree; a parameter change reaches the running planner.
+    worker.send(Command::Run);
+    let mut changed = params(Algorithm::Trrt);
+    changed.temperature_rate = 0.3;
+    changed.step = 0.35;
+    worker.send(Command::SetParams(changed));
+    let mut nodes = 0;
+    while nodes < 50 {
+        if let Some(Report::Nodes(batch)) = worker.next(Duration::from_secs(10)) {
+            nodes += batch.len();
+        }
+    }
+    worker.send(Command::Pause);
+    let paused = loop {
+        let s = wait_status(&worker);
+        if !s.running {
+            break s;
+        }
+    };
+    let planner = worker.stop().expect("the planner comes back");
+    assert_eq!(planner.params().temperature_rate, 0.3);
+    assert_eq!(planner.params().step, 0.35);
+    assert_eq!(planner.expansions(), paused.expansions);
+    assert!(planner.nodes() > 50);
+}
+
+#[test]
+fn the_worker_reports_the_path_once_solved() {
+    use flycrane::planner::worker::{Command, Report, Worker};
+    use std::time::Duration;
+    let planner = Planner::new(map(), [1.0, 5.0], [9.0, 5.0], params(Algorithm::Trrt), 4).unwrap();
+    let worker = Worker::spawn(planner, Limits::default());
+    worker.send(Command::Run);
+    let mut reported = HashSet::new();
+    let path = loop {
+        match worker.next(Duration::from_secs(20)) {
+            Some(Report::Nodes(batch)) => {
+                for n in batch {
+                    assert!(reported.insert((n.tree, n.node)));
+                }
+            }
+            Some(Report::Finished(outcome, path)) => {
+                assert_eq!(outcome, Outcome::Solved);
+                break path.expect("a path");
+            }
+            Some(Report::Status(_)) => {}
+            None => panic!("not solved in time"),
+        }
+    };
+    let planner = worker.stop().expect("the planner comes back");
+    assert_eq!(planner.path(), Some(path));
+    assert_eq!(reported.len() + planner.trees().len(), planner.nodes());
 }

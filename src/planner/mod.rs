@@ -15,6 +15,7 @@ pub mod space;
 pub mod transition_test;
 pub mod tree;
 pub mod trrt;
+pub mod worker;
 
 pub use observer::{Control, Limits, Observer, Outcome, Unobserved};
 pub use smoothing::Smoothing;

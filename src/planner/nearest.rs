@@ -3,7 +3,15 @@
 //! planner's benchmark (`cargo bench --bench planner`) decides the default; both give the exact
 //! nearest node, and a test checks them against brute force.
 
-use kiddo::{MutableKdTree, SquaredEuclidean};
+use kiddo::leaf_strategies::VecOfArrays;
+use kiddo::{Eytzinger, KdTree, SquaredEuclidean};
+
+/// Points per leaf bucket: 8 and 16 measured slower on the FlyCrane's R¹⁸, 64 no faster.
+const BUCKET: usize = 32;
+
+/// kiddo's mutable k-d tree over `K` numbers with `BUCKET`-point leaves.
+type MutableKdTree<const K: usize> =
+    KdTree<f64, u32, Eytzinger, VecOfArrays<f64, u32, K, BUCKET>, K, BUCKET>;
 
 /// How the nearest node is found.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -19,9 +27,9 @@ pub enum NearestStrategy {
 pub const KD_THRESHOLD: usize = 64;
 
 enum Kd {
-    D2(MutableKdTree<f64, 2>),
-    D18(MutableKdTree<f64, 18>),
-    D27(MutableKdTree<f64, 27>),
+    D2(MutableKdTree<2>),
+    D18(MutableKdTree<18>),
+    D27(MutableKdTree<27>),
 }
 
 impl Kd {
@@ -35,7 +43,7 @@ impl Kd {
     }
 
     fn add(&mut self, e: &[f64], item: u32) -> bool {
-        fn add<const K: usize>(t: &mut MutableKdTree<f64, K>, e: &[f64], item: u32) -> bool {
+        fn add<const K: usize>(t: &mut MutableKdTree<K>, e: &[f64], item: u32) -> bool {
             <&[f64; K]>::try_from(e).is_ok_and(|p| t.add(p, item).is_ok())
         }
         match self {
@@ -46,7 +54,7 @@ impl Kd {
     }
 
     fn nearest(&self, q: &[f64]) -> Option<(u32, f64)> {
-        fn nearest<const K: usize>(t: &MutableKdTree<f64, K>, q: &[f64]) -> Option<(u32, f64)> {
+        fn nearest<const K: usize>(t: &MutableKdTree<K>, q: &[f64]) -> Option<(u32, f64)> {
             let p = <&[f64; K]>::try_from(q).ok()?;
             if t.size() == 0 {
                 return None;

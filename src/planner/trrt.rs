@@ -166,7 +166,7 @@ pub enum Expansion {
 pub struct Counters {
     /// Iterations of the main loop (X).
     pub expansions: u64,
-    /// Nodes added by any extension (the roots and the goal node excluded).
+    /// Nodes added by extensions (the roots and, with one tree, the goal's node excluded).
     pub added: u64,
     /// Transition tests passed downhill (or level).
     pub downhill: u64,
@@ -344,7 +344,7 @@ impl<S: Space> Planner<S> {
         &self.counters
     }
 
-    /// The nodes added by the last step, in order.
+    /// The nodes added by the last step, in order (with one tree, the goal's node too).
     pub fn last_added(&self) -> &[Added] {
         &self.added
     }
@@ -537,6 +537,13 @@ impl<S: Space> Planner<S> {
         let goal = self.goal.clone();
         let refinement = goal_distance < self.params.step;
         let g = self.trees[0].push(goal, node, self.goal_cost, &self.scratch, refinement);
+        self.added.push(Added {
+            tree: 0,
+            node: g,
+            parent: node,
+            cost: self.goal_cost,
+            transition: None,
+        });
         self.solution = Some(Solution::Goal(g));
         true
     }
