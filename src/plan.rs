@@ -207,11 +207,7 @@ fn print_summary(r: &PathReport, job: &Job, outcome: Outcome) {
         },
         r.seed,
         p.step,
-        if p.bidirectional {
-            "unused".to_string()
-        } else {
-            p.goal_bias.to_string()
-        },
+        p.goal_bias,
         p.temperature_rate,
         p.refinement_ratio,
         p.initial_temperature

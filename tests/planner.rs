@@ -9,7 +9,8 @@ use flycrane::planner::{
 use flycrane::spaces::{CostMap, Hill};
 use std::collections::HashSet;
 
-/// A 10 × 10 plain with a high hill between start and goal and a valley curving around it.
+/// A 10 × 10 plain with a high hill between start and goal, a pillar on its top and a valley
+/// curving around it.
 fn map() -> CostMap {
     CostMap {
         min: [0.0, 0.0],
@@ -27,7 +28,8 @@ fn map() -> CostMap {
                 sigma: 1.5,
             },
         ],
-        discs: vec![([5.0, 8.8], 0.8)],
+        // A pillar on the hill's top, so the straight line from start to goal is blocked.
+        discs: vec![([5.0, 8.8], 0.8), ([5.0, 5.0], 0.5)],
         floor: 0.2,
     }
 }

@@ -98,7 +98,7 @@ pub const PARAMETERS: &[Parameter] = &[
         (0.0, true),
         1.0,
         "",
-        "probability of sampling the goal (one tree only)",
+        "probability of aiming at the goal (with two trees: at the other tree's root)",
     ),
     real(
         "temperature_rate",

@@ -23,7 +23,7 @@ pub enum TransitionMode {
 pub enum Transition {
     /// `c_j > c_max`.
     AboveMaxCost,
-    /// `c_j ≤ c_i`: always accepted.
+    /// `c_j ≤ c_i` (to [`LEVEL_TOLERANCE`]): always accepted.
     Downhill,
     /// Uphill and accepted with probability `exp(−Δc/T)`; the temperature was lowered.
     UphillAccepted {
@@ -46,6 +46,12 @@ impl Transition {
         )
     }
 }
+
+/// Relative cost differences below this are level (accepted as downhill): rounding in the
+/// model's arithmetic is ~1e-13 relative, which on a normalized FlyCrane cost of ~1e8 is ~1e-5,
+/// far above T_init = 1e-6, so without it a level move (a pure translation or yaw) would be
+/// judged by its rounding noise.
+pub const LEVEL_TOLERANCE: f64 = 1e-9;
 
 /// The adaptive temperature `T` and its parameters.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -70,7 +76,7 @@ impl Temperature {
         if c_j > c_max {
             return Transition::AboveMaxCost;
         }
-        if c_j <= c_i {
+        if c_j <= c_i + LEVEL_TOLERANCE * c_i.abs().max(c_j.abs()) {
             return Transition::Downhill;
         }
         let delta = c_j - c_i;
@@ -241,5 +247,40 @@ mod tests {
         }
         let rate = accepted as f64 / 10_000.0;
         assert!((rate - (-1f64).exp()).abs() < 0.02, "{rate}");
+    }
+
+    #[test]
+    fn a_move_level_to_rounding_is_downhill_whatever_the_temperature() {
+        let mut t = Temperature {
+            value: 1e-6,
+            rate: 0.1,
+        };
+        let c = 7.5e7;
+        let noisy = c * (1.0 + 1e-13);
+        assert_eq!(
+            t.test(
+                c,
+                noisy,
+                f64::INFINITY,
+                1.0,
+                TransitionMode::Deterministic,
+                &mut rng()
+            ),
+            Transition::Downhill
+        );
+        assert_eq!(t.value, 1e-6);
+        // A real climb of one part in a million is uphill.
+        let up = c * (1.0 + 1e-6);
+        assert!(matches!(
+            t.test(
+                c,
+                up,
+                f64::INFINITY,
+                1.0,
+                TransitionMode::Deterministic,
+                &mut rng()
+            ),
+            Transition::UphillRejected { .. }
+        ));
     }
 }

@@ -16,9 +16,10 @@
 //! joined and the search ends) or a step fails. A transition test judges each move in the
 //! direction its tree grows (as OMPL's BiTRRT does), so both trees follow the valleys of the
 //! cost; judging the goal tree's moves in the path's direction instead sends that tree up every
-//! ridge, and its paths measured 10–1000× more mechanical work on `scenes/open.toml`. The goal
-//! bias is not used (the other tree is the goal). RRT with two trees is RRT-Connect's
-//! extend–connect scheme.
+//! ridge, and its paths measured 10–1000× more mechanical work on `scenes/open.toml`. The first
+//! iteration, and a `goal_bias` share of the others, extend toward the other tree's root
+//! instead of a sample, so a straight, level connection is found at once where there is one.
+//! RRT with two trees is RRT-Connect's extend–connect scheme.
 //!
 //! Defaults: two trees and T_rate = 1.0; [`Params::paper`] is the paper's planner (one tree,
 //! T_rate = 0.1), and the command line's `--paper` selects it.
@@ -71,7 +72,7 @@ pub struct Params {
     pub step: f64,
     /// Spacing of the configurations checked along an edge.
     pub edge_resolution: f64,
-    /// Probability of sampling the goal (one tree only).
+    /// Probability of sampling the goal (two trees: of aiming at the other tree's root).
     pub goal_bias: f64,
     /// T_rate.
     pub temperature_rate: f64,
@@ -552,7 +553,14 @@ impl<S: Space> Planner<S> {
         // Odd iterations grow the start tree, even ones the goal tree.
         let a = ((self.counters.expansions + 1) % 2) as TreeIndex;
         let b = 1 - a;
-        let q_rand = self.space.sample(&mut self.rng);
+        // The first iteration, and then a `goal_bias` share, aim at the other tree's root.
+        let aim_at_root = self.counters.expansions == 1
+            || self.rng.random_range(0.0..1.0) < self.params.goal_bias;
+        let q_rand = if aim_at_root {
+            self.trees[b].node(0).state.clone()
+        } else {
+            self.space.sample(&mut self.rng)
+        };
         let near = self.nearest(a, &q_rand);
         let node = match self.extend(a, near, &q_rand, None, true) {
             Extend::Added { node, .. } => node,
