@@ -125,7 +125,7 @@ fn overhead(c: &mut Criterion) {
             };
             let grown = || {
                 let (start, goal) = (space.pool[0], space.pool[1]);
-                let mut p = Planner::new(Shared(space.clone()), start, goal, params, 3)
+                let mut p = Planner::new(space.clone(), start, goal, params, 3)
                     .expect("valid start and goal");
                 while p.nodes() < 10_000 {
                     p.step();
@@ -151,34 +151,6 @@ fn overhead(c: &mut Criterion) {
         }
     }
     group.finish();
-}
-
-/// The space shared by the planners rebuilt during the benchmark.
-struct Shared(std::sync::Arc<FreeFlyCrane>);
-
-impl Space for Shared {
-    type State = [f64; 18];
-    fn sample(&self, rng: &mut ChaCha8Rng) -> [f64; 18] {
-        self.0.sample(rng)
-    }
-    fn distance(&self, a: &[f64; 18], b: &[f64; 18]) -> f64 {
-        self.0.distance(a, b)
-    }
-    fn interpolate(&self, a: &[f64; 18], b: &[f64; 18], t: f64) -> [f64; 18] {
-        self.0.interpolate(a, b, t)
-    }
-    fn cost(&self, s: &[f64; 18]) -> Option<f64> {
-        self.0.cost(s)
-    }
-    fn embedding_dim(&self) -> usize {
-        18
-    }
-    fn embed(&self, s: &[f64; 18], out: &mut [f64]) {
-        self.0.embed(s, out)
-    }
-    fn edge_valid(&self, a: &[f64; 18], b: &[f64; 18], r: f64) -> bool {
-        self.0.edge_valid(a, b, r)
-    }
 }
 
 criterion_group!(benches, nearest, overhead);

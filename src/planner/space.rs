@@ -39,3 +39,37 @@ pub trait Space: Send + Sync {
         })
     }
 }
+
+/// A shared space is a space: planners (two in compare mode, or one rebuilt on reset) can
+/// share one collision world.
+impl<S: Space> Space for std::sync::Arc<S> {
+    type State = S::State;
+
+    fn sample(&self, rng: &mut ChaCha8Rng) -> Self::State {
+        (**self).sample(rng)
+    }
+
+    fn distance(&self, a: &Self::State, b: &Self::State) -> f64 {
+        (**self).distance(a, b)
+    }
+
+    fn interpolate(&self, a: &Self::State, b: &Self::State, t: f64) -> Self::State {
+        (**self).interpolate(a, b, t)
+    }
+
+    fn cost(&self, s: &Self::State) -> Option<f64> {
+        (**self).cost(s)
+    }
+
+    fn embedding_dim(&self) -> usize {
+        (**self).embedding_dim()
+    }
+
+    fn embed(&self, s: &Self::State, out: &mut [f64]) {
+        (**self).embed(s, out)
+    }
+
+    fn edge_valid(&self, a: &Self::State, b: &Self::State, resolution: f64) -> bool {
+        (**self).edge_valid(a, b, resolution)
+    }
+}
