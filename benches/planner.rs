@@ -44,7 +44,11 @@ fn nearest(c: &mut Criterion) {
         let mut group = c.benchmark_group(label);
         for n in [100, 1_000, 10_000, 100_000] {
             let (dim, points, queries) = make(n);
-            for strategy in [NearestStrategy::Linear, NearestStrategy::KdTree] {
+            for strategy in [
+                NearestStrategy::Linear,
+                NearestStrategy::KdTree,
+                NearestStrategy::KdPrefix,
+            ] {
                 let mut index = NearestIndex::new(dim, strategy);
                 for p in &points {
                     index.push(p);
@@ -114,7 +118,11 @@ fn overhead(c: &mut Criterion) {
     let space = std::sync::Arc::new(FreeFlyCrane::new());
     let mut group = c.benchmark_group("expansion_overhead_10k_nodes");
     for (label, algorithm) in [("trrt", Algorithm::Trrt), ("rrt", Algorithm::Rrt)] {
-        for strategy in [NearestStrategy::Linear, NearestStrategy::KdTree] {
+        for strategy in [
+            NearestStrategy::Linear,
+            NearestStrategy::KdTree,
+            NearestStrategy::KdPrefix,
+        ] {
             let params = Params {
                 algorithm,
                 bidirectional: false,
