@@ -17,11 +17,13 @@
 //! | [`spaces`] | planning spaces: the FlyCrane (model + collision + bounds) and the 2-D cost map (tests and teaching) |
 //! | [`validity`] | the full verdict on one configuration: statics + bounds + collision, every violation named; what `inspect` prints |
 //! | [`planning`] | one planning job on a scene (settings → planner → smoothing → metrics) and the path JSON; what `plan` runs |
+//! | [`bench`] | runs × planners × scenes in parallel, Table I, the Fig. 6 tension and force ranges; what `bench` runs |
 //!
-//! Rooms for what comes next, in the order they land: `bench`, `render` (wgpu) and `app` (the
-//! desktop viewer). The model never calls the scene or
+//! Rooms for what comes next, in the order they land: `render` (wgpu) and `app` (the desktop
+//! viewer). The model never calls the scene or
 //! collision modules; the planner will never know what a FlyCrane is.
 
+pub mod bench;
 pub mod collision;
 pub mod model;
 pub mod planner;

@@ -9,7 +9,7 @@ use flycrane::validity::Validator;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-mod plan;
+mod cli;
 
 #[derive(Parser)]
 #[command(
@@ -60,6 +60,12 @@ enum Command {
     /// input. Parameters come from the scene's [planner] table, then --set and the flags below;
     /// `flycrane plan --list-parameters` lists them with their defaults and ranges.
     Plan(PlanArgs),
+    /// Run planners many times over scenes in parallel and report Table I and Fig. 6.
+    ///
+    /// Prints Table I (avgC, maxC, MW, IC, t, N, X averaged over the solved runs, success rate,
+    /// median t) as Markdown; with --out, writes it with one CSV row per run and the Fig. 6
+    /// data (tension and force ranges along the paths).
+    Bench(BenchArgs),
     /// Load and validate a scene; report whether its start and goal are valid and why not.
     ///
     /// Exits 0 when both are valid, 2 when the scene cannot be loaded or either is invalid.
@@ -85,6 +91,19 @@ struct PlanArgs {
     /// Write the path JSON here (also when no path is found).
     #[arg(long, value_name = "PATH.json")]
     out: Option<PathBuf>,
+    #[command(flatten)]
+    tuning: TuningArgs,
+    /// Print the parameter table (name, default, range, unit, help) and exit.
+    #[arg(long)]
+    list_parameters: bool,
+    /// No progress bar and no summary (the exit code and --out still tell the result).
+    #[arg(long, short)]
+    quiet: bool,
+}
+
+/// Planner settings shared by `plan` and `bench`, applied over the scene's [planner] table.
+#[derive(clap::Args)]
+struct TuningArgs {
     /// The paper's planner: one tree (Algorithm 1 as printed) and T_rate = 0.1; --trees and
     /// --set still apply on top.
     #[arg(long)]
@@ -101,15 +120,35 @@ struct PlanArgs {
     /// Set a planner parameter, e.g. --set temperature_rate=0.5 (repeatable).
     #[arg(long = "set", value_name = "NAME=VALUE")]
     set: Vec<String>,
-    /// Print the parameter table (name, default, range, unit, help) and exit.
-    #[arg(long)]
-    list_parameters: bool,
-    /// No progress bar and no summary (the exit code and --out still tell the result).
+}
+
+#[derive(clap::Args)]
+struct BenchArgs {
+    /// Scene files (TOML); the built-in Rescue scene if none.
+    scenes: Vec<PathBuf>,
+    /// Planners to compare, comma-separated.
+    #[arg(long, value_enum, value_delimiter = ',', default_value = "rrt,trrt")]
+    planners: Vec<PlannerArg>,
+    /// Runs per scene and planner (seeds 1..=runs, the same for every planner).
+    #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u64).range(1..))]
+    runs: u64,
+    /// Worker threads (default: one per core); each run is single-threaded.
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..=1024))]
+    threads: Option<u64>,
+    /// Smoothing of every path before its metrics (the paper smooths by random shortcut).
+    #[arg(long, value_enum, default_value = "length")]
+    smooth: SmoothArg,
+    /// Write table.md, runs.csv and fig6.csv here (created if missing).
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    #[command(flatten)]
+    tuning: TuningArgs,
+    /// No progress bar.
     #[arg(long, short)]
     quiet: bool,
 }
 
-#[derive(Clone, Copy, clap::ValueEnum)]
+#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 enum PlannerArg {
     /// Transition-based RRT (Algorithms 1-3).
     Trrt,
@@ -222,7 +261,8 @@ fn main() -> ExitCode {
             compact,
         } => inspect(scene.as_deref(), config.as_deref(), *goal, *compact),
         Command::Check { scene } => check(scene.as_deref()),
-        Command::Plan(args) => plan::plan(args),
+        Command::Plan(args) => cli::plan::plan(args),
+        Command::Bench(args) => cli::bench::bench(args),
     };
     match result {
         Ok(code) => code,

@@ -736,3 +736,82 @@ fn a_scene_planner_table_sets_the_defaults_and_set_overrides_them() {
     assert_eq!(json["parameters"]["bidirectional"], false);
     assert_eq!(json["planner"], "trrt-1tree");
 }
+
+// ---- bench ----
+
+/// The columns of runs.csv that do not depend on timing.
+fn untimed(csv: &str) -> Vec<String> {
+    csv.lines()
+        .map(|l| {
+            let f: Vec<&str> = l.split(',').collect();
+            [&f[..4], &f[5..]].concat().join(",")
+        })
+        .collect()
+}
+
+#[test]
+fn bench_writes_table_runs_and_fig6_and_threads_do_not_change_results() {
+    let mut outputs = Vec::new();
+    for threads in ["1", "2"] {
+        let dir = tempfile::tempdir().expect("a temporary directory");
+        let d = dir.path().to_string_lossy().into_owned();
+        let out = run(&[
+            "bench",
+            "scenes/open.toml",
+            "--runs",
+            "3",
+            "--planners",
+            "rrt,trrt",
+            "--threads",
+            threads,
+            "--out",
+            &d,
+        ]);
+        assert_code(&out, 0);
+        let table = std::fs::read_to_string(dir.path().join("table.md")).expect("table.md");
+        assert_eq!(table.lines().count(), 4, "{table}");
+        assert!(table.contains("| Open | rrt | 3/3 |") && table.contains("| Open | trrt | 3/3 |"));
+        assert!(text(&out.stdout).contains(&table));
+        let runs = std::fs::read_to_string(dir.path().join("runs.csv")).expect("runs.csv");
+        assert_eq!(runs.lines().count(), 7);
+        assert!(runs.starts_with("scene,planner,seed,solved,time_s,"));
+        let fig6 = std::fs::read_to_string(dir.path().join("fig6.csv")).expect("fig6.csv");
+        assert_eq!(fig6.lines().count(), 1 + 2 * flycrane::bench::PROFILE_STEPS);
+        // Every step's envelope is ordered, and tensions stay within the scene's limits.
+        for line in fig6.lines().skip(1) {
+            let v: Vec<f64> = line
+                .split(',')
+                .skip(3)
+                .map(|x| x.parse().expect("a number"))
+                .collect();
+            assert_eq!(v.len(), 8);
+            for pair in v.chunks(2) {
+                assert!(pair[0] <= pair[1], "{line}");
+            }
+            assert!(
+                v[0] > 0.5 && v[3] < 10.0,
+                "outside [tension_min, tension_max]: {line}"
+            );
+        }
+        outputs.push(untimed(&runs));
+    }
+    assert_eq!(outputs[0], outputs[1], "results depend on the thread count");
+}
+
+#[test]
+fn bench_refuses_bad_arguments_with_exit_2() {
+    for (args, needle) in [
+        (&["bench", "--runs", "0"][..], "--runs"),
+        (&["bench", "--planners", "rrt,prm"][..], "--planners"),
+        (&["bench", "--threads", "0"][..], "--threads"),
+        (&["bench", "no/such.toml"][..], "no/such.toml"),
+    ] {
+        let out = run(args);
+        assert_code(&out, 2);
+        assert!(
+            text(&out.stderr).contains(needle),
+            "{args:?}: {}",
+            describe(&out)
+        );
+    }
+}

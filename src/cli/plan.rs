@@ -1,7 +1,7 @@
 //! `flycrane plan`: settings from the scene and the command line, a progress bar on a
 //! terminal, a one-screen summary, the path JSON (DESIGN.md §7), exit 1 when no path is found.
 
-use super::{PlanArgs, PlannerArg, SmoothArg, load_scene};
+use crate::{PlanArgs, PlannerArg, SmoothArg, TuningArgs, load_scene};
 use anyhow::{Context, Result, bail};
 use flycrane::planner::parameters::{Kind, PARAMETERS, Settings};
 use flycrane::planner::trrt::PAPER_TEMPERATURE_RATE;
@@ -37,12 +37,25 @@ fn list_parameters() {
     }
 }
 
-/// Applies `--set NAME=VALUE` and the dedicated flags over the scene's settings.
-fn settings(args: &PlanArgs, mut s: Settings) -> Result<Settings> {
-    s.params.algorithm = match args.planner {
+/// The algorithm a `--planner` value names.
+pub fn algorithm(p: PlannerArg) -> Algorithm {
+    match p {
         PlannerArg::Trrt => Algorithm::Trrt,
         PlannerArg::Rrt => Algorithm::Rrt,
-    };
+    }
+}
+
+/// The smoothing a `--smooth` value names.
+pub fn smoothing(s: SmoothArg) -> Smoothing {
+    match s {
+        SmoothArg::Length => Smoothing::Length,
+        SmoothArg::Cost => Smoothing::Cost,
+        SmoothArg::None => Smoothing::None,
+    }
+}
+
+/// Applies `--paper`, `--set NAME=VALUE` and the limit flags over the scene's settings.
+pub fn settings(args: &TuningArgs, mut s: Settings) -> Result<Settings> {
     if args.paper {
         s.params.bidirectional = false;
         s.params.temperature_rate = PAPER_TEMPERATURE_RATE;
@@ -142,13 +155,9 @@ pub fn plan(args: &PlanArgs) -> Result<ExitCode> {
         return Ok(ExitCode::SUCCESS);
     }
     let scene = load_scene(args.scene.as_deref())?;
-    let mut job = Job::for_scene(&scene, Algorithm::Trrt, args.seed);
-    job.settings = settings(args, job.settings)?;
-    job.smoothing = match args.smooth {
-        SmoothArg::Length => Smoothing::Length,
-        SmoothArg::Cost => Smoothing::Cost,
-        SmoothArg::None => Smoothing::None,
-    };
+    let mut job = Job::for_scene(&scene, algorithm(args.planner), args.seed);
+    job.settings = settings(&args.tuning, job.settings)?;
+    job.smoothing = smoothing(args.smooth);
     // Open the output first: a bad path fails now, not after a minute of planning.
     let mut out = match &args.out {
         Some(p) => Some(

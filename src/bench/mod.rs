@@ -1,0 +1,337 @@
+//! The paper's evaluation (Section V): runs × planners × scenes in parallel (rayon, each run
+//! single-threaded and seeded), Table I (averages over the solved runs), one record per run,
+//! and the data of Fig. 6: along each path, at 100 evenly spaced steps, the tension range
+//! (lowest `t_min` and highest `t_max` over the six cables, Eq. 4–6) and the force range
+//! (lowest and highest required thrust `m_ij` over the three robots, Eq. 7), then the envelope
+//! of each over the runs.
+
+use crate::model::Configuration;
+use crate::planner::Space;
+use crate::planner::metrics::PathMetrics;
+use crate::planning::{self, Job};
+use crate::scene::Scene;
+use crate::spaces::FlyCraneSpace;
+use crate::validity::Validator;
+use rayon::prelude::*;
+use std::fmt::Write as _;
+
+/// Steps along each path for Fig. 6.
+pub const PROFILE_STEPS: usize = 100;
+
+/// One planner's settings in a benchmark, with the name the reports give it.
+#[derive(Clone, Debug)]
+pub struct Entry {
+    /// `rrt`, `trrt`, … (see [`Job::planner_name`]).
+    pub name: String,
+    /// What to run; the seed is replaced by each run's.
+    pub job: Job,
+}
+
+/// The tension and force ranges at one step of a path.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Ranges {
+    /// Lowest `t_min` over the cables, N.
+    pub tension_low: f64,
+    /// Highest `t_max` over the cables, N.
+    pub tension_high: f64,
+    /// Lowest `m_ij` over the robots, N.
+    pub force_low: f64,
+    /// Highest `m_ij` over the robots, N.
+    pub force_high: f64,
+}
+
+/// What one run produced.
+#[derive(Clone, Debug)]
+pub struct Record {
+    /// Index of the scene in the benchmark.
+    pub scene: usize,
+    /// Index of the entry (planner).
+    pub entry: usize,
+    /// The run's seed.
+    pub seed: u64,
+    /// Whether a path was found.
+    pub solved: bool,
+    /// Planning wall time, s.
+    pub time_s: f64,
+    /// N.
+    pub nodes: usize,
+    /// X.
+    pub expansions: u64,
+    /// Metrics of the (smoothed) path.
+    pub metrics: Option<PathMetrics>,
+    /// Fig. 6 ranges at [`PROFILE_STEPS`] steps along the path.
+    pub profile: Vec<Ranges>,
+}
+
+/// The ranges at `steps` configurations evenly spaced (by distance) along `path`.
+pub fn profile(scene: &Scene, path: &[Configuration], steps: usize) -> Vec<Ranges> {
+    let space = FlyCraneSpace::new(scene);
+    let validator = Validator::new(scene);
+    let mut arc = vec![0.0];
+    for w in path.windows(2) {
+        let last = arc.last().copied().unwrap_or(0.0);
+        arc.push(last + space.distance(&w[0], &w[1]));
+    }
+    let total = arc.last().copied().unwrap_or(0.0);
+    (0..steps)
+        .filter_map(|k| {
+            let s = total * k as f64 / (steps.max(2) - 1) as f64;
+            let i = arc
+                .partition_point(|&a| a <= s)
+                .clamp(1, path.len().max(2) - 1)
+                - 1;
+            let q = match (path.get(i), path.get(i + 1)) {
+                (Some(a), Some(b)) => {
+                    let len = arc[i + 1] - arc[i];
+                    let t = if len > 0.0 { (s - arc[i]) / len } else { 0.0 };
+                    space.interpolate(a, b, t.clamp(0.0, 1.0))
+                }
+                (Some(a), None) => *a,
+                _ => return None,
+            };
+            let r = validator.inspect(&q);
+            let (lo, hi, m) = (r.tension_min?, r.tension_max?, r.thrust_max?);
+            Some(Ranges {
+                tension_low: lo.iter().copied().fold(f64::INFINITY, f64::min),
+                tension_high: hi.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+                force_low: m.iter().copied().fold(f64::INFINITY, f64::min),
+                force_high: m.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            })
+        })
+        .collect()
+}
+
+/// Runs every entry `runs` times (seeds 1..=runs) on every scene, in parallel on `threads`
+/// threads (`None`: one per core); `done` is called after each run (for a progress bar).
+/// Records come back in (scene, entry, seed) order whatever the threads did.
+pub fn run(
+    scenes: &[Scene],
+    entries: &[Entry],
+    runs: u64,
+    threads: Option<usize>,
+    done: &(dyn Fn() + Sync),
+) -> Result<Vec<Record>, String> {
+    let tasks: Vec<(usize, usize, u64)> = (0..scenes.len())
+        .flat_map(|s| (0..entries.len()).flat_map(move |e| (1..=runs).map(move |k| (s, e, k))))
+        .collect();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.unwrap_or(0))
+        .build()
+        .map_err(|e| format!("cannot start the worker threads: {e}"))?;
+    pool.install(|| {
+        tasks
+            .par_iter()
+            .map(|&(s, e, seed)| {
+                let scene = &scenes[s];
+                let job = Job {
+                    seed,
+                    ..entries[e].job
+                };
+                let result = planning::run(scene, &job, &mut crate::planner::Unobserved)
+                    .map_err(|err| format!("{}: {err}", scene.source));
+                done();
+                let r = result?;
+                Ok(Record {
+                    scene: s,
+                    entry: e,
+                    seed,
+                    solved: r.path.is_some(),
+                    time_s: r.time_s,
+                    nodes: r.nodes,
+                    expansions: r.expansions,
+                    metrics: r.metrics,
+                    profile: r
+                        .path
+                        .as_ref()
+                        .map(|p| profile(scene, p, PROFILE_STEPS))
+                        .unwrap_or_default(),
+                })
+            })
+            .collect()
+    })
+}
+
+/// One row of Table I.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Row {
+    /// Solved runs.
+    pub solved: usize,
+    /// All runs.
+    pub runs: usize,
+    /// Means over the solved runs.
+    pub avg_cost: f64,
+    /// Mean maxC.
+    pub max_cost: f64,
+    /// Mean MW.
+    pub mechanical_work: f64,
+    /// Mean IC.
+    pub integral_cost: f64,
+    /// Mean t, s.
+    pub time_s: f64,
+    /// Median t, s.
+    pub median_time_s: f64,
+    /// Mean N.
+    pub nodes: f64,
+    /// Mean X.
+    pub expansions: f64,
+}
+
+/// Table I's row for one scene and entry.
+pub fn row(records: &[Record], scene: usize, entry: usize) -> Row {
+    let mine: Vec<&Record> = records
+        .iter()
+        .filter(|r| r.scene == scene && r.entry == entry)
+        .collect();
+    let solved: Vec<&Record> = mine.iter().copied().filter(|r| r.solved).collect();
+    let n = solved.len().max(1) as f64;
+    let mean = |f: &dyn Fn(&Record) -> f64| solved.iter().map(|r| f(r)).sum::<f64>() / n;
+    let metric = |f: fn(&PathMetrics) -> f64| move |r: &Record| r.metrics.as_ref().map_or(0.0, f);
+    let mut times: Vec<f64> = solved.iter().map(|r| r.time_s).collect();
+    times.sort_by(f64::total_cmp);
+    let median_time_s = match times.len() {
+        0 => f64::NAN,
+        k if k % 2 == 1 => times[k / 2],
+        k => 0.5 * (times[k / 2 - 1] + times[k / 2]),
+    };
+    let nan_if_none = |v: f64| if solved.is_empty() { f64::NAN } else { v };
+    Row {
+        solved: solved.len(),
+        runs: mine.len(),
+        avg_cost: nan_if_none(mean(&metric(|m| m.avg_cost))),
+        max_cost: nan_if_none(mean(&metric(|m| m.max_cost))),
+        mechanical_work: nan_if_none(mean(&metric(|m| m.mechanical_work))),
+        integral_cost: nan_if_none(mean(&metric(|m| m.integral_cost))),
+        time_s: nan_if_none(mean(&|r| r.time_s)),
+        median_time_s,
+        nodes: nan_if_none(mean(&|r| r.nodes as f64)),
+        expansions: nan_if_none(mean(&|r| r.expansions as f64)),
+    }
+}
+
+/// Table I as Markdown: one row per scene and planner.
+pub fn table_markdown(scenes: &[Scene], entries: &[Entry], records: &[Record]) -> String {
+    let mut out = String::from(
+        "| scene | planner | solved | avgC | maxC | MW | IC | t (s) | median t (s) | N | X |\n\
+         |---|---|---|---|---|---|---|---|---|---|---|\n",
+    );
+    for (s, scene) in scenes.iter().enumerate() {
+        for (e, entry) in entries.iter().enumerate() {
+            let r = row(records, s, e);
+            let _ = writeln!(
+                out,
+                "| {} | {} | {}/{} | {:.3e} | {:.3e} | {:.3e} | {:.3e} | {:.3} | {:.3} | {:.0} | {:.0} |",
+                scene.name,
+                entry.name,
+                r.solved,
+                r.runs,
+                r.avg_cost,
+                r.max_cost,
+                r.mechanical_work,
+                r.integral_cost,
+                r.time_s,
+                r.median_time_s,
+                r.nodes,
+                r.expansions
+            );
+        }
+    }
+    out
+}
+
+/// One CSV row per run.
+pub fn runs_csv(scenes: &[Scene], entries: &[Entry], records: &[Record]) -> String {
+    let mut out = String::from(
+        "scene,planner,seed,solved,time_s,nodes,expansions,avg_cost,max_cost,mechanical_work,integral_cost,length\n",
+    );
+    for r in records {
+        let m = r.metrics.unwrap_or_default();
+        let v = |x: f64| {
+            if r.metrics.is_some() {
+                format!("{x:e}")
+            } else {
+                String::new()
+            }
+        };
+        let _ = writeln!(
+            out,
+            "{},{},{},{},{},{},{},{},{},{},{},{}",
+            csv_field(&scenes[r.scene].name),
+            csv_field(&entries[r.entry].name),
+            r.seed,
+            r.solved,
+            r.time_s,
+            r.nodes,
+            r.expansions,
+            v(m.avg_cost),
+            v(m.max_cost),
+            v(m.mechanical_work),
+            v(m.integral_cost),
+            v(m.length)
+        );
+    }
+    out
+}
+
+/// The Fig. 6 envelope of one scene and entry: per step, min and max over the solved runs of
+/// each of the four series, in [`Ranges`] order (low/high tension, low/high force).
+pub fn envelope(records: &[Record], scene: usize, entry: usize) -> Vec<[(f64, f64); 4]> {
+    let paths: Vec<&Vec<Ranges>> = records
+        .iter()
+        .filter(|r| r.scene == scene && r.entry == entry && r.profile.len() == PROFILE_STEPS)
+        .map(|r| &r.profile)
+        .collect();
+    if paths.is_empty() {
+        return Vec::new();
+    }
+    (0..PROFILE_STEPS)
+        .map(|k| {
+            let series = |f: fn(&Ranges) -> f64| {
+                paths
+                    .iter()
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+                        let x = f(&p[k]);
+                        (lo.min(x), hi.max(x))
+                    })
+            };
+            [
+                series(|r| r.tension_low),
+                series(|r| r.tension_high),
+                series(|r| r.force_low),
+                series(|r| r.force_high),
+            ]
+        })
+        .collect()
+}
+
+/// Fig. 6 as CSV: for each scene, planner and step, the envelope over the runs.
+pub fn fig6_csv(scenes: &[Scene], entries: &[Entry], records: &[Record]) -> String {
+    let mut out = String::from(
+        "scene,planner,step,tension_low_min,tension_low_max,tension_high_min,tension_high_max,force_low_min,force_low_max,force_high_min,force_high_max\n",
+    );
+    for (s, scene) in scenes.iter().enumerate() {
+        for (e, entry) in entries.iter().enumerate() {
+            for (k, env) in envelope(records, s, e).iter().enumerate() {
+                let _ = write!(
+                    out,
+                    "{},{},{k}",
+                    csv_field(&scene.name),
+                    csv_field(&entry.name)
+                );
+                for (lo, hi) in env {
+                    let _ = write!(out, ",{lo},{hi}");
+                }
+                out.push('\n');
+            }
+        }
+    }
+    out
+}
+
+/// A CSV field, quoted when it needs to be.
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
+}
