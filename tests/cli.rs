@@ -793,6 +793,15 @@ fn bench_writes_table_runs_and_fig6_and_threads_do_not_change_results() {
                 "outside [tension_min, tension_max]: {line}"
             );
         }
+        let png = image::open(dir.path().join("fig6_open.png")).expect("fig6_open.png decodes");
+        assert_eq!((png.width(), png.height()), (900, 700));
+        let rgb = png.to_rgb8();
+        let first = rgb.get_pixel(0, 0);
+        let differing = rgb.pixels().filter(|p| *p != first).count();
+        assert!(
+            differing > 10_000,
+            "the plot is nearly blank ({differing} pixels drawn)"
+        );
         outputs.push(untimed(&runs));
     }
     assert_eq!(outputs[0], outputs[1], "results depend on the thread count");

@@ -13,6 +13,8 @@ use crate::scene::Scene;
 use crate::spaces::FlyCraneSpace;
 use crate::validity::Validator;
 use rayon::prelude::*;
+
+pub mod plot;
 use std::fmt::Write as _;
 
 /// Steps along each path for Fig. 6.

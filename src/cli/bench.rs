@@ -1,5 +1,6 @@
 //! `flycrane bench`: scenes × planners × runs in parallel with a progress bar; prints Table I
-//! and writes it, one CSV row per run and the Fig. 6 data to `--out DIR`.
+//! and writes it, one CSV row per run and the Fig. 6 data (CSV and a PNG per scene) to
+//! `--out DIR`.
 
 use super::plan::{algorithm, settings, smoothing};
 use crate::{BenchArgs, load_scene};
@@ -111,7 +112,34 @@ pub fn bench(args: &BenchArgs) -> Result<ExitCode> {
         write("table.md", &table)?;
         write("runs.csv", &bench::runs_csv(&scenes, entries, &records))?;
         write("fig6.csv", &bench::fig6_csv(&scenes, entries, &records))?;
-        eprintln!("wrote table.md, runs.csv and fig6.csv to {}", dir.display());
+        let mut pictures = Vec::new();
+        for (s, scene) in scenes.iter().enumerate() {
+            let name = format!("fig6_{}.png", file_stem(&scene.name));
+            let png = bench::plot::fig6_png(scene, s, entries, &records, (900, 700))
+                .map_err(|m| anyhow::anyhow!("drawing {name}: {m}"))?;
+            let path = dir.join(&name);
+            std::fs::write(&path, png)
+                .with_context(|| format!("argument --out: cannot write {}", path.display()))?;
+            pictures.push(name);
+        }
+        eprintln!(
+            "wrote table.md, runs.csv, fig6.csv and {} to {}",
+            pictures.join(", "),
+            dir.display()
+        );
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// A scene name as a file name: lower case, letters and digits, `_` for the rest.
+fn file_stem(name: &str) -> String {
+    name.chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() {
+                c.to_ascii_lowercase()
+            } else {
+                '_'
+            }
+        })
+        .collect()
 }

@@ -1,0 +1,153 @@
+//! Fig. 6 as a picture: for one scene, the tension range (top) and the force range (bottom)
+//! along the paths, each planner's envelope over its runs as a pair of lines, the limits
+//! dashed. Drawn by `plotters` into memory with a font embedded in the binary (so text renders
+//! on a machine with no system fonts), encoded as PNG. No file I/O here.
+
+use super::{Entry, PROFILE_STEPS, Record, envelope};
+use crate::scene::Scene;
+use plotters::prelude::*;
+use plotters::style::FontStyle;
+use std::sync::Once;
+
+/// Registers the embedded font under the family name the plots use.
+fn font() -> &'static str {
+    static REGISTER: Once = Once::new();
+    REGISTER.call_once(|| {
+        // The bytes are a valid TrueType font; a failure would only leave text undrawn.
+        let _ = plotters::style::register_font(
+            "flycrane-sans",
+            FontStyle::Normal,
+            epaint_default_fonts::UBUNTU_LIGHT,
+        );
+    });
+    "flycrane-sans"
+}
+
+/// One colour per planner, in entry order.
+const COLOURS: [RGBColor; 4] = [
+    RGBColor(214, 39, 40),
+    RGBColor(31, 119, 180),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+];
+
+/// The Fig. 6 picture of scene `s` as PNG bytes, `width` × `height` pixels.
+pub fn fig6_png(
+    scene: &Scene,
+    s: usize,
+    entries: &[Entry],
+    records: &[Record],
+    (width, height): (u32, u32),
+) -> Result<Vec<u8>, String> {
+    let mut rgb = vec![255u8; width as usize * height as usize * 3];
+    draw(scene, s, entries, records, (width, height), &mut rgb).map_err(|e| e.to_string())?;
+    let mut png = Vec::new();
+    image::RgbImage::from_raw(width, height, rgb)
+        .ok_or("the plot buffer has the wrong size")?
+        .write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)
+        .map_err(|e| e.to_string())?;
+    Ok(png)
+}
+
+fn draw(
+    scene: &Scene,
+    s: usize,
+    entries: &[Entry],
+    records: &[Record],
+    size: (u32, u32),
+    rgb: &mut [u8],
+) -> Result<(), Box<dyn std::error::Error>> {
+    let family = font();
+    let root = BitMapBackend::with_buffer(rgb, size).into_drawing_area();
+    root.fill(&WHITE)?;
+    let title = format!(
+        "{}: tension and force ranges along the paths (Fig. 6)",
+        scene.name
+    );
+    let root = root.titled(&title, (family, 22))?;
+    let panels = root.split_evenly((2, 1));
+    let p = scene.crane.params();
+    let f_min = p.tension_min.iter().copied().fold(f64::INFINITY, f64::min);
+    let f_max = p
+        .tension_max
+        .iter()
+        .copied()
+        .fold(f64::NEG_INFINITY, f64::max);
+    let h = p
+        .max_thrust
+        .iter()
+        .copied()
+        .fold(f64::NEG_INFINITY, f64::max);
+    let envelopes: Vec<_> = (0..entries.len())
+        .map(|e| envelope(records, s, e))
+        .collect();
+    for (panel, (label, series, limits)) in panels.iter().zip([
+        ("cable tension (N)", [0usize, 1], vec![f_min, f_max]),
+        ("robot force (N)", [2, 3], vec![h]),
+    ]) {
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for env in &envelopes {
+            for step in env {
+                lo = lo.min(step[series[0]].0);
+                hi = hi.max(step[series[1]].1);
+            }
+        }
+        for &l in &limits {
+            lo = lo.min(l);
+            hi = hi.max(l);
+        }
+        if !lo.is_finite() || !hi.is_finite() {
+            (lo, hi) = (0.0, 1.0);
+        }
+        let pad = 0.05 * (hi - lo).max(1e-9);
+        let mut chart = ChartBuilder::on(panel)
+            .margin(12)
+            .x_label_area_size(36)
+            .y_label_area_size(56)
+            .build_cartesian_2d(0f64..(PROFILE_STEPS - 1) as f64, (lo - pad)..(hi + pad))?;
+        chart
+            .configure_mesh()
+            .x_desc("path step")
+            .y_desc(label)
+            .label_style((family, 14))
+            .axis_desc_style((family, 15))
+            .light_line_style(RGBColor(235, 235, 235))
+            .draw()?;
+        for &l in &limits {
+            let dashes = (0..PROFILE_STEPS / 2).map(|k| {
+                let x = (2 * k) as f64;
+                PathElement::new(vec![(x, l), (x + 1.0, l)], BLACK.stroke_width(1))
+            });
+            chart.draw_series(dashes)?;
+        }
+        for (e, env) in envelopes.iter().enumerate() {
+            if env.is_empty() {
+                continue;
+            }
+            let colour = COLOURS[e % COLOURS.len()];
+            let low = env
+                .iter()
+                .enumerate()
+                .map(|(k, v)| (k as f64, v[series[0]].0));
+            let high = env
+                .iter()
+                .enumerate()
+                .map(|(k, v)| (k as f64, v[series[1]].1));
+            chart
+                .draw_series(LineSeries::new(low, colour.stroke_width(2)))?
+                .label(entries[e].name.clone())
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 18, y)], colour.stroke_width(2))
+                });
+            chart.draw_series(LineSeries::new(high, colour.stroke_width(2)))?;
+        }
+        chart
+            .configure_series_labels()
+            .label_font((family, 14))
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()?;
+    }
+    root.present()?;
+    Ok(())
+}
