@@ -824,3 +824,22 @@ fn bench_refuses_bad_arguments_with_exit_2() {
         );
     }
 }
+
+#[test]
+fn plan_works_for_a_generic_crane_with_six_distinct_attachments() {
+    for planner in ["trrt", "rrt"] {
+        let scene = "tests/fixtures/open_generic.toml";
+        let (out, json) = plan_json(&[scene, "--planner", planner, "--smooth", "none"]);
+        assert_code(&out, 0);
+        assert_path_valid(Some(scene), &json);
+        // The goal costs more than the start: no path climbs less than the difference.
+        let mw = json["stats"]["mechanical_work"].as_f64().expect("MW");
+        let w = json["waypoints"].as_array().expect("waypoints");
+        let climb =
+            w[w.len() - 1]["cost"].as_f64().expect("cost") - w[0]["cost"].as_f64().expect("cost");
+        assert!(
+            mw >= climb * (1.0 - 1e-9),
+            "MW {mw} below the climb {climb}"
+        );
+    }
+}
