@@ -77,7 +77,7 @@ pub const PARAMETERS: &[Parameter] = &[
         "step",
         "δ",
         0.3,
-        (0.0, false),
+        (1e-4, true),
         f64::MAX,
         "m",
         "largest extension of a tree, in the configuration distance",
@@ -86,7 +86,7 @@ pub const PARAMETERS: &[Parameter] = &[
         "edge_resolution",
         "res",
         0.05,
-        (0.0, false),
+        (1e-4, true),
         f64::MAX,
         "m",
         "spacing of the configurations checked along an edge and sampled for metrics",
@@ -342,7 +342,15 @@ mod tests {
         let mut s = Settings::default();
         assert!(s.set("step", 0.2).is_ok());
         assert_eq!(s.params.step, 0.2);
-        assert!(s.set("step", 0.0).unwrap_err().contains("within (0, inf)"));
+        assert!(
+            s.set("step", 0.0)
+                .unwrap_err()
+                .contains("within [0.0001, inf)")
+        );
+        assert!(
+            s.set("edge_resolution", 1e-9).is_err(),
+            "a resolution that would never finish"
+        );
         assert!(s.set("goal_bias", 1.5).is_err());
         assert!(s.set("max_cost", f64::INFINITY).is_ok());
         assert!(s.set("step", f64::INFINITY).is_err());
