@@ -4,6 +4,8 @@
 footbridge.obj: a 3.0 m x 0.6 m footbridge (deck, two railings and posts), origin at the
   deck's centre top, Z up; the Rescue scene hangs it below the platform.
 rubble.obj: a heap of rubble, a bumpy dome of 1,152 triangles, base on z = 0, ~1.2 m high.
+puzzle_piece.obj: the Puzzle scene's piece in the platform frame: a level 1.3 m x 0.12 m x 0.12 m
+  bar (along X) whose centre hangs 1.2 m below the platform, on a 0.04 m stem.
 """
 import math
 import random
@@ -40,6 +42,13 @@ def footbridge():
     write("footbridge.obj", "footbridge: 3.0 m x 0.6 m deck with railings", v, f)
 
 
+def puzzle_piece():
+    v, f = [], []
+    box(v, f, 0.0, 0.0, -1.2, 0.65, 0.06, 0.06)  # the bar
+    box(v, f, 0.0, 0.0, -0.625, 0.02, 0.02, 0.575)  # the stem, from z = -0.05 to -1.2
+    write("puzzle_piece.obj", "puzzle piece: a bar on a stem", v, f)
+
+
 def rubble():
     rng = random.Random(7)
     rings, segments, radius = 24, 24, 1.6
@@ -73,4 +82,5 @@ def rubble():
 
 
 footbridge()
+puzzle_piece()
 rubble()
