@@ -684,6 +684,11 @@ fn plan_refuses_bad_arguments_with_exit_2() {
         (&["plan", "--out", "/nonexistent/dir/path.json"], "--out"),
         (&["plan", "no/such/scene.toml"], "no/such/scene.toml"),
     ];
+    assert_refused(cases);
+}
+
+/// Each command exits 2 with its needle in the message.
+fn assert_refused(cases: &[(&[&str], &str)]) {
     for (args, needle) in cases {
         let out = run(args);
         assert_code(&out, 2);
@@ -809,20 +814,12 @@ fn bench_writes_table_runs_and_fig6_and_threads_do_not_change_results() {
 
 #[test]
 fn bench_refuses_bad_arguments_with_exit_2() {
-    for (args, needle) in [
-        (&["bench", "--runs", "0"][..], "--runs"),
-        (&["bench", "--planners", "rrt,prm"][..], "--planners"),
-        (&["bench", "--threads", "0"][..], "--threads"),
-        (&["bench", "no/such.toml"][..], "no/such.toml"),
-    ] {
-        let out = run(args);
-        assert_code(&out, 2);
-        assert!(
-            text(&out.stderr).contains(needle),
-            "{args:?}: {}",
-            describe(&out)
-        );
-    }
+    assert_refused(&[
+        (&["bench", "--runs", "0"], "--runs"),
+        (&["bench", "--planners", "rrt,prm"], "--planners"),
+        (&["bench", "--threads", "0"], "--threads"),
+        (&["bench", "no/such.toml"], "no/such.toml"),
+    ]);
 }
 
 #[test]
