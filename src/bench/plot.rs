@@ -143,6 +143,7 @@ fn draw(
         }
         chart
             .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
             .label_font((family, 14))
             .background_style(WHITE.mix(0.8))
             .border_style(BLACK)
