@@ -94,7 +94,11 @@ fn paths_join_start_to_goal_with_valid_steps_no_longer_than_delta() {
             assert_eq!(path.first(), Some(&[1.0, 5.0]));
             assert_eq!(path.last(), Some(&[9.0, 5.0]));
             for w in path.windows(2) {
-                assert!(space.distance(&w[0], &w[1]) <= 0.4 + 1e-12);
+                let d = space.distance(&w[0], &w[1]);
+                assert!(
+                    d <= 0.4 + 1e-12 && d > 0.0,
+                    "a step of {d}: too long or repeated"
+                );
                 assert!(space.edge_valid(&w[0], &w[1], 0.05));
             }
         }
@@ -191,9 +195,12 @@ fn the_observer_sees_every_node_once_and_can_stop_the_run() {
         let mut p = Planner::new(map(), [1.0, 5.0], [9.0, 5.0], params, 5).unwrap();
         let mut seen = HashSet::new();
         let mut calls = 0u64;
+        let mut goal_pushes = 0usize;
         let mut observer = |p: &Planner<CostMap>, e: &Expansion| {
             calls += 1;
             for a in p.last_added() {
+                // T-RRT extensions carry a verdict; only the goal's own node (one tree) has none.
+                goal_pushes += usize::from(a.transition.is_none());
                 assert!(seen.insert((a.tree, a.node)), "node reported twice");
                 let tree = &p.trees()[a.tree];
                 assert_eq!(tree.node(a.node).parent, Some(a.parent));
@@ -219,12 +226,13 @@ fn the_observer_sees_every_node_once_and_can_stop_the_run() {
         } else {
             assert_eq!(outcome, Outcome::Solved);
         }
-        // Every node but the roots was reported; with one tree the goal's node came last.
+        // Every node but the roots was reported; with one tree the goal's node, when the goal
+        // was not itself a new node, came last.
         let reported = seen.len();
         let roots = p.trees().len();
-        let goal_node = usize::from(!trees && p.is_solved());
         assert_eq!(reported + roots, p.nodes());
-        assert_eq!(p.counters().added as usize + goal_node, reported);
+        assert!(goal_pushes <= usize::from(!trees && p.is_solved()));
+        assert_eq!(p.counters().added as usize + goal_pushes, reported);
         // The run resumes where it stopped.
         let before = p.expansions();
         let limits = Limits {

@@ -522,10 +522,14 @@ impl<S: Space> Planner<S> {
     fn try_goal(&mut self, node: u32, c_node: f64) -> bool {
         let from = self.trees[0].node(node).state.clone();
         let goal_distance = self.space.distance(&from, &self.goal);
-        if goal_distance > 1e-12
-            && !self
-                .space
-                .edge_valid(&from, &self.goal, self.params.edge_resolution)
+        if goal_distance <= 1e-12 {
+            // The new node is the goal itself (a goal-biased sample within δ).
+            self.solution = Some(Solution::Goal(node));
+            return true;
+        }
+        if !self
+            .space
+            .edge_valid(&from, &self.goal, self.params.edge_resolution)
         {
             return false;
         }
