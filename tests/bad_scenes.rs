@@ -14,7 +14,9 @@
 //!
 //! New fixtures are picked up from the directory; mesh files they name sit beside them.
 
-use assert_cmd::Command;
+mod common;
+
+use common::{flycrane, manifest_dir};
 use std::path::{Path, PathBuf};
 
 const FIXTURE_DIR: &str = "tests/fixtures/bad";
@@ -86,16 +88,6 @@ radius = 0.08
 half_height = 2.0
 translation = [-3.0, -3.2, 2.0]
 "#;
-
-fn manifest_dir() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn flycrane() -> Command {
-    let mut cmd = Command::cargo_bin("flycrane").expect("the flycrane binary is built");
-    cmd.current_dir(manifest_dir());
-    cmd
-}
 
 /// Every `*.toml` in the fixture folder, sorted, as paths relative to the manifest folder.
 fn fixtures() -> Vec<PathBuf> {

@@ -1,22 +1,13 @@
 //! The command line as users and scripts see it (DESIGN.md §7): help, `inspect`'s JSON,
 //! `--config` parsing, `check`, exit codes, and no panics.
 
-use assert_cmd::Command;
+mod common;
+
+use common::{flycrane, manifest_dir};
 use serde_json::Value;
 use std::collections::BTreeSet;
 use std::io::Write;
-use std::path::Path;
 use std::process::Output;
-
-fn manifest_dir() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn flycrane() -> Command {
-    let mut cmd = Command::cargo_bin("flycrane").expect("the flycrane binary is built");
-    cmd.current_dir(manifest_dir());
-    cmd
-}
 
 fn run(args: &[&str]) -> Output {
     flycrane().args(args).output().expect("flycrane runs")

@@ -6,12 +6,10 @@
 //! of each over the runs.
 
 use crate::model::Configuration;
-use crate::planner::Space;
-use crate::planner::metrics::PathMetrics;
+use crate::planner::metrics::{PathMetrics, arc_lengths, point_at};
 use crate::planning::{self, Job};
 use crate::scene::Scene;
 use crate::spaces::FlyCraneSpace;
-use crate::validity::Validator;
 use rayon::prelude::*;
 
 pub mod plot;
@@ -68,28 +66,16 @@ pub struct Record {
 /// The ranges at `steps` configurations evenly spaced (by distance) along `path`.
 pub fn profile(scene: &Scene, path: &[Configuration], steps: usize) -> Vec<Ranges> {
     let space = FlyCraneSpace::new(scene);
-    let validator = Validator::new(scene);
-    let mut arc = vec![0.0];
-    for w in path.windows(2) {
-        let last = arc.last().copied().unwrap_or(0.0);
-        arc.push(last + space.distance(&w[0], &w[1]));
-    }
+    let validator = space.validator();
+    let arc = arc_lengths(&space, path);
     let total = arc.last().copied().unwrap_or(0.0);
     (0..steps)
         .filter_map(|k| {
             let s = total * k as f64 / (steps.max(2) - 1) as f64;
-            let i = arc
-                .partition_point(|&a| a <= s)
-                .clamp(1, path.len().max(2) - 1)
-                - 1;
-            let q = match (path.get(i), path.get(i + 1)) {
-                (Some(a), Some(b)) => {
-                    let len = arc[i + 1] - arc[i];
-                    let t = if len > 0.0 { (s - arc[i]) / len } else { 0.0 };
-                    space.interpolate(a, b, t.clamp(0.0, 1.0))
-                }
-                (Some(a), None) => *a,
-                _ => return None,
+            let q = match path {
+                [] => return None,
+                [only] => *only,
+                _ => point_at(&space, path, &arc, s).1,
             };
             let r = validator.inspect(&q);
             let (lo, hi, m) = (r.tension_min?, r.tension_max?, r.thrust_max?);

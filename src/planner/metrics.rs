@@ -19,6 +19,31 @@ pub struct PathMetrics {
     pub length: f64,
 }
 
+/// The distance along `path` to each waypoint: `[0, d01, d01 + d12, …]`.
+pub fn arc_lengths<S: Space>(space: &S, path: &[S::State]) -> Vec<f64> {
+    let mut arc = Vec::with_capacity(path.len());
+    let mut total = 0.0;
+    arc.push(total);
+    for w in path.windows(2) {
+        total += space.distance(&w[0], &w[1]);
+        arc.push(total);
+    }
+    arc
+}
+
+/// The configuration at distance `s` along `path` (with `arc` from [`arc_lengths`]) and the
+/// index of the edge it lies on. `path` must hold at least two waypoints.
+pub fn point_at<S: Space>(space: &S, path: &[S::State], arc: &[f64], s: f64) -> (usize, S::State) {
+    let k = arc.partition_point(|&a| a <= s).clamp(1, path.len() - 1) - 1;
+    let len = arc[k + 1] - arc[k];
+    let t = if len > 0.0 {
+        ((s - arc[k]) / len).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (k, space.interpolate(&path[k], &path[k + 1], t))
+}
+
 /// Configurations along `path`, at most `resolution` apart, including every waypoint.
 pub fn sample_path<S: Space>(space: &S, path: &[S::State], resolution: f64) -> Vec<S::State> {
     let mut out: Vec<S::State> = path.first().cloned().into_iter().collect();

@@ -3,7 +3,7 @@
 //! valid at the edge resolution and the mode accepts it. `length` accepts a shorter stretch;
 //! `cost` accepts one whose mechanical work does not rise (so the path's MW never rises).
 
-use super::metrics::path_metrics;
+use super::metrics::{arc_lengths, path_metrics, point_at};
 use super::space::Space;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -44,18 +44,6 @@ impl Smoothing {
 /// Shortcut attempts made by default.
 pub const DEFAULT_ATTEMPTS: usize = 200;
 
-/// The position `s` (in arc length) on `path`: the segment it falls in and the state there.
-fn point_at<S: Space>(space: &S, path: &[S::State], arc: &[f64], s: f64) -> (usize, S::State) {
-    let k = arc.partition_point(|&a| a <= s).clamp(1, path.len() - 1) - 1;
-    let len = arc[k + 1] - arc[k];
-    let t = if len > 0.0 {
-        ((s - arc[k]) / len).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    (k, space.interpolate(&path[k], &path[k + 1], t))
-}
-
 /// Mechanical work of `path` as the reported metrics measure it.
 fn mechanical_work<S: Space>(space: &S, path: &[S::State], resolution: f64) -> f64 {
     path_metrics(space, path, resolution).mechanical_work
@@ -78,12 +66,7 @@ pub fn shortcut<S: Space>(
     let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x5348_4f52_5443_5554);
     let mut work = mechanical_work(space, &path, resolution);
     for _ in 0..attempts {
-        let mut arc = Vec::with_capacity(path.len());
-        arc.push(0.0);
-        for w in path.windows(2) {
-            let last = arc.last().copied().unwrap_or(0.0);
-            arc.push(last + space.distance(&w[0], &w[1]));
-        }
+        let arc = arc_lengths(space, &path);
         let total = arc.last().copied().unwrap_or(0.0);
         if total <= 0.0 || path.len() < 3 {
             break;

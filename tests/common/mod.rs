@@ -1,5 +1,20 @@
-//! Cranes and configurations shared by the model tests.
+//! Cranes and configurations shared by the model tests, and the binary for the CLI tests.
 #![allow(dead_code)]
+
+use assert_cmd::Command;
+use std::path::Path;
+
+/// The crate's root folder.
+pub fn manifest_dir() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// The `flycrane` binary, run from the crate's root.
+pub fn flycrane() -> Command {
+    let mut cmd = Command::cargo_bin("flycrane").expect("the flycrane binary is built");
+    cmd.current_dir(manifest_dir());
+    cmd
+}
 
 use flycrane::model::{Configuration, CostKind, Crane, CraneParams, Mat6, Vec3, WrenchEllipsoid};
 
