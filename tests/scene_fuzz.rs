@@ -213,7 +213,11 @@ fn check_load(text: &str) -> Result<(), String> {
 fn the_unmutated_scene_loads() {
     let scene = flycrane::scene::load_str(RESCUE, FILE, None, &assets()).expect("rescue loads");
     assert_eq!(scene.source, FILE);
-    assert_eq!(scene.obstacles.len(), 4);
+    assert_eq!(
+        scene.obstacles.len(),
+        RESCUE.matches("[[obstacles]]").count()
+    );
+    assert!(scene.obstacles.len() >= 4);
 }
 
 #[test]
