@@ -47,7 +47,7 @@ fn nearest(c: &mut Criterion) {
             for strategy in [
                 NearestStrategy::Linear,
                 NearestStrategy::KdTree,
-                NearestStrategy::KdPrefix,
+                NearestStrategy::Buckets,
             ] {
                 let mut index = NearestIndex::new(dim, strategy);
                 for p in &points {
@@ -121,7 +121,7 @@ fn overhead(c: &mut Criterion) {
         for strategy in [
             NearestStrategy::Linear,
             NearestStrategy::KdTree,
-            NearestStrategy::KdPrefix,
+            NearestStrategy::Buckets,
         ] {
             let params = Params {
                 algorithm,

@@ -5,6 +5,7 @@
 //! RRT or T-RRT one expansion at a time so that a caller can watch, pause and steer it. It knows
 //! nothing of FlyCranes: a space supplies sampling, distance, interpolation, cost and validity.
 
+pub mod bucket_kd;
 pub mod metrics;
 pub mod nearest;
 pub mod observer;

@@ -1,11 +1,13 @@
 //! Nearest-neighbour search on a space's Euclidean embedding: a linear scan over a contiguous
-//! array, a k-d tree (`kiddo`) on the whole embedding (R², R¹⁸, R²⁷), or a k-d tree on its first
-//! three numbers used as an exact filter. The planner's benchmark (`cargo bench --bench
-//! planner`) decides the default; all give the exact nearest node, and a test checks them
-//! against brute force.
+//! array, `kiddo`'s k-d tree on the whole embedding (R², R¹⁸, R²⁷), or our own bucketed k-d
+//! tree ([`super::bucket_kd`]) that splits on the widest coordinate. The planner's benchmark
+//! (`cargo bench --bench planner`) and the scenes decide the default; all give the exact
+//! nearest node, and a test checks them against brute force.
 
 use kiddo::leaf_strategies::VecOfArrays;
 use kiddo::{Eytzinger, KdTree, SquaredEuclidean};
+
+use super::bucket_kd::BucketKd;
 
 /// Points per leaf bucket: 8 and 16 measured slower on the FlyCrane's R¹⁸, 64 no faster.
 const BUCKET: usize = 32;
@@ -22,22 +24,10 @@ pub enum NearestStrategy {
     /// A k-d tree on the whole embedding once the tree has [`KD_THRESHOLD`] nodes, a scan
     /// before that.
     KdTree,
-    /// A k-d tree on the embedding's first three numbers, used as a filter: any subset of a
-    /// Euclidean embedding's coordinates gives a lower bound of the distance, so the exact
-    /// nearest point is among those whose prefix is within the best exact distance found among
-    /// the prefix's nearest few. Exact, and fast where the first three numbers carry most of
-    /// the spread (the FlyCrane's embedding puts its centroid there). For embeddings of three
-    /// numbers or fewer it is [`NearestStrategy::KdTree`].
+    /// [`BucketKd`]: leaf buckets split at the median of their widest coordinate, exact
+    /// search with incremental distance bounds; a scan below [`KD_THRESHOLD`] nodes.
     #[default]
-    KdPrefix,
-}
-
-/// How many leading numbers of the embedding the prefix k-d tree indexes (on the slot scene 3
-/// planned in 5.0 s, 4 in 5.0 s, 6 in 7.5 s, 9 in 13 s).
-const PREFIX: usize = 3;
-
-fn prefix_of(e: &[f64]) -> [f64; PREFIX] {
-    std::array::from_fn(|k| e[k])
+    Buckets,
 }
 
 /// Below this many nodes a scan beats the k-d tree (measured by `benches/planner.rs`).
@@ -93,7 +83,7 @@ pub struct NearestIndex {
     embeddings: Vec<f64>,
     strategy: NearestStrategy,
     kd: Option<Kd>,
-    prefix: Option<MutableKdTree<PREFIX>>,
+    buckets: Option<BucketKd>,
     /// Nodes the k-d tree refused (e.g. many identical points); scanned on every query.
     overflow: Vec<u32>,
 }
@@ -125,13 +115,9 @@ impl NearestIndex {
         Self {
             dim,
             embeddings: Vec::new(),
-            strategy: if strategy == NearestStrategy::KdPrefix && dim <= PREFIX {
-                NearestStrategy::KdTree
-            } else {
-                strategy
-            },
+            strategy,
             kd: None,
-            prefix: None,
+            buckets: None,
             overflow: Vec::new(),
         }
     }
@@ -157,22 +143,15 @@ impl NearestIndex {
         debug_assert_eq!(e.len(), self.dim);
         let item = self.len() as u32;
         self.embeddings.extend_from_slice(e);
-        if self.strategy == NearestStrategy::KdPrefix {
-            if self.prefix.is_none() {
-                if self.len() < KD_THRESHOLD {
-                    return;
+        if self.strategy == NearestStrategy::Buckets {
+            if let Some(tree) = &mut self.buckets {
+                tree.insert(&self.embeddings, item);
+            } else if self.len() >= KD_THRESHOLD {
+                let mut tree = BucketKd::new(self.dim);
+                for i in 0..self.len() as u32 {
+                    tree.insert(&self.embeddings, i);
                 }
-                let mut kd = MutableKdTree::<PREFIX>::default();
-                for (i, p) in self.embeddings.chunks_exact(self.dim).enumerate() {
-                    if kd.add(&prefix_of(p), i as u32).is_err() {
-                        self.overflow.push(i as u32);
-                    }
-                }
-                self.prefix = Some(kd);
-            } else if let Some(kd) = &mut self.prefix
-                && kd.add(&prefix_of(e), item).is_err()
-            {
-                self.overflow.push(item);
+                self.buckets = Some(tree);
             }
             return;
         }
@@ -198,49 +177,6 @@ impl NearestIndex {
         }
     }
 
-    /// [`NearestStrategy::KdPrefix`]'s query: seed the bound with the prefix's nearest few,
-    /// then check exactly every point whose prefix lies within it.
-    fn nearest_by_prefix(&self, kd: &MutableKdTree<PREFIX>, q: &[f64]) -> (u32, f64) {
-        const SEEDS: usize = 8;
-        let p = prefix_of(q);
-        let mut best = (0u32, f64::INFINITY);
-        let seeds = std::num::NonZeroUsize::new(SEEDS)
-            .map(|n| kd.query(&p).nearest_n::<SquaredEuclidean<f64>>(n).execute());
-        for r in seeds.iter().flatten() {
-            let d2 = self.squared_distance(r.item, q);
-            if d2 < best.1 {
-                best = (r.item, d2);
-            }
-        }
-        for &i in &self.overflow {
-            let d2 = self.squared_distance(i, q);
-            if d2 < best.1 {
-                best = (i, d2);
-            }
-        }
-        let candidates = kd
-            .query(&p)
-            .within::<SquaredEuclidean<f64>>(best.1)
-            .unsorted()
-            .execute();
-        for r in candidates {
-            // Partial sums only grow: stop as soon as one passes the best.
-            let e = self.embedding(r.item);
-            let mut d2 = r.distance;
-            for k in PREFIX..self.dim {
-                let t = e[k] - q[k];
-                d2 += t * t;
-                if d2 >= best.1 {
-                    break;
-                }
-            }
-            if d2 < best.1 || (d2 == best.1 && r.item < best.0) {
-                best = (r.item, d2);
-            }
-        }
-        best
-    }
-
     fn squared_distance(&self, i: u32, q: &[f64]) -> f64 {
         self.embedding(i)
             .iter()
@@ -253,10 +189,8 @@ impl NearestIndex {
     /// lower index in a scan; the k-d tree may pick another of equally near points.
     pub fn nearest(&self, q: &[f64]) -> (u32, f64) {
         let mut best = (0u32, f64::INFINITY);
-        if let Some(kd) = &self.prefix
-            && kd.size() > 0
-        {
-            return self.nearest_by_prefix(kd, q);
+        if let Some(tree) = &self.buckets {
+            return tree.nearest(&self.embeddings, q);
         }
         if let Some(found) = self.kd.as_ref().and_then(|kd| kd.nearest(q)) {
             best = found;
@@ -327,7 +261,7 @@ mod tests {
         for dim in [2, 18, 27, 5] {
             for n in [1, 10, 63, 64, 65, 3000] {
                 check(dim, n, NearestStrategy::KdTree);
-                check(dim, n, NearestStrategy::KdPrefix);
+                check(dim, n, NearestStrategy::Buckets);
                 check(dim, n, NearestStrategy::Linear);
             }
         }
@@ -335,7 +269,7 @@ mod tests {
 
     #[test]
     fn many_identical_points_do_not_break_the_kd_tree() {
-        for (dim, strategy) in [(2, NearestStrategy::KdTree), (5, NearestStrategy::KdPrefix)] {
+        for (dim, strategy) in [(2, NearestStrategy::KdTree), (5, NearestStrategy::Buckets)] {
             let mut index = NearestIndex::new(dim, strategy);
             let mut p = vec![0.5; dim];
             for _ in 0..500 {

@@ -4,7 +4,10 @@
 //! - Distance: the RMS displacement of the platform's distinct attachment points (three for an
 //!   octahedral platform, six for a generic one) and the three robots, in metres; Euclidean on
 //!   the embedding that stacks those points scaled by `1/sqrt(K)` (R^18 or R^27), expressed in
-//!   the orthonormal Helmert basis (centroid first, then contrasts) for the k-d tree's sake.
+//!   the space's principal axes (an orthonormal basis, so distances are unchanged), largest
+//!   spread first, for the nearest-neighbour index's sake: its k-d tree on the first few
+//!   numbers then splits where the space's configurations actually differ (the yaw of a
+//!   puzzle piece, not only the crane's position).
 //! - Interpolation: `p` and `α` linear, `R` by slerp.
 //! - Sampling: `p` uniform in the bounds box, the tilt direction uniform on the spherical cap
 //!   `θ ≤ θ_max` (cos θ uniform), φ, σ and α uniform in their ranges.
@@ -13,9 +16,14 @@ use crate::model::{Configuration, CraneState, TiltTorsion, Vec3};
 use crate::planner::Space;
 use crate::scene::Scene;
 use crate::validity::Validator;
-use nalgebra::{Rotation3, UnitQuaternion};
-use rand::RngExt;
+use nalgebra::{DMatrix, Rotation3, SymmetricEigen, UnitQuaternion};
+use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+
+/// Samples of the space behind its principal axes.
+const AXES_SAMPLES: usize = 4096;
+/// Their seed (fixed: the same scene always gets the same axes).
+const AXES_SEED: u64 = 0x5eed_a7e5;
 
 /// The planning space of one scene.
 #[derive(Debug)]
@@ -23,14 +31,61 @@ pub struct FlyCraneSpace {
     validator: Validator,
     /// Indices of the distinct attachment points.
     distinct: Vec<usize>,
+    /// The principal axes of the stacked points over the space's samples, one per row,
+    /// largest variance first (`dim × dim`, orthonormal).
+    axes: DMatrix<f64>,
 }
 
 impl FlyCraneSpace {
     /// The space of `scene` (builds its collision world once).
     pub fn new(scene: &Scene) -> Self {
-        Self {
+        let mut space = Self {
             validator: Validator::new(scene),
             distinct: scene.crane.distinct_attachments(),
+            axes: DMatrix::zeros(0, 0),
+        };
+        space.axes = space.principal_axes();
+        space
+    }
+
+    /// The eigenvectors of the covariance of [`Self::stacked`] over [`AXES_SAMPLES`] seeded
+    /// samples, as rows sorted by decreasing eigenvalue (the identity if that fails).
+    fn principal_axes(&self) -> DMatrix<f64> {
+        let dim = 3 * self.points();
+        let mut rng = ChaCha8Rng::seed_from_u64(AXES_SEED);
+        let mut samples = DMatrix::zeros(dim, AXES_SAMPLES);
+        let mut x = [0.0; 27];
+        for c in 0..AXES_SAMPLES {
+            let q = self.sample(&mut rng);
+            self.stacked(&q, &mut x[..dim]);
+            samples.column_mut(c).copy_from_slice(&x[..dim]);
+        }
+        let mean = samples.column_mean();
+        for mut c in samples.column_iter_mut() {
+            c -= &mean;
+        }
+        let covariance = &samples * samples.transpose() / AXES_SAMPLES as f64;
+        let eigen = SymmetricEigen::new(covariance);
+        if !eigen.eigenvalues.iter().all(|v| v.is_finite()) {
+            return DMatrix::identity(dim, dim);
+        }
+        let mut order: Vec<usize> = (0..dim).collect();
+        order.sort_by(|&a, &b| eigen.eigenvalues[b].total_cmp(&eigen.eigenvalues[a]));
+        DMatrix::from_fn(dim, dim, |r, c| eigen.eigenvectors[(c, order[r])])
+    }
+
+    /// The distinct attachment points and the robots of `q`, each scaled by `1/sqrt(K)`,
+    /// stacked: Euclidean distances between these are [`Space::distance`].
+    fn stacked(&self, q: &Configuration, out: &mut [f64]) {
+        let state = CraneState::new(&self.validator.crane, q);
+        let scale = 1.0 / (self.points() as f64).sqrt();
+        let points = self
+            .distinct
+            .iter()
+            .map(|&i| state.attachments[i])
+            .chain(state.robots);
+        for (slot, p) in out.chunks_exact_mut(3).zip(points) {
+            slot.copy_from_slice(&[p.x * scale, p.y * scale, p.z * scale]);
         }
     }
 
@@ -112,34 +167,11 @@ impl Space for FlyCraneSpace {
     }
 
     fn embed(&self, q: &Configuration, out: &mut [f64]) {
-        // The K points, each scaled by 1/sqrt(K), then mixed by the orthonormal Helmert
-        // matrix across points: distances are unchanged, but the first three numbers are the
-        // centroid and the rest are contrasts between points, so a k-d tree splits on
-        // uncorrelated coordinates instead of on six copies of the crane's position.
-        let state = CraneState::new(&self.validator.crane, q);
-        let k = self.points();
-        let scale = 1.0 / (k as f64).sqrt();
-        let mut points = [Vec3::zeros(); 9];
-        for (slot, p) in points.iter_mut().zip(
-            self.distinct
-                .iter()
-                .map(|&i| state.attachments[i])
-                .chain(state.robots),
-        ) {
-            *slot = p * scale;
-        }
-        let points = &points[..k];
-        let mut prefix = Vec3::zeros();
-        for (j, p) in points.iter().enumerate() {
-            let row = if j == 0 {
-                points.iter().sum::<Vec3>() * scale
-            } else {
-                // Row j: the first j points against point j.
-                let n = j as f64;
-                (prefix - p * n) / (n * (n + 1.0)).sqrt()
-            };
-            prefix += p;
-            out[3 * j..3 * j + 3].copy_from_slice(&[row.x, row.y, row.z]);
+        let dim = self.axes.nrows();
+        let mut x = [0.0; 27];
+        self.stacked(q, &mut x[..dim]);
+        for (r, o) in out.iter_mut().enumerate().take(dim) {
+            *o = (0..dim).map(|c| self.axes[(r, c)] * x[c]).sum();
         }
     }
 }
