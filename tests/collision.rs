@@ -152,6 +152,14 @@ fn a_load_that_cables_pass_through_is_a_contact_but_one_they_leave_from_is_not()
     let c = contacts(&s, &level(0.0, 0.0, 1.0, 60.0));
     assert_eq!(c.len(), 6, "{c:?}");
     assert!(c.iter().all(|x| matches!(x, Contact::CableLoad { .. })));
+    // A wide plate 3 cm below the platform: every cable rises from the platform, none meets
+    // it (the world skips the exact test for such loads), whatever the robots' angles.
+    let s = scene(
+        "[load]\nshape = \"box\"\nhalf_extents = [2.0, 2.0, 0.01]\ntranslation = [0.0, 0.0, -0.04]\n",
+    );
+    for alpha in [10.0, 60.0, 120.0, 170.0] {
+        assert!(contacts(&s, &level(0.0, 0.0, 1.0, alpha)).is_empty());
+    }
     // A plate through the attachment points themselves: the platform end is left out.
     let s = scene("[load]\nshape = \"box\"\nhalf_extents = [2.0, 2.0, 0.005]\n");
     assert!(contacts(&s, &level(0.0, 0.0, 1.0, 60.0)).is_empty());

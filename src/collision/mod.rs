@@ -102,6 +102,12 @@ pub struct CollisionWorld {
     bvh: Bvh,
     /// The load's shape and its pose in the platform frame.
     load: Option<(SharedShape, Pose)>,
+    /// The highest point of the load above the platform plane (platform-frame Z of its
+    /// bounding box's top), plus the cable radius: a cable whose two ends are both higher
+    /// cannot touch it.
+    load_top: f64,
+    /// The platform-frame Z of each attachment point.
+    attachment_heights: [f64; 6],
     /// The platform prism, in the platform frame.
     platform: Option<SharedShape>,
     robot: Ball,
@@ -228,10 +234,16 @@ impl CollisionWorld {
                 ]
             })
             .collect();
+        let load = load.map(|b| (body_shape(b), body_pose(b)));
+        let load_top = load.as_ref().map_or(f64::NEG_INFINITY, |(shape, pose)| {
+            f64::from(shape.compute_aabb(pose).maxs.z)
+        }) + cable_radius;
         Self {
             obstacles,
             bvh,
-            load: load.map(|b| (body_shape(b), body_pose(b))),
+            load,
+            load_top,
+            attachment_heights: attachments.map(|b| b.z),
             platform: SharedShape::convex_hull(&prism),
             robot: Ball::new(robot_radius as f32),
             robot_radius,
@@ -306,6 +318,8 @@ impl CollisionWorld {
             })?;
         }
         // Cables against obstacles and the load.
+        let up = state.rotation.column(2).into_owned();
+        let robot_height = state.robots.map(|a| up.dot(&(a - state.position)));
         for (k, &(i, j)) in ROBOT_CABLES.iter().enumerate() {
             for cable in [i, j] {
                 let top = state.robots[k];
@@ -317,7 +331,10 @@ impl CollisionWorld {
                         obstacle: o,
                     })
                 })?;
-                if let (Some((load, _)), Some(load_pose)) = (&self.load, &load_pose) {
+                // A cable wholly above the load's top cannot touch it (the usual case of a
+                // load hung below the platform): skip the exact test.
+                let above = self.attachment_heights[cable].min(robot_height[k]) > self.load_top;
+                if let (Some((load, _)), Some(load_pose), false) = (&self.load, &load_pose, above) {
                     let end = bottom - state.cable_dirs[cable] * CABLE_END_CLEARANCE;
                     let short = Capsule::new(v32(&top), v32(&end), self.cable_radius);
                     if touches(&Pose::IDENTITY, &short, load_pose, load.as_ref()) {

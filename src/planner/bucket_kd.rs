@@ -7,8 +7,7 @@
 //! textbook k-d tree does, which in R¹⁸ with ten thousand points never gets past the eighth.
 //! Queries are exact: subtrees are pruned with the incremental distance bound of Arya and
 //! Mount (the squared distance from the query to a cell, summed over the coordinates split on
-//! the way down), and leaf points are compared by their full squared distance, abandoned as
-//! soon as a partial sum passes the best so far.
+//! the way down), and leaf points are compared by their full squared distance (vectorised).
 
 /// Points per leaf before it splits.
 const BUCKET: usize = 12;
@@ -150,14 +149,7 @@ impl BucketKd {
             Cell::Leaf(items) => {
                 for &i in items {
                     let p = self.point(points, i);
-                    let mut d2 = 0.0;
-                    for (a, b) in p.iter().zip(q) {
-                        let t = a - b;
-                        d2 += t * t;
-                        if d2 > best.1 {
-                            break;
-                        }
-                    }
+                    let d2 = squared_distance(p, q);
                     if d2 < best.1 || (d2 == best.1 && i < best.0) {
                         *best = (i, d2);
                     }
@@ -187,4 +179,24 @@ impl BucketKd {
             }
         }
     }
+}
+
+/// `|p − q|²`, in four independent running sums so that it vectorises (no early exit: in
+/// R¹⁸ the whole sum costs less than the branches that would cut it short).
+pub(crate) fn squared_distance(p: &[f64], q: &[f64]) -> f64 {
+    let mut acc = [0.0f64; 4];
+    let (pc, pr) = p.as_chunks::<4>();
+    let (qc, qr) = q.as_chunks::<4>();
+    for (a, b) in pc.iter().zip(qc) {
+        for k in 0..4 {
+            let t = a[k] - b[k];
+            acc[k] += t * t;
+        }
+    }
+    let mut d2 = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+    for (a, b) in pr.iter().zip(qr) {
+        let t = a - b;
+        d2 += t * t;
+    }
+    d2
 }

@@ -7,7 +7,7 @@
 use kiddo::leaf_strategies::VecOfArrays;
 use kiddo::{Eytzinger, KdTree, SquaredEuclidean};
 
-use super::bucket_kd::BucketKd;
+use super::bucket_kd::{BucketKd, squared_distance};
 
 /// Points per leaf bucket: 8 and 16 measured slower on the FlyCrane's R¹⁸, 64 no faster.
 const BUCKET: usize = 32;
@@ -178,11 +178,7 @@ impl NearestIndex {
     }
 
     fn squared_distance(&self, i: u32, q: &[f64]) -> f64 {
-        self.embedding(i)
-            .iter()
-            .zip(q)
-            .map(|(a, b)| (a - b) * (a - b))
-            .sum()
+        squared_distance(self.embedding(i), q)
     }
 
     /// The point nearest to `q` and its squared distance (`(0, ∞)` when empty). Ties go to the
@@ -203,11 +199,7 @@ impl NearestIndex {
             return best;
         }
         for (i, e) in self.embeddings.chunks_exact(self.dim).enumerate() {
-            let mut d2 = 0.0;
-            for (a, b) in e.iter().zip(q) {
-                let t = a - b;
-                d2 += t * t;
-            }
+            let d2 = squared_distance(e, q);
             if d2 < best.1 {
                 best = (i as u32, d2);
             }
