@@ -18,16 +18,20 @@
 //! | [`validity`] | the full verdict on one configuration: statics + bounds + collision, every violation named; what `inspect` prints |
 //! | [`planning`] | one planning job on a scene (settings → planner → smoothing → metrics) and the path JSON; what `plan` runs |
 //! | [`bench`] | runs × planners × scenes in parallel, Table I, the Fig. 6 tension and force ranges; what `bench` runs |
+//! | [`render`] | wgpu: draws a frame description (meshes, lines, the tree, an egui overlay) offscreen or into a surface; camera, colormaps; knows nothing of planning |
+//! | [`app`] | scene + configuration + trees + path → the renderer's frame description (cables by tension margin, tree by cost, ghosts, legends) |
 //!
-//! Rooms for what comes next, in the order they land: `render` (wgpu) and `app` (the desktop
-//! viewer). The model never calls the scene or
-//! collision modules; the planner will never know what a FlyCrane is.
+//! Room for what comes next: the desktop viewer (winit) in `app`. The model never calls the
+//! scene or collision modules; the planner will never know what a FlyCrane is; the renderer
+//! never sees a scene or a planner.
 
+pub mod app;
 pub mod bench;
 pub mod collision;
 pub mod model;
 pub mod planner;
 pub mod planning;
+pub mod render;
 pub mod scene;
 pub mod spaces;
 pub mod validity;

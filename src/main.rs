@@ -20,16 +20,28 @@ mod cli;
 flying robots by six fixed-length cables (Manubens et al., RSS 2013).\n\n\
 Angles are in degrees on the command line and in scene files. Without a SCENE, the built-in \
 Rescue scene is used.\n\nExit codes: 0 success; 1 planning found no path within its limits; 2 bad input (scene file or arguments), with a \
-message naming the file, line and key, or the argument.",
-    arg_required_else_help = true
+message naming the file, line and key, or the argument.\n\n\
+Without a subcommand, `view` is meant: `flycrane [SCENE] --render OUT.png` is `flycrane view [SCENE] \
+--render OUT.png`.",
+    args_conflicts_with_subcommands = true
 )]
 struct Cli {
     #[command(subcommand)]
-    command: Command,
+    command: Option<Command>,
+    /// `view`'s arguments, when no subcommand is named.
+    #[command(flatten)]
+    view: ViewArgs,
 }
 
 #[derive(Subcommand)]
 enum Command {
+    /// Show a scene, the planner's tree and its path (the default subcommand).
+    ///
+    /// With --render OUT.png, no window: plan (seeded, to completion or its limits, or
+    /// --iterations expansions), draw the final frame offscreen and write the PNG. Needs a GPU
+    /// or Mesa's software Vulkan (Debian: mesa-vulkan-drivers). The window is not in this
+    /// build yet.
+    View(ViewArgs),
     /// Print the statics, validity and cost of one configuration as JSON.
     ///
     /// Keys: robots (3x3, m), tensions (f0, 6, N), tension_min and tension_max (6 each, N),
@@ -73,6 +85,30 @@ enum Command {
         /// Scene file (TOML); the built-in Rescue scene if omitted.
         scene: Option<PathBuf>,
     },
+}
+
+#[derive(clap::Args)]
+struct ViewArgs {
+    /// Scene file (TOML); the built-in Rescue scene if omitted.
+    scene: Option<PathBuf>,
+    /// Draw the final frame into this PNG instead of opening a window.
+    #[arg(long, value_name = "OUT.png")]
+    render: Option<PathBuf>,
+    /// Picture width, pixels.
+    #[arg(long, default_value_t = 1280, value_parser = clap::value_parser!(u32).range(16..=8192))]
+    width: u32,
+    /// Picture height, pixels.
+    #[arg(long, default_value_t = 720, value_parser = clap::value_parser!(u32).range(16..=8192))]
+    height: u32,
+    /// The planner.
+    #[arg(long, value_enum, default_value = "trrt")]
+    planner: PlannerArg,
+    /// Seed of the planner's random numbers: the same seed gives the same picture.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Stop the planner after this many expansions (X), to picture a tree mid-growth.
+    #[arg(long, value_name = "N")]
+    iterations: Option<u64>,
 }
 
 #[derive(clap::Args)]
@@ -254,15 +290,17 @@ fn check(scene_path: Option<&Path>) -> Result<ExitCode> {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
-        Command::Inspect {
+        None => cli::view::view(&cli.view),
+        Some(Command::View(args)) => cli::view::view(args),
+        Some(Command::Inspect {
             scene,
             config,
             goal,
             compact,
-        } => inspect(scene.as_deref(), config.as_deref(), *goal, *compact),
-        Command::Check { scene } => check(scene.as_deref()),
-        Command::Plan(args) => cli::plan::plan(args),
-        Command::Bench(args) => cli::bench::bench(args),
+        }) => inspect(scene.as_deref(), config.as_deref(), *goal, *compact),
+        Some(Command::Check { scene }) => check(scene.as_deref()),
+        Some(Command::Plan(args)) => cli::plan::plan(args),
+        Some(Command::Bench(args)) => cli::bench::bench(args),
     };
     match result {
         Ok(code) => code,

@@ -1,4 +1,5 @@
-//! The subcommands that do more than a few lines of glue: `plan` and `bench`.
+//! The subcommands that do more than a few lines of glue: `plan`, `bench` and `view`.
 
 pub mod bench;
 pub mod plan;
+pub mod view;

@@ -1,0 +1,150 @@
+//! The GPU connection: a wgpu instance, the adapter it picked (on a machine without a GPU,
+//! Mesa's software Vulkan, lavapipe), the device and its queue, and the renderer's errors.
+//! A machine with no adapter at all gets an error that names the Debian packages to install,
+//! never a panic; wgpu's validation errors are caught and returned, never left to panic.
+
+use std::sync::{Arc, Mutex};
+
+/// What to install where no adapter can be had (Debian and Ubuntu package names).
+pub const SOFTWARE_RENDERER_HINT: &str = "install Mesa's software Vulkan renderer (lavapipe): \
+`apt-get install mesa-vulkan-drivers libvulkan1` on Debian or Ubuntu";
+
+/// What went wrong while rendering.
+#[derive(Debug, thiserror::Error)]
+pub enum RenderError {
+    /// No adapter: no GPU and no software renderer.
+    #[error("no graphics adapter found ({0}); {SOFTWARE_RENDERER_HINT}")]
+    NoAdapter(String),
+    /// The adapter would not give a device.
+    #[error("the graphics adapter {adapter} refused a device: {message}")]
+    Device {
+        /// The adapter's name.
+        adapter: String,
+        /// wgpu's reason.
+        message: String,
+    },
+    /// The picture size cannot be rendered.
+    #[error("cannot render {width}x{height}: {reason}")]
+    Size {
+        /// Pixels.
+        width: u32,
+        /// Pixels.
+        height: u32,
+        /// Why not.
+        reason: String,
+    },
+    /// wgpu reported an error (validation, out of memory, a lost device).
+    #[error("the GPU reported an error: {0}")]
+    Gpu(String),
+    /// Reading the picture back failed.
+    #[error("reading the picture back from the GPU failed: {0}")]
+    Readback(String),
+    /// The picture came back as one colour: something drew nothing.
+    #[error("the rendered picture is a single colour; refusing to write a blank image")]
+    Blank,
+}
+
+/// An adapter, its device and queue.
+pub struct Gpu {
+    /// The instance (kept for surfaces: the viewer makes its window's surface from it).
+    pub instance: wgpu::Instance,
+    /// The adapter picked.
+    pub adapter: wgpu::Adapter,
+    /// The device.
+    pub device: wgpu::Device,
+    /// Its queue.
+    pub queue: wgpu::Queue,
+    /// Errors wgpu reported outside an error scope, kept until [`Gpu::take_error`].
+    uncaptured: Arc<Mutex<Option<String>>>,
+}
+
+impl Gpu {
+    /// Any adapter, without a surface: a GPU if there is one, else lavapipe (Vulkan) or
+    /// llvmpipe (GL). `WGPU_BACKEND=vulkan|gl` picks the backend.
+    pub fn headless() -> Result<Self, RenderError> {
+        let mut desc = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
+        // No Vulkan validation layers (they are rarely installed and only warn); wgpu's own
+        // validation always runs.
+        desc.flags = wgpu::InstanceFlags::empty().with_env();
+        let instance = wgpu::Instance::new(desc);
+        let options = wgpu::RequestAdapterOptions {
+            power_preference: wgpu::PowerPreference::HighPerformance,
+            force_fallback_adapter: false,
+            compatible_surface: None,
+            apply_limit_buckets: false,
+        };
+        let adapter = pollster::block_on(instance.request_adapter(&options))
+            .map_err(|e| RenderError::NoAdapter(e.to_string()))?;
+        Self::from_adapter(instance, adapter)
+    }
+
+    /// The device and queue of `adapter` (the viewer picks its adapter for its surface).
+    pub fn from_adapter(
+        instance: wgpu::Instance,
+        adapter: wgpu::Adapter,
+    ) -> Result<Self, RenderError> {
+        let info = adapter.get_info();
+        let desc = wgpu::DeviceDescriptor {
+            label: Some("flycrane"),
+            required_features: wgpu::Features::empty(),
+            required_limits: wgpu::Limits::downlevel_defaults().using_resolution(adapter.limits()),
+            experimental_features: wgpu::ExperimentalFeatures::disabled(),
+            memory_hints: wgpu::MemoryHints::Performance,
+            trace: wgpu::Trace::Off,
+        };
+        let (device, queue) =
+            pollster::block_on(adapter.request_device(&desc)).map_err(|e| RenderError::Device {
+                adapter: info.name.clone(),
+                message: e.to_string(),
+            })?;
+        let uncaptured = Arc::new(Mutex::new(None));
+        let sink = Arc::clone(&uncaptured);
+        device.on_uncaptured_error(Arc::new(move |e: wgpu::Error| {
+            if let Ok(mut slot) = sink.lock() {
+                slot.get_or_insert_with(|| e.to_string());
+            }
+        }));
+        Ok(Self {
+            instance,
+            adapter,
+            device,
+            queue,
+            uncaptured,
+        })
+    }
+
+    /// The adapter's name, type and backend, for the log: e.g. `llvmpipe (LLVM 15.0.6, 256
+    /// bits) (Cpu, Vulkan)`.
+    pub fn describe(&self) -> String {
+        let info = self.adapter.get_info();
+        format!(
+            "{} ({:?}, {:?}, driver {} {})",
+            info.name, info.device_type, info.backend, info.driver, info.driver_info
+        )
+    }
+
+    /// The first error wgpu reported outside an error scope since the last call, if any.
+    pub fn take_error(&self) -> Option<String> {
+        self.uncaptured.lock().ok().and_then(|mut e| e.take())
+    }
+
+    /// Runs `work` in a validation and out-of-memory error scope; the first error it caused
+    /// becomes [`RenderError::Gpu`].
+    pub fn checked<T>(
+        &self,
+        work: impl FnOnce() -> Result<T, RenderError>,
+    ) -> Result<T, RenderError> {
+        let memory = self.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
+        let validation = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let result = work();
+        let validation = pollster::block_on(validation.pop());
+        let memory = pollster::block_on(memory.pop());
+        if let Some(e) = validation.or(memory) {
+            return Err(RenderError::Gpu(e.to_string()));
+        }
+        if let Some(e) = self.take_error() {
+            return Err(RenderError::Gpu(e));
+        }
+        result
+    }
+}

@@ -1,0 +1,42 @@
+//! The wgpu renderer: draws a [`FrameDesc`] (meshes with transforms and colours, line
+//! batches, the tree, an overlay) offscreen or, in the viewer, into a window's surface. It
+//! knows nothing of planning, scenes or FlyCranes: `app` turns those into a frame description.
+//!
+//! Pipeline, per frame: the CPU-side [`FrameDesc`] → [`Renderer::render`] uploads what changed
+//! (new geometries, this frame's instances and lines, the tree's new segments — one
+//! `write_buffer`) → one 3-D pass with depth and MSAA 4× resolved into the target's sRGB view
+//! → the egui overlay over it. [`offscreen`] adds the texture and the read-back to an image.
+//!
+//! | module | owns |
+//! |---|---|
+//! | [`frame`] | the frame description: plain data, linear colours |
+//! | [`camera`] | orbit, pan, zoom, fit to a box; view, projection, world → pixel |
+//! | [`colormap`] | viridis on a log scale, the tension-margin ramp, sRGB ↔ linear |
+//! | [`primitives`] | box, sphere, cylinder, capsule, disc, prism, quadrotor, grid geometry |
+//! | [`gpu`] | instance, adapter, device; the renderer's errors |
+//! | [`meshes`] | lit meshes: pipelines, geometry cache, instances, translucency |
+//! | [`lines`] | screen-space thick lines; the tree's append-only buffer |
+//! | [`overlay`] | the egui panel drawn into the same image |
+//! | [`renderer`] | the frame's passes, the MSAA and depth targets |
+//! | [`offscreen`] | render to a texture, read back to an image; headless rendering |
+//!
+//! Shaders are WGSL in `shaders/`, embedded with `include_str!`.
+
+pub mod camera;
+pub mod colormap;
+pub mod frame;
+pub mod gpu;
+pub mod lines;
+pub mod meshes;
+pub mod offscreen;
+pub mod overlay;
+pub mod primitives;
+pub mod renderer;
+
+pub use camera::Camera;
+pub use frame::{
+    FrameDesc, Geometry, LineBatch, LineSegment, MeshInstance, Overlay, TreeLines, TreeSegment,
+};
+pub use gpu::{Gpu, RenderError};
+pub use offscreen::Headless;
+pub use renderer::{RenderTarget, Renderer};

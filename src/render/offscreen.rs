@@ -1,0 +1,185 @@
+//! Rendering without a window: a texture to draw into, copied to a buffer with rows padded to
+//! 256 bytes, mapped and read back as an [`image::RgbaImage`] (then PNG). It refuses to hand
+//! back a picture of one colour: a blank image means something drew nothing.
+
+use super::frame::FrameDesc;
+use super::gpu::{Gpu, RenderError};
+use super::renderer::{RenderTarget, Renderer};
+
+/// The texture's format (bytes as a PNG stores them) and the view the 3-D pass draws into.
+pub const TEXTURE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+/// The sRGB view of [`TEXTURE_FORMAT`].
+pub const SCENE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+
+/// An offscreen target.
+pub struct Offscreen {
+    texture: wgpu::Texture,
+    scene_view: wgpu::TextureView,
+    overlay_view: wgpu::TextureView,
+    size: [u32; 2],
+}
+
+impl Offscreen {
+    /// A `width × height` target (each between 1 and the device's texture limit).
+    pub fn new(gpu: &Gpu, width: u32, height: u32) -> Result<Self, RenderError> {
+        let max = gpu.device.limits().max_texture_dimension_2d;
+        if width == 0 || height == 0 || width > max || height > max {
+            return Err(RenderError::Size {
+                width,
+                height,
+                reason: format!("each side must be between 1 and {max} pixels on this adapter"),
+            });
+        }
+        gpu.checked(|| {
+            let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
+                label: Some("offscreen"),
+                size: wgpu::Extent3d {
+                    width,
+                    height,
+                    depth_or_array_layers: 1,
+                },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: TEXTURE_FORMAT,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+                view_formats: &[SCENE_FORMAT],
+            });
+            let view = |format| {
+                texture.create_view(&wgpu::TextureViewDescriptor {
+                    format: Some(format),
+                    ..Default::default()
+                })
+            };
+            Ok(Self {
+                scene_view: view(SCENE_FORMAT),
+                overlay_view: view(TEXTURE_FORMAT),
+                texture,
+                size: [width, height],
+            })
+        })
+    }
+
+    /// The target to render into.
+    pub fn target(&self) -> RenderTarget<'_> {
+        RenderTarget {
+            scene_view: &self.scene_view,
+            overlay_view: &self.overlay_view,
+            size: self.size,
+        }
+    }
+
+    /// Copies the texture back (rows padded to 256 bytes on the GPU, unpadded here).
+    pub fn read(&self, gpu: &Gpu) -> Result<image::RgbaImage, RenderError> {
+        let [width, height] = self.size;
+        let row = width as u64 * 4;
+        let padded = row.next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT as u64);
+        let buffer = gpu.checked(|| {
+            let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("readback"),
+                size: padded * height as u64,
+                usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+                mapped_at_creation: false,
+            });
+            let mut encoder = gpu
+                .device
+                .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                    label: Some("readback"),
+                });
+            encoder.copy_texture_to_buffer(
+                wgpu::TexelCopyTextureInfo {
+                    texture: &self.texture,
+                    mip_level: 0,
+                    origin: wgpu::Origin3d::ZERO,
+                    aspect: wgpu::TextureAspect::All,
+                },
+                wgpu::TexelCopyBufferInfo {
+                    buffer: &buffer,
+                    layout: wgpu::TexelCopyBufferLayout {
+                        offset: 0,
+                        bytes_per_row: Some(padded as u32),
+                        rows_per_image: Some(height),
+                    },
+                },
+                wgpu::Extent3d {
+                    width,
+                    height,
+                    depth_or_array_layers: 1,
+                },
+            );
+            gpu.queue.submit([encoder.finish()]);
+            Ok(buffer)
+        })?;
+        let (send, receive) = std::sync::mpsc::channel();
+        buffer.map_async(wgpu::MapMode::Read, .., move |r| {
+            let _ = send.send(r);
+        });
+        gpu.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        receive
+            .recv()
+            .map_err(|e| RenderError::Readback(e.to_string()))?
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        let mut pixels = Vec::with_capacity((row * height as u64) as usize);
+        {
+            let view = buffer
+                .get_mapped_range(..)
+                .map_err(|e| RenderError::Readback(e.to_string()))?;
+            for r in 0..height as usize {
+                let start = r * padded as usize;
+                pixels.extend_from_slice(&view[start..start + row as usize]);
+            }
+        }
+        buffer.unmap();
+        image::RgbaImage::from_raw(width, height, pixels)
+            .ok_or_else(|| RenderError::Readback("the pixels do not fill the image".into()))
+    }
+}
+
+/// True when every pixel of `image` is the same.
+pub fn is_uniform(image: &image::RgbaImage) -> bool {
+    let mut pixels = image.pixels();
+    match pixels.next() {
+        Some(first) => pixels.all(|p| p == first),
+        None => true,
+    }
+}
+
+/// A renderer and an adapter for making pictures without a window.
+pub struct Headless {
+    /// The adapter and device.
+    pub gpu: Gpu,
+    /// The renderer (keeps the tree's buffer and uploaded geometries between frames).
+    pub renderer: Renderer,
+}
+
+impl Headless {
+    /// Picks an adapter (see [`Gpu::headless`]) and makes the renderer.
+    pub fn new() -> Result<Self, RenderError> {
+        let gpu = Gpu::headless()?;
+        let renderer = Renderer::new(&gpu, SCENE_FORMAT, TEXTURE_FORMAT)?;
+        Ok(Self { gpu, renderer })
+    }
+
+    /// Renders `frame` at `width × height` and reads it back; a picture of one colour is an
+    /// error ([`RenderError::Blank`]).
+    pub fn render(
+        &mut self,
+        frame: &FrameDesc<'_>,
+        width: u32,
+        height: u32,
+    ) -> Result<image::RgbaImage, RenderError> {
+        let target = Offscreen::new(&self.gpu, width, height)?;
+        let renderer = &mut self.renderer;
+        self.gpu.checked(|| {
+            renderer.render(frame, &target.target());
+            Ok(())
+        })?;
+        let image = target.read(&self.gpu)?;
+        if is_uniform(&image) {
+            return Err(RenderError::Blank);
+        }
+        Ok(image)
+    }
+}

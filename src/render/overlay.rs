@@ -1,0 +1,182 @@
+//! The 2-D overlay: an egui panel (title, lines of text, colour bars, swatches) laid out from
+//! an [`Overlay`] and drawn by egui-wgpu into the same target as the 3-D picture, after it
+//! (egui's pass has no depth buffer, so it simply paints over). It owns the egui context and
+//! egui-wgpu's renderer; it knows nothing of what the text means.
+
+use super::frame::{Overlay, Srgba8};
+use egui::{Color32, Pos2, Rect, Vec2};
+
+/// Draws overlays with egui.
+pub struct OverlayRenderer {
+    ctx: egui::Context,
+    renderer: egui_wgpu::Renderer,
+}
+
+/// egui points per pixel for a target `height` pixels tall: text scales with the picture.
+pub fn pixels_per_point(height: u32) -> f32 {
+    (height as f32 / 600.0).clamp(0.5, 2.5)
+}
+
+fn color(c: Srgba8) -> Color32 {
+    Color32::from_rgba_unmultiplied(c[0], c[1], c[2], c[3])
+}
+
+fn overlay_ui(ui: &mut egui::Ui, overlay: &Overlay) {
+    let frame = egui::Frame::new()
+        .fill(Color32::from_black_alpha(170))
+        .corner_radius(6.0)
+        .inner_margin(8.0);
+    frame.show(ui, |ui| {
+        ui.set_max_width(260.0);
+        let white = Color32::from_gray(235);
+        ui.label(
+            egui::RichText::new(&overlay.title)
+                .heading()
+                .color(white)
+                .strong(),
+        );
+        for line in &overlay.lines {
+            ui.label(egui::RichText::new(line).color(white).monospace());
+        }
+        for bar in &overlay.color_bars {
+            ui.add_space(4.0);
+            ui.label(egui::RichText::new(&bar.title).color(white));
+            let (rect, _) = ui.allocate_exact_size(Vec2::new(220.0, 12.0), egui::Sense::hover());
+            let n = bar.gradient.len().max(1);
+            let step = rect.width() / n as f32;
+            for (k, c) in bar.gradient.iter().enumerate() {
+                let x0 = rect.left() + step * k as f32;
+                let cell = Rect::from_min_max(
+                    Pos2::new(x0, rect.top()),
+                    Pos2::new(x0 + step + 0.5, rect.bottom()),
+                );
+                ui.painter().rect_filled(cell, 0.0, color(*c));
+            }
+            ui.horizontal(|ui| {
+                ui.set_width(220.0);
+                ui.label(egui::RichText::new(&bar.low_label).color(white).small());
+                ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
+                    ui.label(egui::RichText::new(&bar.high_label).color(white).small());
+                });
+            });
+        }
+        if !overlay.swatches.is_empty() {
+            ui.add_space(4.0);
+            ui.horizontal_wrapped(|ui| {
+                for (name, c) in &overlay.swatches {
+                    let (rect, _) =
+                        ui.allocate_exact_size(Vec2::new(12.0, 12.0), egui::Sense::hover());
+                    ui.painter().rect_filled(rect, 2.0, color(*c));
+                    ui.label(egui::RichText::new(name).color(white).small());
+                }
+            });
+        }
+    });
+}
+
+impl OverlayRenderer {
+    /// An overlay renderer for targets of `format` (egui prefers a non-sRGB view).
+    pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> Self {
+        let ctx = egui::Context::default();
+        ctx.set_visuals(egui::Visuals::dark());
+        // One frame is all a picture gets: nothing may still be animating.
+        ctx.all_styles_mut(|s| s.animation_time = 0.0);
+        let options = egui_wgpu::RendererOptions {
+            dithering: false,
+            ..Default::default()
+        };
+        Self {
+            ctx,
+            renderer: egui_wgpu::Renderer::new(device, format, options),
+        }
+    }
+
+    /// Lays out `overlay` for a `size` target and records its drawing into `encoder`, loading
+    /// (not clearing) `view`.
+    pub fn render(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        encoder: &mut wgpu::CommandEncoder,
+        view: &wgpu::TextureView,
+        size: [u32; 2],
+        overlay: &Overlay,
+    ) {
+        let ppp = pixels_per_point(size[1]);
+        let make_input = || {
+            let mut raw = egui::RawInput {
+                screen_rect: Some(Rect::from_min_size(
+                    Pos2::ZERO,
+                    Vec2::new(size[0] as f32, size[1] as f32) / ppp,
+                )),
+                time: Some(0.0),
+                ..Default::default()
+            };
+            raw.viewports
+                .entry(egui::ViewportId::ROOT)
+                .or_default()
+                .native_pixels_per_point = Some(ppp);
+            raw
+        };
+        // Two passes: egui sizes a new area invisibly in its first.
+        let mut output = None;
+        let mut delta = egui::TexturesDelta::default();
+        for _ in 0..2 {
+            let out = self.ctx.run_ui(make_input(), |ui| {
+                egui::Area::new(egui::Id::unique("flycrane overlay"))
+                    .fixed_pos(Pos2::new(8.0, 8.0))
+                    .fade_in(false)
+                    .show(ui.ctx(), |ui| overlay_ui(ui, overlay));
+            });
+            let mut out = out;
+            delta.append(std::mem::take(&mut out.textures_delta));
+            output = Some(out);
+        }
+        let Some(output) = output else {
+            delta.clear();
+            return;
+        };
+        let primitives = self.ctx.tessellate(output.shapes, output.pixels_per_point);
+        let mut set: Vec<_> = delta.set.drain().collect();
+        set.sort_by_key(|(id, _)| format!("{id:?}"));
+        for (id, images) in &set {
+            for image in images {
+                self.renderer.update_texture(device, queue, *id, image);
+            }
+        }
+        let screen = egui_wgpu::ScreenDescriptor {
+            size_in_pixels: size,
+            pixels_per_point: output.pixels_per_point,
+        };
+        let extra = self
+            .renderer
+            .update_buffers(device, queue, encoder, &primitives, &screen);
+        if !extra.is_empty() {
+            queue.submit(extra);
+        }
+        {
+            let mut pass = encoder
+                .begin_render_pass(&wgpu::RenderPassDescriptor {
+                    label: Some("overlay"),
+                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                        view,
+                        depth_slice: None,
+                        resolve_target: None,
+                        ops: wgpu::Operations {
+                            load: wgpu::LoadOp::Load,
+                            store: wgpu::StoreOp::Store,
+                        },
+                    })],
+                    depth_stencil_attachment: None,
+                    timestamp_writes: None,
+                    occlusion_query_set: None,
+                    multiview_mask: None,
+                })
+                .forget_lifetime();
+            self.renderer.render(&mut pass, &primitives, &screen);
+        }
+        for id in delta.free.drain() {
+            self.renderer.free_texture(&id);
+        }
+    }
+}

@@ -1,0 +1,268 @@
+//! The renderer: draws a [`FrameDesc`] into a [`RenderTarget`] (an offscreen texture here, the
+//! window's surface in the viewer). One 3-D pass with depth and MSAA 4× (opaque meshes, the
+//! tree in one call, the other lines, translucent meshes back to front), resolved into the
+//! target's sRGB view, then the egui overlay over it into the target's non-sRGB view. It owns
+//! the per-frame uniforms, the MSAA and depth targets (remade when the size changes) and the
+//! pipelines of [`super::meshes`], [`super::lines`] and [`super::overlay`].
+
+use super::frame::{FrameDesc, LineSegment};
+use super::gpu::{Gpu, RenderError};
+use super::lines::{Lines, TreeBuffer};
+use super::meshes::Meshes;
+use super::overlay::OverlayRenderer;
+use bytemuck::{Pod, Zeroable};
+
+/// The depth buffer's format.
+pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+/// MSAA samples, where the adapter supports them (else 1).
+pub const MSAA_SAMPLES: u32 = 4;
+/// Lines are pulled towards the eye by this much clip-space depth (times w), so a line on a
+/// surface (the grid on the ground, a cable at its attachment) wins the depth test.
+const LINE_DEPTH_BIAS: f32 = 2e-5;
+
+/// The per-frame uniforms (`Globals` in the shaders).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Pod, Zeroable)]
+struct Globals {
+    clip_from_world: [[f32; 4]; 4],
+    eye: [f32; 4],
+    light_towards: [f32; 4],
+    viewport_and_tree_range: [f32; 4],
+    tree_width_and_bias: [f32; 4],
+}
+
+/// Where a frame goes: the same texture seen twice, as sRGB (the 3-D pass writes linear
+/// colour into it) and as plain bytes (egui blends in gamma space).
+#[derive(Clone, Copy, Debug)]
+pub struct RenderTarget<'a> {
+    /// The sRGB view of the target ([`Renderer::scene_format`]).
+    pub scene_view: &'a wgpu::TextureView,
+    /// The non-sRGB view of the same texture ([`Renderer::overlay_format`]).
+    pub overlay_view: &'a wgpu::TextureView,
+    /// Its size in pixels.
+    pub size: [u32; 2],
+}
+
+struct Targets {
+    size: [u32; 2],
+    msaa: Option<wgpu::TextureView>,
+    depth: wgpu::TextureView,
+}
+
+/// Draws frames.
+pub struct Renderer {
+    device: wgpu::Device,
+    queue: wgpu::Queue,
+    scene_format: wgpu::TextureFormat,
+    overlay_format: wgpu::TextureFormat,
+    samples: u32,
+    globals: wgpu::Buffer,
+    bind_group: wgpu::BindGroup,
+    meshes: Meshes,
+    lines: Lines,
+    overlay: OverlayRenderer,
+    targets: Option<Targets>,
+}
+
+impl Renderer {
+    /// A renderer for targets whose 3-D view has `scene_format` (sRGB) and whose overlay view
+    /// has `overlay_format`.
+    pub fn new(
+        gpu: &Gpu,
+        scene_format: wgpu::TextureFormat,
+        overlay_format: wgpu::TextureFormat,
+    ) -> Result<Self, RenderError> {
+        let supports = |f: wgpu::TextureFormat| {
+            gpu.adapter
+                .get_texture_format_features(f)
+                .flags
+                .sample_count_supported(MSAA_SAMPLES)
+        };
+        let samples = if supports(scene_format) && supports(DEPTH_FORMAT) {
+            MSAA_SAMPLES
+        } else {
+            1
+        };
+        gpu.checked(|| {
+            let device = &gpu.device;
+            let globals = device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("globals"),
+                size: std::mem::size_of::<Globals>() as u64,
+                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            });
+            let bind_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: Some("globals"),
+                entries: &[wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: false,
+                        min_binding_size: None,
+                    },
+                    count: None,
+                }],
+            });
+            let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("globals"),
+                layout: &bind_layout,
+                entries: &[wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: globals.as_entire_binding(),
+                }],
+            });
+            let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some("scene"),
+                bind_group_layouts: &[Some(&bind_layout)],
+                immediate_size: 0,
+            });
+            Ok(Self {
+                device: device.clone(),
+                queue: gpu.queue.clone(),
+                scene_format,
+                overlay_format,
+                samples,
+                globals,
+                bind_group,
+                meshes: Meshes::new(device, &layout, scene_format, samples),
+                lines: Lines::new(device, &layout, scene_format, samples),
+                overlay: OverlayRenderer::new(device, overlay_format),
+                targets: None,
+            })
+        })
+    }
+
+    /// The format of the 3-D pass's target view.
+    pub fn scene_format(&self) -> wgpu::TextureFormat {
+        self.scene_format
+    }
+
+    /// The format of the overlay's target view.
+    pub fn overlay_format(&self) -> wgpu::TextureFormat {
+        self.overlay_format
+    }
+
+    /// MSAA samples used (4, or 1 where the adapter cannot).
+    pub fn samples(&self) -> u32 {
+        self.samples
+    }
+
+    /// The tree's GPU buffer (its length, capacity and write count).
+    pub fn tree_buffer(&self) -> &TreeBuffer {
+        &self.lines.tree
+    }
+
+    /// Geometries held on the GPU.
+    pub fn cached_geometries(&self) -> usize {
+        self.meshes.cached_geometries()
+    }
+
+    fn ensure_targets(&mut self, size: [u32; 2]) {
+        if self.targets.as_ref().is_none_or(|t| t.size != size) {
+            let extent = wgpu::Extent3d {
+                width: size[0],
+                height: size[1],
+                depth_or_array_layers: 1,
+            };
+            let make = |label, format| {
+                self.device
+                    .create_texture(&wgpu::TextureDescriptor {
+                        label: Some(label),
+                        size: extent,
+                        mip_level_count: 1,
+                        sample_count: self.samples,
+                        dimension: wgpu::TextureDimension::D2,
+                        format,
+                        usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+                        view_formats: &[],
+                    })
+                    .create_view(&Default::default())
+            };
+            self.targets = Some(Targets {
+                size,
+                msaa: (self.samples > 1).then(|| make("msaa colour", self.scene_format)),
+                depth: make("depth", DEPTH_FORMAT),
+            });
+        }
+    }
+
+    /// Draws `frame` into `target` and submits the work.
+    pub fn render(&mut self, frame: &FrameDesc<'_>, target: &RenderTarget<'_>) {
+        let [w, h] = target.size;
+        let aspect = w as f32 / h.max(1) as f32;
+        let (low, high) = frame.tree.value_range;
+        let globals = Globals {
+            clip_from_world: frame.camera.clip_from_world(aspect).to_cols_array_2d(),
+            eye: frame.camera.eye().extend(1.0).to_array(),
+            light_towards: frame
+                .light_towards
+                .normalize_or(glam::Vec3::Z)
+                .extend(0.0)
+                .to_array(),
+            viewport_and_tree_range: [w as f32, h as f32, low, high],
+            tree_width_and_bias: [frame.tree.width_px, LINE_DEPTH_BIAS, 0.0, 0.0],
+        };
+        self.queue
+            .write_buffer(&self.globals, 0, bytemuck::bytes_of(&globals));
+        self.meshes
+            .prepare(&self.device, &self.queue, &frame.meshes, frame.camera.eye());
+        let batches: Vec<&[LineSegment]> =
+            frame.lines.iter().map(|b| b.segments.as_slice()).collect();
+        self.lines
+            .prepare(&self.device, &self.queue, &batches, &frame.tree);
+
+        self.ensure_targets(target.size);
+        let mut encoder = self
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("frame"),
+            });
+        let [r, g, b, a] = frame.background.map(f64::from);
+        if let Some(targets) = &self.targets {
+            let (view, resolve) = match &targets.msaa {
+                Some(msaa) => (msaa, Some(target.scene_view)),
+                None => (target.scene_view, None),
+            };
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("scene"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view,
+                    depth_slice: None,
+                    resolve_target: resolve,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                    view: &targets.depth,
+                    depth_ops: Some(wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(1.0),
+                        store: wgpu::StoreOp::Discard,
+                    }),
+                    stencil_ops: None,
+                }),
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            pass.set_bind_group(0, &self.bind_group, &[]);
+            self.meshes.draw_opaque(&mut pass);
+            self.lines.draw_tree(&mut pass);
+            self.lines.draw_batches(&mut pass);
+            self.meshes.draw_translucent(&mut pass);
+        }
+        if let Some(overlay) = &frame.overlay {
+            self.overlay.render(
+                &self.device,
+                &self.queue,
+                &mut encoder,
+                target.overlay_view,
+                target.size,
+                overlay,
+            );
+        }
+        self.queue.submit([encoder.finish()]);
+    }
+}
