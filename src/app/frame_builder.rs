@@ -382,6 +382,7 @@ impl FrameBuilder {
                     s
                 })
                 .collect(),
+            writes_depth: true,
         }];
         if let Some(q) = &content.crane_at {
             self.add_crane(&mut meshes, q, None);
@@ -394,6 +395,7 @@ impl FrameBuilder {
                     .zip(colors)
                     .map(|(&(a, b), c)| LineSegment::new(a, b, c, CABLE_WIDTH_PX * scale))
                     .collect(),
+                writes_depth: true,
             });
         }
         for (q, tint) in [(&self.start, START_GHOST), (&self.goal, GOAL_GHOST)] {
@@ -406,13 +408,14 @@ impl FrameBuilder {
                     .iter()
                     .map(|&(a, b)| LineSegment::new(a, b, c, GHOST_CABLE_WIDTH_PX * scale))
                     .collect(),
+                writes_depth: false,
             });
         }
         if let Some(path) = content.path {
             let points: Vec<Vec3> = path.iter().map(|q| v3(&q.position)).collect();
-            for (label, color, width) in [
-                ("path outline", PATH_OUTLINE, PATH_OUTLINE_WIDTH_PX),
-                ("path", PATH, PATH_WIDTH_PX),
+            for (label, color, width, writes_depth) in [
+                ("path outline", PATH_OUTLINE, PATH_OUTLINE_WIDTH_PX, false),
+                ("path", PATH, PATH_WIDTH_PX, true),
             ] {
                 lines.push(LineBatch {
                     label,
@@ -420,6 +423,7 @@ impl FrameBuilder {
                         .windows(2)
                         .map(|w| LineSegment::new(w[0], w[1], srgb8(color, 1.0), width * scale))
                         .collect(),
+                    writes_depth,
                 });
             }
         }

@@ -5,6 +5,9 @@
 
 use glam::{Mat4, Vec3, Vec4Swizzles};
 
+/// The fraction of the picture's half-width (and half-height) kept clear around a fitted box.
+pub const FIT_MARGIN: f32 = 0.04;
+
 /// Lowest and highest elevation, radians (short of the poles, where yaw degenerates).
 const PITCH_LIMIT: f32 = 1.5;
 
@@ -28,8 +31,8 @@ impl Default for Camera {
         Self {
             target: Vec3::ZERO,
             distance: 10.0,
-            yaw: (-60.0f32).to_radians(),
-            pitch: 25.0f32.to_radians(),
+            yaw: (-58.0f32).to_radians(),
+            pitch: 32.0f32.to_radians(),
             fov_y: 40.0f32.to_radians(),
         }
     }
@@ -44,12 +47,43 @@ impl Camera {
         c
     }
 
-    /// Keeps the direction of view, moves the target and distance so `[min, max]` fits.
+    /// Keeps the direction of view, moves the target to the box's centre and the eye as close
+    /// as it can be with every corner of `[min, max]` inside the picture (within
+    /// [`FIT_MARGIN`] of its edges) at `aspect`.
     pub fn fit_box(&mut self, min: Vec3, max: Vec3, aspect: f32) {
         let radius = ((max - min).length() * 0.5).max(1e-3);
         self.target = (min + max) * 0.5;
-        let half_fov = self.half_fov_min(aspect);
-        self.distance = radius / half_fov.sin();
+        // The bounding sphere always fits at this distance; bisect towards the box.
+        let far = radius / self.half_fov_min(aspect).sin();
+        let corners: Vec<Vec3> = (0..8)
+            .map(|k| {
+                Vec3::new(
+                    if k & 1 == 0 { min.x } else { max.x },
+                    if k & 2 == 0 { min.y } else { max.y },
+                    if k & 4 == 0 { min.z } else { max.z },
+                )
+            })
+            .collect();
+        let fits = |cam: &Camera| {
+            let m = cam.clip_from_world(aspect);
+            corners.iter().all(|c| {
+                let clip = m * c.extend(1.0);
+                clip.z >= 0.0
+                    && clip.x.abs() <= (1.0 - FIT_MARGIN) * clip.w
+                    && clip.y.abs() <= (1.0 - FIT_MARGIN) * clip.w
+            })
+        };
+        let (mut lo, mut hi) = (0.05 * far, far);
+        for _ in 0..40 {
+            let mid = 0.5 * (lo + hi);
+            self.distance = mid;
+            if fits(self) {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        self.distance = hi;
     }
 
     /// The smaller of the half fields of view (vertical, horizontal), radians.

@@ -92,6 +92,9 @@ pub struct LineBatch {
     pub label: &'static str,
     /// The segments.
     pub segments: Vec<LineSegment>,
+    /// Whether it writes depth (lines under other lines, like an outline, or translucent
+    /// ones should not: what is drawn over them at the same depth must still show).
+    pub writes_depth: bool,
 }
 
 /// One edge of the drawn tree: two world positions, each with a scalar that the colormap

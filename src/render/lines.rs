@@ -140,12 +140,13 @@ impl TreeBuffer {
 /// The line pipelines and the per-frame segment buffer.
 pub struct Lines {
     colored: wgpu::RenderPipeline,
+    colored_no_depth_write: wgpu::RenderPipeline,
     tree_pipeline: wgpu::RenderPipeline,
     frame_buffer: Option<(wgpu::Buffer, u64)>,
     /// The tree's buffer.
     pub tree: TreeBuffer,
-    /// Ranges of the frame buffer to draw, in order.
-    ranges: Vec<std::ops::Range<u32>>,
+    /// Ranges of the frame buffer to draw, in order, and whether each writes depth.
+    ranges: Vec<(std::ops::Range<u32>, bool)>,
 }
 
 fn instance_layout(
@@ -178,58 +179,61 @@ impl Lines {
         let tree_attributes = wgpu::vertex_attr_array![
             0 => Float32x3, 1 => Float32, 2 => Float32x3, 3 => Float32
         ];
-        let make = |label: &str, entry: &str, buffer: wgpu::VertexBufferLayout<'_>| {
-            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some(label),
-                layout: Some(layout),
-                vertex: wgpu::VertexState {
-                    module: &module,
-                    entry_point: Some(entry),
-                    compilation_options: Default::default(),
-                    buffers: &[Some(buffer)],
-                },
-                primitive: wgpu::PrimitiveState {
-                    topology: wgpu::PrimitiveTopology::TriangleList,
-                    cull_mode: None,
-                    ..Default::default()
-                },
-                depth_stencil: Some(wgpu::DepthStencilState {
-                    format: super::renderer::DEPTH_FORMAT,
-                    depth_write_enabled: Some(true),
-                    depth_compare: Some(wgpu::CompareFunction::LessEqual),
-                    stencil: Default::default(),
-                    bias: Default::default(),
-                }),
-                multisample: wgpu::MultisampleState {
-                    count: samples,
-                    ..Default::default()
-                },
-                fragment: Some(wgpu::FragmentState {
-                    module: &module,
-                    entry_point: Some("fs_lines"),
-                    compilation_options: Default::default(),
-                    targets: &[Some(wgpu::ColorTargetState {
-                        format,
-                        blend: Some(wgpu::BlendState::ALPHA_BLENDING),
-                        write_mask: wgpu::ColorWrites::ALL,
-                    })],
-                }),
-                multiview_mask: None,
-                cache: None,
-            })
-        };
-        let colored = make(
-            "lines",
-            "vs_lines",
-            instance_layout(std::mem::size_of::<LineSegment>() as u64, &line_attributes),
-        );
+        let make =
+            |label: &str, entry: &str, buffer: wgpu::VertexBufferLayout<'_>, writes_depth: bool| {
+                device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                    label: Some(label),
+                    layout: Some(layout),
+                    vertex: wgpu::VertexState {
+                        module: &module,
+                        entry_point: Some(entry),
+                        compilation_options: Default::default(),
+                        buffers: &[Some(buffer)],
+                    },
+                    primitive: wgpu::PrimitiveState {
+                        topology: wgpu::PrimitiveTopology::TriangleList,
+                        cull_mode: None,
+                        ..Default::default()
+                    },
+                    depth_stencil: Some(wgpu::DepthStencilState {
+                        format: super::renderer::DEPTH_FORMAT,
+                        depth_write_enabled: Some(writes_depth),
+                        depth_compare: Some(wgpu::CompareFunction::LessEqual),
+                        stencil: Default::default(),
+                        bias: Default::default(),
+                    }),
+                    multisample: wgpu::MultisampleState {
+                        count: samples,
+                        ..Default::default()
+                    },
+                    fragment: Some(wgpu::FragmentState {
+                        module: &module,
+                        entry_point: Some("fs_lines"),
+                        compilation_options: Default::default(),
+                        targets: &[Some(wgpu::ColorTargetState {
+                            format,
+                            blend: Some(wgpu::BlendState::ALPHA_BLENDING),
+                            write_mask: wgpu::ColorWrites::ALL,
+                        })],
+                    }),
+                    multiview_mask: None,
+                    cache: None,
+                })
+            };
+        let line_layout =
+            || instance_layout(std::mem::size_of::<LineSegment>() as u64, &line_attributes);
+        let colored = make("lines", "vs_lines", line_layout(), true);
+        let colored_no_depth_write =
+            make("lines (no depth write)", "vs_lines", line_layout(), false);
         let tree_pipeline = make(
             "tree",
             "vs_tree",
             instance_layout(std::mem::size_of::<TreeSegment>() as u64, &tree_attributes),
+            true,
         );
         Self {
             colored,
+            colored_no_depth_write,
             tree_pipeline,
             frame_buffer: None,
             tree: TreeBuffer::new(device, TREE_INITIAL_CAPACITY),
@@ -237,18 +241,19 @@ impl Lines {
         }
     }
 
-    /// Uploads this frame's coloured segments (batches in order) and brings the tree's
+    /// Uploads this frame's coloured segments (batches in order, each with whether it writes
+    /// depth) and brings the tree's
     /// buffer up to `tree`.
     pub fn prepare(
         &mut self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
-        batches: &[&[LineSegment]],
+        batches: &[(&[LineSegment], bool)],
         tree: &TreeLines<'_>,
     ) {
         self.tree.sync(device, queue, tree);
         self.ranges.clear();
-        let total: usize = batches.iter().map(|b| b.len()).sum();
+        let total: usize = batches.iter().map(|(b, _)| b.len()).sum();
         if total == 0 {
             return;
         }
@@ -265,10 +270,10 @@ impl Lines {
             self.frame_buffer = Some((buffer, size.next_power_of_two()));
         }
         let mut all = Vec::with_capacity(total);
-        for b in batches {
+        for (b, writes_depth) in batches {
             let start = all.len() as u32;
             all.extend_from_slice(b);
-            self.ranges.push(start..all.len() as u32);
+            self.ranges.push((start..all.len() as u32, *writes_depth));
         }
         if let Some((buffer, _)) = &self.frame_buffer {
             queue.write_buffer(buffer, 0, bytemuck::cast_slice(&all));
@@ -298,10 +303,14 @@ impl Lines {
         if self.ranges.is_empty() {
             return;
         }
-        pass.set_pipeline(&self.colored);
         pass.set_vertex_buffer(0, buffer.slice(..));
-        for r in &self.ranges {
+        for (r, writes_depth) in &self.ranges {
             if !r.is_empty() {
+                pass.set_pipeline(if *writes_depth {
+                    &self.colored
+                } else {
+                    &self.colored_no_depth_write
+                });
                 pass.draw(0..6, r.clone());
             }
         }

@@ -207,8 +207,11 @@ impl Renderer {
             .write_buffer(&self.globals, 0, bytemuck::bytes_of(&globals));
         self.meshes
             .prepare(&self.device, &self.queue, &frame.meshes, frame.camera.eye());
-        let batches: Vec<&[LineSegment]> =
-            frame.lines.iter().map(|b| b.segments.as_slice()).collect();
+        let batches: Vec<(&[LineSegment], bool)> = frame
+            .lines
+            .iter()
+            .map(|b| (b.segments.as_slice(), b.writes_depth))
+            .collect();
         self.lines
             .prepare(&self.device, &self.queue, &batches, &frame.tree);
 
