@@ -1,0 +1,106 @@
+//! The renderer's costs (`cargo bench --bench render`), on whatever adapter wgpu picks (on a
+//! machine without a GPU, lavapipe): a headless 1280×720 frame of the Rescue scene with a
+//! 50,000-edge tree, the crane, the ghosts, a path and the overlay, read back to an image —
+//! with the tree already on the GPU (what every frame of a growing tree costs) and with the
+//! whole tree uploaded first (a new tree); and appending 1,000 nodes to the tree's buffer
+//! (one `write_buffer`, submitted and waited for).
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use flycrane::app::{FrameBuilder, FrameContent};
+use flycrane::render::lines::TreeBuffer;
+use flycrane::render::{Headless, TreeLines, TreeSegment};
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use std::hint::black_box;
+
+/// `n` random edges inside the Rescue scene's bounds, with log-costs between 0 and 5.
+fn random_tree(n: usize) -> Vec<TreeSegment> {
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    let point = |rng: &mut ChaCha8Rng| {
+        [
+            rng.random_range(-6.0..6.0),
+            rng.random_range(-7.0..4.0),
+            rng.random_range(0.7..8.0),
+        ]
+    };
+    (0..n)
+        .map(|_| {
+            let a = point(&mut rng);
+            let b = a.map(|x: f32| x + rng.random_range(-0.3..0.3));
+            TreeSegment {
+                a,
+                a_value: rng.random_range(0.0..5.0),
+                b,
+                b_value: rng.random_range(0.0..5.0),
+            }
+        })
+        .collect()
+}
+
+fn frame(c: &mut Criterion) {
+    let mut headless = match Headless::new() {
+        Ok(h) => h,
+        Err(e) => {
+            eprintln!("render bench skipped: {e}");
+            return;
+        }
+    };
+    eprintln!("adapter: {}", headless.gpu.describe());
+    let scene = flycrane::scene::builtin::rescue().expect("the built-in scene");
+    let builder = FrameBuilder::new(&scene);
+    let tree = random_tree(50_000);
+    let (w, h) = (1280, 720);
+    let path = [scene.start, scene.goal];
+    let content = FrameContent {
+        camera: builder.camera(w as f32 / h as f32),
+        crane_at: Some(scene.start),
+        tree: None,
+        path: Some(&path),
+        status: Some(vec![
+            "planner trrt, seed 1".into(),
+            "N 50001  X 250000".into(),
+        ]),
+        height_px: h,
+    };
+    let mut group = c.benchmark_group("render");
+    group.sample_size(10);
+    let mut id = 0;
+    let with_tree = |id: u64| {
+        let mut f = builder.frame(&content);
+        f.tree = TreeLines {
+            id,
+            segments: &tree,
+            value_range: (0.0, 5.0),
+            width_px: 1.5,
+        };
+        f
+    };
+    group.bench_function("frame_1280x720_50k_edges", |b| {
+        let f = with_tree(0);
+        b.iter(|| black_box(headless.render(&f, w, h).expect("a picture")))
+    });
+    group.bench_function("frame_1280x720_50k_edges_uploaded", |b| {
+        b.iter(|| {
+            id += 1;
+            let f = with_tree(id);
+            black_box(headless.render(&f, w, h).expect("a picture"))
+        })
+    });
+    let gpu = &headless.gpu;
+    let mut buffer = TreeBuffer::new(&gpu.device, 1 << 20);
+    let batch = random_tree(1_000);
+    group.bench_function("append_1000_nodes", |b| {
+        b.iter(|| {
+            if buffer.len() + 1_000 > buffer.capacity() {
+                buffer.clear();
+            }
+            buffer.append(&gpu.device, &gpu.queue, &batch);
+            gpu.queue.submit([]);
+            let _ = gpu.device.poll(wgpu::PollType::wait_indefinitely());
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, frame);
+criterion_main!(benches);
