@@ -238,6 +238,36 @@ fn an_unwritable_render_path_exits_2_before_planning() {
     assert!(text(&out.stderr).contains("is a directory"));
 }
 
+/// With no adapter to be had (here: a backend that is not compiled in on Linux), `view`
+/// exits 2 naming the packages to install, and leaves no file behind.
+#[cfg(target_os = "linux")]
+#[test]
+fn no_adapter_exits_2_naming_the_package_and_writes_nothing() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let out_path = dir.path().join("none.png");
+    let runtime = tempfile::tempdir().expect("a temporary folder");
+    let out = flycrane()
+        .args([
+            "view",
+            "--render",
+            &out_path.to_string_lossy(),
+            "--iterations",
+            "5",
+        ])
+        .env("XDG_RUNTIME_DIR", runtime.path())
+        .env("WGPU_BACKEND", "metal")
+        .output()
+        .expect("flycrane runs");
+    assert_eq!(out.status.code(), Some(2), "{}", describe(&out));
+    let stderr = text(&out.stderr);
+    assert!(
+        stderr.contains("no graphics adapter") && stderr.contains("mesa-vulkan-drivers"),
+        "{stderr}"
+    );
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert!(!out_path.exists(), "no picture, not even an empty file");
+}
+
 #[test]
 fn view_without_render_says_the_window_is_not_in_this_build() {
     for args in [&["view"][..], &["view", "scenes/open.toml"][..], &[][..]] {
