@@ -6,10 +6,22 @@ use super::frame::FrameDesc;
 use super::gpu::{Gpu, RenderError};
 use super::renderer::{RenderTarget, Renderer};
 
-/// The texture's format (bytes as a PNG stores them) and the view the 3-D pass draws into.
+/// The texture's format (bytes as a PNG stores them), the view egui draws into.
 pub const TEXTURE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
-/// The sRGB view of [`TEXTURE_FORMAT`].
+/// The sRGB view of [`TEXTURE_FORMAT`] the 3-D pass draws into. Where the adapter cannot view
+/// a texture in another format (GL), the texture itself has this format and egui draws into
+/// it too (blending in linear space, a slightly different look).
 pub const SCENE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+
+/// The formats of the (scene, overlay) views on `gpu`'s adapter.
+pub fn view_formats(gpu: &Gpu) -> (wgpu::TextureFormat, wgpu::TextureFormat) {
+    let flags = gpu.adapter.get_downlevel_capabilities().flags;
+    if flags.contains(wgpu::DownlevelFlags::VIEW_FORMATS) {
+        (SCENE_FORMAT, TEXTURE_FORMAT)
+    } else {
+        (SCENE_FORMAT, SCENE_FORMAT)
+    }
+}
 
 /// An offscreen target.
 pub struct Offscreen {
@@ -30,6 +42,12 @@ impl Offscreen {
                 reason: format!("each side must be between 1 and {max} pixels on this adapter"),
             });
         }
+        let (scene_format, overlay_format) = view_formats(gpu);
+        let extra_views: &[wgpu::TextureFormat] = if scene_format == overlay_format {
+            &[]
+        } else {
+            &[SCENE_FORMAT]
+        };
         gpu.checked(|| {
             let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
                 label: Some("offscreen"),
@@ -41,9 +59,9 @@ impl Offscreen {
                 mip_level_count: 1,
                 sample_count: 1,
                 dimension: wgpu::TextureDimension::D2,
-                format: TEXTURE_FORMAT,
+                format: overlay_format,
                 usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-                view_formats: &[SCENE_FORMAT],
+                view_formats: extra_views,
             });
             let view = |format| {
                 texture.create_view(&wgpu::TextureViewDescriptor {
@@ -52,8 +70,8 @@ impl Offscreen {
                 })
             };
             Ok(Self {
-                scene_view: view(SCENE_FORMAT),
-                overlay_view: view(TEXTURE_FORMAT),
+                scene_view: view(scene_format),
+                overlay_view: view(overlay_format),
                 texture,
                 size: [width, height],
             })
@@ -158,7 +176,8 @@ impl Headless {
     /// Picks an adapter (see [`Gpu::headless`]) and makes the renderer.
     pub fn new() -> Result<Self, RenderError> {
         let gpu = Gpu::headless()?;
-        let renderer = Renderer::new(&gpu, SCENE_FORMAT, TEXTURE_FORMAT)?;
+        let (scene_format, overlay_format) = view_formats(&gpu);
+        let renderer = Renderer::new(&gpu, scene_format, overlay_format)?;
         Ok(Self { gpu, renderer })
     }
 
