@@ -331,7 +331,9 @@ fn pixel_at(img: &RgbaImage, at: [f32; 2]) -> Rgba<u8> {
 
 #[test]
 fn the_ghosts_are_drawn_where_the_camera_projects_start_and_goal() {
-    let scene = rescue();
+    // Without its buildings, which hide the goal from the default camera.
+    let mut scene = rescue();
+    scene.obstacles.clear();
     let builder = FrameBuilder::new(&scene);
     let (w, h) = (480, 300);
     let camera = builder.camera(w as f32 / h as f32);
