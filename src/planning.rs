@@ -73,20 +73,25 @@ pub struct Run {
     pub metrics: Option<PathMetrics>,
 }
 
+/// The planner `job` describes on `scene`, from its start to its goal, not yet run (a viewer
+/// runs it step by step).
+pub fn planner(scene: &Scene, job: &Job) -> Result<Planner<FlyCraneSpace>, StartError> {
+    Planner::new(
+        FlyCraneSpace::new(scene),
+        scene.start,
+        scene.goal,
+        job.settings.params,
+        job.seed,
+    )
+}
+
 /// Plans on `scene`; `observer` watches every iteration (a progress bar, a viewer).
 pub fn run(
     scene: &Scene,
     job: &Job,
     observer: &mut impl Observer<FlyCraneSpace>,
 ) -> Result<Run, StartError> {
-    let space = FlyCraneSpace::new(scene);
-    let mut planner = Planner::new(
-        space,
-        scene.start,
-        scene.goal,
-        job.settings.params,
-        job.seed,
-    )?;
+    let mut planner = planner(scene, job)?;
     let started = Instant::now();
     let outcome = planner.run(&job.settings.limits(), observer);
     let time_s = started.elapsed().as_secs_f64();

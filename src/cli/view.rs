@@ -10,7 +10,7 @@ use anyhow::{Context, Result, bail};
 use flycrane::app::{FrameBuilder, FrameContent, TreeSegments};
 use flycrane::planner::metrics::{arc_lengths, point_at};
 use flycrane::planner::{Control, Expansion, Outcome, Planner, Smoothing, smoothing};
-use flycrane::planning::Job;
+use flycrane::planning::{self, Job};
 use flycrane::render::Headless;
 use flycrane::spaces::FlyCraneSpace;
 use std::path::Path;
@@ -75,15 +75,7 @@ pub fn view(args: &ViewArgs) -> Result<ExitCode> {
     let mut headless = Headless::new()?;
     eprintln!("adapter: {}", headless.gpu.describe());
 
-    let space = FlyCraneSpace::new(&scene);
-    let mut planner = Planner::new(
-        space,
-        scene.start,
-        scene.goal,
-        job.settings.params,
-        job.seed,
-    )
-    .map_err(|e| {
+    let mut planner = planning::planner(&scene, &job).map_err(|e| {
         anyhow::anyhow!(
             "{}: {e}; run `flycrane check` on it for the reasons",
             scene.source
