@@ -19,9 +19,12 @@
 //! | [`planning`] | one planning job on a scene (settings → planner → smoothing → metrics) and the path JSON; what `plan` runs |
 //! | [`bench`] | runs × planners × scenes in parallel, Table I, the Fig. 6 tension and force ranges; what `bench` runs |
 //! | [`render`] | wgpu: draws a frame description (meshes, lines, the tree, an egui overlay) offscreen or into a surface; camera, colormaps; knows nothing of planning |
-//! | [`app`] | scene + configuration + trees + path → the renderer's frame description (cables by tension margin, tree by cost, ghosts, legends) |
+//! | [`app`] | scene + configuration + trees + path → the renderer's frame description (cables by tension margin, tree by cost, ghosts, legends); the desktop viewer: its state (planner on a worker thread, the growing tree, camera, stats), the egui panel and the winit window |
+//! | [`app::state`] | the viewer without a window: scene, planner worker, the tree drawn as it grows, camera, settings, live stats |
+//! | [`app::ui`] | the viewer's egui side panel (controls, sliders from the parameter table, stats), the viewport's mouse controls, the shortcuts |
+//! | [`app::window`] | the winit 0.30 window, its wgpu surface, egui-winit input and egui-wgpu painting; the 3-D view offscreen, shown as a texture; screenshots |
 //!
-//! Room for what comes next: the desktop viewer (winit) in `app`. The model never calls the
+//! The model never calls the
 //! scene or collision modules; the planner will never know what a FlyCrane is; the renderer
 //! never sees a scene or a planner.
 

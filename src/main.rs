@@ -37,10 +37,13 @@ struct Cli {
 enum Command {
     /// Show a scene, the planner's tree and its path (the default subcommand).
     ///
+    /// Without --render, a window: the planner grows its tree live (run, pause, step, reset,
+    /// sliders for its parameters), the camera orbits (left drag), pans (right or middle
+    /// drag) and zooms (wheel). Needs a display (DISPLAY or WAYLAND_DISPLAY).
+    ///
     /// With --render OUT.png, no window: plan (seeded, to completion or its limits, or
-    /// --iterations expansions), draw the final frame offscreen and write the PNG. Needs a GPU
-    /// or Mesa's software Vulkan (Debian: mesa-vulkan-drivers). The window is not in this
-    /// build yet.
+    /// --iterations expansions), draw the final frame offscreen and write the PNG. Both need a
+    /// GPU or Mesa's software Vulkan (Debian: mesa-vulkan-drivers).
     View(ViewArgs),
     /// Print the statics, validity and cost of one configuration as JSON.
     ///
@@ -94,10 +97,17 @@ struct ViewArgs {
     /// Draw the final frame into this PNG instead of opening a window.
     #[arg(long, value_name = "OUT.png")]
     render: Option<PathBuf>,
-    /// Picture width, pixels.
+    /// Run the window for this many frames with the planner going, then close it (smoke
+    /// tests; with --screenshot, the last frame is saved).
+    #[arg(long, value_name = "N", conflicts_with = "render", value_parser = clap::value_parser!(u64).range(1..))]
+    frames: Option<u64>,
+    /// With --frames: write a picture of the window (side panel and 3-D view) here at the end.
+    #[arg(long, value_name = "OUT.png", requires = "frames")]
+    screenshot: Option<PathBuf>,
+    /// Picture width, pixels (the window's width in logical pixels).
     #[arg(long, default_value_t = 1280, value_parser = clap::value_parser!(u32).range(16..=8192))]
     width: u32,
-    /// Picture height, pixels.
+    /// Picture height, pixels (the window's height in logical pixels).
     #[arg(long, default_value_t = 720, value_parser = clap::value_parser!(u32).range(16..=8192))]
     height: u32,
     /// The planner.

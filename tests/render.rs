@@ -269,19 +269,6 @@ fn no_adapter_exits_2_naming_the_package_and_writes_nothing() {
 }
 
 #[test]
-fn view_without_render_says_the_window_is_not_in_this_build() {
-    for args in [&["view"][..], &["view", "scenes/open.toml"][..], &[][..]] {
-        let out = run(args);
-        assert_eq!(out.status.code(), Some(2), "{args:?}: {}", describe(&out));
-        let stderr = text(&out.stderr);
-        assert!(
-            stderr.contains("not in this build") && stderr.contains("--render OUT.png"),
-            "{args:?}: {stderr}"
-        );
-    }
-}
-
-#[test]
 fn help_lists_view() {
     let out = run(&["--help"]);
     assert_eq!(out.status.code(), Some(0));

@@ -129,6 +129,19 @@ impl TreeSegments {
         }
     }
 
+    /// Appends one edge, parent → child (platform positions, world, m), with the nodes'
+    /// costs: how the viewer grows the tree from the worker's node events.
+    pub fn push_edge(&mut self, parent: ([f32; 3], f64), child: ([f32; 3], f64)) {
+        self.note_cost(parent.1);
+        self.note_cost(child.1);
+        self.segments.push(TreeSegment {
+            a: parent.0,
+            a_value: ln_cost(parent.1),
+            b: child.0,
+            b_value: ln_cost(child.1),
+        });
+    }
+
     fn note_cost(&mut self, cost: f64) {
         if let Some(s) = LogScale::spanning([cost]) {
             self.scale = Some(match self.scale {

@@ -1,13 +1,13 @@
 //! `flycrane view [SCENE] --render OUT.png`: plan (seeded, to completion or its limits, or
 //! `--iterations` expansions), draw the final frame offscreen and write the PNG; no window.
 //! The output path and the adapter are checked before planning, so a bad path or a machine
-//! with no adapter fails at once with exit 2. The desktop window (`view` without `--render`)
-//! is not in this build: [`window`] says so.
+//! with no adapter fails at once with exit 2. Without `--render`, the desktop window
+//! ([`window`]): refused with exit 2 where there is no display.
 
 use crate::cli::plan::algorithm;
 use crate::{ViewArgs, load_scene};
 use anyhow::{Context, Result, bail};
-use flycrane::app::{FrameBuilder, FrameContent, TreeSegments};
+use flycrane::app::{FrameBuilder, FrameContent, TreeSegments, ViewerState, WindowOptions};
 use flycrane::planner::metrics::{arc_lengths, point_at};
 use flycrane::planner::{Control, Expansion, Outcome, Planner, Smoothing, smoothing};
 use flycrane::planning::Job;
@@ -21,12 +21,43 @@ use std::time::Instant;
 const RENDER_USAGE: &str = "Usage: flycrane view [SCENE] --render OUT.png [--width W] [--height H] \
 [--planner trrt|rrt] [--seed N] [--iterations N]";
 
-/// `flycrane view` without `--render`: the desktop window (issue 6) replaces this.
-fn window() -> Result<ExitCode> {
-    bail!(
-        "the interactive viewer window is not in this build yet; render a picture instead with \
---render OUT.png\n{RENDER_USAGE}"
-    )
+/// Whether the environment names a display winit can open a window on.
+fn has_display() -> bool {
+    ["DISPLAY", "WAYLAND_DISPLAY"]
+        .iter()
+        .any(|v| std::env::var_os(v).is_some_and(|s| !s.is_empty()))
+}
+
+/// `flycrane view` without `--render`: the desktop window.
+fn window(args: &ViewArgs) -> Result<ExitCode> {
+    if !has_display() {
+        bail!(
+            "no display to open the viewer's window on (neither DISPLAY nor WAYLAND_DISPLAY is \
+set); render a picture instead with --render OUT.png, or run under a virtual display \
+(xvfb-run)\n{RENDER_USAGE}"
+        );
+    }
+    if let Some(path) = &args.screenshot {
+        // Fail before opening the window, and leave no empty file behind on success's way.
+        drop(OutputFile::create(path, "--screenshot")?);
+    }
+    let scene = load_scene(args.scene.as_deref())?;
+    let state = ViewerState::new(scene, algorithm(args.planner), args.seed)?;
+    let options = WindowOptions {
+        size: [args.width, args.height],
+        run: true,
+        frames: args.frames,
+        screenshot: args.screenshot.clone(),
+    };
+    let report = flycrane::app::window::run(state, options)?;
+    eprintln!(
+        "window closed after {} frames ({:.1} frames/s; adapter {}, surface {})",
+        report.frames, report.frames_per_s, report.adapter, report.surface_format
+    );
+    if let Some(path) = &args.screenshot {
+        eprintln!("wrote {}", path.display());
+    }
+    Ok(ExitCode::SUCCESS)
 }
 
 /// Creates `path` (so that an unwritable path fails before planning) and returns a guard
@@ -37,12 +68,12 @@ struct OutputFile<'a> {
 }
 
 impl<'a> OutputFile<'a> {
-    fn create(path: &'a Path) -> Result<Self> {
+    fn create(path: &'a Path, flag: &str) -> Result<Self> {
         if path.is_dir() {
-            bail!("argument --render: {} is a directory", path.display());
+            bail!("argument {flag}: {} is a directory", path.display());
         }
         std::fs::File::create(path)
-            .with_context(|| format!("argument --render: cannot write {}", path.display()))?;
+            .with_context(|| format!("argument {flag}: cannot write {}", path.display()))?;
         Ok(Self { path, keep: false })
     }
 
@@ -62,9 +93,9 @@ impl Drop for OutputFile<'_> {
 /// `flycrane view`.
 pub fn view(args: &ViewArgs) -> Result<ExitCode> {
     let Some(out_path) = &args.render else {
-        return window();
+        return window(args);
     };
-    let mut out = OutputFile::create(out_path)?;
+    let mut out = OutputFile::create(out_path, "--render")?;
     let scene = load_scene(args.scene.as_deref())?;
     let mut job = Job::for_scene(&scene, algorithm(args.planner), args.seed);
     if let Some(n) = args.iterations {

@@ -29,6 +29,9 @@ pub struct Parameter {
     pub unit: &'static str,
     /// A slider should move on a log scale.
     pub log_scale: bool,
+    /// The span of a slider (within the allowed range; where the range is unbounded, the
+    /// values worth trying). A value typed outside it is still checked against the range.
+    pub slider: (f64, f64),
     /// Takes effect on a running planner (otherwise when the next one is made).
     pub live: bool,
     /// One line of help.
@@ -66,6 +69,7 @@ const fn real(
         kind: Kind::Real,
         unit,
         log_scale: false,
+        slider: (min, max),
         live: true,
         help,
     }
@@ -73,24 +77,30 @@ const fn real(
 
 /// Every parameter, in the order reports list them.
 pub const PARAMETERS: &[Parameter] = &[
-    real(
-        "step",
-        "δ",
-        0.3,
-        (1e-4, true),
-        f64::MAX,
-        "m",
-        "largest extension of a tree, in the configuration distance",
-    ),
-    real(
-        "edge_resolution",
-        "res",
-        0.05,
-        (1e-4, true),
-        f64::MAX,
-        "m",
-        "spacing of the configurations checked along an edge and sampled for metrics",
-    ),
+    Parameter {
+        slider: (0.02, 1.5),
+        ..real(
+            "step",
+            "δ",
+            0.3,
+            (1e-4, true),
+            f64::MAX,
+            "m",
+            "largest extension of a tree, in the configuration distance",
+        )
+    },
+    Parameter {
+        slider: (0.005, 0.3),
+        ..real(
+            "edge_resolution",
+            "res",
+            0.05,
+            (1e-4, true),
+            f64::MAX,
+            "m",
+            "spacing of the configurations checked along an edge and sampled for metrics",
+        )
+    },
     real(
         "goal_bias",
         "bias",
@@ -100,18 +110,22 @@ pub const PARAMETERS: &[Parameter] = &[
         "",
         "probability of aiming at the goal (with two trees: at the other tree's root)",
     ),
-    real(
-        "temperature_rate",
-        "T_rate",
-        1.0,
-        (0.0, true),
-        f64::MAX,
-        "",
-        "on a rejected uphill move T is multiplied by 2^T_rate (the paper: 0.1)",
-    ),
+    Parameter {
+        slider: (0.0, 5.0),
+        ..real(
+            "temperature_rate",
+            "T_rate",
+            1.0,
+            (0.0, true),
+            f64::MAX,
+            "",
+            "on a rejected uphill move T is multiplied by 2^T_rate (the paper: 0.1)",
+        )
+    },
     Parameter {
         log_scale: true,
         live: false,
+        slider: (1e-9, 1e-1),
         ..real(
             "initial_temperature",
             "T_init",
@@ -134,6 +148,7 @@ pub const PARAMETERS: &[Parameter] = &[
     Parameter {
         infinite: true,
         log_scale: true,
+        slider: (1e-4, 1e4),
         ..real(
             "max_cost",
             "c_max",
@@ -159,6 +174,7 @@ pub const PARAMETERS: &[Parameter] = &[
     },
     Parameter {
         infinite: true,
+        slider: (1.0, 600.0),
         ..real(
             "max_time_s",
             "t_max",
@@ -172,6 +188,7 @@ pub const PARAMETERS: &[Parameter] = &[
     Parameter {
         infinite: true,
         kind: Kind::Count,
+        slider: (100.0, 1e6),
         ..real(
             "max_expansions",
             "X_max",
@@ -335,6 +352,16 @@ mod tests {
             assert!(p.check(p.default).is_ok(), "{}", p.name);
         }
         assert_eq!(s.params, Params::default());
+    }
+
+    #[test]
+    fn every_slider_lies_within_its_range_and_is_finite() {
+        for p in PARAMETERS {
+            let (lo, hi) = p.slider;
+            assert!(lo.is_finite() && hi.is_finite() && lo < hi, "{}", p.name);
+            assert!(p.check(lo).is_ok() && p.check(hi).is_ok(), "{}", p.name);
+            assert!(!p.log_scale || lo > 0.0, "{}: a log slider from 0", p.name);
+        }
     }
 
     #[test]

@@ -1,0 +1,330 @@
+//! The desktop viewer as a user meets it: its egui controls driven through `egui_kittest`
+//! with no window (the sliders reach the running planner; run, pause, step and reset drive
+//! the worker), the refusal without a display, and the real window under Xvfb through the
+//! binary (`view --frames N --screenshot OUT.png`), whose picture must show the side panel and
+//! the scene. The Xvfb test is skipped where `xvfb-run` is missing, unless
+//! `FLYCRANE_REQUIRE_XVFB=1` (CI sets it).
+
+mod common;
+
+use common::flycrane;
+use egui::accesskit::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use flycrane::app::{ViewerState, ViewerUi};
+use flycrane::planner::Algorithm;
+use flycrane::scene::builtin;
+use std::time::{Duration, Instant};
+
+type App = (ViewerUi, ViewerState);
+
+fn app() -> App {
+    let scene = builtin::rescue().expect("the built-in scene loads");
+    let state = ViewerState::new(scene, Algorithm::Trrt, 1).expect("its start and goal are valid");
+    (ViewerUi::default(), state)
+}
+
+fn harness(app: App) -> Harness<'static, App> {
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(320.0, 900.0))
+        .build_ui_state(
+            |ui, (view, state): &mut App| {
+                view.controls_ui(ui, state);
+            },
+            app,
+        );
+    h.run();
+    h
+}
+
+/// Takes the worker's reports until `done` holds (20 s at most).
+fn wait_for(state: &mut ViewerState, what: &str, done: impl Fn(&ViewerState) -> bool) {
+    let start = Instant::now();
+    loop {
+        state.update();
+        if done(state) {
+            return;
+        }
+        assert!(
+            start.elapsed() < Duration::from_secs(20),
+            "waited 20 s for {what}"
+        );
+        std::thread::sleep(Duration::from_millis(5));
+    }
+}
+
+fn expansions(state: &ViewerState) -> u64 {
+    state.status().map_or(0, |s| s.expansions)
+}
+
+fn nodes(state: &ViewerState) -> usize {
+    state.status().map_or(0, |s| s.nodes)
+}
+
+#[test]
+fn moving_the_t_rate_slider_changes_the_running_planners_parameter() {
+    let mut h = harness(app());
+    h.state_mut().1.run();
+    wait_for(&mut h.state_mut().1, "the planner to run", |s| {
+        expansions(s) > 0
+    });
+    h.get_by_role_and_label(Role::Slider, "T_rate")
+        .set_value_accesskit(3.5);
+    h.run();
+    h.get_by_role_and_label(Role::Slider, "ρ")
+        .set_value_accesskit(0.4);
+    h.run();
+    let (_, mut state) = h.into_state();
+    assert_eq!(state.settings().params.temperature_rate, 3.5);
+    // The worker applies commands in order: a step after the change sees it.
+    let before = expansions(&state);
+    state.step(1);
+    wait_for(&mut state, "the step", |s| expansions(s) > before);
+    let planner = state
+        .into_planner()
+        .expect("the worker hands its planner back");
+    assert_eq!(planner.params().temperature_rate, 3.5);
+    assert_eq!(planner.params().refinement_ratio, 0.4);
+}
+
+#[test]
+fn run_pause_step_and_reset_drive_the_worker() {
+    let mut h = harness(app());
+    let roots = h.state().1.nodes_drawn();
+    assert_eq!(roots, 2, "two trees, each with its root");
+
+    h.get_by_label("Step").click();
+    h.run();
+    wait_for(&mut h.state_mut().1, "one expansion", |s| {
+        expansions(s) == 1
+    });
+    std::thread::sleep(Duration::from_millis(100));
+    let state = &mut h.state_mut().1;
+    state.update();
+    assert_eq!(expansions(state), 1, "Step makes exactly one expansion");
+    assert_eq!(state.nodes_drawn(), nodes(state), "every node drawn");
+    assert!(
+        nodes(state) <= roots + 2,
+        "one expansion adds a node or two"
+    );
+    let after_one = nodes(state);
+
+    h.get_by_label("Step ×100").click();
+    h.run();
+    wait_for(&mut h.state_mut().1, "100 more", |s| {
+        expansions(s) == 101 || s.finished().is_some()
+    });
+    std::thread::sleep(Duration::from_millis(100));
+    let state = &mut h.state_mut().1;
+    state.update();
+    assert!(expansions(state) <= 101, "no more than asked for");
+    assert!(!state.is_running(), "paused after the steps");
+    assert!(nodes(state) > after_one);
+    assert_eq!(state.nodes_drawn(), nodes(state));
+    assert_eq!(
+        state.tree().segments().len(),
+        nodes(state) - roots,
+        "one segment per non-root node"
+    );
+
+    h.get_by_label("Run").click();
+    h.run();
+    wait_for(&mut h.state_mut().1, "running", |s| {
+        expansions(s) > 300 || s.finished().is_some()
+    });
+    h.run();
+    if h.state().1.finished().is_none() {
+        h.get_by_label("Pause").click();
+        h.run();
+        wait_for(&mut h.state_mut().1, "the pause", |s| !s.is_running());
+        let paused_at = expansions(&h.state().1);
+        std::thread::sleep(Duration::from_millis(150));
+        h.state_mut().1.update();
+        assert_eq!(
+            expansions(&h.state().1),
+            paused_at,
+            "no expansion while paused"
+        );
+    }
+    let stats = h.state().1.stats();
+    assert!(stats.expansions_per_s > 0.0 && stats.elapsed_s > 0.0);
+
+    h.get_by_label("Reset").click();
+    h.run();
+    let state = &h.state().1;
+    assert_eq!(state.nodes_drawn(), roots);
+    assert!(state.tree().segments().is_empty());
+    assert!(state.status().is_none() && state.path().is_none());
+}
+
+#[test]
+fn choosing_rrt_resets_onto_a_new_planner() {
+    let mut h = harness(app());
+    h.get_by_label("Step ×100").click();
+    h.run();
+    wait_for(&mut h.state_mut().1, "100 expansions", |s| {
+        expansions(s) == 100 || s.finished().is_some()
+    });
+    h.get_by_label("RRT").click();
+    h.run();
+    let (_, state) = h.into_state();
+    assert_eq!(state.algorithm(), Algorithm::Rrt);
+    assert_eq!(state.nodes_drawn(), 2);
+    let planner = state.into_planner().expect("the planner");
+    assert_eq!(planner.params().algorithm, Algorithm::Rrt);
+    assert_eq!(planner.expansions(), 0);
+}
+
+#[test]
+fn a_solution_is_drawn_and_played_back() {
+    let (_, mut state) = app();
+    state.run();
+    wait_for(&mut state, "a path", |s| s.finished().is_some());
+    assert!(
+        state.path().is_some_and(|p| p.len() >= 2),
+        "Rescue is solved"
+    );
+    let mut h = harness((ViewerUi::default(), state));
+    h.get_by_role_and_label(Role::Slider, "along the path")
+        .set_value_accesskit(0.0);
+    h.run();
+    let start = h.state().1.scene().start;
+    let shown = h.state().1.shown_configuration();
+    assert!(
+        (shown.position - start.position).norm() < 1e-9,
+        "at the path's start"
+    );
+    h.get_by_label("Play").click();
+    h.run();
+    let state = &mut h.state_mut().1;
+    state.advance_playback(1.0);
+    let p = state.playback().expect("a playback");
+    assert!((p.fraction - 1.0 / flycrane::app::state::PLAYBACK_S).abs() < 1e-9 && p.playing);
+    state.advance_playback(100.0);
+    let p = state.playback().expect("a playback");
+    assert!(p.fraction == 1.0 && !p.playing, "stops at the end");
+    let goal = state.scene().goal;
+    assert!((state.shown_configuration().position - goal.position).norm() < 1e-6);
+    // The bars are there for every cable and robot.
+    for name in ["cable 1", "cable 6", "robot 3"] {
+        h.get_by_label(name);
+    }
+}
+
+#[test]
+fn a_parameter_fixed_at_creation_waits_for_the_reset() {
+    let mut h = harness(app());
+    h.get_by_role_and_label(Role::Slider, "T_init (at reset)")
+        .set_value_accesskit(1e-3);
+    h.run();
+    let (_, mut state) = h.into_state();
+    assert!(state.notice.as_deref().is_some_and(|n| n.contains("reset")));
+    state.reset().expect("a new planner");
+    let planner = state.into_planner().expect("the planner");
+    let t_init = planner.params().initial_temperature;
+    assert!((t_init - 1e-3).abs() < 1e-12, "{t_init}");
+}
+
+#[test]
+fn view_without_a_display_exits_2_and_suggests_render() {
+    for args in [&["view"][..], &["view", "scenes/open.toml"][..], &[][..]] {
+        let out = flycrane()
+            .args(args)
+            .env_remove("DISPLAY")
+            .env_remove("WAYLAND_DISPLAY")
+            .output()
+            .expect("flycrane runs");
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+        assert!(
+            stderr.contains("no display")
+                && stderr.contains("DISPLAY")
+                && stderr.contains("--render OUT.png"),
+            "{args:?}: {stderr}"
+        );
+        assert!(!stderr.contains("panicked"), "{stderr}");
+    }
+}
+
+#[test]
+fn screenshot_needs_frames() {
+    let out = flycrane()
+        .args(["view", "--screenshot", "x.png"])
+        .output()
+        .expect("flycrane runs");
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--frames"));
+}
+
+fn has_xvfb() -> bool {
+    std::process::Command::new("sh")
+        .args(["-c", "command -v xvfb-run"])
+        .output()
+        .is_ok_and(|o| o.status.success())
+}
+
+#[test]
+fn the_window_runs_under_xvfb_and_its_screenshot_shows_the_panel_and_the_scene() {
+    if !has_xvfb() {
+        assert!(
+            std::env::var("FLYCRANE_REQUIRE_XVFB").as_deref() != Ok("1"),
+            "FLYCRANE_REQUIRE_XVFB=1 but xvfb-run is not installed (apt-get install xvfb)"
+        );
+        eprintln!("skipped: xvfb-run is not installed");
+        return;
+    }
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let shot = dir.path().join("smoke.png");
+    let runtime = tempfile::tempdir().expect("a runtime folder");
+    let out = std::process::Command::new("xvfb-run")
+        .args(["-a", "-s", "-screen 0 1280x800x24"])
+        .arg(assert_cmd::cargo::cargo_bin("flycrane"))
+        .args(["view", "--frames", "40", "--screenshot"])
+        .arg(&shot)
+        .env("XDG_RUNTIME_DIR", runtime.path())
+        .current_dir(common::manifest_dir())
+        .output()
+        .expect("xvfb-run runs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    assert!(stderr.contains("window closed after 40 frames"), "{stderr}");
+    let image = image::open(&shot)
+        .expect("the screenshot is a PNG")
+        .to_rgba8();
+    assert_eq!(image.dimensions(), (1280, 720), "the window's size");
+    let (w, h) = image.dimensions();
+    let panel_px = (flycrane::app::ui::PANEL_WIDTH as u32).min(w / 2);
+    // The side panel: egui's dark theme, with text on it.
+    let region = |x0: u32, x1: u32| -> Vec<[u8; 3]> {
+        (0..h)
+            .flat_map(|y| (x0..x1).map(move |x| (x, y)))
+            .map(|(x, y)| {
+                let p = image.get_pixel(x, y).0;
+                [p[0], p[1], p[2]]
+            })
+            .collect()
+    };
+    let luma = |p: &[u8; 3]| (p[0] as u32 * 3 + p[1] as u32 * 6 + p[2] as u32) / 10;
+    let panel = region(0, panel_px - 10);
+    let dark = panel.iter().filter(|p| luma(p) < 60).count() as f64 / panel.len() as f64;
+    let bright = panel.iter().filter(|p| luma(p) > 150).count();
+    assert!(dark > 0.7, "the side panel is dark: {dark}");
+    assert!(
+        bright > 200,
+        "the side panel has text: {bright} bright pixels"
+    );
+    // The 3-D view: mostly sky, with the scene in it.
+    let view = region(panel_px + 10, w);
+    let sky = [206u8, 219, 235];
+    let near = |p: &[u8; 3], c: [u8; 3]| p.iter().zip(c).all(|(a, b)| a.abs_diff(b) <= 12);
+    let sky_share = view.iter().filter(|p| near(p, sky)).count() as f64 / view.len() as f64;
+    assert!(
+        (0.2..0.95).contains(&sky_share),
+        "the 3-D view shows the sky and the scene: sky {sky_share}"
+    );
+    let orange = view
+        .iter()
+        .filter(|p| p[0] > 150 && p[2] < 90 && p[1] < 200)
+        .count();
+    eprintln!("sky {sky_share:.2}, dark panel {dark:.2}, orange-ish {orange}");
+}
