@@ -288,6 +288,39 @@ fn the_window_runs_under_xvfb_and_its_screenshot_shows_the_panel_and_the_scene()
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(0), "{stderr}");
     assert!(stderr.contains("window closed after 40 frames"), "{stderr}");
+    // The tree reached the GPU by appending (one write per frame at most), every node drawn
+    // (Rescue is solved within the 40 frames: the numbers are final).
+    let number_before = |word: &str| -> u64 {
+        let at = stderr
+            .find(word)
+            .unwrap_or_else(|| panic!("{word} in {stderr}"));
+        let digits: String = stderr[..at]
+            .trim_end()
+            .chars()
+            .rev()
+            .take_while(char::is_ascii_digit)
+            .collect::<Vec<_>>()
+            .into_iter()
+            .rev()
+            .collect();
+        digits
+            .parse()
+            .unwrap_or_else(|_| panic!("a number before {word}: {stderr}"))
+    };
+    let (nodes, segments, writes) = (
+        number_before(" nodes,"),
+        number_before(" segments in"),
+        number_before(" writes,"),
+    );
+    assert_eq!(
+        segments + 2,
+        nodes,
+        "one segment per node but the two roots: {stderr}"
+    );
+    assert!(
+        (1..=40).contains(&writes),
+        "appended, not re-uploaded: {stderr}"
+    );
     let image = image::open(&shot)
         .expect("the screenshot is a PNG")
         .to_rgba8();

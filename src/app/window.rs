@@ -47,6 +47,14 @@ pub struct WindowReport {
     pub adapter: String,
     /// The surface's format.
     pub surface_format: String,
+    /// Nodes in the planner's trees at the end (N).
+    pub nodes: usize,
+    /// Segments in the renderer's tree buffer at the end.
+    pub tree_segments: u64,
+    /// Uploads into the tree buffer over the session (one per frame that brought new nodes).
+    pub tree_writes: u64,
+    /// Times the tree buffer was reallocated to grow.
+    pub tree_grows: u64,
 }
 
 /// What went wrong with the window.
@@ -101,6 +109,8 @@ pub fn run(state: ViewerState, options: WindowOptions) -> Result<WindowReport, W
         .as_ref()
         .map(|g| (g.gpu.describe(), format!("{:?}", g.config.format)))
         .unwrap_or_default();
+    let tree = app.graphics.as_ref().map(|g| g.renderer.tree_buffer());
+    let nodes = app.state.stats().nodes;
     Ok(WindowReport {
         frames: app.frames,
         frames_per_s: if seconds > 0.0 {
@@ -110,6 +120,10 @@ pub fn run(state: ViewerState, options: WindowOptions) -> Result<WindowReport, W
         },
         adapter,
         surface_format,
+        nodes,
+        tree_segments: tree.map_or(0, |t| t.len()),
+        tree_writes: tree.map_or(0, |t| t.writes()),
+        tree_grows: tree.map_or(0, |t| t.grows()),
     })
 }
 

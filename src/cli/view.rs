@@ -51,8 +51,16 @@ set); render a picture instead with --render OUT.png, or run under a virtual dis
     };
     let report = flycrane::app::window::run(state, options)?;
     eprintln!(
-        "window closed after {} frames ({:.1} frames/s; adapter {}, surface {})",
-        report.frames, report.frames_per_s, report.adapter, report.surface_format
+        "window closed after {} frames ({:.1} frames/s; adapter {}, surface {}); N {} nodes, \
+tree buffer {} segments in {} writes, grown {} times",
+        report.frames,
+        report.frames_per_s,
+        report.adapter,
+        report.surface_format,
+        report.nodes,
+        report.tree_segments,
+        report.tree_writes,
+        report.tree_grows
     );
     if let Some(path) = &args.screenshot {
         eprintln!("wrote {}", path.display());
