@@ -63,10 +63,15 @@ fn nodes(state: &ViewerState) -> usize {
 
 #[test]
 fn moving_the_t_rate_slider_changes_the_running_planners_parameter() {
-    let mut h = harness(app());
+    // The Puzzle scene, which keeps the planner busy for seconds (Rescue is solved in
+    // milliseconds, and a finished planner takes no more steps).
+    let scene = flycrane::scene::load_file(&common::manifest_dir().join("scenes/puzzle.toml"))
+        .expect("scenes/puzzle.toml loads");
+    let state = ViewerState::new(scene, Algorithm::Trrt, 1).expect("valid start and goal");
+    let mut h = harness((ViewerUi::default(), state));
     h.state_mut().1.run();
     wait_for(&mut h.state_mut().1, "the planner to run", |s| {
-        expansions(s) > 0
+        expansions(s) > 0 && s.is_running()
     });
     h.get_by_role_and_label(Role::Slider, "T_rate")
         .set_value_accesskit(3.5);
@@ -76,6 +81,7 @@ fn moving_the_t_rate_slider_changes_the_running_planners_parameter() {
     h.run();
     let (_, mut state) = h.into_state();
     assert_eq!(state.settings().params.temperature_rate, 3.5);
+    assert!(state.finished().is_none(), "still searching");
     // The worker applies commands in order: a step after the change sees it.
     let before = expansions(&state);
     state.step(1);
