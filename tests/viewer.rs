@@ -190,7 +190,17 @@ fn a_solution_is_drawn_and_played_back() {
         state.path().is_some_and(|p| p.len() >= 2),
         "Rescue is solved"
     );
+    let profile = &state.playback().expect("a playback").profile;
+    assert_eq!(profile.len(), flycrane::app::state::PROFILE_STEPS);
+    assert!(
+        profile
+            .iter()
+            .all(|p| p.cost.is_some() && p.ranges.is_some()),
+        "a valid path is feasible all along"
+    );
+    assert!(!state.temperature_history().is_empty());
     let mut h = harness((ViewerUi::default(), state));
+    h.get_by_label("Plots");
     h.get_by_role_and_label(Role::Slider, "along the path")
         .set_value_accesskit(0.0);
     h.run();

@@ -6,6 +6,7 @@
 //! arrived.
 
 use super::frame_builder::{FrameBuilder, FrameContent, TreeSegments};
+use crate::bench::{Ranges, ranges};
 use crate::model::Configuration;
 use crate::planner::metrics::{arc_lengths, point_at};
 use crate::planner::parameters::{Settings, parameter};
@@ -34,6 +35,20 @@ pub enum ViewerError {
     },
 }
 
+/// Steps along the path of its profile (cost, tension and force ranges).
+pub const PROFILE_STEPS: usize = 100;
+
+/// One step of the path's profile (the paper's Fig. 6 for this path, and the cost).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ProfilePoint {
+    /// The fraction of the path's length, 0..=1.
+    pub fraction: f64,
+    /// c(q), `None` where infeasible.
+    pub cost: Option<f64>,
+    /// Tension and force ranges, `None` where infeasible.
+    pub ranges: Option<Ranges>,
+}
+
 /// Seconds a playback takes from the start of the path to its end.
 pub const PLAYBACK_S: f64 = 8.0;
 
@@ -46,6 +61,8 @@ pub struct Playback {
     pub fraction: f64,
     /// Moving on its own.
     pub playing: bool,
+    /// Cost and ranges at [`PROFILE_STEPS`] evenly spaced steps.
+    pub profile: Vec<ProfilePoint>,
 }
 
 /// The counters the side panel shows.
@@ -256,16 +273,38 @@ impl ViewerState {
                 }
                 Report::Finished(outcome, path) => {
                     self.finished = Some(outcome);
-                    self.playback = path.as_ref().filter(|p| p.len() >= 2).map(|p| Playback {
-                        arc: arc_lengths(&self.space, p),
-                        fraction: 0.5,
-                        playing: false,
-                    });
+                    self.playback = path
+                        .as_ref()
+                        .filter(|p| p.len() >= 2)
+                        .map(|p| self.playback_of(p));
                     self.path = path;
                 }
             }
         }
         added
+    }
+
+    fn playback_of(&self, path: &[Configuration]) -> Playback {
+        let arc = arc_lengths(&self.space, path);
+        let total = arc.last().copied().unwrap_or(0.0);
+        let profile = (0..PROFILE_STEPS)
+            .map(|k| {
+                let fraction = k as f64 / (PROFILE_STEPS - 1) as f64;
+                let q = point_at(&self.space, path, &arc, fraction * total).1;
+                let report = self.inspect(&q);
+                ProfilePoint {
+                    fraction,
+                    cost: report.cost,
+                    ranges: ranges(&report),
+                }
+            })
+            .collect();
+        Playback {
+            arc,
+            fraction: 0.5,
+            playing: false,
+            profile,
+        }
     }
 
     fn add_node(&mut self, event: &NodeEvent<Configuration>) {

@@ -193,6 +193,9 @@ impl ViewerUi {
             playback_ui(ui, state);
             ui.separator();
         }
+        egui::CollapsingHeader::new("Plots")
+            .default_open(true)
+            .show(ui, |ui| plots_ui(ui, state));
 
         ui.horizontal(|ui| {
             if ui.button("Screenshot").on_hover_text("F12").clicked() {
@@ -433,5 +436,63 @@ fn range_bar(ui: &mut egui::Ui, name: &str, limits: (f64, f64), range: (f64, f64
             range.0, range.1, limits.0, limits.1
         ));
         ui.label(RichText::new(format!("{:.1}..{:.1}", range.0, range.1)).small());
+    });
+}
+
+/// A small plot in the side panel: no dragging or zooming (the panel scrolls).
+fn small_plot(id: &str, y_label: &str) -> egui_plot::Plot<'static> {
+    egui_plot::Plot::new(id.to_string())
+        .height(110.0)
+        .allow_drag(false)
+        .allow_zoom(false)
+        .allow_scroll(false)
+        .y_axis_label(y_label.to_string())
+        .legend(egui_plot::Legend::default())
+}
+
+/// The temperature against the iterations; after a solution, the cost along the path and
+/// the tension and force ranges along it (the paper's Fig. 6 for this one path), with the
+/// playback's place marked.
+fn plots_ui(ui: &mut egui::Ui, state: &ViewerState) {
+    let temperature: Vec<[f64; 2]> = state
+        .temperature_history()
+        .iter()
+        .filter(|p| p[1] > 0.0)
+        .map(|p| [p[0], p[1].log10()])
+        .collect();
+    ui.label(RichText::new("temperature against expansions X").small());
+    small_plot("temperature", "log10 T").show(ui, |plot| {
+        plot.line(egui_plot::Line::new("T (start tree)", temperature));
+    });
+    let Some(playback) = state.playback() else {
+        return;
+    };
+    let here = playback.fraction;
+    let series = |f: &dyn Fn(&super::state::ProfilePoint) -> Option<f64>| -> Vec<[f64; 2]> {
+        playback
+            .profile
+            .iter()
+            .filter_map(|p| f(p).map(|v| [p.fraction, v]))
+            .collect()
+    };
+    ui.label(RichText::new("cost along the path (fraction of its length)").small());
+    let cost = series(&|p| p.cost.filter(|c| *c > 0.0).map(f64::log10));
+    small_plot("path cost", "log10 c").show(ui, |plot| {
+        plot.line(egui_plot::Line::new("cost", cost));
+        plot.vline(egui_plot::VLine::new("shown", here));
+    });
+    ui.label(RichText::new("tension and force ranges along the path (N)").small());
+    let tension_low = series(&|p| p.ranges.map(|r| r.tension_low));
+    let tension_high = series(&|p| p.ranges.map(|r| r.tension_high));
+    let force_low = series(&|p| p.ranges.map(|r| r.force_low));
+    let force_high = series(&|p| p.ranges.map(|r| r.force_high));
+    small_plot("path ranges", "N").show(ui, |plot| {
+        let blue = Color32::from_rgb(90, 150, 240);
+        let orange = Color32::from_rgb(240, 150, 60);
+        plot.line(egui_plot::Line::new("tension min", tension_low).color(blue));
+        plot.line(egui_plot::Line::new("tension max", tension_high).color(blue));
+        plot.line(egui_plot::Line::new("force min", force_low).color(orange));
+        plot.line(egui_plot::Line::new("force max", force_high).color(orange));
+        plot.vline(egui_plot::VLine::new("shown", here));
     });
 }

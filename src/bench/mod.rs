@@ -10,6 +10,7 @@ use crate::planner::metrics::{PathMetrics, arc_lengths, point_at};
 use crate::planning::{self, Job};
 use crate::scene::Scene;
 use crate::spaces::FlyCraneSpace;
+use crate::validity::Inspection;
 use rayon::prelude::*;
 
 pub mod plot;
@@ -77,16 +78,20 @@ pub fn profile(scene: &Scene, path: &[Configuration], steps: usize) -> Vec<Range
                 [only] => *only,
                 _ => point_at(&space, path, &arc, s).1,
             };
-            let r = validator.inspect(&q);
-            let (lo, hi, m) = (r.tension_min?, r.tension_max?, r.thrust_max?);
-            Some(Ranges {
-                tension_low: lo.iter().copied().fold(f64::INFINITY, f64::min),
-                tension_high: hi.iter().copied().fold(f64::NEG_INFINITY, f64::max),
-                force_low: m.iter().copied().fold(f64::INFINITY, f64::min),
-                force_high: m.iter().copied().fold(f64::NEG_INFINITY, f64::max),
-            })
+            ranges(&validator.inspect(&q))
         })
         .collect()
+}
+
+/// The tension and force ranges of one inspected configuration (`None` where infeasible).
+pub fn ranges(r: &Inspection) -> Option<Ranges> {
+    let (lo, hi, m) = (r.tension_min?, r.tension_max?, r.thrust_max?);
+    Some(Ranges {
+        tension_low: lo.iter().copied().fold(f64::INFINITY, f64::min),
+        tension_high: hi.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        force_low: m.iter().copied().fold(f64::INFINITY, f64::min),
+        force_high: m.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+    })
 }
 
 /// Runs every entry `runs` times (seeds 1..=runs) on every scene, in parallel on `threads`
