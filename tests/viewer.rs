@@ -242,6 +242,44 @@ fn a_parameter_fixed_at_creation_waits_for_the_reset() {
 }
 
 #[test]
+fn a_bad_scene_file_shows_its_error_and_keeps_the_scene() {
+    let mut h = harness(app());
+    let bad = common::manifest_dir().join("tests/fixtures/bad/bounds_position_min_above_max.toml");
+    h.get_by_role_and_label(Role::TextInput, "file").focus();
+    h.run();
+    h.get_by_role_and_label(Role::TextInput, "file")
+        .type_text(&bad.to_string_lossy());
+    h.run();
+    h.get_by_label("Open").click();
+    h.run();
+    assert_eq!(h.state().1.scene().name, "Rescue", "the scene is kept");
+    let error = h.state().0.scene_error.clone().expect("an error is shown");
+    assert!(
+        error.contains("bounds_position_min_above_max.toml"),
+        "{error}"
+    );
+    h.get_by_label_contains("bounds_position_min_above_max.toml");
+    // The planner still works on the scene kept.
+    h.get_by_label("Step").click();
+    h.run();
+    wait_for(&mut h.state_mut().1, "a step", |s| expansions(s) == 1);
+
+    let good = common::manifest_dir().join("scenes/slot.toml");
+    h.state_mut().0.scene_path = good.to_string_lossy().into_owned();
+    h.run();
+    h.get_by_label("Open").click();
+    h.run();
+    let (view, state) = h.state();
+    assert!(view.scene_error.is_none());
+    assert!(
+        state.scene().source.ends_with("slot.toml"),
+        "{}",
+        state.scene().source
+    );
+    assert_eq!(expansions(state), 0, "a new planner");
+}
+
+#[test]
 fn view_without_a_display_exits_2_and_suggests_render() {
     for args in [&["view"][..], &["view", "scenes/open.toml"][..], &[][..]] {
         let out = flycrane()

@@ -17,6 +17,7 @@ use crate::render::{Camera, FrameDesc};
 use crate::scene::Scene;
 use crate::spaces::FlyCraneSpace;
 use crate::validity::Inspection;
+use std::path::Path;
 use std::sync::Arc;
 
 /// The space the viewer's planner runs in (shared with the UI thread for costs and checks).
@@ -247,6 +248,19 @@ impl ViewerState {
             self.seed = seed;
             self.notice = Some(format!("seed {seed} from the next reset"));
         }
+    }
+
+    /// Replaces the scene by the one in `path`, with a new planner (the algorithm and seed
+    /// kept, the new scene's `[planner]` settings), paused. On any error (unreadable or
+    /// invalid file, an invalid start or goal) nothing changes and the message says why.
+    pub fn open_scene(&mut self, path: &Path) -> Result<(), String> {
+        let scene = crate::scene::load_file(path).map_err(|e| e.to_string())?;
+        let next =
+            ViewerState::new(scene, self.algorithm(), self.seed).map_err(|e| e.to_string())?;
+        let camera = self.camera;
+        *self = next;
+        self.camera = camera;
+        Ok(())
     }
 
     /// Takes every report that has arrived (never waits): appends the new nodes to the drawn

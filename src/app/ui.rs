@@ -49,6 +49,12 @@ pub struct ViewerUi {
     pub screenshot_note: Option<String>,
     /// The 3-D view's aspect ratio last frame (for the camera's fit).
     aspect: f32,
+    /// The scene file typed or picked, to open.
+    pub scene_path: String,
+    /// The scene files offered (`scenes/*.toml` under the working folder).
+    pub scene_files: Vec<String>,
+    /// Why the last scene could not be opened.
+    pub scene_error: Option<String>,
 }
 
 impl Default for ViewerUi {
@@ -58,8 +64,25 @@ impl Default for ViewerUi {
             frames_per_s: 0.0,
             screenshot_note: None,
             aspect: 16.0 / 10.0,
+            scene_path: String::new(),
+            scene_files: scene_files(std::path::Path::new("scenes")),
+            scene_error: None,
         }
     }
+}
+
+/// The `.toml` files in `folder`, sorted (none where it cannot be read).
+pub fn scene_files(folder: &std::path::Path) -> Vec<String> {
+    let mut files: Vec<String> = std::fs::read_dir(folder)
+        .into_iter()
+        .flatten()
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .map(|p| p.to_string_lossy().into_owned())
+        .collect();
+    files.sort();
+    files
 }
 
 impl ViewerUi {
@@ -126,6 +149,7 @@ impl ViewerUi {
         let mut actions = Actions::default();
         ui.heading(state.scene().name.as_str());
         ui.label(RichText::new(state.scene().source.as_str()).small());
+        self.scene_ui(ui, state);
         ui.separator();
 
         ui.horizontal(|ui| {
@@ -219,6 +243,53 @@ impl ViewerUi {
             .weak(),
         );
         actions
+    }
+
+    /// Opening a scene: one of `scenes/`, or a file named in the field; an error is shown
+    /// and the scene kept.
+    fn scene_ui(&mut self, ui: &mut egui::Ui, state: &mut ViewerState) {
+        let mut open = None;
+        if !self.scene_files.is_empty() {
+            egui::ComboBox::from_label("scenes/")
+                .selected_text("open a scene")
+                .show_ui(ui, |ui| {
+                    for f in &self.scene_files {
+                        if ui.selectable_label(false, f.as_str()).clicked() {
+                            open = Some(f.clone());
+                        }
+                    }
+                });
+        }
+        ui.horizontal(|ui| {
+            let label = ui.label("file");
+            let field = ui
+                .add(
+                    egui::TextEdit::singleline(&mut self.scene_path)
+                        .hint_text("scene file (TOML)")
+                        .desired_width(180.0),
+                )
+                .labelled_by(label.id);
+            let enter = field.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+            if ui.button("Open").clicked() || enter {
+                open = Some(self.scene_path.clone());
+            }
+        });
+        if let Some(path) = open {
+            match state.open_scene(std::path::Path::new(path.trim())) {
+                Ok(()) => {
+                    self.scene_error = None;
+                    state.fit_camera(self.aspect);
+                }
+                Err(e) => self.scene_error = Some(e),
+            }
+        }
+        if let Some(e) = &self.scene_error {
+            ui.label(
+                RichText::new(e)
+                    .color(Color32::from_rgb(230, 70, 60))
+                    .small(),
+            );
+        }
     }
 
     /// The 3-D view: the renderer's picture filling the space left, the camera's mouse
