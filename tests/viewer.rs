@@ -190,6 +190,22 @@ fn a_solution_is_drawn_and_played_back() {
         state.path().is_some_and(|p| p.len() >= 2),
         "Rescue is solved"
     );
+    wait_for(&mut state, "the smoothed path", |s| {
+        s.smoothed_path().is_some()
+    });
+    let (raw, smoothed) = (
+        state.raw_path().expect("raw").to_vec(),
+        state.smoothed_path().expect("smoothed").to_vec(),
+    );
+    assert!(smoothed.len() <= raw.len());
+    assert_eq!(
+        state.path(),
+        Some(&smoothed[..]),
+        "the smoothed path is shown"
+    );
+    state.set_show_smoothed(false);
+    assert_eq!(state.path(), Some(&raw[..]));
+    state.set_show_smoothed(true);
     let profile = &state.playback().expect("a playback").profile;
     assert_eq!(profile.len(), flycrane::app::state::PROFILE_STEPS);
     assert!(

@@ -10,6 +10,7 @@ use crate::bench::{Ranges, ranges};
 use crate::model::Configuration;
 use crate::planner::metrics::{arc_lengths, point_at};
 use crate::planner::parameters::{Settings, parameter};
+use crate::planner::smoothing::{self, Smoothing};
 use crate::planner::worker::{Command, NodeEvent, Report, Status, Worker};
 use crate::planner::{Algorithm, Limits, Outcome, Planner, StartError};
 use crate::planning::Job;
@@ -19,6 +20,7 @@ use crate::spaces::FlyCraneSpace;
 use crate::validity::Inspection;
 use std::path::Path;
 use std::sync::Arc;
+use std::sync::mpsc::{self, Receiver, TryRecvError};
 
 /// The space the viewer's planner runs in (shared with the UI thread for costs and checks).
 pub type ViewerSpace = Arc<FlyCraneSpace>;
@@ -105,6 +107,10 @@ pub struct ViewerState {
     finished: Option<Outcome>,
     limits: Limits,
     path: Option<Vec<Configuration>>,
+    /// The path smoothed by random shortcuts (by length), once its thread is done.
+    smoothed: Option<Vec<Configuration>>,
+    smoothing: Option<Receiver<Vec<Configuration>>>,
+    show_smoothed: bool,
     playback: Option<Playback>,
     temperature_history: Vec<[f64; 2]>,
     /// The camera of the 3-D view.
@@ -144,6 +150,9 @@ impl ViewerState {
             finished: None,
             limits,
             path: None,
+            smoothed: None,
+            smoothing: None,
+            show_smoothed: true,
             playback: None,
             temperature_history: Vec::new(),
             camera,
@@ -217,6 +226,8 @@ impl ViewerState {
         self.status = None;
         self.finished = None;
         self.path = None;
+        self.smoothed = None;
+        self.smoothing = None;
         self.playback = None;
         self.temperature_history.clear();
         Ok(())
@@ -287,15 +298,83 @@ impl ViewerState {
                 }
                 Report::Finished(outcome, path) => {
                     self.finished = Some(outcome);
-                    self.playback = path
-                        .as_ref()
-                        .filter(|p| p.len() >= 2)
-                        .map(|p| self.playback_of(p));
+                    if let Some(p) = &path {
+                        self.smoothing = Some(self.smooth_in_background(p.clone()));
+                    }
                     self.path = path;
+                    self.refresh_playback();
                 }
             }
         }
+        if let Some(rx) = &self.smoothing {
+            match rx.try_recv() {
+                Ok(smoothed) => {
+                    self.smoothed = Some(smoothed);
+                    self.smoothing = None;
+                    self.refresh_playback();
+                }
+                Err(TryRecvError::Empty) => {}
+                Err(TryRecvError::Disconnected) => self.smoothing = None,
+            }
+        }
         added
+    }
+
+    /// Smooths `path` by length on its own thread (the UI never waits for it).
+    fn smooth_in_background(&self, path: Vec<Configuration>) -> Receiver<Vec<Configuration>> {
+        let (tx, rx) = mpsc::channel();
+        let space = Arc::clone(&self.space);
+        let (resolution, seed) = (self.settings.params.edge_resolution, self.seed);
+        // Where no thread can be made, the sender is dropped and the raw path stays shown.
+        let _ = std::thread::Builder::new()
+            .name("flycrane-smoothing".into())
+            .spawn(move || {
+                let smoothed = smoothing::shortcut(
+                    &space,
+                    &path,
+                    resolution,
+                    Smoothing::Length,
+                    smoothing::DEFAULT_ATTEMPTS,
+                    seed,
+                );
+                let _ = tx.send(smoothed);
+            });
+        rx
+    }
+
+    /// The playback of the path shown, keeping its place.
+    fn refresh_playback(&mut self) {
+        let fraction = self.playback.as_ref().map_or(0.5, |p| p.fraction);
+        self.playback = self
+            .path()
+            .filter(|p| p.len() >= 2)
+            .map(|p| self.playback_of(p));
+        if let Some(p) = &mut self.playback {
+            p.fraction = fraction;
+        }
+    }
+
+    /// Whether the smoothed path (once there is one) is shown instead of the raw one.
+    pub fn shows_smoothed(&self) -> bool {
+        self.show_smoothed
+    }
+
+    /// Shows the smoothed path (when ready) or the raw one.
+    pub fn set_show_smoothed(&mut self, smoothed: bool) {
+        if self.show_smoothed != smoothed {
+            self.show_smoothed = smoothed;
+            self.refresh_playback();
+        }
+    }
+
+    /// The raw path as the planner found it.
+    pub fn raw_path(&self) -> Option<&[Configuration]> {
+        self.path.as_deref()
+    }
+
+    /// The smoothed path, once its thread is done.
+    pub fn smoothed_path(&self) -> Option<&[Configuration]> {
+        self.smoothed.as_deref()
     }
 
     fn playback_of(&self, path: &[Configuration]) -> Playback {
@@ -361,9 +440,13 @@ impl ViewerState {
         })
     }
 
-    /// The solution path (raw, as the planner found it).
+    /// The solution path shown: smoothed once ready (unless the raw one is asked for), else
+    /// raw.
     pub fn path(&self) -> Option<&[Configuration]> {
-        self.path.as_deref()
+        match (&self.smoothed, self.show_smoothed) {
+            (Some(s), true) => Some(s),
+            _ => self.path.as_deref(),
+        }
     }
 
     /// The path's playback, once there is a path of two waypoints or more.
@@ -401,7 +484,7 @@ impl ViewerState {
     /// The configuration the crane is drawn at: the playback's place on the path, else the
     /// start.
     pub fn shown_configuration(&self) -> Configuration {
-        match (&self.path, &self.playback) {
+        match (self.path(), &self.playback) {
             (Some(path), Some(p)) => {
                 let total = p.arc.last().copied().unwrap_or(0.0);
                 point_at(&self.space, path, &p.arc, p.fraction * total).1
@@ -459,7 +542,7 @@ impl ViewerState {
             camera: self.camera,
             crane_at: Some(self.shown_configuration()),
             tree: Some(&self.tree),
-            path: self.path.as_deref(),
+            path: self.path(),
             status: legend.then(Vec::new),
             height_px,
         };

@@ -406,8 +406,11 @@ fn stats_ui(ui: &mut egui::Ui, state: &ViewerState) {
         );
         row("elapsed", format!("{:.2} s", s.elapsed_s));
         row("expansions/s", format!("{:.0}", s.expansions_per_s));
-        if let Some(path) = state.path() {
-            row("path", format!("{} waypoints", path.len()));
+        if let Some(raw) = state.raw_path() {
+            let smoothed = state
+                .smoothed_path()
+                .map_or("smoothing…".into(), |p| format!("{} smoothed", p.len()));
+            row("path", format!("{} raw, {smoothed}", raw.len()));
         }
     });
 }
@@ -432,6 +435,13 @@ fn playback_ui(ui: &mut egui::Ui, state: &mut ViewerState) {
             state.set_playback(fraction);
         }
     });
+    let mut smoothed = state.shows_smoothed();
+    if ui
+        .checkbox(&mut smoothed, "smoothed (shortcuts by length)")
+        .changed()
+    {
+        state.set_show_smoothed(smoothed);
+    }
     let q = state.shown_configuration();
     let report = state.inspect(&q);
     let params = state.scene().crane.params();
