@@ -810,6 +810,15 @@ fn bench_refuses_bad_arguments_with_exit_2() {
         (&["bench", "--planners", "rrt,prm"], "--planners"),
         (&["bench", "--threads", "0"], "--threads"),
         (&["bench", "no/such.toml"], "no/such.toml"),
+        // A broken scene among good ones: refused before any run, naming file, line and key.
+        (
+            &[
+                "bench",
+                "scenes/open.toml",
+                "tests/fixtures/bad/cable_geometry_cannot_close.toml",
+            ],
+            "cable_geometry_cannot_close.toml:11:16: key `flycrane.cable_length`",
+        ),
     ]);
 }
 
