@@ -6,7 +6,7 @@ use crate::model::Configuration;
 use crate::planner::metrics::{PathMetrics, path_metrics};
 use crate::planner::parameters::{Kind, Settings};
 use crate::planner::smoothing::{self, Smoothing};
-use crate::planner::{Algorithm, Counters, Observer, Outcome, Planner, StartError};
+use crate::planner::{Algorithm, Counters, Observer, Outcome, Planner, Space, StartError};
 use crate::scene::Scene;
 use crate::spaces::FlyCraneSpace;
 use crate::validity::Validator;
@@ -37,6 +37,18 @@ impl Job {
             smoothing: Smoothing::Length,
             smoothing_attempts: smoothing::DEFAULT_ATTEMPTS,
         }
+    }
+
+    /// `path` smoothed as this job says (seeded by its seed, edges checked at its resolution).
+    pub fn smooth<S: Space>(&self, space: &S, path: &[S::State]) -> Vec<S::State> {
+        smoothing::shortcut(
+            space,
+            path,
+            self.settings.params.edge_resolution,
+            self.smoothing,
+            self.smoothing_attempts,
+            self.seed,
+        )
     }
 
     /// The planner's name as reports give it: `trrt`, `rrt`, with `-1tree` for the paper's
@@ -98,16 +110,7 @@ pub fn run(
     let raw_path = planner.path();
     let resolution = job.settings.params.edge_resolution;
     let started = Instant::now();
-    let path = raw_path.as_ref().map(|p| {
-        smoothing::shortcut(
-            planner.space(),
-            p,
-            resolution,
-            job.smoothing,
-            job.smoothing_attempts,
-            job.seed,
-        )
-    });
+    let path = raw_path.as_ref().map(|p| job.smooth(planner.space(), p));
     let smoothing_time_s = started.elapsed().as_secs_f64();
     let metrics = path
         .as_ref()

@@ -9,7 +9,7 @@ use crate::{ViewArgs, load_scene};
 use anyhow::{Context, Result, bail};
 use flycrane::app::{FrameBuilder, FrameContent, TreeSegments, ViewerState, WindowOptions};
 use flycrane::planner::metrics::{arc_lengths, point_at};
-use flycrane::planner::{Control, Expansion, Outcome, Planner, Smoothing, smoothing};
+use flycrane::planner::{Control, Expansion, Outcome, Planner};
 use flycrane::planning::{self, Job};
 use flycrane::render::Headless;
 use flycrane::spaces::FlyCraneSpace;
@@ -126,17 +126,7 @@ pub fn view(args: &ViewArgs) -> Result<ExitCode> {
     let time_s = started.elapsed().as_secs_f64();
     let mut tree = TreeSegments::new(1);
     tree.extend_from(planner.trees());
-    let resolution = job.settings.params.edge_resolution;
-    let path = planner.path().map(|p| {
-        smoothing::shortcut(
-            planner.space(),
-            &p,
-            resolution,
-            Smoothing::Length,
-            smoothing::DEFAULT_ATTEMPTS,
-            job.seed,
-        )
-    });
+    let path = planner.path().map(|p| job.smooth(planner.space(), &p));
     // The crane drawn solid: half way along the path, else at the start.
     let crane_at = match &path {
         Some(p) if p.len() >= 2 => {
