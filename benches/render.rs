@@ -52,6 +52,7 @@ fn frame(c: &mut Criterion) {
     let (w, h) = (1280, 720);
     let path = [scene.start, scene.goal];
     let content = FrameContent {
+        ends: None,
         camera: builder.camera(w as f32 / h as f32),
         crane_at: Some(scene.start),
         tree: None,

@@ -119,6 +119,9 @@ struct ViewArgs {
     /// Stop the planner after this many expansions (X), to picture a tree mid-growth.
     #[arg(long, value_name = "N")]
     iterations: Option<u64>,
+    /// RRT beside T-RRT on the same scene, start, goal and seed (the viewer's compare mode).
+    #[arg(long)]
+    compare: bool,
 }
 
 #[derive(clap::Args)]

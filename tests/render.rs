@@ -325,6 +325,7 @@ fn the_ghosts_are_drawn_where_the_camera_projects_start_and_goal() {
     let (w, h) = (480, 300);
     let camera = builder.camera(w as f32 / h as f32);
     let frame = builder.frame(&FrameContent {
+        ends: None,
         camera,
         crane_at: None,
         tree: None,
@@ -433,6 +434,7 @@ fn a_cable_at_its_tension_limit_is_drawn_red() {
         w as f32 / h as f32,
     );
     let frame = builder.frame(&FrameContent {
+        ends: None,
         camera,
         crane_at: Some(q),
         tree: None,
@@ -475,6 +477,7 @@ fn the_path_is_drawn_thick_in_its_colour() {
     b.position = nalgebra::Vector3::new(5.0, -6.0, 7.0);
     let path = [a, b];
     let frame = builder.frame(&FrameContent {
+        ends: None,
         camera,
         crane_at: None,
         tree: None,
@@ -550,6 +553,7 @@ fn each_frame_uploads_only_the_new_part_of_the_tree() {
     let mut writes = Vec::new();
     for (id, n) in [(7, 1000), (7, 2000), (7, 2000), (7, 3000), (8, 500)] {
         let mut frame = builder.frame(&FrameContent {
+            ends: None,
             camera,
             crane_at: None,
             tree: None,

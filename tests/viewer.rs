@@ -11,17 +11,30 @@ use common::flycrane;
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
-use flycrane::app::{ViewerState, ViewerUi};
+use flycrane::app::{Viewer, ViewerState, ViewerUi};
 use flycrane::planner::Algorithm;
 use flycrane::scene::builtin;
 use std::time::{Duration, Instant};
 
-type App = (ViewerUi, ViewerState);
+type App = (ViewerUi, Viewer);
 
 fn app() -> App {
     let scene = builtin::rescue().expect("the built-in scene loads");
     let state = ViewerState::new(scene, Algorithm::Trrt, 1).expect("its start and goal are valid");
-    (ViewerUi::default(), state)
+    (ViewerUi::default(), Viewer::FlyCrane(state))
+}
+
+/// The FlyCrane state of the viewer (every test here opens FlyCrane scenes).
+fn fc(viewer: &Viewer) -> &ViewerState {
+    viewer.as_flycrane().expect("a FlyCrane scene")
+}
+
+fn fc_mut(viewer: &mut Viewer) -> &mut ViewerState {
+    viewer.as_flycrane_mut().expect("a FlyCrane scene")
+}
+
+fn into_fc(app: App) -> ViewerState {
+    app.1.into_flycrane().expect("a FlyCrane scene")
 }
 
 fn harness(app: App) -> Harness<'static, App> {
@@ -68,9 +81,9 @@ fn moving_the_t_rate_slider_changes_the_running_planners_parameter() {
     let scene = flycrane::scene::load_file(&common::manifest_dir().join("scenes/puzzle.toml"))
         .expect("scenes/puzzle.toml loads");
     let state = ViewerState::new(scene, Algorithm::Trrt, 1).expect("valid start and goal");
-    let mut h = harness((ViewerUi::default(), state));
-    h.state_mut().1.run();
-    wait_for(&mut h.state_mut().1, "the planner to run", |s| {
+    let mut h = harness((ViewerUi::default(), Viewer::FlyCrane(state)));
+    fc_mut(&mut h.state_mut().1).run();
+    wait_for(fc_mut(&mut h.state_mut().1), "the planner to run", |s| {
         expansions(s) > 0 && s.is_running()
     });
     h.get_by_role_and_label(Role::Slider, "T_rate")
@@ -79,7 +92,7 @@ fn moving_the_t_rate_slider_changes_the_running_planners_parameter() {
     h.get_by_role_and_label(Role::Slider, "ρ")
         .set_value_accesskit(0.4);
     h.run();
-    let (_, mut state) = h.into_state();
+    let mut state = into_fc(h.into_state());
     assert_eq!(state.settings().params.temperature_rate, 3.5);
     assert!(state.finished().is_none(), "still searching");
     // The worker applies commands in order: a step after the change sees it.
@@ -96,16 +109,16 @@ fn moving_the_t_rate_slider_changes_the_running_planners_parameter() {
 #[test]
 fn run_pause_step_and_reset_drive_the_worker() {
     let mut h = harness(app());
-    let roots = h.state().1.nodes_drawn();
+    let roots = fc(&h.state().1).nodes_drawn();
     assert_eq!(roots, 2, "two trees, each with its root");
 
     h.get_by_label("Step").click();
     h.run();
-    wait_for(&mut h.state_mut().1, "one expansion", |s| {
+    wait_for(fc_mut(&mut h.state_mut().1), "one expansion", |s| {
         expansions(s) == 1
     });
     std::thread::sleep(Duration::from_millis(100));
-    let state = &mut h.state_mut().1;
+    let state = fc_mut(&mut h.state_mut().1);
     state.update();
     assert_eq!(expansions(state), 1, "Step makes exactly one expansion");
     assert_eq!(state.nodes_drawn(), nodes(state), "every node drawn");
@@ -117,11 +130,11 @@ fn run_pause_step_and_reset_drive_the_worker() {
 
     h.get_by_label("Step ×100").click();
     h.run();
-    wait_for(&mut h.state_mut().1, "100 more", |s| {
+    wait_for(fc_mut(&mut h.state_mut().1), "100 more", |s| {
         expansions(s) == 101 || s.finished().is_some()
     });
     std::thread::sleep(Duration::from_millis(100));
-    let state = &mut h.state_mut().1;
+    let state = fc_mut(&mut h.state_mut().1);
     state.update();
     assert!(expansions(state) <= 101, "no more than asked for");
     assert!(!state.is_running(), "paused after the steps");
@@ -135,29 +148,31 @@ fn run_pause_step_and_reset_drive_the_worker() {
 
     h.get_by_label("Run").click();
     h.run();
-    wait_for(&mut h.state_mut().1, "running", |s| {
+    wait_for(fc_mut(&mut h.state_mut().1), "running", |s| {
         expansions(s) > 300 || s.finished().is_some()
     });
     h.run();
-    if h.state().1.finished().is_none() {
+    if fc(&h.state().1).finished().is_none() {
         h.get_by_label("Pause").click();
         h.run();
-        wait_for(&mut h.state_mut().1, "the pause", |s| !s.is_running());
-        let paused_at = expansions(&h.state().1);
+        wait_for(fc_mut(&mut h.state_mut().1), "the pause", |s| {
+            !s.is_running()
+        });
+        let paused_at = expansions(fc(&h.state().1));
         std::thread::sleep(Duration::from_millis(150));
-        h.state_mut().1.update();
+        fc_mut(&mut h.state_mut().1).update();
         assert_eq!(
-            expansions(&h.state().1),
+            expansions(fc(&h.state().1)),
             paused_at,
             "no expansion while paused"
         );
     }
-    let stats = h.state().1.stats();
+    let stats = fc(&h.state().1).stats();
     assert!(stats.expansions_per_s > 0.0 && stats.elapsed_s > 0.0);
 
     h.get_by_label("Reset").click();
     h.run();
-    let state = &h.state().1;
+    let state = fc(&h.state().1);
     assert_eq!(state.nodes_drawn(), roots);
     assert!(state.tree().segments().is_empty());
     assert!(state.status().is_none() && state.path().is_none());
@@ -168,12 +183,12 @@ fn choosing_rrt_resets_onto_a_new_planner() {
     let mut h = harness(app());
     h.get_by_label("Step ×100").click();
     h.run();
-    wait_for(&mut h.state_mut().1, "100 expansions", |s| {
+    wait_for(fc_mut(&mut h.state_mut().1), "100 expansions", |s| {
         expansions(s) == 100 || s.finished().is_some()
     });
     h.get_by_label("RRT").click();
     h.run();
-    let (_, state) = h.into_state();
+    let state = into_fc(h.into_state());
     assert_eq!(state.algorithm(), Algorithm::Rrt);
     assert_eq!(state.nodes_drawn(), 2);
     let planner = state.into_planner().expect("the planner");
@@ -183,7 +198,7 @@ fn choosing_rrt_resets_onto_a_new_planner() {
 
 #[test]
 fn a_solution_is_drawn_and_played_back() {
-    let (_, mut state) = app();
+    let mut state = into_fc(app());
     state.run();
     wait_for(&mut state, "a path", |s| s.finished().is_some());
     assert!(
@@ -215,20 +230,20 @@ fn a_solution_is_drawn_and_played_back() {
         "a valid path is feasible all along"
     );
     assert!(!state.temperature_history().is_empty());
-    let mut h = harness((ViewerUi::default(), state));
+    let mut h = harness((ViewerUi::default(), Viewer::FlyCrane(state)));
     h.get_by_label("Plots");
     h.get_by_role_and_label(Role::Slider, "along the path")
         .set_value_accesskit(0.0);
     h.run();
-    let start = h.state().1.scene().start;
-    let shown = h.state().1.shown_configuration();
+    let start = fc(&h.state().1).scene().start;
+    let shown = fc(&h.state().1).shown_configuration();
     assert!(
         (shown.position - start.position).norm() < 1e-9,
         "at the path's start"
     );
     h.get_by_label("Play").click();
     h.run();
-    let state = &mut h.state_mut().1;
+    let state = fc_mut(&mut h.state_mut().1);
     state.advance_playback(1.0);
     let p = state.playback().expect("a playback");
     assert!((p.fraction - 1.0 / flycrane::app::state::PLAYBACK_S).abs() < 1e-9 && p.playing);
@@ -249,7 +264,7 @@ fn a_parameter_fixed_at_creation_waits_for_the_reset() {
     h.get_by_role_and_label(Role::Slider, "T_init (at reset)")
         .set_value_accesskit(1e-3);
     h.run();
-    let (_, mut state) = h.into_state();
+    let mut state = into_fc(h.into_state());
     assert!(state.notice.as_deref().is_some_and(|n| n.contains("reset")));
     state.reset().expect("a new planner");
     let planner = state.into_planner().expect("the planner");
@@ -268,7 +283,7 @@ fn a_bad_scene_file_shows_its_error_and_keeps_the_scene() {
     h.run();
     h.get_by_label("Open").click();
     h.run();
-    assert_eq!(h.state().1.scene().name, "Rescue", "the scene is kept");
+    assert_eq!(fc(&h.state().1).scene().name, "Rescue", "the scene is kept");
     let error = h.state().0.scene_error.clone().expect("an error is shown");
     assert!(
         error.contains("bounds_position_min_above_max.toml"),
@@ -278,7 +293,9 @@ fn a_bad_scene_file_shows_its_error_and_keeps_the_scene() {
     // The planner still works on the scene kept.
     h.get_by_label("Step").click();
     h.run();
-    wait_for(&mut h.state_mut().1, "a step", |s| expansions(s) == 1);
+    wait_for(fc_mut(&mut h.state_mut().1), "a step", |s| {
+        expansions(s) == 1
+    });
 
     let good = common::manifest_dir().join("scenes/slot.toml");
     h.state_mut().0.scene_path = good.to_string_lossy().into_owned();
@@ -286,6 +303,7 @@ fn a_bad_scene_file_shows_its_error_and_keeps_the_scene() {
     h.get_by_label("Open").click();
     h.run();
     let (view, state) = h.state();
+    let state = fc(state);
     assert!(view.scene_error.is_none());
     assert!(
         state.scene().source.ends_with("slot.toml"),
@@ -293,6 +311,132 @@ fn a_bad_scene_file_shows_its_error_and_keeps_the_scene() {
         state.scene().source
     );
     assert_eq!(expansions(state), 0, "a new planner");
+}
+
+#[test]
+fn compare_mode_runs_rrt_beside_t_rrt_on_the_same_seed() {
+    let mut h = harness(app());
+    h.get_by_label("compare").click();
+    h.run();
+    {
+        let state = fc(&h.state().1);
+        assert!(state.is_comparing());
+        let algorithms: Vec<Algorithm> = state.runs().iter().map(|r| r.algorithm()).collect();
+        assert_eq!(algorithms, [Algorithm::Rrt, Algorithm::Trrt]);
+        assert_ne!(
+            state.runs()[0].tree().lines(1.0).id,
+            state.runs()[1].tree().lines(1.0).id,
+            "each view's tree has its own buffer id"
+        );
+    }
+    // One Step drives both planners.
+    h.get_by_label("Step").click();
+    h.run();
+    wait_for(fc_mut(&mut h.state_mut().1), "a step of each", |s| {
+        s.runs()
+            .iter()
+            .all(|r| r.status().is_some_and(|st| st.expansions == 1))
+    });
+    fc_mut(&mut h.state_mut().1).run();
+    wait_for(
+        fc_mut(&mut h.state_mut().1),
+        "both paths and metrics",
+        |s| s.runs().iter().all(|r| r.metrics().is_some()),
+    );
+    h.run();
+    // The stats side by side, with the paths' costs.
+    assert!(
+        h.get_all_by_label("RRT").count() >= 2,
+        "a column and the planner choice"
+    );
+    assert!(h.get_all_by_label("T-RRT").count() >= 2);
+    h.get_by_label("MW");
+    let state = fc(&h.state().1);
+    let work: Vec<f64> = state
+        .runs()
+        .iter()
+        .map(|r| r.metrics().expect("metrics").mechanical_work)
+        .collect();
+    assert!(work.iter().all(|w| w.is_finite() && *w > 0.0), "{work:?}");
+    // Two frames, one per run, each drawing its own path.
+    for k in 0..2 {
+        let frame = state.frame_of(k, 400, true);
+        assert_eq!(frame.tree.id, state.runs()[k].tree().lines(1.0).id);
+        assert!(frame.lines.iter().any(|b| b.label == "path"));
+    }
+    // Back to one planner.
+    let state = fc_mut(&mut h.state_mut().1);
+    state.set_compare(false).expect("valid ends");
+    assert_eq!(state.runs().len(), 1);
+    assert_eq!(state.runs()[0].algorithm(), Algorithm::Trrt);
+}
+
+#[test]
+fn editing_the_start_shows_its_violations_turns_the_ghost_red_and_applies_at_reset() {
+    use flycrane::app::End;
+    use flycrane::app::frame_builder::INVALID_GHOST;
+    let mut h = harness(app());
+    h.get_by_label("Start and goal").click();
+    h.run();
+    assert_eq!(h.get_all_by_label("valid").count(), 2, "both ends valid");
+    // The start moved into the ground: invalid, said in red, drawn red.
+    let state = fc_mut(&mut h.state_mut().1);
+    let mut q = state.scene().start;
+    q.position.z = -1.0;
+    state.set_end(End::Start, q);
+    assert!(!state.end_violations(End::Start).is_empty());
+    let violation = state.end_violations(End::Start)[0].clone();
+    h.run();
+    h.get_by_label(&violation);
+    assert_eq!(
+        h.get_all_by_label("valid").count(),
+        1,
+        "the goal stays valid"
+    );
+    let red =
+        flycrane::render::colormap::srgb8(INVALID_GHOST, flycrane::app::frame_builder::GHOST_ALPHA);
+    let frame = fc(&h.state().1).frame(300, false);
+    assert!(
+        frame.meshes.iter().any(|m| m.color == red),
+        "the start's ghost is red"
+    );
+    // A reset refuses the invalid start and keeps the planner.
+    h.get_by_label("Reset").click();
+    h.run();
+    let notice = fc(&h.state().1).notice.clone().unwrap_or_default();
+    assert!(notice.contains("start"), "{notice}");
+    // Back to the scene's start, then to a configuration along the solution.
+    h.get_all_by_label("scene's")
+        .next()
+        .expect("the start's button")
+        .click();
+    h.run();
+    assert!(fc(&h.state().1).end_violations(End::Start).is_empty());
+    fc_mut(&mut h.state_mut().1).run();
+    wait_for(fc_mut(&mut h.state_mut().1), "a path", |s| {
+        s.playback().is_some()
+    });
+    h.run();
+    fc_mut(&mut h.state_mut().1).set_playback(0.5);
+    h.get_all_by_label("use playback configuration")
+        .next()
+        .expect("the start's button")
+        .click();
+    h.run();
+    let state = fc_mut(&mut h.state_mut().1);
+    let shown = state.shown_configuration();
+    assert_eq!(state.end(End::Start).position, shown.position);
+    assert!(
+        state.end_violations(End::Start).is_empty(),
+        "a path's point is valid"
+    );
+    state.reset().expect("a valid start");
+    let planner = into_fc(h.into_state()).into_planner().expect("the planner");
+    let root = &planner.trees()[0].nodes()[0].state;
+    assert!(
+        (root.position - shown.position).norm() < 1e-12,
+        "planned from it"
+    );
 }
 
 #[test]

@@ -26,6 +26,8 @@ pub const BACKGROUND: [u8; 3] = [206, 219, 235];
 pub const START_GHOST: [u8; 3] = [60, 140, 255];
 /// The goal configuration's ghost.
 pub const GOAL_GHOST: [u8; 3] = [235, 40, 200];
+/// A start or goal ghost whose configuration is invalid (being edited).
+pub const INVALID_GHOST: [u8; 3] = [235, 30, 30];
 /// The ghosts' opacity.
 pub const GHOST_ALPHA: f32 = 0.45;
 /// The solution path's core.
@@ -194,6 +196,9 @@ pub struct FrameContent<'a> {
     pub camera: Camera,
     /// The FlyCrane drawn solid (with its cables coloured by tension margin).
     pub crane_at: Option<Configuration>,
+    /// The start and goal ghosts, each with whether it is valid (an invalid one is drawn
+    /// red); `None`: the scene's own start and goal.
+    pub ends: Option<[(Configuration, bool); 2]>,
     /// The tree.
     pub tree: Option<&'a TreeSegments>,
     /// The solution path, drawn thick.
@@ -411,8 +416,11 @@ impl FrameBuilder {
                 writes_depth: true,
             });
         }
-        for (q, tint) in [(&self.start, START_GHOST), (&self.goal, GOAL_GHOST)] {
-            let c = srgb8(tint, GHOST_ALPHA);
+        let ends = content
+            .ends
+            .unwrap_or([(self.start, true), (self.goal, true)]);
+        for ((q, valid), tint) in ends.iter().zip([START_GHOST, GOAL_GHOST]) {
+            let c = srgb8(if *valid { tint } else { INVALID_GHOST }, GHOST_ALPHA);
             self.add_crane(&mut meshes, q, Some(c));
             lines.push(LineBatch {
                 label: "ghost cables",

@@ -7,17 +7,23 @@
 //!
 //! | module | owns |
 //! |---|---|
+//! | [`domain`] | what the viewer needs of a kind of scene (the FlyCrane's; the cost maps') |
 //! | [`frame_builder`] | scene + configuration + tree + path → a `FrameDesc` |
 //! | [`state`] | the viewer's state without a window: scene, worker, drawn tree, camera, settings, stats |
 //! | [`ui`] | the egui side panel, the 3-D viewport's mouse controls, the keyboard shortcuts |
+//! | [`viewer`] | the state for whichever kind of scene is open; opening a scene file of any kind |
 //! | [`window`] | winit + wgpu surface + egui-winit/egui-wgpu; the 3-D view offscreen, shown as a texture; screenshots |
 
+pub mod domain;
 pub mod frame_builder;
 pub mod state;
 pub mod ui;
+pub mod viewer;
 pub mod window;
 
+pub use domain::{Domain, FlyCraneDomain};
 pub use frame_builder::{FrameBuilder, FrameContent, TreeSegments};
-pub use state::{ViewerError, ViewerState};
-pub use ui::ViewerUi;
+pub use state::{End, ViewerError, ViewerState};
+pub use ui::{DomainUi, ViewerUi};
+pub use viewer::Viewer;
 pub use window::{WindowError, WindowOptions, WindowReport};

@@ -1,29 +1,32 @@
-//! The desktop viewer's state, with no window in it: the scene and its frame builder, the
-//! planner on its worker thread, the tree mirrored from the worker's node events (the drawn
-//! segments only ever appended), the camera, the planner's settings and the live statistics.
-//! The UI ([`super::ui`]) reads and changes it, the window ([`super::window`]) draws it; tests
-//! drive it directly. It never waits on the planner: [`ViewerState::update`] takes what has
-//! arrived.
+//! The desktop viewer's state, with no window in it: the scene (a [`Domain`]), the start and
+//! goal being planned between (editable), one planner run on its worker thread — or two, RRT
+//! beside T-RRT, in compare mode — each with its tree mirrored from the worker's node events
+//! (the drawn segments only ever appended), its path and playback; the camera the views share,
+//! the planner's settings and the live statistics. The UI ([`super::ui`]) reads and changes
+//! it, the window ([`super::window`]) draws it; tests drive it directly. It never waits on a
+//! planner: [`ViewerState::update`] takes what has arrived.
 
-use super::frame_builder::{FrameBuilder, FrameContent, TreeSegments};
-use crate::bench::{Ranges, ranges};
+use super::domain::{Domain, FlyCraneDomain, Moment, StateOf};
+use super::frame_builder::TreeSegments;
+use crate::bench::Ranges;
 use crate::model::Configuration;
-use crate::planner::metrics::{arc_lengths, point_at};
+use crate::planner::metrics::{PathMetrics, arc_lengths, path_metrics, point_at};
 use crate::planner::parameters::{Settings, parameter};
 use crate::planner::smoothing::{self, Smoothing};
 use crate::planner::worker::{Command, NodeEvent, Report, Status, Worker};
-use crate::planner::{Algorithm, Limits, Outcome, Planner, StartError};
-use crate::planning::Job;
+use crate::planner::{Algorithm, Limits, Outcome, Planner, Space, StartError};
 use crate::render::{Camera, FrameDesc};
 use crate::scene::Scene;
-use crate::spaces::FlyCraneSpace;
 use crate::validity::Inspection;
 use std::path::Path;
 use std::sync::Arc;
 use std::sync::mpsc::{self, Receiver, TryRecvError};
 
-/// The space the viewer's planner runs in (shared with the UI thread for costs and checks).
-pub type ViewerSpace = Arc<FlyCraneSpace>;
+/// The space the viewer's planners run in (shared with the UI thread for costs and checks).
+pub type SharedSpace<D> = Arc<<D as Domain>::Space>;
+
+/// The FlyCrane viewer's space.
+pub type ViewerSpace = SharedSpace<FlyCraneDomain>;
 
 /// Why the viewer cannot plan on a scene.
 #[derive(Debug, thiserror::Error)]
@@ -48,7 +51,7 @@ pub struct ProfilePoint {
     pub fraction: f64,
     /// c(q), `None` where infeasible.
     pub cost: Option<f64>,
-    /// Tension and force ranges, `None` where infeasible.
+    /// Tension and force ranges, `None` where infeasible (or where the domain has none).
     pub ranges: Option<Ranges>,
 }
 
@@ -91,335 +94,72 @@ pub struct Stats {
     pub running: bool,
 }
 
-/// The viewer's state.
-pub struct ViewerState {
-    scene: Scene,
-    builder: FrameBuilder,
-    space: ViewerSpace,
-    settings: Settings,
-    seed: u64,
-    worker: Worker<ViewerSpace>,
-    /// Platform positions and costs of every node received, per tree (roots first).
+/// The planner's name as the paper writes it: `RRT`, `T-RRT`.
+pub fn algorithm_title(algorithm: Algorithm) -> &'static str {
+    match algorithm {
+        Algorithm::Rrt => "RRT",
+        Algorithm::Trrt => "T-RRT",
+    }
+}
+
+/// Which end of the problem.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum End {
+    /// The start.
+    Start = 0,
+    /// The goal.
+    Goal = 1,
+}
+
+impl End {
+    /// `start` or `goal`.
+    pub fn name(self) -> &'static str {
+        match self {
+            End::Start => "start",
+            End::Goal => "goal",
+        }
+    }
+}
+
+/// One planner on its worker thread and what it has shown so far.
+pub struct PlannerRun<D: Domain> {
+    algorithm: Algorithm,
+    worker: Worker<SharedSpace<D>>,
+    /// Drawn positions and costs of every node received, per tree (roots first).
     nodes: Vec<Vec<([f32; 3], f64)>>,
     tree: TreeSegments,
-    generation: u64,
     status: Option<Status>,
     finished: Option<Outcome>,
     limits: Limits,
-    path: Option<Vec<Configuration>>,
+    path: Option<Vec<StateOf<D>>>,
     /// The path smoothed by random shortcuts (by length), once its thread is done.
-    smoothed: Option<Vec<Configuration>>,
-    smoothing: Option<Receiver<Vec<Configuration>>>,
-    show_smoothed: bool,
+    smoothed: Option<Vec<StateOf<D>>>,
+    smoothing: Option<Receiver<Vec<StateOf<D>>>>,
     playback: Option<Playback>,
+    /// avgC, maxC, MW, IC and length of the path shown.
+    metrics: Option<PathMetrics>,
     temperature_history: Vec<[f64; 2]>,
-    /// The camera of the 3-D view.
-    pub camera: Camera,
-    /// A note for the user (a parameter that applies on reset, a refused value), shown once.
-    pub notice: Option<String>,
 }
 
-fn position(q: &Configuration) -> [f32; 3] {
-    [
-        q.position.x as f32,
-        q.position.y as f32,
-        q.position.z as f32,
-    ]
-}
-
-impl ViewerState {
-    /// The viewer on `scene` with `algorithm` and `seed`, the scene's `[planner]` settings,
-    /// the planner paused.
-    pub fn new(scene: Scene, algorithm: Algorithm, seed: u64) -> Result<Self, ViewerError> {
-        let job = Job::for_scene(&scene, algorithm, seed);
-        let space: ViewerSpace = Arc::new(FlyCraneSpace::new(&scene));
-        let builder = FrameBuilder::new(&scene);
-        let camera = builder.camera(16.0 / 10.0);
-        let (worker, nodes, limits) = spawn(&scene, &space, &job.settings, seed)?;
-        Ok(Self {
-            scene,
-            builder,
-            space,
-            settings: job.settings,
-            seed,
-            worker,
-            nodes,
-            tree: TreeSegments::new(1),
-            generation: 1,
-            status: None,
-            finished: None,
-            limits,
-            path: None,
-            smoothed: None,
-            smoothing: None,
-            show_smoothed: true,
-            playback: None,
-            temperature_history: Vec::new(),
-            camera,
-            notice: None,
-        })
+impl<D: Domain> PlannerRun<D> {
+    /// avgC, maxC, MW, IC and length (DESIGN.md §5) of the path shown, once there is one.
+    pub fn metrics(&self) -> Option<&PathMetrics> {
+        self.metrics.as_ref()
     }
 
-    /// The scene.
-    pub fn scene(&self) -> &Scene {
-        &self.scene
-    }
-
-    /// The planning space (shared with the worker).
-    pub fn space(&self) -> &ViewerSpace {
-        &self.space
-    }
-
-    /// The settings the next planner is made with (the live ones also hold now).
-    pub fn settings(&self) -> &Settings {
-        &self.settings
-    }
-
-    /// The planner in use (or used at the next reset).
+    /// RRT or T-RRT.
     pub fn algorithm(&self) -> Algorithm {
-        self.settings.params.algorithm
-    }
-
-    /// The seed of the current planner (or of the next, after [`Self::set_seed`]).
-    pub fn seed(&self) -> u64 {
-        self.seed
-    }
-
-    /// Expand continuously.
-    pub fn run(&mut self) {
-        self.worker.send(Command::Run);
-    }
-
-    /// Stop expanding.
-    pub fn pause(&mut self) {
-        self.worker.send(Command::Pause);
-    }
-
-    /// Run when paused, pause when running.
-    pub fn toggle_run(&mut self) {
-        if self.is_running() {
-            self.pause();
-        } else {
-            self.run();
-        }
-    }
-
-    /// `n` more expansions, then pause.
-    pub fn step(&mut self, n: u64) {
-        self.worker.send(Command::Step(n));
-    }
-
-    /// Whether the worker reported itself expanding.
-    pub fn is_running(&self) -> bool {
-        self.status.as_ref().is_some_and(|s| s.running)
-    }
-
-    /// A fresh planner (the settings, algorithm and seed now chosen), paused; the tree is
-    /// cleared (the renderer's buffer starts over for the new tree's id).
-    pub fn reset(&mut self) -> Result<(), ViewerError> {
-        let (worker, nodes, limits) = spawn(&self.scene, &self.space, &self.settings, self.seed)?;
-        self.worker = worker;
-        self.nodes = nodes;
-        self.limits = limits;
-        self.generation += 1;
-        self.tree = TreeSegments::new(self.generation);
-        self.status = None;
-        self.finished = None;
-        self.path = None;
-        self.smoothed = None;
-        self.smoothing = None;
-        self.playback = None;
-        self.temperature_history.clear();
-        Ok(())
-    }
-
-    /// Sets parameter `name` (checked against the parameter table). A live parameter goes to
-    /// the running planner at once; the others apply at the next reset (a notice says so).
-    pub fn set_parameter(&mut self, name: &str, value: f64) -> Result<(), String> {
-        self.settings.set(name, value)?;
-        match parameter(name) {
-            Some(p) if p.live => self.worker.send(Command::SetParams(self.settings.params)),
-            Some(p) => self.notice = Some(format!("{} applies at the next reset", p.symbol)),
-            None => {}
-        }
-        Ok(())
-    }
-
-    /// Chooses RRT or T-RRT for the next reset.
-    pub fn set_algorithm(&mut self, algorithm: Algorithm) {
-        if self.settings.params.algorithm != algorithm {
-            self.settings.params.algorithm = algorithm;
-            self.notice = Some(format!("{} from the next reset", algorithm.name()));
-        }
-    }
-
-    /// Chooses the seed for the next reset.
-    pub fn set_seed(&mut self, seed: u64) {
-        if self.seed != seed {
-            self.seed = seed;
-            self.notice = Some(format!("seed {seed} from the next reset"));
-        }
-    }
-
-    /// Replaces the scene by the one in `path`, with a new planner (the algorithm and seed
-    /// kept, the new scene's `[planner]` settings), paused. On any error (unreadable or
-    /// invalid file, an invalid start or goal) nothing changes and the message says why.
-    pub fn open_scene(&mut self, path: &Path) -> Result<(), String> {
-        let scene = crate::scene::load_file(path).map_err(|e| e.to_string())?;
-        let next =
-            ViewerState::new(scene, self.algorithm(), self.seed).map_err(|e| e.to_string())?;
-        let camera = self.camera;
-        *self = next;
-        self.camera = camera;
-        Ok(())
-    }
-
-    /// Takes every report that has arrived (never waits): appends the new nodes to the drawn
-    /// tree, keeps the latest status and, once, the outcome and the path. Returns the number
-    /// of nodes appended.
-    pub fn update(&mut self) -> usize {
-        let mut added = 0;
-        for report in self.worker.drain() {
-            match report {
-                Report::Nodes(batch) => {
-                    added += batch.len();
-                    for event in &batch {
-                        self.add_node(event);
-                    }
-                }
-                Report::Status(status) => {
-                    if let Some(t) = status.temperatures.first() {
-                        let x = status.expansions as f64;
-                        if self.temperature_history.last().is_none_or(|p| p[0] < x) {
-                            self.temperature_history.push([x, *t]);
-                        }
-                    }
-                    self.status = Some(status);
-                }
-                Report::Finished(outcome, path) => {
-                    self.finished = Some(outcome);
-                    if let Some(p) = &path {
-                        self.smoothing = Some(self.smooth_in_background(p.clone()));
-                    }
-                    self.path = path;
-                    self.refresh_playback();
-                }
-            }
-        }
-        if let Some(rx) = &self.smoothing {
-            match rx.try_recv() {
-                Ok(smoothed) => {
-                    self.smoothed = Some(smoothed);
-                    self.smoothing = None;
-                    self.refresh_playback();
-                }
-                Err(TryRecvError::Empty) => {}
-                Err(TryRecvError::Disconnected) => self.smoothing = None,
-            }
-        }
-        added
-    }
-
-    /// Smooths `path` by length on its own thread (the UI never waits for it).
-    fn smooth_in_background(&self, path: Vec<Configuration>) -> Receiver<Vec<Configuration>> {
-        let (tx, rx) = mpsc::channel();
-        let space = Arc::clone(&self.space);
-        let (resolution, seed) = (self.settings.params.edge_resolution, self.seed);
-        // Where no thread can be made, the sender is dropped and the raw path stays shown.
-        let _ = std::thread::Builder::new()
-            .name("flycrane-smoothing".into())
-            .spawn(move || {
-                let smoothed = smoothing::shortcut(
-                    &space,
-                    &path,
-                    resolution,
-                    Smoothing::Length,
-                    smoothing::DEFAULT_ATTEMPTS,
-                    seed,
-                );
-                let _ = tx.send(smoothed);
-            });
-        rx
-    }
-
-    /// The playback of the path shown, keeping its place.
-    fn refresh_playback(&mut self) {
-        let fraction = self.playback.as_ref().map_or(0.5, |p| p.fraction);
-        self.playback = self
-            .path()
-            .filter(|p| p.len() >= 2)
-            .map(|p| self.playback_of(p));
-        if let Some(p) = &mut self.playback {
-            p.fraction = fraction;
-        }
-    }
-
-    /// Whether the smoothed path (once there is one) is shown instead of the raw one.
-    pub fn shows_smoothed(&self) -> bool {
-        self.show_smoothed
-    }
-
-    /// Shows the smoothed path (when ready) or the raw one.
-    pub fn set_show_smoothed(&mut self, smoothed: bool) {
-        if self.show_smoothed != smoothed {
-            self.show_smoothed = smoothed;
-            self.refresh_playback();
-        }
-    }
-
-    /// The raw path as the planner found it.
-    pub fn raw_path(&self) -> Option<&[Configuration]> {
-        self.path.as_deref()
-    }
-
-    /// The smoothed path, once its thread is done.
-    pub fn smoothed_path(&self) -> Option<&[Configuration]> {
-        self.smoothed.as_deref()
-    }
-
-    fn playback_of(&self, path: &[Configuration]) -> Playback {
-        let arc = arc_lengths(&self.space, path);
-        let total = arc.last().copied().unwrap_or(0.0);
-        let profile = (0..PROFILE_STEPS)
-            .map(|k| {
-                let fraction = k as f64 / (PROFILE_STEPS - 1) as f64;
-                let q = point_at(&self.space, path, &arc, fraction * total).1;
-                let report = self.inspect(&q);
-                ProfilePoint {
-                    fraction,
-                    cost: report.cost,
-                    ranges: ranges(&report),
-                }
-            })
-            .collect();
-        Playback {
-            arc,
-            fraction: 0.5,
-            playing: false,
-            profile,
-        }
-    }
-
-    fn add_node(&mut self, event: &NodeEvent<Configuration>) {
-        if self.nodes.len() <= event.tree {
-            self.nodes.resize(event.tree + 1, Vec::new());
-        }
-        let child = (position(&event.state), event.cost);
-        let tree = &mut self.nodes[event.tree];
-        if let Some(&parent) = tree.get(event.parent as usize) {
-            self.tree.push_edge(parent, child);
-        }
-        tree.push(child);
-    }
-
-    /// Nodes received so far, roots included (equals the planner's N once the reports are in).
-    pub fn nodes_drawn(&self) -> usize {
-        self.nodes.iter().map(Vec::len).sum()
+        self.algorithm
     }
 
     /// The drawn tree's segments.
     pub fn tree(&self) -> &TreeSegments {
         &self.tree
+    }
+
+    /// Nodes received so far, roots included (equals the planner's N once the reports are in).
+    pub fn nodes_drawn(&self) -> usize {
+        self.nodes.iter().map(Vec::len).sum()
     }
 
     /// The latest status from the worker.
@@ -440,10 +180,19 @@ impl ViewerState {
         })
     }
 
-    /// The solution path shown: smoothed once ready (unless the raw one is asked for), else
-    /// raw.
-    pub fn path(&self) -> Option<&[Configuration]> {
-        match (&self.smoothed, self.show_smoothed) {
+    /// The raw path as the planner found it.
+    pub fn raw_path(&self) -> Option<&[StateOf<D>]> {
+        self.path.as_deref()
+    }
+
+    /// The smoothed path, once its thread is done.
+    pub fn smoothed_path(&self) -> Option<&[StateOf<D>]> {
+        self.smoothed.as_deref()
+    }
+
+    /// The path shown: smoothed when asked and ready, else raw.
+    fn path_shown(&self, smoothed: bool) -> Option<&[StateOf<D>]> {
+        match (&self.smoothed, smoothed) {
             (Some(s), true) => Some(s),
             _ => self.path.as_deref(),
         }
@@ -454,53 +203,14 @@ impl ViewerState {
         self.playback.as_ref()
     }
 
-    /// Moves the shown configuration to `fraction` (0..=1) of the path's length.
-    pub fn set_playback(&mut self, fraction: f64) {
-        if let Some(p) = &mut self.playback {
-            p.fraction = fraction.clamp(0.0, 1.0);
-        }
-    }
-
-    /// Plays (from the start when at the end) or pauses the playback.
-    pub fn toggle_playback(&mut self) {
-        if let Some(p) = &mut self.playback {
-            p.playing = !p.playing;
-            if p.playing && p.fraction >= 1.0 {
-                p.fraction = 0.0;
-            }
-        }
-    }
-
-    /// Advances a playing playback by `dt_s` seconds (it stops at the path's end).
-    pub fn advance_playback(&mut self, dt_s: f64) {
-        if let Some(p) = &mut self.playback
-            && p.playing
-        {
-            p.fraction = (p.fraction + dt_s / PLAYBACK_S).min(1.0);
-            p.playing = p.fraction < 1.0;
-        }
-    }
-
-    /// The configuration the crane is drawn at: the playback's place on the path, else the
-    /// start.
-    pub fn shown_configuration(&self) -> Configuration {
-        match (self.path(), &self.playback) {
-            (Some(path), Some(p)) => {
-                let total = p.arc.last().copied().unwrap_or(0.0);
-                point_at(&self.space, path, &p.arc, p.fraction * total).1
-            }
-            _ => self.scene.start,
-        }
-    }
-
-    /// Statics, tension and thrust ranges, cost and violations at `q` (what `inspect` prints).
-    pub fn inspect(&self, q: &Configuration) -> Inspection {
-        self.space.validator().inspect(q)
-    }
-
     /// (expansions X, temperature of the start tree) after each batch.
     pub fn temperature_history(&self) -> &[[f64; 2]] {
         &self.temperature_history
+    }
+
+    /// Whether the worker reported itself expanding.
+    pub fn is_running(&self) -> bool {
+        self.status.as_ref().is_some_and(|s| s.running)
     }
 
     /// The live statistics.
@@ -529,61 +239,622 @@ impl ViewerState {
         }
     }
 
-    /// Fits the camera to the scene at `aspect` (width / height).
-    pub fn fit_camera(&mut self, aspect: f32) {
-        let (min, max) = self.builder.view_box();
-        self.camera.fit_box(min, max, aspect);
+    fn add_node(&mut self, domain: &D, event: &NodeEvent<StateOf<D>>) {
+        if self.nodes.len() <= event.tree {
+            self.nodes.resize(event.tree + 1, Vec::new());
+        }
+        let child = (domain.node_point(&event.state), event.cost);
+        let tree = &mut self.nodes[event.tree];
+        if let Some(&parent) = tree.get(event.parent as usize) {
+            self.tree.push_edge(parent, child);
+        }
+        tree.push(child);
     }
 
-    /// The frame to draw at `height_px` pixels tall: the scene, the tree, the path and the
-    /// crane ([`Self::shown_configuration`]), with the overlay's legends when `legend`.
-    pub fn frame(&self, height_px: u32, legend: bool) -> FrameDesc<'_> {
-        let content = FrameContent {
-            camera: self.camera,
-            crane_at: Some(self.shown_configuration()),
-            tree: Some(&self.tree),
-            path: self.path(),
-            status: legend.then(Vec::new),
-            height_px,
-        };
-        self.builder.frame(&content)
-    }
-
-    /// Stops the worker and hands its planner back (tests look at its parameters).
-    pub fn into_planner(self) -> Option<Planner<ViewerSpace>> {
-        self.worker.stop()
+    /// The configuration a fraction of the way along the shown path, if there is one.
+    fn shown(&self, space: &SharedSpace<D>, smoothed: bool) -> Option<StateOf<D>> {
+        let (path, p) = (self.path_shown(smoothed)?, self.playback.as_ref()?);
+        let total = p.arc.last().copied().unwrap_or(0.0);
+        Some(point_at(space, path, &p.arc, p.fraction * total).1)
     }
 }
 
-/// A paused worker with a new planner, the roots of its trees, its limits.
-#[allow(clippy::type_complexity)]
-fn spawn(
-    scene: &Scene,
-    space: &ViewerSpace,
+/// The viewer's state.
+pub struct ViewerState<D: Domain = FlyCraneDomain> {
+    domain: D,
+    settings: Settings,
+    seed: u64,
+    /// The start and goal the next planner is made with (the scene's, or edited).
+    ends: [StateOf<D>; 2],
+    /// What each end violates (empty: valid).
+    end_violations: [Vec<String>; 2],
+    /// One run, or RRT and T-RRT in compare mode.
+    runs: Vec<PlannerRun<D>>,
+    compare: bool,
+    generation: u64,
+    show_smoothed: bool,
+    /// The camera of the 3-D view (both views in compare mode).
+    pub camera: Camera,
+    /// A note for the user (a parameter that applies on reset, a refused value), shown once.
+    pub notice: Option<String>,
+}
+
+impl ViewerState<FlyCraneDomain> {
+    /// The viewer on the FlyCrane `scene` with `algorithm` and `seed`, the scene's `[planner]`
+    /// settings, the planner paused.
+    pub fn new(scene: Scene, algorithm: Algorithm, seed: u64) -> Result<Self, ViewerError> {
+        Self::with_domain(FlyCraneDomain::new(scene), algorithm, seed)
+    }
+
+    /// The scene.
+    pub fn scene(&self) -> &Scene {
+        self.domain.scene()
+    }
+
+    /// Statics, tension and thrust ranges, cost and violations at `q` (what `inspect` prints).
+    pub fn inspect(&self, q: &Configuration) -> Inspection {
+        self.domain.inspect(q)
+    }
+
+    /// Replaces the scene by the one in `path`, with a new planner (the algorithm, seed and
+    /// compare mode kept, the new scene's `[planner]` settings), paused. On any error
+    /// (unreadable or invalid file, an invalid start or goal) nothing changes and the message
+    /// says why.
+    pub fn open_scene(&mut self, path: &Path) -> Result<(), String> {
+        let scene = crate::scene::load_file(path).map_err(|e| e.to_string())?;
+        let mut next =
+            ViewerState::new(scene, self.algorithm(), self.seed).map_err(|e| e.to_string())?;
+        if self.compare {
+            next.set_compare(true).map_err(|e| e.to_string())?;
+        }
+        next.camera = self.camera;
+        *self = next;
+        Ok(())
+    }
+}
+
+impl<D: Domain> ViewerState<D> {
+    /// The viewer on `domain` with `algorithm` and `seed`, the scene's `[planner]` settings,
+    /// the planner paused.
+    pub fn with_domain(domain: D, algorithm: Algorithm, seed: u64) -> Result<Self, ViewerError> {
+        let mut settings = domain.settings();
+        settings.params.algorithm = algorithm;
+        let (lo, hi) = domain.view_box();
+        let ends = domain.ends();
+        let run = spawn(&domain, &ends, &settings, algorithm, seed, 1)?;
+        Ok(Self {
+            camera: Camera::fit(lo, hi, 16.0 / 10.0),
+            settings,
+            seed,
+            end_violations: [Vec::new(), Vec::new()],
+            ends,
+            runs: vec![run],
+            compare: false,
+            generation: 1,
+            show_smoothed: true,
+            notice: None,
+            domain,
+        })
+    }
+
+    /// The scene, as the viewer sees it.
+    pub fn domain(&self) -> &D {
+        &self.domain
+    }
+
+    /// The planning space (shared with the workers).
+    pub fn space(&self) -> &SharedSpace<D> {
+        self.domain.space()
+    }
+
+    /// The settings the next planner is made with (the live ones also hold now).
+    pub fn settings(&self) -> &Settings {
+        &self.settings
+    }
+
+    /// The planner chosen (used at the next reset outside compare mode).
+    pub fn algorithm(&self) -> Algorithm {
+        self.settings.params.algorithm
+    }
+
+    /// The seed of the current planners (or of the next, after [`Self::set_seed`]).
+    pub fn seed(&self) -> u64 {
+        self.seed
+    }
+
+    /// The runs: one, or RRT then T-RRT in compare mode.
+    pub fn runs(&self) -> &[PlannerRun<D>] {
+        &self.runs
+    }
+
+    /// Whether RRT and T-RRT run side by side.
+    pub fn is_comparing(&self) -> bool {
+        self.compare
+    }
+
+    /// Switches compare mode: RRT and T-RRT on the same scene, start, goal and seed, side by
+    /// side; or back to the chosen planner alone. The runs start afresh, paused.
+    pub fn set_compare(&mut self, compare: bool) -> Result<(), ViewerError> {
+        if self.compare == compare {
+            return Ok(());
+        }
+        self.compare = compare;
+        self.reset()
+    }
+
+    fn send(&self, command: Command) {
+        for run in &self.runs {
+            run.worker.send(command);
+        }
+    }
+
+    /// Expand continuously.
+    pub fn run(&mut self) {
+        self.send(Command::Run);
+    }
+
+    /// Stop expanding.
+    pub fn pause(&mut self) {
+        self.send(Command::Pause);
+    }
+
+    /// Run when paused, pause when running.
+    pub fn toggle_run(&mut self) {
+        if self.is_running() {
+            self.pause();
+        } else {
+            self.run();
+        }
+    }
+
+    /// `n` more expansions, then pause.
+    pub fn step(&mut self, n: u64) {
+        self.send(Command::Step(n));
+    }
+
+    /// Whether a worker reported itself expanding.
+    pub fn is_running(&self) -> bool {
+        self.runs.iter().any(PlannerRun::is_running)
+    }
+
+    /// Fresh planners (the settings, algorithm, start, goal and seed now chosen), paused; the
+    /// trees are cleared (the renderer's buffer starts over for each new tree's id). With an
+    /// invalid start or goal nothing changes and the error says which.
+    pub fn reset(&mut self) -> Result<(), ViewerError> {
+        let algorithms = if self.compare {
+            vec![Algorithm::Rrt, Algorithm::Trrt]
+        } else {
+            vec![self.algorithm()]
+        };
+        let mut runs = Vec::with_capacity(algorithms.len());
+        for algorithm in algorithms {
+            self.generation += 1;
+            runs.push(spawn(
+                &self.domain,
+                &self.ends,
+                &self.settings,
+                algorithm,
+                self.seed,
+                self.generation,
+            )?);
+        }
+        self.runs = runs;
+        Ok(())
+    }
+
+    /// Sets parameter `name` (checked against the parameter table). A live parameter goes to
+    /// the running planners at once; the others apply at the next reset (a notice says so).
+    pub fn set_parameter(&mut self, name: &str, value: f64) -> Result<(), String> {
+        self.settings.set(name, value)?;
+        match parameter(name) {
+            Some(p) if p.live => {
+                for run in &self.runs {
+                    let mut params = self.settings.params;
+                    params.algorithm = run.algorithm;
+                    run.worker.send(Command::SetParams(params));
+                }
+            }
+            Some(p) => self.notice = Some(format!("{} applies at the next reset", p.symbol)),
+            None => {}
+        }
+        Ok(())
+    }
+
+    /// Chooses RRT or T-RRT for the next reset.
+    pub fn set_algorithm(&mut self, algorithm: Algorithm) {
+        if self.settings.params.algorithm != algorithm {
+            self.settings.params.algorithm = algorithm;
+            self.notice = Some(format!("{} from the next reset", algorithm.name()));
+        }
+    }
+
+    /// Chooses the seed for the next reset.
+    pub fn set_seed(&mut self, seed: u64) {
+        if self.seed != seed {
+            self.seed = seed;
+            self.notice = Some(format!("seed {seed} from the next reset"));
+        }
+    }
+
+    /// The start or the goal the next planner is made with.
+    pub fn end(&self, end: End) -> &StateOf<D> {
+        &self.ends[end as usize]
+    }
+
+    /// What `end` violates, in words (empty where it is valid).
+    pub fn end_violations(&self, end: End) -> &[String] {
+        &self.end_violations[end as usize]
+    }
+
+    /// Moves `end` to `s` (drawn at once, red while invalid; planned from at the next reset).
+    pub fn set_end(&mut self, end: End, s: StateOf<D>) {
+        self.end_violations[end as usize] = self.domain.violations(&s);
+        self.ends[end as usize] = s;
+        self.notice = Some(format!("{} edited: applies at the next reset", end.name()));
+    }
+
+    /// Puts `end` back where the scene has it.
+    pub fn restore_end(&mut self, end: End) {
+        let s = self.domain.ends()[end as usize].clone();
+        self.set_end(end, s);
+    }
+
+    /// Takes every report that has arrived (never waits): appends the new nodes to the drawn
+    /// trees, keeps the latest status and, once, the outcome and the path. Returns the number
+    /// of nodes appended.
+    pub fn update(&mut self) -> usize {
+        let mut added = 0;
+        for k in 0..self.runs.len() {
+            added += self.update_run(k);
+        }
+        added
+    }
+
+    fn update_run(&mut self, k: usize) -> usize {
+        let mut added = 0;
+        let reports = self.runs[k].worker.drain();
+        for report in reports {
+            let run = &mut self.runs[k];
+            match report {
+                Report::Nodes(batch) => {
+                    added += batch.len();
+                    for event in &batch {
+                        run.add_node(&self.domain, event);
+                    }
+                }
+                Report::Status(status) => {
+                    if let Some(t) = status.temperatures.first() {
+                        let x = status.expansions as f64;
+                        if run.temperature_history.last().is_none_or(|p| p[0] < x) {
+                            run.temperature_history.push([x, *t]);
+                        }
+                    }
+                    run.status = Some(status);
+                }
+                Report::Finished(outcome, path) => {
+                    run.finished = Some(outcome);
+                    if let Some(p) = &path {
+                        run.smoothing = Some(smooth_in_background(
+                            self.domain.space(),
+                            &self.settings,
+                            self.seed,
+                            p.clone(),
+                        ));
+                    }
+                    run.path = path;
+                    self.refresh_playback(k);
+                }
+            }
+        }
+        let run = &mut self.runs[k];
+        if let Some(rx) = &run.smoothing {
+            match rx.try_recv() {
+                Ok(smoothed) => {
+                    run.smoothed = Some(smoothed);
+                    run.smoothing = None;
+                    self.refresh_playback(k);
+                }
+                Err(TryRecvError::Empty) => {}
+                Err(TryRecvError::Disconnected) => run.smoothing = None,
+            }
+        }
+        added
+    }
+
+    /// Run `k`'s playback of the path it shows, keeping the shared place along the paths.
+    fn refresh_playback(&mut self, k: usize) {
+        let (fraction, playing) = self
+            .runs
+            .iter()
+            .find_map(|r| r.playback.as_ref())
+            .map_or((0.5, false), |p| (p.fraction, p.playing));
+        let path = self.runs[k].path_shown(self.show_smoothed);
+        let resolution = self.settings.params.edge_resolution;
+        let metrics = path.map(|p| path_metrics(self.domain.space(), p, resolution));
+        let playback = path.filter(|p| p.len() >= 2).map(|p| self.playback_of(p));
+        let run = &mut self.runs[k];
+        run.playback = playback;
+        run.metrics = metrics;
+        if let Some(p) = &mut run.playback {
+            p.fraction = fraction;
+            p.playing = playing;
+        }
+    }
+
+    fn playback_of(&self, path: &[StateOf<D>]) -> Playback {
+        let space = self.domain.space();
+        let arc = arc_lengths(space, path);
+        let total = arc.last().copied().unwrap_or(0.0);
+        let profile = (0..PROFILE_STEPS)
+            .map(|k| {
+                let fraction = k as f64 / (PROFILE_STEPS - 1) as f64;
+                let q = point_at(space, path, &arc, fraction * total).1;
+                ProfilePoint {
+                    fraction,
+                    cost: self.domain.cost(&q),
+                    ranges: self.domain.ranges(&q),
+                }
+            })
+            .collect();
+        Playback {
+            arc,
+            fraction: 0.5,
+            playing: false,
+            profile,
+        }
+    }
+
+    /// Whether the smoothed paths (once there are) are shown instead of the raw ones.
+    pub fn shows_smoothed(&self) -> bool {
+        self.show_smoothed
+    }
+
+    /// Shows the smoothed paths (when ready) or the raw ones.
+    pub fn set_show_smoothed(&mut self, smoothed: bool) {
+        if self.show_smoothed != smoothed {
+            self.show_smoothed = smoothed;
+            for k in 0..self.runs.len() {
+                self.refresh_playback(k);
+            }
+        }
+    }
+
+    /// The first run (the only one outside compare mode).
+    fn primary(&self) -> &PlannerRun<D> {
+        &self.runs[0]
+    }
+
+    /// The first run's raw path.
+    pub fn raw_path(&self) -> Option<&[StateOf<D>]> {
+        self.primary().raw_path()
+    }
+
+    /// The first run's smoothed path, once its thread is done.
+    pub fn smoothed_path(&self) -> Option<&[StateOf<D>]> {
+        self.primary().smoothed_path()
+    }
+
+    /// The first run's nodes received so far.
+    pub fn nodes_drawn(&self) -> usize {
+        self.primary().nodes_drawn()
+    }
+
+    /// The first run's drawn tree.
+    pub fn tree(&self) -> &TreeSegments {
+        self.primary().tree()
+    }
+
+    /// The first run's latest status.
+    pub fn status(&self) -> Option<&Status> {
+        self.primary().status()
+    }
+
+    /// How the first run's search ended, once it has.
+    pub fn finished(&self) -> Option<Outcome> {
+        self.primary().finished()
+    }
+
+    /// The first run's outcome in words.
+    pub fn outcome_text(&self) -> Option<String> {
+        self.primary().outcome_text()
+    }
+
+    /// The first run's path shown: smoothed once ready (unless the raw one is asked for),
+    /// else raw.
+    pub fn path(&self) -> Option<&[StateOf<D>]> {
+        self.primary().path_shown(self.show_smoothed)
+    }
+
+    /// Run `k`'s path shown.
+    pub fn path_of(&self, k: usize) -> Option<&[StateOf<D>]> {
+        self.runs.get(k)?.path_shown(self.show_smoothed)
+    }
+
+    /// The first run's playback.
+    pub fn playback(&self) -> Option<&Playback> {
+        self.primary().playback()
+    }
+
+    /// Moves every shown configuration to `fraction` (0..=1) of its path's length.
+    pub fn set_playback(&mut self, fraction: f64) {
+        for p in self.runs.iter_mut().filter_map(|r| r.playback.as_mut()) {
+            p.fraction = fraction.clamp(0.0, 1.0);
+        }
+    }
+
+    /// Plays (from the start when at the end) or pauses the playbacks.
+    pub fn toggle_playback(&mut self) {
+        for p in self.runs.iter_mut().filter_map(|r| r.playback.as_mut()) {
+            p.playing = !p.playing;
+            if p.playing && p.fraction >= 1.0 {
+                p.fraction = 0.0;
+            }
+        }
+    }
+
+    /// Advances playing playbacks by `dt_s` seconds (each stops at its path's end).
+    pub fn advance_playback(&mut self, dt_s: f64) {
+        for p in self.runs.iter_mut().filter_map(|r| r.playback.as_mut()) {
+            if p.playing {
+                p.fraction = (p.fraction + dt_s / PLAYBACK_S).min(1.0);
+                p.playing = p.fraction < 1.0;
+            }
+        }
+    }
+
+    /// Whether a playback is moving.
+    pub fn is_playing(&self) -> bool {
+        self.runs
+            .iter()
+            .any(|r| r.playback.as_ref().is_some_and(|p| p.playing))
+    }
+
+    /// The configuration the first run's crane is drawn at: the playback's place on its
+    /// path, else the start.
+    pub fn shown_configuration(&self) -> StateOf<D> {
+        self.shown_of(0)
+    }
+
+    /// Run `k`'s shown configuration.
+    pub fn shown_of(&self, k: usize) -> StateOf<D> {
+        self.runs
+            .get(k)
+            .and_then(|r| r.shown(self.domain.space(), self.show_smoothed))
+            .unwrap_or_else(|| self.ends[0].clone())
+    }
+
+    /// The first run's temperature history.
+    pub fn temperature_history(&self) -> &[[f64; 2]] {
+        self.primary().temperature_history()
+    }
+
+    /// The first run's live statistics.
+    pub fn stats(&self) -> Stats {
+        self.primary().stats()
+    }
+
+    /// Fits the camera to the scene at `aspect` (width / height).
+    pub fn fit_camera(&mut self, aspect: f32) {
+        let (min, max) = self.domain.view_box();
+        self.camera.fit_box(min, max, aspect);
+    }
+
+    /// The first run's frame at `height_px` pixels tall (see [`Self::frame_of`]).
+    pub fn frame(&self, height_px: u32, legend: bool) -> FrameDesc<'_> {
+        self.frame_of(0, height_px, legend)
+    }
+
+    /// Run `k`'s frame at `height_px` pixels tall: the scene, its tree, its path and the
+    /// crane at its shown configuration, the start and goal being planned between (red where
+    /// invalid), with the overlay's legends when `legend`.
+    pub fn frame_of(&self, k: usize, height_px: u32, legend: bool) -> FrameDesc<'_> {
+        let k = k.min(self.runs.len() - 1);
+        let run = &self.runs[k];
+        let status = legend.then(|| {
+            if self.compare {
+                vec![format!(
+                    "{} · seed {}",
+                    algorithm_title(run.algorithm),
+                    self.seed
+                )]
+            } else {
+                Vec::new()
+            }
+        });
+        self.domain.frame(&Moment {
+            camera: self.camera,
+            shown: Some(self.shown_of(k)),
+            ends: [
+                (&self.ends[0], self.end_violations[0].is_empty()),
+                (&self.ends[1], self.end_violations[1].is_empty()),
+            ],
+            tree: Some(&run.tree),
+            path: run.path_shown(self.show_smoothed),
+            status,
+            height_px,
+        })
+    }
+
+    /// Stops the workers and hands the first planner back (tests look at its parameters).
+    pub fn into_planner(self) -> Option<Planner<SharedSpace<D>>> {
+        self.runs.into_iter().next()?.worker.stop()
+    }
+}
+
+/// Smooths `path` by length on its own thread (the UI never waits for it).
+fn smooth_in_background<S: Space + 'static>(
+    space: &Arc<S>,
     settings: &Settings,
     seed: u64,
-) -> Result<(Worker<ViewerSpace>, Vec<Vec<([f32; 3], f64)>>, Limits), ViewerError> {
+    path: Vec<S::State>,
+) -> Receiver<Vec<S::State>> {
+    let (tx, rx) = mpsc::channel();
+    let space = Arc::clone(space);
+    let resolution = settings.params.edge_resolution;
+    // Where no thread can be made, the sender is dropped and the raw path stays shown.
+    let _ = std::thread::Builder::new()
+        .name("flycrane-smoothing".into())
+        .spawn(move || {
+            let smoothed = smoothing::shortcut(
+                &space,
+                &path,
+                resolution,
+                Smoothing::Length,
+                smoothing::DEFAULT_ATTEMPTS,
+                seed,
+            );
+            let _ = tx.send(smoothed);
+        });
+    rx
+}
+
+/// A paused worker with a new `algorithm` planner from `ends[0]` to `ends[1]`, its trees'
+/// roots drawn; `id` names its tree for the renderer.
+fn spawn<D: Domain>(
+    domain: &D,
+    ends: &[StateOf<D>; 2],
+    settings: &Settings,
+    algorithm: Algorithm,
+    seed: u64,
+    id: u64,
+) -> Result<PlannerRun<D>, ViewerError> {
+    let mut params = settings.params;
+    params.algorithm = algorithm;
     let planner = Planner::new(
-        Arc::clone(space),
-        scene.start,
-        scene.goal,
-        settings.params,
+        Arc::clone(domain.space()),
+        ends[0].clone(),
+        ends[1].clone(),
+        params,
         seed,
     )
     .map_err(|error| ViewerError::Start {
-        scene: scene.source.clone(),
+        scene: domain.source().to_string(),
         error,
     })?;
-    let roots = planner
+    let nodes = planner
         .trees()
         .iter()
         .map(|t| {
             t.nodes()
                 .iter()
-                .map(|n| (position(&n.state), n.cost))
+                .map(|n| (domain.node_point(&n.state), n.cost))
                 .collect()
         })
         .collect();
     let limits = settings.limits();
-    Ok((Worker::spawn(planner, limits), roots, limits))
+    Ok(PlannerRun {
+        algorithm,
+        worker: Worker::spawn(planner, limits),
+        nodes,
+        tree: TreeSegments::new(id),
+        status: None,
+        finished: None,
+        limits,
+        path: None,
+        smoothed: None,
+        smoothing: None,
+        playback: None,
+        metrics: None,
+        temperature_history: Vec::new(),
+    })
 }

@@ -1,10 +1,16 @@
-//! The viewer's egui side: the side panel (planner choice, run / pause / step / reset, the
-//! parameter sliders generated from the one parameter table, the live statistics, the
-//! screenshot button), the 3-D viewport (the renderer's picture shown as an image, with the
-//! camera's mouse controls) and the keyboard shortcuts. It changes the [`ViewerState`] and
-//! returns what only the window can do (a screenshot, quitting); it draws nothing itself.
+//! The viewer's egui side: the side panel (planner choice, compare mode, run / pause / step /
+//! reset, the parameter sliders generated from the one parameter table, the start and goal
+//! fields, the live statistics — side by side in compare mode —, the playback, the plots, the
+//! screenshot button), the 3-D views (the renderer's pictures shown as images, one or two,
+//! sharing the camera's mouse controls) and the keyboard shortcuts. It changes the
+//! [`Viewer`] and returns what only the window can do (a screenshot, quitting); it draws
+//! nothing itself. What differs between kinds of scene (the fields of a configuration, what
+//! the playback shows about it) is [`DomainUi`].
 
-use super::state::ViewerState;
+use super::domain::{Domain, FlyCraneDomain, StateOf};
+use super::state::{End, ProfilePoint, ViewerState, algorithm_title};
+use super::viewer::Viewer;
+use crate::model::Configuration;
 use crate::planner::Algorithm;
 use crate::planner::parameters::{Kind, Parameter, parameter};
 use egui::{Color32, RichText};
@@ -22,6 +28,10 @@ pub const SLIDERS: &[&str] = &[
 /// Width of the side panel, points.
 pub const PANEL_WIDTH: f32 = 300.0;
 
+const RED: Color32 = Color32::from_rgb(230, 70, 60);
+const GREEN: Color32 = Color32::from_rgb(90, 190, 110);
+const AMBER: Color32 = Color32::from_rgb(240, 190, 80);
+
 /// What the UI asks of the window this frame.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Actions {
@@ -36,6 +46,17 @@ impl Actions {
         self.screenshot |= other.screenshot;
         self.quit |= other.quit;
     }
+}
+
+/// What differs in the side panel between kinds of scene.
+pub trait DomainUi: Domain + Sized {
+    /// Numeric fields for a configuration (`id` keeps their widgets apart); true when one
+    /// changed.
+    fn state_fields(ui: &mut egui::Ui, id: &str, s: &mut StateOf<Self>) -> bool;
+
+    /// What the playback shows about the configuration run `k` is drawn at (the FlyCrane's
+    /// tension and thrust bars), after its cost.
+    fn shown_details(ui: &mut egui::Ui, state: &ViewerState<Self>, k: usize);
 }
 
 /// The UI's own state: what is shown, not what is planned.
@@ -86,36 +107,64 @@ pub fn scene_files(folder: &std::path::Path) -> Vec<String> {
 }
 
 impl ViewerUi {
-    /// The whole window: the side panel on the left, the 3-D view (`viewport`, the egui
-    /// texture of the renderer's picture, once there is one) in the rest. Returns the
-    /// actions and the 3-D view's size in points.
+    /// The whole window: the side panel on the left, the 3-D views (`viewports`, the egui
+    /// textures of the renderer's pictures, once there are) side by side in the rest.
+    /// Returns the actions and the size in points of each 3-D view.
     pub fn show(
         &mut self,
         ui: &mut egui::Ui,
-        state: &mut ViewerState,
-        viewport: Option<egui::TextureId>,
+        viewer: &mut Viewer,
+        viewports: &[egui::TextureId],
     ) -> (Actions, egui::Vec2) {
-        let mut actions = self.shortcuts(ui.ctx(), state);
+        let mut actions = Actions::default();
         egui::Panel::left("controls")
             .resizable(false)
             .exact_size(PANEL_WIDTH)
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
-                    actions.merge(self.controls_ui(ui, state));
+                    actions.merge(self.controls_ui(ui, viewer));
                 });
             });
         let mut size = egui::Vec2::ZERO;
         egui::CentralPanel::default()
             .frame(egui::Frame::NONE)
             .show(ui, |ui| {
-                size = self.viewport_ui(ui, state, viewport);
+                size = match viewer {
+                    Viewer::FlyCrane(state) => self.viewport_ui(ui, state, viewports),
+                };
             });
         (actions, size)
     }
 
+    /// The side panel's contents (and the keyboard shortcuts); opens the scene asked for.
+    pub fn controls_ui(&mut self, ui: &mut egui::Ui, viewer: &mut Viewer) -> Actions {
+        let mut open = None;
+        let actions = match viewer {
+            Viewer::FlyCrane(state) => {
+                let mut a = self.shortcuts(ui.ctx(), state);
+                a.merge(self.panel_ui(ui, state, &mut open));
+                a
+            }
+        };
+        if let Some(path) = open {
+            match viewer.open_scene(std::path::Path::new(path.trim())) {
+                Ok(()) => {
+                    self.scene_error = None;
+                    viewer.fit_camera(self.aspect);
+                }
+                Err(e) => self.scene_error = Some(e),
+            }
+        }
+        actions
+    }
+
     /// Keyboard shortcuts (when no text field has the keyboard): space run/pause, S step,
     /// R reset, F fit, F12 screenshot, Escape quit.
-    pub fn shortcuts(&mut self, ctx: &egui::Context, state: &mut ViewerState) -> Actions {
+    fn shortcuts<D: DomainUi>(
+        &mut self,
+        ctx: &egui::Context,
+        state: &mut ViewerState<D>,
+    ) -> Actions {
         let mut actions = Actions::default();
         if ctx.egui_wants_keyboard_input() {
             return actions;
@@ -128,7 +177,7 @@ impl ViewerUi {
             state.step(1);
         }
         if pressed(egui::Key::R) {
-            self.reset(state);
+            reset(state);
         }
         if pressed(egui::Key::F) {
             state.fit_camera(self.aspect);
@@ -138,29 +187,39 @@ impl ViewerUi {
         actions
     }
 
-    fn reset(&mut self, state: &mut ViewerState) {
-        if let Err(e) = state.reset() {
-            state.notice = Some(e.to_string());
-        }
-    }
-
-    /// The side panel's contents.
-    pub fn controls_ui(&mut self, ui: &mut egui::Ui, state: &mut ViewerState) -> Actions {
+    fn panel_ui<D: DomainUi>(
+        &mut self,
+        ui: &mut egui::Ui,
+        state: &mut ViewerState<D>,
+        open: &mut Option<String>,
+    ) -> Actions {
         let mut actions = Actions::default();
-        ui.heading(state.scene().name.as_str());
-        ui.label(RichText::new(state.scene().source.as_str()).small());
-        self.scene_ui(ui, state);
+        ui.heading(state.domain().name());
+        ui.label(RichText::new(state.domain().source()).small());
+        self.scene_ui(ui, open);
         ui.separator();
 
         ui.horizontal(|ui| {
             ui.label("planner");
+            let comparing = state.is_comparing();
             let mut algorithm = state.algorithm();
-            ui.selectable_value(&mut algorithm, Algorithm::Rrt, "RRT");
-            ui.selectable_value(&mut algorithm, Algorithm::Trrt, "T-RRT");
+            ui.add_enabled_ui(!comparing, |ui| {
+                ui.selectable_value(&mut algorithm, Algorithm::Rrt, "RRT");
+                ui.selectable_value(&mut algorithm, Algorithm::Trrt, "T-RRT");
+            });
             if algorithm != state.algorithm() {
                 state.set_algorithm(algorithm);
-                self.reset(state);
+                reset(state);
                 state.notice = None;
+            }
+            let mut compare = comparing;
+            if ui
+                .checkbox(&mut compare, "compare")
+                .on_hover_text("RRT and T-RRT side by side: same scene, start, goal and seed")
+                .changed()
+                && let Err(e) = state.set_compare(compare)
+            {
+                state.notice = Some(e.to_string());
             }
         });
         ui.horizontal(|ui| {
@@ -183,7 +242,7 @@ impl ViewerUi {
                 state.step(100);
             }
             if ui.button("Reset").on_hover_text("R").clicked() {
-                self.reset(state);
+                reset(state);
             }
         });
         ui.separator();
@@ -207,8 +266,11 @@ impl ViewerUi {
             }
         });
         if let Some(notice) = &state.notice {
-            ui.label(RichText::new(notice).color(Color32::from_rgb(240, 190, 80)));
+            ui.label(RichText::new(notice).color(AMBER));
         }
+        egui::CollapsingHeader::new("Start and goal")
+            .default_open(false)
+            .show(ui, |ui| ends_ui(ui, state));
         ui.separator();
 
         stats_ui(ui, state);
@@ -245,17 +307,16 @@ impl ViewerUi {
         actions
     }
 
-    /// Opening a scene: one of `scenes/`, or a file named in the field; an error is shown
-    /// and the scene kept.
-    fn scene_ui(&mut self, ui: &mut egui::Ui, state: &mut ViewerState) {
-        let mut open = None;
+    /// Opening a scene: one of `scenes/`, or a file named in the field; the error of the last
+    /// attempt is shown (the scene is kept).
+    fn scene_ui(&mut self, ui: &mut egui::Ui, open: &mut Option<String>) {
         if !self.scene_files.is_empty() {
             egui::ComboBox::from_label("scenes/")
                 .selected_text("open a scene")
                 .show_ui(ui, |ui| {
                     for f in &self.scene_files {
                         if ui.selectable_label(false, f.as_str()).clicked() {
-                            open = Some(f.clone());
+                            *open = Some(f.clone());
                         }
                     }
                 });
@@ -271,67 +332,198 @@ impl ViewerUi {
                 .labelled_by(label.id);
             let enter = field.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
             if ui.button("Open").clicked() || enter {
-                open = Some(self.scene_path.clone());
+                *open = Some(self.scene_path.clone());
             }
         });
-        if let Some(path) = open {
-            match state.open_scene(std::path::Path::new(path.trim())) {
-                Ok(()) => {
-                    self.scene_error = None;
-                    state.fit_camera(self.aspect);
-                }
-                Err(e) => self.scene_error = Some(e),
-            }
-        }
         if let Some(e) = &self.scene_error {
-            ui.label(
-                RichText::new(e)
-                    .color(Color32::from_rgb(230, 70, 60))
-                    .small(),
-            );
+            ui.label(RichText::new(e).color(RED).small());
         }
     }
 
-    /// The 3-D view: the renderer's picture filling the space left, the camera's mouse
-    /// controls (left drag orbits, right or middle drag pans, the wheel zooms). Returns its
-    /// size in points.
-    pub fn viewport_ui(
+    /// The 3-D views side by side (one per run), each the renderer's picture, sharing the
+    /// camera's mouse controls (left drag orbits, right or middle drag pans, the wheel
+    /// zooms). Returns the size in points of each.
+    fn viewport_ui<D: Domain>(
         &mut self,
         ui: &mut egui::Ui,
-        state: &mut ViewerState,
-        viewport: Option<egui::TextureId>,
+        state: &mut ViewerState<D>,
+        viewports: &[egui::TextureId],
     ) -> egui::Vec2 {
         let rect = ui.available_rect_before_wrap();
-        let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
+        let n = state.runs().len().max(1);
+        let gap = if n > 1 { 4.0 } else { 0.0 };
+        let width = ((rect.width() - gap * (n - 1) as f32) / n as f32).max(1.0);
+        let size = egui::vec2(width, rect.height());
         if rect.height() > 0.0 {
-            self.aspect = rect.width() / rect.height();
+            self.aspect = width / rect.height();
         }
-        if let Some(texture) = viewport {
-            let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
-            ui.painter().image(texture, rect, uv, Color32::WHITE);
-        }
-        let delta = response.drag_delta();
-        let height = rect.height().max(1.0);
-        if response.dragged_by(egui::PointerButton::Primary) {
-            state.camera.orbit(-delta.x * 0.008, delta.y * 0.008);
-        } else if response.dragged_by(egui::PointerButton::Secondary)
-            || response.dragged_by(egui::PointerButton::Middle)
-        {
-            state.camera.pan(-delta.x / height, delta.y / height);
-        }
-        if response.hovered() {
-            let scroll = ui.input(|i| i.smooth_scroll_delta.y);
-            if scroll != 0.0 {
-                state.camera.zoom((-scroll * 0.002).exp());
+        for k in 0..n {
+            let min = rect.min + egui::vec2(k as f32 * (width + gap), 0.0);
+            let view = egui::Rect::from_min_size(min, size);
+            let response = ui.interact(
+                view,
+                ui.scope_id().with(("view", k)),
+                egui::Sense::click_and_drag(),
+            );
+            if let Some(texture) = viewports.get(k) {
+                let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
+                ui.painter().image(*texture, view, uv, Color32::WHITE);
+            }
+            let delta = response.drag_delta();
+            let height = view.height().max(1.0);
+            if response.dragged_by(egui::PointerButton::Primary) {
+                state.camera.orbit(-delta.x * 0.008, delta.y * 0.008);
+            } else if response.dragged_by(egui::PointerButton::Secondary)
+                || response.dragged_by(egui::PointerButton::Middle)
+            {
+                state.camera.pan(-delta.x / height, delta.y / height);
+            }
+            if response.hovered() {
+                let scroll = ui.input(|i| i.smooth_scroll_delta.y);
+                if scroll != 0.0 {
+                    state.camera.zoom((-scroll * 0.002).exp());
+                }
             }
         }
-        rect.size()
+        ui.allocate_rect(rect, egui::Sense::hover());
+        size
+    }
+}
+
+fn reset<D: Domain>(state: &mut ViewerState<D>) {
+    if let Err(e) = state.reset() {
+        state.notice = Some(e.to_string());
+    }
+}
+
+/// The start and the goal: numeric fields, whether each is valid (or what it violates, in
+/// red; its ghost turns red too), and buttons to put it at the shown configuration or back
+/// where the scene has it. Edits apply at the next reset.
+fn ends_ui<D: DomainUi>(ui: &mut egui::Ui, state: &mut ViewerState<D>) {
+    for end in [End::Start, End::Goal] {
+        ui.label(RichText::new(end.name()).strong());
+        let mut s = state.end(end).clone();
+        if D::state_fields(ui, end.name(), &mut s) {
+            state.set_end(end, s);
+        }
+        let violations = state.end_violations(end);
+        if violations.is_empty() {
+            ui.label(RichText::new("valid").color(GREEN).small());
+        } else {
+            for v in violations {
+                ui.label(RichText::new(v).color(RED).small());
+            }
+        }
+        ui.horizontal(|ui| {
+            let shown = state.playback().is_some();
+            if ui
+                .add_enabled(shown, egui::Button::new("use playback configuration"))
+                .on_hover_text("the configuration the path's playback shows now")
+                .clicked()
+            {
+                let q = state.shown_configuration();
+                state.set_end(end, q);
+            }
+            if ui.button("scene's").clicked() {
+                state.restore_end(end);
+            }
+        });
+    }
+    ui.label(
+        RichText::new("edits apply at the next reset (R)")
+            .small()
+            .weak(),
+    );
+}
+
+impl DomainUi for FlyCraneDomain {
+    fn state_fields(ui: &mut egui::Ui, id: &str, q: &mut Configuration) -> bool {
+        let mut changed = false;
+        let mut row = |ui: &mut egui::Ui, name: &str, unit: &str, values: [&mut f64; 3], speed| {
+            ui.horizontal(|ui| {
+                ui.label(RichText::new(name).small().monospace());
+                for v in values {
+                    changed |= ui
+                        .add(
+                            egui::DragValue::new(v)
+                                .speed(speed)
+                                .max_decimals(3)
+                                .suffix(unit),
+                        )
+                        .changed();
+                }
+            });
+        };
+        ui.push_id(id, |ui| {
+            let mut p = [q.position.x, q.position.y, q.position.z];
+            let [x, y, z] = &mut p;
+            row(ui, "x y z  ", " m", [x, y, z], 0.01);
+            q.position = crate::model::Vec3::new(p[0], p[1], p[2]);
+            let mut tt = [
+                q.tilt_torsion.phi.to_degrees(),
+                q.tilt_torsion.theta.to_degrees(),
+                q.tilt_torsion.sigma.to_degrees(),
+            ];
+            let [a, b, c] = &mut tt;
+            row(ui, "φ θ σ  ", "°", [a, b, c], 0.2);
+            q.tilt_torsion.phi = tt[0].to_radians();
+            q.tilt_torsion.theta = tt[1].to_radians();
+            q.tilt_torsion.sigma = tt[2].to_radians();
+            let mut alpha = q.alpha.map(f64::to_degrees);
+            let [a, b, c] = &mut alpha;
+            row(ui, "α16 α23 α45", "°", [a, b, c], 0.2);
+            q.alpha = alpha.map(f64::to_radians);
+        });
+        changed
+    }
+
+    fn shown_details(ui: &mut egui::Ui, state: &ViewerState<Self>, k: usize) {
+        let q = state.shown_of(k);
+        let report = state.inspect(&q);
+        let params = state.scene().crane.params();
+        match (report.tension_min, report.tension_max) {
+            (Some(low), Some(high)) => {
+                ui.label(RichText::new("tension ranges (N) in [f_min, f_max]").small());
+                for i in 0..6 {
+                    let (f_min, f_max) = (params.tension_min[i], params.tension_max[i]);
+                    let inside = low[i] >= f_min && high[i] <= f_max;
+                    range_bar(
+                        ui,
+                        &format!("cable {}", i + 1),
+                        (f_min, f_max),
+                        (low[i], high[i]),
+                        if inside { GREEN } else { RED },
+                    );
+                }
+            }
+            _ => {
+                ui.label(RichText::new("statically infeasible here").color(RED));
+            }
+        }
+        if let Some(thrust) = report.thrust_max {
+            ui.label(RichText::new("largest thrust (N) against the robot's maximum").small());
+            for (j, t) in thrust.iter().enumerate() {
+                let h = params.max_thrust[j];
+                range_bar(
+                    ui,
+                    &format!("robot {}", j + 1),
+                    (0.0, h),
+                    (0.0, *t),
+                    if *t <= h { GREEN } else { RED },
+                );
+            }
+        }
+        if !report.valid {
+            for v in &report.violations {
+                ui.label(RichText::new(v).color(RED).small());
+            }
+        }
     }
 }
 
 /// One parameter's slider, its range and scale from the parameter table; a change goes to
-/// the state (live on the running planner, or at the next reset).
-fn parameter_ui(ui: &mut egui::Ui, state: &mut ViewerState, p: &Parameter) {
+/// the state (live on the running planners, or at the next reset).
+fn parameter_ui<D: Domain>(ui: &mut egui::Ui, state: &mut ViewerState<D>, p: &Parameter) {
     let Some(mut value) = state.settings().get(p.name) else {
         return;
     };
@@ -377,48 +569,108 @@ fn parameter_ui(ui: &mut egui::Ui, state: &mut ViewerState, p: &Parameter) {
     });
 }
 
-fn stats_ui(ui: &mut egui::Ui, state: &ViewerState) {
-    let s = state.stats();
-    let status = match state.outcome_text() {
-        Some(t) => t,
-        None if s.running => "running".into(),
-        None => "paused".into(),
-    };
-    ui.label(RichText::new(status).strong());
-    egui::Grid::new("stats").num_columns(2).show(ui, |ui| {
-        let mut row = |name: &str, value: String| {
-            ui.label(name);
-            ui.label(RichText::new(value).monospace());
-            ui.end_row();
-        };
-        row("N nodes", s.nodes.to_string());
-        row("X expansions", s.expansions.to_string());
-        let temps: Vec<String> = s.temperatures.iter().map(|t| format!("{t:.2e}")).collect();
-        row("temperature", temps.join(" / "));
-        row(
-            "cost range",
-            s.cost_bounds
-                .map_or("-".into(), |(lo, hi)| format!("{lo:.2e} .. {hi:.2e}")),
-        );
-        row(
-            "uphill acc/rej",
-            format!("{} / {}", s.uphill_accepted, s.uphill_rejected),
-        );
-        row("elapsed", format!("{:.2} s", s.elapsed_s));
-        row("expansions/s", format!("{:.0}", s.expansions_per_s));
-        if let Some(raw) = state.raw_path() {
-            let smoothed = state
-                .smoothed_path()
-                .map_or("smoothing…".into(), |p| format!("{} smoothed", p.len()));
-            row("path", format!("{} raw, {smoothed}", raw.len()));
-        }
-    });
+/// The live statistics of each run (side by side in compare mode) and, once found, its
+/// path's costs.
+fn stats_ui<D: Domain>(ui: &mut egui::Ui, state: &ViewerState<D>) {
+    let runs = state.runs();
+    let stats: Vec<_> = runs.iter().map(|r| r.stats()).collect();
+    let status: Vec<String> = runs
+        .iter()
+        .zip(&stats)
+        .map(|(r, s)| match r.outcome_text() {
+            Some(t) => t,
+            None if s.running => "running".into(),
+            None => "paused".into(),
+        })
+        .collect();
+    egui::Grid::new("stats")
+        .num_columns(runs.len() + 1)
+        .show(ui, |ui| {
+            let compact = runs.len() > 1;
+            let mut row = |name: &str, values: Vec<String>, strong: bool| {
+                ui.label(name);
+                for v in values {
+                    let text = RichText::new(v).monospace();
+                    let text = if compact { text.small() } else { text };
+                    ui.label(if strong { text.strong() } else { text });
+                }
+                ui.end_row();
+            };
+            if runs.len() > 1 {
+                row(
+                    "",
+                    runs.iter()
+                        .map(|r| algorithm_title(r.algorithm()).to_string())
+                        .collect(),
+                    true,
+                );
+            }
+            row("", status, true);
+            let each = |f: &dyn Fn(&super::state::Stats) -> String| -> Vec<String> {
+                stats.iter().map(f).collect()
+            };
+            row("N nodes", each(&|s| s.nodes.to_string()), false);
+            row("X expansions", each(&|s| s.expansions.to_string()), false);
+            row(
+                "temperature",
+                each(&|s| {
+                    let t: Vec<String> =
+                        s.temperatures.iter().map(|t| format!("{t:.2e}")).collect();
+                    t.join(" / ")
+                }),
+                false,
+            );
+            row(
+                "cost range",
+                each(&|s| {
+                    s.cost_bounds
+                        .map_or("-".into(), |(lo, hi)| format!("{lo:.2e} .. {hi:.2e}"))
+                }),
+                false,
+            );
+            row(
+                "uphill acc/rej",
+                each(&|s| format!("{} / {}", s.uphill_accepted, s.uphill_rejected)),
+                false,
+            );
+            row("elapsed", each(&|s| format!("{:.2} s", s.elapsed_s)), false);
+            row(
+                "expansions/s",
+                each(&|s| format!("{:.0}", s.expansions_per_s)),
+                false,
+            );
+            if runs.iter().any(|r| r.raw_path().is_some()) {
+                row(
+                    "path",
+                    runs.iter()
+                        .map(|r| match (r.raw_path(), r.smoothed_path()) {
+                            (None, _) => "-".into(),
+                            (Some(raw), None) => format!("{} raw, smoothing…", raw.len()),
+                            (Some(raw), Some(s)) => {
+                                format!("{} raw, {} smoothed", raw.len(), s.len())
+                            }
+                        })
+                        .collect(),
+                    false,
+                );
+                let metric = |f: &dyn Fn(&crate::planner::metrics::PathMetrics) -> f64| {
+                    runs.iter()
+                        .map(|r| r.metrics().map_or("-".into(), |m| format!("{:.3e}", f(m))))
+                        .collect::<Vec<_>>()
+                };
+                row("avgC", metric(&|m| m.avg_cost), false);
+                row("maxC", metric(&|m| m.max_cost), false);
+                row("MW", metric(&|m| m.mechanical_work), false);
+                row("IC", metric(&|m| m.integral_cost), false);
+                row("length", metric(&|m| m.length), false);
+            }
+        });
 }
 
-/// The path's playback: a slider and a play button move the crane along the path; at the
-/// shown configuration, the six tension ranges against [f_min, f_max], the three thrusts
-/// against their maxima, and the cost.
-fn playback_ui(ui: &mut egui::Ui, state: &mut ViewerState) {
+/// The paths' playback: a slider and a play button move the shown configurations along the
+/// paths; at each, its cost and what the domain shows of it (the FlyCrane's six tension
+/// ranges against [f_min, f_max] and three thrusts against their maxima).
+fn playback_ui<D: DomainUi>(ui: &mut egui::Ui, state: &mut ViewerState<D>) {
     let Some(playback) = state.playback() else {
         return;
     };
@@ -442,52 +694,114 @@ fn playback_ui(ui: &mut egui::Ui, state: &mut ViewerState) {
     {
         state.set_show_smoothed(smoothed);
     }
-    let q = state.shown_configuration();
-    let report = state.inspect(&q);
-    let params = state.scene().crane.params();
-    let red = Color32::from_rgb(230, 70, 60);
-    let green = Color32::from_rgb(90, 190, 110);
-    match (report.tension_min, report.tension_max) {
-        (Some(low), Some(high)) => {
-            ui.label(RichText::new("tension ranges (N) in [f_min, f_max]").small());
-            for i in 0..6 {
-                let (f_min, f_max) = (params.tension_min[i], params.tension_max[i]);
-                let inside = low[i] >= f_min && high[i] <= f_max;
-                range_bar(
-                    ui,
-                    &format!("cable {}", i + 1),
-                    (f_min, f_max),
-                    (low[i], high[i]),
-                    if inside { green } else { red },
-                );
+    for k in 0..state.runs().len() {
+        if state.runs()[k].playback().is_none() {
+            continue;
+        }
+        if state.runs().len() > 1 {
+            ui.label(RichText::new(algorithm_title(state.runs()[k].algorithm())).strong());
+        }
+        let q = state.shown_of(k);
+        let cost = state
+            .domain()
+            .cost(&q)
+            .map_or("invalid".into(), |c| format!("{c:.4e}"));
+        ui.label(format!("cost {cost}"));
+        D::shown_details(ui, state, k);
+    }
+}
+
+/// The temperature against the iterations; after a solution, the cost along the path and
+/// the tension and force ranges along it (the paper's Fig. 6 for this one path, where the
+/// domain has ranges), with the playback's place marked. In compare mode, one line per run.
+fn plots_ui<D: Domain>(ui: &mut egui::Ui, state: &ViewerState<D>) {
+    let runs = state.runs();
+    let label = |k: usize, what: &str| {
+        if runs.len() > 1 {
+            format!("{what} {}", algorithm_title(runs[k].algorithm()))
+        } else {
+            what.to_string()
+        }
+    };
+    ui.label(RichText::new("temperature against expansions X").small());
+    small_plot("temperature", "log10 T").show(ui, |plot| {
+        for (k, run) in runs.iter().enumerate() {
+            let points: Vec<[f64; 2]> = run
+                .temperature_history()
+                .iter()
+                .filter(|p| p[1] > 0.0)
+                .map(|p| [p[0], p[1].log10()])
+                .collect();
+            plot.line(egui_plot::Line::new(label(k, "T (start tree)"), points));
+        }
+    });
+    let Some(here) = state.playback().map(|p| p.fraction) else {
+        return;
+    };
+    let series = |k: usize, f: &dyn Fn(&ProfilePoint) -> Option<f64>| -> Vec<[f64; 2]> {
+        runs[k]
+            .playback()
+            .map(|p| {
+                p.profile
+                    .iter()
+                    .filter_map(|p| f(p).map(|v| [p.fraction, v]))
+                    .collect()
+            })
+            .unwrap_or_default()
+    };
+    ui.label(RichText::new("cost along the path (fraction of its length)").small());
+    small_plot("path cost", "log10 c").show(ui, |plot| {
+        for k in 0..runs.len() {
+            let cost = series(k, &|p| p.cost.filter(|c| *c > 0.0).map(f64::log10));
+            plot.line(egui_plot::Line::new(label(k, "cost"), cost));
+        }
+        plot.vline(egui_plot::VLine::new("shown", here));
+    });
+    let has_ranges = runs
+        .iter()
+        .filter_map(|r| r.playback())
+        .any(|p| p.profile.iter().any(|p| p.ranges.is_some()));
+    if !has_ranges {
+        return;
+    }
+    ui.label(RichText::new("tension and force ranges along the path (N)").small());
+    small_plot("path ranges", "N").show(ui, |plot| {
+        let blue = Color32::from_rgb(90, 150, 240);
+        let orange = Color32::from_rgb(240, 150, 60);
+        for k in 0..runs.len() {
+            let (blue, orange) = if k == 0 {
+                (blue, orange)
+            } else {
+                (blue.gamma_multiply(0.55), orange.gamma_multiply(0.55))
+            };
+            let lines = [
+                (
+                    "tension min",
+                    blue,
+                    series(k, &|p| p.ranges.map(|r| r.tension_low)),
+                ),
+                (
+                    "tension max",
+                    blue,
+                    series(k, &|p| p.ranges.map(|r| r.tension_high)),
+                ),
+                (
+                    "force min",
+                    orange,
+                    series(k, &|p| p.ranges.map(|r| r.force_low)),
+                ),
+                (
+                    "force max",
+                    orange,
+                    series(k, &|p| p.ranges.map(|r| r.force_high)),
+                ),
+            ];
+            for (name, color, points) in lines {
+                plot.line(egui_plot::Line::new(label(k, name), points).color(color));
             }
         }
-        _ => {
-            ui.label(RichText::new("statically infeasible here").color(red));
-        }
-    }
-    if let Some(thrust) = report.thrust_max {
-        ui.label(RichText::new("largest thrust (N) against the robot's maximum").small());
-        for (j, t) in thrust.iter().enumerate() {
-            let h = params.max_thrust[j];
-            range_bar(
-                ui,
-                &format!("robot {}", j + 1),
-                (0.0, h),
-                (0.0, *t),
-                if *t <= h { green } else { red },
-            );
-        }
-    }
-    let cost = report
-        .cost
-        .map_or("infeasible".into(), |c| format!("{c:.4e}"));
-    ui.label(format!("cost {cost}"));
-    if !report.valid {
-        for v in &report.violations {
-            ui.label(RichText::new(v).color(red).small());
-        }
-    }
+        plot.vline(egui_plot::VLine::new("shown", here));
+    });
 }
 
 /// A bar of the span `limits`, with `range` drawn in `color` over it (clipped to the bar,
@@ -529,51 +843,4 @@ fn small_plot(id: &str, y_label: &str) -> egui_plot::Plot<'static> {
         .allow_scroll(false)
         .y_axis_label(y_label.to_string())
         .legend(egui_plot::Legend::default())
-}
-
-/// The temperature against the iterations; after a solution, the cost along the path and
-/// the tension and force ranges along it (the paper's Fig. 6 for this one path), with the
-/// playback's place marked.
-fn plots_ui(ui: &mut egui::Ui, state: &ViewerState) {
-    let temperature: Vec<[f64; 2]> = state
-        .temperature_history()
-        .iter()
-        .filter(|p| p[1] > 0.0)
-        .map(|p| [p[0], p[1].log10()])
-        .collect();
-    ui.label(RichText::new("temperature against expansions X").small());
-    small_plot("temperature", "log10 T").show(ui, |plot| {
-        plot.line(egui_plot::Line::new("T (start tree)", temperature));
-    });
-    let Some(playback) = state.playback() else {
-        return;
-    };
-    let here = playback.fraction;
-    let series = |f: &dyn Fn(&super::state::ProfilePoint) -> Option<f64>| -> Vec<[f64; 2]> {
-        playback
-            .profile
-            .iter()
-            .filter_map(|p| f(p).map(|v| [p.fraction, v]))
-            .collect()
-    };
-    ui.label(RichText::new("cost along the path (fraction of its length)").small());
-    let cost = series(&|p| p.cost.filter(|c| *c > 0.0).map(f64::log10));
-    small_plot("path cost", "log10 c").show(ui, |plot| {
-        plot.line(egui_plot::Line::new("cost", cost));
-        plot.vline(egui_plot::VLine::new("shown", here));
-    });
-    ui.label(RichText::new("tension and force ranges along the path (N)").small());
-    let tension_low = series(&|p| p.ranges.map(|r| r.tension_low));
-    let tension_high = series(&|p| p.ranges.map(|r| r.tension_high));
-    let force_low = series(&|p| p.ranges.map(|r| r.force_low));
-    let force_high = series(&|p| p.ranges.map(|r| r.force_high));
-    small_plot("path ranges", "N").show(ui, |plot| {
-        let blue = Color32::from_rgb(90, 150, 240);
-        let orange = Color32::from_rgb(240, 150, 60);
-        plot.line(egui_plot::Line::new("tension min", tension_low).color(blue));
-        plot.line(egui_plot::Line::new("tension max", tension_high).color(blue));
-        plot.line(egui_plot::Line::new("force min", force_low).color(orange));
-        plot.line(egui_plot::Line::new("force max", force_high).color(orange));
-        plot.vline(egui_plot::VLine::new("shown", here));
-    });
 }

@@ -7,8 +7,8 @@
 //! the same frame once more into a texture and reads it back. It knows the planner only
 //! through the state.
 
-use super::state::ViewerState;
 use super::ui::{Actions, ViewerUi};
+use super::viewer::Viewer;
 use crate::render::offscreen::{Offscreen, read_texture, view_formats};
 use crate::render::{Gpu, RenderError, Renderer};
 use std::path::{Path, PathBuf};
@@ -83,7 +83,7 @@ pub enum WindowError {
 }
 
 /// Opens the window on `state` and runs it until it is closed (or `options.frames` ran).
-pub fn run(state: ViewerState, options: WindowOptions) -> Result<WindowReport, WindowError> {
+pub fn run(state: Viewer, options: WindowOptions) -> Result<WindowReport, WindowError> {
     let event_loop = EventLoop::new().map_err(|e| WindowError::EventLoop(e.to_string()))?;
     let mut app = App {
         state,
@@ -109,8 +109,12 @@ pub fn run(state: ViewerState, options: WindowOptions) -> Result<WindowReport, W
         .as_ref()
         .map(|g| (g.gpu.describe(), format!("{:?}", g.config.format)))
         .unwrap_or_default();
-    let tree = app.graphics.as_ref().map(|g| g.renderer.tree_buffer());
-    let nodes = app.state.stats().nodes;
+    let tree = app
+        .graphics
+        .as_ref()
+        .and_then(|g| g.views.first())
+        .map(|v| v.renderer.tree_buffer());
+    let nodes = app.state.nodes();
     Ok(WindowReport {
         frames: app.frames,
         frames_per_s: if seconds > 0.0 {
@@ -128,7 +132,7 @@ pub fn run(state: ViewerState, options: WindowOptions) -> Result<WindowReport, W
 }
 
 struct App {
-    state: ViewerState,
+    state: Viewer,
     ui: ViewerUi,
     options: WindowOptions,
     graphics: Option<Graphics>,
@@ -147,12 +151,20 @@ struct Graphics {
     surface: wgpu::Surface<'static>,
     config: wgpu::SurfaceConfiguration,
     gpu: Gpu,
-    renderer: Renderer,
+    /// The formats the 3-D views' renderers draw in (scene, overlay).
+    view_formats: (wgpu::TextureFormat, wgpu::TextureFormat),
     egui_ctx: egui::Context,
     egui_state: egui_winit::State,
     egui_renderer: egui_wgpu::Renderer,
-    /// The 3-D view's target and its egui texture.
-    viewport: Option<(Offscreen, egui::TextureId)>,
+    /// The 3-D views: one, two in compare mode.
+    views: Vec<View>,
+}
+
+/// One 3-D view: its renderer (which keeps its tree's GPU buffer), its target and the
+/// target's egui texture.
+struct View {
+    renderer: Renderer,
+    target: Option<(Offscreen, egui::TextureId)>,
 }
 
 impl Graphics {
@@ -202,8 +214,9 @@ impl Graphics {
             surface.configure(&gpu.device, &config);
             Ok(())
         })?;
-        let (scene_format, overlay_format) = view_formats(&gpu);
-        let renderer = Renderer::new(&gpu, scene_format, overlay_format)?;
+        let view_formats = view_formats(&gpu);
+        // Fail now, not at the first frame, where the renderer cannot be made.
+        let first = Renderer::new(&gpu, view_formats.0, view_formats.1)?;
         let egui_ctx = egui::Context::default();
         egui_ctx.set_visuals(egui::Visuals::dark());
         let max_side = gpu.device.limits().max_texture_dimension_2d as usize;
@@ -222,11 +235,14 @@ impl Graphics {
             surface,
             config,
             gpu,
-            renderer,
+            view_formats,
             egui_ctx,
             egui_state,
             egui_renderer,
-            viewport: None,
+            views: vec![View {
+                renderer: first,
+                target: None,
+            }],
         })
     }
 
@@ -239,34 +255,49 @@ impl Graphics {
         self.surface.configure(&self.gpu.device, &self.config);
     }
 
-    /// Makes the 3-D view's target `size` pixels (a new texture, the same egui id).
-    fn ensure_viewport(&mut self, size: [u32; 2]) -> Result<(), RenderError> {
-        if self
-            .viewport
-            .as_ref()
-            .is_some_and(|(o, _)| o.size() == size)
-        {
-            return Ok(());
+    /// Makes `n` 3-D views with targets of `size` pixels (a new texture keeps its egui id);
+    /// a view dropped takes its texture with it.
+    fn ensure_views(&mut self, n: usize, size: [u32; 2]) -> Result<(), WindowError> {
+        while self.views.len() > n {
+            if let Some(View {
+                target: Some((_, id)),
+                ..
+            }) = self.views.pop()
+            {
+                self.egui_renderer.free_texture(&id);
+            }
         }
-        let target = Offscreen::sampled(&self.gpu, size[0], size[1])?;
-        let filter = wgpu::FilterMode::Linear;
-        let id = match &self.viewport {
-            Some((_, id)) => {
-                self.egui_renderer.update_egui_texture_from_wgpu_texture(
+        while self.views.len() < n {
+            let (scene, overlay) = self.view_formats;
+            self.views.push(View {
+                renderer: Renderer::new(&self.gpu, scene, overlay)?,
+                target: None,
+            });
+        }
+        for view in &mut self.views {
+            if view.target.as_ref().is_some_and(|(o, _)| o.size() == size) {
+                continue;
+            }
+            let target = Offscreen::sampled(&self.gpu, size[0], size[1])?;
+            let filter = wgpu::FilterMode::Linear;
+            let id = match &view.target {
+                Some((_, id)) => {
+                    self.egui_renderer.update_egui_texture_from_wgpu_texture(
+                        &self.gpu.device,
+                        target.texture_view(),
+                        filter,
+                        *id,
+                    );
+                    *id
+                }
+                None => self.egui_renderer.register_native_texture(
                     &self.gpu.device,
                     target.texture_view(),
                     filter,
-                    *id,
-                );
-                *id
-            }
-            None => self.egui_renderer.register_native_texture(
-                &self.gpu.device,
-                target.texture_view(),
-                filter,
-            ),
-        };
-        self.viewport = Some((target, id));
+                ),
+            };
+            view.target = Some((target, id));
+        }
         Ok(())
     }
 
@@ -361,11 +392,15 @@ impl App {
             .advance_playback(now.duration_since(self.last_frame).as_secs_f64());
         self.last_frame = now;
         let input = g.egui_state.take_egui_input(&g.window);
-        let viewport_id = g.viewport.as_ref().map(|(_, id)| *id);
+        let textures: Vec<egui::TextureId> = g
+            .views
+            .iter()
+            .filter_map(|v| v.target.as_ref().map(|(_, id)| *id))
+            .collect();
         let mut actions = Actions::default();
         let mut view_points = egui::Vec2::ZERO;
         let mut output = g.egui_ctx.run_ui(input, |ui| {
-            (actions, view_points) = self.ui.show(ui, &mut self.state, viewport_id);
+            (actions, view_points) = self.ui.show(ui, &mut self.state, &textures);
         });
         // egui's textures: uploaded now, freed after painting; the delta is emptied here so
         // that no error path drops it unapplied.
@@ -382,19 +417,21 @@ impl App {
             .handle_platform_output(&g.window, output.platform_output);
         let ppp = output.pixels_per_point;
 
-        // The 3-D view, at the size the UI gave it.
+        // The 3-D views, at the size the UI gave them.
         let view_px = [
             ((view_points.x * ppp).round() as u32).max(1),
             ((view_points.y * ppp).round() as u32).max(1),
         ];
-        g.ensure_viewport(view_px)?;
-        if let Some((target, _)) = &g.viewport {
-            let frame = self.state.frame(view_px[1], self.ui.legend);
-            let renderer = &mut g.renderer;
-            g.gpu.checked(|| {
-                renderer.render(&frame, &target.target());
-                Ok(())
-            })?;
+        g.ensure_views(self.state.views(), view_px)?;
+        for (k, view) in g.views.iter_mut().enumerate() {
+            if let Some((target, _)) = &view.target {
+                let frame = self.state.frame_of(k, view_px[1], self.ui.legend);
+                let renderer = &mut view.renderer;
+                g.gpu.checked(|| {
+                    renderer.render(&frame, &target.target());
+                    Ok(())
+                })?;
+            }
         }
 
         let primitives = g.egui_ctx.tessellate(output.shapes, ppp);
@@ -451,8 +488,7 @@ impl App {
             self.ui.frames_per_s = (self.frames - count) as f64 / seconds;
             self.fps_window = (Instant::now(), self.frames);
         }
-        let busy = self.state.is_running()
-            || self.state.playback().is_some_and(|p| p.playing)
+        let busy = self.state.is_busy()
             || self.options.frames.is_some()
             || output
                 .viewport_output

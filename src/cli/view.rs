@@ -7,7 +7,7 @@
 use crate::cli::plan::algorithm;
 use crate::{ViewArgs, load_scene};
 use anyhow::{Context, Result, bail};
-use flycrane::app::{FrameBuilder, FrameContent, TreeSegments, ViewerState, WindowOptions};
+use flycrane::app::{FrameBuilder, FrameContent, TreeSegments, Viewer, ViewerState, WindowOptions};
 use flycrane::planner::metrics::{arc_lengths, point_at};
 use flycrane::planner::{Control, Expansion, Outcome, Planner};
 use flycrane::planning::{self, Job};
@@ -42,14 +42,15 @@ set); render a picture instead with --render OUT.png, or run under a virtual dis
         drop(OutputFile::create(path, "--screenshot")?);
     }
     let scene = load_scene(args.scene.as_deref())?;
-    let state = ViewerState::new(scene, algorithm(args.planner), args.seed)?;
+    let mut state = ViewerState::new(scene, algorithm(args.planner), args.seed)?;
+    state.set_compare(args.compare)?;
     let options = WindowOptions {
         size: [args.width, args.height],
         run: true,
         frames: args.frames,
         screenshot: args.screenshot.clone(),
     };
-    let report = flycrane::app::window::run(state, options)?;
+    let report = flycrane::app::window::run(Viewer::FlyCrane(state), options)?;
     eprintln!(
         "window closed after {} frames ({:.1} frames/s; adapter {}, surface {}); N {} nodes, \
 tree buffer {} segments in {} writes, grown {} times",
@@ -156,6 +157,7 @@ pub fn view(args: &ViewArgs) -> Result<ExitCode> {
     let builder = FrameBuilder::new(&scene);
     let (width, height) = (args.width, args.height);
     let content = FrameContent {
+        ends: None,
         camera: builder.camera(width as f32 / height as f32),
         crane_at: Some(crane_at),
         tree: Some(&tree),
