@@ -358,6 +358,14 @@ fn compare_mode_runs_rrt_beside_t_rrt_on_the_same_seed() {
         .map(|r| r.metrics().expect("metrics").mechanical_work)
         .collect();
     assert!(work.iter().all(|w| w.is_finite() && *w > 0.0), "{work:?}");
+    // One colour scale over both trees, spanning each tree's own costs.
+    let (a, b) = (state.runs()[0].tree(), state.runs()[1].tree());
+    assert_eq!(a.scale(), b.scale());
+    let shared = a.scale().expect("a scale");
+    for t in [a, b] {
+        let own = t.own_scale().expect("its own");
+        assert!(shared.ln_low <= own.ln_low && shared.ln_high >= own.ln_high);
+    }
     // Two frames, one per run, each drawing its own path.
     for k in 0..2 {
         let frame = state.frame_of(k, 400, true);

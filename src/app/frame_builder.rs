@@ -100,6 +100,8 @@ pub struct TreeSegments {
     segments: Vec<TreeSegment>,
     seen: Vec<usize>,
     scale: Option<LogScale>,
+    /// The scale drawn with, where it is not this tree's own (compare mode: both trees').
+    shown_scale: Option<LogScale>,
 }
 
 impl TreeSegments {
@@ -162,14 +164,26 @@ impl TreeSegments {
     }
 
     /// The log scale of the node costs seen (`None` before any finite positive cost).
-    pub fn scale(&self) -> Option<LogScale> {
+    pub fn own_scale(&self) -> Option<LogScale> {
         self.scale
+    }
+
+    /// The log scale the tree is coloured with: its own, or the one [`Self::show_with_scale`]
+    /// set.
+    pub fn scale(&self) -> Option<LogScale> {
+        self.shown_scale.or(self.scale)
+    }
+
+    /// Colours the tree with `scale` instead of its own (`None`: its own again), so that two
+    /// trees side by side mean the same cost by the same colour.
+    pub fn show_with_scale(&mut self, scale: Option<LogScale>) {
+        self.shown_scale = scale;
     }
 
     /// The renderer's view of them.
     pub fn lines(&self, width_px: f32) -> TreeLines<'_> {
         let (low, high) = self
-            .scale
+            .scale()
             .map_or((0.0, 1.0), |s| (s.ln_low as f32, s.ln_high as f32));
         TreeLines {
             id: self.id,

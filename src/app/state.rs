@@ -15,6 +15,7 @@ use crate::planner::parameters::{Settings, parameter};
 use crate::planner::smoothing::{self, Smoothing};
 use crate::planner::worker::{Command, NodeEvent, Report, Status, Worker};
 use crate::planner::{Algorithm, Limits, Outcome, Planner, Space, StartError};
+use crate::render::colormap::LogScale;
 use crate::render::{Camera, FrameDesc};
 use crate::scene::Scene;
 use crate::validity::Inspection;
@@ -506,6 +507,20 @@ impl<D: Domain> ViewerState<D> {
         let mut added = 0;
         for k in 0..self.runs.len() {
             added += self.update_run(k);
+        }
+        if self.runs.len() > 1 {
+            // One colour scale for the trees side by side: the same colour, the same cost.
+            let shared = self
+                .runs
+                .iter()
+                .filter_map(|r| r.tree.own_scale())
+                .reduce(|a, b| LogScale {
+                    ln_low: a.ln_low.min(b.ln_low),
+                    ln_high: a.ln_high.max(b.ln_high),
+                });
+            for run in &mut self.runs {
+                run.tree.show_with_scale(shared);
+            }
         }
         added
     }
