@@ -7,8 +7,11 @@ struct Globals {
     light_towards: vec4<f32>,
     // x, y: the target's size in pixels; z, w: the tree's value range (low, high).
     viewport_and_tree_range: vec4<f32>,
-    // x: the tree's width in pixels; y: a depth bias for lines (clip-space z, times w).
+    // x: the tree's width in pixels; y: a depth bias for lines (clip-space z, times w);
+    // z: the width of the band under the tree in pixels (0: none).
     tree_width_and_bias: vec4<f32>,
+    // The colour of the band under the tree (linear).
+    tree_outline_color: vec4<f32>,
 };
 
 @group(0) @binding(0) var<uniform> globals: Globals;
@@ -141,6 +144,17 @@ fn vs_tree(@builtin(vertex_index) vid: u32, s: TreeIn) -> VertexOut {
     var out: VertexOut;
     out.clip = k.clip;
     out.color = vec4<f32>(viridis(t), 1.0);
+    return out;
+}
+
+// The band under the tree: the same segments, wider, in one colour.
+@vertex
+fn vs_tree_outline(@builtin(vertex_index) vid: u32, s: TreeIn) -> VertexOut {
+    let w = globals.tree_width_and_bias.z;
+    let k = corner(s.a_position, s.b_position, w, w, vid);
+    var out: VertexOut;
+    out.clip = k.clip;
+    out.color = globals.tree_outline_color;
     return out;
 }
 

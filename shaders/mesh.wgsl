@@ -7,17 +7,22 @@ struct Globals {
     light_towards: vec4<f32>,
     // x, y: the target's size in pixels; z, w: the tree's value range (low, high).
     viewport_and_tree_range: vec4<f32>,
-    // x: the tree's width in pixels; y: a depth bias for lines (clip-space z, times w).
+    // x: the tree's width in pixels; y: a depth bias for lines (clip-space z, times w);
+    // z: the width of the band under the tree in pixels (0: none).
     tree_width_and_bias: vec4<f32>,
+    // The colour of the band under the tree (linear).
+    tree_outline_color: vec4<f32>,
 };
 
 @group(0) @binding(0) var<uniform> globals: Globals;
 
-// Lit meshes: a directional light, a sky/ground hemisphere fill, two-sided.
+// Lit meshes: a directional light, a sky/ground hemisphere fill, two-sided. The colour is the
+// instance's times the vertex's (white for geometries without per-vertex colours).
 
 struct VertexIn {
     @location(0) position: vec3<f32>,
     @location(1) normal: vec3<f32>,
+    @location(10) color: vec4<f32>,
 };
 
 struct InstanceIn {
@@ -44,7 +49,7 @@ fn vs_mesh(v: VertexIn, i: InstanceIn) -> VertexOut {
     var out: VertexOut;
     out.clip = globals.clip_from_world * world_from_model * vec4<f32>(v.position, 1.0);
     out.normal = normal_from_model * v.normal;
-    out.color = i.color;
+    out.color = i.color * v.color;
     return out;
 }
 

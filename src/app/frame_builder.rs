@@ -453,6 +453,7 @@ impl FrameBuilder {
             light_towards: Vec3::new(-0.35, -0.55, 0.9),
             meshes,
             tree,
+            tree_outline: None,
             lines,
             overlay,
         }

@@ -14,13 +14,20 @@ use std::sync::Arc;
 /// Linear RGBA, straight alpha.
 pub type Rgba = [f32; 4];
 
-/// A triangle mesh in its own frame: positions, per-vertex normals and triangles.
+/// A triangle mesh in its own frame: positions, per-vertex normals, optional per-vertex
+/// colours and triangles.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Geometry {
     /// Vertex positions.
     pub positions: Vec<[f32; 3]>,
     /// Unit normals, one per vertex.
     pub normals: Vec<[f32; 3]>,
+    /// Colours, one per vertex (linear, straight alpha), multiplied by the instance's colour
+    /// and interpolated across each triangle (a height field coloured by its value). Empty:
+    /// every vertex white, so the instance's colour alone shows; vertices past the end of a
+    /// shorter list are white too. Whether an instance is drawn translucent depends on the
+    /// instance's alpha only.
+    pub colors: Vec<Rgba>,
     /// Triangles, counter-clockwise seen from outside, as indices into `positions`.
     pub indices: Vec<u32>,
 }
@@ -138,6 +145,17 @@ impl TreeLines<'_> {
     };
 }
 
+/// A band of one colour drawn under the tree's lines, wider than they are, so that the tree
+/// stands out where its colours match what lies under it (a landscape coloured by the same
+/// colormap). Drawn from the tree's own buffer: no segment is uploaded twice.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TreeOutline {
+    /// Its colour (linear, opaque).
+    pub color: Rgba,
+    /// Its width, pixels (the tree's own width plus the band on both sides).
+    pub width_px: f32,
+}
+
 /// An sRGB colour for the overlay, `[r, g, b, a]` bytes.
 pub type Srgba8 = [u8; 4];
 
@@ -180,6 +198,8 @@ pub struct FrameDesc<'a> {
     pub meshes: Vec<MeshInstance>,
     /// The tree.
     pub tree: TreeLines<'a>,
+    /// A band under the tree's lines, if any.
+    pub tree_outline: Option<TreeOutline>,
     /// Other lines (grid, cables, the path), drawn after the tree in this order.
     pub lines: Vec<LineBatch>,
     /// The 2-D overlay, if any.

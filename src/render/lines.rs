@@ -142,6 +142,7 @@ pub struct Lines {
     colored: wgpu::RenderPipeline,
     colored_no_depth_write: wgpu::RenderPipeline,
     tree_pipeline: wgpu::RenderPipeline,
+    tree_outline_pipeline: wgpu::RenderPipeline,
     frame_buffer: Option<(wgpu::Buffer, u64)>,
     /// The tree's buffer.
     pub tree: TreeBuffer,
@@ -231,10 +232,17 @@ impl Lines {
             instance_layout(std::mem::size_of::<TreeSegment>() as u64, &tree_attributes),
             true,
         );
+        let tree_outline_pipeline = make(
+            "tree outline",
+            "vs_tree_outline",
+            instance_layout(std::mem::size_of::<TreeSegment>() as u64, &tree_attributes),
+            false,
+        );
         Self {
             colored,
             colored_no_depth_write,
             tree_pipeline,
+            tree_outline_pipeline,
             frame_buffer: None,
             tree: TreeBuffer::new(device, TREE_INITIAL_CAPACITY),
             ranges: Vec::new(),
@@ -280,18 +288,23 @@ impl Lines {
         }
     }
 
-    /// Draws the tree (one call).
-    pub fn draw_tree(&self, pass: &mut wgpu::RenderPass<'_>) {
+    /// Draws the tree (one call), after its outline (a second call from the same buffer,
+    /// writing no depth) when `outline`.
+    pub fn draw_tree(&self, pass: &mut wgpu::RenderPass<'_>, outline: bool) {
         if self.tree.is_empty() {
             return;
         }
-        pass.set_pipeline(&self.tree_pipeline);
         pass.set_vertex_buffer(
             0,
             self.tree
                 .buffer()
                 .slice(..self.tree.len() * TreeBuffer::STRIDE),
         );
+        if outline {
+            pass.set_pipeline(&self.tree_outline_pipeline);
+            pass.draw(0..6, 0..self.tree.len() as u32);
+        }
+        pass.set_pipeline(&self.tree_pipeline);
         pass.draw(0..6, 0..self.tree.len() as u32);
     }
 

@@ -1,6 +1,7 @@
 //! Lit triangle meshes (`shaders/mesh.wgsl`): the opaque and the translucent pipeline, the
 //! cache of uploaded geometries (each [`Geometry`] uploaded once, kept while a frame still
-//! names it) and the per-frame instance buffer. Opaque instances are drawn grouped by
+//! names it, its vertices interleaved as position, normal and colour — white where the
+//! geometry has no per-vertex colours) and the per-frame instance buffer. Opaque instances are drawn grouped by
 //! geometry, one instanced call each; translucent ones after everything else, back to front,
 //! without writing depth.
 
@@ -30,6 +31,18 @@ impl GpuInstance {
         }
     }
 }
+
+/// One vertex as the shader reads it (40 bytes).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Pod, Zeroable)]
+struct GpuVertex {
+    position: [f32; 3],
+    normal: [f32; 3],
+    color: [f32; 4],
+}
+
+/// The colour of a vertex that has none: the instance's colour shows unchanged.
+const WHITE: [f32; 4] = [1.0; 4];
 
 struct Uploaded {
     geometry: Weak<Geometry>,
@@ -70,7 +83,8 @@ impl Meshes {
             label: Some("mesh.wgsl"),
             source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/mesh.wgsl").into()),
         });
-        let vertex_attributes = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3];
+        let vertex_attributes =
+            wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 10 => Float32x4];
         let instance_attributes = wgpu::vertex_attr_array![
             2 => Float32x4, 3 => Float32x4, 4 => Float32x4, 5 => Float32x4,
             6 => Float32x4, 7 => Float32x4, 8 => Float32x4, 9 => Float32x4
@@ -85,7 +99,7 @@ impl Meshes {
                     compilation_options: Default::default(),
                     buffers: &[
                         Some(wgpu::VertexBufferLayout {
-                            array_stride: 24,
+                            array_stride: std::mem::size_of::<GpuVertex>() as u64,
                             step_mode: wgpu::VertexStepMode::Vertex,
                             attributes: &vertex_attributes,
                         }),
@@ -147,11 +161,16 @@ impl Meshes {
     }
 
     fn upload(device: &wgpu::Device, queue: &wgpu::Queue, g: &Arc<Geometry>) -> Uploaded {
-        let vertices: Vec<[f32; 6]> = g
+        let vertices: Vec<GpuVertex> = g
             .positions
             .iter()
             .zip(&g.normals)
-            .map(|(p, n)| [p[0], p[1], p[2], n[0], n[1], n[2]])
+            .enumerate()
+            .map(|(k, (&position, &normal))| GpuVertex {
+                position,
+                normal,
+                color: g.colors.get(k).copied().unwrap_or(WHITE),
+            })
             .collect();
         let make = |label, bytes: &[u8], usage| {
             let size = (bytes.len() as u64).max(4).next_multiple_of(4);

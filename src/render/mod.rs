@@ -14,7 +14,7 @@
 //! | [`colormap`] | viridis on a log scale, the tension-margin ramp, sRGB ↔ linear |
 //! | [`primitives`] | box, sphere, cylinder, capsule, disc, prism, quadrotor, grid geometry |
 //! | [`gpu`] | instance, adapter, device; the renderer's errors |
-//! | [`meshes`] | lit meshes: pipelines, geometry cache, instances, translucency |
+//! | [`meshes`] | lit meshes (per-vertex colours optional): pipelines, geometry cache, instances, translucency |
 //! | [`lines`] | screen-space thick lines; the tree's append-only buffer |
 //! | [`overlay`] | the egui panel drawn into the same image |
 //! | [`renderer`] | the frame's passes, the MSAA and depth targets |
@@ -35,7 +35,8 @@ pub mod renderer;
 
 pub use camera::Camera;
 pub use frame::{
-    FrameDesc, Geometry, LineBatch, LineSegment, MeshInstance, Overlay, TreeLines, TreeSegment,
+    FrameDesc, Geometry, LineBatch, LineSegment, MeshInstance, Overlay, TreeLines, TreeOutline,
+    TreeSegment,
 };
 pub use gpu::{Gpu, RenderError};
 pub use offscreen::Headless;

@@ -1,6 +1,6 @@
 //! The renderer: draws a [`FrameDesc`] into a [`RenderTarget`] (an offscreen texture here, the
 //! window's surface in the viewer). One 3-D pass with depth and MSAA 4× (opaque meshes, the
-//! tree in one call, the other lines, translucent meshes back to front), resolved into the
+//! tree in one call (two with its outline), the other lines, translucent meshes back to front), resolved into the
 //! target's sRGB view, then the egui overlay over it into the target's non-sRGB view. It owns
 //! the per-frame uniforms, the MSAA and depth targets (remade when the size changes) and the
 //! pipelines of [`super::meshes`], [`super::lines`] and [`super::overlay`].
@@ -29,6 +29,7 @@ struct Globals {
     light_towards: [f32; 4],
     viewport_and_tree_range: [f32; 4],
     tree_width_and_bias: [f32; 4],
+    tree_outline_color: [f32; 4],
 }
 
 /// Where a frame goes: the same texture seen twice, as sRGB (the 3-D pass writes linear
@@ -153,6 +154,13 @@ impl Renderer {
         &self.lines.tree
     }
 
+    /// Forgets the tree held on the GPU, so that the next frame uploads its tree in full
+    /// whatever its id: for drawing unrelated frames one after the other (a comparison of
+    /// two plans), whose trees may share an id.
+    pub fn forget_tree(&mut self) {
+        self.lines.tree.clear();
+    }
+
     /// Geometries held on the GPU.
     pub fn cached_geometries(&self) -> usize {
         self.meshes.cached_geometries()
@@ -201,7 +209,13 @@ impl Renderer {
                 .extend(0.0)
                 .to_array(),
             viewport_and_tree_range: [w as f32, h as f32, low, high],
-            tree_width_and_bias: [frame.tree.width_px, LINE_DEPTH_BIAS, 0.0, 0.0],
+            tree_width_and_bias: [
+                frame.tree.width_px,
+                LINE_DEPTH_BIAS,
+                frame.tree_outline.map_or(0.0, |o| o.width_px),
+                0.0,
+            ],
+            tree_outline_color: frame.tree_outline.map_or([0.0; 4], |o| o.color),
         };
         self.queue
             .write_buffer(&self.globals, 0, bytemuck::bytes_of(&globals));
@@ -252,7 +266,8 @@ impl Renderer {
             });
             pass.set_bind_group(0, &self.bind_group, &[]);
             self.meshes.draw_opaque(&mut pass);
-            self.lines.draw_tree(&mut pass);
+            self.lines
+                .draw_tree(&mut pass, frame.tree_outline.is_some());
             self.lines.draw_batches(&mut pass);
             self.meshes.draw_translucent(&mut pass);
         }
