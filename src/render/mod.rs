@@ -13,19 +13,23 @@
 //! | [`camera`] | orbit, pan, zoom, fit to a box; view, projection, world → pixel |
 //! | [`colormap`] | viridis on a log scale, the tension-margin ramp, sRGB ↔ linear |
 //! | [`primitives`] | box, sphere, cylinder, capsule, disc, prism, quadrotor, grid geometry |
+//! | [`height_field`] | a grid of heights and colours → a coloured surface, raised walls, a skirt |
 //! | [`gpu`] | instance, adapter, device; the renderer's errors |
 //! | [`meshes`] | lit meshes (per-vertex colours optional): pipelines, geometry cache, instances, translucency |
 //! | [`lines`] | screen-space thick lines; the tree's append-only buffer |
 //! | [`overlay`] | the egui panel drawn into the same image |
 //! | [`renderer`] | the frame's passes, the MSAA and depth targets |
 //! | [`offscreen`] | render to a texture, read back to an image; headless rendering |
+//! | [`compare`] | two frames rendered headless and joined side by side |
 //!
 //! Shaders are WGSL in `shaders/`, embedded with `include_str!`.
 
 pub mod camera;
 pub mod colormap;
+pub mod compare;
 pub mod frame;
 pub mod gpu;
+pub mod height_field;
 pub mod lines;
 pub mod meshes;
 pub mod offscreen;
@@ -39,5 +43,6 @@ pub use frame::{
     TreeSegment,
 };
 pub use gpu::{Gpu, RenderError};
+pub use height_field::{HeightField, HeightFieldError, HeightFieldMeshes};
 pub use offscreen::Headless;
 pub use renderer::{RenderTarget, Renderer};
