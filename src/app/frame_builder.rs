@@ -111,6 +111,12 @@ impl TreeSegments {
 
     /// Appends the nodes of `trees` not seen before (a tree only grows).
     pub fn extend_from(&mut self, trees: &[Tree<Configuration>]) {
+        self.extend_from_placed(trees, |q| v3(&q.position).to_array());
+    }
+
+    /// Appends the nodes of `trees` not seen before, each drawn at `place(state)` (world):
+    /// [`Self::extend_from`] for trees of any state (a cost map's points on its landscape).
+    pub fn extend_from_placed<S>(&mut self, trees: &[Tree<S>], place: impl Fn(&S) -> [f32; 3]) {
         self.seen.resize(trees.len(), 0);
         for (t, tree) in trees.iter().enumerate() {
             let nodes = tree.nodes();
@@ -119,9 +125,9 @@ impl TreeSegments {
                 let Some(parent) = node.parent else { continue };
                 let parent = tree.node(parent);
                 self.segments.push(TreeSegment {
-                    a: v3(&parent.state.position).to_array(),
+                    a: place(&parent.state),
                     a_value: ln_cost(parent.cost),
-                    b: v3(&node.state.position).to_array(),
+                    b: place(&node.state),
                     b_value: ln_cost(node.cost),
                 });
             }

@@ -8,15 +8,18 @@
 //! | module | owns |
 //! |---|---|
 //! | [`frame_builder`] | scene + configuration + tree + path → a `FrameDesc` |
+//! | [`costmap_frame`] | a 2-D cost map as a coloured landscape + tree + path + step markers → a `FrameDesc` |
 //! | [`state`] | the viewer's state without a window: scene, worker, drawn tree, camera, settings, stats |
 //! | [`ui`] | the egui side panel, the 3-D viewport's mouse controls, the keyboard shortcuts |
 //! | [`window`] | winit + wgpu surface + egui-winit/egui-wgpu; the 3-D view offscreen, shown as a texture; screenshots |
 
+pub mod costmap_frame;
 pub mod frame_builder;
 pub mod state;
 pub mod ui;
 pub mod window;
 
+pub use costmap_frame::{CostMapContent, CostMapFrameBuilder, CostMapFrameError, StepMarkers};
 pub use frame_builder::{FrameBuilder, FrameContent, TreeSegments};
 pub use state::{ViewerError, ViewerState};
 pub use ui::ViewerUi;
