@@ -3,12 +3,17 @@
 //! 50,000-edge tree, the crane, the ghosts, a path and the overlay, read back to an image —
 //! with the tree already on the GPU (what every frame of a growing tree costs) and with the
 //! whole tree uploaded first (a new tree); and appending 1,000 nodes to the tree's buffer
-//! (one `write_buffer`, submitted and waited for).
+//! (one `write_buffer`, submitted and waited for); and a 1280×720 frame of a 2-D cost map's
+//! landscape (a 192-cell grid, contours, walls) with a 20,000-edge tree on it, a path, the
+//! step markers and the overlay.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use flycrane::app::{FrameBuilder, FrameContent};
+use flycrane::app::{
+    CostMapContent, CostMapFrameBuilder, FrameBuilder, FrameContent, StepMarkers, TreeSegments,
+};
 use flycrane::render::lines::TreeBuffer;
 use flycrane::render::{Headless, TreeLines, TreeSegment};
+use flycrane::spaces::{CostMap, Hill};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::hint::black_box;
@@ -102,5 +107,77 @@ fn frame(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, frame);
+/// A 10 × 10 map: a hill, a valley, a disc.
+fn cost_map() -> CostMap {
+    CostMap {
+        min: [0.0, 0.0],
+        max: [10.0, 10.0],
+        base: 2.0,
+        hills: vec![
+            Hill {
+                centre: [5.2, 5.8],
+                height: 18.0,
+                sigma: 1.5,
+            },
+            Hill {
+                centre: [4.2, 2.2],
+                height: -1.7,
+                sigma: 1.6,
+            },
+        ],
+        discs: vec![([7.6, 3.4], 0.8)],
+        floor: 0.2,
+    }
+}
+
+fn costmap_frame(c: &mut Criterion) {
+    let mut headless = match Headless::new() {
+        Ok(h) => h,
+        Err(e) => {
+            eprintln!("render bench skipped: {e}");
+            return;
+        }
+    };
+    let map = cost_map();
+    let builder = CostMapFrameBuilder::new(&map, "bench").expect("a drawable map");
+    let mut rng = ChaCha8Rng::seed_from_u64(6);
+    let mut tree = TreeSegments::new(1);
+    for _ in 0..20_000 {
+        let a = [rng.random_range(0.0..10.0), rng.random_range(0.0..10.0)];
+        let b = [
+            a[0] + rng.random_range(-0.3..0.3),
+            a[1] + rng.random_range(-0.3..0.3),
+        ];
+        let cost = |p: &[f64; 2]| map.height(p);
+        tree.push_edge(
+            (builder.tree_point(&a), cost(&a)),
+            (builder.tree_point(&b), cost(&b)),
+        );
+    }
+    let (w, h) = (1280, 720);
+    let path = [[1.0, 5.0], [4.2, 2.2], [9.0, 5.5]];
+    let content = CostMapContent {
+        camera: builder.camera(w as f32 / h as f32),
+        tree: Some(&tree),
+        path: Some(&path),
+        start: Some(path[0]),
+        goal: Some(path[2]),
+        step: Some(StepMarkers {
+            q_rand: [6.0, 1.0],
+            q_near: [2.5, 3.5],
+            q_new: Some([2.8, 3.3]),
+        }),
+        status: Some(vec!["planner trrt, seed 1".into(), "N 20001".into()]),
+        height_px: h,
+    };
+    let frame = builder.frame(&content);
+    let mut group = c.benchmark_group("render");
+    group.sample_size(10);
+    group.bench_function("costmap_frame_1280x720_20k_edges", |b| {
+        b.iter(|| black_box(headless.render(&frame, w, h).expect("a picture")))
+    });
+    group.finish();
+}
+
+criterion_group!(benches, frame, costmap_frame);
 criterion_main!(benches);
