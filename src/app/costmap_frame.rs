@@ -56,7 +56,7 @@ const CONTOUR_WIDTH_PX: f32 = 1.0;
 const TREE_OUTLINE: [u8; 3] = [16, 16, 20];
 
 /// Widths in pixels at a 720-pixel-tall picture; [`CostMapFrameBuilder::frame`] scales them.
-const TREE_WIDTH_PX: f32 = 1.5;
+const TREE_WIDTH_PX: f32 = 2.0;
 /// The dark band on each side of the tree's lines (their colours are the ground's).
 const TREE_OUTLINE_PX: f32 = 0.75;
 const PATH_WIDTH_PX: f32 = 5.0;
@@ -266,7 +266,7 @@ impl CostMapFrameBuilder {
     /// picture).
     pub fn camera(&self, aspect: f32) -> Camera {
         let mut camera = Camera {
-            yaw: (-62.0f32).to_radians(),
+            yaw: (-72.0f32).to_radians(),
             pitch: 44.0f32.to_radians(),
             ..Camera::default()
         };
