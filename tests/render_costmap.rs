@@ -93,6 +93,8 @@ fn save(name: &str, img: &RgbaImage) {
 /// A plan: the tree drawn on the landscape, the path, the planner's last step.
 struct Plan {
     tree: TreeSegments,
+    /// The planner's node count.
+    nodes: usize,
     path: Vec<[f64; 2]>,
     step: StepMarkers,
 }
@@ -132,6 +134,7 @@ fn plan(builder: &CostMapFrameBuilder, algorithm: Algorithm, tree_id: u64) -> Pl
     let parent = t.node(node.parent.expect("not the root"));
     Plan {
         tree,
+        nodes: planner.nodes(),
         path,
         step: StepMarkers {
             q_rand: STEP_RAND,
@@ -384,6 +387,14 @@ fn the_tree_and_the_landscape_share_one_colour_scale() {
         frame.tree.value_range,
         (scale.ln_low as f32, scale.ln_high as f32)
     );
+    // One segment per node but the root, each end just above the surface at its (x, y).
+    assert_eq!(plan.tree.segments().len() + 1, plan.nodes);
+    for s in plan.tree.segments() {
+        for [x, y, z] in [s.a, s.b] {
+            let ground = builder.surface_point(&[f64::from(x), f64::from(y)]).z;
+            assert!(z > ground && z < ground + 0.1, "{z} over ground {ground}");
+        }
+    }
     // Every node's cost lies within the landscape's range (up to the grid's sampling).
     let (lo, hi) = scale.bounds();
     for s in plan.tree.segments() {
