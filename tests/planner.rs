@@ -31,6 +31,7 @@ fn map() -> CostMap {
         // A pillar on the hill's top, so the straight line from start to goal is blocked.
         discs: vec![([5.0, 8.8], 0.8), ([5.0, 5.0], 0.5)],
         floor: 0.2,
+        ..CostMap::default()
     }
 }
 

@@ -5,5 +5,5 @@
 pub mod costmap;
 pub mod flycrane;
 
-pub use costmap::{CostMap, Hill};
+pub use costmap::{CostMap, CostMapInspection, HeightField, Hill, Polygon};
 pub use flycrane::FlyCraneSpace;
