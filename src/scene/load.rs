@@ -1,12 +1,15 @@
 //! Scene text → validated [`Scene`]: every check of DESIGN.md §6, each failure a
-//! [`SceneError`] that names the file, the line and column, and the key.
+//! [`SceneError`] that names the file, the line and column, and the key. [`load_any_file`]
+//! reads a file's `kind` first and hands a `kind = "costmap"` file to [`super::costmap`].
 
 use super::bounds::Bounds;
 use super::error::{SceneError, line_column};
 use super::locate::{Locator, parse_path};
 use super::mesh::TriangleMesh;
-use super::raw::{OneOrMany, RawBounds, RawConfig, RawCrane, RawPlanner, RawScene, RawShape};
-use super::{Body, PlannerSettings, Scene, Shape, euler_xyz_deg};
+use super::raw::{
+    OneOrMany, RawBounds, RawConfig, RawCrane, RawKind, RawPlanner, RawScene, RawShape,
+};
+use super::{Body, PlannerSettings, Scene, SceneFile, Shape, euler_xyz_deg};
 use crate::model::{
     Configuration, CostKind, Crane, CraneError, CraneParams, Mat6, Vec3, WrenchEllipsoid,
 };
@@ -18,6 +21,12 @@ use std::sync::Arc;
 pub trait AssetSource {
     /// The text of the file at `relative` (as written in the scene), or why it cannot be read.
     fn read(&self, relative: &str) -> Result<String, String>;
+
+    /// The bytes of the file at `relative` (a picture), or why it cannot be read. By default
+    /// the text [`AssetSource::read`] gives.
+    fn read_bytes(&self, relative: &str) -> Result<Vec<u8>, String> {
+        self.read(relative).map(String::into_bytes)
+    }
 }
 
 /// Files on disk, relative to the scene file's folder.
@@ -31,10 +40,45 @@ impl AssetSource for DiskAssets {
         let path = self.dir.join(relative);
         std::fs::read_to_string(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))
     }
+
+    fn read_bytes(&self, relative: &str) -> Result<Vec<u8>, String> {
+        let path = self.dir.join(relative);
+        std::fs::read(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))
+    }
 }
 
-/// Loads the scene file at `path`; mesh files resolve relative to its folder.
+/// Loads the FlyCrane scene file at `path`; mesh files resolve relative to its folder. A
+/// cost-map file is an error that says so (see [`load_any_file`]).
 pub fn load_file(path: &Path) -> Result<Scene, SceneError> {
+    let (text, file, stem, assets) = read_scene_file(path)?;
+    load_str(&text, &file, stem.as_deref(), &assets)
+}
+
+/// Loads the scene file at `path`, FlyCrane or cost map, by its `kind`; files it names
+/// resolve relative to its folder.
+pub fn load_any_file(path: &Path) -> Result<SceneFile, SceneError> {
+    let (text, file, stem, assets) = read_scene_file(path)?;
+    load_any_str(&text, &file, stem.as_deref(), &assets)
+}
+
+/// Loads a scene of either kind from its text (as [`load_str`] does for FlyCrane scenes).
+pub fn load_any_str(
+    text: &str,
+    file: &str,
+    default_name: Option<&str>,
+    assets: &dyn AssetSource,
+) -> Result<SceneFile, SceneError> {
+    match scene_kind(text, file)? {
+        SceneKind::CostMap => super::costmap::load_costmap_str(text, file, default_name, assets)
+            .map(SceneFile::CostMap),
+        SceneKind::FlyCrane => load_str(text, file, default_name, assets).map(SceneFile::FlyCrane),
+    }
+}
+
+/// The text of the scene file at `path`, its name for errors, its stem and its folder.
+fn read_scene_file(
+    path: &Path,
+) -> Result<(String, String, Option<String>, DiskAssets), SceneError> {
     let file = path.display().to_string();
     let text = std::fs::read_to_string(path).map_err(|e| SceneError {
         file: file.clone(),
@@ -44,7 +88,43 @@ pub fn load_file(path: &Path) -> Result<Scene, SceneError> {
     })?;
     let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
     let stem = path.file_stem().map(|s| s.to_string_lossy().into_owned());
-    load_str(&text, &file, stem.as_deref(), &DiskAssets { dir })
+    Ok((text, file, stem, DiskAssets { dir }))
+}
+
+/// The two kinds of scene file.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum SceneKind {
+    FlyCrane,
+    CostMap,
+}
+
+/// Reads only the `kind` key (absent: `flycrane`); a text that is not TOML fails here, with
+/// its location, as it would in either loader.
+fn scene_kind(text: &str, file: &str) -> Result<SceneKind, SceneError> {
+    let ctx = Ctx {
+        file,
+        loc: Locator::new(text),
+    };
+    let raw: RawKind = toml::from_str(text).map_err(|e| toml_error(&ctx, text, &e))?;
+    match raw.kind.as_deref() {
+        None | Some("flycrane") => Ok(SceneKind::FlyCrane),
+        Some("costmap") => Ok(SceneKind::CostMap),
+        Some(other) => Err(ctx.err(
+            "kind",
+            format!("unknown scene kind \"{other}\": expected \"flycrane\" or \"costmap\""),
+        )),
+    }
+}
+
+/// A toml parse error as a [`SceneError`] at its place, naming the key there.
+pub(super) fn toml_error(ctx: &Ctx, text: &str, e: &toml::de::Error) -> SceneError {
+    let start = e.span().map(|s| s.start);
+    SceneError {
+        file: ctx.file.to_string(),
+        location: Some(start.map_or((1, 1), |s| line_column(text, s))),
+        key: start.and_then(|s| ctx.loc.key_at(s).or_else(|| key_on_line(text, s))),
+        message: e.message().trim().to_string(),
+    }
 }
 
 /// Loads a scene from its text; `file` names it in errors, `default_name` is used when the
@@ -59,30 +139,15 @@ pub fn load_str(
         file,
         loc: Locator::new(text),
     };
-    let raw: RawScene = toml::from_str(text).map_err(|e| {
-        let start = e.span().map(|s| s.start);
-        SceneError {
-            file: file.to_string(),
-            location: Some(start.map_or((1, 1), |s| line_column(text, s))),
-            key: start.and_then(|s| ctx.loc.key_at(s).or_else(|| key_on_line(text, s))),
-            message: e.message().trim().to_string(),
-        }
-    })?;
-    match raw.kind.as_deref() {
-        None | Some("flycrane") => {}
-        Some("costmap") => {
-            return Err(ctx.err(
-                "kind",
-                "kind = \"costmap\" (the 2-D teaching scenes) is not supported by this version of flycrane yet",
-            ));
-        }
-        Some(other) => {
-            return Err(ctx.err(
-                "kind",
-                format!("unknown scene kind \"{other}\": expected \"flycrane\" or \"costmap\""),
-            ));
-        }
+    if scene_kind(text, file)? == SceneKind::CostMap {
+        return Err(ctx.err(
+            "kind",
+            "this is a 2-D cost-map scene (kind = \"costmap\"), and only a FlyCrane scene is \
+             taken here (the viewer and the renderer do not show cost maps yet; `flycrane plan`, \
+             `bench`, `check` and `inspect` take them)",
+        ));
     }
+    let raw: RawScene = toml::from_str(text).map_err(|e| toml_error(&ctx, text, &e))?;
     let Some(raw_crane) = &raw.flycrane else {
         return Err(ctx.err("flycrane", "missing table [flycrane]"));
     };
@@ -150,13 +215,14 @@ fn key_on_line(text: &str, offset: usize) -> Option<String> {
     .then(|| key.to_string())
 }
 
-struct Ctx<'a> {
-    file: &'a str,
-    loc: Locator<'a>,
+/// The file being loaded: its name and its spanned document, for errors.
+pub(super) struct Ctx<'a> {
+    pub(super) file: &'a str,
+    pub(super) loc: Locator<'a>,
 }
 
 impl Ctx<'_> {
-    fn err(&self, key: &str, message: impl Into<String>) -> SceneError {
+    pub(super) fn err(&self, key: &str, message: impl Into<String>) -> SceneError {
         SceneError {
             file: self.file.to_string(),
             // A key with no place in the file (a missing table) points at the file's start.
@@ -166,7 +232,7 @@ impl Ctx<'_> {
         }
     }
 
-    fn finite(&self, key: &str, v: f64) -> Result<f64, SceneError> {
+    pub(super) fn finite(&self, key: &str, v: f64) -> Result<f64, SceneError> {
         if v.is_finite() {
             Ok(v)
         } else {
@@ -174,7 +240,7 @@ impl Ctx<'_> {
         }
     }
 
-    fn positive(&self, key: &str, v: f64) -> Result<f64, SceneError> {
+    pub(super) fn positive(&self, key: &str, v: f64) -> Result<f64, SceneError> {
         if v.is_finite() && v > 0.0 {
             Ok(v)
         } else {
@@ -182,7 +248,11 @@ impl Ctx<'_> {
         }
     }
 
-    fn array<const N: usize>(&self, key: &str, v: &[f64]) -> Result<[f64; N], SceneError> {
+    pub(super) fn array<const N: usize>(
+        &self,
+        key: &str,
+        v: &[f64],
+    ) -> Result<[f64; N], SceneError> {
         if v.len() != N {
             return Err(self.err(key, format!("needs exactly {N} numbers, got {}", v.len())));
         }
@@ -193,7 +263,7 @@ impl Ctx<'_> {
         Ok(out)
     }
 
-    fn one_or_many<const N: usize>(
+    pub(super) fn one_or_many<const N: usize>(
         &self,
         key: &str,
         v: Option<&OneOrMany>,
@@ -211,7 +281,7 @@ impl Ctx<'_> {
         }
     }
 
-    fn required<'v, T>(&self, key: &str, v: Option<&'v T>) -> Result<&'v T, SceneError> {
+    pub(super) fn required<'v, T>(&self, key: &str, v: Option<&'v T>) -> Result<&'v T, SceneError> {
         v.ok_or_else(|| self.err(key, "missing"))
     }
 }
@@ -449,7 +519,7 @@ fn config(
     Ok(q)
 }
 
-fn planner(ctx: &Ctx, p: Option<&RawPlanner>) -> Result<PlannerSettings, SceneError> {
+pub(super) fn planner(ctx: &Ctx, p: Option<&RawPlanner>) -> Result<PlannerSettings, SceneError> {
     let Some(p) = p else {
         return Ok(PlannerSettings::default());
     };

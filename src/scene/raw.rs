@@ -138,3 +138,76 @@ pub struct RawShape {
     pub translation: Option<Vec<f64>>,
     pub rotation_deg: Option<Vec<f64>>,
 }
+
+/// A `kind = "costmap"` file (the 2-D teaching scenes; keys in `scene::costmap`).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawCostMapScene {
+    pub kind: Option<String>,
+    pub name: Option<String>,
+    pub description: Option<String>,
+    pub bounds: Option<RawMapBounds>,
+    pub cost: Option<RawMapCost>,
+    pub obstacles: Option<Vec<RawMapObstacle>>,
+    pub start: Option<RawMapPoint>,
+    pub goal: Option<RawMapPoint>,
+    pub planner: Option<RawPlanner>,
+}
+
+/// A cost map's `[bounds]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawMapBounds {
+    pub x: Option<Vec<f64>>,
+    pub y: Option<Vec<f64>>,
+}
+
+/// A cost map's `[cost]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawMapCost {
+    pub base: Option<f64>,
+    pub floor: Option<f64>,
+    pub hills: Option<Vec<RawHill>>,
+    pub heightfield: Option<RawHeightField>,
+}
+
+/// One `[[cost.hills]]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawHill {
+    pub centre: Option<Vec<f64>>,
+    pub height: Option<f64>,
+    pub sigma: Option<f64>,
+}
+
+/// `[cost.heightfield]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawHeightField {
+    pub image: Option<String>,
+    pub scale: Option<f64>,
+}
+
+/// One cost-map `[[obstacles]]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawMapObstacle {
+    pub shape: Option<String>,
+    pub centre: Option<Vec<f64>>,
+    pub radius: Option<f64>,
+    pub points: Option<Vec<Vec<f64>>>,
+}
+
+/// A cost map's `[start]` and `[goal]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawMapPoint {
+    pub position: Option<Vec<f64>>,
+}
+
+/// Only the `kind` of a file, read before the rest to pick its loader.
+#[derive(Debug, Deserialize)]
+pub struct RawKind {
+    pub kind: Option<String>,
+}
