@@ -1,14 +1,17 @@
-//! One planning job on a FlyCrane scene, as `plan`, `bench` and the viewer run it: the scene's
-//! settings with the caller's overrides → [`Planner`] over a [`FlyCraneSpace`] → smoothing →
-//! metrics → the path report of DESIGN.md §7 (serialisable as the path JSON).
+//! One planning job on a scene, as `plan`, `bench` and the viewer run it: the scene's
+//! settings with the caller's overrides → [`Planner`] (RRT or T-RRT, Section IV, Algorithms
+//! 1–3) over a [`FlyCraneSpace`] or a 2-D [`CostMap`] → smoothing → metrics (avgC, maxC, MW,
+//! IC; DESIGN.md §5) → the path report of DESIGN.md §7 (serialisable as the path JSON). The
+//! run itself ([`run_planner`]) is generic over the [`Space`]; only the waypoints of the report
+//! differ by space.
 
 use crate::model::Configuration;
 use crate::planner::metrics::{PathMetrics, path_metrics};
 use crate::planner::parameters::{Kind, Settings};
 use crate::planner::smoothing::{self, Smoothing};
 use crate::planner::{Algorithm, Counters, Observer, Outcome, Planner, Space, StartError};
-use crate::scene::Scene;
-use crate::spaces::FlyCraneSpace;
+use crate::scene::{CostMapScene, Scene};
+use crate::spaces::{CostMap, FlyCraneSpace};
 use crate::validity::Validator;
 use serde::Serialize;
 use std::time::Instant;
@@ -39,6 +42,20 @@ impl Job {
         }
     }
 
+    /// The cost-map scene's settings (δ and the edge resolution scaled to the map unless the
+    /// scene sets them, see [`CostMapScene::settings`]) for `algorithm`, seeded, smoothed by
+    /// length.
+    pub fn for_costmap(scene: &CostMapScene, algorithm: Algorithm, seed: u64) -> Self {
+        let mut settings = scene.settings();
+        settings.params.algorithm = algorithm;
+        Self {
+            settings,
+            seed,
+            smoothing: Smoothing::Length,
+            smoothing_attempts: smoothing::DEFAULT_ATTEMPTS,
+        }
+    }
+
     /// `path` smoothed as this job says (seeded by its seed, edges checked at its resolution).
     pub fn smooth<S: Space>(&self, space: &S, path: &[S::State]) -> Vec<S::State> {
         smoothing::shortcut(
@@ -60,9 +77,9 @@ impl Job {
     }
 }
 
-/// What a job produced.
+/// What a job produced, with states `T` (FlyCrane configurations unless said otherwise).
 #[derive(Clone, Debug)]
-pub struct Run {
+pub struct Run<T = Configuration> {
     /// How planning ended.
     pub outcome: Outcome,
     /// Planning wall time, s (smoothing excluded).
@@ -78,9 +95,9 @@ pub struct Run {
     /// The start tree's final temperature.
     pub temperature: f64,
     /// The path as planned.
-    pub raw_path: Option<Vec<Configuration>>,
+    pub raw_path: Option<Vec<T>>,
     /// The path after smoothing (the raw path when smoothing is `none`).
-    pub path: Option<Vec<Configuration>>,
+    pub path: Option<Vec<T>>,
     /// Metrics of `path`.
     pub metrics: Option<PathMetrics>,
 }
@@ -103,7 +120,36 @@ pub fn run(
     job: &Job,
     observer: &mut impl Observer<FlyCraneSpace>,
 ) -> Result<Run, StartError> {
-    let mut planner = planner(scene, job)?;
+    Ok(run_planner(planner(scene, job)?, job, observer))
+}
+
+/// The planner `job` describes on a cost-map scene, from its start to its goal, not yet run.
+pub fn costmap_planner(scene: &CostMapScene, job: &Job) -> Result<Planner<CostMap>, StartError> {
+    Planner::new(
+        scene.map.clone(),
+        scene.start,
+        scene.goal,
+        job.settings.params,
+        job.seed,
+    )
+}
+
+/// Plans on a cost-map scene; `observer` watches every iteration.
+pub fn run_costmap(
+    scene: &CostMapScene,
+    job: &Job,
+    observer: &mut impl Observer<CostMap>,
+) -> Result<Run<[f64; 2]>, StartError> {
+    Ok(run_planner(costmap_planner(scene, job)?, job, observer))
+}
+
+/// Runs `planner` to the job's limits, smooths its path as the job says and measures it (at
+/// the job's edge resolution): the part of a job that any [`Space`] shares.
+pub fn run_planner<S: Space>(
+    mut planner: Planner<S>,
+    job: &Job,
+    observer: &mut impl Observer<S>,
+) -> Run<S::State> {
     let started = Instant::now();
     let outcome = planner.run(&job.settings.limits(), observer);
     let time_s = started.elapsed().as_secs_f64();
@@ -115,7 +161,7 @@ pub fn run(
     let metrics = path
         .as_ref()
         .map(|p| path_metrics(planner.space(), p, resolution));
-    Ok(Run {
+    Run {
         outcome,
         time_s,
         smoothing_time_s,
@@ -126,7 +172,7 @@ pub fn run(
         raw_path,
         path,
         metrics,
-    })
+    }
 }
 
 /// `stats` of the path JSON.
@@ -175,9 +221,19 @@ pub struct Waypoint {
     pub robots: [[f64; 3]; 3],
 }
 
-/// The path JSON (DESIGN.md §7).
+/// One waypoint of a cost-map scene's path JSON.
 #[derive(Clone, Debug, Serialize)]
-pub struct PathReport {
+pub struct CostMapWaypoint {
+    /// The point, in the map's units.
+    pub position: [f64; 2],
+    /// Its cost (null where invalid, which a returned path never is).
+    pub cost: Option<f64>,
+}
+
+/// The path JSON (DESIGN.md §7), with waypoints `W`: [`Waypoint`] for FlyCrane scenes,
+/// [`CostMapWaypoint`] for cost maps.
+#[derive(Clone, Debug, Serialize)]
+pub struct PathReport<W = Waypoint> {
     /// Scene name.
     pub scene: String,
     /// `rrt` or `trrt` (with `-1tree` for the paper's single tree).
@@ -193,7 +249,7 @@ pub struct PathReport {
     /// Every parameter by its table name (∞ written as null).
     pub parameters: serde_json::Map<String, serde_json::Value>,
     /// The path, start to goal (empty when not solved).
-    pub waypoints: Vec<Waypoint>,
+    pub waypoints: Vec<W>,
 }
 
 impl PathReport {
@@ -220,6 +276,30 @@ impl PathReport {
                 }
             })
             .collect();
+        PathReport::assemble(&scene.name, job, run, waypoints)
+    }
+}
+
+impl PathReport<CostMapWaypoint> {
+    /// The report of `run` on a cost-map scene.
+    pub fn for_costmap(scene: &CostMapScene, job: &Job, run: &Run<[f64; 2]>) -> Self {
+        let waypoints = run
+            .path
+            .iter()
+            .flatten()
+            .map(|p| CostMapWaypoint {
+                position: *p,
+                cost: scene.map.cost(p),
+            })
+            .collect();
+        PathReport::assemble(&scene.name, job, run, waypoints)
+    }
+}
+
+impl<W> PathReport<W> {
+    /// The report of `run` on the scene called `scene`, with its path already turned into
+    /// `waypoints`.
+    pub fn assemble<T>(scene: &str, job: &Job, run: &Run<T>, waypoints: Vec<W>) -> Self {
         let m = run.metrics;
         let parameters = crate::planner::parameters::PARAMETERS
             .iter()
@@ -233,7 +313,7 @@ impl PathReport {
             })
             .collect();
         Self {
-            scene: scene.name.clone(),
+            scene: scene.to_string(),
             planner: job.planner_name(),
             seed: job.seed,
             solved: run.path.is_some(),

@@ -3,12 +3,13 @@
 //! and the data of Fig. 6: along each path, at 100 evenly spaced steps, the tension range
 //! (lowest `t_min` and highest `t_max` over the six cables, Eq. 4–6) and the force range
 //! (lowest and highest required thrust `m_ij` over the three robots, Eq. 7), then the envelope
-//! of each over the runs.
+//! of each over the runs. Cost-map scenes (2-D, [`run_costmap`]) have Table I's cost, time
+//! and tree columns but no tensions or forces: their records carry no Fig. 6 profile.
 
 use crate::model::Configuration;
 use crate::planner::metrics::{PathMetrics, arc_lengths, point_at};
 use crate::planning::{self, Job};
-use crate::scene::Scene;
+use crate::scene::{CostMapScene, Scene};
 use crate::spaces::FlyCraneSpace;
 use crate::validity::Inspection;
 use rayon::prelude::*;
@@ -104,7 +105,60 @@ pub fn run(
     threads: Option<usize>,
     done: &(dyn Fn() + Sync),
 ) -> Result<Vec<Record>, String> {
-    let tasks: Vec<(usize, usize, u64)> = (0..scenes.len())
+    run_all(scenes.len(), entries, runs, threads, done, &|s, job| {
+        let scene = &scenes[s];
+        let r = planning::run(scene, job, &mut crate::planner::Unobserved)
+            .map_err(|err| format!("{}: {err}", scene.source))?;
+        let profile = r
+            .path
+            .as_ref()
+            .map(|p| profile(scene, p, PROFILE_STEPS))
+            .unwrap_or_default();
+        Ok(record(s, job, &r, profile))
+    })
+}
+
+/// [`run`] on cost-map scenes: the same records, without Fig. 6 profiles.
+pub fn run_costmap(
+    scenes: &[CostMapScene],
+    entries: &[Entry],
+    runs: u64,
+    threads: Option<usize>,
+    done: &(dyn Fn() + Sync),
+) -> Result<Vec<Record>, String> {
+    run_all(scenes.len(), entries, runs, threads, done, &|s, job| {
+        let scene = &scenes[s];
+        let r = planning::run_costmap(scene, job, &mut crate::planner::Unobserved)
+            .map_err(|err| format!("{}: {err}", scene.source))?;
+        Ok(record(s, job, &r, Vec::new()))
+    })
+}
+
+/// The record of run `r` of `job` on scene `scene` (its entry set by the caller).
+fn record<T>(scene: usize, job: &Job, r: &planning::Run<T>, profile: Vec<Ranges>) -> Record {
+    Record {
+        scene,
+        entry: 0,
+        seed: job.seed,
+        solved: r.path.is_some(),
+        time_s: r.time_s,
+        nodes: r.nodes,
+        expansions: r.expansions,
+        metrics: r.metrics,
+        profile,
+    }
+}
+
+/// Every (scene, entry, seed) task through `one`, in parallel; records in task order.
+fn run_all(
+    scenes: usize,
+    entries: &[Entry],
+    runs: u64,
+    threads: Option<usize>,
+    done: &(dyn Fn() + Sync),
+    one: &(dyn Fn(usize, &Job) -> Result<Record, String> + Sync),
+) -> Result<Vec<Record>, String> {
+    let tasks: Vec<(usize, usize, u64)> = (0..scenes)
         .flat_map(|s| (0..entries.len()).flat_map(move |e| (1..=runs).map(move |k| (s, e, k))))
         .collect();
     let pool = rayon::ThreadPoolBuilder::new()
@@ -115,30 +169,15 @@ pub fn run(
         tasks
             .par_iter()
             .map(|&(s, e, seed)| {
-                let scene = &scenes[s];
                 let job = Job {
                     seed,
                     ..entries[e].job
                 };
-                let result = planning::run(scene, &job, &mut crate::planner::Unobserved)
-                    .map_err(|err| format!("{}: {err}", scene.source));
+                let result = one(s, &job);
                 done();
-                let r = result?;
-                Ok(Record {
-                    scene: s,
-                    entry: e,
-                    seed,
-                    solved: r.path.is_some(),
-                    time_s: r.time_s,
-                    nodes: r.nodes,
-                    expansions: r.expansions,
-                    metrics: r.metrics,
-                    profile: r
-                        .path
-                        .as_ref()
-                        .map(|p| profile(scene, p, PROFILE_STEPS))
-                        .unwrap_or_default(),
-                })
+                let mut r = result?;
+                r.entry = e;
+                Ok(r)
             })
             .collect()
     })
@@ -203,17 +242,27 @@ pub fn row(records: &[Record], scene: usize, entry: usize) -> Row {
 
 /// Table I as Markdown: one row per scene and planner.
 pub fn table_markdown(scenes: &[Scene], entries: &[Entry], records: &[Record]) -> String {
+    table_markdown_named(&scene_names(scenes), entries, records)
+}
+
+/// The names of `scenes`, for the `_named` reports.
+pub fn scene_names(scenes: &[Scene]) -> Vec<&str> {
+    scenes.iter().map(|s| s.name.as_str()).collect()
+}
+
+/// Table I as Markdown for scenes of any kind, by name (records index `scene_names`).
+pub fn table_markdown_named(scene_names: &[&str], entries: &[Entry], records: &[Record]) -> String {
     let mut out = String::from(
         "| scene | planner | solved | avgC | maxC | MW | IC | t (s) | median t (s) | N | X |\n\
          |---|---|---|---|---|---|---|---|---|---|---|\n",
     );
-    for (s, scene) in scenes.iter().enumerate() {
+    for (s, scene) in scene_names.iter().enumerate() {
         for (e, entry) in entries.iter().enumerate() {
             let r = row(records, s, e);
             let _ = writeln!(
                 out,
                 "| {} | {} | {}/{} | {:.3e} | {:.3e} | {:.3e} | {:.3e} | {:.3} | {:.3} | {:.0} | {:.0} |",
-                scene.name,
+                scene,
                 entry.name,
                 r.solved,
                 r.runs,
@@ -233,6 +282,11 @@ pub fn table_markdown(scenes: &[Scene], entries: &[Entry], records: &[Record]) -
 
 /// One CSV row per run.
 pub fn runs_csv(scenes: &[Scene], entries: &[Entry], records: &[Record]) -> String {
+    runs_csv_named(&scene_names(scenes), entries, records)
+}
+
+/// One CSV row per run, for scenes of any kind, by name (records index `scene_names`).
+pub fn runs_csv_named(scene_names: &[&str], entries: &[Entry], records: &[Record]) -> String {
     let mut out = String::from(
         "scene,planner,seed,solved,time_s,nodes,expansions,avg_cost,max_cost,mechanical_work,integral_cost,length\n",
     );
@@ -248,7 +302,7 @@ pub fn runs_csv(scenes: &[Scene], entries: &[Entry], records: &[Record]) -> Stri
         let _ = writeln!(
             out,
             "{},{},{},{},{},{},{},{},{},{},{},{}",
-            csv_field(&scenes[r.scene].name),
+            csv_field(scene_names[r.scene]),
             csv_field(&entries[r.entry].name),
             r.seed,
             r.solved,
