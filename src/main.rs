@@ -4,7 +4,7 @@
 use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand};
 use flycrane::model::Configuration;
-use flycrane::scene::{self, Scene};
+use flycrane::scene::{self, CostMapScene, Scene, SceneFile};
 use flycrane::validity::Validator;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -51,11 +51,14 @@ enum Command {
     /// thrust_max (3, N), feasible (statics only), collision_free, valid (feasible, in bounds
     /// and collision-free), cost (null where infeasible) and violations (each failed
     /// constraint, named).
+    ///
+    /// On a cost-map scene (kind = "costmap"), --config is x,y and the keys are cost (null
+    /// where invalid), valid and violations.
     Inspect {
         /// Scene file (TOML); the built-in Rescue scene if omitted.
         scene: Option<PathBuf>,
-        /// The configuration: x,y,z (m), phi,theta,sigma (deg), a16,a23,a45 (deg). Defaults to
-        /// the scene's start.
+        /// The configuration: x,y,z (m), phi,theta,sigma (deg), a16,a23,a45 (deg); on a cost-map
+        /// scene the point x,y. Defaults to the scene's start.
         #[arg(
             long,
             value_name = "x,y,z,phi,theta,sigma,a16,a23,a45",
@@ -84,6 +87,7 @@ enum Command {
     /// Load and validate a scene; report whether its start and goal are valid and why not.
     ///
     /// Exits 0 when both are valid, 2 when the scene cannot be loaded or either is invalid.
+    /// Takes FlyCrane and cost-map scenes.
     Check {
         /// Scene file (TOML); the built-in Rescue scene if omitted.
         scene: Option<PathBuf>,
@@ -212,11 +216,48 @@ enum SmoothArg {
     None,
 }
 
+/// The FlyCrane scene at `path` (the built-in Rescue scene without one); a cost-map file is
+/// an error that says so (the viewer and the renderer show FlyCrane scenes only).
 fn load_scene(path: Option<&Path>) -> Result<Scene> {
     Ok(match path {
         Some(p) => scene::load_file(p)?,
         None => scene::builtin::rescue().context("the built-in Rescue scene does not load")?,
     })
+}
+
+/// The scene at `path`, of either kind (the built-in Rescue scene without one).
+fn load_any_scene(path: Option<&Path>) -> Result<SceneFile> {
+    Ok(match path {
+        Some(p) => scene::load_any_file(p)?,
+        None => SceneFile::FlyCrane(
+            scene::builtin::rescue().context("the built-in Rescue scene does not load")?,
+        ),
+    })
+}
+
+/// Parses a cost map's `x,y`.
+fn parse_point(text: &str) -> Result<[f64; 2]> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    if parts.len() != 2 {
+        bail!(
+            "argument --config: a cost-map scene takes 2 comma-separated numbers x,y, got {}",
+            parts.len()
+        );
+    }
+    let mut v = [0.0; 2];
+    for (k, p) in parts.iter().enumerate() {
+        v[k] = p
+            .parse()
+            .ok()
+            .filter(|x: &f64| x.is_finite())
+            .with_context(|| {
+                format!(
+                    "argument --config: item {} (\"{p}\") is not a finite number",
+                    k + 1
+                )
+            })?;
+    }
+    Ok(v)
 }
 
 /// Parses `x,y,z,phi,theta,sigma,a16,a23,a45` (angles in degrees).
@@ -251,21 +292,36 @@ fn inspect(
     goal: bool,
     compact: bool,
 ) -> Result<ExitCode> {
-    let q = config.map(parse_config).transpose()?;
-    let scene = load_scene(scene)?;
-    let q = q.unwrap_or(if goal { scene.goal } else { scene.start });
-    let report = Validator::new(&scene).inspect(&q);
-    let json = if compact {
-        serde_json::to_string(&report)?
-    } else {
-        serde_json::to_string_pretty(&report)?
+    let text = match load_any_scene(scene)? {
+        SceneFile::FlyCrane(scene) => {
+            let q = config.map(parse_config).transpose()?;
+            let q = q.unwrap_or(if goal { scene.goal } else { scene.start });
+            to_json(&Validator::new(&scene).inspect(&q), compact)?
+        }
+        SceneFile::CostMap(scene) => {
+            let p = config.map(parse_point).transpose()?;
+            let p = p.unwrap_or(if goal { scene.goal } else { scene.start });
+            to_json(&scene.map.inspect(&p), compact)?
+        }
     };
-    println!("{json}");
+    println!("{text}");
     Ok(ExitCode::SUCCESS)
 }
 
+/// `v` as JSON, on one line when `compact`.
+fn to_json<T: serde::Serialize>(v: &T, compact: bool) -> Result<String> {
+    Ok(if compact {
+        serde_json::to_string(v)?
+    } else {
+        serde_json::to_string_pretty(v)?
+    })
+}
+
 fn check(scene_path: Option<&Path>) -> Result<ExitCode> {
-    let scene = load_scene(scene_path)?;
+    let scene = match load_any_scene(scene_path)? {
+        SceneFile::FlyCrane(scene) => scene,
+        SceneFile::CostMap(scene) => return check_costmap(&scene),
+    };
     let validator = Validator::new(&scene);
     println!("scene {} ({}): loaded", scene.name, scene.source);
     if !scene.description.is_empty() {
@@ -287,6 +343,50 @@ fn check(scene_path: Option<&Path>) -> Result<ExitCode> {
             println!("{label}: INVALID");
             for v in &r.violations {
                 println!("  - {v}");
+            }
+        }
+    }
+    Ok(if all_valid {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(2)
+    })
+}
+
+/// `check` on a cost-map scene: what it holds, and whether its start and goal are valid.
+fn check_costmap(scene: &CostMapScene) -> Result<ExitCode> {
+    let m = &scene.map;
+    println!("scene {} ({}): loaded (cost map)", scene.name, scene.source);
+    if !scene.description.is_empty() {
+        println!("  {}", scene.description);
+    }
+    println!(
+        "  bounds x [{}, {}], y [{}, {}]; {} hill(s), height field: {}; {} disc(s), {} polygon(s)",
+        m.min[0],
+        m.max[0],
+        m.min[1],
+        m.max[1],
+        m.hills.len(),
+        m.heightfield
+            .as_ref()
+            .map_or("none".to_string(), |f| format!(
+                "{}x{} pixels, scale {}",
+                f.width, f.height, f.scale
+            )),
+        m.discs.len(),
+        m.polygons.len()
+    );
+    let mut all_valid = true;
+    for (label, p) in [("start", &scene.start), ("goal", &scene.goal)] {
+        let r = m.inspect(p);
+        match r.cost {
+            Some(c) if r.valid => println!("{label}: valid (cost {c:.6e})"),
+            _ => {
+                all_valid = false;
+                println!("{label}: INVALID");
+                for v in &r.violations {
+                    println!("  - {v}");
+                }
             }
         }
     }

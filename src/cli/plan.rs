@@ -1,14 +1,20 @@
 //! `flycrane plan`: settings from the scene and the command line, a progress bar on a
 //! terminal, a one-screen summary, the path JSON (DESIGN.md §7), exit 1 when no path is found.
+//! FlyCrane and cost-map scenes alike; only the path's waypoints differ.
 
-use crate::{PlanArgs, PlannerArg, SmoothArg, TuningArgs, load_scene};
+use crate::{PlanArgs, PlannerArg, SmoothArg, TuningArgs, load_any_scene};
 use anyhow::{Context, Result, bail};
 use flycrane::planner::parameters::{Kind, PARAMETERS, Settings};
 use flycrane::planner::trrt::PAPER_TEMPERATURE_RATE;
-use flycrane::planner::{Algorithm, Control, Expansion, Outcome, Planner, Smoothing};
-use flycrane::planning::{self, Job, PathReport};
-use flycrane::spaces::FlyCraneSpace;
+use flycrane::planner::{
+    Algorithm, Control, Expansion, Outcome, Planner, Smoothing, Space, StartError,
+};
+use flycrane::planning::{self, Job, PathReport, Run};
+use flycrane::scene::SceneFile;
+use flycrane::spaces::{CostMap, FlyCraneSpace};
 use indicatif::{ProgressBar, ProgressStyle};
+use serde::Serialize;
+use std::fs::File;
 use std::io::Write;
 use std::process::ExitCode;
 use std::time::{Duration, Instant};
@@ -121,7 +127,7 @@ impl Progress {
         }
     }
 
-    fn update(&mut self, started: Instant, planner: &Planner<FlyCraneSpace>) {
+    fn update<S: Space>(&mut self, started: Instant, planner: &Planner<S>) {
         let Some(bar) = &self.bar else { return };
         if self.last.elapsed() < Duration::from_millis(100) {
             return;
@@ -154,41 +160,91 @@ pub fn plan(args: &PlanArgs) -> Result<ExitCode> {
         list_parameters();
         return Ok(ExitCode::SUCCESS);
     }
-    let scene = load_scene(args.scene.as_deref())?;
-    let mut job = Job::for_scene(&scene, algorithm(args.planner), args.seed);
+    match load_any_scene(args.scene.as_deref())? {
+        SceneFile::FlyCrane(scene) => {
+            let job = job(
+                args,
+                Job::for_scene(&scene, algorithm(args.planner), args.seed),
+            )?;
+            let out = open_out(args)?;
+            let mut progress = progress(args, &job);
+            let started = Instant::now();
+            let mut observer = |p: &Planner<FlyCraneSpace>, _: &Expansion| {
+                progress.update(started, p);
+                Control::Continue
+            };
+            let run = planning::run(&scene, &job, &mut observer);
+            progress.finish();
+            let run = started_or_why(run, &scene.source)?;
+            let report = PathReport::new(&scene, &job, &run);
+            finish(args, out, &report, &job, &run, " m")
+        }
+        SceneFile::CostMap(scene) => {
+            let job = job(
+                args,
+                Job::for_costmap(&scene, algorithm(args.planner), args.seed),
+            )?;
+            let out = open_out(args)?;
+            let mut progress = progress(args, &job);
+            let started = Instant::now();
+            let mut observer = |p: &Planner<CostMap>, _: &Expansion| {
+                progress.update(started, p);
+                Control::Continue
+            };
+            let run = planning::run_costmap(&scene, &job, &mut observer);
+            progress.finish();
+            let run = started_or_why(run, &scene.source)?;
+            let report = PathReport::for_costmap(&scene, &job, &run);
+            finish(args, out, &report, &job, &run, "")
+        }
+    }
+}
+
+/// The scene's job with the command line's settings and smoothing on top.
+fn job(args: &PlanArgs, mut job: Job) -> Result<Job> {
     job.settings = settings(&args.tuning, job.settings)?;
     job.smoothing = smoothing(args.smooth);
-    // Open the output first: a bad path fails now, not after a minute of planning.
-    let mut out = match &args.out {
-        Some(p) => Some(
-            std::fs::File::create(p)
-                .with_context(|| format!("argument --out: cannot write {}", p.display()))?,
-        ),
-        None => None,
-    };
+    Ok(job)
+}
+
+/// Opens `--out` first: a bad path fails now, not after a minute of planning.
+fn open_out(args: &PlanArgs) -> Result<Option<File>> {
+    args.out
+        .as_ref()
+        .map(|p| {
+            File::create(p).with_context(|| format!("argument --out: cannot write {}", p.display()))
+        })
+        .transpose()
+}
+
+/// The progress bar, on a terminal unless `--quiet`.
+fn progress(args: &PlanArgs, job: &Job) -> Progress {
     let show = !args.quiet && std::io::IsTerminal::is_terminal(&std::io::stderr());
-    let mut progress = Progress::new(show, job.settings.limits().max_time);
-    let started = Instant::now();
-    let mut observer = |p: &Planner<FlyCraneSpace>, _: &Expansion| {
-        progress.update(started, p);
-        Control::Continue
-    };
-    let run = planning::run(&scene, &job, &mut observer).map_err(|e| {
-        anyhow::anyhow!(
-            "{}: {e}; run `flycrane check` on it for the reasons",
-            scene.source
-        )
-    })?;
-    progress.finish();
-    let report = PathReport::new(&scene, &job, &run);
+    Progress::new(show, job.settings.limits().max_time)
+}
+
+/// A planner that could not start (an invalid start or goal) as bad input (exit 2).
+fn started_or_why<T>(run: Result<Run<T>, StartError>, source: &str) -> Result<Run<T>> {
+    run.map_err(|e| anyhow::anyhow!("{source}: {e}; run `flycrane check` on it for the reasons"))
+}
+
+/// Writes the path JSON and the summary; exit 1 when no path was found.
+fn finish<W: Serialize, T>(
+    args: &PlanArgs,
+    mut out: Option<File>,
+    report: &PathReport<W>,
+    job: &Job,
+    run: &Run<T>,
+    unit: &str,
+) -> Result<ExitCode> {
     if let (Some(file), Some(path)) = (&mut out, &args.out) {
-        let json = serde_json::to_string_pretty(&report)?;
+        let json = serde_json::to_string_pretty(report)?;
         file.write_all(json.as_bytes())
             .and_then(|()| file.write_all(b"\n"))
             .with_context(|| format!("argument --out: cannot write {}", path.display()))?;
     }
     if !args.quiet {
-        print_summary(&report, &job, run.outcome);
+        print_summary(report, job, run.outcome, unit);
     }
     if run.path.is_none() {
         eprintln!(
@@ -203,10 +259,11 @@ pub fn plan(args: &PlanArgs) -> Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
-fn print_summary(r: &PathReport, job: &Job, outcome: Outcome) {
+/// The summary; `unit` is the space's unit of distance (` m`, or nothing for a cost map).
+fn print_summary<W>(r: &PathReport<W>, job: &Job, outcome: Outcome, unit: &str) {
     let p = &job.settings.params;
     println!(
-        "{} on {}: {} (seed {}, δ {} m, goal bias {}, T_rate {}, ρ {}, T_init {:e})",
+        "{} on {}: {} (seed {}, δ {}{unit}, goal bias {}, T_rate {}, ρ {}, T_init {:e})",
         r.planner,
         r.scene,
         if outcome == Outcome::Solved {
@@ -231,7 +288,7 @@ fn print_summary(r: &PathReport, job: &Job, outcome: Outcome) {
         s.length,
     ) {
         println!(
-            "  path ({} smoothing, {:.3} s): {} waypoints ({} before), length {:.2} m",
+            "  path ({} smoothing, {:.3} s): {} waypoints ({} before), length {:.2}{unit}",
             s.smoothing,
             s.smoothing_time_s,
             r.waypoints.len(),
