@@ -1,5 +1,5 @@
-//! The shipped scenes pose the problems their descriptions claim: every one loads with a valid
-//! start and goal, and the geometry of Rescue and Puzzle forces the rotations the paper's
+//! The shipped scenes pose the problems their descriptions claim: every one (FlyCrane or cost
+//! map) loads with a valid start and goal, and the geometry of Rescue and Puzzle forces the rotations the paper's
 //! problems need (checked on grids of poses against the collision world alone).
 
 mod common;
@@ -7,7 +7,7 @@ mod common;
 use common::manifest_dir;
 use flycrane::collision::CollisionWorld;
 use flycrane::model::{Configuration, CraneState, TiltTorsion, Vec3};
-use flycrane::scene::{Scene, load_file};
+use flycrane::scene::{Scene, SceneFile, load_any_file, load_file};
 use flycrane::validity::Validator;
 
 fn scene(file: &str) -> Scene {
@@ -22,7 +22,24 @@ fn every_shipped_scene_has_a_valid_start_and_goal() {
         if path.extension().and_then(|e| e.to_str()) != Some("toml") {
             continue;
         }
-        let scene = load_file(&path).expect("the shipped scene loads");
+        let scene = match load_any_file(&path).expect("the shipped scene loads") {
+            SceneFile::FlyCrane(scene) => scene,
+            SceneFile::CostMap(scene) => {
+                // Cost maps have their own checks in tests/costmap.rs; here, the same promise.
+                for (which, p) in [("start", scene.start), ("goal", scene.goal)] {
+                    let report = scene.map.inspect(&p);
+                    assert!(
+                        report.valid,
+                        "{}: {which} is invalid: {:?}",
+                        path.display(),
+                        report.violations
+                    );
+                }
+                assert!(!scene.description.is_empty(), "{}", path.display());
+                seen += 1;
+                continue;
+            }
+        };
         let validator = Validator::new(&scene);
         for (which, q) in [("start", scene.start), ("goal", scene.goal)] {
             let report = validator.inspect(&q);

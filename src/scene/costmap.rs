@@ -285,10 +285,6 @@ fn obstacle(ctx: &Ctx, i: usize, o: &RawMapObstacle, map: &mut CostMap) -> Resul
                 .map(|(j, p)| ctx.array::<2>(&format!("{k}[{j}]"), p))
                 .collect::<Result<Vec<_>, _>>()?;
             let polygon = Polygon { points };
-            let area = polygon.doubled_area();
-            if area == 0.0 || !area.is_finite() {
-                return Err(ctx.err(&k, "the polygon has no area (its points are in a line)"));
-            }
             if let Some((a, b)) = polygon.self_intersection() {
                 return Err(ctx.err(
                     &format!("{k}[{b}]"),
@@ -296,6 +292,10 @@ fn obstacle(ctx: &Ctx, i: usize, o: &RawMapObstacle, map: &mut CostMap) -> Resul
                         "the polygon is not simple: its edge from point {a} crosses or touches its edge from point {b}"
                     ),
                 ));
+            }
+            let area = polygon.doubled_area();
+            if area == 0.0 || !area.is_finite() {
+                return Err(ctx.err(&k, "the polygon has no area (its points are in a line)"));
             }
             map.polygons.push(polygon);
         }
