@@ -11,12 +11,12 @@
 //! | module | owns |
 //! |---|---|
 //! | [`model`] | the FlyCrane's mathematics: configuration, Eq. 1–8, feasibility report. No I/O. |
-//! | [`scene`] | scene files (TOML) → a validated [`scene::Scene`], errors with file:line:column and key; OBJ meshes; built-in scenes |
+//! | [`scene`] | scene files (TOML) → a validated [`scene::Scene`] or, for `kind = "costmap"`, a [`scene::CostMapScene`] ([`scene::load_any_file`]), errors with file:line:column and key; OBJ meshes; built-in scenes |
 //! | [`collision`] | the static obstacle world (a BVH, built once) and allocation-free per-configuration queries (parry3d) |
 //! | [`planner`] | the `Space` trait, the tree, RRT and T-RRT (Algorithms 1–3), stepwise and seeded; knows nothing of FlyCranes |
 //! | [`spaces`] | planning spaces: the FlyCrane (model + collision + bounds) and the 2-D cost map (tests and teaching) |
 //! | [`validity`] | the full verdict on one configuration: statics + bounds + collision, every violation named; what `inspect` prints |
-//! | [`planning`] | one planning job on a scene (settings → planner → smoothing → metrics) and the path JSON; what `plan` runs |
+//! | [`planning`] | one planning job on a FlyCrane or cost-map scene (settings → planner → smoothing → metrics, generic over the space) and the path JSON; what `plan` runs |
 //! | [`bench`] | runs × planners × scenes in parallel, Table I, the Fig. 6 tension and force ranges; what `bench` runs |
 //! | [`render`] | wgpu: draws a frame description (meshes, lines, the tree, an egui overlay) offscreen or into a surface; camera, colormaps; knows nothing of planning |
 //! | [`app`] | scene + configuration + trees + path → the renderer's frame description (cables by tension margin, tree by cost, ghosts, legends); the desktop viewer: its state (planner on a worker thread, the growing tree, camera, stats), the egui panel and the winit window |
