@@ -76,13 +76,16 @@ enum Command {
     ///
     /// Exits 0 with a path, 1 when the limits ran out first ("no path found in …"), 2 on bad
     /// input. Parameters come from the scene's [planner] table, then --set and the flags below;
-    /// `flycrane plan --list-parameters` lists them with their defaults and ranges.
+    /// `flycrane plan --list-parameters` lists them with their defaults and ranges. Takes
+    /// FlyCrane and cost-map scenes (kind = "costmap"; δ and the edge resolution then default
+    /// to the map's size).
     Plan(PlanArgs),
     /// Run planners many times over scenes in parallel and report Table I and Fig. 6.
     ///
     /// Prints Table I (avgC, maxC, MW, IC, t, N, X averaged over the solved runs, success rate,
     /// median t) as Markdown; with --out, writes it with one CSV row per run and the Fig. 6
-    /// data (tension and force ranges along the paths).
+    /// data (tension and force ranges along the paths). Cost-map scenes get Table I's rows
+    /// but no Fig. 6.
     Bench(BenchArgs),
     /// Load and validate a scene; report whether its start and goal are valid and why not.
     ///

@@ -49,7 +49,7 @@ use super::PlannerSettings;
 use super::error::SceneError;
 use super::load::{AssetSource, Ctx, planner, toml_error};
 use super::locate::Locator;
-use super::raw::{RawCostMapScene, RawHeightField, RawMapObstacle};
+use super::raw::{RawCostMapScene, RawHeightField, RawMapObstacle, RawMapPoint};
 use crate::planner::parameters::{Settings, parameter};
 use crate::spaces::{CostMap, HeightField, Hill, Polygon};
 
@@ -200,8 +200,8 @@ pub fn load_costmap_str(
     for (i, o) in raw.obstacles.iter().flatten().enumerate() {
         obstacle(&ctx, i, o, &mut map)?;
     }
-    let start = point(&ctx, "start", raw.start.as_ref().map(|p| &p.position), &map)?;
-    let goal = point(&ctx, "goal", raw.goal.as_ref().map(|p| &p.position), &map)?;
+    let start = point(&ctx, "start", raw.start.as_ref(), &map)?;
+    let goal = point(&ctx, "goal", raw.goal.as_ref(), &map)?;
     let planner = planner(&ctx, raw.planner.as_ref())?;
     Ok(CostMapScene {
         name: raw
@@ -222,16 +222,17 @@ pub fn load_costmap_str(
 fn point(
     ctx: &Ctx,
     table: &str,
-    position: Option<&Option<Vec<f64>>>,
+    raw: Option<&RawMapPoint>,
     map: &CostMap,
 ) -> Result<[f64; 2], SceneError> {
     let key = format!("{table}.position");
-    let Some(position) = position else {
+    let Some(raw) = raw else {
         return Err(ctx.err(table, format!("missing table [{table}]")));
     };
-    let p = ctx.array::<2>(&key, ctx.required(&key, position.as_ref())?)?;
-    if !map.in_bounds(&p) {
-        let why = map.violations(&p).join("; ");
+    let p = ctx.array::<2>(&key, ctx.required(&key, raw.position.as_ref())?)?;
+    let outside = map.bounds_violations(&p);
+    if !outside.is_empty() {
+        let why = outside.join("; ");
         return Err(ctx.err(&key, format!("{table} is outside [bounds]: {why}")));
     }
     Ok(p)

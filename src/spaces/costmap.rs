@@ -209,8 +209,15 @@ impl CostMap {
             || self.polygons.iter().any(|poly| poly.contains(p))
     }
 
-    /// Every reason `p` is invalid, in words (empty when valid).
+    /// Every reason `p` is invalid, in words (empty when valid): bounds, then obstacles.
     pub fn violations(&self, p: &[f64; 2]) -> Vec<String> {
+        let mut out = self.bounds_violations(p);
+        out.extend(self.obstacle_violations(p));
+        out
+    }
+
+    /// How `p` lies outside the bounds, per axis, in words (empty inside them).
+    pub fn bounds_violations(&self, p: &[f64; 2]) -> Vec<String> {
         let mut out = Vec::new();
         for (k, axis) in ["x", "y"].iter().enumerate() {
             if p[k].is_nan() {
@@ -227,6 +234,12 @@ impl CostMap {
                 ));
             }
         }
+        out
+    }
+
+    /// The obstacles `p` lies inside, in words: discs, then polygons.
+    pub fn obstacle_violations(&self, p: &[f64; 2]) -> Vec<String> {
+        let mut out = Vec::new();
         for (c, r) in &self.discs {
             if (p[0] - c[0]).powi(2) + (p[1] - c[1]).powi(2) < r * r {
                 out.push(format!(
