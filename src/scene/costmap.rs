@@ -196,6 +196,16 @@ pub fn load_costmap_str(
         if let Some(f) = &c.heightfield {
             map.heightfield = Some(heightfield(&ctx, f, assets)?);
         }
+        // Each term is finite; their sum must be too, or the planner would meet infinite costs.
+        let largest = map.base.abs()
+            + map.hills.iter().map(|h| h.height.abs()).sum::<f64>()
+            + map.heightfield.as_ref().map_or(0.0, |f| f.scale.abs());
+        if !largest.is_finite() {
+            return Err(ctx.err(
+                "cost",
+                "base, hills and height field add up to more than the largest number",
+            ));
+        }
     }
     for (i, o) in raw.obstacles.iter().flatten().enumerate() {
         obstacle(&ctx, i, o, &mut map)?;
