@@ -128,6 +128,7 @@ fn cost_map() -> CostMap {
         ],
         discs: vec![([7.6, 3.4], 0.8)],
         floor: 0.2,
+        ..CostMap::default()
     }
 }
 

@@ -68,6 +68,7 @@ fn map() -> CostMap {
         ],
         discs: vec![DISC],
         floor: 0.2,
+        ..CostMap::default()
     }
 }
 

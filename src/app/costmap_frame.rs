@@ -569,6 +569,7 @@ mod tests {
             }],
             discs: vec![([4.0, 4.0], 1.0)],
             floor: 0.1,
+            ..CostMap::default()
         }
     }
 
