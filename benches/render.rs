@@ -159,6 +159,7 @@ fn costmap_frame(c: &mut Criterion) {
     let (w, h) = (1280, 720);
     let path = [[1.0, 5.0], [4.2, 2.2], [9.0, 5.5]];
     let content = CostMapContent {
+        ends_valid: [true, true],
         camera: builder.camera(w as f32 / h as f32),
         tree: Some(&tree),
         path: Some(&path),

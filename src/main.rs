@@ -4,7 +4,7 @@
 use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand};
 use flycrane::model::Configuration;
-use flycrane::scene::{self, CostMapScene, Scene, SceneFile};
+use flycrane::scene::{self, CostMapScene, SceneFile};
 use flycrane::validity::Validator;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -220,15 +220,6 @@ enum SmoothArg {
     Cost,
     /// No smoothing.
     None,
-}
-
-/// The FlyCrane scene at `path` (the built-in Rescue scene without one); a cost-map file is
-/// an error that says so (the viewer and the renderer show FlyCrane scenes only).
-fn load_scene(path: Option<&Path>) -> Result<Scene> {
-    Ok(match path {
-        Some(p) => scene::load_file(p)?,
-        None => scene::builtin::rescue().context("the built-in Rescue scene does not load")?,
-    })
 }
 
 /// The scene at `path`, of either kind (the built-in Rescue scene without one).

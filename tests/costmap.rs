@@ -530,22 +530,48 @@ fn bench_mixes_cost_maps_and_flycrane_scenes_with_fig6_for_flycrane_only() {
 }
 
 #[test]
-fn view_and_render_refuse_a_cost_map_with_exit_2() {
+fn cost_maps_render_headless_alone_and_rrt_beside_t_rrt() {
     let dir = tempfile::tempdir().expect("a temporary folder");
-    let png = dir.path().join("out.png");
-    let out = flycrane()
-        .args(["view", "scenes/ridges.toml", "--render"])
-        .arg(&png)
-        .output()
-        .expect("runs");
-    assert_no_panic(&out);
-    assert_eq!(out.status.code(), Some(2), "{}", describe(&out));
-    let stderr = text(&out.stderr);
-    assert!(
-        stderr.contains("scenes/ridges.toml") && stderr.contains("cost-map"),
-        "{stderr}"
-    );
-    assert!(!png.exists());
+    for scene in ["scenes/ridges.toml", "scenes/narrow_valley.toml"] {
+        for compare in [false, true] {
+            let png = dir.path().join("out.png");
+            let mut cmd = flycrane();
+            cmd.args([
+                "view", scene, "--width", "240", "--height", "160", "--render",
+            ])
+            .arg(&png);
+            if compare {
+                cmd.arg("--compare");
+            }
+            let out = cmd.output().expect("runs");
+            assert_no_panic(&out);
+            assert_eq!(out.status.code(), Some(0), "{}", describe(&out));
+            let image = image::open(&png).expect("a PNG").to_rgba8();
+            let width = if compare { 480 } else { 240 };
+            assert_eq!((image.width(), image.height()), (width, 160), "{scene}");
+            // A landscape, not a blank: many distinct colours in each half.
+            for half in 0..(width / 240) {
+                let mut colours = std::collections::HashSet::new();
+                for y in 0..160 {
+                    for x in half * 240..(half + 1) * 240 {
+                        colours.insert(image.get_pixel(x, y).0);
+                    }
+                }
+                assert!(
+                    colours.len() > 200,
+                    "{scene} half {half}: {}",
+                    colours.len()
+                );
+            }
+            let stderr = text(&out.stderr);
+            if compare {
+                assert!(
+                    stderr.contains("rrt:") && stderr.contains("trrt:"),
+                    "{stderr}"
+                );
+            }
+        }
+    }
 }
 
 /// A TOML value that is rarely what a key wants.

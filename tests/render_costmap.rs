@@ -147,6 +147,7 @@ fn plan(builder: &CostMapFrameBuilder, algorithm: Algorithm, tree_id: u64) -> Pl
 
 fn content<'a>(builder: &CostMapFrameBuilder, plan: Option<&'a Plan>) -> CostMapContent<'a> {
     CostMapContent {
+        ends_valid: [true, true],
         camera: builder.camera(SIZE.0 as f32 / SIZE.1 as f32),
         tree: plan.map(|p| &p.tree),
         path: plan.map(|p| p.path.as_slice()),

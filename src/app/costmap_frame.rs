@@ -10,7 +10,9 @@
 //! The tree's colours use the landscape's scale ([`CostMapFrameBuilder::cost_scale`]), so
 //! one colour means one cost on the ground and on the tree.
 
-use super::frame_builder::{BACKGROUND, GOAL_GHOST, PATH, START_GHOST, TreeSegments};
+use super::frame_builder::{
+    BACKGROUND, GOAL_GHOST, INVALID_GHOST, PATH, START_GHOST, TreeSegments,
+};
 use crate::planner::{Space, Tree};
 use crate::render::colormap::{self, LogScale, srgb8};
 use crate::render::frame::{ColorBar, Srgba8};
@@ -113,6 +115,8 @@ pub struct CostMapContent<'a> {
     pub start: Option<[f64; 2]>,
     /// The goal point's marker.
     pub goal: Option<[f64; 2]>,
+    /// Whether the start and the goal are valid (an invalid one is drawn red: being edited).
+    pub ends_valid: [bool; 2],
     /// One expansion step's points.
     pub step: Option<StepMarkers>,
     /// The overlay's text under the title (planner, N, X, …); `None`: no overlay.
@@ -344,7 +348,9 @@ impl CostMapFrameBuilder {
                 color: srgb8(OBSTACLE, 1.0),
             });
         }
-        for (p, color) in [(content.start, START_GHOST), (content.goal, GOAL_GHOST)] {
+        let ends = [(content.start, START_GHOST), (content.goal, GOAL_GHOST)];
+        for ((p, color), valid) in ends.into_iter().zip(content.ends_valid) {
+            let color = if valid { color } else { INVALID_GHOST };
             if let Some(p) = p {
                 let centre = self.lifted(&p, ENDPOINT_RADIUS);
                 meshes.push(MeshInstance {
@@ -621,6 +627,7 @@ mod tests {
             (b.tree_point(&[2.0, 1.0]), 3.0),
         );
         let content = CostMapContent {
+            ends_valid: [true, true],
             camera: b.camera(1.5),
             tree: Some(&tree),
             path: Some(&[[1.0, 1.0], [19.0, 9.0]]),

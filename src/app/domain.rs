@@ -1,10 +1,11 @@
 //! What the viewer must know of a kind of scene to plan on it and draw it: its planning space,
 //! start and goal, its `[planner]` settings, where a node of the tree is drawn, the frame of a
 //! moment and what a configuration's profile holds. [`FlyCraneDomain`] is the FlyCrane scene
-//! (the 9-D space of the paper); the viewer's state ([`super::state::ViewerState`]) is generic
+//! (the 9-D space of the paper), [`CostMapDomain`] a 2-D teaching cost map; the viewer's state ([`super::state::ViewerState`]) is generic
 //! over it, so that the teaching cost maps run through the same worker, stats, compare mode
 //! and plots.
 
+use super::costmap_frame::{CostMapContent, CostMapFrameBuilder, CostMapFrameError, StepMarkers};
 use super::frame_builder::{FrameBuilder, FrameContent, TreeSegments};
 use crate::bench::{Ranges, ranges};
 use crate::model::Configuration;
@@ -12,7 +13,8 @@ use crate::planner::Space;
 use crate::planner::parameters::Settings;
 use crate::render::{Camera, FrameDesc};
 use crate::scene::Scene;
-use crate::spaces::FlyCraneSpace;
+use crate::scene::costmap::CostMapScene;
+use crate::spaces::{CostMap, FlyCraneSpace};
 use crate::validity::Inspection;
 use glam::Vec3;
 use std::sync::Arc;
@@ -37,6 +39,20 @@ pub struct Moment<'a, St> {
     pub status: Option<Vec<String>>,
     /// The picture's height in pixels.
     pub height_px: u32,
+    /// The last expansion's points, in step-by-step mode (drawn where the domain can).
+    pub step: Option<StepPoints<St>>,
+}
+
+/// The points of one expansion (Algorithm 1): the sample, its nearest node and the new node
+/// (`None` where none was made).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepPoints<St> {
+    /// q_rand.
+    pub q_rand: St,
+    /// q_near.
+    pub q_near: St,
+    /// q_new.
+    pub q_new: Option<St>,
 }
 
 /// A kind of scene the viewer plans on.
@@ -64,6 +80,9 @@ pub trait Domain: Send + Sync + 'static {
 
     /// The box the default camera fits (world).
     fn view_box(&self) -> (Vec3, Vec3);
+
+    /// The default camera for a picture of `aspect` (width / height).
+    fn camera(&self, aspect: f32) -> Camera;
 
     /// The frame of `moment`.
     fn frame<'a>(&'a self, moment: &Moment<'a, StateOf<Self>>) -> FrameDesc<'a>;
@@ -142,6 +161,10 @@ impl Domain for FlyCraneDomain {
         self.builder.view_box()
     }
 
+    fn camera(&self, aspect: f32) -> Camera {
+        self.builder.camera(aspect)
+    }
+
     fn frame<'a>(&'a self, m: &Moment<'a, Configuration>) -> FrameDesc<'a> {
         self.builder.frame(&FrameContent {
             camera: m.camera,
@@ -164,5 +187,100 @@ impl Domain for FlyCraneDomain {
 
     fn violations(&self, q: &Configuration) -> Vec<String> {
         self.inspect(q).violations
+    }
+}
+
+/// A 2-D cost-map scene for the viewer (the teaching demos): the scene, its map as the
+/// planning space and its landscape.
+pub struct CostMapDomain {
+    scene: CostMapScene,
+    space: Arc<CostMap>,
+    builder: CostMapFrameBuilder,
+}
+
+impl CostMapDomain {
+    /// `scene`'s landscape, made once.
+    pub fn new(scene: CostMapScene) -> Result<Self, CostMapFrameError> {
+        Ok(Self {
+            builder: CostMapFrameBuilder::new(&scene.map, scene.name.clone())?,
+            space: Arc::new(scene.map.clone()),
+            scene,
+        })
+    }
+
+    /// The scene.
+    pub fn scene(&self) -> &CostMapScene {
+        &self.scene
+    }
+
+    /// The landscape's frame builder.
+    pub fn builder(&self) -> &CostMapFrameBuilder {
+        &self.builder
+    }
+}
+
+impl Domain for CostMapDomain {
+    type Space = CostMap;
+
+    fn name(&self) -> &str {
+        &self.scene.name
+    }
+
+    fn source(&self) -> &str {
+        &self.scene.source
+    }
+
+    fn space(&self) -> &Arc<CostMap> {
+        &self.space
+    }
+
+    fn ends(&self) -> [[f64; 2]; 2] {
+        [self.scene.start, self.scene.goal]
+    }
+
+    fn settings(&self) -> Settings {
+        self.scene.settings()
+    }
+
+    fn node_point(&self, p: &[f64; 2]) -> [f32; 3] {
+        self.builder.tree_point(p)
+    }
+
+    fn view_box(&self) -> (Vec3, Vec3) {
+        self.builder.view_box()
+    }
+
+    fn camera(&self, aspect: f32) -> Camera {
+        self.builder.camera(aspect)
+    }
+
+    fn frame<'a>(&'a self, m: &Moment<'a, [f64; 2]>) -> FrameDesc<'a> {
+        self.builder.frame(&CostMapContent {
+            camera: m.camera,
+            tree: m.tree,
+            path: m.path,
+            start: Some(*m.ends[0].0),
+            goal: Some(*m.ends[1].0),
+            ends_valid: [m.ends[0].1, m.ends[1].1],
+            step: m.step.map(|s| StepMarkers {
+                q_rand: s.q_rand,
+                q_near: s.q_near,
+                q_new: s.q_new,
+            }),
+            status: m.status.clone(),
+            height_px: m.height_px,
+        })
+    }
+
+    fn cost(&self, p: &[f64; 2]) -> Option<f64> {
+        self.space.cost(p)
+    }
+
+    fn ranges(&self, _: &[f64; 2]) -> Option<Ranges> {
+        None
+    }
+
+    fn violations(&self, p: &[f64; 2]) -> Vec<String> {
+        self.space.violations(p)
     }
 }

@@ -24,7 +24,7 @@ pub mod viewer;
 pub mod window;
 
 pub use costmap_frame::{CostMapContent, CostMapFrameBuilder, CostMapFrameError, StepMarkers};
-pub use domain::{Domain, FlyCraneDomain};
+pub use domain::{CostMapDomain, Domain, FlyCraneDomain};
 pub use frame_builder::{FrameBuilder, FrameContent, TreeSegments};
 pub use state::{End, ViewerError, ViewerState};
 pub use ui::{DomainUi, ViewerUi};

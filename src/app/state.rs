@@ -320,11 +320,10 @@ impl<D: Domain> ViewerState<D> {
     pub fn with_domain(domain: D, algorithm: Algorithm, seed: u64) -> Result<Self, ViewerError> {
         let mut settings = domain.settings();
         settings.params.algorithm = algorithm;
-        let (lo, hi) = domain.view_box();
         let ends = domain.ends();
         let run = spawn(&domain, &ends, &settings, algorithm, seed, 1)?;
         Ok(Self {
-            camera: Camera::fit(lo, hi, 16.0 / 10.0),
+            camera: domain.camera(16.0 / 10.0),
             settings,
             seed,
             end_violations: [Vec::new(), Vec::new()],
@@ -787,6 +786,7 @@ impl<D: Domain> ViewerState<D> {
             path: run.path_shown(self.show_smoothed),
             status,
             height_px,
+            step: None,
         })
     }
 

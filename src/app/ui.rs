@@ -7,7 +7,7 @@
 //! nothing itself. What differs between kinds of scene (the fields of a configuration, what
 //! the playback shows about it) is [`DomainUi`].
 
-use super::domain::{Domain, FlyCraneDomain, StateOf};
+use super::domain::{CostMapDomain, Domain, FlyCraneDomain, StateOf};
 use super::state::{End, ProfilePoint, ViewerState, algorithm_title};
 use super::viewer::Viewer;
 use crate::model::Configuration;
@@ -131,6 +131,7 @@ impl ViewerUi {
             .show(ui, |ui| {
                 size = match viewer {
                     Viewer::FlyCrane(state) => self.viewport_ui(ui, state, viewports),
+                    Viewer::CostMap(state) => self.viewport_ui(ui, state, viewports),
                 };
             });
         (actions, size)
@@ -141,6 +142,11 @@ impl ViewerUi {
         let mut open = None;
         let actions = match viewer {
             Viewer::FlyCrane(state) => {
+                let mut a = self.shortcuts(ui.ctx(), state);
+                a.merge(self.panel_ui(ui, state, &mut open));
+                a
+            }
+            Viewer::CostMap(state) => {
                 let mut a = self.shortcuts(ui.ctx(), state);
                 a.merge(self.panel_ui(ui, state, &mut open));
                 a
@@ -517,6 +523,31 @@ impl DomainUi for FlyCraneDomain {
             for v in &report.violations {
                 ui.label(RichText::new(v).color(RED).small());
             }
+        }
+    }
+}
+
+impl DomainUi for CostMapDomain {
+    fn state_fields(ui: &mut egui::Ui, id: &str, p: &mut [f64; 2]) -> bool {
+        let mut changed = false;
+        ui.push_id(id, |ui| {
+            ui.horizontal(|ui| {
+                ui.label(RichText::new("x y").small().monospace());
+                for v in p.iter_mut() {
+                    changed |= ui
+                        .add(egui::DragValue::new(v).speed(0.02).max_decimals(3))
+                        .changed();
+                }
+            });
+        });
+        changed
+    }
+
+    fn shown_details(ui: &mut egui::Ui, state: &ViewerState<Self>, k: usize) {
+        let p = state.shown_of(k);
+        ui.label(RichText::new(format!("at x {:.3}, y {:.3}", p[0], p[1])).small());
+        for v in state.domain().violations(&p) {
+            ui.label(RichText::new(v).color(RED).small());
         }
     }
 }

@@ -1,18 +1,24 @@
-//! The viewer over any kind of scene: a [`ViewerState`] of the FlyCrane, and the one place
+//! The viewer over any kind of scene: a [`ViewerState`] of the FlyCrane or of a 2-D cost map
+//! (the teaching demos), and the one place
 //! that opens a scene file of whatever kind and swaps the state for it. The window and the UI
 //! hold a [`Viewer`]; everything below it is generic over the [`super::domain::Domain`].
 
-use super::domain::FlyCraneDomain;
+use super::domain::{CostMapDomain, FlyCraneDomain};
 use super::state::{ViewerError, ViewerState};
 use crate::planner::Algorithm;
 use crate::render::FrameDesc;
-use crate::scene::Scene;
+use crate::scene::costmap::CostMapScene;
+use crate::scene::{Scene, SceneFile};
 use std::path::Path;
 
-/// The viewer's state, for the kind of scene open.
+/// The viewer's state, for the kind of scene open. (One lives per window, so the size of the
+/// FlyCrane's variant costs nothing worth a box.)
+#[allow(clippy::large_enum_variant)]
 pub enum Viewer {
     /// A FlyCrane scene (the paper's 9-D problem).
     FlyCrane(ViewerState<FlyCraneDomain>),
+    /// A 2-D cost map (`kind = "costmap"`).
+    CostMap(ViewerState<CostMapDomain>),
 }
 
 /// Calls `$body` with `$s` bound to the state, whatever the kind of scene.
@@ -20,6 +26,7 @@ macro_rules! each {
     ($viewer:expr, $s:ident => $body:expr) => {
         match $viewer {
             Viewer::FlyCrane($s) => $body,
+            Viewer::CostMap($s) => $body,
         }
     };
 }
@@ -30,10 +37,43 @@ impl Viewer {
         ViewerState::new(scene, algorithm, seed).map(Viewer::FlyCrane)
     }
 
+    /// The viewer on the cost map `scene`, paused.
+    pub fn costmap(scene: CostMapScene, algorithm: Algorithm, seed: u64) -> Result<Self, String> {
+        let domain = CostMapDomain::new(scene).map_err(|e| e.to_string())?;
+        ViewerState::with_domain(domain, algorithm, seed)
+            .map(Viewer::CostMap)
+            .map_err(|e| e.to_string())
+    }
+
+    /// The viewer on a scene of either kind, paused.
+    pub fn for_scene(scene: SceneFile, algorithm: Algorithm, seed: u64) -> Result<Self, String> {
+        match scene {
+            SceneFile::FlyCrane(s) => Self::flycrane(s, algorithm, seed).map_err(|e| e.to_string()),
+            SceneFile::CostMap(s) => Self::costmap(s, algorithm, seed),
+        }
+    }
+
+    /// The cost-map state, when a cost map is open.
+    pub fn as_costmap(&self) -> Option<&ViewerState<CostMapDomain>> {
+        match self {
+            Viewer::CostMap(s) => Some(s),
+            Viewer::FlyCrane(_) => None,
+        }
+    }
+
+    /// The cost-map state, mutably.
+    pub fn as_costmap_mut(&mut self) -> Option<&mut ViewerState<CostMapDomain>> {
+        match self {
+            Viewer::CostMap(s) => Some(s),
+            Viewer::FlyCrane(_) => None,
+        }
+    }
+
     /// The FlyCrane state, when a FlyCrane scene is open.
     pub fn as_flycrane(&self) -> Option<&ViewerState<FlyCraneDomain>> {
         match self {
             Viewer::FlyCrane(s) => Some(s),
+            Viewer::CostMap(_) => None,
         }
     }
 
@@ -41,6 +81,7 @@ impl Viewer {
     pub fn as_flycrane_mut(&mut self) -> Option<&mut ViewerState<FlyCraneDomain>> {
         match self {
             Viewer::FlyCrane(s) => Some(s),
+            Viewer::CostMap(_) => None,
         }
     }
 
@@ -48,6 +89,7 @@ impl Viewer {
     pub fn into_flycrane(self) -> Option<ViewerState<FlyCraneDomain>> {
         match self {
             Viewer::FlyCrane(s) => Some(s),
+            Viewer::CostMap(_) => None,
         }
     }
 
@@ -62,14 +104,19 @@ impl Viewer {
             s.is_comparing(),
             s.camera,
         ));
-        let scene = crate::scene::load_file(path).map_err(|e| e.to_string())?;
-        let mut next = Viewer::flycrane(scene, algorithm, seed).map_err(|e| e.to_string())?;
+        let scene = crate::scene::load_any_file(path).map_err(|e| e.to_string())?;
+        let mut next = Viewer::for_scene(scene, algorithm, seed)?;
         each!(&mut next, s => {
             s.set_compare(compare).map_err(|e| e.to_string())?;
             s.camera = camera;
         });
         *self = next;
         Ok(())
+    }
+
+    /// Switches compare mode (see [`ViewerState::set_compare`]).
+    pub fn set_compare(&mut self, compare: bool) -> Result<(), String> {
+        each!(self, s => s.set_compare(compare).map_err(|e| e.to_string()))
     }
 
     /// Takes the planners' reports (see [`ViewerState::update`]).

@@ -5,16 +5,20 @@
 //! ([`window`]): refused with exit 2 where there is no display.
 
 use crate::cli::plan::algorithm;
-use crate::{ViewArgs, load_scene};
+use crate::{ViewArgs, load_any_scene};
 use anyhow::{Context, Result, bail};
-use flycrane::app::{FrameBuilder, FrameContent, TreeSegments, Viewer, ViewerState, WindowOptions};
-use flycrane::planner::metrics::{arc_lengths, point_at};
-use flycrane::planner::{Control, Expansion, Outcome, Planner};
-use flycrane::planning::{self, Job};
-use flycrane::render::Headless;
-use flycrane::spaces::FlyCraneSpace;
+use flycrane::app::domain::{Moment, StateOf};
+use flycrane::app::{CostMapDomain, Domain, FlyCraneDomain, TreeSegments, Viewer, WindowOptions};
+use flycrane::planner::metrics::{arc_lengths, path_metrics, point_at};
+use flycrane::planner::{Algorithm, Control, Expansion, Outcome, Planner};
+use flycrane::planning::Job;
+use flycrane::render::colormap::LogScale;
+use flycrane::render::compare::render_side_by_side;
+use flycrane::render::{FrameDesc, Headless};
+use flycrane::scene::SceneFile;
 use std::path::Path;
 use std::process::ExitCode;
+use std::sync::Arc;
 use std::time::Instant;
 
 /// The usage line the window's refusal prints.
@@ -41,16 +45,19 @@ set); render a picture instead with --render OUT.png, or run under a virtual dis
         // Fail before opening the window, and leave no empty file behind on success's way.
         drop(OutputFile::create(path, "--screenshot")?);
     }
-    let scene = load_scene(args.scene.as_deref())?;
-    let mut state = ViewerState::new(scene, algorithm(args.planner), args.seed)?;
-    state.set_compare(args.compare)?;
+    let scene = load_any_scene(args.scene.as_deref())?;
+    let mut viewer = Viewer::for_scene(scene, algorithm(args.planner), args.seed)
+        .map_err(|e| anyhow::anyhow!(e))?;
+    viewer
+        .set_compare(args.compare)
+        .map_err(|e| anyhow::anyhow!(e))?;
     let options = WindowOptions {
         size: [args.width, args.height],
         run: true,
         frames: args.frames,
         screenshot: args.screenshot.clone(),
     };
-    let report = flycrane::app::window::run(Viewer::FlyCrane(state), options)?;
+    let report = flycrane::app::window::run(viewer, options)?;
     eprintln!(
         "window closed after {} frames ({:.1} frames/s; adapter {}, surface {}); N {} nodes, \
 tree buffer {} segments in {} writes, grown {} times",
@@ -105,8 +112,11 @@ pub fn view(args: &ViewArgs) -> Result<ExitCode> {
         return window(args);
     };
     let mut out = OutputFile::create(out_path, "--render")?;
-    let scene = load_scene(args.scene.as_deref())?;
-    let mut job = Job::for_scene(&scene, algorithm(args.planner), args.seed);
+    let scene = load_any_scene(args.scene.as_deref())?;
+    let mut job = match &scene {
+        SceneFile::FlyCrane(s) => Job::for_scene(s, algorithm(args.planner), args.seed),
+        SceneFile::CostMap(s) => Job::for_costmap(s, algorithm(args.planner), args.seed),
+    };
     if let Some(n) = args.iterations {
         job.settings
             .set("max_expansions", n as f64)
@@ -114,39 +124,91 @@ pub fn view(args: &ViewArgs) -> Result<ExitCode> {
     }
     let mut headless = Headless::new()?;
     eprintln!("adapter: {}", headless.gpu.describe());
+    let (image, summary) = match scene {
+        SceneFile::FlyCrane(s) => render(&FlyCraneDomain::new(s), &job, args, &mut headless)?,
+        SceneFile::CostMap(s) => {
+            let domain = CostMapDomain::new(s).context("the cost map cannot be drawn")?;
+            render(&domain, &job, args, &mut headless)?
+        }
+    };
+    image
+        .save_with_format(out_path, image::ImageFormat::Png)
+        .with_context(|| format!("argument --render: cannot write {}", out_path.display()))?;
+    out.keep();
+    eprintln!(
+        "wrote {} ({}x{}): {summary}",
+        out_path.display(),
+        image.width(),
+        image.height()
+    );
+    Ok(ExitCode::SUCCESS)
+}
 
-    let mut planner = planning::planner(&scene, &job).map_err(|e| {
+/// One planner's run for a picture: its tree, its smoothed path and the summary line.
+struct Pictured<St> {
+    algorithm: Algorithm,
+    tree: TreeSegments,
+    path: Option<Vec<St>>,
+    shown: St,
+    status: Vec<String>,
+    summary: String,
+}
+
+/// Plans with `algorithm` as `job` says on `domain` and keeps what the picture shows (with
+/// `with_costs`, the path's MW and maxC among the status lines).
+fn plan_for_picture<D: Domain>(
+    domain: &D,
+    job: &Job,
+    algorithm: Algorithm,
+    id: u64,
+    with_costs: bool,
+) -> Result<Pictured<StateOf<D>>> {
+    let mut params = job.settings.params;
+    params.algorithm = algorithm;
+    let [start, goal] = domain.ends();
+    let mut planner = Planner::new(
+        Arc::clone(domain.space()),
+        start.clone(),
+        goal,
+        params,
+        job.seed,
+    )
+    .map_err(|e| {
         anyhow::anyhow!(
             "{}: {e}; run `flycrane check` on it for the reasons",
-            scene.source
+            domain.source()
         )
     })?;
     let started = Instant::now();
-    let mut observer = |_: &Planner<FlyCraneSpace>, _: &Expansion| Control::Continue;
+    let mut observer = |_: &Planner<Arc<D::Space>>, _: &Expansion| Control::Continue;
     let outcome = planner.run(&job.settings.limits(), &mut observer);
     let time_s = started.elapsed().as_secs_f64();
-    let mut tree = TreeSegments::new(1);
-    tree.extend_from(planner.trees());
+    let mut tree = TreeSegments::new(id);
+    tree.extend_from_placed(planner.trees(), |s| domain.node_point(s));
     let path = planner.path().map(|p| job.smooth(planner.space(), &p));
-    // The crane drawn solid: half way along the path, else at the start.
-    let crane_at = match &path {
+    // The configuration drawn solid: half way along the path, else the start.
+    let shown = match &path {
         Some(p) if p.len() >= 2 => {
             let arc = arc_lengths(planner.space(), p);
             let half = arc.last().copied().unwrap_or(0.0) * 0.5;
             point_at(planner.space(), p, &arc, half).1
         }
-        _ => scene.start,
+        _ => start,
     };
-    let limits = job.settings.limits();
     let result = match outcome {
         Outcome::Solved => format!(
             "solved in {time_s:.2} s, path of {} waypoints",
             path.as_ref().map_or(0, Vec::len)
         ),
-        other => format!("no path yet: stopped by {}", other.describe(&limits)),
+        other => format!(
+            "no path yet: stopped by {}",
+            other.describe(&job.settings.limits())
+        ),
     };
-    let status = vec![
-        format!("planner {}, seed {}", job.planner_name(), job.seed),
+    let mut named = *job;
+    named.settings.params.algorithm = algorithm;
+    let mut status = vec![
+        format!("planner {}, seed {}", named.planner_name(), job.seed),
         format!(
             "N {} nodes, X {} expansions",
             planner.nodes(),
@@ -154,29 +216,98 @@ pub fn view(args: &ViewArgs) -> Result<ExitCode> {
         ),
         result.clone(),
     ];
-    let builder = FrameBuilder::new(&scene);
-    let (width, height) = (args.width, args.height);
-    let content = FrameContent {
-        ends: None,
-        camera: builder.camera(width as f32 / height as f32),
-        crane_at: Some(crane_at),
-        tree: Some(&tree),
-        path: path.as_deref(),
-        status: Some(status),
-        height_px: height,
-    };
-    let frame = builder.frame(&content);
-    let image = headless.render(&frame, width, height)?;
-    image
-        .save_with_format(out_path, image::ImageFormat::Png)
-        .with_context(|| format!("argument --render: cannot write {}", out_path.display()))?;
-    out.keep();
-    eprintln!(
-        "wrote {} ({width}x{height}): {}, N {}, X {}",
-        out_path.display(),
-        result,
+    if let (Some(p), true) = (&path, with_costs) {
+        let m = path_metrics(planner.space(), p, job.settings.params.edge_resolution);
+        status.push(format!(
+            "MW {:.3e}, maxC {:.3e}",
+            m.mechanical_work, m.max_cost
+        ));
+    }
+    let summary = format!(
+        "{}: {result}, N {}, X {}",
+        algorithm.name(),
         planner.nodes(),
         planner.expansions()
     );
-    Ok(ExitCode::SUCCESS)
+    Ok(Pictured {
+        algorithm,
+        tree,
+        path,
+        shown,
+        status,
+        summary,
+    })
+}
+
+/// Plans on `domain` and draws the final frame (with `--compare`, RRT's beside T-RRT's, the
+/// two trees on one cost scale); returns the picture and a summary line.
+fn render<D: Domain>(
+    domain: &D,
+    job: &Job,
+    args: &ViewArgs,
+    headless: &mut Headless,
+) -> Result<(image::RgbaImage, String)> {
+    let algorithms = if args.compare {
+        vec![Algorithm::Rrt, Algorithm::Trrt]
+    } else {
+        vec![job.settings.params.algorithm]
+    };
+    let mut runs = Vec::new();
+    for (k, a) in algorithms.into_iter().enumerate() {
+        runs.push(plan_for_picture(
+            domain,
+            job,
+            a,
+            k as u64 + 1,
+            args.compare,
+        )?);
+    }
+    if runs.len() > 1 {
+        let shared = runs
+            .iter()
+            .filter_map(|r| r.tree.own_scale())
+            .reduce(|a, b| LogScale {
+                ln_low: a.ln_low.min(b.ln_low),
+                ln_high: a.ln_high.max(b.ln_high),
+            });
+        for r in &mut runs {
+            r.tree.show_with_scale(shared);
+        }
+    }
+    let (width, height) = (args.width, args.height);
+    let camera = domain.camera(width as f32 / height as f32);
+    let [start, goal] = domain.ends();
+    let frames: Vec<FrameDesc<'_>> = runs
+        .iter()
+        .map(|r| {
+            domain.frame(&Moment {
+                camera,
+                shown: Some(r.shown.clone()),
+                ends: [(&start, true), (&goal, true)],
+                tree: Some(&r.tree),
+                path: r.path.as_deref(),
+                status: Some(r.status.clone()),
+                height_px: height,
+                step: None,
+            })
+        })
+        .collect();
+    let image = match frames.as_slice() {
+        [one] => headless.render(one, width, height)?,
+        [left, right] => render_side_by_side(headless, left, right, width, height)?,
+        _ => bail!("nothing to draw"),
+    };
+    let summary: Vec<String> = runs
+        .iter()
+        .map(|r| {
+            if runs.len() > 1 {
+                r.summary.clone()
+            } else {
+                r.summary
+                    .trim_start_matches(&format!("{}: ", r.algorithm.name()))
+                    .to_string()
+            }
+        })
+        .collect();
+    Ok((image, summary.join("; ")))
 }
