@@ -13,7 +13,7 @@
 //! | [`model`] | the FlyCrane's mathematics: configuration, Eq. 1–8, feasibility report. No I/O. |
 //! | [`scene`] | scene files (TOML) → a validated [`scene::Scene`], errors with file:line:column and key; OBJ meshes; built-in scenes |
 //! | [`collision`] | the static obstacle world (a BVH, built once) and allocation-free per-configuration queries (parry3d) |
-//! | [`planner`] | the `Space` trait, the tree, RRT and T-RRT (Algorithms 1–3), stepwise and seeded; knows nothing of FlyCranes |
+//! | [`planner`] | the `Space` trait, the tree, RRT and T-RRT (Algorithms 1–3), stepwise and seeded, with an optional trace of each step naming the algorithms' lines (teaching); knows nothing of FlyCranes |
 //! | [`spaces`] | planning spaces: the FlyCrane (model + collision + bounds) and the 2-D cost map (tests and teaching) |
 //! | [`validity`] | the full verdict on one configuration: statics + bounds + collision, every violation named; what `inspect` prints |
 //! | [`planning`] | one planning job on a scene (settings → planner → smoothing → metrics) and the path JSON; what `plan` runs |

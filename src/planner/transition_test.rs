@@ -73,11 +73,26 @@ impl Temperature {
         mode: TransitionMode,
         rng: &mut ChaCha8Rng,
     ) -> Transition {
+        self.test_with_threshold(c_i, c_j, c_max, cost_range, mode, rng)
+            .0
+    }
+
+    /// [`Temperature::test`], also returning what `exp(−Δc/T)` was compared with (0.5 or the
+    /// draw u; `None` when the move was not uphill).
+    pub fn test_with_threshold(
+        &mut self,
+        c_i: f64,
+        c_j: f64,
+        c_max: f64,
+        cost_range: f64,
+        mode: TransitionMode,
+        rng: &mut ChaCha8Rng,
+    ) -> (Transition, Option<f64>) {
         if c_j > c_max {
-            return Transition::AboveMaxCost;
+            return (Transition::AboveMaxCost, None);
         }
         if c_j <= c_i + LEVEL_TOLERANCE * c_i.abs().max(c_j.abs()) {
-            return Transition::Downhill;
+            return (Transition::Downhill, None);
         }
         let delta = c_j - c_i;
         let probability = (-delta / self.value).exp();
@@ -85,7 +100,7 @@ impl Temperature {
             TransitionMode::Deterministic => 0.5,
             TransitionMode::Random => rng.random_range(0.0..1.0),
         };
-        if probability > threshold {
+        let verdict = if probability > threshold {
             if cost_range > 0.0 {
                 self.value /= 2f64.powf(delta / (0.1 * cost_range));
             }
@@ -93,7 +108,8 @@ impl Temperature {
         } else {
             self.value *= 2f64.powf(self.rate);
             Transition::UphillRejected { probability }
-        }
+        };
+        (verdict, Some(threshold))
     }
 }
 

@@ -30,6 +30,10 @@
 use super::nearest::NearestStrategy;
 use super::refinement_control::refinement_control;
 use super::space::Space;
+use super::trace::{
+    ConnectTrace, ExtendOutcome, ExtendTrace, GoalTrace, RefinementTrace, StepTrace, Target,
+    TransitionTrace,
+};
 use super::transition_test::{Temperature, Transition, TransitionMode};
 use super::tree::Tree;
 use rand::{RngExt, SeedableRng};
@@ -203,14 +207,64 @@ enum Solution {
     Joined { start: u32, goal: u32 },
 }
 
+/// Why an extension added nothing.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Failure {
+    /// Refinement control refused it.
+    Refinement(RefinementTrace),
+    /// The target is the nearest node.
+    NoProgress,
+    /// q_new is invalid.
+    InvalidState,
+    /// q_new is valid, its edge is not.
+    InvalidEdge,
+    /// The transition test refused q_new.
+    Transition(TransitionTrace),
+}
+
+impl Failure {
+    fn expansion(self) -> Expansion {
+        match self {
+            Failure::Refinement(_) => Expansion::RefinementRejected,
+            Failure::NoProgress | Failure::InvalidState | Failure::InvalidEdge => {
+                Expansion::Invalid
+            }
+            Failure::Transition(t) => Expansion::TransitionRejected(t.verdict),
+        }
+    }
+}
+
 /// The outcome of one extension toward a target.
-enum Extend {
+enum Extend<St> {
     /// A node was added.
     Added { node: u32 },
     /// The target is within δ of the nearest node and the edge to it passes: nothing added.
     Reaches,
-    /// Nothing added.
-    Failed(Expansion),
+    /// Nothing added; q_new and its cost where extend made one.
+    Failed {
+        why: Failure,
+        q_new: Option<St>,
+        c_new: Option<f64>,
+    },
+}
+
+/// What a traced iteration has recorded so far (see [`super::trace`]).
+struct Recording<St> {
+    target: Target,
+    q_rand: Option<St>,
+    extends: Vec<ExtendTrace<St>>,
+    goal: Option<GoalTrace>,
+}
+
+impl<St> Default for Recording<St> {
+    fn default() -> Self {
+        Self {
+            target: Target::Sample,
+            q_rand: None,
+            extends: Vec::new(),
+            goal: None,
+        }
+    }
 }
 
 /// A running RRT or T-RRT.
@@ -226,6 +280,10 @@ pub struct Planner<S: Space> {
     solution: Option<Solution>,
     added: Vec<Added>,
     scratch: Vec<f64>,
+    tracing: bool,
+    recording: Recording<S::State>,
+    last_transition: Option<TransitionTrace>,
+    trace: Option<StepTrace<S::State>>,
 }
 
 impl<S: Space> Planner<S> {
@@ -272,6 +330,10 @@ impl<S: Space> Planner<S> {
             solution: None,
             added: Vec::new(),
             scratch,
+            tracing: false,
+            recording: Recording::default(),
+            last_transition: None,
+            trace: None,
         })
     }
 
@@ -350,6 +412,26 @@ impl<S: Space> Planner<S> {
         &self.added
     }
 
+    /// Switches step tracing on or off (off when made). While on, each [`Planner::step`]
+    /// records a [`StepTrace`] of what it did; while off nothing is recorded or cloned.
+    pub fn set_tracing(&mut self, on: bool) {
+        self.tracing = on;
+        if !on {
+            self.trace = None;
+        }
+    }
+
+    /// True while step tracing is on.
+    pub fn is_tracing(&self) -> bool {
+        self.tracing
+    }
+
+    /// The trace of the last step that expanded (not one refused as already solved), while
+    /// tracing is on.
+    pub fn last_trace(&self) -> Option<&StepTrace<S::State>> {
+        self.trace.as_ref()
+    }
+
     /// True once the path is complete.
     pub fn is_solved(&self) -> bool {
         self.solution.is_some()
@@ -368,10 +450,12 @@ impl<S: Space> Planner<S> {
         })
     }
 
-    /// The transition test for tree `t`, moving from cost `c_i` to `c_j` along the path.
-    fn transition(&mut self, t: TreeIndex, c_i: f64, c_j: f64) -> Transition {
+    /// The transition test for tree `t`, moving from cost `c_i` to `c_j` along the path; also
+    /// kept as the last transition (for tracing).
+    fn transition(&mut self, t: TreeIndex, c_i: f64, c_j: f64) -> TransitionTrace {
         let range = self.trees[t].cost_range();
-        let verdict = self.temperatures[t].test(
+        let temperature_before = self.temperatures[t].value;
+        let (verdict, threshold) = self.temperatures[t].test_with_threshold(
             c_i,
             c_j,
             self.params.max_cost,
@@ -379,6 +463,18 @@ impl<S: Space> Planner<S> {
             self.params.transition,
             &mut self.rng,
         );
+        let tested = TransitionTrace {
+            verdict,
+            c_i,
+            c_j,
+            c_max: self.params.max_cost,
+            cost_range: range,
+            mode: self.params.transition,
+            threshold,
+            temperature_before,
+            temperature_after: self.temperatures[t].value,
+        };
+        self.last_transition = Some(tested);
         let c = &mut self.counters;
         match verdict {
             Transition::AboveMaxCost => c.above_max_cost += 1,
@@ -386,13 +482,13 @@ impl<S: Space> Planner<S> {
             Transition::UphillAccepted { .. } => c.uphill_accepted += 1,
             Transition::UphillRejected { .. } => c.uphill_rejected += 1,
         }
-        verdict
+        tested
     }
 
     /// Extends tree `t` from node `near` toward `target` by at most δ (Algorithm 1, lines 4–9).
     /// With `refine`, T-RRT's refinement control applies. When `target_cost` is given, the target
     /// is a node of the other tree: within δ it is not added but reported as reached once its
-    /// edge and transition test pass.
+    /// edge and transition test pass. While tracing, the extension is recorded.
     fn extend(
         &mut self,
         t: TreeIndex,
@@ -400,13 +496,84 @@ impl<S: Space> Planner<S> {
         target: &S::State,
         target_cost: Option<f64>,
         refine: bool,
-    ) -> Extend {
+    ) -> Extend<S::State> {
+        let near_state = self.trees[t].node(near).state.clone();
+        let near_cost = self.trees[t].node(near).cost;
+        let d = self.space.distance(&near_state, target);
+        self.last_transition = None;
+        let result = self.extend_from(
+            t,
+            near,
+            &near_state,
+            near_cost,
+            d,
+            target,
+            target_cost,
+            refine,
+        );
+        if self.tracing {
+            let (q_new, c_new, outcome) = match &result {
+                Extend::Added { node } => (
+                    Some(self.trees[t].node(*node).state.clone()),
+                    Some(self.trees[t].node(*node).cost),
+                    ExtendOutcome::Added {
+                        node: *node,
+                        transition: self.last_transition,
+                    },
+                ),
+                Extend::Reaches => (
+                    Some(target.clone()),
+                    target_cost,
+                    ExtendOutcome::Reached {
+                        transition: self.last_transition,
+                    },
+                ),
+                Extend::Failed { why, q_new, c_new } => (
+                    q_new.clone(),
+                    *c_new,
+                    match why {
+                        Failure::Refinement(r) => ExtendOutcome::RefinementRejected(*r),
+                        Failure::NoProgress => ExtendOutcome::NoProgress,
+                        Failure::InvalidState => ExtendOutcome::InvalidConfiguration,
+                        Failure::InvalidEdge => ExtendOutcome::InvalidEdge,
+                        Failure::Transition(tr) => ExtendOutcome::TransitionRejected(*tr),
+                    },
+                ),
+            };
+            self.recording.extends.push(ExtendTrace {
+                tree: t,
+                near,
+                q_near: near_state,
+                c_near: near_cost,
+                distance: d,
+                q_new,
+                c_new,
+                outcome,
+            });
+        }
+        result
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn extend_from(
+        &mut self,
+        t: TreeIndex,
+        near: u32,
+        near_state: &S::State,
+        near_cost: f64,
+        d: f64,
+        target: &S::State,
+        target_cost: Option<f64>,
+        refine: bool,
+    ) -> Extend<S::State> {
         let p = self.params;
         let trrt = p.algorithm == Algorithm::Trrt;
         let tree = &self.trees[t];
-        let near_state = tree.node(near).state.clone();
-        let near_cost = tree.node(near).cost;
-        let d = self.space.distance(&near_state, target);
+        let fail = |why| Extend::Failed {
+            why,
+            q_new: None,
+            c_new: None,
+        };
         if refine
             && trrt
             && !refinement_control(
@@ -418,13 +585,19 @@ impl<S: Space> Planner<S> {
             )
         {
             self.counters.refinement_rejected += 1;
-            return Extend::Failed(Expansion::RefinementRejected);
+            return fail(Failure::Refinement(RefinementTrace {
+                distance: d,
+                step: p.step,
+                refinement_nodes: tree.refinement_nodes(),
+                nodes: tree.len(),
+                ratio: p.refinement_ratio,
+            }));
         }
         if d <= 1e-12 {
             return if target_cost.is_some() {
                 Extend::Reaches
             } else {
-                Extend::Failed(Expansion::Invalid)
+                fail(Failure::NoProgress)
             };
         }
         let reaches = d <= p.step;
@@ -432,26 +605,36 @@ impl<S: Space> Planner<S> {
             (true, Some(c)) => (target.clone(), Some(c)),
             (true, None) => (target.clone(), self.space.cost(target)),
             (false, _) => {
-                let q = self.space.interpolate(&near_state, target, p.step / d);
+                let q = self.space.interpolate(near_state, target, p.step / d);
                 let c = self.space.cost(&q);
                 (q, c)
             }
         };
         let Some(c_new) = c_new else {
             self.counters.invalid += 1;
-            return Extend::Failed(Expansion::Invalid);
+            return Extend::Failed {
+                why: Failure::InvalidState,
+                q_new: Some(q_new),
+                c_new: None,
+            };
         };
-        if !self
-            .space
-            .edge_valid(&near_state, &q_new, p.edge_resolution)
-        {
+        if !self.space.edge_valid(near_state, &q_new, p.edge_resolution) {
             self.counters.invalid += 1;
-            return Extend::Failed(Expansion::Invalid);
+            return Extend::Failed {
+                why: Failure::InvalidEdge,
+                q_new: Some(q_new),
+                c_new: Some(c_new),
+            };
         }
         let transition = if trrt {
-            let verdict = self.transition(t, near_cost, c_new);
+            let tested = self.transition(t, near_cost, c_new);
+            let verdict = tested.verdict;
             if !verdict.accepted() {
-                return Extend::Failed(Expansion::TransitionRejected(verdict));
+                return Extend::Failed {
+                    why: Failure::Transition(tested),
+                    q_new: Some(q_new),
+                    c_new: Some(c_new),
+                };
             }
             Some(verdict)
         } else {
@@ -460,7 +643,7 @@ impl<S: Space> Planner<S> {
         if reaches && target_cost.is_some() {
             return Extend::Reaches;
         }
-        let d_new = self.space.distance(&near_state, &q_new);
+        let d_new = self.space.distance(near_state, &q_new);
         self.space.embed(&q_new, &mut self.scratch);
         let node = self.trees[t].push(q_new, near, c_new, &self.scratch, d_new < p.step);
         self.counters.added += 1;
@@ -486,23 +669,75 @@ impl<S: Space> Planner<S> {
             return Expansion::AlreadySolved;
         }
         self.counters.expansions += 1;
-        if self.params.bidirectional {
+        let temperatures_before = self.tracing.then(|| self.temperatures());
+        let expansion = if self.params.bidirectional {
             self.step_bidirectional()
         } else {
             self.step_single()
+        };
+        if let Some(before) = temperatures_before {
+            self.trace = self.finish_trace(before, &expansion);
+        }
+        expansion
+    }
+
+    /// Starts recording an iteration toward `q_rand` (while tracing).
+    fn record_target(&mut self, target: Target, q_rand: &S::State) {
+        if self.tracing {
+            self.recording = Recording {
+                target,
+                q_rand: Some(q_rand.clone()),
+                ..Recording::default()
+            };
         }
     }
 
+    /// The recorded iteration as a [`StepTrace`].
+    fn finish_trace(
+        &mut self,
+        temperatures_before: Vec<f64>,
+        expansion: &Expansion,
+    ) -> Option<StepTrace<S::State>> {
+        let recording = std::mem::take(&mut self.recording);
+        let mut extends = recording.extends.into_iter();
+        let extension = extends.next()?;
+        let solved = matches!(expansion, Expansion::Added { solved: true, .. });
+        let connection = (self.params.bidirectional
+            && matches!(extension.outcome, ExtendOutcome::Added { .. }))
+        .then(|| ConnectTrace {
+            tree: 1 - extension.tree,
+            target: match extension.outcome {
+                ExtendOutcome::Added { node, .. } => node,
+                _ => 0,
+            },
+            steps: extends.collect(),
+            joined: solved,
+        });
+        Some(StepTrace {
+            iteration: self.counters.expansions,
+            algorithm: self.params.algorithm,
+            target: recording.target,
+            q_rand: recording.q_rand?,
+            extension,
+            goal: recording.goal,
+            connection,
+            temperatures_before,
+            temperatures_after: self.temperatures(),
+            solved,
+        })
+    }
+
     fn step_single(&mut self) -> Expansion {
-        let q_rand = if self.rng.random_range(0.0..1.0) < self.params.goal_bias {
-            self.goal.clone()
+        let (target, q_rand) = if self.rng.random_range(0.0..1.0) < self.params.goal_bias {
+            (Target::Goal, self.goal.clone())
         } else {
-            self.space.sample(&mut self.rng)
+            (Target::Sample, self.space.sample(&mut self.rng))
         };
+        self.record_target(target, &q_rand);
         let near = self.nearest(0, &q_rand);
         let (node, transition) = match self.extend(0, near, &q_rand, None, true) {
             Extend::Added { node, .. } => (node, self.added.last().and_then(|a| a.transition)),
-            Extend::Failed(e) => return e,
+            Extend::Failed { why, .. } => return why.expansion(),
             Extend::Reaches => return Expansion::Invalid,
         };
         let q_new = self.trees[0].node(node).state.clone();
@@ -522,21 +757,47 @@ impl<S: Space> Planner<S> {
     fn try_goal(&mut self, node: u32, c_node: f64) -> bool {
         let from = self.trees[0].node(node).state.clone();
         let goal_distance = self.space.distance(&from, &self.goal);
-        if goal_distance <= 1e-12 {
+        let mut goal = GoalTrace {
+            distance: goal_distance,
+            at_goal: goal_distance <= 1e-12,
+            edge_valid: true,
+            transition: None,
+            reached: false,
+        };
+        let reached = self.goal_edge(node, c_node, &from, goal_distance, &mut goal);
+        if self.tracing {
+            goal.reached = reached;
+            self.recording.goal = Some(goal);
+        }
+        reached
+    }
+
+    fn goal_edge(
+        &mut self,
+        node: u32,
+        c_node: f64,
+        from: &S::State,
+        goal_distance: f64,
+        trace: &mut GoalTrace,
+    ) -> bool {
+        if trace.at_goal {
             // The new node is the goal itself (a goal-biased sample within δ).
             self.solution = Some(Solution::Goal(node));
             return true;
         }
         if !self
             .space
-            .edge_valid(&from, &self.goal, self.params.edge_resolution)
+            .edge_valid(from, &self.goal, self.params.edge_resolution)
         {
+            trace.edge_valid = false;
             return false;
         }
-        if self.params.algorithm == Algorithm::Trrt
-            && !self.transition(0, c_node, self.goal_cost).accepted()
-        {
-            return false;
+        if self.params.algorithm == Algorithm::Trrt {
+            let tested = self.transition(0, c_node, self.goal_cost);
+            trace.transition = Some(tested);
+            if !tested.verdict.accepted() {
+                return false;
+            }
         }
         self.space.embed(&self.goal, &mut self.scratch);
         let goal = self.goal.clone();
@@ -560,15 +821,16 @@ impl<S: Space> Planner<S> {
         // The first iteration, and then a `goal_bias` share, aim at the other tree's root.
         let aim_at_root = self.counters.expansions == 1
             || self.rng.random_range(0.0..1.0) < self.params.goal_bias;
-        let q_rand = if aim_at_root {
-            self.trees[b].node(0).state.clone()
+        let (target, q_rand) = if aim_at_root {
+            (Target::OtherRoot, self.trees[b].node(0).state.clone())
         } else {
-            self.space.sample(&mut self.rng)
+            (Target::Sample, self.space.sample(&mut self.rng))
         };
+        self.record_target(target, &q_rand);
         let near = self.nearest(a, &q_rand);
         let node = match self.extend(a, near, &q_rand, None, true) {
             Extend::Added { node, .. } => node,
-            Extend::Failed(e) => return e,
+            Extend::Failed { why, .. } => return why.expansion(),
             Extend::Reaches => return Expansion::Invalid,
         };
         let transition = self.added.last().and_then(|x| x.transition);
@@ -600,7 +862,7 @@ impl<S: Space> Planner<S> {
                     self.solution = Some(Solution::Joined { start, goal });
                     return true;
                 }
-                Extend::Failed(_) => return false,
+                Extend::Failed { .. } => return false,
             }
         }
     }

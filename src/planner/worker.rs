@@ -4,9 +4,17 @@
 //! back). Reports: the nodes added since the last batch (with their configurations), a status
 //! (counters, temperatures, cost range, elapsed running time) and, once, the path or the reason
 //! the search ended.
+//!
+//! For teaching, [`Command::SetTracing`] switches the planner's step tracing on
+//! ([`Planner::set_tracing`]); then every batch that expanded also sends the [`StepTrace`] of its
+//! last expansion on a channel of its own, read with [`Worker::drain_traces`] (after a
+//! `Command::Step(1)`, the trace of that one step), and the batch's [`Status`] carries its
+//! caption. Traces travel beside the reports rather than as a `Report` variant so that code
+//! matching on the three reports keeps compiling unchanged.
 
 use super::observer::{Limits, Outcome};
 use super::space::Space;
+use super::trace::StepTrace;
 use super::trrt::{Counters, Params, Planner, TreeIndex};
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender, TryRecvError};
 use std::thread::JoinHandle;
@@ -23,6 +31,8 @@ pub enum Command {
     Step(u64),
     /// Change the live parameters (see [`Planner::set_params`]).
     SetParams(Params),
+    /// Switch step tracing on or off (see [`Planner::set_tracing`]).
+    SetTracing(bool),
 }
 
 /// A node added to a tree, with its configuration.
@@ -57,6 +67,10 @@ pub struct Status {
     pub running: bool,
     /// Time spent expanding.
     pub elapsed: Duration,
+    /// Step tracing is on.
+    pub tracing: bool,
+    /// While tracing, the caption of the last expansion's [`StepTrace`] (its `Display`).
+    pub trace_caption: Option<String>,
 }
 
 /// What the worker sends back.
@@ -74,6 +88,7 @@ pub enum Report<St> {
 pub struct Worker<S: Space + 'static> {
     commands: Sender<Command>,
     reports: Receiver<Report<S::State>>,
+    traces: Receiver<StepTrace<S::State>>,
     handle: Option<JoinHandle<Planner<S>>>,
 }
 
@@ -85,13 +100,21 @@ impl<S: Space + 'static> Worker<S> {
     pub fn spawn(planner: Planner<S>, limits: Limits) -> Self {
         let (commands, command_rx) = mpsc::channel();
         let (report_tx, reports) = mpsc::channel();
+        let (trace_tx, traces) = mpsc::channel();
         let handle = std::thread::Builder::new()
             .name("flycrane-planner".into())
-            .spawn(move || work(planner, limits, &command_rx, &report_tx))
+            .spawn(move || {
+                let channels = Channels {
+                    reports: report_tx,
+                    traces: trace_tx,
+                };
+                work(planner, limits, &command_rx, &channels)
+            })
             .ok();
         Self {
             commands,
             reports,
+            traces,
             handle,
         }
     }
@@ -104,6 +127,12 @@ impl<S: Space + 'static> Worker<S> {
     /// Every report that has arrived, without waiting.
     pub fn drain(&self) -> Vec<Report<S::State>> {
         self.reports.try_iter().collect()
+    }
+
+    /// Every step trace that has arrived, oldest first, without waiting: one per batch that
+    /// expanded while tracing was on (the last one is the latest expansion's).
+    pub fn drain_traces(&self) -> Vec<StepTrace<S::State>> {
+        self.traces.try_iter().collect()
     }
 
     /// Waits up to `timeout` for the next report.
@@ -137,7 +166,15 @@ fn status<S: Space>(p: &Planner<S>, running: bool, elapsed: Duration) -> Status 
         counters: *p.counters(),
         running,
         elapsed,
+        tracing: p.is_tracing(),
+        trace_caption: p.last_trace().map(ToString::to_string),
     }
+}
+
+/// Where the thread sends what it has to say.
+struct Channels<St> {
+    reports: Sender<Report<St>>,
+    traces: Sender<StepTrace<St>>,
 }
 
 /// The thread's loop. Returns the planner when the command channel closes.
@@ -145,8 +182,9 @@ fn work<S: Space>(
     mut planner: Planner<S>,
     limits: Limits,
     commands: &Receiver<Command>,
-    reports: &Sender<Report<S::State>>,
+    channels: &Channels<S::State>,
 ) -> Planner<S> {
+    let reports = &channels.reports;
     let mut running = false;
     let mut steps_left: u64 = 0;
     let mut elapsed = Duration::ZERO;
@@ -178,6 +216,7 @@ fn work<S: Space>(
                     steps_left = n;
                 }
                 Command::SetParams(p) => planner.set_params(p),
+                Command::SetTracing(on) => planner.set_tracing(on),
             }
             let _ = reports.send(Report::Status(status(&planner, running, elapsed)));
             continue;
@@ -189,6 +228,7 @@ fn work<S: Space>(
         let started = Instant::now();
         let mut nodes = Vec::new();
         let mut outcome = None;
+        let mut expanded = false;
         while started.elapsed() < BATCH_TIME && (running || steps_left > 0) {
             if limits
                 .max_expansions
@@ -209,6 +249,7 @@ fn work<S: Space>(
                 break;
             }
             planner.step();
+            expanded = true;
             steps_left = steps_left.saturating_sub(1);
             nodes.extend(planner.last_added().iter().map(|a| NodeEvent {
                 tree: a.tree,
@@ -225,6 +266,9 @@ fn work<S: Space>(
         elapsed += started.elapsed();
         if !nodes.is_empty() {
             let _ = reports.send(Report::Nodes(nodes));
+        }
+        if expanded && let Some(trace) = planner.last_trace() {
+            let _ = channels.traces.send(trace.clone());
         }
         if outcome.is_some() {
             running = false;
