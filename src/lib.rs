@@ -15,6 +15,7 @@
 //! | [`collision`] | the static obstacle world (a BVH, built once) and allocation-free per-configuration queries (parry3d) |
 //! | [`planner`] | the `Space` trait, the tree, RRT and T-RRT (Algorithms 1–3), stepwise and seeded, with an optional trace of each step naming the algorithms' lines (teaching); knows nothing of FlyCranes |
 //! | [`spaces`] | planning spaces: the FlyCrane (model + collision + bounds) and the 2-D cost map (tests and teaching) |
+//! | [`cost_slice`] | c(q) over a grid of two of the nine coordinates, the other seven fixed: cost or why infeasible per cell, in parallel (the viewer's slice panel) |
 //! | [`validity`] | the full verdict on one configuration: statics + bounds + collision, every violation named; what `inspect` prints |
 //! | [`planning`] | one planning job on a scene (settings → planner → smoothing → metrics) and the path JSON; what `plan` runs |
 //! | [`bench`] | runs × planners × scenes in parallel, Table I, the Fig. 6 tension and force ranges; what `bench` runs |
@@ -31,6 +32,7 @@
 pub mod app;
 pub mod bench;
 pub mod collision;
+pub mod cost_slice;
 pub mod model;
 pub mod planner;
 pub mod planning;
