@@ -9,15 +9,18 @@
 //! |---|---|
 //! | [`frame_builder`] | scene + configuration + tree + path → a `FrameDesc` |
 //! | [`state`] | the viewer's state without a window: scene, worker, drawn tree, camera, settings, stats |
+//! | [`slice_panel`] | the cost-slice panel: two coordinates picked, c(q) over them computed in the background and shown as a heat map with a marker, hover read-out and legend |
 //! | [`ui`] | the egui side panel, the 3-D viewport's mouse controls, the keyboard shortcuts |
 //! | [`window`] | winit + wgpu surface + egui-winit/egui-wgpu; the 3-D view offscreen, shown as a texture; screenshots |
 
 pub mod frame_builder;
+pub mod slice_panel;
 pub mod state;
 pub mod ui;
 pub mod window;
 
 pub use frame_builder::{FrameBuilder, FrameContent, TreeSegments};
+pub use slice_panel::SlicePanel;
 pub use state::{ViewerError, ViewerState};
 pub use ui::ViewerUi;
 pub use window::{WindowError, WindowOptions, WindowReport};
