@@ -2,7 +2,8 @@
 //! scan against the k-d tree, 100 to 100,000 nodes, on the FlyCrane's R¹⁸ embedding and on R²)
 //! and the overhead of one expansion at 10,000 nodes with a space whose cost and validity cost
 //! nothing, so that what is measured is the planner: sampling, nearest neighbour, steering, the
-//! transition test and refinement control, the tree.
+//! transition test and refinement control, the tree; `trrt_traced` is T-RRT with step tracing
+//! on (`Planner::set_tracing`), the cost of recording a [`flycrane::planner::StepTrace`].
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use flycrane::planner::nearest::{NearestIndex, NearestStrategy};
@@ -117,7 +118,11 @@ impl Space for FreeFlyCrane {
 fn overhead(c: &mut Criterion) {
     let space = std::sync::Arc::new(FreeFlyCrane::new());
     let mut group = c.benchmark_group("expansion_overhead_10k_nodes");
-    for (label, algorithm) in [("trrt", Algorithm::Trrt), ("rrt", Algorithm::Rrt)] {
+    for (label, algorithm, tracing) in [
+        ("trrt", Algorithm::Trrt, false),
+        ("rrt", Algorithm::Rrt, false),
+        ("trrt_traced", Algorithm::Trrt, true),
+    ] {
         for strategy in [
             NearestStrategy::Linear,
             NearestStrategy::KdTree,
@@ -135,6 +140,7 @@ fn overhead(c: &mut Criterion) {
                 let (start, goal) = (space.pool[0], space.pool[1]);
                 let mut p = Planner::new(space.clone(), start, goal, params, 3)
                     .expect("valid start and goal");
+                p.set_tracing(tracing);
                 while p.nodes() < 10_000 {
                     p.step();
                 }

@@ -702,17 +702,15 @@ impl<S: Space> Planner<S> {
         let mut extends = recording.extends.into_iter();
         let extension = extends.next()?;
         let solved = matches!(expansion, Expansion::Added { solved: true, .. });
-        let connection = (self.params.bidirectional
-            && matches!(extension.outcome, ExtendOutcome::Added { .. }))
-        .then(|| ConnectTrace {
-            tree: 1 - extension.tree,
-            target: match extension.outcome {
-                ExtendOutcome::Added { node, .. } => node,
-                _ => 0,
-            },
-            steps: extends.collect(),
-            joined: solved,
-        });
+        let connection = match (self.params.bidirectional, extension.outcome) {
+            (true, ExtendOutcome::Added { node, .. }) => Some(ConnectTrace {
+                tree: 1 - extension.tree,
+                target: node,
+                steps: extends.collect(),
+                joined: solved,
+            }),
+            _ => None,
+        };
         Some(StepTrace {
             iteration: self.counters.expansions,
             algorithm: self.params.algorithm,
