@@ -147,6 +147,25 @@ fn a_downhill_move_is_accepted_at_alg2_line2_and_leaves_t_alone() {
 }
 
 #[test]
+fn a_move_level_to_rounding_is_downhill_and_its_caption_says_so() {
+    // A climb of one part in 10¹² is below the test's level tolerance (1e-9 relative).
+    let space = Scripted::new(vec![[1.0, 0.0]], |p| 1.0e8 * (1.0 + 1e-12 * p[0]));
+    let mut p = traced(space, [0.0, 0.0], FAR_GOAL, params(1e-6));
+    let (_, t) = step(&mut p);
+    let ExtendOutcome::Added {
+        transition: Some(tr),
+        ..
+    } = t.extension.outcome
+    else {
+        panic!("{:?}", t.extension.outcome)
+    };
+    assert!(tr.c_j > tr.c_i);
+    assert_eq!(tr.verdict, Transition::Downhill);
+    assert!(t.to_string().contains("level with c_i"), "{t}");
+    assert_eq!(t.temperatures_after, vec![1e-6]);
+}
+
+#[test]
 fn an_accepted_uphill_move_cools_t_by_two_to_the_delta_over_a_tenth_of_the_cost_range() {
     // First a downhill node at y = −0.3 gives the tree a cost range; then a climb from the root.
     let cost = |p: &Point| 2.0 + p[1];
