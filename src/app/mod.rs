@@ -11,6 +11,7 @@
 //! | [`frame_builder`] | scene + configuration + tree + path → a `FrameDesc` |
 //! | [`costmap_frame`] | a 2-D cost map as a coloured landscape + tree + path + step markers → a `FrameDesc` |
 //! | [`state`] | the viewer's state without a window: scene, worker, drawn tree, camera, settings, stats |
+//! | [`slice_panel`] | the cost-slice panel: two coordinates picked, c(q) over them computed in the background and shown as a heat map with a marker, hover read-out and legend |
 //! | [`ui`] | the egui side panel, the 3-D viewport's mouse controls, the keyboard shortcuts |
 //! | [`viewer`] | the state for whichever kind of scene is open; opening a scene file of any kind |
 //! | [`window`] | winit + wgpu surface + egui-winit/egui-wgpu; the 3-D view offscreen, shown as a texture; screenshots |
@@ -18,6 +19,7 @@
 pub mod costmap_frame;
 pub mod domain;
 pub mod frame_builder;
+pub mod slice_panel;
 pub mod state;
 pub mod ui;
 pub mod viewer;
@@ -26,6 +28,7 @@ pub mod window;
 pub use costmap_frame::{CostMapContent, CostMapFrameBuilder, CostMapFrameError, StepMarkers};
 pub use domain::{CostMapDomain, Domain, FlyCraneDomain};
 pub use frame_builder::{FrameBuilder, FrameContent, TreeSegments};
+pub use slice_panel::SlicePanel;
 pub use state::{End, ViewerError, ViewerState};
 pub use ui::{DomainUi, ViewerUi};
 pub use viewer::Viewer;
