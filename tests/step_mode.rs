@@ -248,7 +248,7 @@ fn a_move_above_c_max_is_rejected_at_alg2_line1_without_touching_t() {
     assert_eq!(tr.verdict, Transition::AboveMaxCost);
     assert_eq!(tr.c_max, 2.1);
     assert_eq!(t.temperatures_after, vec![1.0]);
-    assert!(t.to_string().contains("> c_max = 2.1 → rejected (l. 1)"));
+    assert!(t.to_string().contains("> c_max = 2.1 -> rejected (l. 1)"));
 }
 
 #[test]
@@ -298,7 +298,7 @@ fn a_valid_q_new_behind_a_wall_is_an_invalid_edge() {
     assert_eq!(x.outcome, ExtendOutcome::InvalidEdge);
     assert!(close(&x.q_new.expect("q_new"), &[STEP, 0.0]));
     assert_eq!(x.c_new, Some(1.0));
-    assert!(t.to_string().contains("the edge q_near → q_new is not"));
+    assert!(t.to_string().contains("the edge q_near -> q_new is not"));
 }
 
 #[test]

@@ -583,3 +583,83 @@ fn the_window_runs_under_xvfb_and_its_screenshot_shows_the_panel_and_the_scene()
         .count();
     eprintln!("sky {sky_share:.2}, dark panel {dark:.2}, orange-ish {orange}");
 }
+
+#[test]
+fn step_by_step_mode_captions_each_expansion_and_marks_its_points_on_a_cost_map() {
+    let scene =
+        match flycrane::scene::load_any_file(&common::manifest_dir().join("scenes/ridges.toml"))
+            .expect("scenes/ridges.toml loads")
+        {
+            flycrane::scene::SceneFile::CostMap(s) => s,
+            flycrane::scene::SceneFile::FlyCrane(_) => panic!("ridges is a cost map"),
+        };
+    let viewer = Viewer::costmap(scene, Algorithm::Trrt, 1).expect("valid ends");
+    let mut h = harness((ViewerUi::default(), viewer));
+    h.get_by_label("step by step: explain each expansion")
+        .click();
+    h.run();
+    h.get_by_label_contains("press Step");
+    for step in 1..=3u64 {
+        h.get_by_label("Step").click();
+        h.run();
+        let state = h.state_mut().1.as_costmap_mut().expect("a cost map");
+        let start = Instant::now();
+        loop {
+            state.update();
+            if state.runs()[0].trace().is_some_and(|t| t.iteration == step) {
+                break;
+            }
+            assert!(
+                start.elapsed() < Duration::from_secs(20),
+                "no trace of step {step}"
+            );
+            std::thread::sleep(Duration::from_millis(5));
+        }
+        h.run();
+    }
+    let state = h.state().1.as_costmap().expect("a cost map");
+    let trace = state.runs()[0].trace().expect("the last step's trace");
+    let caption = trace.caption();
+    assert!(caption.contains("Alg. 1"), "{caption}");
+    h.get_by_label(&caption);
+    // The step's points are drawn and named in the legend.
+    let frame = state.frame(400, true);
+    let legend = frame.overlay.as_ref().expect("an overlay");
+    assert!(
+        legend.swatches.iter().any(|(name, _)| name == "q_rand"),
+        "{:?}",
+        legend.swatches.iter().map(|s| &s.0).collect::<Vec<_>>()
+    );
+    // Off again: nothing recorded, no captions.
+    h.get_by_label("step by step: explain each expansion")
+        .click();
+    h.run();
+    assert!(
+        h.state().1.as_costmap().expect("a cost map").runs()[0]
+            .trace()
+            .is_none()
+    );
+}
+
+#[test]
+fn the_cost_slice_panel_shows_the_shown_configuration() {
+    let mut h = harness(app());
+    h.get_by_label("Cost slice").click();
+    h.run();
+    let state = fc(&h.state().1);
+    let q = state.shown_configuration();
+    let start = Instant::now();
+    loop {
+        h.run();
+        let ui = &h.state().0;
+        if ui.slice.slice().is_some() {
+            break;
+        }
+        assert!(start.elapsed() < Duration::from_secs(20), "no slice");
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    let slice = h.state().0.slice.slice().expect("a slice");
+    assert!(slice.feasible_fraction() > 0.0);
+    let centre = slice.centre_cell().expect("q inside the slice's ranges");
+    assert_eq!(slice.configuration(centre.0, centre.1).position, q.position);
+}

@@ -6,13 +6,14 @@
 //! it, the window ([`super::window`]) draws it; tests drive it directly. It never waits on a
 //! planner: [`ViewerState::update`] takes what has arrived.
 
-use super::domain::{Domain, FlyCraneDomain, Moment, StateOf};
+use super::domain::{Domain, FlyCraneDomain, Moment, StateOf, StepPoints};
 use super::frame_builder::TreeSegments;
 use crate::bench::Ranges;
 use crate::model::Configuration;
 use crate::planner::metrics::{PathMetrics, arc_lengths, path_metrics, point_at};
 use crate::planner::parameters::{Settings, parameter};
 use crate::planner::smoothing::{self, Smoothing};
+use crate::planner::trace::StepTrace;
 use crate::planner::worker::{Command, NodeEvent, Report, Status, Worker};
 use crate::planner::{Algorithm, Limits, Outcome, Planner, Space, StartError};
 use crate::render::colormap::LogScale;
@@ -140,12 +141,20 @@ pub struct PlannerRun<D: Domain> {
     /// avgC, maxC, MW, IC and length of the path shown.
     metrics: Option<PathMetrics>,
     temperature_history: Vec<[f64; 2]>,
+    /// The last expansion's trace, in step-by-step mode.
+    trace: Option<StepTrace<StateOf<D>>>,
 }
 
 impl<D: Domain> PlannerRun<D> {
     /// avgC, maxC, MW, IC and length (DESIGN.md §5) of the path shown, once there is one.
     pub fn metrics(&self) -> Option<&PathMetrics> {
         self.metrics.as_ref()
+    }
+
+    /// The last expansion's trace (q_rand, q_near, q_new, the transition test, the
+    /// temperatures), once a step was made in step-by-step mode.
+    pub fn trace(&self) -> Option<&StepTrace<StateOf<D>>> {
+        self.trace.as_ref()
     }
 
     /// RRT or T-RRT.
@@ -272,6 +281,8 @@ pub struct ViewerState<D: Domain = FlyCraneDomain> {
     /// One run, or RRT and T-RRT in compare mode.
     runs: Vec<PlannerRun<D>>,
     compare: bool,
+    /// Step-by-step mode: the planners trace each expansion.
+    tracing: bool,
     generation: u64,
     show_smoothed: bool,
     /// The camera of the 3-D view (both views in compare mode).
@@ -330,6 +341,7 @@ impl<D: Domain> ViewerState<D> {
             ends,
             runs: vec![run],
             compare: false,
+            tracing: false,
             generation: 1,
             show_smoothed: true,
             notice: None,
@@ -380,6 +392,24 @@ impl<D: Domain> ViewerState<D> {
         }
         self.compare = compare;
         self.reset()
+    }
+
+    /// Whether step-by-step mode is on.
+    pub fn is_tracing(&self) -> bool {
+        self.tracing
+    }
+
+    /// Step-by-step mode: each expansion is traced (q_rand, q_near, q_new, the transition
+    /// test's branch, the temperatures) and the last one shown, with its caption; off, the
+    /// planners record nothing.
+    pub fn set_tracing(&mut self, on: bool) {
+        self.tracing = on;
+        self.send(Command::SetTracing(on));
+        if !on {
+            for run in &mut self.runs {
+                run.trace = None;
+            }
+        }
     }
 
     fn send(&self, command: Command) {
@@ -439,6 +469,9 @@ impl<D: Domain> ViewerState<D> {
             )?);
         }
         self.runs = runs;
+        if self.tracing {
+            self.send(Command::SetTracing(true));
+        }
         Ok(())
     }
 
@@ -561,6 +594,9 @@ impl<D: Domain> ViewerState<D> {
             }
         }
         let run = &mut self.runs[k];
+        if let Some(trace) = run.worker.drain_traces().pop() {
+            run.trace = Some(trace);
+        }
         if let Some(rx) = &run.smoothing {
             match rx.try_recv() {
                 Ok(smoothed) => {
@@ -786,7 +822,11 @@ impl<D: Domain> ViewerState<D> {
             path: run.path_shown(self.show_smoothed),
             status,
             height_px,
-            step: None,
+            step: run.trace.as_ref().map(|t| StepPoints {
+                q_rand: t.q_rand.clone(),
+                q_near: t.extension.q_near.clone(),
+                q_new: t.extension.q_new.clone(),
+            }),
         })
     }
 
@@ -871,5 +911,6 @@ fn spawn<D: Domain>(
         playback: None,
         metrics: None,
         temperature_history: Vec::new(),
+        trace: None,
     })
 }

@@ -8,6 +8,7 @@
 //! the playback shows about it) is [`DomainUi`].
 
 use super::domain::{CostMapDomain, Domain, FlyCraneDomain, StateOf};
+use super::slice_panel::SlicePanel;
 use super::state::{End, ProfilePoint, ViewerState, algorithm_title};
 use super::viewer::Viewer;
 use crate::model::Configuration;
@@ -57,10 +58,12 @@ pub trait DomainUi: Domain + Sized {
     /// What the playback shows about the configuration run `k` is drawn at (the FlyCrane's
     /// tension and thrust bars), after its cost.
     fn shown_details(ui: &mut egui::Ui, state: &ViewerState<Self>, k: usize);
+
+    /// Sections only this kind of scene has (the FlyCrane's cost slices), after the playback.
+    fn extra_ui(_ui: &mut egui::Ui, _slice: &mut SlicePanel, _state: &ViewerState<Self>) {}
 }
 
 /// The UI's own state: what is shown, not what is planned.
-#[derive(Clone, Debug)]
 pub struct ViewerUi {
     /// Draw the colour legends over the 3-D view.
     pub legend: bool,
@@ -76,6 +79,8 @@ pub struct ViewerUi {
     pub scene_files: Vec<String>,
     /// Why the last scene could not be opened.
     pub scene_error: Option<String>,
+    /// The FlyCrane's cost-slice panel.
+    pub slice: SlicePanel,
 }
 
 impl Default for ViewerUi {
@@ -88,6 +93,7 @@ impl Default for ViewerUi {
             scene_path: String::new(),
             scene_files: scene_files(std::path::Path::new("scenes")),
             scene_error: None,
+            slice: SlicePanel::default(),
         }
     }
 }
@@ -251,6 +257,20 @@ impl ViewerUi {
                 reset(state);
             }
         });
+        let mut tracing = state.is_tracing();
+        if ui
+            .checkbox(&mut tracing, "step by step: explain each expansion")
+            .on_hover_text(
+                "Step shows q_rand, q_near and q_new and the transition test's verdict with \
+                 the temperature before and after (Algorithms 1-3, line by line)",
+            )
+            .changed()
+        {
+            state.set_tracing(tracing);
+        }
+        if state.is_tracing() {
+            step_captions_ui(ui, state);
+        }
         ui.separator();
 
         ui.label(RichText::new("Parameters").strong());
@@ -285,6 +305,7 @@ impl ViewerUi {
             playback_ui(ui, state);
             ui.separator();
         }
+        D::extra_ui(ui, &mut self.slice, state);
         egui::CollapsingHeader::new("Plots")
             .default_open(true)
             .show(ui, |ui| plots_ui(ui, state));
@@ -442,7 +463,49 @@ fn ends_ui<D: DomainUi>(ui: &mut egui::Ui, state: &mut ViewerState<D>) {
     );
 }
 
+/// The last expansion of each run in words (step-by-step mode), and where its points are
+/// drawn.
+fn step_captions_ui<D: Domain>(ui: &mut egui::Ui, state: &ViewerState<D>) {
+    let runs = state.runs();
+    for run in runs {
+        if runs.len() > 1 {
+            ui.label(
+                RichText::new(algorithm_title(run.algorithm()))
+                    .strong()
+                    .small(),
+            );
+        }
+        match run.trace() {
+            Some(trace) => {
+                ui.label(RichText::new(trace.caption()).monospace().small());
+            }
+            None => {
+                ui.label(
+                    RichText::new("press Step (S): one expansion at a time")
+                        .small()
+                        .weak(),
+                );
+            }
+        }
+    }
+}
+
 impl DomainUi for FlyCraneDomain {
+    fn extra_ui(ui: &mut egui::Ui, slice: &mut SlicePanel, state: &ViewerState<Self>) {
+        egui::CollapsingHeader::new("Cost slice")
+            .default_open(false)
+            .show(ui, |ui| {
+                ui.label(
+                    RichText::new(
+                        "c(q) over two coordinates, the other seven at the shown configuration",
+                    )
+                    .small()
+                    .weak(),
+                );
+                slice.ui(ui, state.space(), &state.shown_configuration());
+            });
+    }
+
     fn state_fields(ui: &mut egui::Ui, id: &str, q: &mut Configuration) -> bool {
         let mut changed = false;
         let mut row = |ui: &mut egui::Ui, name: &str, unit: &str, values: [&mut f64; 3], speed| {

@@ -19,7 +19,8 @@
 //! The values are the ones [`super::transition_test`] used: its deterministic threshold 0.5 or
 //! its draw u, its cooling `T/2^(Δc/(0.1·costRange))` (none when costRange is 0), its heating
 //! `T·2^T_rate`, and its tolerance for level moves ([`LEVEL_TOLERANCE`]), which a caption names
-//! when a move judged downhill is a rounding above its start.
+//! when a move judged downhill is a rounding above its start. Captions are written with the
+//! glyphs egui's built-in fonts have (`->`, not an arrow that would draw as a box).
 
 use super::transition_test::{LEVEL_TOLERANCE, Transition, TransitionMode};
 use super::trrt::{Algorithm, TreeIndex};
@@ -226,19 +227,19 @@ fn transition_caption(f: &mut fmt::Formatter<'_>, tr: &TransitionTrace) -> fmt::
     match tr.verdict {
         Transition::AboveMaxCost => write!(
             f,
-            "Alg. 2 transitionTest: c_j = {} > c_max = {} → rejected (l. 1); T {t0} unchanged",
+            "Alg. 2 transitionTest: c_j = {} > c_max = {} -> rejected (l. 1); T {t0} unchanged",
             Num(tr.c_j),
             Num(tr.c_max)
         ),
         Transition::Downhill if tr.c_j > tr.c_i => write!(
             f,
-            "Alg. 2 transitionTest: c_j = {} level with c_i = {} to {LEVEL_TOLERANCE:.0e} relative → accepted as downhill (l. 2); T {t0} unchanged",
+            "Alg. 2 transitionTest: c_j = {} level with c_i = {} to {LEVEL_TOLERANCE:.0e} relative -> accepted as downhill (l. 2); T {t0} unchanged",
             Num(tr.c_j),
             Num(tr.c_i)
         ),
         Transition::Downhill => write!(
             f,
-            "Alg. 2 transitionTest: c_j = {} ≤ c_i = {} → accepted downhill (l. 2); T {t0} unchanged",
+            "Alg. 2 transitionTest: c_j = {} ≤ c_i = {} -> accepted downhill (l. 2); T {t0} unchanged",
             Num(tr.c_j),
             Num(tr.c_i)
         ),
@@ -251,7 +252,7 @@ fn transition_caption(f: &mut fmt::Formatter<'_>, tr: &TransitionTrace) -> fmt::
             };
             write!(
                 f,
-                "Alg. 2 transitionTest: uphill Δc = {}, p = exp(−Δc/T) = {} {} {threshold} (l. 3) → ",
+                "Alg. 2 transitionTest: uphill Δc = {}, p = exp(−Δc/T) = {} {} {threshold} (l. 3) -> ",
                 Num(tr.delta()),
                 Num(probability),
                 if accepted { ">" } else { "≤" },
@@ -259,13 +260,13 @@ fn transition_caption(f: &mut fmt::Formatter<'_>, tr: &TransitionTrace) -> fmt::
             if accepted && tr.cost_range > 0.0 {
                 write!(
                     f,
-                    "accepted; T {t0} → {t1} = T/2^(Δc/(0.1·costRange)), costRange = {} (l. 4)",
+                    "accepted; T {t0} -> {t1} = T/2^(Δc/(0.1·costRange)), costRange = {} (l. 4)",
                     Num(tr.cost_range)
                 )
             } else if accepted {
                 write!(f, "accepted; T {t0} unchanged, costRange = 0 (l. 4)")
             } else {
-                write!(f, "rejected (l. 8); T {t0} → {t1} = T·2^T_rate (l. 7)")
+                write!(f, "rejected (l. 8); T {t0} -> {t1} = T·2^T_rate (l. 7)")
             }
         }
     }
@@ -290,7 +291,7 @@ fn outcome_caption<St>(f: &mut fmt::Formatter<'_>, e: &ExtendTrace<St>) -> fmt::
         }
         ExtendOutcome::RefinementRejected(r) => write!(
             f,
-            "Alg. 3 refinementControl: d(q_near, q_rand) = {} < δ = {} and {} refinement nodes > ρ·N = {}·{} → rejected (l. 3)",
+            "Alg. 3 refinementControl: d(q_near, q_rand) = {} < δ = {} and {} refinement nodes > ρ·N = {}·{} -> rejected (l. 3)",
             Num(r.distance),
             Num(r.step),
             r.refinement_nodes,
@@ -299,15 +300,15 @@ fn outcome_caption<St>(f: &mut fmt::Formatter<'_>, e: &ExtendTrace<St>) -> fmt::
         ),
         ExtendOutcome::NoProgress => write!(
             f,
-            "Alg. 1 l. 6 extend: the target is q_near itself → no progress, nothing added"
+            "Alg. 1 l. 6 extend: the target is q_near itself -> no progress, nothing added"
         ),
         ExtendOutcome::InvalidConfiguration => write!(
             f,
-            "Alg. 1 l. 7: q_new invalid (infeasible, out of bounds or in collision) → q_new = null"
+            "Alg. 1 l. 7: q_new invalid (infeasible, out of bounds or in collision) -> q_new = null"
         ),
         ExtendOutcome::InvalidEdge => write!(
             f,
-            "Alg. 1 l. 7: q_new valid but the edge q_near → q_new is not → q_new = null"
+            "Alg. 1 l. 7: q_new valid but the edge q_near -> q_new is not -> q_new = null"
         ),
         ExtendOutcome::TransitionRejected(tr) => transition_caption(f, tr),
     }
@@ -376,7 +377,7 @@ impl<St> fmt::Display for StepTrace<St> {
                 self.temperatures_after.get(c.tree),
             ) && t0 != t1
             {
-                write!(f, " (its T {} → {})", Num(*t0), Num(*t1))?;
+                write!(f, " (its T {} -> {})", Num(*t0), Num(*t1))?;
             }
         }
         if self.solved {
