@@ -663,3 +663,31 @@ fn the_cost_slice_panel_shows_the_shown_configuration() {
     let centre = slice.centre_cell().expect("q inside the slice's ranges");
     assert_eq!(slice.configuration(centre.0, centre.1).position, q.position);
 }
+
+#[test]
+fn opening_a_cost_map_from_a_flycrane_scene_switches_the_viewer_and_keeps_compare_mode() {
+    let mut h = harness(app());
+    h.get_by_label("compare").click();
+    h.run();
+    let ridges = common::manifest_dir().join("scenes/ridges.toml");
+    h.state_mut().0.scene_path = ridges.to_string_lossy().into_owned();
+    h.run();
+    h.get_by_label("Open").click();
+    h.run();
+    assert!(
+        h.state().0.scene_error.is_none(),
+        "{:?}",
+        h.state().0.scene_error
+    );
+    let state = h.state().1.as_costmap().expect("now a cost map");
+    assert_eq!(state.domain().scene().name, "Ridges");
+    assert!(state.is_comparing(), "compare mode kept");
+    assert_eq!(state.runs().len(), 2);
+    // And back to a FlyCrane scene.
+    let slot = common::manifest_dir().join("scenes/slot.toml");
+    h.state_mut().0.scene_path = slot.to_string_lossy().into_owned();
+    h.run();
+    h.get_by_label("Open").click();
+    h.run();
+    assert!(fc(&h.state().1).scene().source.ends_with("slot.toml"));
+}
