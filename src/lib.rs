@@ -22,8 +22,11 @@
 //! | [`render`] | wgpu: draws a frame description (meshes, lines, the tree, an egui overlay) offscreen or into a surface; camera, colormaps; knows nothing of planning |
 //! | [`app`] | scene + configuration + trees + path → the renderer's frame description (cables by tension margin, tree by cost, ghosts, legends); the desktop viewer: its state (planner on a worker thread, the growing tree, camera, stats), the egui panel and the winit window |
 //! | [`app::costmap_frame`] | a 2-D cost map → a frame: the landscape as a coloured height field (z and colour by cost, obstacles as walls), the tree and path on it, step markers, legends |
-//! | [`app::state`] | the viewer without a window: scene, planner worker, the tree drawn as it grows, camera, settings, live stats |
-//! | [`app::ui`] | the viewer's egui side panel (controls, sliders from the parameter table, stats), the viewport's mouse controls, the shortcuts |
+//! | [`app::domain`] | what the viewer needs of a kind of scene: the FlyCrane's and the cost map's space, ends, frames and profiles |
+//! | [`app::state`] | the viewer without a window, generic over the domain: the planner run (two in compare mode) on worker threads, the trees drawn as they grow, editable start and goal, step traces, camera, settings, live stats |
+//! | [`app::viewer`] | the viewer for whichever kind of scene is open; opening a scene file of either kind |
+//! | [`app::slice_panel`] | the cost-slice panel: two coordinates, c(q) computed off the UI thread, a heat map |
+//! | [`app::ui`] | the viewer's egui side panel (controls, compare mode, sliders from the parameter table, start and goal fields, stats side by side, step captions, playback, plots), the views' mouse controls, the shortcuts |
 //! | [`app::window`] | the winit 0.30 window, its wgpu surface, egui-winit input and egui-wgpu painting; the 3-D view offscreen, shown as a texture; screenshots |
 //!
 //! The model never calls the
