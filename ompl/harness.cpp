@@ -1,0 +1,364 @@
+// One OMPL planning run on a FlyCrane scene, set up as an OMPL user would, scored by flycrane's
+// own metric code through the C bridge (ompl/bridge). Prints one CSV line:
+//
+//   planner,scene,seed,solved,time_s,nodes,waypoints,mechanical_work,avg_cost,max_cost,
+//   integral_cost,length
+//
+// Usage: harness SCENE.toml PLANNER SEED TIME_LIMIT_S [--header]
+//        harness SCENE.toml --check          (the quaternion conversion against flycrane's R)
+//        harness SCENE.toml --score FILE     (flycrane's metrics of a path of 9-number rows)
+// PLANNER: trrt | bitrrt | rrt | rrtconnect.
+//
+// The setup (see ompl/README.md):
+// - State space: SE3StateSpace (position bounded by the scene's box; orientation a unit
+//   quaternion, unbounded: OMPL's SO3 has no bounds) x RealVectorStateSpace(3) for
+//   alpha16, alpha23, alpha45 (bounded by the scene's alpha range). OMPL's default distance
+//   (|dp| + quaternion arc + |d alpha|, weights 1) and default motion-check resolution.
+// - Orientation: q = qz(phi) qy(theta) qz(sigma - phi), the quaternion of flycrane's
+//   R = Rz(phi) Ry(theta) Rz(sigma - phi); back through the rotation matrix with flycrane's
+//   canonical tilt-and-torsion (TiltTorsion::from_rotation).
+// - Validity: fc_valid (statics + bounds, tilt cap and torsion range included, + collision).
+// - Objective: MechanicalWorkOptimizationObjective (OMPL's default path-length weight 1e-5)
+//   with stateCost = fc_cost, our c(q). TRRT and BiTRRT use it; RRT and RRTConnect ignore it.
+// - Planner parameters: OMPL's defaults, except range = the scene's step (delta).
+// - Time: the wall time of solve() only (setup and scene loading excluded, as for flycrane's
+//   own time_s).
+#include "bridge/flycrane_bridge.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/objectives/MechanicalWorkOptimizationObjective.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE3StateSpace.h>
+#include <ompl/config.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/BiTRRT.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/TRRT.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <Eigen/Geometry>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace {
+
+// flycrane's TiltTorsion::from_rotation (src/model/tilt_torsion.rs), line for line.
+double wrap_angle(double a) {
+  const double two_pi = 2.0 * M_PI;
+  double w = std::fmod(a, two_pi);
+  if (w < 0.0) w += two_pi;
+  if (w > M_PI) w -= two_pi;
+  return w;
+}
+
+void tilt_torsion_from_rotation(const Eigen::Matrix3d &r, double out[3]) {
+  const double cos_theta = std::min(1.0, std::max(-1.0, r(2, 2)));
+  const double sin_theta = std::sqrt(r(0, 2) * r(0, 2) + r(1, 2) * r(1, 2));
+  const double theta = std::atan2(sin_theta, cos_theta);
+  if (sin_theta < 1e-12) {
+    const double sigma = cos_theta > 0.0 ? std::atan2(r(1, 0), r(0, 0)) : std::atan2(r(0, 1), -r(0, 0));
+    out[0] = 0.0;
+    out[1] = theta;
+    out[2] = wrap_angle(sigma);
+    return;
+  }
+  const double phi = std::atan2(r(1, 2), r(0, 2));
+  const double gamma = std::atan2(r(2, 1), -r(2, 0));
+  out[0] = phi;
+  out[1] = theta;
+  out[2] = wrap_angle(phi + gamma);
+}
+
+// R = Rz(phi) Ry(theta) Rz(sigma - phi) as a quaternion.
+Eigen::Quaterniond quaternion_of(double phi, double theta, double sigma) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitZ()) *
+                            Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitY()) *
+                            Eigen::AngleAxisd(sigma - phi, Eigen::Vector3d::UnitZ()));
+}
+
+const ob::SE3StateSpace::StateType *se3_of(const ob::State *s) {
+  return s->as<ob::CompoundState>()->as<ob::SE3StateSpace::StateType>(0);
+}
+const ob::RealVectorStateSpace::StateType *alpha_of(const ob::State *s) {
+  return s->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(1);
+}
+
+// OMPL state -> flycrane's nine numbers.
+void to_q9(const ob::State *s, double q[9]) {
+  const auto *se3 = se3_of(s);
+  const auto &rot = se3->rotation();
+  Eigen::Quaterniond quat(rot.w, rot.x, rot.y, rot.z);
+  quat.normalize();
+  q[0] = se3->getX();
+  q[1] = se3->getY();
+  q[2] = se3->getZ();
+  tilt_torsion_from_rotation(quat.toRotationMatrix(), q + 3);
+  const auto *a = alpha_of(s);
+  for (int k = 0; k < 3; ++k) q[6 + k] = a->values[k];
+}
+
+// flycrane's nine numbers -> OMPL state.
+void from_q9(const double q[9], ob::State *s) {
+  auto *cs = s->as<ob::CompoundState>();
+  auto *se3 = cs->as<ob::SE3StateSpace::StateType>(0);
+  se3->setXYZ(q[0], q[1], q[2]);
+  const Eigen::Quaterniond quat = quaternion_of(q[3], q[4], q[5]);
+  se3->rotation().w = quat.w();
+  se3->rotation().x = quat.x();
+  se3->rotation().y = quat.y();
+  se3->rotation().z = quat.z();
+  auto *a = cs->as<ob::RealVectorStateSpace::StateType>(1);
+  for (int k = 0; k < 3; ++k) a->values[k] = q[6 + k];
+}
+
+// The mechanical-work objective with our c(q) as the state cost.
+class FlyCraneWork : public ob::MechanicalWorkOptimizationObjective {
+ public:
+  FlyCraneWork(const ob::SpaceInformationPtr &si, const FcScene *scene)
+      : ob::MechanicalWorkOptimizationObjective(si), scene_(scene) {
+    description_ = "FlyCrane mechanical work";
+  }
+  ob::Cost stateCost(const ob::State *s) const override {
+    double q[9];
+    to_q9(s, q);
+    return ob::Cost(fc_cost(scene_, q));
+  }
+
+ private:
+  const FcScene *scene_;
+};
+
+struct Problem {
+  FcScene *scene = nullptr;
+  std::string name;
+  std::shared_ptr<ob::CompoundStateSpace> space;
+  ~Problem() { fc_free(scene); }
+};
+
+std::unique_ptr<Problem> load(const char *path) {
+  auto p = std::make_unique<Problem>();
+  p->scene = fc_scene_load(path);
+  if (!p->scene) {
+    std::fprintf(stderr, "harness: %s\n", fc_last_error());
+    std::exit(2);
+  }
+  char name[256];
+  if (fc_name(p->scene, name, sizeof name) != 0) {
+    std::fprintf(stderr, "harness: %s\n", fc_last_error());
+    std::exit(2);
+  }
+  p->name = name;
+  double b[13];
+  if (fc_bounds(p->scene, b) != 0) {
+    std::fprintf(stderr, "harness: %s\n", fc_last_error());
+    std::exit(2);
+  }
+  auto se3 = std::make_shared<ob::SE3StateSpace>();
+  ob::RealVectorBounds pos(3);
+  for (int k = 0; k < 3; ++k) {
+    pos.setLow(k, b[k]);
+    pos.setHigh(k, b[3 + k]);
+  }
+  se3->setBounds(pos);
+  auto alpha = std::make_shared<ob::RealVectorStateSpace>(3);
+  alpha->setBounds(b[11], b[12]);
+  p->space = std::make_shared<ob::CompoundStateSpace>();
+  p->space->addSubspace(se3, 1.0);
+  p->space->addSubspace(alpha, 1.0);
+  return p;
+}
+
+// The quaternion conversion against flycrane's own rotation, and the round trip.
+int check(const Problem &p) {
+  ob::ScopedState<> s(p.space);
+  double worst_r = 0.0, worst_back = 0.0;
+  ompl::RNG rng(1);
+  for (int i = 0; i < 10000; ++i) {
+    double q[9] = {rng.uniformReal(-1, 1), rng.uniformReal(-1, 1), rng.uniformReal(0, 2),
+                   rng.uniformReal(-M_PI, M_PI), rng.uniformReal(0, M_PI), rng.uniformReal(-M_PI, M_PI),
+                   rng.uniformReal(0.5, 1.4), rng.uniformReal(0.5, 1.4), rng.uniformReal(0.5, 1.4)};
+    if (i == 0) q[4] = 0.0;
+    double r[9];
+    if (fc_rotation(q, r) != 0) return 1;
+    const Eigen::Matrix3d mine = quaternion_of(q[3], q[4], q[5]).toRotationMatrix();
+    for (int k = 0; k < 9; ++k) worst_r = std::max(worst_r, std::fabs(mine(k / 3, k % 3) - r[k]));
+    from_q9(q, s.get());
+    double back[9], rb[9];
+    to_q9(s.get(), back);
+    fc_rotation(back, rb);
+    for (int k = 0; k < 9; ++k) worst_back = std::max(worst_back, std::fabs(rb[k] - r[k]));
+    for (int k : {0, 1, 2, 6, 7, 8}) worst_back = std::max(worst_back, std::fabs(back[k] - q[k]));
+  }
+  std::printf("quaternion vs flycrane R: max |dR| = %.3g; round trip: max |dR|, |dp|, |dalpha| = %.3g\n",
+              worst_r, worst_back);
+  double start[9], goal[9];
+  fc_start(p.scene, start);
+  fc_goal(p.scene, goal);
+  ob::ScopedState<> a(p.space), g(p.space);
+  from_q9(start, a.get());
+  from_q9(goal, g.get());
+  std::printf("start valid %d cost %.6g, goal valid %d cost %.6g; distance start-goal: ours %.4f m, OMPL's %.4f\n",
+              fc_valid(p.scene, start), fc_cost(p.scene, start), fc_valid(p.scene, goal), fc_cost(p.scene, goal),
+              fc_distance(p.scene, start, goal), p.space->distance(a.get(), g.get()));
+  p.space->setup();  // computes the longest valid segment
+  std::printf("OMPL %d.%d.%d: maximum extent %.4f, longest valid segment %.4f (SE3's R3 %.4f, SO3 %.4f, alpha %.4f)\n",
+              OMPL_MAJOR_VERSION, OMPL_MINOR_VERSION, OMPL_PATCH_VERSION, p.space->getMaximumExtent(),
+              p.space->getLongestValidSegmentLength(),
+              p.space->getSubspace(0)->as<ob::CompoundStateSpace>()->getSubspace(0)->getLongestValidSegmentLength(),
+              p.space->getSubspace(0)->as<ob::CompoundStateSpace>()->getSubspace(1)->getLongestValidSegmentLength(),
+              p.space->getSubspace(1)->getLongestValidSegmentLength());
+  // How OMPL's distance compares with ours for single moves from the start (range = step).
+  const char *moves[] = {"x + 0.3 m", "torsion + 10 deg", "tilt + 10 deg", "alpha16 + 10 deg"};
+  for (int m = 0; m < 4; ++m) {
+    double q[9];
+    std::copy(start, start + 9, q);
+    const double ten = 10.0 * M_PI / 180.0;
+    if (m == 0) q[0] += 0.3;
+    if (m == 1) q[5] += ten;
+    if (m == 2) q[4] += ten;
+    if (m == 3) q[6] += ten;
+    ob::ScopedState<> b(p.space);
+    from_q9(q, b.get());
+    std::printf("  %-17s ours %.4f m, OMPL's %.4f\n", moves[m], fc_distance(p.scene, start, q),
+                p.space->distance(a.get(), b.get()));
+  }
+  return worst_r < 1e-9 && worst_back < 1e-9 ? 0 : 1;
+}
+
+// The metrics of the path in FILE (nine numbers per configuration, m and rad, whitespace
+// separated), as the harness scores OMPL's paths: for checking it against `flycrane plan`.
+int score(const Problem &p, const char *file) {
+  std::FILE *f = std::fopen(file, "r");
+  if (!f) {
+    std::fprintf(stderr, "harness: cannot read %s\n", file);
+    return 2;
+  }
+  std::vector<double> states;
+  double v;
+  while (std::fscanf(f, "%lf", &v) == 1) states.push_back(v);
+  std::fclose(f);
+  double m[5];
+  if (states.size() % 9 != 0 || fc_path_metrics(p.scene, states.data(), states.size() / 9, m) != 0) {
+    std::fprintf(stderr, "harness: bad path in %s\n", file);
+    return 2;
+  }
+  std::printf("waypoints %zu, MW %.10g, avgC %.10g, maxC %.10g, IC %.10g, length %.10g\n", states.size() / 9, m[2],
+              m[0], m[1], m[3], m[4]);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+  if (argc == 3 && std::string(argv[2]) == "--check") {
+    auto p = load(argv[1]);
+    return check(*p);
+  }
+  if (argc == 4 && std::string(argv[2]) == "--score") {
+    auto p = load(argv[1]);
+    return score(*p, argv[3]);
+  }
+  if (argc < 5) {
+    std::fprintf(stderr, "usage: harness SCENE.toml trrt|bitrrt|rrt|rrtconnect SEED TIME_LIMIT_S [--header]\n"
+                         "       harness SCENE.toml --check\n");
+    return 2;
+  }
+  const std::string planner_name = argv[2];
+  char *end = nullptr;
+  const unsigned long seed = std::strtoul(argv[3], &end, 10);
+  if (*end) {
+    std::fprintf(stderr, "harness: bad seed %s\n", argv[3]);
+    return 2;
+  }
+  const double limit_s = std::strtod(argv[4], &end);
+  if (*end || !(limit_s > 0)) {
+    std::fprintf(stderr, "harness: bad time limit %s\n", argv[4]);
+    return 2;
+  }
+  if (argc > 5 && std::string(argv[5]) == "--header")
+    std::printf("planner,scene,seed,solved,time_s,nodes,waypoints,mechanical_work,avg_cost,max_cost,"
+                "integral_cost,length\n");
+
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  // Before any planner or sampler exists: every RNG made afterwards derives from this seed.
+  ompl::RNG::setSeed(seed);
+
+  auto p = load(argv[1]);
+  double settings[4];
+  fc_planner_settings(p->scene, settings);
+  const double step = settings[0];
+
+  og::SimpleSetup ss(p->space);
+  const FcScene *scene = p->scene;
+  ss.setStateValidityChecker([scene](const ob::State *s) {
+    double q[9];
+    to_q9(s, q);
+    return fc_valid(scene, q) == 1;
+  });
+  double start[9], goal[9];
+  fc_start(scene, start);
+  fc_goal(scene, goal);
+  ob::ScopedState<> a(p->space), g(p->space);
+  from_q9(start, a.get());
+  from_q9(goal, g.get());
+  ss.setStartAndGoalStates(a, g);
+  auto si = ss.getSpaceInformation();
+  ss.setOptimizationObjective(std::make_shared<FlyCraneWork>(si, scene));
+
+  ob::PlannerPtr planner;
+  if (planner_name == "trrt") {
+    auto t = std::make_shared<og::TRRT>(si);
+    t->setRange(step);
+    planner = t;
+  } else if (planner_name == "bitrrt") {
+    auto t = std::make_shared<og::BiTRRT>(si);
+    t->setRange(step);
+    planner = t;
+  } else if (planner_name == "rrt") {
+    auto t = std::make_shared<og::RRT>(si);
+    t->setRange(step);
+    planner = t;
+  } else if (planner_name == "rrtconnect") {
+    auto t = std::make_shared<og::RRTConnect>(si);
+    t->setRange(step);
+    planner = t;
+  } else {
+    std::fprintf(stderr, "harness: unknown planner %s\n", planner_name.c_str());
+    return 2;
+  }
+  ss.setPlanner(planner);
+  ss.setup();
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const ob::PlannerStatus status = ss.getPlanner()->solve(ob::timedPlannerTerminationCondition(limit_s));
+  const double time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const bool solved = status == ob::PlannerStatus::EXACT_SOLUTION;
+
+  ob::PlannerData data(si);
+  planner->getPlannerData(data);
+
+  double m[5] = {NAN, NAN, NAN, NAN, NAN};
+  size_t waypoints = 0;
+  if (solved) {
+    const og::PathGeometric &path = ss.getSolutionPath();  // as planned: no simplification
+    waypoints = path.getStateCount();
+    std::vector<double> states(9 * waypoints);
+    for (size_t k = 0; k < waypoints; ++k) to_q9(path.getState(k), &states[9 * k]);
+    if (fc_path_metrics(scene, states.data(), waypoints, m) != 0)
+      std::fprintf(stderr, "harness: %s\n", fc_last_error());
+  }
+  std::printf("ompl-%s,%s,%lu,%d,%.6f,%u,%zu,%.6g,%.6g,%.6g,%.6g,%.6g\n", planner_name.c_str(), p->name.c_str(),
+              seed, solved ? 1 : 0, time_s, data.numVertices(), waypoints, m[2], m[0], m[1], m[3], m[4]);
+  return 0;
+}
