@@ -6,6 +6,12 @@
 #
 #   ompl/run.sh                      # needs: apt-get install -y libompl-dev
 #   OPEN_SEEDS=20 SLOT_SEEDS=10 SLOT_OMPL_SEEDS=5 OPEN_LIMIT_S=10 SLOT_LIMIT_S=60 ompl/run.sh
+#   SCENES="open_generic" APPEND=1 ompl/run.sh   # one problem more, added to results.csv
+#
+# Problems (SCENES, default all three): open = scenes/open.toml (octahedral crane), open_generic
+# = ompl/open_generic.toml (the same problem with a generic crane, 20 degrees of torsion), both
+# with OPEN_SEEDS and OPEN_LIMIT_S; slot = scenes/slot.toml with SLOT_SEEDS (ours),
+# SLOT_OMPL_SEEDS (OMPL's) and SLOT_LIMIT_S.
 #
 # Every path is unsmoothed and scored by flycrane's own metric code (the harness calls it
 # through the bridge), at the scene's edge resolution.
@@ -20,6 +26,8 @@ SLOT_LIMIT_S=${SLOT_LIMIT_S:-60}
 OMPL_PLANNERS=${OMPL_PLANNERS:-"trrt bitrrt rrt rrtconnect"}
 OURS=${OURS:-"trrt rrt"}
 OUT=${OUT:-ompl/out}
+SCENES=${SCENES:-"open open_generic slot"}
+APPEND=${APPEND:-0}
 
 cargo build --release --locked --bin flycrane
 make -C ompl
@@ -29,7 +37,9 @@ HARNESS=ompl/harness
 
 mkdir -p "$OUT"
 CSV=ompl/results.csv
-echo "planner,scene,seed,solved,time_s,nodes,waypoints,mechanical_work,avg_cost,max_cost,integral_cost,length" >"$CSV"
+if [ "$APPEND" != 1 ] || [ ! -f "$CSV" ]; then
+  echo "planner,scene,seed,solved,time_s,nodes,waypoints,mechanical_work,avg_cost,max_cost,integral_cost,length" >"$CSV"
+fi
 
 ours() { # planner scene seed limit
   local json=$OUT/$1-$(basename "$2" .toml)-$3.json
@@ -70,13 +80,20 @@ run_scene() { # scene seeds ompl_seeds limit
 }
 
 started=$(date +%s)
-run_scene scenes/open.toml "$OPEN_SEEDS" "$OPEN_SEEDS" "$OPEN_LIMIT_S"
-run_scene scenes/slot.toml "$SLOT_SEEDS" "$SLOT_OMPL_SEEDS" "$SLOT_LIMIT_S"
+for scene in $SCENES; do
+  case $scene in
+    open) run_scene scenes/open.toml "$OPEN_SEEDS" "$OPEN_SEEDS" "$OPEN_LIMIT_S" ;;
+    open_generic) run_scene ompl/open_generic.toml "$OPEN_SEEDS" "$OPEN_SEEDS" "$OPEN_LIMIT_S" ;;
+    slot) run_scene scenes/slot.toml "$SLOT_SEEDS" "$SLOT_OMPL_SEEDS" "$SLOT_LIMIT_S" ;;
+    *) echo "run.sh: unknown scene $scene (open, open_generic, slot)" >&2; exit 2 ;;
+  esac
+done
 elapsed=$(( $(date +%s) - started ))
+[ "$APPEND" = 1 ] && elapsed_note=" (this invocation: $SCENES)" || elapsed_note=""
 
 python3 ompl/table.py "$CSV" \
   --ompl-version "$(dpkg-query -W -f='${Version}' libompl-dev 2>/dev/null || echo unknown)" \
-  --limits "open.toml ${OPEN_LIMIT_S} s, slot.toml ${SLOT_LIMIT_S} s" \
-  --elapsed "$elapsed" --machine "$(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg) at the end" \
+  --limits "open ${OPEN_LIMIT_S} s, slot ${SLOT_LIMIT_S} s" \
+  --elapsed "$elapsed" --elapsed-note "$elapsed_note" --machine "$(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg) at the end" \
   >ompl/RESULTS.md
 cat ompl/RESULTS.md

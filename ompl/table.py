@@ -28,13 +28,14 @@ def main():
     ap.add_argument("--ompl-version", default="unknown")
     ap.add_argument("--limits", default="")
     ap.add_argument("--elapsed", type=int, default=0)
+    ap.add_argument("--elapsed-note", default="")
     ap.add_argument("--machine", default="")
     a = ap.parse_args()
     rows = list(csv.DictReader(open(a.csv)))
     scenes = list(dict.fromkeys(r["scene"] for r in rows))
     print("# flycrane against OMPL: results\n")
     print(f"Made by `ompl/run.sh` (OMPL {a.ompl_version}, Debian `libompl-dev`); time limits {a.limits}; "
-          f"{a.elapsed // 60} min {a.elapsed % 60} s of wall time; {a.machine}. "
+          f"{a.elapsed // 60} min {a.elapsed % 60} s of wall time{a.elapsed_note}; {a.machine}. "
           "All paths unsmoothed; MW, avgC and maxC recomputed for every planner by flycrane's "
           "`path_metrics` at the scene's edge resolution. Times are the wall time of the planning call "
           "only (OMPL: `solve()`; ours: `stats.time_s`); medians over solved runs, except `max t`, "
