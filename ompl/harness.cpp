@@ -357,6 +357,15 @@ int main(int argc, char **argv) {
     for (size_t k = 0; k < waypoints; ++k) to_q9(path.getState(k), &states[9 * k]);
     if (fc_path_metrics(scene, states.data(), waypoints, m) != 0)
       std::fprintf(stderr, "harness: %s\n", fc_last_error());
+    double bad[9];
+    if (fc_first_invalid(scene, states.data(), waypoints, bad) == 1) {
+      const double deg = 180.0 / M_PI;
+      std::fprintf(stderr,
+                   "harness: the path holds an invalid configuration at flycrane's edge resolution; "
+                   "flycrane inspect SCENE --config %.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n",
+                   bad[0], bad[1], bad[2], bad[3] * deg, bad[4] * deg, bad[5] * deg, bad[6] * deg, bad[7] * deg,
+                   bad[8] * deg);
+    }
   }
   std::printf("ompl-%s,%s,%lu,%d,%.6f,%u,%zu,%.6g,%.6g,%.6g,%.6g,%.6g\n", planner_name.c_str(), p->name.c_str(),
               seed, solved ? 1 : 0, time_s, data.numVertices(), waypoints, m[2], m[0], m[1], m[3], m[4]);

@@ -20,6 +20,7 @@ double fc_cost(const FcScene *h, const double q[9]);
 double fc_distance(const FcScene *h, const double a[9], const double b[9]);
 int fc_rotation(const double q[9], double out[9]);
 int fc_path_metrics(const FcScene *h, const double *states, size_t n, double out[5]);
+int fc_first_invalid(const FcScene *h, const double *states, size_t n, double out[9]);
 #ifdef __cplusplus
 }
 #endif

@@ -14,7 +14,7 @@
 
 use flycrane::model::{Configuration, Mat3, TiltTorsion, Vec3};
 use flycrane::planner::Space;
-use flycrane::planner::metrics::path_metrics;
+use flycrane::planner::metrics::{path_metrics, sample_path};
 use flycrane::planner::parameters::Settings;
 use flycrane::scene::Scene;
 use flycrane::spaces::FlyCraneSpace;
@@ -301,5 +301,34 @@ pub extern "C" fn fc_path_metrics(
             ],
         )?;
         Ok(0)
+    })
+}
+
+/// Finds the first invalid configuration among those [`fc_path_metrics`] samples along the
+/// path at `states` (`n` configurations): writes it to `out` (nine doubles) and returns 1, or
+/// returns 0 when every sample is valid; -1 on error.
+#[unsafe(no_mangle)]
+pub extern "C" fn fc_first_invalid(
+    h: *const FcScene,
+    states: *const f64,
+    n: usize,
+    out: *mut f64,
+) -> c_int {
+    guard(-1, || {
+        let s = scene_ref(h)?;
+        if states.is_null() || n == 0 {
+            return Err("an empty path".into());
+        }
+        let path = (0..n)
+            .map(|k| config_from(states.wrapping_add(9 * k)))
+            .collect::<Result<Vec<_>, _>>()?;
+        let samples = sample_path(&s.space, &path, s.settings.params.edge_resolution);
+        match samples.iter().find(|q| s.space.cost(q).is_none()) {
+            Some(q) => {
+                config_to(q, out)?;
+                Ok(1)
+            }
+            None => Ok(0),
+        }
     })
 }
