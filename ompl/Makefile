@@ -1,7 +1,9 @@
 # Builds the C bridge (release, a static library) and the OMPL harness against Debian's
 # libompl-dev (apt-get install -y libompl-dev; Eigen and Boost come with it).
-# CARGO_TARGET_DIR, if set, is where cargo builds the bridge (and where the library is found).
-CARGO_TARGET_DIR ?= $(CURDIR)/bridge/target
+# CARGO_TARGET_DIR, if set, is where cargo builds the bridge (and where the library is found);
+# by default the repository's target/, so that the bridge reuses the dependencies that
+# `cargo build --release` compiled for flycrane (the bridge's profile is the main package's).
+CARGO_TARGET_DIR ?= $(abspath $(CURDIR)/../target)
 export CARGO_TARGET_DIR
 BRIDGE := $(CARGO_TARGET_DIR)/release/libflycrane_ompl_bridge.a
 CXX ?= g++
