@@ -108,8 +108,11 @@ pub extern "C" fn fc_last_error() -> *const c_char {
 
 /// Loads and validates the scene file at `path` (UTF-8) and builds its planning space; null on
 /// error (see [`fc_last_error`]).
+///
+/// # Safety
+/// `path` must be null or a NUL-terminated string.
 #[unsafe(no_mangle)]
-pub extern "C" fn fc_scene_load(path: *const c_char) -> *mut FcScene {
+pub unsafe extern "C" fn fc_scene_load(path: *const c_char) -> *mut FcScene {
     guard(std::ptr::null_mut(), || {
         if path.is_null() {
             return Err("null path".into());
@@ -130,8 +133,12 @@ pub extern "C" fn fc_scene_load(path: *const c_char) -> *mut FcScene {
 }
 
 /// Frees a handle from [`fc_scene_load`] (null is ignored).
+///
+/// # Safety
+/// Pointer arguments must be null or valid for the lengths stated (crate docs); a handle
+/// must come from [`fc_scene_load`] and not have been freed.
 #[unsafe(no_mangle)]
-pub extern "C" fn fc_free(h: *mut FcScene) {
+pub unsafe extern "C" fn fc_free(h: *mut FcScene) {
     guard((), || {
         if !h.is_null() {
             // SAFETY: `h` came from `Box::into_raw` in `fc_scene_load` and is freed once.
@@ -143,8 +150,12 @@ pub extern "C" fn fc_free(h: *mut FcScene) {
 
 /// Writes the scene's name (NUL-terminated, truncated to `len - 1` bytes) into `out`; 0 on
 /// success, -1 on error.
+///
+/// # Safety
+/// Pointer arguments must be null or valid for the lengths stated (crate docs); a handle
+/// must come from [`fc_scene_load`] and not have been freed.
 #[unsafe(no_mangle)]
-pub extern "C" fn fc_name(h: *const FcScene, out: *mut c_char, len: usize) -> c_int {
+pub unsafe extern "C" fn fc_name(h: *const FcScene, out: *mut c_char, len: usize) -> c_int {
     guard(-1, || {
         let s = scene_ref(h)?;
         if out.is_null() || len == 0 {
@@ -162,8 +173,12 @@ pub extern "C" fn fc_name(h: *const FcScene, out: *mut c_char, len: usize) -> c_
 
 /// The scene's bounds, 13 doubles: `position_min[3], position_max[3], tilt_max,
 /// azimuth[2], torsion[2], alpha[2]` (m, rad); 0 on success, -1 on error.
+///
+/// # Safety
+/// Pointer arguments must be null or valid for the lengths stated (crate docs); a handle
+/// must come from [`fc_scene_load`] and not have been freed.
 #[unsafe(no_mangle)]
-pub extern "C" fn fc_bounds(h: *const FcScene, out: *mut f64) -> c_int {
+pub unsafe extern "C" fn fc_bounds(h: *const FcScene, out: *mut f64) -> c_int {
     guard(-1, || {
         let b = &scene_ref(h)?.scene.bounds;
         write(
@@ -189,8 +204,12 @@ pub extern "C" fn fc_bounds(h: *const FcScene, out: *mut f64) -> c_int {
 }
 
 /// The scene's start configuration (nine doubles); 0 on success, -1 on error.
+///
+/// # Safety
+/// Pointer arguments must be null or valid for the lengths stated (crate docs); a handle
+/// must come from [`fc_scene_load`] and not have been freed.
 #[unsafe(no_mangle)]
-pub extern "C" fn fc_start(h: *const FcScene, out: *mut f64) -> c_int {
+pub unsafe extern "C" fn fc_start(h: *const FcScene, out: *mut f64) -> c_int {
     guard(-1, || {
         config_to(&scene_ref(h)?.scene.start, out)?;
         Ok(0)
@@ -198,8 +217,12 @@ pub extern "C" fn fc_start(h: *const FcScene, out: *mut f64) -> c_int {
 }
 
 /// The scene's goal configuration (nine doubles); 0 on success, -1 on error.
+///
+/// # Safety
+/// Pointer arguments must be null or valid for the lengths stated (crate docs); a handle
+/// must come from [`fc_scene_load`] and not have been freed.
 #[unsafe(no_mangle)]
-pub extern "C" fn fc_goal(h: *const FcScene, out: *mut f64) -> c_int {
+pub unsafe extern "C" fn fc_goal(h: *const FcScene, out: *mut f64) -> c_int {
     guard(-1, || {
         config_to(&scene_ref(h)?.scene.goal, out)?;
         Ok(0)
@@ -208,8 +231,12 @@ pub extern "C" fn fc_goal(h: *const FcScene, out: *mut f64) -> c_int {
 
 /// The scene's planner settings, 4 doubles: `step` (δ, m of the configuration distance),
 /// `edge_resolution` (m), `goal_bias`, `max_time_s` (∞ where none); 0 on success, -1 on error.
+///
+/// # Safety
+/// Pointer arguments must be null or valid for the lengths stated (crate docs); a handle
+/// must come from [`fc_scene_load`] and not have been freed.
 #[unsafe(no_mangle)]
-pub extern "C" fn fc_planner_settings(h: *const FcScene, out: *mut f64) -> c_int {
+pub unsafe extern "C" fn fc_planner_settings(h: *const FcScene, out: *mut f64) -> c_int {
     guard(-1, || {
         let s = &scene_ref(h)?.settings;
         write(
@@ -227,8 +254,12 @@ pub extern "C" fn fc_planner_settings(h: *const FcScene, out: *mut f64) -> c_int
 
 /// 1 when `q` is valid (statics + bounds + collision: exactly what the planner's
 /// `FlyCraneSpace::cost` accepts), 0 when not, -1 on error.
+///
+/// # Safety
+/// Pointer arguments must be null or valid for the lengths stated (crate docs); a handle
+/// must come from [`fc_scene_load`] and not have been freed.
 #[unsafe(no_mangle)]
-pub extern "C" fn fc_valid(h: *const FcScene, q: *const f64) -> c_int {
+pub unsafe extern "C" fn fc_valid(h: *const FcScene, q: *const f64) -> c_int {
     guard(-1, || {
         let s = scene_ref(h)?;
         Ok(c_int::from(s.space.cost(&config_from(q)?).is_some()))
@@ -237,8 +268,12 @@ pub extern "C" fn fc_valid(h: *const FcScene, q: *const f64) -> c_int {
 
 /// c(q) (DESIGN.md §4, in the scene's cost kind) where `q` is valid; NaN where it is not or on
 /// error.
+///
+/// # Safety
+/// Pointer arguments must be null or valid for the lengths stated (crate docs); a handle
+/// must come from [`fc_scene_load`] and not have been freed.
 #[unsafe(no_mangle)]
-pub extern "C" fn fc_cost(h: *const FcScene, q: *const f64) -> f64 {
+pub unsafe extern "C" fn fc_cost(h: *const FcScene, q: *const f64) -> f64 {
     guard(f64::NAN, || {
         let s = scene_ref(h)?;
         Ok(s.space.cost(&config_from(q)?).unwrap_or(f64::NAN))
@@ -247,8 +282,12 @@ pub extern "C" fn fc_cost(h: *const FcScene, q: *const f64) -> f64 {
 
 /// Our configuration distance (RMS displacement of the attachment points and robots, m)
 /// between `a` and `b`; NaN on error.
+///
+/// # Safety
+/// Pointer arguments must be null or valid for the lengths stated (crate docs); a handle
+/// must come from [`fc_scene_load`] and not have been freed.
 #[unsafe(no_mangle)]
-pub extern "C" fn fc_distance(h: *const FcScene, a: *const f64, b: *const f64) -> f64 {
+pub unsafe extern "C" fn fc_distance(h: *const FcScene, a: *const f64, b: *const f64) -> f64 {
     guard(f64::NAN, || {
         let s = scene_ref(h)?;
         Ok(s.space.distance(&config_from(a)?, &config_from(b)?))
@@ -257,8 +296,12 @@ pub extern "C" fn fc_distance(h: *const FcScene, a: *const f64, b: *const f64) -
 
 /// The platform rotation `R` of `q` (Eq. 1), row-major, 9 doubles; 0 on success, -1 on error.
 /// For checking a caller's own conversion to quaternions.
+///
+/// # Safety
+/// Pointer arguments must be null or valid for the lengths stated (crate docs); a handle
+/// must come from [`fc_scene_load`] and not have been freed.
 #[unsafe(no_mangle)]
-pub extern "C" fn fc_rotation(q: *const f64, out: *mut f64) -> c_int {
+pub unsafe extern "C" fn fc_rotation(q: *const f64, out: *mut f64) -> c_int {
     guard(-1, || {
         let r: Mat3 = config_from(q)?.rotation();
         let rows: Vec<f64> = (0..3)
@@ -274,8 +317,12 @@ pub extern "C" fn fc_rotation(q: *const f64, out: *mut f64) -> c_int {
 /// slerp), as `flycrane plan` scores its paths: writes 5 doubles `avg_cost, max_cost,
 /// mechanical_work, integral_cost, length` (an invalid sample counts as infinite cost);
 /// 0 on success, -1 on error.
+///
+/// # Safety
+/// Pointer arguments must be null or valid for the lengths stated (crate docs); a handle
+/// must come from [`fc_scene_load`] and not have been freed.
 #[unsafe(no_mangle)]
-pub extern "C" fn fc_path_metrics(
+pub unsafe extern "C" fn fc_path_metrics(
     h: *const FcScene,
     states: *const f64,
     n: usize,
@@ -307,8 +354,12 @@ pub extern "C" fn fc_path_metrics(
 /// Finds the first invalid configuration among those [`fc_path_metrics`] samples along the
 /// path at `states` (`n` configurations): writes it to `out` (nine doubles) and returns 1, or
 /// returns 0 when every sample is valid; -1 on error.
+///
+/// # Safety
+/// Pointer arguments must be null or valid for the lengths stated (crate docs); a handle
+/// must come from [`fc_scene_load`] and not have been freed.
 #[unsafe(no_mangle)]
-pub extern "C" fn fc_first_invalid(
+pub unsafe extern "C" fn fc_first_invalid(
     h: *const FcScene,
     states: *const f64,
     n: usize,
