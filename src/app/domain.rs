@@ -96,6 +96,12 @@ pub trait Domain: Send + Sync + 'static {
 
     /// The constraints `s` violates, in words (empty where it is valid).
     fn violations(&self, s: &StateOf<Self>) -> Vec<String>;
+
+    /// The unit of the space's distance, as the sliders show it (δ, the edge resolution):
+    /// metres for the FlyCrane, none for a cost map (its own units).
+    fn length_unit(&self) -> &'static str {
+        "m"
+    }
 }
 
 /// A FlyCrane scene for the viewer: the scene, its space and its frame builder.
@@ -282,5 +288,9 @@ impl Domain for CostMapDomain {
 
     fn violations(&self, p: &[f64; 2]) -> Vec<String> {
         self.space.violations(p)
+    }
+
+    fn length_unit(&self) -> &'static str {
+        ""
     }
 }

@@ -81,6 +81,9 @@ pub struct ViewerUi {
     pub scene_error: Option<String>,
     /// The FlyCrane's cost-slice panel.
     pub slice: SlicePanel,
+    /// While a planner runs, draw fewer frames so that drawing takes at most a sixth of the
+    /// time (the window paces itself; on a GPU it changes nothing visible).
+    pub planner_first: bool,
 }
 
 impl Default for ViewerUi {
@@ -94,6 +97,7 @@ impl Default for ViewerUi {
             scene_files: scene_files(std::path::Path::new("scenes")),
             scene_error: None,
             slice: SlicePanel::default(),
+            planner_first: true,
         }
     }
 }
@@ -315,6 +319,11 @@ impl ViewerUi {
                 actions.screenshot = true;
             }
             ui.checkbox(&mut self.legend, "legend");
+            ui.checkbox(&mut self.planner_first, "planner first")
+                .on_hover_text(
+                    "while planning, fewer frames: drawing takes at most a sixth of the time \
+                 (matters on software rendering)",
+                );
             if ui.button("Fit").on_hover_text("F").clicked() {
                 state.fit_camera(self.aspect);
             }
@@ -646,8 +655,13 @@ fn parameter_ui<D: Domain>(ui: &mut egui::Ui, state: &mut ViewerState<D>, p: &Pa
         let mut slider = egui::Slider::new(&mut value, low..=high)
             .logarithmic(p.log_scale)
             .text(format!("{}{when}", p.symbol));
-        if !p.unit.is_empty() && p.unit != "cost" {
-            slider = slider.suffix(format!(" {}", p.unit));
+        let unit = if p.unit == "m" {
+            state.domain().length_unit()
+        } else {
+            p.unit
+        };
+        if !unit.is_empty() && unit != "cost" {
+            slider = slider.suffix(format!(" {unit}"));
         }
         if p.kind == Kind::Count {
             slider = slider.integer();

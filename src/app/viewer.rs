@@ -139,6 +139,19 @@ impl Viewer {
         each!(self, s => s.is_running() || s.is_playing())
     }
 
+    /// Whether a planner is expanding.
+    pub fn is_planning(&self) -> bool {
+        each!(self, s => s.is_running())
+    }
+
+    /// The first run's expansions (X) and expanding time in seconds.
+    pub fn expansions_and_time(&self) -> (u64, f64) {
+        each!(self, s => {
+            let st = s.stats();
+            (st.expansions, st.elapsed_s)
+        })
+    }
+
     /// Fits the camera to the scene at `aspect`.
     pub fn fit_camera(&mut self, aspect: f32) {
         each!(self, s => s.fit_camera(aspect))

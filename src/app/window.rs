@@ -23,6 +23,12 @@ use winit::window::{Window, WindowId};
 /// reports after a step still show within this).
 const IDLE_FRAME: Duration = Duration::from_millis(100);
 
+/// With "planner first" on, while a planner runs the window waits this many times as long
+/// as its last frame took before drawing the next, so that drawing (on a software renderer,
+/// all the cores for a while) takes at most a sixth of the time and the planner keeps its
+/// speed; on a GPU, where a frame costs a few milliseconds, the wait stays under a frame.
+const PLANNER_FIRST_WAIT: u32 = 5;
+
 /// How the window runs.
 #[derive(Clone, Debug, Default)]
 pub struct WindowOptions {
@@ -55,6 +61,10 @@ pub struct WindowReport {
     pub tree_writes: u64,
     /// Times the tree buffer was reallocated to grow.
     pub tree_grows: u64,
+    /// The first run's expansions (X) when the window closed.
+    pub expansions: u64,
+    /// The first run's expanding time, s.
+    pub expanding_s: f64,
 }
 
 /// What went wrong with the window.
@@ -115,6 +125,7 @@ pub fn run(state: Viewer, options: WindowOptions) -> Result<WindowReport, Window
         .and_then(|g| g.views.first())
         .map(|v| v.renderer.tree_buffer());
     let nodes = app.state.nodes();
+    let (expansions, expanding_s) = app.state.expansions_and_time();
     Ok(WindowReport {
         frames: app.frames,
         frames_per_s: if seconds > 0.0 {
@@ -128,6 +139,8 @@ pub fn run(state: Viewer, options: WindowOptions) -> Result<WindowReport, Window
         tree_segments: tree.map_or(0, |t| t.len()),
         tree_writes: tree.map_or(0, |t| t.writes()),
         tree_grows: tree.map_or(0, |t| t.grows()),
+        expansions,
+        expanding_s,
     })
 }
 
@@ -383,6 +396,7 @@ impl Graphics {
 impl App {
     /// One frame; `Ok(true)` when the window should close.
     fn frame(&mut self) -> Result<bool, WindowError> {
+        let frame_started = Instant::now();
         let Some(g) = self.graphics.as_mut() else {
             return Ok(false);
         };
@@ -494,7 +508,12 @@ impl App {
                 .viewport_output
                 .get(&egui::ViewportId::ROOT)
                 .is_some_and(|v| v.repaint_delay.is_zero());
-        self.next_frame = Instant::now() + if busy { Duration::ZERO } else { IDLE_FRAME };
+        let wait = if self.ui.planner_first && self.state.is_planning() {
+            frame_started.elapsed() * PLANNER_FIRST_WAIT
+        } else {
+            Duration::ZERO
+        };
+        self.next_frame = Instant::now() + if busy { wait } else { IDLE_FRAME.max(wait) };
         Ok(actions.quit || last_frame)
     }
 }

@@ -60,7 +60,8 @@ set); render a picture instead with --render OUT.png, or run under a virtual dis
     let report = flycrane::app::window::run(viewer, options)?;
     eprintln!(
         "window closed after {} frames ({:.1} frames/s; adapter {}, surface {}); N {} nodes, \
-tree buffer {} segments in {} writes, grown {} times",
+tree buffer {} segments in {} writes, grown {} times; X {} expansions in {:.2} s of expanding \
+time",
         report.frames,
         report.frames_per_s,
         report.adapter,
@@ -68,7 +69,9 @@ tree buffer {} segments in {} writes, grown {} times",
         report.nodes,
         report.tree_segments,
         report.tree_writes,
-        report.tree_grows
+        report.tree_grows,
+        report.expansions,
+        report.expanding_s
     );
     if let Some(path) = &args.screenshot {
         eprintln!("wrote {}", path.display());
