@@ -330,24 +330,35 @@ fn check(scene_path: Option<&Path>) -> Result<ExitCode> {
         scene.load.as_ref().map_or("none", |b| b.shape.kind()),
         scene.crane.params().cost_kind.name()
     );
-    let mut all_valid = true;
-    for (label, q) in [("start", &scene.start), ("goal", &scene.goal)] {
+    let ends = [("start", &scene.start), ("goal", &scene.goal)].map(|(label, q)| {
         let r = validator.inspect(q);
-        if r.valid {
-            println!("{label}: valid (cost {:.6e})", r.cost.unwrap_or(f64::NAN));
-        } else {
-            all_valid = false;
-            println!("{label}: INVALID");
-            for v in &r.violations {
-                println!("  - {v}");
+        let cost = r.valid.then(|| r.cost.unwrap_or(f64::NAN));
+        (label, cost, r.violations)
+    });
+    Ok(report_ends(ends))
+}
+
+/// Prints whether each end is valid (with its cost) or what it violates; exit 0 when both
+/// are valid, else 2. `cost` is `None` for an invalid end.
+fn report_ends(ends: [(&str, Option<f64>, Vec<String>); 2]) -> ExitCode {
+    let mut all_valid = true;
+    for (label, cost, violations) in ends {
+        match cost {
+            Some(c) => println!("{label}: valid (cost {c:.6e})"),
+            None => {
+                all_valid = false;
+                println!("{label}: INVALID");
+                for v in &violations {
+                    println!("  - {v}");
+                }
             }
         }
     }
-    Ok(if all_valid {
+    if all_valid {
         ExitCode::SUCCESS
     } else {
         ExitCode::from(2)
-    })
+    }
 }
 
 /// `check` on a cost-map scene: what it holds, and whether its start and goal are valid.
@@ -373,25 +384,11 @@ fn check_costmap(scene: &CostMapScene) -> Result<ExitCode> {
         m.discs.len(),
         m.polygons.len()
     );
-    let mut all_valid = true;
-    for (label, p) in [("start", &scene.start), ("goal", &scene.goal)] {
+    let ends = [("start", &scene.start), ("goal", &scene.goal)].map(|(label, p)| {
         let r = m.inspect(p);
-        match r.cost {
-            Some(c) if r.valid => println!("{label}: valid (cost {c:.6e})"),
-            _ => {
-                all_valid = false;
-                println!("{label}: INVALID");
-                for v in &r.violations {
-                    println!("  - {v}");
-                }
-            }
-        }
-    }
-    Ok(if all_valid {
-        ExitCode::SUCCESS
-    } else {
-        ExitCode::from(2)
-    })
+        (label, r.cost.filter(|_| r.valid), r.violations)
+    });
+    Ok(report_ends(ends))
 }
 
 fn main() -> ExitCode {

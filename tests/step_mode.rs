@@ -533,7 +533,7 @@ fn every_traced_step_agrees_with_the_planners_counters() {
 }
 
 #[test]
-fn the_worker_sends_the_trace_of_a_single_step_with_its_caption() {
+fn the_worker_sends_the_trace_of_a_single_step() {
     let space = Scripted::new(vec![[0.0, 1.0]], |p| 2.0 + p[1]);
     let planner = Planner::new(space, [0.0, 0.0], FAR_GOAL, params(1e-6), 3).unwrap();
     let worker = Worker::spawn(planner, Limits::default());
@@ -555,7 +555,6 @@ fn the_worker_sends_the_trace_of_a_single_step_with_its_caption() {
         t.extension.outcome,
         ExtendOutcome::TransitionRejected(_)
     ));
-    assert_eq!(status.trace_caption, Some(t.to_string()));
     // Switched off, a step sends no trace.
     worker.send(Command::SetTracing(false));
     worker.send(Command::Step(1));
@@ -563,7 +562,6 @@ fn the_worker_sends_the_trace_of_a_single_step_with_its_caption() {
         match worker.next(Duration::from_secs(10)) {
             Some(Report::Status(s)) if s.expansions == 2 && !s.running => {
                 assert!(!s.tracing);
-                assert_eq!(s.trace_caption, None);
                 break;
             }
             Some(_) => {}

@@ -154,13 +154,7 @@ impl TreeSegments {
 
     fn note_cost(&mut self, cost: f64) {
         if let Some(s) = LogScale::spanning([cost]) {
-            self.scale = Some(match self.scale {
-                None => s,
-                Some(old) => LogScale {
-                    ln_low: old.ln_low.min(s.ln_low),
-                    ln_high: old.ln_high.max(s.ln_high),
-                },
-            });
+            self.scale = Some(self.scale.map_or(s, |old| old.union(s)));
         }
     }
 
@@ -197,6 +191,18 @@ impl TreeSegments {
             value_range: (low, high),
             width_px,
         }
+    }
+}
+
+/// Colours every tree of `trees` on one scale, the union of their own: trees side by side
+/// (compare mode) then mean the same cost by the same colour.
+pub fn share_scale(trees: &mut [&mut TreeSegments]) {
+    let shared = trees
+        .iter()
+        .filter_map(|t| t.own_scale())
+        .reduce(LogScale::union);
+    for t in trees {
+        t.show_with_scale(shared);
     }
 }
 

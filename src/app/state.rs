@@ -7,7 +7,7 @@
 //! planner: [`ViewerState::update`] takes what has arrived.
 
 use super::domain::{Domain, FlyCraneDomain, Moment, StateOf, StepPoints};
-use super::frame_builder::TreeSegments;
+use super::frame_builder::{TreeSegments, share_scale};
 use crate::bench::Ranges;
 use crate::model::Configuration;
 use crate::planner::metrics::{PathMetrics, arc_lengths, path_metrics, point_at};
@@ -16,7 +16,6 @@ use crate::planner::smoothing::{self, Smoothing};
 use crate::planner::trace::StepTrace;
 use crate::planner::worker::{Command, NodeEvent, Report, Status, Worker};
 use crate::planner::{Algorithm, Limits, Outcome, Planner, Space, StartError};
-use crate::render::colormap::LogScale;
 use crate::render::{Camera, FrameDesc};
 use crate::scene::Scene;
 use crate::validity::Inspection;
@@ -542,17 +541,8 @@ impl<D: Domain> ViewerState<D> {
         }
         if self.runs.len() > 1 {
             // One colour scale for the trees side by side: the same colour, the same cost.
-            let shared = self
-                .runs
-                .iter()
-                .filter_map(|r| r.tree.own_scale())
-                .reduce(|a, b| LogScale {
-                    ln_low: a.ln_low.min(b.ln_low),
-                    ln_high: a.ln_high.max(b.ln_high),
-                });
-            for run in &mut self.runs {
-                run.tree.show_with_scale(shared);
-            }
+            let mut trees: Vec<_> = self.runs.iter_mut().map(|r| &mut r.tree).collect();
+            share_scale(&mut trees);
         }
         added
     }

@@ -8,11 +8,11 @@ use crate::cli::plan::algorithm;
 use crate::{ViewArgs, load_any_scene};
 use anyhow::{Context, Result, bail};
 use flycrane::app::domain::{Moment, StateOf};
+use flycrane::app::frame_builder::share_scale;
 use flycrane::app::{CostMapDomain, Domain, FlyCraneDomain, TreeSegments, Viewer, WindowOptions};
 use flycrane::planner::metrics::{arc_lengths, path_metrics, point_at};
 use flycrane::planner::{Algorithm, Control, Expansion, Outcome, Planner};
 use flycrane::planning::Job;
-use flycrane::render::colormap::LogScale;
 use flycrane::render::compare::render_side_by_side;
 use flycrane::render::{FrameDesc, Headless};
 use flycrane::scene::SceneFile;
@@ -266,16 +266,8 @@ fn render<D: Domain>(
         )?);
     }
     if runs.len() > 1 {
-        let shared = runs
-            .iter()
-            .filter_map(|r| r.tree.own_scale())
-            .reduce(|a, b| LogScale {
-                ln_low: a.ln_low.min(b.ln_low),
-                ln_high: a.ln_high.max(b.ln_high),
-            });
-        for r in &mut runs {
-            r.tree.show_with_scale(shared);
-        }
+        let mut trees: Vec<_> = runs.iter_mut().map(|r| &mut r.tree).collect();
+        share_scale(&mut trees);
     }
     let (width, height) = (args.width, args.height);
     let camera = domain.camera(width as f32 / height as f32);

@@ -8,8 +8,7 @@
 //! For teaching, [`Command::SetTracing`] switches the planner's step tracing on
 //! ([`Planner::set_tracing`]); then every batch that expanded also sends the [`StepTrace`] of its
 //! last expansion on a channel of its own, read with [`Worker::drain_traces`] (after a
-//! `Command::Step(1)`, the trace of that one step), and the batch's [`Status`] carries its
-//! caption. Traces travel beside the reports rather than as a `Report` variant so that code
+//! `Command::Step(1)`, the trace of that one step; its caption is its `Display`). Traces travel beside the reports rather than as a `Report` variant so that code
 //! matching on the three reports keeps compiling unchanged.
 
 use super::observer::{Limits, Outcome};
@@ -69,8 +68,6 @@ pub struct Status {
     pub elapsed: Duration,
     /// Step tracing is on.
     pub tracing: bool,
-    /// While tracing, the caption of the last expansion's [`StepTrace`] (its `Display`).
-    pub trace_caption: Option<String>,
 }
 
 /// What the worker sends back.
@@ -167,7 +164,6 @@ fn status<S: Space>(p: &Planner<S>, running: bool, elapsed: Duration) -> Status 
         running,
         elapsed,
         tracing: p.is_tracing(),
-        trace_caption: p.last_trace().map(ToString::to_string),
     }
 }
 

@@ -104,6 +104,14 @@ impl LogScale {
         })
     }
 
+    /// The scale spanning both `self` and `other`.
+    pub fn union(self, other: Self) -> Self {
+        Self {
+            ln_low: self.ln_low.min(other.ln_low),
+            ln_high: self.ln_high.max(other.ln_high),
+        }
+    }
+
     /// The lowest and highest value.
     pub fn bounds(&self) -> (f64, f64) {
         (self.ln_low.exp(), self.ln_high.exp())
