@@ -2,8 +2,10 @@
 //! scan against the k-d tree, 100 to 100,000 nodes, on the FlyCrane's R¹⁸ embedding and on R²)
 //! and the overhead of one expansion at 10,000 nodes with a space whose cost and validity cost
 //! nothing, so that what is measured is the planner: sampling, nearest neighbour, steering, the
-//! transition test and refinement control, the tree; `trrt_traced` is T-RRT with step tracing
-//! on (`Planner::set_tracing`), the cost of recording a [`flycrane::planner::StepTrace`].
+//! transition test and refinement control, the tree. The step δ is the scenes' default 0.3 m
+//! and 0.05 m (a denser tree, so that most random samples lie far from it: the hard case for an
+//! exact nearest neighbour); `trrt_traced` is T-RRT with step tracing on
+//! (`Planner::set_tracing`), the cost of recording a [`flycrane::planner::StepTrace`].
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use flycrane::planner::nearest::{NearestIndex, NearestStrategy};
@@ -67,12 +69,14 @@ fn nearest(c: &mut Criterion) {
     }
 }
 
-/// A space whose states are FlyCrane embeddings (R¹⁸, drawn from 100,000 sampled Rescue
-/// configurations) where every state is valid and costs 1 + its first coordinate: distance,
-/// steering, cost and validity cost next to nothing, while nearest-neighbour search sees the
-/// FlyCrane's real distribution of points.
+/// A space whose states are FlyCrane embeddings (R¹⁸, 100,000 sampled Rescue configurations)
+/// where every state is valid and costs 1 + its first coordinate: distance, steering, cost and
+/// validity cost next to nothing, while nearest-neighbour search sees the FlyCrane's real
+/// distribution of points. Samples are taken from the pool in turn (it is in random order), so
+/// that a cache miss on the 14 MB pool, the space's own cost, is not counted as the planner's.
 struct FreeFlyCrane {
     pool: Vec<[f64; 18]>,
+    next: std::sync::atomic::AtomicUsize,
 }
 
 impl FreeFlyCrane {
@@ -82,14 +86,18 @@ impl FreeFlyCrane {
             .iter()
             .map(|p| std::array::from_fn(|k| p[k]))
             .collect();
-        Self { pool }
+        Self {
+            pool,
+            next: 0.into(),
+        }
     }
 }
 
 impl Space for FreeFlyCrane {
     type State = [f64; 18];
-    fn sample(&self, rng: &mut ChaCha8Rng) -> [f64; 18] {
-        self.pool[rng.random_range(0..self.pool.len())]
+    fn sample(&self, _: &mut ChaCha8Rng) -> [f64; 18] {
+        let k = self.next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        self.pool[k % self.pool.len()]
     }
     fn distance(&self, a: &[f64; 18], b: &[f64; 18]) -> f64 {
         a.iter()
@@ -118,26 +126,31 @@ impl Space for FreeFlyCrane {
 fn overhead(c: &mut Criterion) {
     let space = std::sync::Arc::new(FreeFlyCrane::new());
     let mut group = c.benchmark_group("expansion_overhead_10k_nodes");
-    for (label, algorithm, tracing) in [
-        ("trrt", Algorithm::Trrt, false),
-        ("rrt", Algorithm::Rrt, false),
-        ("trrt_traced", Algorithm::Trrt, true),
+    let all = [
+        NearestStrategy::Linear,
+        NearestStrategy::KdTree,
+        NearestStrategy::Buckets,
+    ];
+    let ours = [NearestStrategy::Buckets];
+    for (label, algorithm, tracing, step, strategies) in [
+        ("trrt", Algorithm::Trrt, false, 0.3, &all[..]),
+        ("rrt", Algorithm::Rrt, false, 0.3, &ours[..]),
+        ("trrt_traced", Algorithm::Trrt, true, 0.3, &ours[..]),
+        ("trrt_step_0.05", Algorithm::Trrt, false, 0.05, &all[..]),
+        ("rrt_step_0.05", Algorithm::Rrt, false, 0.05, &ours[..]),
     ] {
-        for strategy in [
-            NearestStrategy::Linear,
-            NearestStrategy::KdTree,
-            NearestStrategy::Buckets,
-        ] {
+        for &strategy in strategies {
             let params = Params {
                 algorithm,
                 bidirectional: false,
-                step: 0.05,
+                step,
                 goal_bias: 0.0,
                 nearest: strategy,
                 ..Params::default()
             };
             let grown = || {
-                let (start, goal) = (space.pool[0], space.pool[1]);
+                // A goal no node comes within δ of, so the tree grows without end.
+                let (start, goal) = (space.pool[0], space.pool[1].map(|x| x + 100.0));
                 let mut p = Planner::new(space.clone(), start, goal, params, 3)
                     .expect("valid start and goal");
                 p.set_tracing(tracing);

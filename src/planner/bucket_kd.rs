@@ -1,21 +1,39 @@
 //! An incremental k-d tree over points stored elsewhere (the nearest-neighbour index's
-//! contiguous array), for exact nearest-neighbour queries in a few to a few dozen dimensions.
+//! contiguous `f64` array), for exact nearest-neighbour queries in a few to a few dozen
+//! dimensions.
 //!
 //! Points go into leaf buckets; a full bucket splits at the median of its widest coordinate,
 //! so the tree adapts to where the points spread (on the FlyCrane's embedding, in principal
 //! axes, the first few coordinates) rather than cycling through every coordinate as a
 //! textbook k-d tree does, which in R¹⁸ with ten thousand points never gets past the eighth.
-//! Queries are exact: subtrees are pruned with the incremental distance bound of Arya and
-//! Mount (the squared distance from the query to a cell, summed over the coordinates split on
-//! the way down), and leaf points are compared by their full squared distance (vectorised).
+//!
+//! Each leaf keeps, in one contiguous block, an `f32` copy of its points and their bounding
+//! box, so that a query streams through a leaf from one allocation instead of gathering its
+//! points from the big array. Queries are still exact:
+//! - subtrees are pruned with the incremental distance bound of Arya and Mount (the squared
+//!   distance from the query to a cell, summed over the coordinates split on the way down),
+//!   computed in `f64` from the split planes;
+//! - a leaf is skipped, and a leaf point is passed over, only when its `f32` distance proves it
+//!   strictly farther than the best point so far ([`Filter`] bounds the rounding); every other
+//!   point is compared by its exact `f64` squared distance from the big array.
+//!
+//! So the answer, ties included, is the one an all-`f64` search gives.
 
-/// Points per leaf before it splits.
-const BUCKET: usize = 12;
+/// Points per leaf before it splits (16 and 64 measured no faster on the FlyCrane's R¹⁸ than
+/// 32 with leaf boxes; `examples`-free check: `cargo bench --bench planner`).
+const BUCKET: usize = 32;
 
-#[derive(Clone, Debug)]
+/// Above this magnitude coordinates are not copied to `f32` (whose range ends near 3.4e38);
+/// every point is then compared in `f64`.
+const F32_SAFE: f64 = 1e30;
+
+/// The unit roundoff of `f32` (round to nearest): 2⁻²⁴.
+const U32: f64 = 1.0 / 16_777_216.0;
+
+#[derive(Clone, Copy, Debug)]
 enum Cell {
-    /// Indices of the points in this cell.
-    Leaf(Vec<u32>),
+    /// Leaf number `.0` of [`BucketKd::leaves`].
+    Leaf(u32),
     /// Points with `x[dim] < value` are under `below`, the others under `above`.
     Split {
         dim: u32,
@@ -25,12 +43,52 @@ enum Cell {
     },
 }
 
+/// One bucket: its points' indices and, in `data`, the lower and upper corners of the box of
+/// their `f32` coordinates, then each point's `f32` coordinates, `dim` numbers apiece.
+#[derive(Clone, Debug)]
+struct Leaf {
+    ids: Vec<u32>,
+    data: Vec<f32>,
+}
+
+impl Leaf {
+    fn new(dim: usize) -> Self {
+        let mut data = Vec::with_capacity((BUCKET + 3) * dim);
+        data.extend(std::iter::repeat_n(f32::INFINITY, dim));
+        data.extend(std::iter::repeat_n(f32::NEG_INFINITY, dim));
+        Self {
+            ids: Vec::with_capacity(BUCKET + 1),
+            data,
+        }
+    }
+
+    /// Adds point `id`, whose rounded coordinates are `p`.
+    fn push(&mut self, dim: usize, id: u32, p: &[f32]) {
+        self.ids.push(id);
+        let (lo, rest) = self.data.split_at_mut(dim);
+        let hi = &mut rest[..dim];
+        for ((l, h), &x) in lo.iter_mut().zip(hi.iter_mut()).zip(p) {
+            *l = if x < *l { x } else { *l };
+            *h = if x > *h { x } else { *h };
+        }
+        self.data.extend_from_slice(p);
+    }
+
+    /// The rounded coordinates of this leaf's `k`-th point.
+    fn coords(&self, dim: usize, k: usize) -> &[f32] {
+        &self.data[(2 + k) * dim..(3 + k) * dim]
+    }
+}
+
 /// The tree; point `i`'s coordinates are `points[i*dim .. (i+1)*dim]` of the slice every call
 /// is given.
 #[derive(Clone, Debug)]
 pub struct BucketKd {
     dim: usize,
     cells: Vec<Cell>,
+    leaves: Vec<Leaf>,
+    /// The largest |coordinate| inserted.
+    max_abs: f64,
 }
 
 impl BucketKd {
@@ -38,7 +96,9 @@ impl BucketKd {
     pub fn new(dim: usize) -> Self {
         Self {
             dim,
-            cells: vec![Cell::Leaf(Vec::with_capacity(BUCKET))],
+            cells: vec![Cell::Leaf(0)],
+            leaves: vec![Leaf::new(dim)],
+            max_abs: 0.0,
         }
     }
 
@@ -50,39 +110,51 @@ impl BucketKd {
     /// Adds point `item` (already in `points`).
     pub fn insert(&mut self, points: &[f64], item: u32) {
         let p = self.point(points, item);
+        self.max_abs = p.iter().fold(self.max_abs, |m, x| m.max(x.abs()));
         let mut at = 0usize;
-        while let Cell::Split {
-            dim,
-            value,
-            below,
-            above,
-        } = &self.cells[at]
-        {
-            at = if p[*dim as usize] < *value {
-                *below
-            } else {
-                *above
-            } as usize;
-        }
-        let Cell::Leaf(items) = &mut self.cells[at] else {
-            return;
+        let leaf = loop {
+            match self.cells[at] {
+                Cell::Split {
+                    dim,
+                    value,
+                    below,
+                    above,
+                } => {
+                    at = if p[dim as usize] < value {
+                        below
+                    } else {
+                        above
+                    } as usize
+                }
+                Cell::Leaf(leaf) => break leaf as usize,
+            }
         };
-        items.push(item);
-        if items.len() > BUCKET {
-            self.split(points, at);
+        let mut stack = [0.0f32; 64];
+        let mut heap = Vec::new();
+        let p32 = if self.dim <= stack.len() {
+            &mut stack[..self.dim]
+        } else {
+            heap.resize(self.dim, 0.0);
+            &mut heap[..]
+        };
+        for (r, &x) in p32.iter_mut().zip(p) {
+            *r = x as f32;
+        }
+        self.leaves[leaf].push(self.dim, item, p32);
+        if self.leaves[leaf].ids.len() > BUCKET {
+            self.split(points, at, leaf);
         }
     }
 
-    /// Splits leaf `at` at the median of its widest coordinate (nothing to do when all its
-    /// points coincide: the bucket just grows).
-    fn split(&mut self, points: &[f64], at: usize) {
-        let Cell::Leaf(items) = &self.cells[at] else {
-            return;
-        };
+    /// Splits cell `at` (leaf `leaf`) at the median of its widest coordinate (nothing to do
+    /// when all its points coincide: the bucket just grows).
+    fn split(&mut self, points: &[f64], at: usize, leaf: usize) {
+        let dim = self.dim;
+        let ids = std::mem::take(&mut self.leaves[leaf].ids);
         let mut widest = (0usize, 0.0f64);
-        for d in 0..self.dim {
+        for d in 0..dim {
             let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-            for &i in items {
+            for &i in &ids {
                 let x = self.point(points, i)[d];
                 lo = lo.min(x);
                 hi = hi.max(x);
@@ -91,11 +163,8 @@ impl BucketKd {
                 widest = (d, hi - lo);
             }
         }
-        if widest.1 <= 0.0 {
-            return;
-        }
         let d = widest.0;
-        let mut values: Vec<f64> = items.iter().map(|&i| self.point(points, i)[d]).collect();
+        let mut values: Vec<f64> = ids.iter().map(|&i| self.point(points, i)[d]).collect();
         values.sort_by(f64::total_cmp);
         let mut value = values[values.len() / 2];
         if value <= values[0] {
@@ -106,12 +175,25 @@ impl BucketKd {
                 .find(|&v| v > values[0])
                 .unwrap_or(value);
         }
-        let (below, above): (Vec<u32>, Vec<u32>) = items
-            .iter()
-            .partition(|&&i| self.point(points, i)[d] < value);
+        if widest.1 <= 0.0 || value <= values[0] {
+            self.leaves[leaf].ids = ids;
+            return;
+        }
+        let (mut below, mut above) = (Leaf::new(dim), Leaf::new(dim));
+        let old = &self.leaves[leaf];
+        for (k, &i) in ids.iter().enumerate() {
+            let side = if self.point(points, i)[d] < value {
+                &mut below
+            } else {
+                &mut above
+            };
+            side.push(dim, i, old.coords(dim, k));
+        }
+        self.leaves[leaf] = below;
         let b = self.cells.len() as u32;
-        self.cells.push(Cell::Leaf(below));
-        self.cells.push(Cell::Leaf(above));
+        self.cells.push(Cell::Leaf(leaf as u32));
+        self.cells.push(Cell::Leaf(self.leaves.len() as u32));
+        self.leaves.push(above);
         self.cells[at] = Cell::Split {
             dim: d as u32,
             value,
@@ -123,61 +205,169 @@ impl BucketKd {
     /// The point nearest to `q` and its squared distance, `(0, ∞)` for an empty tree. Ties go
     /// to the lower index.
     pub fn nearest(&self, points: &[f64], q: &[f64]) -> (u32, f64) {
-        let mut best = (0u32, f64::INFINITY);
-        let mut offsets = [0.0f64; 64];
-        if self.dim <= offsets.len() {
-            self.search(points, q, 0, 0.0, &mut offsets[..self.dim], &mut best);
+        let filter = Filter::new(self.dim, q, self.max_abs);
+        let q32: Option<Vec<f32>> = filter.usable.then(|| q.iter().map(|&x| x as f32).collect());
+        let mut search = Search {
+            points,
+            q,
+            q32: q32.as_deref(),
+            filter,
+            best: (0u32, f64::INFINITY),
+        };
+        let mut stack = [0.0f64; 64];
+        let mut heap = Vec::new();
+        let offsets = if self.dim <= stack.len() {
+            &mut stack[..self.dim]
         } else {
-            let mut offsets = vec![0.0; self.dim];
-            self.search(points, q, 0, 0.0, &mut offsets, &mut best);
-        }
-        best
+            heap.resize(self.dim, 0.0);
+            &mut heap[..]
+        };
+        self.search(&mut search, 0, 0.0, offsets);
+        search.best
     }
 
     /// Searches cell `at`, whose squared distance from `q` is at least `bound` (the sum of the
     /// squares of `offsets`, one per coordinate).
-    fn search(
-        &self,
-        points: &[f64],
-        q: &[f64],
-        at: usize,
-        bound: f64,
-        offsets: &mut [f64],
-        best: &mut (u32, f64),
-    ) {
-        match &self.cells[at] {
-            Cell::Leaf(items) => {
-                for &i in items {
-                    let p = self.point(points, i);
-                    let d2 = squared_distance(p, q);
-                    if d2 < best.1 || (d2 == best.1 && i < best.0) {
-                        *best = (i, d2);
-                    }
-                }
-            }
-            &Cell::Split {
+    fn search(&self, s: &mut Search, at: usize, bound: f64, offsets: &mut [f64]) {
+        match self.cells[at] {
+            Cell::Leaf(leaf) => self.scan(s, &self.leaves[leaf as usize]),
+            Cell::Split {
                 dim,
                 value,
                 below,
                 above,
             } => {
                 let d = dim as usize;
-                let diff = q[d] - value;
+                let diff = s.q[d] - value;
                 let (near, far) = if diff < 0.0 {
                     (below, above)
                 } else {
                     (above, below)
                 };
-                self.search(points, q, near as usize, bound, offsets, best);
+                self.search(s, near as usize, bound, offsets);
                 let old = offsets[d];
                 let far_bound = bound - old * old + diff * diff;
-                if far_bound <= best.1 {
+                if far_bound <= s.best.1 {
                     offsets[d] = diff;
-                    self.search(points, q, far as usize, far_bound, offsets, best);
+                    self.search(s, far as usize, far_bound, offsets);
                     offsets[d] = old;
                 }
             }
         }
+    }
+
+    /// Compares the points of one leaf with the best so far.
+    fn scan(&self, s: &mut Search, leaf: &Leaf) {
+        let dim = self.dim;
+        let Some(qf) = s.q32 else {
+            for &i in &leaf.ids {
+                s.offer(i, squared_distance(self.point(s.points, i), s.q));
+            }
+            return;
+        };
+        let (bounds, coords) = leaf.data.split_at(2 * dim);
+        let (lo, hi) = bounds.split_at(dim);
+        if s.filter.proves_farther(box_distance(lo, hi, qf)) {
+            return;
+        }
+        // Two passes over each block of points: the `f32` distances and their least, which
+        // bounds the best from above before any exact distance is taken, so that usually
+        // only the block's nearest point is compared in `f64`.
+        let mut rounded = [0.0f32; 64];
+        for (ids, block) in leaf
+            .ids
+            .chunks(rounded.len())
+            .zip(coords.chunks(rounded.len() * dim))
+        {
+            let mut least = f32::INFINITY;
+            for (r, p) in rounded.iter_mut().zip(block.chunks_exact(dim)) {
+                *r = squared_distance_f32(p, qf);
+                least = if *r < least { *r } else { least };
+            }
+            s.filter.bound_best(least);
+            for (&i, &r) in ids.iter().zip(&rounded) {
+                if !s.filter.proves_farther(r) {
+                    s.offer(i, squared_distance(self.point(s.points, i), s.q));
+                }
+            }
+        }
+    }
+}
+
+/// One query's state.
+struct Search<'a> {
+    points: &'a [f64],
+    q: &'a [f64],
+    /// The query in `f32`, unless the coordinates are too large for it.
+    q32: Option<&'a [f32]>,
+    filter: Filter,
+    best: (u32, f64),
+}
+
+impl Search<'_> {
+    /// Point `i` at exact squared distance `d2`: the new best if nearer, or as near with a
+    /// lower index.
+    fn offer(&mut self, i: u32, d2: f64) {
+        if d2 < self.best.1 || (d2 == self.best.1 && i < self.best.0) {
+            self.best = (i, d2);
+            self.filter.set_best(d2);
+        }
+    }
+}
+
+/// When an `f32` squared distance proves a point (or a box) strictly farther than the best.
+///
+/// With u = 2⁻²⁴ and M the largest |coordinate| of the query and the points, each rounded
+/// coordinate is within uM of its `f64` value and each rounded difference t̃ₖ within 4.01uM
+/// of the exact one, so |t̃ − t| ≤ κ = √dim · 6uM; summing dim squares in `f32` is within a
+/// relative γ = 2(dim + 2)u of Σt̃ₖ². Hence |t| ≥ √(s̃ / (1 + γ)) − κ, and s̃ > (1 + γ)(√best +
+/// κ)² proves |t| > √best. The same holds for the distance to the box of a leaf's rounded
+/// points: the exact points lie within uM of it in each coordinate, and the rounded gaps are
+/// within 3.01uM of the exact ones, 4.01uM in all, inside the same κ.
+struct Filter {
+    /// False when the coordinates are too large for `f32`.
+    usable: bool,
+    kappa: f64,
+    gamma: f64,
+    /// Squared `f32` distances above this prove a point farther than the best.
+    threshold: f64,
+}
+
+impl Filter {
+    fn new(dim: usize, q: &[f64], max_abs: f64) -> Self {
+        let m = q.iter().fold(max_abs, |m, x| m.max(x.abs()));
+        Self {
+            usable: m.is_finite() && m < F32_SAFE,
+            kappa: (dim as f64).sqrt() * 6.0 * U32 * m,
+            gamma: 2.0 * (dim as f64 + 2.0) * U32,
+            threshold: f64::INFINITY,
+        }
+    }
+
+    /// The best is now at squared distance `d2`.
+    fn set_best(&mut self, d2: f64) {
+        let r = d2.sqrt() + self.kappa;
+        // The last factor and term absorb this line's own rounding and f32 underflow.
+        self.threshold = (1.0 + self.gamma) * r * r * (1.0 + 1e-12) + 1e-30;
+    }
+
+    /// Some point has `f32` squared distance `s`, so the best is at most (√(s / (1 − γ)) +
+    /// κ)² away: tightens the threshold to that (never loosens it).
+    fn bound_best(&mut self, s: f32) {
+        // NaN or no tighter than the threshold: nothing to gain.
+        if f64::from(s).partial_cmp(&self.threshold) != Some(std::cmp::Ordering::Less) {
+            return;
+        }
+        let r = (f64::from(s) / (1.0 - self.gamma)).sqrt() * (1.0 + 1e-12) + self.kappa;
+        let before = self.threshold;
+        self.set_best(r * r * (1.0 + 1e-12));
+        self.threshold = self.threshold.min(before);
+    }
+
+    /// True when `s` (an `f32` squared distance) proves the point strictly farther than the
+    /// best; a NaN proves nothing.
+    fn proves_farther(&self, s: f32) -> bool {
+        f64::from(s) > self.threshold
     }
 }
 
@@ -199,4 +389,69 @@ pub(crate) fn squared_distance(p: &[f64], q: &[f64]) -> f64 {
         d2 += t * t;
     }
     d2
+}
+
+/// [`squared_distance`] in `f32`, eight running sums.
+fn squared_distance_f32(p: &[f32], q: &[f32]) -> f32 {
+    let mut acc = [0.0f32; 8];
+    let (pc, pr) = p.as_chunks::<8>();
+    let (qc, qr) = q.as_chunks::<8>();
+    for (a, b) in pc.iter().zip(qc) {
+        for k in 0..8 {
+            let t = a[k] - b[k];
+            acc[k] += t * t;
+        }
+    }
+    let mut d2 = ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]));
+    for (a, b) in pr.iter().zip(qr) {
+        let t = a - b;
+        d2 += t * t;
+    }
+    d2
+}
+
+/// The squared distance from `q` to the box `[lo, hi]`, in `f32`.
+fn box_distance(lo: &[f32], hi: &[f32], q: &[f32]) -> f32 {
+    let mut acc = [0.0f32; 8];
+    for (k, ((&l, &h), &x)) in lo.iter().zip(hi).zip(q).enumerate() {
+        let (a, b) = (l - x, x - h);
+        let g = if a > b { a } else { b };
+        let g = if g > 0.0 { g } else { 0.0 };
+        acc[k % 8] += g * g;
+    }
+    ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Points that differ from the query below f32's resolution: the filter must never pass
+    /// over the exact nearest, however close the race.
+    #[test]
+    fn near_ties_below_f32_resolution_are_decided_in_f64() {
+        let dim = 3;
+        let base = [1000.0, -250.0, 12.5];
+        let mut points = Vec::new();
+        let mut tree = BucketKd::new(dim);
+        for k in 0..200u32 {
+            let eps = 1e-9 * f64::from(200 - k);
+            points.extend([base[0] + eps, base[1] - eps, base[2] + eps]);
+            tree.insert(&points, k);
+        }
+        let (i, d2) = tree.nearest(&points, &base);
+        assert_eq!(i, 199);
+        assert_eq!(d2, squared_distance(&points[199 * 3..200 * 3], &base));
+    }
+
+    #[test]
+    fn huge_coordinates_fall_back_to_f64() {
+        let mut points = Vec::new();
+        let mut tree = BucketKd::new(2);
+        for k in 0..100u32 {
+            points.extend([1e35 * f64::from(k), -1e35]);
+            tree.insert(&points, k);
+        }
+        assert_eq!(tree.nearest(&points, &[3.1e36, -1e35]).0, 31);
+    }
 }

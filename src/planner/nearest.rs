@@ -259,6 +259,32 @@ mod tests {
         }
     }
 
+    /// Points on a grid of 0.3 mm steps near 4 km: many exact ties, and coordinates f32 rounds
+    /// by up to 0.24 mm, so its distances misorder points unless the filter's error bound is
+    /// right. The bucketed tree must give the scan's answer, index included.
+    #[test]
+    fn buckets_break_ties_like_the_scan() {
+        for dim in [2, 18] {
+            let mut rng = ChaCha8Rng::seed_from_u64(7);
+            let mut scan = NearestIndex::new(dim, NearestStrategy::Linear);
+            let mut buckets = NearestIndex::new(dim, NearestStrategy::Buckets);
+            let grid = |rng: &mut ChaCha8Rng| -> Vec<f64> {
+                (0..dim)
+                    .map(|_| 4096.0 + 3e-4 * f64::from(rng.random_range(0..6u8)))
+                    .collect()
+            };
+            for _ in 0..2000 {
+                let p = grid(&mut rng);
+                scan.push(&p);
+                buckets.push(&p);
+            }
+            for _ in 0..300 {
+                let q = grid(&mut rng);
+                assert_eq!(buckets.nearest(&q), scan.nearest(&q), "dim {dim}");
+            }
+        }
+    }
+
     #[test]
     fn many_identical_points_do_not_break_the_kd_tree() {
         for (dim, strategy) in [(2, NearestStrategy::KdTree), (5, NearestStrategy::Buckets)] {
