@@ -19,8 +19,8 @@
 //!
 //! So the answer, ties included, is the one an all-`f64` search gives.
 
-/// Points per leaf before it splits (16 and 64 measured no faster on the FlyCrane's R¹⁸ than
-/// 32 with leaf boxes; `examples`-free check: `cargo bench --bench planner`).
+/// Points per leaf before it splits: on the FlyCrane's R¹⁸, 16 and 64 measured slower than
+/// 32; on R² 12 measured no faster (`cargo bench --bench planner`).
 const BUCKET: usize = 32;
 
 /// Above this magnitude coordinates are not copied to `f32` (whose range ends near 3.4e38);
