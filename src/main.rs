@@ -123,7 +123,8 @@ struct ViewArgs {
     /// Seed of the planner's random numbers: the same seed gives the same picture.
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// Stop the planner after this many expansions (X), to picture a tree mid-growth.
+    /// Stop the planner after this many expansions (X): to picture a tree mid-growth with
+    /// --render, or to time the window with a tree of a given size.
     #[arg(long, value_name = "N")]
     iterations: Option<u64>,
     /// RRT beside T-RRT on the same scene, start, goal and seed (the viewer's compare mode).

@@ -584,6 +584,38 @@ fn the_window_runs_under_xvfb_and_its_screenshot_shows_the_panel_and_the_scene()
     eprintln!("sky {sky_share:.2}, dark panel {dark:.2}, orange-ish {orange}");
 }
 
+/// `--iterations` stops the window's planner at that many expansions (how the README times
+/// frames with a 50,000-node tree), and the exit line gives the median frame times.
+#[test]
+fn the_window_stops_its_planner_at_iterations_and_reports_frame_times() {
+    if !has_xvfb() {
+        eprintln!("skipped: xvfb-run is not installed");
+        return;
+    }
+    let runtime = tempfile::tempdir().expect("a runtime folder");
+    let out = std::process::Command::new("xvfb-run")
+        .args(["-a", "-s", "-screen 0 1024x700x24"])
+        .arg(assert_cmd::cargo::cargo_bin("flycrane"))
+        .args([
+            "view",
+            "tests/fixtures/walled_off.toml",
+            "--iterations",
+            "300",
+        ])
+        .args(["--frames", "12", "--width", "800", "--height", "560"])
+        .env("XDG_RUNTIME_DIR", runtime.path())
+        .current_dir(common::manifest_dir())
+        .output()
+        .expect("xvfb-run runs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    assert!(stderr.contains("X 300 expansions"), "{stderr}");
+    assert!(
+        stderr.contains(" ms with the planner stopped"),
+        "frames were drawn after the limit: {stderr}"
+    );
+}
+
 #[test]
 fn step_by_step_mode_captions_each_expansion_and_marks_its_points_on_a_cost_map() {
     let scene =

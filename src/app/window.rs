@@ -65,6 +65,24 @@ pub struct WindowReport {
     pub expansions: u64,
     /// The first run's expanding time, s.
     pub expanding_s: f64,
+    /// The median time the window spent drawing a frame (UI, 3-D views, presenting), ms,
+    /// over the frames drawn while a planner was expanding and over the others; `None` where
+    /// there were none.
+    pub frame_ms: FrameTimes,
+}
+
+/// Median frame times, ms (the drawing's own time, not the pacing between frames).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct FrameTimes {
+    /// While a planner was expanding.
+    pub planning: Option<f64>,
+    /// With every planner stopped (solved, paused or at a limit).
+    pub stopped: Option<f64>,
+}
+
+fn median_ms(times: &mut [Duration]) -> Option<f64> {
+    times.sort();
+    times.get(times.len() / 2).map(|t| t.as_secs_f64() * 1e3)
 }
 
 /// What went wrong with the window.
@@ -106,6 +124,7 @@ pub fn run(state: Viewer, options: WindowOptions) -> Result<WindowReport, Window
         fps_window: (Instant::now(), 0),
         next_frame: Instant::now(),
         last_frame: Instant::now(),
+        frame_times: [Vec::new(), Vec::new()],
     };
     event_loop
         .run_app(&mut app)
@@ -141,6 +160,10 @@ pub fn run(state: Viewer, options: WindowOptions) -> Result<WindowReport, Window
         tree_grows: tree.map_or(0, |t| t.grows()),
         expansions,
         expanding_s,
+        frame_ms: FrameTimes {
+            planning: median_ms(&mut app.frame_times[0]),
+            stopped: median_ms(&mut app.frame_times[1]),
+        },
     })
 }
 
@@ -156,6 +179,8 @@ struct App {
     fps_window: (Instant, u64),
     next_frame: Instant,
     last_frame: Instant,
+    /// How long each frame took to draw, while planning and not.
+    frame_times: [Vec<Duration>; 2],
 }
 
 /// Everything that needs the window.
@@ -508,8 +533,11 @@ impl App {
                 .viewport_output
                 .get(&egui::ViewportId::ROOT)
                 .is_some_and(|v| v.repaint_delay.is_zero());
-        let wait = if self.ui.planner_first && self.state.is_planning() {
-            frame_started.elapsed() * PLANNER_FIRST_WAIT
+        let planning = self.state.is_planning();
+        let took = frame_started.elapsed();
+        self.frame_times[usize::from(!planning)].push(took);
+        let wait = if self.ui.planner_first && planning {
+            took * PLANNER_FIRST_WAIT
         } else {
             Duration::ZERO
         };

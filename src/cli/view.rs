@@ -45,7 +45,10 @@ set); render a picture instead with --render OUT.png, or run under a virtual dis
         // Fail before opening the window, and leave no empty file behind on success's way.
         drop(OutputFile::create(path, "--screenshot")?);
     }
-    let scene = load_any_scene(args.scene.as_deref())?;
+    let mut scene = load_any_scene(args.scene.as_deref())?;
+    if let Some(n) = args.iterations {
+        limit_expansions(&mut scene, n)?;
+    }
     let mut viewer = Viewer::for_scene(scene, algorithm(args.planner), args.seed)
         .map_err(|e| anyhow::anyhow!(e))?;
     viewer
@@ -61,7 +64,7 @@ set); render a picture instead with --render OUT.png, or run under a virtual dis
     eprintln!(
         "window closed after {} frames ({:.1} frames/s; adapter {}, surface {}); N {} nodes, \
 tree buffer {} segments in {} writes, grown {} times; X {} expansions in {:.2} s of expanding \
-time",
+time; median frame {} while planning, {} with the planner stopped",
         report.frames,
         report.frames_per_s,
         report.adapter,
@@ -71,7 +74,9 @@ time",
         report.tree_writes,
         report.tree_grows,
         report.expansions,
-        report.expanding_s
+        report.expanding_s,
+        milliseconds(report.frame_ms.planning),
+        milliseconds(report.frame_ms.stopped),
     );
     if let Some(path) = &args.screenshot {
         eprintln!("wrote {}", path.display());
@@ -305,4 +310,25 @@ fn render<D: Domain>(
         })
         .collect();
     Ok((image, summary.join("; ")))
+}
+
+/// `--iterations` in the window: the scene's planner stops after `n` expansions, as if its
+/// `[planner]` table said `max_expansions = n`.
+fn limit_expansions(scene: &mut SceneFile, n: u64) -> Result<()> {
+    let planner = match scene {
+        SceneFile::FlyCrane(s) => &mut s.planner,
+        SceneFile::CostMap(s) => &mut s.planner,
+    };
+    let value = n as f64;
+    planner
+        .settings()
+        .set("max_expansions", value)
+        .map_err(|m| anyhow::anyhow!("argument --iterations: {m}"))?;
+    planner.values.retain(|(name, _)| *name != "max_expansions");
+    planner.values.push(("max_expansions", value));
+    Ok(())
+}
+
+fn milliseconds(ms: Option<f64>) -> String {
+    ms.map_or_else(|| "-".to_owned(), |ms| format!("{ms:.1} ms"))
 }
