@@ -485,6 +485,23 @@ fn has_xvfb() -> bool {
         .is_ok_and(|o| o.status.success())
 }
 
+/// Runs `flycrane ARGS` under Xvfb on a `screen`-sized display; asserts exit 0 and returns
+/// its standard error.
+fn window(screen: &str, args: &[&str]) -> String {
+    let runtime = tempfile::tempdir().expect("a runtime folder");
+    let out = std::process::Command::new("xvfb-run")
+        .args(["-a", "-s", &format!("-screen 0 {screen}x24")])
+        .arg(assert_cmd::cargo::cargo_bin("flycrane"))
+        .args(args)
+        .env("XDG_RUNTIME_DIR", runtime.path())
+        .current_dir(common::manifest_dir())
+        .output()
+        .expect("xvfb-run runs");
+    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    stderr
+}
+
 #[test]
 fn the_window_runs_under_xvfb_and_its_screenshot_shows_the_panel_and_the_scene() {
     if !has_xvfb() {
@@ -497,18 +514,11 @@ fn the_window_runs_under_xvfb_and_its_screenshot_shows_the_panel_and_the_scene()
     }
     let dir = tempfile::tempdir().expect("a temporary folder");
     let shot = dir.path().join("smoke.png");
-    let runtime = tempfile::tempdir().expect("a runtime folder");
-    let out = std::process::Command::new("xvfb-run")
-        .args(["-a", "-s", "-screen 0 1280x800x24"])
-        .arg(assert_cmd::cargo::cargo_bin("flycrane"))
-        .args(["view", "--frames", "40", "--screenshot"])
-        .arg(&shot)
-        .env("XDG_RUNTIME_DIR", runtime.path())
-        .current_dir(common::manifest_dir())
-        .output()
-        .expect("xvfb-run runs");
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    let shot_arg = shot.to_string_lossy();
+    let stderr = window(
+        "1280x800",
+        &["view", "--frames", "40", "--screenshot", &shot_arg],
+    );
     assert!(stderr.contains("window closed after 40 frames"), "{stderr}");
     // The tree reached the GPU by appending (one write per frame at most), every node drawn
     // (Rescue is solved within the 40 frames: the numbers are final).
@@ -592,23 +602,21 @@ fn the_window_stops_its_planner_at_iterations_and_reports_frame_times() {
         eprintln!("skipped: xvfb-run is not installed");
         return;
     }
-    let runtime = tempfile::tempdir().expect("a runtime folder");
-    let out = std::process::Command::new("xvfb-run")
-        .args(["-a", "-s", "-screen 0 1024x700x24"])
-        .arg(assert_cmd::cargo::cargo_bin("flycrane"))
-        .args([
+    let stderr = window(
+        "1024x700",
+        &[
             "view",
             "tests/fixtures/walled_off.toml",
             "--iterations",
             "300",
-        ])
-        .args(["--frames", "12", "--width", "800", "--height", "560"])
-        .env("XDG_RUNTIME_DIR", runtime.path())
-        .current_dir(common::manifest_dir())
-        .output()
-        .expect("xvfb-run runs");
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(0), "{stderr}");
+            "--frames",
+            "12",
+            "--width",
+            "800",
+            "--height",
+            "560",
+        ],
+    );
     assert!(stderr.contains("X 300 expansions"), "{stderr}");
     assert!(
         stderr.contains(" ms with the planner stopped"),

@@ -129,14 +129,8 @@ impl BucketKd {
                 Cell::Leaf(leaf) => break leaf as usize,
             }
         };
-        let mut stack = [0.0f32; 64];
-        let mut heap = Vec::new();
-        let p32 = if self.dim <= stack.len() {
-            &mut stack[..self.dim]
-        } else {
-            heap.resize(self.dim, 0.0);
-            &mut heap[..]
-        };
+        let (mut stack, mut heap) = ([0.0f32; 64], Vec::new());
+        let p32 = scratch(&mut stack, &mut heap, self.dim);
         for (r, &x) in p32.iter_mut().zip(p) {
             *r = x as f32;
         }
@@ -214,14 +208,8 @@ impl BucketKd {
             filter,
             best: (0u32, f64::INFINITY),
         };
-        let mut stack = [0.0f64; 64];
-        let mut heap = Vec::new();
-        let offsets = if self.dim <= stack.len() {
-            &mut stack[..self.dim]
-        } else {
-            heap.resize(self.dim, 0.0);
-            &mut heap[..]
-        };
+        let (mut stack, mut heap) = ([0.0f64; 64], Vec::new());
+        let offsets = scratch(&mut stack, &mut heap, self.dim);
         self.search(&mut search, 0, 0.0, offsets);
         search.best
     }
@@ -291,6 +279,20 @@ impl BucketKd {
                 }
             }
         }
+    }
+}
+
+/// `n` zeroed numbers of working space: on the stack for up to 64, else on the heap.
+fn scratch<'a, T: Copy + Default>(
+    stack: &'a mut [T; 64],
+    heap: &'a mut Vec<T>,
+    n: usize,
+) -> &'a mut [T] {
+    if n <= stack.len() {
+        &mut stack[..n]
+    } else {
+        heap.resize(n, T::default());
+        &mut heap[..]
     }
 }
 
