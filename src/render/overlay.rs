@@ -12,9 +12,12 @@ pub struct OverlayRenderer {
     renderer: egui_wgpu::Renderer,
 }
 
-/// egui points per pixel for a target `height` pixels tall: text scales with the picture.
-pub fn pixels_per_point(height: u32) -> f32 {
-    (height as f32 / 600.0).clamp(0.5, 2.5)
+/// egui pixels per point for a target of `size` pixels: text scales with the picture's
+/// height, and shrinks in a narrow one (a compare view, half a window wide) so that the panel
+/// (about 280 points wide) keeps to about two fifths of the width.
+pub fn pixels_per_point(size: [u32; 2]) -> f32 {
+    let [w, h] = size.map(|v| v as f32);
+    (h / 600.0).min(w / 700.0).clamp(0.5, 2.5)
 }
 
 fn color(c: Srgba8) -> Color32 {
@@ -102,7 +105,7 @@ impl OverlayRenderer {
         size: [u32; 2],
         overlay: &Overlay,
     ) {
-        let ppp = pixels_per_point(size[1]);
+        let ppp = pixels_per_point(size);
         let make_input = || {
             let mut raw = egui::RawInput {
                 screen_rect: Some(Rect::from_min_size(
@@ -178,5 +181,21 @@ impl OverlayRenderer {
         for id in delta.free.drain() {
             self.renderer.free_texture(&id);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::pixels_per_point;
+
+    #[test]
+    fn text_follows_the_height_and_shrinks_in_a_narrow_view() {
+        assert_eq!(pixels_per_point([1280, 720]), 1.2);
+        // A compare view, half a 1400-pixel window: the panel keeps to two fifths of it.
+        let half = pixels_per_point([550, 800]);
+        assert!(half < pixels_per_point([1100, 800]));
+        assert!(280.0 * half <= 0.41 * 550.0, "{half}");
+        assert_eq!(pixels_per_point([100, 100]), 0.5);
+        assert_eq!(pixels_per_point([8000, 8000]), 2.5);
     }
 }
