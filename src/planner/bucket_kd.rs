@@ -144,6 +144,10 @@ impl BucketKd {
     /// when all its points coincide: the bucket just grows).
     fn split(&mut self, points: &[f64], at: usize, leaf: usize) {
         let dim = self.dim;
+        if let Some((d, value, below)) = self.split_in_f32(points, leaf) {
+            self.split_by(at, leaf, d, value, &below);
+            return;
+        }
         let ids = std::mem::take(&mut self.leaves[leaf].ids);
         let mut widest = (0usize, 0.0f64);
         for d in 0..dim {
@@ -173,16 +177,68 @@ impl BucketKd {
             self.leaves[leaf].ids = ids;
             return;
         }
-        let (mut below, mut above) = (Leaf::new(dim), Leaf::new(dim));
+        let below: Vec<bool> = ids
+            .iter()
+            .map(|&i| self.point(points, i)[d] < value)
+            .collect();
+        self.leaves[leaf].ids = ids;
+        self.split_by(at, leaf, d, value, &below);
+    }
+
+    /// The split [`Self::split`] chooses, found from the leaf's own `f32` block (no gathering
+    /// from the big array): its widest coordinate by the box, the median of the rounded
+    /// values there (an `f32`, so exact as an `f64`), and which points go below. A rounded
+    /// value below or above the median proves the `f64` one is too (the median is a whole
+    /// `f32` step away, more than the rounding); only a point that rounds to the median itself
+    /// is looked up. `None` where that cannot split the leaf in two (sub-`f32` spreads, huge
+    /// coordinates): the caller works in `f64`.
+    fn split_in_f32(&self, points: &[f64], leaf: usize) -> Option<(usize, f64, Vec<bool>)> {
+        if self.max_abs.is_nan() || self.max_abs >= F32_SAFE {
+            return None;
+        }
+        let dim = self.dim;
+        let leaf = &self.leaves[leaf];
+        let (lo, hi) = leaf.data[..2 * dim].split_at(dim);
+        let mut widest = (0usize, 0.0f32);
+        for (d, (l, h)) in lo.iter().zip(hi).enumerate() {
+            if h - l > widest.1 {
+                widest = (d, h - l);
+            }
+        }
+        let d = widest.0;
+        let n = leaf.ids.len();
+        let mut values: Vec<f32> = (0..n).map(|k| leaf.coords(dim, k)[d]).collect();
+        values.sort_by(f32::total_cmp);
+        let mut value = values[n / 2];
+        if value <= values[0] {
+            value = values.iter().copied().find(|&v| v > values[0])?;
+        }
+        let value = f64::from(value);
+        let below: Vec<bool> = (0..n)
+            .map(|k| {
+                let x = f64::from(leaf.coords(dim, k)[d]);
+                if x == value {
+                    self.point(points, leaf.ids[k])[d] < value
+                } else {
+                    x < value
+                }
+            })
+            .collect();
+        let count = below.iter().filter(|&&b| b).count();
+        (0 < count && count < n).then_some((d, value, below))
+    }
+
+    /// Splits cell `at` (leaf `leaf`) on coordinate `d` at `value`, `below[k]` saying where the
+    /// leaf's `k`-th point goes.
+    fn split_by(&mut self, at: usize, leaf: usize, d: usize, value: f64, below: &[bool]) {
+        let dim = self.dim;
+        let (mut under, mut over) = (Leaf::new(dim), Leaf::new(dim));
         let old = &self.leaves[leaf];
-        for (k, &i) in ids.iter().enumerate() {
-            let side = if self.point(points, i)[d] < value {
-                &mut below
-            } else {
-                &mut above
-            };
+        for (k, (&i, &b)) in old.ids.iter().zip(below).enumerate() {
+            let side = if b { &mut under } else { &mut over };
             side.push(dim, i, old.coords(dim, k));
         }
+        let (below, above) = (under, over);
         self.leaves[leaf] = below;
         let b = self.cells.len() as u32;
         self.cells.push(Cell::Leaf(leaf as u32));
