@@ -261,7 +261,9 @@ mod tests {
 
     /// Points on a grid of 0.3 mm steps near 4 km: many exact ties, and coordinates f32 rounds
     /// by up to 0.24 mm, so its distances misorder points unless the filter's error bound is
-    /// right. The bucketed tree must give the scan's answer, index included.
+    /// right, and many points round to the value a leaf splits at (sending one to the wrong
+    /// side of the split fails this test). The bucketed tree must give the scan's answer,
+    /// index included.
     #[test]
     fn buckets_break_ties_like_the_scan() {
         for dim in [2, 18] {
