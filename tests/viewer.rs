@@ -731,3 +731,23 @@ fn opening_a_cost_map_from_a_flycrane_scene_switches_the_viewer_and_keeps_compar
     h.run();
     assert!(fc(&h.state().1).scene().source.ends_with("slot.toml"));
 }
+
+/// A run stopped by a limit says "stopped" in the table and which limit under it, in full
+/// (a long line in the table's column was cut off at the panel's edge).
+#[test]
+fn a_run_stopped_by_a_limit_names_the_limit_under_the_table() {
+    let scene =
+        flycrane::scene::load_file(&common::manifest_dir().join("tests/fixtures/walled_off.toml"))
+            .expect("the walled-off fixture loads");
+    let mut state = ViewerState::new(scene, Algorithm::Trrt, 1).expect("valid ends");
+    state
+        .set_parameter("max_expansions", 200.0)
+        .expect("a valid limit");
+    state.reset().expect("valid ends");
+    state.run();
+    wait_for(&mut state, "the limit", |s| s.finished().is_some());
+    let mut h = harness((ViewerUi::default(), Viewer::FlyCrane(state)));
+    h.run();
+    h.get_by_label("stopped");
+    h.get_by_label_contains("stopped by the limit of 200 expansions");
+}

@@ -685,10 +685,25 @@ fn stats_ui<D: Domain>(ui: &mut egui::Ui, state: &ViewerState<D>) {
     let status: Vec<String> = runs
         .iter()
         .zip(&stats)
-        .map(|(r, s)| match r.outcome_text() {
-            Some(t) => t,
-            None if s.running => "running".into(),
-            None => "paused".into(),
+        .map(|(r, s)| match (r.finished(), r.outcome_text()) {
+            (Some(crate::planner::Outcome::Solved), _) => "solved".into(),
+            // Why it stopped is written out under the table, where it can wrap.
+            (Some(_), _) => "stopped".into(),
+            (None, _) if s.running => "running".into(),
+            (None, _) => "paused".into(),
+        })
+        .collect();
+    // Unsolved runs that stopped: the limit that stopped each, in full.
+    let stopped: Vec<String> = runs
+        .iter()
+        .filter(|r| !matches!(r.finished(), None | Some(crate::planner::Outcome::Solved)))
+        .filter_map(|r| {
+            let why = r.outcome_text()?;
+            Some(if runs.len() > 1 {
+                format!("{}: {why}", algorithm_title(r.algorithm()))
+            } else {
+                why
+            })
         })
         .collect();
     egui::Grid::new("stats")
@@ -773,6 +788,9 @@ fn stats_ui<D: Domain>(ui: &mut egui::Ui, state: &ViewerState<D>) {
                 row("length", metric(&|m| m.length), false);
             }
         });
+    for why in stopped {
+        ui.label(RichText::new(why).small());
+    }
 }
 
 /// The paths' playback: a slider and a play button move the shown configurations along the
