@@ -130,10 +130,7 @@ impl BucketKd {
             }
         };
         let (mut stack, mut heap) = ([0.0f32; 64], Vec::new());
-        let p32 = scratch(&mut stack, &mut heap, self.dim);
-        for (r, &x) in p32.iter_mut().zip(p) {
-            *r = x as f32;
-        }
+        let p32 = rounded(&mut stack, &mut heap, p);
         self.leaves[leaf].push(self.dim, item, p32);
         if self.leaves[leaf].ids.len() > BUCKET {
             self.split(points, at, leaf);
@@ -256,11 +253,12 @@ impl BucketKd {
     /// to the lower index.
     pub fn nearest(&self, points: &[f64], q: &[f64]) -> (u32, f64) {
         let filter = Filter::new(self.dim, q, self.max_abs);
-        let q32: Option<Vec<f32>> = filter.usable.then(|| q.iter().map(|&x| x as f32).collect());
+        let (mut stack32, mut heap32) = ([0.0f32; 64], Vec::new());
+        let q32 = rounded(&mut stack32, &mut heap32, q);
         let mut search = Search {
             points,
             q,
-            q32: q32.as_deref(),
+            q32: filter.usable.then_some(q32),
             filter,
             best: (0u32, f64::INFINITY),
         };
@@ -350,6 +348,15 @@ fn scratch<'a, T: Copy + Default>(
         heap.resize(n, T::default());
         &mut heap[..]
     }
+}
+
+/// `x` rounded to `f32`, in working space from [`scratch`].
+fn rounded<'a>(stack: &'a mut [f32; 64], heap: &'a mut Vec<f32>, x: &[f64]) -> &'a [f32] {
+    let out = scratch(stack, heap, x.len());
+    for (r, &v) in out.iter_mut().zip(x) {
+        *r = v as f32;
+    }
+    out
 }
 
 /// One query's state.

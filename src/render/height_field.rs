@@ -6,6 +6,7 @@
 //! what the heights and colours mean is the caller's.
 
 use super::frame::{Geometry, Rgba};
+use super::primitives::flat_quad;
 use glam::Vec3;
 
 /// Why a height field cannot be made.
@@ -199,7 +200,7 @@ impl HeightField {
                             self.vertex_position(p.0, p.1),
                             self.vertex_position(q.0, q.1),
                         );
-                        quad(&mut walls, p, q, q + lift, p + lift);
+                        flat_quad(&mut walls, p, q, q + lift, p + lift);
                     }
                 }
             }
@@ -216,7 +217,7 @@ impl HeightField {
         for (k, &(pi, pj)) in rim.iter().enumerate() {
             let (qi, qj) = rim[(k + 1) % rim.len()];
             let (p, q) = (self.vertex_position(pi, pj), self.vertex_position(qi, qj));
-            quad(&mut skirt, down(p), down(q), q, p);
+            flat_quad(&mut skirt, down(p), down(q), q, p);
         }
         HeightFieldMeshes {
             surface,
@@ -224,18 +225,6 @@ impl HeightField {
             skirt,
         }
     }
-}
-
-/// Adds a flat quad `a b c d` (counter-clockwise seen from the side its normal faces).
-fn quad(g: &mut Geometry, a: Vec3, b: Vec3, c: Vec3, d: Vec3) {
-    let n = (b - a).cross(c - a).normalize_or_zero();
-    let base = g.positions.len() as u32;
-    for p in [a, b, c, d] {
-        g.positions.push(p.to_array());
-        g.normals.push(n.to_array());
-    }
-    g.indices
-        .extend([base, base + 1, base + 2, base, base + 2, base + 3]);
 }
 
 #[cfg(test)]

@@ -23,8 +23,8 @@ fn flat_triangle(g: &mut Geometry, a: Vec3, b: Vec3, c: Vec3) {
     g.indices.extend([base, base + 1, base + 2]);
 }
 
-/// Adds a flat quad `a b c d` (counter-clockwise).
-fn flat_quad(g: &mut Geometry, a: Vec3, b: Vec3, c: Vec3, d: Vec3) {
+/// Adds a flat quad `a b c d` (counter-clockwise seen from the side its normal faces).
+pub(crate) fn flat_quad(g: &mut Geometry, a: Vec3, b: Vec3, c: Vec3, d: Vec3) {
     let n = (b - a).cross(c - a).normalize_or_zero();
     let base = g.positions.len() as u32;
     for p in [a, b, c, d] {

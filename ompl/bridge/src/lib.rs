@@ -60,6 +60,16 @@ fn scene_ref<'a>(h: *const FcScene) -> Result<&'a FcScene, String> {
     unsafe { h.as_ref() }.ok_or_else(|| "null scene handle".to_string())
 }
 
+/// The `n` configurations at `states` (nine doubles each); an error when there are none.
+fn path_from(states: *const f64, n: usize) -> Result<Vec<Configuration>, String> {
+    if states.is_null() || n == 0 {
+        return Err("an empty path".into());
+    }
+    (0..n)
+        .map(|k| config_from(states.wrapping_add(9 * k)))
+        .collect()
+}
+
 fn config_from(q: *const f64) -> Result<Configuration, String> {
     if q.is_null() {
         return Err("null configuration pointer".into());
@@ -330,12 +340,7 @@ pub unsafe extern "C" fn fc_path_metrics(
 ) -> c_int {
     guard(-1, || {
         let s = scene_ref(h)?;
-        if states.is_null() || n == 0 {
-            return Err("an empty path".into());
-        }
-        let path = (0..n)
-            .map(|k| config_from(states.wrapping_add(9 * k)))
-            .collect::<Result<Vec<_>, _>>()?;
+        let path = path_from(states, n)?;
         let m = path_metrics(&s.space, &path, s.settings.params.edge_resolution);
         write(
             out,
@@ -367,12 +372,7 @@ pub unsafe extern "C" fn fc_first_invalid(
 ) -> c_int {
     guard(-1, || {
         let s = scene_ref(h)?;
-        if states.is_null() || n == 0 {
-            return Err("an empty path".into());
-        }
-        let path = (0..n)
-            .map(|k| config_from(states.wrapping_add(9 * k)))
-            .collect::<Result<Vec<_>, _>>()?;
+        let path = path_from(states, n)?;
         let samples = sample_path(&s.space, &path, s.settings.params.edge_resolution);
         match samples.iter().find(|q| s.space.cost(q).is_none()) {
             Some(q) => {
