@@ -19,6 +19,8 @@
 //!
 //! So the answer, ties included, is the one an all-`f64` search gives.
 
+use multiversion::multiversion;
+
 /// Points per leaf before it splits: on the FlyCrane's R¹⁸, 16 and 64 measured slower than
 /// 32; on R² 12 measured no faster (`cargo bench --bench planner`).
 const BUCKET: usize = 32;
@@ -43,8 +45,15 @@ enum Cell {
     },
 }
 
+/// Points per block of a leaf's `f32` copy: the block stores each coordinate's `LANES` values
+/// together, so that one query's distances to a block's points are computed side by side in
+/// vector registers.
+const LANES: usize = 8;
+
 /// One bucket: its points' indices and, in `data`, the lower and upper corners of the box of
-/// their `f32` coordinates, then each point's `f32` coordinates, `dim` numbers apiece.
+/// their `f32` coordinates, then the points' `f32` coordinates in blocks of [`LANES`] points,
+/// coordinate by coordinate (`dim × LANES` numbers a block; a last block's empty lanes hold
+/// +∞, which is never near anything).
 #[derive(Clone, Debug)]
 struct Leaf {
     ids: Vec<u32>,
@@ -53,7 +62,7 @@ struct Leaf {
 
 impl Leaf {
     fn new(dim: usize) -> Self {
-        let mut data = Vec::with_capacity((BUCKET + 3) * dim);
+        let mut data = Vec::with_capacity((BUCKET + LANES + 2) * dim);
         data.extend(std::iter::repeat_n(f32::INFINITY, dim));
         data.extend(std::iter::repeat_n(f32::NEG_INFINITY, dim));
         Self {
@@ -64,6 +73,7 @@ impl Leaf {
 
     /// Adds point `id`, whose rounded coordinates are `p`.
     fn push(&mut self, dim: usize, id: u32, p: &[f32]) {
+        let k = self.ids.len();
         self.ids.push(id);
         let (lo, rest) = self.data.split_at_mut(dim);
         let hi = &mut rest[..dim];
@@ -71,12 +81,19 @@ impl Leaf {
             *l = if x < *l { x } else { *l };
             *h = if x > *h { x } else { *h };
         }
-        self.data.extend_from_slice(p);
+        if k.is_multiple_of(LANES) {
+            self.data
+                .extend(std::iter::repeat_n(f32::INFINITY, dim * LANES));
+        }
+        let block = self.data.len() - dim * LANES;
+        for (d, &x) in p.iter().enumerate() {
+            self.data[block + d * LANES + k % LANES] = x;
+        }
     }
 
-    /// The rounded coordinates of this leaf's `k`-th point.
-    fn coords(&self, dim: usize, k: usize) -> &[f32] {
-        &self.data[(2 + k) * dim..(3 + k) * dim]
+    /// Coordinate `d` of this leaf's `k`-th point, rounded.
+    fn coord(&self, dim: usize, k: usize, d: usize) -> f32 {
+        self.data[2 * dim + (k / LANES) * dim * LANES + d * LANES + k % LANES]
     }
 }
 
@@ -204,7 +221,7 @@ impl BucketKd {
         }
         let d = widest.0;
         let n = leaf.ids.len();
-        let mut values: Vec<f32> = (0..n).map(|k| leaf.coords(dim, k)[d]).collect();
+        let mut values: Vec<f32> = (0..n).map(|k| leaf.coord(dim, k, d)).collect();
         values.sort_by(f32::total_cmp);
         let mut value = values[n / 2];
         if value <= values[0] {
@@ -213,7 +230,7 @@ impl BucketKd {
         let value = f64::from(value);
         let below: Vec<bool> = (0..n)
             .map(|k| {
-                let x = f64::from(leaf.coords(dim, k)[d]);
+                let x = f64::from(leaf.coord(dim, k, d));
                 if x == value {
                     self.point(points, leaf.ids[k])[d] < value
                 } else {
@@ -231,9 +248,14 @@ impl BucketKd {
         let dim = self.dim;
         let (mut under, mut over) = (Leaf::new(dim), Leaf::new(dim));
         let old = &self.leaves[leaf];
+        let (mut stack, mut heap) = ([0.0f32; 64], Vec::new());
+        let p = scratch(&mut stack, &mut heap, dim);
         for (k, (&i, &b)) in old.ids.iter().zip(below).enumerate() {
+            for (d, x) in p.iter_mut().enumerate() {
+                *x = old.coord(dim, k, d);
+            }
             let side = if b { &mut under } else { &mut over };
-            side.push(dim, i, old.coords(dim, k));
+            side.push(dim, i, p);
         }
         let (below, above) = (under, over);
         self.leaves[leaf] = below;
@@ -307,30 +329,53 @@ impl BucketKd {
             }
             return;
         };
-        let (bounds, coords) = leaf.data.split_at(2 * dim);
-        let (lo, hi) = bounds.split_at(dim);
-        if s.filter.proves_farther(box_distance(lo, hi, qf)) {
-            return;
-        }
-        // Two passes over each block of points: the `f32` distances and their least, which
-        // bounds the best from above before any exact distance is taken, so that usually
-        // only the block's nearest point is compared in `f64`.
-        let mut rounded = [0.0f32; 64];
-        for (ids, block) in leaf
-            .ids
-            .chunks(rounded.len())
-            .zip(coords.chunks(rounded.len() * dim))
+        scan_leaf(dim, leaf, qf, s);
+    }
+}
+
+/// [`BucketKd::scan`] in `f32`: compiled also for AVX2, picked at run time, where a block's
+/// eight distances are one register's work.
+#[multiversion(targets("x86_64+avx2"))]
+fn scan_leaf(dim: usize, leaf: &Leaf, qf: &[f32], s: &mut Search) {
+    let (bounds, coords) = leaf.data.split_at(2 * dim);
+    let (lo, hi) = bounds.split_at(dim);
+    if s.filter.proves_farther(box_distance(lo, hi, qf)) {
+        return;
+    }
+    // Two passes over each run of points: the `f32` distances and their least, which bounds
+    // the best from above before any exact distance is taken, so that usually only the run's
+    // nearest point is compared in `f64`.
+    let mut rounded = [0.0f32; 64];
+    let per_run = rounded.len() / LANES;
+    for (ids, run) in leaf
+        .ids
+        .chunks(rounded.len())
+        .zip(coords.chunks(per_run * dim * LANES))
+    {
+        let mut least = [f32::INFINITY; LANES];
+        for (r, block) in rounded
+            .chunks_exact_mut(LANES)
+            .zip(run.chunks_exact(dim * LANES))
         {
-            let mut least = f32::INFINITY;
-            for (r, p) in rounded.iter_mut().zip(block.chunks_exact(dim)) {
-                *r = squared_distance_f32(p, qf);
-                least = if *r < least { *r } else { least };
+            // Common dimensions get a loop the compiler can unroll.
+            let d2 = match dim {
+                18 => fixed_block_distances::<18>(block, qf),
+                27 => fixed_block_distances::<27>(block, qf),
+                _ => block_distances(block, qf),
+            };
+            r.copy_from_slice(&d2);
+            for (l, x) in least.iter_mut().zip(d2) {
+                *l = if x < *l { x } else { *l };
             }
-            s.filter.bound_best(least);
-            for (&i, &r) in ids.iter().zip(&rounded) {
-                if !s.filter.proves_farther(r) {
-                    s.offer(i, squared_distance(self.point(s.points, i), s.q));
-                }
+        }
+        let least = least
+            .iter()
+            .fold(f32::INFINITY, |m, &x| if x < m { x } else { m });
+        s.filter.bound_best(least);
+        for (&i, &r) in ids.iter().zip(&rounded) {
+            if !s.filter.proves_farther(r) {
+                let start = i as usize * dim;
+                s.offer(i, squared_distance(&s.points[start..start + dim], s.q));
             }
         }
     }
@@ -438,6 +483,7 @@ impl Filter {
 
 /// `|p − q|²`, in four independent running sums so that it vectorises (no early exit: in
 /// R¹⁸ the whole sum costs less than the branches that would cut it short).
+#[inline(always)]
 pub(crate) fn squared_distance(p: &[f64], q: &[f64]) -> f64 {
     let mut acc = [0.0f64; 4];
     let (pc, pr) = p.as_chunks::<4>();
@@ -456,35 +502,64 @@ pub(crate) fn squared_distance(p: &[f64], q: &[f64]) -> f64 {
     d2
 }
 
-/// [`squared_distance`] in `f32`, eight running sums.
-fn squared_distance_f32(p: &[f32], q: &[f32]) -> f32 {
-    let mut acc = [0.0f32; 8];
-    let (pc, pr) = p.as_chunks::<8>();
-    let (qc, qr) = q.as_chunks::<8>();
-    for (a, b) in pc.iter().zip(qc) {
-        for k in 0..8 {
-            let t = a[k] - b[k];
-            acc[k] += t * t;
+/// The squared `f32` distances from `q` to a block's [`LANES`] points (coordinate `d` of lane
+/// `j` at `block[d * LANES + j]`), each summed over the coordinates in order.
+#[inline(always)]
+fn block_distances(block: &[f32], q: &[f32]) -> [f32; LANES] {
+    let mut acc = [0.0f32; LANES];
+    let (columns, _) = block.as_chunks::<LANES>();
+    for (column, &x) in columns.iter().zip(q) {
+        for (a, &c) in acc.iter_mut().zip(column) {
+            let t = c - x;
+            *a += t * t;
         }
     }
-    let mut d2 = ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]));
-    for (a, b) in pr.iter().zip(qr) {
-        let t = a - b;
-        d2 += t * t;
-    }
-    d2
+    acc
 }
 
 /// The squared distance from `q` to the box `[lo, hi]`, in `f32`.
-fn box_distance(lo: &[f32], hi: &[f32], q: &[f32]) -> f32 {
-    let mut acc = [0.0f32; 8];
-    for (k, ((&l, &h), &x)) in lo.iter().zip(hi).zip(q).enumerate() {
-        let (a, b) = (l - x, x - h);
-        let g = if a > b { a } else { b };
-        let g = if g > 0.0 { g } else { 0.0 };
-        acc[k % 8] += g * g;
+/// [`block_distances`] for `D` coordinates.
+#[inline(always)]
+fn fixed_block_distances<const D: usize>(block: &[f32], q: &[f32]) -> [f32; LANES] {
+    let (Some(columns), Some(q)) = (
+        block.as_chunks::<LANES>().0.first_chunk::<D>(),
+        q.first_chunk::<D>(),
+    ) else {
+        return block_distances(block, q);
+    };
+    let mut acc = [0.0f32; LANES];
+    for (column, &x) in columns.iter().zip(q) {
+        for (a, &c) in acc.iter_mut().zip(column) {
+            let t = c - x;
+            *a += t * t;
+        }
     }
-    ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]))
+    acc
+}
+
+#[inline(always)]
+fn box_distance(lo: &[f32], hi: &[f32], q: &[f32]) -> f32 {
+    let gap = |(&l, &h), &x| {
+        let (a, b): (f32, f32) = (l - x, x - h);
+        let g = if a > b { a } else { b };
+        if g > 0.0 { g } else { 0.0 }
+    };
+    let mut acc = [0.0f32; 8];
+    let (lc, lr) = lo.as_chunks::<8>();
+    let (hc, hr) = hi.as_chunks::<8>();
+    let (qc, qr) = q.as_chunks::<8>();
+    for ((l, h), x) in lc.iter().zip(hc).zip(qc) {
+        for k in 0..8 {
+            let g = gap((&l[k], &h[k]), &x[k]);
+            acc[k] += g * g;
+        }
+    }
+    let mut d2 = ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]));
+    for (lh, x) in lr.iter().zip(hr).zip(qr) {
+        let g = gap(lh, x);
+        d2 += g * g;
+    }
+    d2
 }
 
 #[cfg(test)]
