@@ -29,6 +29,13 @@ const BUCKET: usize = 32;
 /// every point is then compared in `f64`.
 const F32_SAFE: f64 = 1e30;
 
+/// The largest |coordinate| for which `f32` squared distances over `dim` coordinates stay
+/// finite (each gap is at most twice it), with room to spare for rounding. Beyond it an
+/// overflowed +∞ would "prove" a near point farther than a far one.
+fn f32_distance_limit(dim: usize) -> f64 {
+    (f64::from(f32::MAX) / (8.0 * dim.max(1) as f64)).sqrt()
+}
+
 /// The unit roundoff of `f32` (round to nearest): 2⁻²⁴.
 const U32: f64 = 1.0 / 16_777_216.0;
 
@@ -44,6 +51,10 @@ enum Cell {
         above: u32,
     },
 }
+
+/// Coordinates [`fixed_block_distances`] sums before it checks whether a block is already too
+/// far: 6 took the fewest instructions per query on the FlyCrane's R¹⁸ (4, 9 more).
+const PARTIAL: usize = 6;
 
 /// Points per block of a leaf's `f32` copy: the block stores each coordinate's `LANES` values
 /// together, so that one query's distances to a block's points are computed side by side in
@@ -283,10 +294,14 @@ impl BucketKd {
             q32: filter.usable.then_some(q32),
             filter,
             best: (0u32, f64::INFINITY),
+            upper: f64::INFINITY,
+            candidates: [(0, 0.0); CANDIDATES],
+            pending: 0,
         };
         let (mut stack, mut heap) = ([0.0f64; 64], Vec::new());
         let offsets = scratch(&mut stack, &mut heap, self.dim);
         self.search(&mut search, 0, 0.0, offsets);
+        search.settle(self.dim);
         search.best
     }
 
@@ -311,7 +326,7 @@ impl BucketKd {
                 self.search(s, near as usize, bound, offsets);
                 let old = offsets[d];
                 let far_bound = bound - old * old + diff * diff;
-                if far_bound <= s.best.1 {
+                if far_bound <= s.upper {
                     offsets[d] = diff;
                     self.search(s, far as usize, far_bound, offsets);
                     offsets[d] = old;
@@ -342,40 +357,22 @@ fn scan_leaf(dim: usize, leaf: &Leaf, qf: &[f32], s: &mut Search) {
     if s.filter.proves_farther(box_distance(lo, hi, qf)) {
         return;
     }
-    // Two passes over each run of points: the `f32` distances and their least, which bounds
-    // the best from above before any exact distance is taken, so that usually only the run's
-    // nearest point is compared in `f64`.
-    let mut rounded = [0.0f32; 64];
-    let per_run = rounded.len() / LANES;
-    for (ids, run) in leaf
-        .ids
-        .chunks(rounded.len())
-        .zip(coords.chunks(per_run * dim * LANES))
-    {
-        let mut least = [f32::INFINITY; LANES];
-        for (r, block) in rounded
-            .chunks_exact_mut(LANES)
-            .zip(run.chunks_exact(dim * LANES))
-        {
-            // Common dimensions get a loop the compiler can unroll.
-            let d2 = match dim {
-                18 => fixed_block_distances::<18>(block, qf),
-                27 => fixed_block_distances::<27>(block, qf),
-                _ => block_distances(block, qf),
-            };
-            r.copy_from_slice(&d2);
-            for (l, x) in least.iter_mut().zip(d2) {
-                *l = if x < *l { x } else { *l };
-            }
+    for (ids, block) in leaf.ids.chunks(LANES).zip(coords.chunks_exact(dim * LANES)) {
+        // Common dimensions get a loop the compiler can unroll.
+        let d2 = match dim {
+            18 => fixed_block_distances::<18>(block, qf, s.filter.cut),
+            27 => fixed_block_distances::<27>(block, qf, s.filter.cut),
+            _ => block_distances(block, qf),
+        };
+        // Most blocks lie wholly beyond the threshold: one vector comparison passes them.
+        let cut = s.filter.cut;
+        if d2.iter().fold(true, |all, &r| all & (r >= cut)) {
+            continue;
         }
-        let least = least
-            .iter()
-            .fold(f32::INFINITY, |m, &x| if x < m { x } else { m });
-        s.filter.bound_best(least);
-        for (&i, &r) in ids.iter().zip(&rounded) {
+        for (&i, &r) in ids.iter().zip(&d2) {
             if !s.filter.proves_farther(r) {
-                let start = i as usize * dim;
-                s.offer(i, squared_distance(&s.points[start..start + dim], s.q));
+                s.upper = s.upper.min(s.filter.bound_best(r));
+                s.candidate(dim, i, r);
             }
         }
     }
@@ -404,6 +401,9 @@ fn rounded<'a>(stack: &'a mut [f32; 64], heap: &'a mut Vec<f32>, x: &[f64]) -> &
     out
 }
 
+/// Points a query holds for comparison in `f64` before it compares them.
+const CANDIDATES: usize = 32;
+
 /// One query's state.
 struct Search<'a> {
     points: &'a [f64],
@@ -411,7 +411,17 @@ struct Search<'a> {
     /// The query in `f32`, unless the coordinates are too large for it.
     q32: Option<&'a [f32]>,
     filter: Filter,
+    /// The nearest point compared in `f64` so far and its squared distance.
     best: (u32, f64),
+    /// A bound the nearest point's squared distance is known to be within (from `f32`
+    /// distances or `f64` ones), for pruning cells.
+    upper: f64,
+    /// Points not proved farther than the best when scanned, and their `f32` distances: the
+    /// `f64` comparisons wait until the search ends (or this fills), when most of them are
+    /// proved farther by a nearer point found since, and skipped. A query's nearest point is
+    /// then usually the only one compared in `f64`, the only one read from the big array.
+    candidates: [(u32, f32); CANDIDATES],
+    pending: usize,
 }
 
 impl Search<'_> {
@@ -420,7 +430,31 @@ impl Search<'_> {
     fn offer(&mut self, i: u32, d2: f64) {
         if d2 < self.best.1 || (d2 == self.best.1 && i < self.best.0) {
             self.best = (i, d2);
+            self.upper = self.upper.min(d2);
             self.filter.set_best(d2);
+        }
+    }
+
+    /// Holds point `i`, at `f32` squared distance `r`, for [`Self::settle`].
+    fn candidate(&mut self, dim: usize, i: u32, r: f32) {
+        if self.pending == CANDIDATES {
+            self.settle(dim);
+        }
+        self.candidates[self.pending] = (i, r);
+        self.pending += 1;
+    }
+
+    /// Compares in `f64` the candidates still not proved farther than the best.
+    fn settle(&mut self, dim: usize) {
+        for k in 0..std::mem::take(&mut self.pending) {
+            let (i, r) = self.candidates[k];
+            if !self.filter.proves_farther(r) {
+                let start = i as usize * dim;
+                self.offer(
+                    i,
+                    squared_distance(&self.points[start..start + dim], self.q),
+                );
+            }
         }
     }
 }
@@ -441,37 +475,62 @@ struct Filter {
     gamma: f64,
     /// Squared `f32` distances above this prove a point farther than the best.
     threshold: f64,
+    /// The least `f32` above the threshold (NaN while it is +∞, which no `f32` exceeds): an
+    /// `f32` squared distance `r` proves a point farther exactly when `r >= cut`.
+    cut: f32,
 }
 
 impl Filter {
     fn new(dim: usize, q: &[f64], max_abs: f64) -> Self {
         let m = q.iter().fold(max_abs, |m, x| m.max(x.abs()));
         Self {
-            usable: m.is_finite() && m < F32_SAFE,
+            usable: m.is_finite() && m < F32_SAFE && m < f32_distance_limit(dim),
             kappa: (dim as f64).sqrt() * 6.0 * U32 * m,
             gamma: 2.0 * (dim as f64 + 2.0) * U32,
             threshold: f64::INFINITY,
+            cut: f32::NAN,
         }
+    }
+
+    /// Sets the threshold, and the `cut` that goes with it.
+    fn set_threshold(&mut self, threshold: f64) {
+        self.threshold = threshold;
+        self.cut = if threshold == f64::INFINITY {
+            f32::NAN
+        } else {
+            // Rounded to nearest, so the least f32 above is this or the next.
+            let t = threshold as f32;
+            if f64::from(t) > threshold {
+                t
+            } else {
+                t.next_up()
+            }
+        };
     }
 
     /// The best is now at squared distance `d2`.
     fn set_best(&mut self, d2: f64) {
         let r = d2.sqrt() + self.kappa;
         // The last factor and term absorb this line's own rounding and f32 underflow.
-        self.threshold = (1.0 + self.gamma) * r * r * (1.0 + 1e-12) + 1e-30;
+        self.set_threshold((1.0 + self.gamma) * r * r * (1.0 + 1e-12) + 1e-30);
     }
 
     /// Some point has `f32` squared distance `s`, so the best is at most (√(s / (1 − γ)) +
-    /// κ)² away: tightens the threshold to that (never loosens it).
-    fn bound_best(&mut self, s: f32) {
+    /// κ)² away: tightens the threshold to that (never loosens it), and returns that bound on
+    /// the best's squared distance (∞ when it is no tighter than the threshold).
+    fn bound_best(&mut self, s: f32) -> f64 {
         // NaN or no tighter than the threshold: nothing to gain.
         if f64::from(s).partial_cmp(&self.threshold) != Some(std::cmp::Ordering::Less) {
-            return;
+            return f64::INFINITY;
         }
         let r = (f64::from(s) / (1.0 - self.gamma)).sqrt() * (1.0 + 1e-12) + self.kappa;
+        let upper = r * r * (1.0 + 1e-12);
         let before = self.threshold;
-        self.set_best(r * r * (1.0 + 1e-12));
-        self.threshold = self.threshold.min(before);
+        self.set_best(upper);
+        if self.threshold > before {
+            self.set_threshold(before);
+        }
+        upper
     }
 
     /// True when `s` (an `f32` squared distance) proves the point strictly farther than the
@@ -517,10 +576,12 @@ fn block_distances(block: &[f32], q: &[f32]) -> [f32; LANES] {
     acc
 }
 
-/// The squared distance from `q` to the box `[lo, hi]`, in `f32`.
-/// [`block_distances`] for `D` coordinates.
+/// [`block_distances`] for `D` coordinates; all +∞ once the sums over the first [`PARTIAL`]
+/// coordinates reach `cut` in every lane (adding squares never lowers an `f32` sum, so the
+/// whole sums would too). The coordinates come largest spread first (the spaces' principal
+/// axes), so those few settle most far blocks.
 #[inline(always)]
-fn fixed_block_distances<const D: usize>(block: &[f32], q: &[f32]) -> [f32; LANES] {
+fn fixed_block_distances<const D: usize>(block: &[f32], q: &[f32], cut: f32) -> [f32; LANES] {
     let (Some(columns), Some(q)) = (
         block.as_chunks::<LANES>().0.first_chunk::<D>(),
         q.first_chunk::<D>(),
@@ -528,15 +589,19 @@ fn fixed_block_distances<const D: usize>(block: &[f32], q: &[f32]) -> [f32; LANE
         return block_distances(block, q);
     };
     let mut acc = [0.0f32; LANES];
-    for (column, &x) in columns.iter().zip(q) {
+    for (k, (column, &x)) in columns.iter().zip(q).enumerate() {
         for (a, &c) in acc.iter_mut().zip(column) {
             let t = c - x;
             *a += t * t;
+        }
+        if k + 1 == PARTIAL && acc.iter().fold(true, |all, &r| all & (r >= cut)) {
+            return [f32::INFINITY; LANES];
         }
     }
     acc
 }
 
+/// The squared distance from `q` to the box `[lo, hi]`, in `f32`.
 #[inline(always)]
 fn box_distance(lo: &[f32], hi: &[f32], q: &[f32]) -> f32 {
     let gap = |(&l, &h), &x| {
@@ -593,5 +658,31 @@ mod tests {
             tree.insert(&points, k);
         }
         assert_eq!(tree.nearest(&points, &[3.1e36, -1e35]).0, 31);
+    }
+
+    /// Coordinates that fit `f32` but whose squared `f32` distances would overflow (here
+    /// about 1e50), and ones just inside the limit: both answered exactly.
+    #[test]
+    fn distances_too_large_for_f32_are_taken_in_f64() {
+        use rand::{RngExt, SeedableRng};
+        for scale in [1e25, 0.9 * f32_distance_limit(3)] {
+            let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+            let mut random = |n: usize| -> Vec<f64> {
+                (0..n)
+                    .map(|_| scale * rng.random_range(-1.0..1.0))
+                    .collect()
+            };
+            let points = random(3 * 500);
+            let mut tree = BucketKd::new(3);
+            for k in 0..500 {
+                tree.insert(&points, k);
+            }
+            for q in random(3 * 50).chunks(3) {
+                let brute = (0..500u32)
+                    .map(|i| (i, squared_distance(&points[3 * i as usize..][..3], q)))
+                    .fold((0, f64::INFINITY), |b, c| if c.1 < b.1 { c } else { b });
+                assert_eq!(tree.nearest(&points, q), brute, "scale {scale:e}");
+            }
+        }
     }
 }
