@@ -369,9 +369,13 @@ fn scan_leaf(dim: usize, leaf: &Leaf, qf: &[f32], s: &mut Search) {
         if d2.iter().fold(true, |all, &r| all & (r >= cut)) {
             continue;
         }
+        // The block's nearest point bounds the best (one square root a block, not a point).
+        let least = d2
+            .iter()
+            .fold(f32::INFINITY, |m, &r| if r < m { r } else { m });
+        s.upper = s.upper.min(s.filter.bound_best(least));
         for (&i, &r) in ids.iter().zip(&d2) {
             if !s.filter.proves_farther(r) {
-                s.upper = s.upper.min(s.filter.bound_best(r));
                 s.candidate(dim, i, r);
             }
         }
@@ -473,6 +477,8 @@ struct Filter {
     usable: bool,
     kappa: f64,
     gamma: f64,
+    /// 1 / (1 − γ), rounded up.
+    shrunk: f64,
     /// Squared `f32` distances above this prove a point farther than the best.
     threshold: f64,
     /// The least `f32` above the threshold (NaN while it is +∞, which no `f32` exceeds): an
@@ -487,6 +493,7 @@ impl Filter {
             usable: m.is_finite() && m < F32_SAFE && m < f32_distance_limit(dim),
             kappa: (dim as f64).sqrt() * 6.0 * U32 * m,
             gamma: 2.0 * (dim as f64 + 2.0) * U32,
+            shrunk: (1.0 + 1e-12) / (1.0 - 2.0 * (dim as f64 + 2.0) * U32),
             threshold: f64::INFINITY,
             cut: f32::NAN,
         }
@@ -523,12 +530,14 @@ impl Filter {
         if f64::from(s).partial_cmp(&self.threshold) != Some(std::cmp::Ordering::Less) {
             return f64::INFINITY;
         }
-        let r = (f64::from(s) / (1.0 - self.gamma)).sqrt() * (1.0 + 1e-12) + self.kappa;
+        let r = (f64::from(s) * self.shrunk).sqrt() * (1.0 + 1e-12) + self.kappa;
         let upper = r * r * (1.0 + 1e-12);
-        let before = self.threshold;
-        self.set_best(upper);
-        if self.threshold > before {
-            self.set_threshold(before);
+        // As `set_best(upper)`, whose √upper + κ is at most r(1 + 1e-12) + κ, without its
+        // square root.
+        let r = r * (1.0 + 1e-12) + self.kappa;
+        let threshold = (1.0 + self.gamma) * r * r * (1.0 + 1e-12) + 1e-30;
+        if threshold < self.threshold {
+            self.set_threshold(threshold);
         }
         upper
     }
