@@ -9,27 +9,14 @@
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use flycrane::planner::nearest::{NearestIndex, NearestStrategy};
-use flycrane::planner::{Algorithm, Params, Planner, Space};
-use flycrane::spaces::FlyCraneSpace;
+use flycrane::planner::{Algorithm, Params};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::hint::black_box;
 
-/// Embeddings of `n` random FlyCrane configurations of the Rescue scene, and 256 queries.
-fn flycrane_points(n: usize) -> (usize, Vec<Vec<f64>>, Vec<Vec<f64>>) {
-    let scene = flycrane::scene::builtin::rescue().expect("the built-in scene");
-    let space = FlyCraneSpace::new(&scene);
-    let mut rng = ChaCha8Rng::seed_from_u64(1);
-    let dim = space.embedding_dim();
-    let embed = |rng: &mut ChaCha8Rng| {
-        let mut e = vec![0.0; dim];
-        space.embed(&space.sample(rng), &mut e);
-        e
-    };
-    let points = (0..n).map(|_| embed(&mut rng)).collect();
-    let queries = (0..256).map(|_| embed(&mut rng)).collect();
-    (dim, points, queries)
-}
+#[path = "support/free_flycrane.rs"]
+mod free_flycrane;
+use free_flycrane::{FreeFlyCrane, flycrane_points};
 
 fn plane_points(n: usize) -> (usize, Vec<Vec<f64>>, Vec<Vec<f64>>) {
     let mut rng = ChaCha8Rng::seed_from_u64(2);
@@ -69,60 +56,6 @@ fn nearest(c: &mut Criterion) {
     }
 }
 
-/// A space whose states are FlyCrane embeddings (R¹⁸, 100,000 sampled Rescue configurations)
-/// where every state is valid and costs 1 + its first coordinate: distance, steering, cost and
-/// validity cost next to nothing, while nearest-neighbour search sees the FlyCrane's real
-/// distribution of points. Samples are taken from the pool in turn (it is in random order), so
-/// that a cache miss on the 14 MB pool, the space's own cost, is not counted as the planner's.
-struct FreeFlyCrane {
-    pool: Vec<[f64; 18]>,
-    next: std::sync::atomic::AtomicUsize,
-}
-
-impl FreeFlyCrane {
-    fn new() -> Self {
-        let (_, points, _) = flycrane_points(100_000);
-        let pool = points
-            .iter()
-            .map(|p| std::array::from_fn(|k| p[k]))
-            .collect();
-        Self {
-            pool,
-            next: 0.into(),
-        }
-    }
-}
-
-impl Space for FreeFlyCrane {
-    type State = [f64; 18];
-    fn sample(&self, _: &mut ChaCha8Rng) -> [f64; 18] {
-        let k = self.next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-        self.pool[k % self.pool.len()]
-    }
-    fn distance(&self, a: &[f64; 18], b: &[f64; 18]) -> f64 {
-        a.iter()
-            .zip(b)
-            .map(|(x, y)| (x - y).powi(2))
-            .sum::<f64>()
-            .sqrt()
-    }
-    fn interpolate(&self, a: &[f64; 18], b: &[f64; 18], t: f64) -> [f64; 18] {
-        std::array::from_fn(|k| a[k] + (b[k] - a[k]) * t)
-    }
-    fn cost(&self, s: &[f64; 18]) -> Option<f64> {
-        Some(1.0 + s[0].abs())
-    }
-    fn embedding_dim(&self) -> usize {
-        18
-    }
-    fn embed(&self, s: &[f64; 18], out: &mut [f64]) {
-        out.copy_from_slice(s);
-    }
-    fn edge_valid(&self, _: &[f64; 18], _: &[f64; 18], _: f64) -> bool {
-        true
-    }
-}
-
 fn overhead(c: &mut Criterion) {
     let space = std::sync::Arc::new(FreeFlyCrane::new());
     let mut group = c.benchmark_group("expansion_overhead_10k_nodes");
@@ -148,29 +81,25 @@ fn overhead(c: &mut Criterion) {
                 nearest: strategy,
                 ..Params::default()
             };
-            let grown = || {
-                // A goal no node comes within δ of, so the tree grows without end.
-                let (start, goal) = (space.pool[0], space.pool[1].map(|x| x + 100.0));
-                let mut p = Planner::new(space.clone(), start, goal, params, 3)
-                    .expect("valid start and goal");
-                p.set_tracing(tracing);
-                while p.nodes() < 10_000 {
-                    p.step();
-                }
-                p
-            };
+            let grown = || free_flycrane::grown(&space, params, tracing);
             let mut planner = grown();
-            // Time steps in a tree of 10,000–11,000 nodes: regrow (untimed) when it passes that.
+            // Time runs of up to 100 steps (so that reading the clock costs next to nothing) in
+            // a tree of 10,000–11,100 nodes: regrow (untimed) when it passes 11,000.
             group.bench_function(format!("{label}/{strategy:?}"), |b| {
                 b.iter_custom(|iters| {
                     let mut total = std::time::Duration::ZERO;
-                    for _ in 0..iters {
+                    let mut left = iters;
+                    while left > 0 {
                         if planner.nodes() > 11_000 || planner.is_solved() {
                             planner = grown();
                         }
+                        let run = left.min(100);
                         let t = std::time::Instant::now();
-                        black_box(planner.step());
+                        for _ in 0..run {
+                            black_box(planner.step());
+                        }
                         total += t.elapsed();
+                        left -= run;
                     }
                     total
                 })
