@@ -233,10 +233,15 @@ impl BucketKd {
         let d = widest.0;
         let n = leaf.ids.len();
         let mut values: Vec<f32> = (0..n).map(|k| leaf.coord(dim, k, d)).collect();
-        values.sort_by(f32::total_cmp);
-        let mut value = values[n / 2];
-        if value <= values[0] {
-            value = values.iter().copied().find(|&v| v > values[0])?;
+        let least = lo[d];
+        // The median: what a sort would put at n/2.
+        let mut value = *values.select_nth_unstable_by(n / 2, f32::total_cmp).1;
+        if value <= least {
+            value = values
+                .iter()
+                .copied()
+                .filter(|&v| v > least)
+                .min_by(f32::total_cmp)?;
         }
         let value = f64::from(value);
         let below: Vec<bool> = (0..n)
