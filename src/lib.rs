@@ -18,7 +18,7 @@
 //! | [`cost_slice`] | c(q) over a grid of two of the nine coordinates, the other seven fixed: cost or why infeasible per cell, in parallel (the viewer's slice panel) |
 //! | [`validity`] | the full verdict on one configuration: statics + bounds + collision, every violation named; what `inspect` prints |
 //! | [`planning`] | one planning job on a FlyCrane or cost-map scene (settings → planner → smoothing → metrics, generic over the space) and the path JSON; what `plan` runs |
-//! | [`bench`] | runs × planners × scenes in parallel, Table I, the Fig. 6 tension and force ranges; what `bench` runs |
+//! | [`bench`](mod@bench) | runs × planners × scenes in parallel, Table I, the Fig. 6 tension and force ranges; what `bench` runs |
 //! | [`render`] | wgpu: draws a frame description (meshes, lines, the tree, an egui overlay) offscreen or into a surface; camera, colormaps; knows nothing of planning |
 //! | [`app`] | scene + configuration + trees + path → the renderer's frame description (cables by tension margin, tree by cost, ghosts, legends); the desktop viewer: its state (planner on a worker thread, the growing tree, camera, stats), the egui panel and the winit window |
 //! | [`app::costmap_frame`] | a 2-D cost map → a frame: the landscape as a coloured height field (z and colour by cost, obstacles as walls), the tree and path on it, step markers, legends |

@@ -2,7 +2,7 @@
 //! surface (reconfigured on resize, HiDPI through egui-winit's scale factor), egui's input
 //! and painter, and the offscreen target the renderer draws the 3-D view into (with depth and
 //! MSAA, as in headless mode), shown in egui as a native texture. Each frame: take the
-//! planner's reports ([`ViewerState::update`]), lay out the UI ([`ViewerUi::show`]), render
+//! planner's reports ([`ViewerState::update`](crate::app::state::ViewerState::update)), lay out the UI ([`ViewerUi::show`]), render
 //! the 3-D view at the size the UI gave it, paint egui into the surface. A screenshot paints
 //! the same frame once more into a texture and reads it back. It knows the planner only
 //! through the state.

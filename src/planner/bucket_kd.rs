@@ -9,13 +9,17 @@
 //!
 //! Each leaf keeps, in one contiguous block, an `f32` copy of its points and their bounding
 //! box, so that a query streams through a leaf from one allocation instead of gathering its
-//! points from the big array. Queries are still exact:
+//! points from the big array. The points are stored coordinate by coordinate in blocks of
+//! eight, so that a query computes a block's distances side by side (in one AVX2 register
+//! where the CPU has it: the leaf scan is compiled twice and picked at run time). Queries are
+//! still exact:
 //! - subtrees are pruned with the incremental distance bound of Arya and Mount (the squared
 //!   distance from the query to a cell, summed over the coordinates split on the way down),
 //!   computed in `f64` from the split planes;
-//! - a leaf is skipped, and a leaf point is passed over, only when its `f32` distance proves it
-//!   strictly farther than the best point so far ([`Filter`] bounds the rounding); every other
-//!   point is compared by its exact `f64` squared distance from the big array.
+//! - a leaf is skipped, and a leaf point is passed over, only when its `f32` distance (or a
+//!   partial sum of it) proves it strictly farther than the best point so far (`Filter`
+//!   bounds the rounding); every other point is compared, when the search ends, by its exact
+//!   `f64` squared distance from the big array.
 //!
 //! So the answer, ties included, is the one an all-`f64` search gives.
 
