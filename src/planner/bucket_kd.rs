@@ -277,12 +277,11 @@ impl BucketKd {
             let side = if b { &mut under } else { &mut over };
             side.push(dim, i, p);
         }
-        let (below, above) = (under, over);
-        self.leaves[leaf] = below;
+        self.leaves[leaf] = under;
         let b = self.cells.len() as u32;
         self.cells.push(Cell::Leaf(leaf as u32));
         self.cells.push(Cell::Leaf(self.leaves.len() as u32));
-        self.leaves.push(above);
+        self.leaves.push(over);
         self.cells[at] = Cell::Split {
             dim: d as u32,
             value,
@@ -498,11 +497,13 @@ struct Filter {
 impl Filter {
     fn new(dim: usize, q: &[f64], max_abs: f64) -> Self {
         let m = q.iter().fold(max_abs, |m, x| m.max(x.abs()));
+        let gamma = 2.0 * (dim as f64 + 2.0) * U32;
         Self {
-            usable: m.is_finite() && m < F32_SAFE && m < f32_distance_limit(dim),
+            // Far below `F32_SAFE`, the bound for rounding coordinates alone.
+            usable: m.is_finite() && m < f32_distance_limit(dim),
             kappa: (dim as f64).sqrt() * 6.0 * U32 * m,
-            gamma: 2.0 * (dim as f64 + 2.0) * U32,
-            shrunk: (1.0 + 1e-12) / (1.0 - 2.0 * (dim as f64 + 2.0) * U32),
+            gamma,
+            shrunk: (1.0 + 1e-12) / (1.0 - gamma),
             threshold: f64::INFINITY,
             cut: f32::NAN,
         }
@@ -524,11 +525,15 @@ impl Filter {
         };
     }
 
+    /// The threshold for a best at distance at most `r − κ`: (1 + γ) r², where the last
+    /// factor and term absorb this line's own rounding and f32 underflow.
+    fn threshold_within(&self, r: f64) -> f64 {
+        (1.0 + self.gamma) * r * r * (1.0 + 1e-12) + 1e-30
+    }
+
     /// The best is now at squared distance `d2`.
     fn set_best(&mut self, d2: f64) {
-        let r = d2.sqrt() + self.kappa;
-        // The last factor and term absorb this line's own rounding and f32 underflow.
-        self.set_threshold((1.0 + self.gamma) * r * r * (1.0 + 1e-12) + 1e-30);
+        self.set_threshold(self.threshold_within(d2.sqrt() + self.kappa));
     }
 
     /// Some point has `f32` squared distance `s`, so the best is at most (√(s / (1 − γ)) +
@@ -543,8 +548,7 @@ impl Filter {
         let upper = r * r * (1.0 + 1e-12);
         // As `set_best(upper)`, whose √upper + κ is at most r(1 + 1e-12) + κ, without its
         // square root.
-        let r = r * (1.0 + 1e-12) + self.kappa;
-        let threshold = (1.0 + self.gamma) * r * r * (1.0 + 1e-12) + 1e-30;
+        let threshold = self.threshold_within(r * (1.0 + 1e-12) + self.kappa);
         if threshold < self.threshold {
             self.set_threshold(threshold);
         }
@@ -597,7 +601,8 @@ fn block_distances(block: &[f32], q: &[f32]) -> [f32; LANES] {
 /// [`block_distances`] for `D` coordinates; all +∞ once the sums over the first [`PARTIAL`]
 /// coordinates reach `cut` in every lane (adding squares never lowers an `f32` sum, so the
 /// whole sums would too). The coordinates come largest spread first (the spaces' principal
-/// axes), so those few settle most far blocks.
+/// axes), so those few settle most far blocks. (Its own loop over an array: built on
+/// [`block_distances`] over a slice it took 2% more instructions an expansion.)
 #[inline(always)]
 fn fixed_block_distances<const D: usize>(block: &[f32], q: &[f32], cut: f32) -> [f32; LANES] {
     let (Some(columns), Some(q)) = (
