@@ -65,10 +65,16 @@ const PARTIAL: usize = 6;
 /// vector registers.
 const LANES: usize = 8;
 
+/// `dim` rounded up to whole [`LANES`]: the length of a leaf box's corners and of a query in
+/// `f32`, whose extra coordinates are all 0, so that a box distance is whole vectors' work.
+fn padded(dim: usize) -> usize {
+    dim.next_multiple_of(LANES)
+}
+
 /// One bucket: its points' indices and, in `data`, the lower and upper corners of the box of
-/// their `f32` coordinates, then the points' `f32` coordinates in blocks of [`LANES`] points,
-/// coordinate by coordinate (`dim × LANES` numbers a block; a last block's empty lanes hold
-/// +∞, which is never near anything).
+/// their `f32` coordinates (each [`padded`] with 0s), then the points' `f32` coordinates in
+/// blocks of [`LANES`] points, coordinate by coordinate (`dim × LANES` numbers a block; a last
+/// block's empty lanes hold +∞, which is never near anything).
 #[derive(Clone, Debug)]
 struct Leaf {
     ids: Vec<u32>,
@@ -77,20 +83,24 @@ struct Leaf {
 
 impl Leaf {
     fn new(dim: usize) -> Self {
-        let mut data = Vec::with_capacity((BUCKET + LANES + 2) * dim);
-        data.extend(std::iter::repeat_n(f32::INFINITY, dim));
-        data.extend(std::iter::repeat_n(f32::NEG_INFINITY, dim));
+        let pad = padded(dim) - dim;
+        let mut data = Vec::with_capacity((BUCKET + LANES) * dim + 2 * padded(dim));
+        for corner in [f32::INFINITY, f32::NEG_INFINITY] {
+            data.extend(std::iter::repeat_n(corner, dim));
+            data.extend(std::iter::repeat_n(0.0, pad));
+        }
         Self {
             ids: Vec::with_capacity(BUCKET + 1),
             data,
         }
     }
 
-    /// Adds point `id`, whose rounded coordinates are `p`.
+    /// Adds point `id`, whose rounded coordinates are `p` (`dim` of them, or more).
     fn push(&mut self, dim: usize, id: u32, p: &[f32]) {
         let k = self.ids.len();
         self.ids.push(id);
-        let (lo, rest) = self.data.split_at_mut(dim);
+        let p = &p[..dim];
+        let (lo, rest) = self.data.split_at_mut(padded(dim));
         let hi = &mut rest[..dim];
         for ((l, h), &x) in lo.iter_mut().zip(hi.iter_mut()).zip(p) {
             *l = if x < *l { x } else { *l };
@@ -108,7 +118,7 @@ impl Leaf {
 
     /// Coordinate `d` of this leaf's `k`-th point, rounded.
     fn coord(&self, dim: usize, k: usize, d: usize) -> f32 {
-        self.data[2 * dim + (k / LANES) * dim * LANES + d * LANES + k % LANES]
+        self.data[2 * padded(dim) + (k / LANES) * dim * LANES + d * LANES + k % LANES]
     }
 }
 
@@ -162,7 +172,7 @@ impl BucketKd {
             }
         };
         let (mut stack, mut heap) = ([0.0f32; 64], Vec::new());
-        let p32 = rounded(&mut stack, &mut heap, p);
+        let p32 = rounded(&mut stack, &mut heap, p, self.dim);
         self.leaves[leaf].push(self.dim, item, p32);
         if self.leaves[leaf].ids.len() > BUCKET {
             self.split(points, at, leaf);
@@ -227,7 +237,7 @@ impl BucketKd {
         }
         let dim = self.dim;
         let leaf = &self.leaves[leaf];
-        let (lo, hi) = leaf.data[..2 * dim].split_at(dim);
+        let (lo, hi) = leaf.data[..2 * padded(dim)].split_at(padded(dim));
         let mut widest = (0usize, 0.0f32);
         for (d, (l, h)) in lo.iter().zip(hi).enumerate() {
             if h - l > widest.1 {
@@ -295,7 +305,7 @@ impl BucketKd {
     pub fn nearest(&self, points: &[f64], q: &[f64]) -> (u32, f64) {
         let filter = Filter::new(self.dim, q, self.max_abs);
         let (mut stack32, mut heap32) = ([0.0f32; 64], Vec::new());
-        let q32 = rounded(&mut stack32, &mut heap32, q);
+        let q32 = rounded(&mut stack32, &mut heap32, q, padded(self.dim));
         let mut search = Search {
             points,
             q,
@@ -356,21 +366,46 @@ impl BucketKd {
     }
 }
 
-/// [`BucketKd::scan`] in `f32`: compiled also for AVX2, picked at run time, where a block's
-/// eight distances are one register's work.
+/// [`BucketKd::scan`] in `f32` (`qf` [`padded`]): compiled also for AVX2, picked at run time,
+/// where a block's eight distances are one register's work, and for the common dimensions
+/// with their loops unrolled.
 #[multiversion(targets("x86_64+avx2"))]
 fn scan_leaf(dim: usize, leaf: &Leaf, qf: &[f32], s: &mut Search) {
-    let (bounds, coords) = leaf.data.split_at(2 * dim);
-    let (lo, hi) = bounds.split_at(dim);
-    if s.filter.proves_farther(box_distance(lo, hi, qf)) {
+    match dim {
+        18 => scan_blocks::<18, 3>(dim, leaf, qf, s),
+        27 => scan_blocks::<27, 4>(dim, leaf, qf, s),
+        _ => scan_blocks::<0, 0>(dim, leaf, qf, s),
+    }
+}
+
+/// [`scan_leaf`] for `D` coordinates, `C` vectors of them [`padded`], or for any (`dim`) where
+/// both are 0.
+#[inline(always)]
+fn scan_blocks<const D: usize, const C: usize>(
+    dim: usize,
+    leaf: &Leaf,
+    qf: &[f32],
+    s: &mut Search,
+) {
+    let dim = if D == 0 { dim } else { D };
+    let pad = padded(dim);
+    let (bounds, coords) = leaf.data.split_at(2 * pad);
+    let (lo, hi) = bounds.split_at(pad);
+    let gap = if C == 0 {
+        box_distance(lo, hi, &qf[..pad])
+    } else {
+        fixed_box_distance::<C>(lo, hi, qf)
+    };
+    if s.filter.proves_farther(gap) {
         return;
     }
-    for (ids, block) in leaf.ids.chunks(LANES).zip(coords.chunks_exact(dim * LANES)) {
-        // Common dimensions get a loop the compiler can unroll.
-        let d2 = match dim {
-            18 => fixed_block_distances::<18>(block, qf, s.filter.cut),
-            27 => fixed_block_distances::<27>(block, qf, s.filter.cut),
-            _ => block_distances(block, qf),
+    let size = dim * LANES;
+    for (b, ids) in leaf.ids.chunks(LANES).enumerate() {
+        let block = &coords[b * size..(b + 1) * size];
+        let d2 = if D == 0 {
+            block_distances(block, qf)
+        } else {
+            fixed_block_distances::<D>(block, qf, s.filter.cut)
         };
         // Most blocks lie wholly beyond the threshold: one vector comparison passes them.
         let cut = s.filter.cut;
@@ -404,9 +439,14 @@ fn scratch<'a, T: Copy + Default>(
     }
 }
 
-/// `x` rounded to `f32`, in working space from [`scratch`].
-fn rounded<'a>(stack: &'a mut [f32; 64], heap: &'a mut Vec<f32>, x: &[f64]) -> &'a [f32] {
-    let out = scratch(stack, heap, x.len());
+/// `x` rounded to `f32` and padded with 0s to `n` numbers, in working space from [`scratch`].
+fn rounded<'a>(
+    stack: &'a mut [f32; 64],
+    heap: &'a mut Vec<f32>,
+    x: &[f64],
+    n: usize,
+) -> &'a [f32] {
+    let out = scratch(stack, heap, n);
     for (r, &v) in out.iter_mut().zip(x) {
         *r = v as f32;
     }
@@ -624,30 +664,57 @@ fn fixed_block_distances<const D: usize>(block: &[f32], q: &[f32], cut: f32) -> 
     acc
 }
 
-/// The squared distance from `q` to the box `[lo, hi]`, in `f32`.
+/// The squared distance from `q` to the box `[lo, hi]`, in `f32` (all three [`padded`]: the
+/// extra coordinates, 0 in each, add nothing).
 #[inline(always)]
 fn box_distance(lo: &[f32], hi: &[f32], q: &[f32]) -> f32 {
-    let gap = |(&l, &h), &x| {
-        let (a, b): (f32, f32) = (l - x, x - h);
-        let g = if a > b { a } else { b };
-        if g > 0.0 { g } else { 0.0 }
-    };
-    let mut acc = [0.0f32; 8];
-    let (lc, lr) = lo.as_chunks::<8>();
-    let (hc, hr) = hi.as_chunks::<8>();
-    let (qc, qr) = q.as_chunks::<8>();
+    let mut acc = [0.0f32; LANES];
+    let (lc, hc, qc) = (
+        lo.as_chunks::<LANES>().0,
+        hi.as_chunks::<LANES>().0,
+        q.as_chunks::<LANES>().0,
+    );
     for ((l, h), x) in lc.iter().zip(hc).zip(qc) {
-        for k in 0..8 {
-            let g = gap((&l[k], &h[k]), &x[k]);
-            acc[k] += g * g;
-        }
+        add_gaps(&mut acc, l, h, x);
     }
-    let mut d2 = ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]));
-    for (lh, x) in lr.iter().zip(hr).zip(qr) {
-        let g = gap(lh, x);
-        d2 += g * g;
+    lane_sum(&acc)
+}
+
+/// [`box_distance`] for `C` vectors of coordinates, unrolled.
+#[inline(always)]
+fn fixed_box_distance<const C: usize>(lo: &[f32], hi: &[f32], q: &[f32]) -> f32 {
+    let (Some(lc), Some(hc), Some(qc)) = (
+        lo.as_chunks::<LANES>().0.first_chunk::<C>(),
+        hi.as_chunks::<LANES>().0.first_chunk::<C>(),
+        q.as_chunks::<LANES>().0.first_chunk::<C>(),
+    ) else {
+        return box_distance(lo, hi, q);
+    };
+    let mut acc = [0.0f32; LANES];
+    for c in 0..C {
+        add_gaps(&mut acc, &lc[c], &hc[c], &qc[c]);
     }
-    d2
+    lane_sum(&acc)
+}
+
+/// Adds to `acc` the squared gaps between `x` and `[l, h]`, lane by lane.
+#[inline(always)]
+fn add_gaps(acc: &mut [f32; LANES], l: &[f32; LANES], h: &[f32; LANES], x: &[f32; LANES]) {
+    for (((a, &l), &h), &x) in acc.iter_mut().zip(l).zip(h).zip(x) {
+        let (below, above) = (l - x, x - h);
+        let g = if below > above { below } else { above };
+        let g = if g > 0.0 { g } else { 0.0 };
+        *a += g * g;
+    }
+}
+
+/// The sum of a vector's lanes. The sum goes through [`std::hint::black_box`], which costs one
+/// store: seen through, the compiler takes the whole box distance for one reduction tree and
+/// computes it two lanes at a time, with twice the instructions (measured by callgrind, in
+/// `benches/expansion_instructions.rs`). What it computes is the same either way.
+#[inline(always)]
+fn lane_sum(acc: &[f32; LANES]) -> f32 {
+    std::hint::black_box(acc).iter().fold(0.0, |s, &a| s + a)
 }
 
 #[cfg(test)]

@@ -250,7 +250,7 @@ mod tests {
 
     #[test]
     fn kd_tree_and_scan_agree_with_brute_force() {
-        for dim in [2, 18, 27, 5] {
+        for dim in [2, 18, 27, 5, 8, 1] {
             for n in [1, 10, 63, 64, 65, 3000] {
                 check(dim, n, NearestStrategy::KdTree);
                 check(dim, n, NearestStrategy::Buckets);
