@@ -95,14 +95,14 @@ impl Leaf {
         }
     }
 
-    /// Adds point `id`, whose rounded coordinates are `p` (`dim` of them, or more).
+    /// Adds point `id`, whose rounded coordinates are `p` ([`padded`] with 0s).
     fn push(&mut self, dim: usize, id: u32, p: &[f32]) {
         let k = self.ids.len();
         self.ids.push(id);
-        let p = &p[..dim];
-        let (lo, rest) = self.data.split_at_mut(padded(dim));
-        let hi = &mut rest[..dim];
-        for ((l, h), &x) in lo.iter_mut().zip(hi.iter_mut()).zip(p) {
+        let pad = padded(dim);
+        let (lo, rest) = self.data.split_at_mut(pad);
+        // Whole vectors: the 0s pad the box with 0s.
+        for ((l, h), &x) in lo.iter_mut().zip(&mut rest[..pad]).zip(&p[..pad]) {
             *l = if x < *l { x } else { *l };
             *h = if x > *h { x } else { *h };
         }
@@ -111,8 +111,19 @@ impl Leaf {
                 .extend(std::iter::repeat_n(f32::INFINITY, dim * LANES));
         }
         let block = self.data.len() - dim * LANES;
-        for (d, &x) in p.iter().enumerate() {
-            self.data[block + d * LANES + k % LANES] = x;
+        let lane = k % LANES;
+        let (columns, _) = self.data[block..].as_chunks_mut::<LANES>();
+        for (column, &x) in columns.iter_mut().zip(&p[..dim]) {
+            column[lane] = x;
+        }
+    }
+
+    /// Copies this leaf's `k`-th point, rounded, to the first `dim` numbers of `out`.
+    fn point(&self, dim: usize, k: usize, out: &mut [f32]) {
+        let block = 2 * padded(dim) + (k / LANES) * dim * LANES;
+        let (columns, _) = self.data[block..].as_chunks::<LANES>();
+        for (x, column) in out[..dim].iter_mut().zip(columns) {
+            *x = column[k % LANES];
         }
     }
 
@@ -172,7 +183,7 @@ impl BucketKd {
             }
         };
         let (mut stack, mut heap) = ([0.0f32; 64], Vec::new());
-        let p32 = rounded(&mut stack, &mut heap, p, self.dim);
+        let p32 = rounded(&mut stack, &mut heap, p, padded(self.dim));
         self.leaves[leaf].push(self.dim, item, p32);
         if self.leaves[leaf].ids.len() > BUCKET {
             self.split(points, at, leaf);
@@ -279,11 +290,9 @@ impl BucketKd {
         let (mut under, mut over) = (Leaf::new(dim), Leaf::new(dim));
         let old = &self.leaves[leaf];
         let (mut stack, mut heap) = ([0.0f32; 64], Vec::new());
-        let p = scratch(&mut stack, &mut heap, dim);
+        let p = scratch(&mut stack, &mut heap, padded(dim));
         for (k, (&i, &b)) in old.ids.iter().zip(below).enumerate() {
-            for (d, x) in p.iter_mut().enumerate() {
-                *x = old.coord(dim, k, d);
-            }
+            old.point(dim, k, p);
             let side = if b { &mut under } else { &mut over };
             side.push(dim, i, p);
         }
