@@ -163,7 +163,7 @@ impl BucketKd {
     /// Adds point `item` (already in `points`).
     pub fn insert(&mut self, points: &[f64], item: u32) {
         let p = self.point(points, item);
-        self.max_abs = p.iter().fold(self.max_abs, |m, x| m.max(x.abs()));
+        self.max_abs = max_abs(self.max_abs, p);
         let mut at = 0usize;
         let leaf = loop {
             match self.cells[at] {
@@ -434,6 +434,21 @@ fn scan_blocks<const D: usize, const C: usize>(
     }
 }
 
+/// The largest of `m` and the |xₖ|, NaNs passed over (as [`f64::max`] does), in four running
+/// maxima so that it vectorises.
+fn max_abs(m: f64, x: &[f64]) -> f64 {
+    let larger = |m: f64, x: f64| if x.abs() > m { x.abs() } else { m };
+    let mut acc = [m; 4];
+    let (chunks, rest) = x.as_chunks::<4>();
+    for c in chunks {
+        for (a, &x) in acc.iter_mut().zip(c) {
+            *a = larger(*a, x);
+        }
+    }
+    let m = rest.iter().fold(acc[0], |m, &x| larger(m, x));
+    acc[1..].iter().fold(m, |m, &a| larger(m, a))
+}
+
 /// `n` zeroed numbers of working space: on the stack for up to 64, else on the heap.
 fn scratch<'a, T: Copy + Default>(
     stack: &'a mut [T; 64],
@@ -463,7 +478,7 @@ fn rounded<'a>(
 }
 
 /// Points a query holds for comparison in `f64` before it compares them.
-const CANDIDATES: usize = 32;
+const CANDIDATES: usize = 16;
 
 /// One query's state.
 struct Search<'a> {
@@ -545,7 +560,7 @@ struct Filter {
 
 impl Filter {
     fn new(dim: usize, q: &[f64], max_abs: f64) -> Self {
-        let m = q.iter().fold(max_abs, |m, x| m.max(x.abs()));
+        let m = self::max_abs(max_abs, q);
         let gamma = 2.0 * (dim as f64 + 2.0) * U32;
         Self {
             // Far below `F32_SAFE`, the bound for rounding coordinates alone.
@@ -746,6 +761,27 @@ mod tests {
         let (i, d2) = tree.nearest(&points, &base);
         assert_eq!(i, 199);
         assert_eq!(d2, squared_distance(&points[199 * 3..200 * 3], &base));
+    }
+
+    /// The four running maxima give what one `f64::max` fold gives, NaNs and all lengths.
+    #[test]
+    fn max_abs_is_the_plain_fold() {
+        use rand::{RngExt, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        for n in 0..12 {
+            for _ in 0..50 {
+                let x: Vec<f64> = (0..n)
+                    .map(|_| match rng.random_range(0..6u8) {
+                        0 => f64::NAN,
+                        1 => f64::NEG_INFINITY,
+                        _ => rng.random_range(-5.0..5.0),
+                    })
+                    .collect();
+                let m: f64 = rng.random_range(0.0..3.0);
+                let plain = x.iter().fold(m, |m, v| m.max(v.abs()));
+                assert_eq!(max_abs(m, &x).to_bits(), plain.to_bits(), "{x:?}");
+            }
+        }
     }
 
     #[test]
