@@ -43,17 +43,29 @@ fn f32_distance_limit(dim: usize) -> f64 {
 /// The unit roundoff of `f32` (round to nearest): 2⁻²⁴.
 const U32: f64 = 1.0 / 16_777_216.0;
 
+/// A cell of the tree: a leaf, or a split whose two cells are next to each other in
+/// [`BucketKd::cells`], below first (16 bytes, and a child picked without a branch).
 #[derive(Clone, Copy, Debug)]
-enum Cell {
-    /// Leaf number `.0` of [`BucketKd::leaves`].
-    Leaf(u32),
-    /// Points with `x[dim] < value` are under `below`, the others under `above`.
-    Split {
-        dim: u32,
-        value: f64,
-        below: u32,
-        above: u32,
-    },
+struct Cell {
+    /// The coordinate split on, or [`LEAF`].
+    dim: u32,
+    /// A split's cell below (the one above is next); a leaf's number in [`BucketKd::leaves`].
+    child: u32,
+    /// Points with `x[dim] < value` are below, the others above.
+    value: f64,
+}
+
+/// [`Cell::dim`] of a leaf.
+const LEAF: u32 = u32::MAX;
+
+impl Cell {
+    fn leaf(leaf: usize) -> Self {
+        Self {
+            dim: LEAF,
+            child: leaf as u32,
+            value: 0.0,
+        }
+    }
 }
 
 /// Coordinates [`fixed_block_distances`] sums before it checks whether a block is already too
@@ -149,7 +161,7 @@ impl BucketKd {
     pub fn new(dim: usize) -> Self {
         Self {
             dim,
-            cells: vec![Cell::Leaf(0)],
+            cells: vec![Cell::leaf(0)],
             leaves: vec![Leaf::new(dim)],
             max_abs: 0.0,
         }
@@ -166,21 +178,11 @@ impl BucketKd {
         self.max_abs = max_abs(self.max_abs, p);
         let mut at = 0usize;
         let leaf = loop {
-            match self.cells[at] {
-                Cell::Split {
-                    dim,
-                    value,
-                    below,
-                    above,
-                } => {
-                    at = if p[dim as usize] < value {
-                        below
-                    } else {
-                        above
-                    } as usize
-                }
-                Cell::Leaf(leaf) => break leaf as usize,
+            let cell = self.cells[at];
+            if cell.dim == LEAF {
+                break cell.child as usize;
             }
+            at = (cell.child + u32::from(!(p[cell.dim as usize] < cell.value))) as usize;
         };
         let (mut stack, mut heap) = ([0.0f32; 64], Vec::new());
         let p32 = rounded(&mut stack, &mut heap, p, padded(self.dim));
@@ -297,16 +299,14 @@ impl BucketKd {
             side.push(dim, i, p);
         }
         self.leaves[leaf] = under;
-        let b = self.cells.len() as u32;
-        self.cells.push(Cell::Leaf(leaf as u32));
-        self.cells.push(Cell::Leaf(self.leaves.len() as u32));
-        self.leaves.push(over);
-        self.cells[at] = Cell::Split {
+        self.cells[at] = Cell {
             dim: d as u32,
+            child: self.cells.len() as u32,
             value,
-            below: b,
-            above: b + 1,
         };
+        self.cells.push(Cell::leaf(leaf));
+        self.cells.push(Cell::leaf(self.leaves.len()));
+        self.leaves.push(over);
     }
 
     /// The point nearest to `q` and its squared distance, `(0, ∞)` for an empty tree. Ties go
@@ -335,30 +335,21 @@ impl BucketKd {
     /// Searches cell `at`, whose squared distance from `q` is at least `bound` (the sum of the
     /// squares of `offsets`, one per coordinate).
     fn search(&self, s: &mut Search, at: usize, bound: f64, offsets: &mut [f64]) {
-        match self.cells[at] {
-            Cell::Leaf(leaf) => self.scan(s, &self.leaves[leaf as usize]),
-            Cell::Split {
-                dim,
-                value,
-                below,
-                above,
-            } => {
-                let d = dim as usize;
-                let diff = s.q[d] - value;
-                let (near, far) = if diff < 0.0 {
-                    (below, above)
-                } else {
-                    (above, below)
-                };
-                self.search(s, near as usize, bound, offsets);
-                let old = offsets[d];
-                let far_bound = bound - old * old + diff * diff;
-                if far_bound <= s.upper {
-                    offsets[d] = diff;
-                    self.search(s, far as usize, far_bound, offsets);
-                    offsets[d] = old;
-                }
-            }
+        let cell = self.cells[at];
+        if cell.dim == LEAF {
+            return self.scan(s, &self.leaves[cell.child as usize]);
+        }
+        let d = cell.dim as usize;
+        let diff = s.q[d] - cell.value;
+        let below = diff < 0.0;
+        let near = cell.child + u32::from(!below);
+        self.search(s, near as usize, bound, offsets);
+        let old = offsets[d];
+        let far_bound = bound - old * old + diff * diff;
+        if far_bound <= s.upper {
+            offsets[d] = diff;
+            self.search(s, (cell.child + u32::from(below)) as usize, far_bound, offsets);
+            offsets[d] = old;
         }
     }
 
