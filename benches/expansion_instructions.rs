@@ -10,12 +10,22 @@
 //!     target/release/deps/expansion_instructions-* 0.3
 //! ```
 //!
-//! prints the instructions those 3,000 expansions took ("Collected").
+//! prints the instructions those 3,000 expansions took ("Collected"). With `nearest 18` (or
+//! `nearest 2`) it runs instead 3,000 nearest-neighbour queries in [`queries`], on 10,000
+//! random FlyCrane embeddings (or points of a 10 m square), the other thing a leaf size is
+//! chosen by:
+//!
+//! ```text
+//! valgrind --tool=callgrind --collect-atstart=no --toggle-collect='*queries*' \
+//!     target/release/deps/expansion_instructions-* nearest 18
+//! ```
 
 #[path = "support/free_flycrane.rs"]
 mod free_flycrane;
 
+use flycrane::planner::nearest::{NearestIndex, NearestStrategy};
 use flycrane::planner::{Params, Planner, Space};
+use rand::{RngExt, SeedableRng};
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -27,7 +37,44 @@ fn expansions<S: Space>(planner: &mut Planner<S>, n: usize) {
     }
 }
 
+/// Answers `queries` in `index`.
+#[inline(never)]
+fn queries(index: &NearestIndex, queries: &[Vec<f64>]) {
+    for q in queries {
+        black_box(index.nearest(q));
+    }
+}
+
+/// 3,000 nearest-neighbour queries among 10,000 points in R^`dim` (18: FlyCrane embeddings,
+/// 2: a 10 m square).
+fn nearest(dim: usize) {
+    let (points, qs) = if dim == 18 {
+        let (_, points, _) = free_flycrane::flycrane_points(13_000);
+        let (points, qs) = points.split_at(10_000);
+        (points.to_vec(), qs.to_vec())
+    } else {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(2);
+        let mut p = || vec![rng.random_range(0.0..10.0), rng.random_range(0.0..10.0)];
+        ((0..10_000).map(|_| p()).collect(), (0..3_000).map(|_| p()).collect())
+    };
+    let mut index = NearestIndex::new(dim, NearestStrategy::Buckets);
+    for p in &points {
+        index.push(p);
+    }
+    let t = Instant::now();
+    queries(&index, &qs);
+    println!(
+        "3,000 nearest-neighbour queries among 10,000 points in R^{dim}: {:.2} µs each",
+        t.elapsed().as_secs_f64() / 3_000.0 * 1e6
+    );
+}
+
 fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    if let Some(k) = args.iter().position(|a| a == "nearest") {
+        let dim = args.get(k + 1).and_then(|a| a.parse().ok()).unwrap_or(18);
+        return nearest(dim);
+    }
     // `cargo bench` passes `--bench`; a number is the step.
     let step = std::env::args()
         .skip(1)

@@ -25,9 +25,12 @@
 
 use multiversion::multiversion;
 
-/// Points per leaf before it splits: on the FlyCrane's R¹⁸, 16 and 64 measured slower than
-/// 32; on R² 12 measured no faster (`cargo bench --bench planner`).
-const BUCKET: usize = 32;
+/// Points per leaf before it splits. Instructions an expansion at 10,000 nodes, δ 0.3 / 0.05 m,
+/// and a query among 10,000 random FlyCrane nodes (`benches/expansion_instructions.rs`):
+/// 16: 9,933 / 20,425 / 6,260; 32: 9,141 / 14,328 / 5,754; 48: 9,025 / 12,728 / 5,773;
+/// 56: 8,839 / 11,935 / 5,836; 64: 9,301 / 12,267 / 5,868. On R² the leaf size hardly
+/// matters (1,819 instructions a query at 16, 1,926 at 56).
+const BUCKET: usize = 56;
 
 /// Above this magnitude coordinates are not copied to `f32` (whose range ends near 3.4e38);
 /// every point is then compared in `f64`.
