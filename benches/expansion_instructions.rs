@@ -55,7 +55,10 @@ fn nearest(dim: usize) {
     } else {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(2);
         let mut p = || vec![rng.random_range(0.0..10.0), rng.random_range(0.0..10.0)];
-        ((0..10_000).map(|_| p()).collect(), (0..3_000).map(|_| p()).collect())
+        (
+            (0..10_000).map(|_| p()).collect(),
+            (0..3_000).map(|_| p()).collect(),
+        )
     };
     let mut index = NearestIndex::new(dim, NearestStrategy::Buckets);
     for p in &points {

@@ -185,7 +185,9 @@ impl BucketKd {
             if cell.dim == LEAF {
                 break cell.child as usize;
             }
-            at = (cell.child + u32::from(!(p[cell.dim as usize] < cell.value))) as usize;
+            // Below unless not less (a NaN goes above, as in the search).
+            let below = p[cell.dim as usize] < cell.value;
+            at = (cell.child + u32::from(!below)) as usize;
         };
         let (mut stack, mut heap) = ([0.0f32; 64], Vec::new());
         let p32 = rounded(&mut stack, &mut heap, p, padded(self.dim));
@@ -351,7 +353,8 @@ impl BucketKd {
         let far_bound = bound - old * old + diff * diff;
         if far_bound <= s.upper {
             offsets[d] = diff;
-            self.search(s, (cell.child + u32::from(below)) as usize, far_bound, offsets);
+            let far = cell.child + u32::from(below);
+            self.search(s, far as usize, far_bound, offsets);
             offsets[d] = old;
         }
     }
@@ -458,12 +461,7 @@ fn scratch<'a, T: Copy + Default>(
 }
 
 /// `x` rounded to `f32` and padded with 0s to `n` numbers, in working space from [`scratch`].
-fn rounded<'a>(
-    stack: &'a mut [f32; 64],
-    heap: &'a mut Vec<f32>,
-    x: &[f64],
-    n: usize,
-) -> &'a [f32] {
+fn rounded<'a>(stack: &'a mut [f32; 64], heap: &'a mut Vec<f32>, x: &[f64], n: usize) -> &'a [f32] {
     let out = scratch(stack, heap, n);
     for (r, &v) in out.iter_mut().zip(x) {
         *r = v as f32;
