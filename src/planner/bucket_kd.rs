@@ -10,9 +10,9 @@
 //! Each leaf keeps, in one contiguous block, an `f32` copy of its points and their bounding
 //! box, so that a query streams through a leaf from one allocation instead of gathering its
 //! points from the big array. The points are stored coordinate by coordinate in blocks of
-//! eight, so that a query computes a block's distances side by side (in one AVX2 register
-//! where the CPU has it: the leaf scan is compiled twice and picked at run time). Queries are
-//! still exact:
+//! eight, so that a query computes a block's distances side by side (in one AVX2 register,
+//! with fused multiply-adds, where the CPU has them: the leaf scan is compiled twice and
+//! picked at run time). Queries are still exact:
 //! - subtrees are pruned with the incremental distance bound of Arya and Mount (the squared
 //!   distance from the query to a cell, summed over the coordinates split on the way down),
 //!   computed in `f64` from the split planes;
@@ -24,12 +24,14 @@
 //! So the answer, ties included, is the one an all-`f64` search gives.
 
 use multiversion::multiversion;
+use multiversion::target::target_cfg;
 
 /// Points per leaf before it splits. Instructions an expansion at 10,000 nodes, δ 0.3 / 0.05 m,
 /// and a query among 10,000 random FlyCrane nodes (`benches/expansion_instructions.rs`):
 /// 16: 9,933 / 20,425 / 6,260; 32: 9,141 / 14,328 / 5,754; 48: 9,025 / 12,728 / 5,773;
-/// 56: 8,839 / 11,935 / 5,836; 64: 9,301 / 12,267 / 5,868. On R² the leaf size hardly
-/// matters (1,819 instructions a query at 16, 1,926 at 56).
+/// 56: 8,839 / 11,935 / 5,836; 64: 9,301 / 12,267 / 5,868 (before fused multiply-adds, which
+/// took 2–3% more off). On R² the leaf size hardly matters (1,819 instructions a query at 16,
+/// 1,926 at 56).
 const BUCKET: usize = 56;
 
 /// Above this magnitude coordinates are not copied to `f32` (whose range ends near 3.4e38);
@@ -372,22 +374,29 @@ impl BucketKd {
     }
 }
 
-/// [`BucketKd::scan`] in `f32` (`qf` [`padded`]): compiled also for AVX2, picked at run time,
-/// where a block's eight distances are one register's work, and for the common dimensions
-/// with their loops unrolled.
-#[multiversion(targets("x86_64+avx2"))]
+/// [`BucketKd::scan`] in `f32` (`qf` [`padded`]): compiled also for AVX2 with FMA, picked at
+/// run time, where a block's eight distances are one register's work, and for the common
+/// dimensions with their loops unrolled.
+#[multiversion(targets("x86_64+avx2+fma"))]
 fn scan_leaf(dim: usize, leaf: &Leaf, qf: &[f32], s: &mut Search) {
+    // Fused multiply-adds where the CPU has them (every AVX2 one made since 2013): one
+    // instruction instead of two a coordinate, and one rounding instead of two, inside the
+    // filter's bound either way.
+    #[target_cfg(target_feature = "fma")]
+    const FMA: bool = true;
+    #[target_cfg(not(target_feature = "fma"))]
+    const FMA: bool = false;
     match dim {
-        18 => scan_blocks::<18, 3>(dim, leaf, qf, s),
-        27 => scan_blocks::<27, 4>(dim, leaf, qf, s),
-        _ => scan_blocks::<0, 0>(dim, leaf, qf, s),
+        18 => scan_blocks::<18, 3, FMA>(dim, leaf, qf, s),
+        27 => scan_blocks::<27, 4, FMA>(dim, leaf, qf, s),
+        _ => scan_blocks::<0, 0, FMA>(dim, leaf, qf, s),
     }
 }
 
 /// [`scan_leaf`] for `D` coordinates, `C` vectors of them [`padded`], or for any (`dim`) where
 /// both are 0.
 #[inline(always)]
-fn scan_blocks<const D: usize, const C: usize>(
+fn scan_blocks<const D: usize, const C: usize, const FMA: bool>(
     dim: usize,
     leaf: &Leaf,
     qf: &[f32],
@@ -411,7 +420,7 @@ fn scan_blocks<const D: usize, const C: usize>(
         let d2 = if D == 0 {
             block_distances(block, qf)
         } else {
-            fixed_block_distances::<D>(block, qf, s.filter.cut)
+            fixed_block_distances::<D, FMA>(block, qf, s.filter.cut)
         };
         // Most blocks lie wholly beyond the threshold: one vector comparison passes them.
         let cut = s.filter.cut;
@@ -660,7 +669,11 @@ fn block_distances(block: &[f32], q: &[f32]) -> [f32; LANES] {
 /// axes), so those few settle most far blocks. (Its own loop over an array: built on
 /// [`block_distances`] over a slice it took 2% more instructions an expansion.)
 #[inline(always)]
-fn fixed_block_distances<const D: usize>(block: &[f32], q: &[f32], cut: f32) -> [f32; LANES] {
+fn fixed_block_distances<const D: usize, const FMA: bool>(
+    block: &[f32],
+    q: &[f32],
+    cut: f32,
+) -> [f32; LANES] {
     let (Some(columns), Some(q)) = (
         block.as_chunks::<LANES>().0.first_chunk::<D>(),
         q.first_chunk::<D>(),
@@ -671,7 +684,7 @@ fn fixed_block_distances<const D: usize>(block: &[f32], q: &[f32], cut: f32) -> 
     for (k, (column, &x)) in columns.iter().zip(q).enumerate() {
         for (a, &c) in acc.iter_mut().zip(column) {
             let t = c - x;
-            *a += t * t;
+            *a = if FMA { t.mul_add(t, *a) } else { *a + t * t };
         }
         if k + 1 == PARTIAL && acc.iter().fold(true, |all, &r| all & (r >= cut)) {
             return [f32::INFINITY; LANES];
