@@ -370,6 +370,10 @@ impl BucketKd {
             }
             return;
         };
+        #[cfg(test)]
+        if tests::BASELINE_SCAN.get() {
+            return scan_dims::<false>(dim, leaf, qf, s);
+        }
         scan_leaf(dim, leaf, qf, s);
     }
 }
@@ -386,6 +390,12 @@ fn scan_leaf(dim: usize, leaf: &Leaf, qf: &[f32], s: &mut Search) {
     const FMA: bool = true;
     #[target_cfg(not(target_feature = "fma"))]
     const FMA: bool = false;
+    scan_dims::<FMA>(dim, leaf, qf, s)
+}
+
+/// [`scan_blocks`] for `dim` coordinates, specialised where common.
+#[inline(always)]
+fn scan_dims<const FMA: bool>(dim: usize, leaf: &Leaf, qf: &[f32], s: &mut Search) {
     match dim {
         18 => scan_blocks::<18, 3, FMA>(dim, leaf, qf, s),
         27 => scan_blocks::<27, 4, FMA>(dim, leaf, qf, s),
@@ -749,6 +759,54 @@ fn lane_sum(acc: &[f32; LANES]) -> f32 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    thread_local! {
+        /// Set, this thread's queries scan leaves with the code CPUs without AVX2 and FMA run
+        /// (compiled for the baseline target, no fused multiply-adds), which the dispatcher
+        /// never picks on the machines the tests run on.
+        pub(super) static BASELINE_SCAN: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+    }
+
+    /// The baseline leaf scan answers as the dispatched one and as brute force does, index
+    /// and squared distance, in the specialised dimensions and another, on FlyCrane-like
+    /// spreads and on a grid of exact ties.
+    #[test]
+    fn the_baseline_scan_agrees_with_brute_force() {
+        use rand::{RngExt, SeedableRng};
+        for dim in [18, 27, 5] {
+            let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(dim as u64 + 11);
+            for grid in [false, true] {
+                let mut random = |n: usize| -> Vec<f64> {
+                    (0..n)
+                        .map(|_| {
+                            if grid {
+                                f64::from(rng.random_range(0..4u8)) * 0.5
+                            } else {
+                                rng.random_range(-3.0..3.0)
+                            }
+                        })
+                        .collect()
+                };
+                let n = 2000;
+                let points = random(dim * n);
+                let mut tree = BucketKd::new(dim);
+                for k in 0..n as u32 {
+                    tree.insert(&points, k);
+                }
+                for q in random(dim * 100).chunks(dim) {
+                    let brute = (0..n as u32)
+                        .map(|i| (i, squared_distance(&points[dim * i as usize..][..dim], q)))
+                        .fold((0, f64::INFINITY), |b, c| if c.1 < b.1 { c } else { b });
+                    let dispatched = tree.nearest(&points, q);
+                    BASELINE_SCAN.set(true);
+                    let baseline = tree.nearest(&points, q);
+                    BASELINE_SCAN.set(false);
+                    assert_eq!(dispatched, brute, "dim {dim}, grid {grid}");
+                    assert_eq!(baseline, brute, "dim {dim}, grid {grid}");
+                }
+            }
+        }
+    }
 
     /// Points that differ from the query below f32's resolution: the filter must never pass
     /// over the exact nearest, however close the race.
