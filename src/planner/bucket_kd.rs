@@ -135,10 +135,22 @@ impl Leaf {
         }
     }
 
+    /// The lower and upper corners of the box, and the blocks of points.
+    fn parts(&self, dim: usize) -> (&[f32], &[f32], &[f32]) {
+        let (bounds, blocks) = self.data.split_at(2 * padded(dim));
+        let (lo, hi) = bounds.split_at(padded(dim));
+        (lo, hi, blocks)
+    }
+
+    /// Where in `data` the block holding this leaf's `k`-th point starts; the point is lane
+    /// `k % LANES` of each of the block's columns (one a coordinate).
+    fn block_start(dim: usize, k: usize) -> usize {
+        2 * padded(dim) + (k / LANES) * dim * LANES
+    }
+
     /// Copies this leaf's `k`-th point, rounded, to the first `dim` numbers of `out`.
     fn point(&self, dim: usize, k: usize, out: &mut [f32]) {
-        let block = 2 * padded(dim) + (k / LANES) * dim * LANES;
-        let (columns, _) = self.data[block..].as_chunks::<LANES>();
+        let (columns, _) = self.data[Self::block_start(dim, k)..].as_chunks::<LANES>();
         for (x, column) in out[..dim].iter_mut().zip(columns) {
             *x = column[k % LANES];
         }
@@ -146,7 +158,7 @@ impl Leaf {
 
     /// Coordinate `d` of this leaf's `k`-th point, rounded.
     fn coord(&self, dim: usize, k: usize, d: usize) -> f32 {
-        self.data[2 * padded(dim) + (k / LANES) * dim * LANES + d * LANES + k % LANES]
+        self.data[Self::block_start(dim, k) + d * LANES + k % LANES]
     }
 }
 
@@ -257,7 +269,7 @@ impl BucketKd {
         }
         let dim = self.dim;
         let leaf = &self.leaves[leaf];
-        let (lo, hi) = leaf.data[..2 * padded(dim)].split_at(padded(dim));
+        let (lo, hi, _) = leaf.parts(dim);
         let mut widest = (0usize, 0.0f32);
         for (d, (l, h)) in lo.iter().zip(hi).enumerate() {
             if h - l > widest.1 {
@@ -413,11 +425,9 @@ fn scan_blocks<const D: usize, const C: usize, const FMA: bool>(
     s: &mut Search,
 ) {
     let dim = if D == 0 { dim } else { D };
-    let pad = padded(dim);
-    let (bounds, coords) = leaf.data.split_at(2 * pad);
-    let (lo, hi) = bounds.split_at(pad);
+    let (lo, hi, coords) = leaf.parts(dim);
     let gap = if C == 0 {
-        box_distance(lo, hi, &qf[..pad])
+        box_distance(lo, hi, &qf[..lo.len()])
     } else {
         fixed_box_distance::<C>(lo, hi, qf)
     };
