@@ -14,7 +14,7 @@
 //!
 //! New fixtures are picked up from the directory; mesh files they name sit beside them.
 
-mod common;
+use crate::common;
 
 use common::{flycrane, manifest_dir};
 use std::path::{Path, PathBuf};

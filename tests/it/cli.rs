@@ -1,7 +1,7 @@
 //! The command line as users and scripts see it (DESIGN.md §7): help, `inspect`'s JSON,
 //! `--config` parsing, `check`, exit codes, and no panics.
 
-mod common;
+use crate::common;
 
 use common::{flycrane, manifest_dir};
 use serde_json::Value;

@@ -5,7 +5,7 @@
 //! the scene. The Xvfb test is skipped where `xvfb-run` is missing, unless
 //! `FLYCRANE_REQUIRE_XVFB=1` (CI sets it).
 
-mod common;
+use crate::common;
 
 use common::flycrane;
 use egui::accesskit::Role;

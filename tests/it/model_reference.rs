@@ -2,7 +2,7 @@
 //! solved literally (null space of Kⁱ), Eq. 2 by the paper's rotation form, and the cost
 //! recomputed from its definition.
 
-mod common;
+use crate::common;
 
 use common::*;
 use flycrane::model::statics::screw_jacobian;

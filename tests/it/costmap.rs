@@ -5,7 +5,7 @@
 //! `inspect`, `bench` and `view` treat cost maps as documented; junk values for the keys never
 //! panic the loader.
 
-mod common;
+use crate::common;
 
 use common::{flycrane, manifest_dir};
 use flycrane::planner::{Algorithm, Space, Unobserved};

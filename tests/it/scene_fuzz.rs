@@ -11,7 +11,7 @@ use flycrane::validity::Validator;
 use proptest::prelude::*;
 use std::path::PathBuf;
 
-const RESCUE: &str = include_str!("../scenes/rescue.toml");
+const RESCUE: &str = include_str!("../../scenes/rescue.toml");
 const FILE: &str = "fuzz.toml";
 
 /// Bytes that TOML gives meaning to, plus a few it does not (and a non-ASCII one).

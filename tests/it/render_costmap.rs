@@ -7,7 +7,7 @@
 //!
 //! The pictures are written under `target/render-tests/` for a look.
 
-mod common;
+use crate::common;
 
 use common::manifest_dir;
 use flycrane::app::frame_builder::PATH;

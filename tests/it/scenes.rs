@@ -2,7 +2,7 @@
 //! map) loads with a valid start and goal, and the geometry of Rescue and Puzzle forces the rotations the paper's
 //! problems need (checked on grids of poses against the collision world alone).
 
-mod common;
+use crate::common;
 
 use common::manifest_dir;
 use flycrane::collision::CollisionWorld;

@@ -7,7 +7,7 @@
 //! (on the software rasterizer CI uses). A mismatch writes the actual picture and a
 //! difference image under `target/render-tests/` and names them.
 
-mod common;
+use crate::common;
 
 use common::{flycrane, manifest_dir};
 use flycrane::app::frame_builder::{GOAL_GHOST, PATH, START_GHOST};

@@ -2,7 +2,7 @@
 //! tension extremes against sampled wrenches of the ellipsoid, the thrust maximum against a
 //! dense grid, and a finite cost exactly where the statics are feasible.
 
-mod common;
+use crate::common;
 
 use common::*;
 use flycrane::model::statics::{invert_jacobian, screw_jacobian};

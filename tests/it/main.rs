@@ -1,0 +1,22 @@
+//! Every integration test in one binary (one link instead of sixteen): each module is one
+//! former test file, named for what it tests.
+
+mod common;
+
+mod bad_scenes;
+mod cli;
+mod collision;
+mod cost_slice;
+mod costmap;
+mod flycrane_space;
+mod model_properties;
+mod model_reference;
+mod pinned_paths;
+mod planner;
+mod render;
+mod render_costmap;
+mod scene_fuzz;
+mod scenes;
+mod slice_panel;
+mod step_mode;
+mod viewer;
