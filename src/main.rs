@@ -10,6 +10,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 mod cli;
+use cli::tuning::TuningArgs;
 
 #[derive(Parser)]
 #[command(
@@ -156,27 +157,6 @@ struct PlanArgs {
     /// No progress bar and no summary (the exit code and --out still tell the result).
     #[arg(long, short)]
     quiet: bool,
-}
-
-/// Planner settings shared by `plan` and `bench`, applied over the scene's [planner] table.
-#[derive(clap::Args)]
-struct TuningArgs {
-    /// The paper's planner: one tree (Algorithm 1 as printed) and T_rate = 0.1; --trees and
-    /// --set still apply on top.
-    #[arg(long)]
-    paper: bool,
-    /// Trees: 2 (a start tree and a goal tree, the default) or 1 (the paper's Algorithm 1).
-    #[arg(long, value_parser = clap::value_parser!(u8).range(1..=2))]
-    trees: Option<u8>,
-    /// Wall-clock limit in seconds (the scene's max_time_s, else 60).
-    #[arg(long, value_name = "S", allow_hyphen_values = true)]
-    max_time: Option<f64>,
-    /// Limit on expansion attempts X.
-    #[arg(long, value_name = "N")]
-    max_expansions: Option<u64>,
-    /// Set a planner parameter, e.g. --set temperature_rate=0.5 (repeatable).
-    #[arg(long = "set", value_name = "NAME=VALUE")]
-    set: Vec<String>,
 }
 
 #[derive(clap::Args)]

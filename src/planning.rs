@@ -7,7 +7,7 @@
 
 use crate::model::Configuration;
 use crate::planner::metrics::{PathMetrics, path_metrics};
-use crate::planner::parameters::{Kind, Settings};
+use crate::planner::parameters::Settings;
 use crate::planner::smoothing::{self, Smoothing};
 use crate::planner::{Algorithm, Counters, Observer, Outcome, Planner, Space, StartError};
 use crate::scene::{CostMapScene, Scene};
@@ -301,17 +301,7 @@ impl<W> PathReport<W> {
     /// `waypoints`.
     pub fn assemble<T>(scene: &str, job: &Job, run: &Run<T>, waypoints: Vec<W>) -> Self {
         let m = run.metrics;
-        let parameters = crate::planner::parameters::PARAMETERS
-            .iter()
-            .filter_map(|p| {
-                let v = job.settings.get(p.name)?;
-                let value = match p.kind {
-                    Kind::Switch => serde_json::json!(v != 0.0),
-                    _ => serde_json::json!(v.is_finite().then_some(v)),
-                };
-                Some((p.name.to_string(), value))
-            })
-            .collect();
+        let parameters = job.settings.to_json();
         Self {
             scene: scene.to_string(),
             planner: job.planner_name(),

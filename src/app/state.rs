@@ -11,7 +11,7 @@ use super::frame_builder::{TreeSegments, share_scale};
 use crate::bench::Ranges;
 use crate::model::Configuration;
 use crate::planner::metrics::{PathMetrics, arc_lengths, path_metrics, point_at};
-use crate::planner::parameters::{Settings, parameter};
+use crate::planner::parameters::{ParameterError, Settings, lookup};
 use crate::planner::smoothing::{self, Smoothing};
 use crate::planner::trace::StepTrace;
 use crate::planner::worker::{Command, NodeEvent, Report, Status, Worker};
@@ -476,18 +476,17 @@ impl<D: Domain> ViewerState<D> {
 
     /// Sets parameter `name` (checked against the parameter table). A live parameter goes to
     /// the running planners at once; the others apply at the next reset (a notice says so).
-    pub fn set_parameter(&mut self, name: &str, value: f64) -> Result<(), String> {
+    pub fn set_parameter(&mut self, name: &str, value: f64) -> Result<(), ParameterError> {
+        let p = lookup(name)?;
         self.settings.set(name, value)?;
-        match parameter(name) {
-            Some(p) if p.live => {
-                for run in &self.runs {
-                    let mut params = self.settings.params;
-                    params.algorithm = run.algorithm;
-                    run.worker.send(Command::SetParams(params));
-                }
+        if p.live {
+            for run in &self.runs {
+                let mut params = self.settings.params;
+                params.algorithm = run.algorithm;
+                run.worker.send(Command::SetParams(params));
             }
-            Some(p) => self.notice = Some(format!("{} applies at the next reset", p.symbol)),
-            None => {}
+        } else {
+            self.notice = Some(format!("{} applies at the next reset", p.symbol));
         }
         Ok(())
     }

@@ -13,18 +13,8 @@ use super::state::{End, ProfilePoint, ViewerState, algorithm_title};
 use super::viewer::Viewer;
 use crate::model::Configuration;
 use crate::planner::Algorithm;
-use crate::planner::parameters::{Kind, Parameter, parameter};
+use crate::planner::parameters::{Kind, PARAMETERS, Parameter};
 use egui::{Color32, RichText};
-
-/// The parameters the side panel has sliders for, in order (names in the parameter table).
-pub const SLIDERS: &[&str] = &[
-    "temperature_rate",
-    "refinement_ratio",
-    "step",
-    "initial_temperature",
-    "goal_bias",
-    "max_cost",
-];
 
 /// Width of the side panel, points.
 pub const PANEL_WIDTH: f32 = 300.0;
@@ -278,10 +268,8 @@ impl ViewerUi {
         ui.separator();
 
         ui.label(RichText::new("Parameters").strong());
-        for name in SLIDERS {
-            if let Some(p) = parameter(name) {
-                parameter_ui(ui, state, p);
-            }
+        for p in PARAMETERS.iter().filter(|p| p.slider.is_some()) {
+            parameter_ui(ui, state, p);
         }
         ui.horizontal(|ui| {
             let mut seed = state.seed();
@@ -630,7 +618,9 @@ fn parameter_ui<D: Domain>(ui: &mut egui::Ui, state: &mut ViewerState<D>, p: &Pa
     let Some(mut value) = state.settings().get(p.name) else {
         return;
     };
-    let (low, high) = p.slider;
+    let Some((low, high)) = p.slider else {
+        return;
+    };
     let when = if p.live { "" } else { " (at reset)" };
     let help = format!("{}: {}; allowed {}", p.name, p.help, p.range_text());
     ui.horizontal(|ui| {

@@ -8,6 +8,7 @@
 
 use crate::model::Configuration;
 use crate::planner::metrics::{PathMetrics, arc_lengths, point_at};
+use crate::planner::parameters::{PARAMETERS, Settings};
 use crate::planning::{self, Job};
 use crate::scene::{CostMapScene, Scene};
 use crate::spaces::FlyCraneSpace;
@@ -63,6 +64,8 @@ pub struct Record {
     pub metrics: Option<PathMetrics>,
     /// Fig. 6 ranges at [`PROFILE_STEPS`] steps along the path.
     pub profile: Vec<Ranges>,
+    /// The parameters it ran with (runs.csv's last columns).
+    pub settings: Settings,
 }
 
 /// The ranges at `steps` configurations evenly spaced (by distance) along `path`.
@@ -146,6 +149,7 @@ fn record<T>(scene: usize, job: &Job, r: &planning::Run<T>, profile: Vec<Ranges>
         expansions: r.expansions,
         metrics: r.metrics,
         profile,
+        settings: job.settings,
     }
 }
 
@@ -288,8 +292,12 @@ pub fn runs_csv(scenes: &[Scene], entries: &[Entry], records: &[Record]) -> Stri
 /// One CSV row per run, for scenes of any kind, by name (records index `scene_names`).
 pub fn runs_csv_named(scene_names: &[&str], entries: &[Entry], records: &[Record]) -> String {
     let mut out = String::from(
-        "scene,planner,seed,solved,time_s,nodes,expansions,avg_cost,max_cost,mechanical_work,integral_cost,length\n",
+        "scene,planner,seed,solved,time_s,nodes,expansions,avg_cost,max_cost,mechanical_work,integral_cost,length",
     );
+    for p in PARAMETERS {
+        let _ = write!(out, ",{}", p.csv_column());
+    }
+    out.push('\n');
     for r in records {
         let m = r.metrics.unwrap_or_default();
         let v = |x: f64| {
@@ -299,7 +307,7 @@ pub fn runs_csv_named(scene_names: &[&str], entries: &[Entry], records: &[Record
                 String::new()
             }
         };
-        let _ = writeln!(
+        let _ = write!(
             out,
             "{},{},{},{},{},{},{},{},{},{},{},{}",
             csv_field(scene_names[r.scene]),
@@ -315,6 +323,10 @@ pub fn runs_csv_named(scene_names: &[&str], entries: &[Entry], records: &[Record
             v(m.integral_cost),
             v(m.length)
         );
+        for p in PARAMETERS {
+            let _ = write!(out, ",{}", p.format((p.get)(&r.settings)));
+        }
+        out.push('\n');
     }
     out
 }

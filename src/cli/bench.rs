@@ -4,7 +4,7 @@
 //! (avgC, maxC, MW, IC, t, N, X) and runs.csv rows, but no Fig. 6, which plots tensions and
 //! forces a cost map does not have.
 
-use super::plan::{algorithm, settings, smoothing};
+use super::plan::{algorithm, smoothing};
 use crate::{BenchArgs, load_any_scene};
 use anyhow::{Context, Result, bail};
 use flycrane::bench::{self, Entry, Record};
@@ -54,7 +54,7 @@ pub fn bench(args: &BenchArgs) -> Result<ExitCode> {
                 SceneFile::FlyCrane(s) => Job::for_scene(s, algorithm(p), 1),
                 SceneFile::CostMap(s) => Job::for_costmap(s, algorithm(p), 1),
             };
-            job.settings = settings(&args.tuning, job.settings)?;
+            job.settings = args.tuning.apply(job.settings)?;
             job.smoothing = smoothing(args.smooth);
             entries.push(Entry {
                 name: job.planner_name(),

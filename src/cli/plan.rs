@@ -2,10 +2,8 @@
 //! terminal, a one-screen summary, the path JSON (DESIGN.md §7), exit 1 when no path is found.
 //! FlyCrane and cost-map scenes alike; only the path's waypoints differ.
 
-use crate::{PlanArgs, PlannerArg, SmoothArg, TuningArgs, load_any_scene};
-use anyhow::{Context, Result, bail};
-use flycrane::planner::parameters::{Kind, PARAMETERS, Settings};
-use flycrane::planner::trrt::PAPER_TEMPERATURE_RATE;
+use crate::{PlanArgs, PlannerArg, SmoothArg, load_any_scene};
+use anyhow::{Context, Result};
 use flycrane::planner::{
     Algorithm, Control, Expansion, Outcome, Planner, Smoothing, Space, StartError,
 };
@@ -18,30 +16,6 @@ use std::fs::File;
 use std::io::Write;
 use std::process::ExitCode;
 use std::time::{Duration, Instant};
-
-/// Prints the parameter table.
-fn list_parameters() {
-    println!(
-        "{:<20} {:<7} {:>9} {:<24} {:<5} help",
-        "name", "symbol", "default", "range", "unit"
-    );
-    for p in PARAMETERS {
-        let default = match p.kind {
-            Kind::Switch => (if p.default != 0.0 { "true" } else { "false" }).to_string(),
-            _ => format!("{}", p.default),
-        };
-        println!(
-            "{:<20} {:<7} {:>9} {:<24} {:<5} {}{}",
-            p.name,
-            p.symbol,
-            default,
-            p.range_text(),
-            p.unit,
-            p.help,
-            if p.live { "" } else { " (fixed once running)" }
-        );
-    }
-}
 
 /// The algorithm a `--planner` value names.
 pub fn algorithm(p: PlannerArg) -> Algorithm {
@@ -58,43 +32,6 @@ pub fn smoothing(s: SmoothArg) -> Smoothing {
         SmoothArg::Cost => Smoothing::Cost,
         SmoothArg::None => Smoothing::None,
     }
-}
-
-/// Applies `--paper`, `--set NAME=VALUE` and the limit flags over the scene's settings.
-pub fn settings(args: &TuningArgs, mut s: Settings) -> Result<Settings> {
-    if args.paper {
-        s.params.bidirectional = false;
-        s.params.temperature_rate = PAPER_TEMPERATURE_RATE;
-    }
-    for item in &args.set {
-        let Some((name, value)) = item.split_once('=') else {
-            bail!("argument --set: expected NAME=VALUE, got \"{item}\"");
-        };
-        let (name, value) = (name.trim(), value.trim());
-        let v = match value {
-            "true" => 1.0,
-            "false" => 0.0,
-            _ => value
-                .parse::<f64>()
-                .ok()
-                .with_context(|| format!("argument --set {name}: \"{value}\" is not a number"))?,
-        };
-        s.set(name, v)
-            .map_err(|m| anyhow::anyhow!("argument --set {name}: {m}"))?;
-    }
-    if let Some(t) = args.trees {
-        s.set("bidirectional", f64::from(t == 2))
-            .map_err(|m| anyhow::anyhow!("argument --trees: {m}"))?;
-    }
-    if let Some(t) = args.max_time {
-        s.set("max_time_s", t)
-            .map_err(|m| anyhow::anyhow!("argument --max-time: {m}"))?;
-    }
-    if let Some(x) = args.max_expansions {
-        s.set("max_expansions", x as f64)
-            .map_err(|m| anyhow::anyhow!("argument --max-expansions: {m}"))?;
-    }
-    Ok(s)
 }
 
 /// A progress bar against the time limit, updated a few times a second.
@@ -157,7 +94,7 @@ impl Progress {
 /// `flycrane plan`.
 pub fn plan(args: &PlanArgs) -> Result<ExitCode> {
     if args.list_parameters {
-        list_parameters();
+        super::tuning::list_parameters();
         return Ok(ExitCode::SUCCESS);
     }
     match load_any_scene(args.scene.as_deref())? {
@@ -202,7 +139,7 @@ pub fn plan(args: &PlanArgs) -> Result<ExitCode> {
 
 /// The scene's job with the command line's settings and smoothing on top.
 fn job(args: &PlanArgs, mut job: Job) -> Result<Job> {
-    job.settings = settings(&args.tuning, job.settings)?;
+    job.settings = args.tuning.apply(job.settings)?;
     job.smoothing = smoothing(args.smooth);
     Ok(job)
 }

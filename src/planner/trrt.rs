@@ -93,31 +93,38 @@ pub struct Params {
 }
 
 impl Default for Params {
+    /// The parameter table's defaults ([`super::parameters::PARAMETERS`]).
     fn default() -> Self {
-        Self {
-            algorithm: Algorithm::Trrt,
-            bidirectional: true,
-            step: 0.3,
-            edge_resolution: 0.05,
-            goal_bias: 0.05,
-            temperature_rate: 1.0,
-            initial_temperature: 1e-6,
-            refinement_ratio: 0.1,
-            max_cost: f64::INFINITY,
-            transition: TransitionMode::Deterministic,
-            nearest: NearestStrategy::default(),
-        }
+        super::parameters::Settings::default().params
     }
 }
 
 impl Params {
+    /// T-RRT with deterministic transitions and the default nearest-neighbour search, every
+    /// field of the parameter table zero (the table's defaults fill them in).
+    pub(super) fn untabled() -> Self {
+        Self {
+            algorithm: Algorithm::Trrt,
+            bidirectional: false,
+            step: 0.0,
+            edge_resolution: 0.0,
+            goal_bias: 0.0,
+            temperature_rate: 0.0,
+            initial_temperature: 0.0,
+            refinement_ratio: 0.0,
+            max_cost: 0.0,
+            transition: TransitionMode::Deterministic,
+            nearest: NearestStrategy::default(),
+        }
+    }
+
     /// The paper's planner: one tree, Algorithms 1–3 as printed, with the paper's T_rate = 0.1.
     pub fn paper(algorithm: Algorithm) -> Self {
+        let mut s = super::parameters::Settings::default();
+        s.apply_paper();
         Self {
             algorithm,
-            bidirectional: false,
-            temperature_rate: PAPER_TEMPERATURE_RATE,
-            ..Self::default()
+            ..s.params
         }
     }
 }

@@ -13,7 +13,7 @@ use super::{Body, PlannerSettings, Scene, SceneFile, Shape, euler_xyz_deg};
 use crate::model::{
     Configuration, CostKind, Crane, CraneError, CraneParams, Mat6, Vec3, WrenchEllipsoid,
 };
-use crate::planner::parameters::PARAMETERS;
+use crate::planner::parameters::{Kind, PARAMETERS, known_names, parameter};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
@@ -523,29 +523,31 @@ pub(super) fn planner(ctx: &Ctx, p: Option<&RawPlanner>) -> Result<PlannerSettin
     let Some(p) = p else {
         return Ok(PlannerSettings::default());
     };
-    let given = [
-        ("step", p.step),
-        ("edge_resolution", p.edge_resolution),
-        ("goal_bias", p.goal_bias),
-        ("temperature_rate", p.temperature_rate),
-        ("initial_temperature", p.initial_temperature),
-        ("refinement_ratio", p.refinement_ratio),
-        ("max_cost", p.max_cost),
-        (
-            "bidirectional",
-            p.bidirectional.map(|b| f64::from(u8::from(b))),
-        ),
-        ("max_time_s", p.max_time_s),
-        ("max_expansions", p.max_expansions),
-    ];
+    if let Some(unknown) = p.keys().find(|k| parameter(k).is_none()) {
+        return Err(ctx.err(
+            &format!("planner.{unknown}"),
+            format!("unknown planner parameter (known: {})", known_names()),
+        ));
+    }
     let mut values = Vec::new();
     for spec in PARAMETERS {
-        let Some(&(_, Some(v))) = given.iter().find(|(n, _)| *n == spec.name) else {
+        let Some(value) = p.get(spec.name) else {
             continue;
         };
-        let v = spec
-            .check(v)
-            .map_err(|m| ctx.err(&format!("planner.{}", spec.name), m))?;
+        let key = format!("planner.{}", spec.name);
+        let v = match (spec.kind, value) {
+            (Kind::Switch, toml::Value::Boolean(b)) => f64::from(u8::from(*b)),
+            (Kind::Switch, _) => return Err(ctx.err(&key, "must be true or false")),
+            (_, toml::Value::Float(f)) => *f,
+            (_, toml::Value::Integer(i)) => *i as f64,
+            (_, other) => {
+                return Err(ctx.err(
+                    &key,
+                    format!("must be a number, got a {}", other.type_str()),
+                ));
+            }
+        };
+        let v = spec.check(v).map_err(|m| ctx.err(&key, m.to_string()))?;
         values.push((spec.name, v));
     }
     Ok(PlannerSettings { values })

@@ -109,21 +109,9 @@ pub struct RawConfig {
     pub alpha_deg: Option<Vec<f64>>,
 }
 
-/// `[planner]`: this scene's defaults.
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct RawPlanner {
-    pub step: Option<f64>,
-    pub edge_resolution: Option<f64>,
-    pub goal_bias: Option<f64>,
-    pub temperature_rate: Option<f64>,
-    pub initial_temperature: Option<f64>,
-    pub refinement_ratio: Option<f64>,
-    pub max_cost: Option<f64>,
-    pub bidirectional: Option<bool>,
-    pub max_time_s: Option<f64>,
-    pub max_expansions: Option<f64>,
-}
+/// `[planner]`: this scene's defaults, keyed by the parameter table's names (checked
+/// against the table in [`super::load`], so a new parameter needs no field here).
+pub type RawPlanner = toml::Table;
 
 /// `[load]` and each `[[obstacles]]`.
 #[derive(Debug, Deserialize)]

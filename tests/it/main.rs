@@ -11,6 +11,7 @@ mod costmap;
 mod flycrane_space;
 mod model_properties;
 mod model_reference;
+mod parameters;
 mod pinned_paths;
 mod planner;
 mod render;

@@ -1,0 +1,185 @@
+//! The parameter table drives every place a parameter appears: each row, set to a value that
+//! is not its default, must come through a scene's `[planner]` table, `--set`, its own
+//! `--NAME` flag and the viewer's slider (where it has one), and read back the same from
+//! the path JSON, runs.csv and the viewer's settings. Nothing here names a parameter, so a
+//! new row is tested the moment it is added.
+
+use crate::common::{flycrane, manifest_dir};
+use egui::accesskit::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use flycrane::app::{Viewer, ViewerState, ViewerUi};
+use flycrane::planner::Algorithm;
+use flycrane::planner::parameters::{Kind, PARAMETERS, Parameter};
+use serde_json::Value;
+use std::path::Path;
+
+/// `x` to two significant digits.
+fn nice(x: f64) -> f64 {
+    let scale = 10f64.powi(1 - x.abs().log10().floor() as i32);
+    (x * scale).round() / scale
+}
+
+/// A valid value of `p` that is not its default (within its slider, where it has one).
+fn other_value(p: &Parameter) -> f64 {
+    let v = match (p.kind, p.slider) {
+        (Kind::Switch, _) => 1.0 - p.default,
+        (_, Some((lo, hi))) if p.log_scale => nice((lo * hi).sqrt()),
+        (_, Some((lo, hi))) => nice(lo + 0.3 * (hi - lo)),
+        (Kind::Count, None) if p.default.is_infinite() => 500.0,
+        (_, None) => nice(p.default * 0.8),
+    };
+    let v = if p.kind == Kind::Count { v.round() } else { v };
+    assert!(p.check(v).is_ok() && v != p.default, "{}: {v}", p.name);
+    v
+}
+
+/// `v` as a TOML value of `p`.
+fn toml_value(p: &Parameter, v: f64) -> String {
+    match p.kind {
+        Kind::Switch => (v != 0.0).to_string(),
+        _ => format!("{v:?}"),
+    }
+}
+
+/// Plans on `scene` with `args` and returns the path JSON's `parameters`. Every run but the
+/// one that tests `max_expansions` itself stops after one expansion (no path is needed).
+fn planned_parameters(p: &Parameter, scene: &Path, args: &[String], dir: &Path) -> Value {
+    let out = dir.join("path.json");
+    let mut cmd = flycrane();
+    cmd.arg("plan")
+        .arg(scene)
+        .args(args)
+        .arg("--quiet")
+        .arg("--out")
+        .arg(&out);
+    if p.name != "max_expansions" {
+        cmd.args(["--max-expansions", "1"]);
+    }
+    let result = cmd.output().expect("flycrane runs");
+    assert!(
+        matches!(result.status.code(), Some(0 | 1)),
+        "{}: {}",
+        p.name,
+        String::from_utf8_lossy(&result.stderr)
+    );
+    let text = std::fs::read_to_string(&out).expect("the path JSON");
+    let json: Value = serde_json::from_str(&text).expect("JSON");
+    json["parameters"].clone()
+}
+
+#[test]
+fn every_parameter_round_trips_through_scene_flags_and_json() {
+    let open = std::fs::read_to_string(manifest_dir().join("scenes/open.toml")).expect("open");
+    assert!(
+        !open.contains("[planner]"),
+        "the test appends its own table"
+    );
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    for p in PARAMETERS {
+        let v = other_value(p);
+        let want = p.json(v);
+        let scene = dir.path().join("scene.toml");
+        let text = format!("{open}\n[planner]\n{} = {}\n", p.name, toml_value(p, v));
+        std::fs::write(&scene, text).expect("write the scene");
+        let through = [
+            ("the scene", vec![]),
+            ("--set", vec!["--set".into(), format!("{}={v}", p.name)]),
+            ("its flag", vec![format!("--{}", p.flag()), format!("{v}")]),
+        ];
+        for (how, args) in through {
+            let path = if how == "the scene" {
+                scene.clone()
+            } else {
+                manifest_dir().join("scenes/open.toml")
+            };
+            let got = planned_parameters(p, &path, &args, dir.path());
+            assert_eq!(got[p.name], want, "{} through {how}", p.name);
+            for other in PARAMETERS.iter().filter(|o| o.name != p.name) {
+                if other.name != "max_expansions" {
+                    assert_eq!(
+                        got[other.name],
+                        other.json(other.default),
+                        "{how} moved {}",
+                        other.name
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn every_parameter_has_a_runs_csv_column() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let p = PARAMETERS
+        .iter()
+        .find(|p| p.kind == Kind::Real && p.live)
+        .expect("a real row");
+    let v = other_value(p);
+    let out = flycrane()
+        .args([
+            "bench",
+            "scenes/open.toml",
+            "--runs",
+            "1",
+            "--planners",
+            "rrt",
+            "--quiet",
+        ])
+        .args(["--set", &format!("{}={v}", p.name), "--out"])
+        .arg(dir.path())
+        .output()
+        .expect("flycrane runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let csv = std::fs::read_to_string(dir.path().join("runs.csv")).expect("runs.csv");
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().expect("a header").split(',').collect();
+    let row: Vec<&str> = lines.next().expect("a row").split(',').collect();
+    for q in PARAMETERS {
+        let k = header
+            .iter()
+            .position(|h| *h == q.csv_column())
+            .unwrap_or_else(|| panic!("no {} column", q.name));
+        let want = q.format(if q.name == p.name { v } else { q.default });
+        assert_eq!(row[k], want, "{}", q.name);
+    }
+}
+
+#[test]
+fn every_slider_sets_its_parameter() {
+    for p in PARAMETERS.iter().filter(|p| p.slider.is_some()) {
+        let scene = flycrane::scene::builtin::rescue().expect("the built-in scene");
+        let state = ViewerState::new(scene, Algorithm::Trrt, 1).expect("valid ends");
+        let mut h = Harness::builder()
+            .with_size(egui::vec2(320.0, 1400.0))
+            .build_ui_state(
+                |ui, (view, viewer): &mut (ViewerUi, Viewer)| {
+                    view.controls_ui(ui, viewer);
+                },
+                (ViewerUi::default(), Viewer::FlyCrane(state)),
+            );
+        h.run();
+        if p.default.is_infinite() {
+            // Unlimited shows no slider: untick its ∞ first.
+            h.get_by_role_and_label(Role::CheckBox, "∞").click();
+            h.run();
+        }
+        let v = other_value(p);
+        let label = if p.live {
+            p.symbol.to_string()
+        } else {
+            format!("{} (at reset)", p.symbol)
+        };
+        h.get_by_role_and_label(Role::Slider, &label)
+            .set_value_accesskit(v);
+        h.run();
+        let viewer = h.into_state().1;
+        let state = viewer.as_flycrane().expect("a FlyCrane scene");
+        assert_eq!(state.settings().get(p.name), Some(v), "{}", p.name);
+    }
+}
