@@ -1,11 +1,10 @@
 //! The `flycrane` command line: the glue between the library and the user (DESIGN.md §7).
 //! Exit codes: 0 success, 1 planning found no path within its limits, 2 bad input.
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
-use flycrane::model::Configuration;
-use flycrane::scene::{self, CostMapScene, SceneFile};
-use flycrane::validity::Validator;
+use flycrane::kinds::{self, Visit};
+use flycrane::scene::{self, SceneFile};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -131,6 +130,8 @@ struct ViewArgs {
     /// RRT beside T-RRT on the same scene, start, goal and seed (the viewer's compare mode).
     #[arg(long)]
     compare: bool,
+    #[command(flatten)]
+    tuning: TuningArgs,
 }
 
 #[derive(clap::Args)]
@@ -207,169 +208,15 @@ enum SmoothArg {
 fn load_any_scene(path: Option<&Path>) -> Result<SceneFile> {
     Ok(match path {
         Some(p) => scene::load_any_file(p)?,
-        None => SceneFile::FlyCrane(
-            scene::builtin::rescue().context("the built-in Rescue scene does not load")?,
-        ),
+        None => {
+            scene::builtin::default_scene().context("the built-in Rescue scene does not load")?
+        }
     })
 }
 
-/// Parses a cost map's `x,y`.
-fn parse_point(text: &str) -> Result<[f64; 2]> {
-    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
-    if parts.len() != 2 {
-        bail!(
-            "argument --config: a cost-map scene takes 2 comma-separated numbers x,y, got {}",
-            parts.len()
-        );
-    }
-    let mut v = [0.0; 2];
-    for (k, p) in parts.iter().enumerate() {
-        v[k] = p
-            .parse()
-            .ok()
-            .filter(|x: &f64| x.is_finite())
-            .with_context(|| {
-                format!(
-                    "argument --config: item {} (\"{p}\") is not a finite number",
-                    k + 1
-                )
-            })?;
-    }
-    Ok(v)
-}
-
-/// Parses `x,y,z,phi,theta,sigma,a16,a23,a45` (angles in degrees).
-fn parse_config(text: &str) -> Result<Configuration> {
-    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
-    if parts.len() != 9 {
-        bail!(
-            "argument --config: expected 9 comma-separated numbers x,y,z,phi,theta,sigma,a16,a23,a45, got {}",
-            parts.len()
-        );
-    }
-    let mut v = [0.0; 9];
-    for (k, p) in parts.iter().enumerate() {
-        let x: f64 = p
-            .parse()
-            .ok()
-            .filter(|x: &f64| x.is_finite())
-            .with_context(|| {
-                format!(
-                    "argument --config: item {} (\"{p}\") is not a finite number",
-                    k + 1
-                )
-            })?;
-        v[k] = x;
-    }
-    Ok(Configuration::from_degrees_slice(&v))
-}
-
-fn inspect(
-    scene: Option<&Path>,
-    config: Option<&str>,
-    goal: bool,
-    compact: bool,
-) -> Result<ExitCode> {
-    let text = match load_any_scene(scene)? {
-        SceneFile::FlyCrane(scene) => {
-            let q = config.map(parse_config).transpose()?;
-            let q = q.unwrap_or(if goal { scene.goal } else { scene.start });
-            to_json(&Validator::new(&scene).inspect(&q), compact)?
-        }
-        SceneFile::CostMap(scene) => {
-            let p = config.map(parse_point).transpose()?;
-            let p = p.unwrap_or(if goal { scene.goal } else { scene.start });
-            to_json(&scene.map.inspect(&p), compact)?
-        }
-    };
-    println!("{text}");
-    Ok(ExitCode::SUCCESS)
-}
-
-/// `v` as JSON, on one line when `compact`.
-fn to_json<T: serde::Serialize>(v: &T, compact: bool) -> Result<String> {
-    Ok(if compact {
-        serde_json::to_string(v)?
-    } else {
-        serde_json::to_string_pretty(v)?
-    })
-}
-
-fn check(scene_path: Option<&Path>) -> Result<ExitCode> {
-    let scene = match load_any_scene(scene_path)? {
-        SceneFile::FlyCrane(scene) => scene,
-        SceneFile::CostMap(scene) => return check_costmap(&scene),
-    };
-    let validator = Validator::new(&scene);
-    println!("scene {} ({}): loaded", scene.name, scene.source);
-    if !scene.description.is_empty() {
-        println!("  {}", scene.description);
-    }
-    println!(
-        "  {} obstacle(s), load: {}, cost: {}",
-        scene.obstacles.len(),
-        scene.load.as_ref().map_or("none", |b| b.shape.kind()),
-        scene.crane.params().cost_kind.name()
-    );
-    let ends = [("start", &scene.start), ("goal", &scene.goal)].map(|(label, q)| {
-        let r = validator.inspect(q);
-        let cost = r.valid.then(|| r.cost.unwrap_or(f64::NAN));
-        (label, cost, r.violations)
-    });
-    Ok(report_ends(ends))
-}
-
-/// Prints whether each end is valid (with its cost) or what it violates; exit 0 when both
-/// are valid, else 2. `cost` is `None` for an invalid end.
-fn report_ends(ends: [(&str, Option<f64>, Vec<String>); 2]) -> ExitCode {
-    let mut all_valid = true;
-    for (label, cost, violations) in ends {
-        match cost {
-            Some(c) => println!("{label}: valid (cost {c:.6e})"),
-            None => {
-                all_valid = false;
-                println!("{label}: INVALID");
-                for v in &violations {
-                    println!("  - {v}");
-                }
-            }
-        }
-    }
-    if all_valid {
-        ExitCode::SUCCESS
-    } else {
-        ExitCode::from(2)
-    }
-}
-
-/// `check` on a cost-map scene: what it holds, and whether its start and goal are valid.
-fn check_costmap(scene: &CostMapScene) -> Result<ExitCode> {
-    let m = &scene.map;
-    println!("scene {} ({}): loaded (cost map)", scene.name, scene.source);
-    if !scene.description.is_empty() {
-        println!("  {}", scene.description);
-    }
-    println!(
-        "  bounds x [{}, {}], y [{}, {}]; {} hill(s), height field: {}; {} disc(s), {} polygon(s)",
-        m.min[0],
-        m.max[0],
-        m.min[1],
-        m.max[1],
-        m.hills.len(),
-        m.heightfield
-            .as_ref()
-            .map_or("none".to_string(), |f| format!(
-                "{}x{} pixels, scale {}",
-                f.width, f.height, f.scale
-            )),
-        m.discs.len(),
-        m.polygons.len()
-    );
-    let ends = [("start", &scene.start), ("goal", &scene.goal)].map(|(label, p)| {
-        let r = m.inspect(p);
-        (label, r.cost.filter(|_| r.valid), r.violations)
-    });
-    Ok(report_ends(ends))
+/// Hands the scene at `path` (the built-in one without) to `visit`, whatever its kind.
+fn with_scene<V: Visit>(path: Option<&Path>, visit: V) -> Result<V::Output> {
+    Ok(kinds::dispatch(load_any_scene(path)?, visit)?)
 }
 
 fn main() -> ExitCode {
@@ -382,8 +229,16 @@ fn main() -> ExitCode {
             config,
             goal,
             compact,
-        }) => inspect(scene.as_deref(), config.as_deref(), *goal, *compact),
-        Some(Command::Check { scene }) => check(scene.as_deref()),
+        }) => with_scene(
+            scene.as_deref(),
+            cli::inspect::Inspect {
+                config: config.as_deref(),
+                goal: *goal,
+                compact: *compact,
+            },
+        )
+        .and_then(|r| r),
+        Some(Command::Check { scene }) => with_scene(scene.as_deref(), cli::inspect::Check),
         Some(Command::Plan(args)) => cli::plan::plan(args),
         Some(Command::Bench(args)) => cli::bench::bench(args),
     };

@@ -1,19 +1,17 @@
-//! One planning job on a scene, as `plan`, `bench` and the viewer run it: the scene's
+//! One planning job on a problem, as `plan`, `bench` and `--render` run it: the problem's
 //! settings with the caller's overrides → [`Planner`] (RRT or T-RRT, Section IV, Algorithms
-//! 1–3) over a [`FlyCraneSpace`] or a 2-D [`CostMap`] → smoothing → metrics (avgC, maxC, MW,
-//! IC; DESIGN.md §5) → the path report of DESIGN.md §7 (serialisable as the path JSON). The
-//! run itself ([`run_planner`]) is generic over the [`Space`]; only the waypoints of the report
-//! differ by space.
+//! 1–3) over its space → smoothing → metrics (avgC, maxC, MW, IC; docs/design.md §Metrics)
+//! → the path report of docs/design.md §Interface (serialisable as the path JSON). Written
+//! once over [`Problem`]; the run itself ([`run_planner`]) is generic over the [`Space`].
 
 use crate::model::Configuration;
 use crate::planner::metrics::{PathMetrics, path_metrics};
 use crate::planner::parameters::Settings;
 use crate::planner::smoothing::{self, Smoothing};
 use crate::planner::{Algorithm, Counters, Observer, Outcome, Planner, Space, StartError};
-use crate::scene::{CostMapScene, Scene};
-use crate::spaces::{CostMap, FlyCraneSpace};
-use crate::validity::Validator;
+use crate::problem::{Problem, StateOf};
 use serde::Serialize;
+use std::sync::Arc;
 use std::time::Instant;
 
 /// What to run.
@@ -30,9 +28,8 @@ pub struct Job {
 }
 
 impl Job {
-    /// The scene's settings for `algorithm`, seeded, smoothed by length.
-    pub fn for_scene(scene: &Scene, algorithm: Algorithm, seed: u64) -> Self {
-        let mut settings = scene.planner.settings();
+    /// `settings` for `algorithm`, seeded, smoothed by length.
+    pub fn new(mut settings: Settings, algorithm: Algorithm, seed: u64) -> Self {
         settings.params.algorithm = algorithm;
         Self {
             settings,
@@ -42,18 +39,9 @@ impl Job {
         }
     }
 
-    /// The cost-map scene's settings (δ and the edge resolution scaled to the map unless the
-    /// scene sets them, see [`CostMapScene::settings`]) for `algorithm`, seeded, smoothed by
-    /// length.
-    pub fn for_costmap(scene: &CostMapScene, algorithm: Algorithm, seed: u64) -> Self {
-        let mut settings = scene.settings();
-        settings.params.algorithm = algorithm;
-        Self {
-            settings,
-            seed,
-            smoothing: Smoothing::Length,
-            smoothing_attempts: smoothing::DEFAULT_ATTEMPTS,
-        }
+    /// The problem's settings for `algorithm`, seeded, smoothed by length.
+    pub fn for_problem<P: Problem>(problem: &P, algorithm: Algorithm, seed: u64) -> Self {
+        Self::new(problem.settings(), algorithm, seed)
     }
 
     /// `path` smoothed as this job says (seeded by its seed, edges checked at its resolution).
@@ -102,45 +90,26 @@ pub struct Run<T = Configuration> {
     pub metrics: Option<PathMetrics>,
 }
 
-/// The planner `job` describes on `scene`, from its start to its goal, not yet run (a viewer
-/// runs it step by step).
-pub fn planner(scene: &Scene, job: &Job) -> Result<Planner<FlyCraneSpace>, StartError> {
+/// The planner `job` describes on `problem`, from its start to its goal, not yet run (a
+/// viewer runs it step by step).
+pub fn planner<P: Problem>(problem: &P, job: &Job) -> Result<Planner<Arc<P::Space>>, StartError> {
+    let [start, goal] = problem.ends();
     Planner::new(
-        FlyCraneSpace::new(scene),
-        scene.start,
-        scene.goal,
+        Arc::clone(problem.space()),
+        start,
+        goal,
         job.settings.params,
         job.seed,
     )
 }
 
-/// Plans on `scene`; `observer` watches every iteration (a progress bar, a viewer).
-pub fn run(
-    scene: &Scene,
+/// Plans on `problem`; `observer` watches every iteration (a progress bar, a viewer).
+pub fn run<P: Problem>(
+    problem: &P,
     job: &Job,
-    observer: &mut impl Observer<FlyCraneSpace>,
-) -> Result<Run, StartError> {
-    Ok(run_planner(planner(scene, job)?, job, observer))
-}
-
-/// The planner `job` describes on a cost-map scene, from its start to its goal, not yet run.
-pub fn costmap_planner(scene: &CostMapScene, job: &Job) -> Result<Planner<CostMap>, StartError> {
-    Planner::new(
-        scene.map.clone(),
-        scene.start,
-        scene.goal,
-        job.settings.params,
-        job.seed,
-    )
-}
-
-/// Plans on a cost-map scene; `observer` watches every iteration.
-pub fn run_costmap(
-    scene: &CostMapScene,
-    job: &Job,
-    observer: &mut impl Observer<CostMap>,
-) -> Result<Run<[f64; 2]>, StartError> {
-    Ok(run_planner(costmap_planner(scene, job)?, job, observer))
+    observer: &mut impl Observer<Arc<P::Space>>,
+) -> Result<Run<StateOf<P>>, StartError> {
+    Ok(run_planner(planner(problem, job)?, job, observer))
 }
 
 /// Runs `planner` to the job's limits, smooths its path as the job says and measures it (at
@@ -206,34 +175,9 @@ pub struct Stats {
     pub counters: Counters,
 }
 
-/// One waypoint of the path JSON.
+/// The path JSON (docs/design.md §Interface), with the problem's waypoints `W`.
 #[derive(Clone, Debug, Serialize)]
-pub struct Waypoint {
-    /// Platform reference point, m.
-    pub position: [f64; 3],
-    /// φ, θ, σ, degrees.
-    pub tilt_torsion_deg: [f64; 3],
-    /// α16, α23, α45, degrees.
-    pub alpha_deg: [f64; 3],
-    /// c(q) (null where invalid, which a returned path never is).
-    pub cost: Option<f64>,
-    /// Robot positions, m.
-    pub robots: [[f64; 3]; 3],
-}
-
-/// One waypoint of a cost-map scene's path JSON.
-#[derive(Clone, Debug, Serialize)]
-pub struct CostMapWaypoint {
-    /// The point, in the map's units.
-    pub position: [f64; 2],
-    /// Its cost (null where invalid, which a returned path never is).
-    pub cost: Option<f64>,
-}
-
-/// The path JSON (DESIGN.md §7), with waypoints `W`: [`Waypoint`] for FlyCrane scenes,
-/// [`CostMapWaypoint`] for cost maps.
-#[derive(Clone, Debug, Serialize)]
-pub struct PathReport<W = Waypoint> {
+pub struct PathReport<W> {
     /// Scene name.
     pub scene: String,
     /// `rrt` or `trrt` (with `-1tree` for the paper's single tree).
@@ -252,47 +196,16 @@ pub struct PathReport<W = Waypoint> {
     pub waypoints: Vec<W>,
 }
 
-impl PathReport {
-    /// The report of `run` on `scene`.
-    pub fn new(scene: &Scene, job: &Job, run: &Run) -> Self {
-        let validator = Validator::new(scene);
+impl<W: Serialize> PathReport<W> {
+    /// The report of `run` on `problem`.
+    pub fn new<P: Problem<Waypoint = W>>(problem: &P, job: &Job, run: &Run<StateOf<P>>) -> Self {
         let waypoints = run
             .path
             .iter()
             .flatten()
-            .map(|q| {
-                let r = validator.inspect(q);
-                let deg = |v: [f64; 3]| v.map(f64::to_degrees);
-                Waypoint {
-                    position: [q.position.x, q.position.y, q.position.z],
-                    tilt_torsion_deg: deg([
-                        q.tilt_torsion.phi,
-                        q.tilt_torsion.theta,
-                        q.tilt_torsion.sigma,
-                    ]),
-                    alpha_deg: deg(q.alpha),
-                    cost: r.cost,
-                    robots: r.robots,
-                }
-            })
+            .map(|s| problem.waypoint(s))
             .collect();
-        PathReport::assemble(&scene.name, job, run, waypoints)
-    }
-}
-
-impl PathReport<CostMapWaypoint> {
-    /// The report of `run` on a cost-map scene.
-    pub fn for_costmap(scene: &CostMapScene, job: &Job, run: &Run<[f64; 2]>) -> Self {
-        let waypoints = run
-            .path
-            .iter()
-            .flatten()
-            .map(|p| CostMapWaypoint {
-                position: *p,
-                cost: scene.map.cost(p),
-            })
-            .collect();
-        PathReport::assemble(&scene.name, job, run, waypoints)
+        PathReport::assemble(problem.name(), job, run, waypoints)
     }
 }
 

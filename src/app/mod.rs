@@ -17,7 +17,7 @@
 //! | [`window`] | winit + wgpu surface + egui-winit/egui-wgpu; the 3-D view offscreen, shown as a texture; screenshots |
 
 pub mod costmap_frame;
-pub mod domain;
+
 pub mod frame_builder;
 pub mod slice_panel;
 pub mod state;
@@ -25,11 +25,11 @@ pub mod ui;
 pub mod viewer;
 pub mod window;
 
+pub use crate::problem::{CostMapProblem, FlyCraneProblem, Problem};
 pub use costmap_frame::{CostMapContent, CostMapFrameBuilder, CostMapFrameError, StepMarkers};
-pub use domain::{CostMapDomain, Domain, FlyCraneDomain};
 pub use frame_builder::{FrameBuilder, FrameContent, TreeSegments};
 pub use slice_panel::SlicePanel;
 pub use state::{End, ViewerError, ViewerState};
-pub use ui::{DomainUi, ViewerUi};
+pub use ui::{ProblemUi, ViewerUi};
 pub use viewer::Viewer;
 pub use window::{WindowError, WindowOptions, WindowReport};

@@ -1,4 +1,4 @@
-//! The desktop viewer's state, with no window in it: the scene (a [`Domain`]), the start and
+//! The desktop viewer's state, with no window in it: the scene (a [`Problem`]), the start and
 //! goal being planned between (editable), one planner run on its worker thread — or two, RRT
 //! beside T-RRT, in compare mode — each with its tree mirrored from the worker's node events
 //! (the drawn segments only ever appended), its path and playback; the camera the views share,
@@ -6,7 +6,6 @@
 //! it, the window ([`super::window`]) draws it; tests drive it directly. It never waits on a
 //! planner: [`ViewerState::update`] takes what has arrived.
 
-use super::domain::{Domain, FlyCraneDomain, Moment, StateOf, StepPoints};
 use super::frame_builder::{TreeSegments, share_scale};
 use crate::bench::Ranges;
 use crate::model::Configuration;
@@ -16,30 +15,38 @@ use crate::planner::smoothing::{self, Smoothing};
 use crate::planner::trace::StepTrace;
 use crate::planner::worker::{Command, NodeEvent, Report, Status, Worker};
 use crate::planner::{Algorithm, Limits, Outcome, Planner, Space, StartError};
+use crate::problem::{FlyCraneProblem, Moment, Problem, StateOf, StepPoints};
 use crate::render::{Camera, FrameDesc};
 use crate::scene::Scene;
 use crate::validity::Inspection;
-use std::path::Path;
 use std::sync::Arc;
 use std::sync::mpsc::{self, Receiver, TryRecvError};
 
 /// The space the viewer's planners run in (shared with the UI thread for costs and checks).
-pub type SharedSpace<D> = Arc<<D as Domain>::Space>;
+pub type SharedSpace<D> = Arc<<D as Problem>::Space>;
 
 /// The FlyCrane viewer's space.
-pub type ViewerSpace = SharedSpace<FlyCraneDomain>;
+pub type ViewerSpace = SharedSpace<FlyCraneProblem>;
 
 /// Why the viewer cannot plan on a scene.
 #[derive(Debug, thiserror::Error)]
 pub enum ViewerError {
     /// The start or the goal is invalid.
-    #[error("{scene}: {error}; run `flycrane check` on it for the reasons")]
+    #[error("{scene}: {error}: {}", reasons.join("; "))]
     Start {
         /// The scene's source (file or built-in name).
         scene: String,
         /// Which end is invalid.
         error: StartError,
+        /// What it violates.
+        reasons: Vec<String>,
     },
+    /// The scene file cannot be loaded.
+    #[error(transparent)]
+    Scene(#[from] crate::scene::SceneError),
+    /// The scene cannot become a problem.
+    #[error(transparent)]
+    Kind(#[from] crate::kinds::KindError),
 }
 
 /// Steps along the path of its profile (cost, tension and force ranges).
@@ -123,7 +130,7 @@ impl End {
 }
 
 /// One planner on its worker thread and what it has shown so far.
-pub struct PlannerRun<D: Domain> {
+pub struct PlannerRun<D: Problem> {
     algorithm: Algorithm,
     worker: Worker<SharedSpace<D>>,
     /// Drawn positions and costs of every node received, per tree (roots first).
@@ -144,7 +151,7 @@ pub struct PlannerRun<D: Domain> {
     trace: Option<StepTrace<StateOf<D>>>,
 }
 
-impl<D: Domain> PlannerRun<D> {
+impl<D: Problem> PlannerRun<D> {
     /// avgC, maxC, MW, IC and length (DESIGN.md §5) of the path shown, once there is one.
     pub fn metrics(&self) -> Option<&PathMetrics> {
         self.metrics.as_ref()
@@ -269,7 +276,7 @@ impl<D: Domain> PlannerRun<D> {
 }
 
 /// The viewer's state.
-pub struct ViewerState<D: Domain = FlyCraneDomain> {
+pub struct ViewerState<D: Problem = FlyCraneProblem> {
     domain: D,
     settings: Settings,
     seed: u64,
@@ -290,11 +297,11 @@ pub struct ViewerState<D: Domain = FlyCraneDomain> {
     pub notice: Option<String>,
 }
 
-impl ViewerState<FlyCraneDomain> {
+impl ViewerState<FlyCraneProblem> {
     /// The viewer on the FlyCrane `scene` with `algorithm` and `seed`, the scene's `[planner]`
     /// settings, the planner paused.
     pub fn new(scene: Scene, algorithm: Algorithm, seed: u64) -> Result<Self, ViewerError> {
-        Self::with_domain(FlyCraneDomain::new(scene), algorithm, seed)
+        Self::with_domain(FlyCraneProblem::new(scene), algorithm, seed)
     }
 
     /// The scene.
@@ -306,29 +313,24 @@ impl ViewerState<FlyCraneDomain> {
     pub fn inspect(&self, q: &Configuration) -> Inspection {
         self.domain.inspect(q)
     }
-
-    /// Replaces the scene by the one in `path`, with a new planner (the algorithm, seed and
-    /// compare mode kept, the new scene's `[planner]` settings), paused. On any error
-    /// (unreadable or invalid file, an invalid start or goal) nothing changes and the message
-    /// says why.
-    pub fn open_scene(&mut self, path: &Path) -> Result<(), String> {
-        let scene = crate::scene::load_file(path).map_err(|e| e.to_string())?;
-        let mut next =
-            ViewerState::new(scene, self.algorithm(), self.seed).map_err(|e| e.to_string())?;
-        if self.compare {
-            next.set_compare(true).map_err(|e| e.to_string())?;
-        }
-        next.camera = self.camera;
-        *self = next;
-        Ok(())
-    }
 }
 
-impl<D: Domain> ViewerState<D> {
+impl<D: Problem> ViewerState<D> {
     /// The viewer on `domain` with `algorithm` and `seed`, the scene's `[planner]` settings,
     /// the planner paused.
     pub fn with_domain(domain: D, algorithm: Algorithm, seed: u64) -> Result<Self, ViewerError> {
-        let mut settings = domain.settings();
+        let settings = domain.settings();
+        Self::with_settings(domain, settings, algorithm, seed)
+    }
+
+    /// The viewer on `domain` with `settings` (the scene's with the caller's on top),
+    /// `algorithm` and `seed`, the planner paused.
+    pub fn with_settings(
+        domain: D,
+        mut settings: Settings,
+        algorithm: Algorithm,
+        seed: u64,
+    ) -> Result<Self, ViewerError> {
         settings.params.algorithm = algorithm;
         let ends = domain.ends();
         let run = spawn(&domain, &ends, &settings, algorithm, seed, 1)?;
@@ -854,7 +856,7 @@ fn smooth_in_background<S: Space + 'static>(
 
 /// A paused worker with a new `algorithm` planner from `ends[0]` to `ends[1]`, its trees'
 /// roots drawn; `id` names its tree for the renderer.
-fn spawn<D: Domain>(
+fn spawn<D: Problem>(
     domain: &D,
     ends: &[StateOf<D>; 2],
     settings: &Settings,
@@ -871,9 +873,16 @@ fn spawn<D: Domain>(
         params,
         seed,
     )
-    .map_err(|error| ViewerError::Start {
-        scene: domain.source().to_string(),
-        error,
+    .map_err(|error| {
+        let end = match error {
+            StartError::InvalidStart => &ends[0],
+            StartError::InvalidGoal => &ends[1],
+        };
+        ViewerError::Start {
+            scene: domain.source().to_string(),
+            error,
+            reasons: domain.violations(end),
+        }
     })?;
     let nodes = planner
         .trees()

@@ -5,15 +5,15 @@
 //! sharing the camera's mouse controls) and the keyboard shortcuts. It changes the
 //! [`Viewer`] and returns what only the window can do (a screenshot, quitting); it draws
 //! nothing itself. What differs between kinds of scene (the fields of a configuration, what
-//! the playback shows about it) is [`DomainUi`].
+//! the playback shows about it) is [`ProblemUi`].
 
-use super::domain::{CostMapDomain, Domain, FlyCraneDomain, StateOf};
 use super::slice_panel::SlicePanel;
 use super::state::{End, ProfilePoint, ViewerState, algorithm_title};
 use super::viewer::Viewer;
 use crate::model::Configuration;
 use crate::planner::Algorithm;
 use crate::planner::parameters::{Kind, PARAMETERS, Parameter};
+use crate::problem::{CostMapProblem, FlyCraneProblem, Problem, StateOf};
 use egui::{Color32, RichText};
 
 /// Width of the side panel, points.
@@ -33,14 +33,14 @@ pub struct Actions {
 }
 
 impl Actions {
-    fn merge(&mut self, other: Actions) {
+    pub(super) fn merge(&mut self, other: Actions) {
         self.screenshot |= other.screenshot;
         self.quit |= other.quit;
     }
 }
 
 /// What differs in the side panel between kinds of scene.
-pub trait DomainUi: Domain + Sized {
+pub trait ProblemUi: Problem + Sized {
     /// Numeric fields for a configuration (`id` keeps their widgets apart); true when one
     /// changed.
     fn state_fields(ui: &mut egui::Ui, id: &str, s: &mut StateOf<Self>) -> bool;
@@ -129,10 +129,7 @@ impl ViewerUi {
         egui::CentralPanel::default()
             .frame(egui::Frame::NONE)
             .show(ui, |ui| {
-                size = match viewer {
-                    Viewer::FlyCrane(state) => self.viewport_ui(ui, state, viewports),
-                    Viewer::CostMap(state) => self.viewport_ui(ui, state, viewports),
-                };
+                size = viewer.open_mut().viewport_ui(self, ui, viewports);
             });
         (actions, size)
     }
@@ -140,25 +137,14 @@ impl ViewerUi {
     /// The side panel's contents (and the keyboard shortcuts); opens the scene asked for.
     pub fn controls_ui(&mut self, ui: &mut egui::Ui, viewer: &mut Viewer) -> Actions {
         let mut open = None;
-        let actions = match viewer {
-            Viewer::FlyCrane(state) => {
-                let mut a = self.shortcuts(ui.ctx(), state);
-                a.merge(self.panel_ui(ui, state, &mut open));
-                a
-            }
-            Viewer::CostMap(state) => {
-                let mut a = self.shortcuts(ui.ctx(), state);
-                a.merge(self.panel_ui(ui, state, &mut open));
-                a
-            }
-        };
+        let actions = viewer.open_mut().controls_ui(self, ui, &mut open);
         if let Some(path) = open {
             match viewer.open_scene(std::path::Path::new(path.trim())) {
                 Ok(()) => {
                     self.scene_error = None;
                     viewer.fit_camera(self.aspect);
                 }
-                Err(e) => self.scene_error = Some(e),
+                Err(e) => self.scene_error = Some(e.to_string()),
             }
         }
         actions
@@ -166,7 +152,7 @@ impl ViewerUi {
 
     /// Keyboard shortcuts (when no text field has the keyboard): space run/pause, S step,
     /// R reset, F fit, F12 screenshot, Escape quit.
-    fn shortcuts<D: DomainUi>(
+    pub(super) fn shortcuts<D: ProblemUi>(
         &mut self,
         ctx: &egui::Context,
         state: &mut ViewerState<D>,
@@ -193,7 +179,7 @@ impl ViewerUi {
         actions
     }
 
-    fn panel_ui<D: DomainUi>(
+    pub(super) fn panel_ui<D: ProblemUi>(
         &mut self,
         ui: &mut egui::Ui,
         state: &mut ViewerState<D>,
@@ -367,7 +353,7 @@ impl ViewerUi {
     /// The 3-D views side by side (one per run), each the renderer's picture, sharing the
     /// camera's mouse controls (left drag orbits, right or middle drag pans, the wheel
     /// zooms). Returns the size in points of each.
-    fn viewport_ui<D: Domain>(
+    pub(super) fn viewport_ui<D: Problem>(
         &mut self,
         ui: &mut egui::Ui,
         state: &mut ViewerState<D>,
@@ -414,7 +400,7 @@ impl ViewerUi {
     }
 }
 
-fn reset<D: Domain>(state: &mut ViewerState<D>) {
+fn reset<D: Problem>(state: &mut ViewerState<D>) {
     if let Err(e) = state.reset() {
         state.notice = Some(e.to_string());
     }
@@ -423,7 +409,7 @@ fn reset<D: Domain>(state: &mut ViewerState<D>) {
 /// The start and the goal: numeric fields, whether each is valid (or what it violates, in
 /// red; its ghost turns red too), and buttons to put it at the shown configuration or back
 /// where the scene has it. Edits apply at the next reset.
-fn ends_ui<D: DomainUi>(ui: &mut egui::Ui, state: &mut ViewerState<D>) {
+fn ends_ui<D: ProblemUi>(ui: &mut egui::Ui, state: &mut ViewerState<D>) {
     for end in [End::Start, End::Goal] {
         ui.label(RichText::new(end.name()).strong());
         let mut s = state.end(end).clone();
@@ -462,7 +448,7 @@ fn ends_ui<D: DomainUi>(ui: &mut egui::Ui, state: &mut ViewerState<D>) {
 
 /// The last expansion of each run in words (step-by-step mode), and where its points are
 /// drawn.
-fn step_captions_ui<D: Domain>(ui: &mut egui::Ui, state: &ViewerState<D>) {
+fn step_captions_ui<D: Problem>(ui: &mut egui::Ui, state: &ViewerState<D>) {
     let runs = state.runs();
     for run in runs {
         if runs.len() > 1 {
@@ -487,7 +473,7 @@ fn step_captions_ui<D: Domain>(ui: &mut egui::Ui, state: &ViewerState<D>) {
     }
 }
 
-impl DomainUi for FlyCraneDomain {
+impl ProblemUi for FlyCraneProblem {
     fn extra_ui(ui: &mut egui::Ui, slice: &mut SlicePanel, state: &ViewerState<Self>) {
         egui::CollapsingHeader::new("Cost slice")
             .default_open(false)
@@ -587,7 +573,7 @@ impl DomainUi for FlyCraneDomain {
     }
 }
 
-impl DomainUi for CostMapDomain {
+impl ProblemUi for CostMapProblem {
     fn state_fields(ui: &mut egui::Ui, id: &str, p: &mut [f64; 2]) -> bool {
         let mut changed = false;
         ui.push_id(id, |ui| {
@@ -614,7 +600,7 @@ impl DomainUi for CostMapDomain {
 
 /// One parameter's slider, its range and scale from the parameter table; a change goes to
 /// the state (live on the running planners, or at the next reset).
-fn parameter_ui<D: Domain>(ui: &mut egui::Ui, state: &mut ViewerState<D>, p: &Parameter) {
+fn parameter_ui<D: Problem>(ui: &mut egui::Ui, state: &mut ViewerState<D>, p: &Parameter) {
     let Some(mut value) = state.settings().get(p.name) else {
         return;
     };
@@ -669,7 +655,7 @@ fn parameter_ui<D: Domain>(ui: &mut egui::Ui, state: &mut ViewerState<D>, p: &Pa
 
 /// The live statistics of each run (side by side in compare mode) and, once found, its
 /// path's costs.
-fn stats_ui<D: Domain>(ui: &mut egui::Ui, state: &ViewerState<D>) {
+fn stats_ui<D: Problem>(ui: &mut egui::Ui, state: &ViewerState<D>) {
     let runs = state.runs();
     let stats: Vec<_> = runs.iter().map(|r| r.stats()).collect();
     let status: Vec<String> = runs
@@ -786,7 +772,7 @@ fn stats_ui<D: Domain>(ui: &mut egui::Ui, state: &ViewerState<D>) {
 /// The paths' playback: a slider and a play button move the shown configurations along the
 /// paths; at each, its cost and what the domain shows of it (the FlyCrane's six tension
 /// ranges against [f_min, f_max] and three thrusts against their maxima).
-fn playback_ui<D: DomainUi>(ui: &mut egui::Ui, state: &mut ViewerState<D>) {
+fn playback_ui<D: ProblemUi>(ui: &mut egui::Ui, state: &mut ViewerState<D>) {
     let Some(playback) = state.playback() else {
         return;
     };
@@ -830,7 +816,7 @@ fn playback_ui<D: DomainUi>(ui: &mut egui::Ui, state: &mut ViewerState<D>) {
 /// The temperature against the iterations; after a solution, the cost along the path and
 /// the tension and force ranges along it (the paper's Fig. 6 for this one path, where the
 /// domain has ranges), with the playback's place marked. In compare mode, one line per run.
-fn plots_ui<D: Domain>(ui: &mut egui::Ui, state: &ViewerState<D>) {
+fn plots_ui<D: Problem>(ui: &mut egui::Ui, state: &ViewerState<D>) {
     let runs = state.runs();
     let label = |k: usize, what: &str| {
         if runs.len() > 1 {

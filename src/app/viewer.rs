@@ -1,174 +1,290 @@
-//! The viewer over any kind of scene: a [`ViewerState`] of the FlyCrane or of a 2-D cost map
-//! (the teaching demos), and the one place
-//! that opens a scene file of whatever kind and swaps the state for it. The window and the UI
-//! hold a [`Viewer`]; everything below it is generic over the [`super::domain::Domain`].
+//! The viewer over any kind of scene: a [`ViewerState`] of whichever [`Kind`] is open, behind
+//! one object-safe trait, [`OpenViewer`], so that the window and the side panel never ask
+//! which kind it is. Opening a scene file goes through [`crate::kinds::dispatch`], the one
+//! place that does.
 
-use super::domain::{CostMapDomain, FlyCraneDomain};
 use super::state::{ViewerError, ViewerState};
+use super::ui::{Actions, ViewerUi};
+use crate::kinds::{self, Kind, Visit};
 use crate::planner::Algorithm;
-use crate::render::FrameDesc;
-use crate::scene::costmap::CostMapScene;
-use crate::scene::{Scene, SceneFile};
+use crate::planner::parameters::Settings;
+use crate::render::{Camera, FrameDesc};
+use crate::scene::SceneFile;
+use std::any::Any;
 use std::path::Path;
 
-/// The viewer's state, for the kind of scene open. (One lives per window, so the size of the
-/// FlyCrane's variant costs nothing worth a box.)
-#[allow(clippy::large_enum_variant)]
-pub enum Viewer {
-    /// A FlyCrane scene (the paper's 9-D problem).
-    FlyCrane(ViewerState<FlyCraneDomain>),
-    /// A 2-D cost map (`kind = "costmap"`).
-    CostMap(ViewerState<CostMapDomain>),
+/// What the window and the side panel do with the open viewer, whatever its kind.
+pub trait OpenViewer: Any {
+    /// The state, to be downcast to a `ViewerState<P>`.
+    fn as_any(&self) -> &dyn Any;
+    /// The state, mutably.
+    fn as_any_mut(&mut self) -> &mut dyn Any;
+    /// The state, taken out.
+    fn into_any(self: Box<Self>) -> Box<dyn Any>;
+    /// RRT or T-RRT (the first run's, in compare mode).
+    fn algorithm(&self) -> Algorithm;
+    /// The seed.
+    fn seed(&self) -> u64;
+    /// Whether RRT runs beside T-RRT.
+    fn is_comparing(&self) -> bool;
+    /// The camera the views share.
+    fn camera(&self) -> Camera;
+    /// Sets the camera.
+    fn set_camera(&mut self, camera: Camera);
+    /// Switches compare mode (see [`ViewerState::set_compare`]).
+    fn set_compare(&mut self, compare: bool) -> Result<(), ViewerError>;
+    /// Takes the planners' reports (see [`ViewerState::update`]).
+    fn update(&mut self) -> usize;
+    /// Advances the playbacks.
+    fn advance_playback(&mut self, dt_s: f64);
+    /// Expand continuously.
+    fn run(&mut self);
+    /// Whether a planner is expanding or a playback moving (the window redraws at once).
+    fn is_busy(&self) -> bool;
+    /// Whether a planner is expanding.
+    fn is_planning(&self) -> bool;
+    /// Each run's expansions (X), nodes (N) and expanding time in seconds.
+    fn run_numbers(&self) -> Vec<(u64, usize, f64)>;
+    /// Fits the camera to the scene at `aspect`.
+    fn fit_camera(&mut self, aspect: f32);
+    /// The number of views (runs): one, two in compare mode.
+    fn views(&self) -> usize;
+    /// Run `k`'s frame (see [`ViewerState::frame_of`]).
+    fn frame_of(&self, k: usize, height_px: u32, legend: bool) -> FrameDesc<'_>;
+    /// The side panel's contents and the shortcuts; a scene file asked for lands in `open`.
+    fn controls_ui(
+        &mut self,
+        view: &mut ViewerUi,
+        ui: &mut egui::Ui,
+        open: &mut Option<String>,
+    ) -> Actions;
+    /// The 3-D views; returns the size in points of each.
+    fn viewport_ui(
+        &mut self,
+        view: &mut ViewerUi,
+        ui: &mut egui::Ui,
+        viewports: &[egui::TextureId],
+    ) -> egui::Vec2;
 }
 
-/// Calls `$body` with `$s` bound to the state, whatever the kind of scene.
-macro_rules! each {
-    ($viewer:expr, $s:ident => $body:expr) => {
-        match $viewer {
-            Viewer::FlyCrane($s) => $body,
-            Viewer::CostMap($s) => $body,
-        }
-    };
+impl<P: Kind> OpenViewer for ViewerState<P> {
+    fn as_any(&self) -> &dyn Any {
+        self
+    }
+    fn as_any_mut(&mut self) -> &mut dyn Any {
+        self
+    }
+    fn into_any(self: Box<Self>) -> Box<dyn Any> {
+        self
+    }
+    fn algorithm(&self) -> Algorithm {
+        ViewerState::algorithm(self)
+    }
+    fn seed(&self) -> u64 {
+        ViewerState::seed(self)
+    }
+    fn is_comparing(&self) -> bool {
+        ViewerState::is_comparing(self)
+    }
+    fn camera(&self) -> Camera {
+        self.camera
+    }
+    fn set_camera(&mut self, camera: Camera) {
+        self.camera = camera;
+    }
+    fn set_compare(&mut self, compare: bool) -> Result<(), ViewerError> {
+        ViewerState::set_compare(self, compare)
+    }
+    fn update(&mut self) -> usize {
+        ViewerState::update(self)
+    }
+    fn advance_playback(&mut self, dt_s: f64) {
+        ViewerState::advance_playback(self, dt_s)
+    }
+    fn run(&mut self) {
+        ViewerState::run(self)
+    }
+    fn is_busy(&self) -> bool {
+        self.is_running() || self.is_playing()
+    }
+    fn is_planning(&self) -> bool {
+        self.is_running()
+    }
+    fn run_numbers(&self) -> Vec<(u64, usize, f64)> {
+        self.runs()
+            .iter()
+            .map(|r| {
+                let s = r.stats();
+                (s.expansions, s.nodes, s.elapsed_s)
+            })
+            .collect()
+    }
+    fn fit_camera(&mut self, aspect: f32) {
+        ViewerState::fit_camera(self, aspect)
+    }
+    fn views(&self) -> usize {
+        self.runs().len()
+    }
+    fn frame_of(&self, k: usize, height_px: u32, legend: bool) -> FrameDesc<'_> {
+        ViewerState::frame_of(self, k, height_px, legend)
+    }
+    fn controls_ui(
+        &mut self,
+        view: &mut ViewerUi,
+        ui: &mut egui::Ui,
+        open: &mut Option<String>,
+    ) -> Actions {
+        let mut a = view.shortcuts(ui.ctx(), self);
+        a.merge(view.panel_ui(ui, self, open));
+        a
+    }
+    fn viewport_ui(
+        &mut self,
+        view: &mut ViewerUi,
+        ui: &mut egui::Ui,
+        viewports: &[egui::TextureId],
+    ) -> egui::Vec2 {
+        view.viewport_ui(ui, self, viewports)
+    }
+}
+
+/// The viewer's state, for the kind of scene open.
+pub struct Viewer(Box<dyn OpenViewer>);
+
+/// Makes the viewer of a problem, paused, its settings tuned by `tune`.
+struct MakeViewer<F> {
+    algorithm: Algorithm,
+    seed: u64,
+    tune: F,
+}
+
+impl<F: FnOnce(Settings) -> Settings> Visit for MakeViewer<F> {
+    type Output = Result<Viewer, ViewerError>;
+
+    fn visit<K: Kind>(self, problem: K) -> Result<Viewer, ViewerError> {
+        let settings = (self.tune)(problem.settings());
+        ViewerState::with_settings(problem, settings, self.algorithm, self.seed).map(Viewer::new)
+    }
 }
 
 impl Viewer {
-    /// The viewer on the FlyCrane `scene`, paused.
-    pub fn flycrane(scene: Scene, algorithm: Algorithm, seed: u64) -> Result<Self, ViewerError> {
-        ViewerState::new(scene, algorithm, seed).map(Viewer::FlyCrane)
+    /// The viewer of `state`.
+    pub fn new<P: Kind>(state: ViewerState<P>) -> Self {
+        Self(Box::new(state))
     }
 
-    /// The viewer on the cost map `scene`, paused.
-    pub fn costmap(scene: CostMapScene, algorithm: Algorithm, seed: u64) -> Result<Self, String> {
-        let domain = CostMapDomain::new(scene).map_err(|e| e.to_string())?;
-        ViewerState::with_domain(domain, algorithm, seed)
-            .map(Viewer::CostMap)
-            .map_err(|e| e.to_string())
+    /// The viewer on a scene of any kind, paused.
+    pub fn for_scene(
+        scene: SceneFile,
+        algorithm: Algorithm,
+        seed: u64,
+    ) -> Result<Self, ViewerError> {
+        Self::for_scene_with(scene, algorithm, seed, |s| s)
     }
 
-    /// The viewer on a scene of either kind, paused.
-    pub fn for_scene(scene: SceneFile, algorithm: Algorithm, seed: u64) -> Result<Self, String> {
-        match scene {
-            SceneFile::FlyCrane(s) => Self::flycrane(s, algorithm, seed).map_err(|e| e.to_string()),
-            SceneFile::CostMap(s) => Self::costmap(s, algorithm, seed),
-        }
+    /// The viewer on a scene of any kind, paused, with the scene's settings as `tune` makes
+    /// them (the command line's flags).
+    pub fn for_scene_with(
+        scene: SceneFile,
+        algorithm: Algorithm,
+        seed: u64,
+        tune: impl FnOnce(Settings) -> Settings,
+    ) -> Result<Self, ViewerError> {
+        kinds::dispatch(
+            scene,
+            MakeViewer {
+                algorithm,
+                seed,
+                tune,
+            },
+        )?
     }
 
-    /// The cost-map state, when a cost map is open.
-    pub fn as_costmap(&self) -> Option<&ViewerState<CostMapDomain>> {
-        match self {
-            Viewer::CostMap(s) => Some(s),
-            Viewer::FlyCrane(_) => None,
-        }
+    /// The state, when a scene of problem `P` is open.
+    pub fn state<P: Kind>(&self) -> Option<&ViewerState<P>> {
+        self.0.as_any().downcast_ref()
     }
 
-    /// The cost-map state, mutably.
-    pub fn as_costmap_mut(&mut self) -> Option<&mut ViewerState<CostMapDomain>> {
-        match self {
-            Viewer::CostMap(s) => Some(s),
-            Viewer::FlyCrane(_) => None,
-        }
+    /// The state, mutably.
+    pub fn state_mut<P: Kind>(&mut self) -> Option<&mut ViewerState<P>> {
+        self.0.as_any_mut().downcast_mut()
     }
 
-    /// The FlyCrane state, when a FlyCrane scene is open.
-    pub fn as_flycrane(&self) -> Option<&ViewerState<FlyCraneDomain>> {
-        match self {
-            Viewer::FlyCrane(s) => Some(s),
-            Viewer::CostMap(_) => None,
-        }
+    /// The state, taken out, when a scene of problem `P` is open.
+    pub fn into_state<P: Kind>(self) -> Option<ViewerState<P>> {
+        self.0.into_any().downcast().ok().map(|b| *b)
     }
 
-    /// The FlyCrane state, mutably.
-    pub fn as_flycrane_mut(&mut self) -> Option<&mut ViewerState<FlyCraneDomain>> {
-        match self {
-            Viewer::FlyCrane(s) => Some(s),
-            Viewer::CostMap(_) => None,
-        }
+    /// The open viewer, whatever its kind.
+    pub fn open(&self) -> &dyn OpenViewer {
+        self.0.as_ref()
     }
 
-    /// The FlyCrane state, taken out, when a FlyCrane scene is open.
-    pub fn into_flycrane(self) -> Option<ViewerState<FlyCraneDomain>> {
-        match self {
-            Viewer::FlyCrane(s) => Some(s),
-            Viewer::CostMap(_) => None,
-        }
+    /// The open viewer, mutably.
+    pub fn open_mut(&mut self) -> &mut dyn OpenViewer {
+        self.0.as_mut()
     }
 
     /// Replaces the scene by the one in `path`, with new planners (the algorithm, seed,
     /// compare mode and camera kept, the new scene's `[planner]` settings), paused. On any
     /// error (unreadable or invalid file, an invalid start or goal) nothing changes and the
-    /// message says why.
-    pub fn open_scene(&mut self, path: &Path) -> Result<(), String> {
-        let (algorithm, seed, compare, camera) = each!(self, s => (
-            s.algorithm(),
-            s.seed(),
-            s.is_comparing(),
-            s.camera,
-        ));
-        let scene = crate::scene::load_any_file(path).map_err(|e| e.to_string())?;
-        let mut next = Viewer::for_scene(scene, algorithm, seed)?;
-        each!(&mut next, s => {
-            s.set_compare(compare).map_err(|e| e.to_string())?;
-            s.camera = camera;
-        });
+    /// error says why.
+    pub fn open_scene(&mut self, path: &Path) -> Result<(), ViewerError> {
+        let scene = crate::scene::load_any_file(path)?;
+        let mut next = Viewer::for_scene(scene, self.0.algorithm(), self.0.seed())?;
+        next.0.set_compare(self.0.is_comparing())?;
+        next.0.set_camera(self.0.camera());
         *self = next;
         Ok(())
     }
 
     /// Switches compare mode (see [`ViewerState::set_compare`]).
-    pub fn set_compare(&mut self, compare: bool) -> Result<(), String> {
-        each!(self, s => s.set_compare(compare).map_err(|e| e.to_string()))
+    pub fn set_compare(&mut self, compare: bool) -> Result<(), ViewerError> {
+        self.0.set_compare(compare)
     }
 
     /// Takes the planners' reports (see [`ViewerState::update`]).
     pub fn update(&mut self) -> usize {
-        each!(self, s => s.update())
+        self.0.update()
     }
 
     /// Advances the playbacks.
     pub fn advance_playback(&mut self, dt_s: f64) {
-        each!(self, s => s.advance_playback(dt_s))
+        self.0.advance_playback(dt_s)
     }
 
     /// Expand continuously.
     pub fn run(&mut self) {
-        each!(self, s => s.run())
+        self.0.run()
     }
 
     /// Whether a planner is expanding or a playback moving (the window redraws at once).
     pub fn is_busy(&self) -> bool {
-        each!(self, s => s.is_running() || s.is_playing())
+        self.0.is_busy()
     }
 
     /// Whether a planner is expanding.
     pub fn is_planning(&self) -> bool {
-        each!(self, s => s.is_running())
+        self.0.is_planning()
     }
 
-    /// The first run's expansions (X) and expanding time in seconds.
-    pub fn expansions_and_time(&self) -> (u64, f64) {
-        each!(self, s => {
-            let st = s.stats();
-            (st.expansions, st.elapsed_s)
-        })
+    /// Each run's expansions (X), nodes (N) and expanding time in seconds.
+    pub fn run_numbers(&self) -> Vec<(u64, usize, f64)> {
+        self.0.run_numbers()
     }
 
     /// Fits the camera to the scene at `aspect`.
     pub fn fit_camera(&mut self, aspect: f32) {
-        each!(self, s => s.fit_camera(aspect))
+        self.0.fit_camera(aspect)
     }
 
     /// The number of views (runs): one, two in compare mode.
     pub fn views(&self) -> usize {
-        each!(self, s => s.runs().len())
+        self.0.views()
     }
 
     /// Run `k`'s frame (see [`ViewerState::frame_of`]).
     pub fn frame_of(&self, k: usize, height_px: u32, legend: bool) -> FrameDesc<'_> {
-        each!(self, s => s.frame_of(k, height_px, legend))
-    }
-
-    /// Nodes in the first run's trees.
-    pub fn nodes(&self) -> usize {
-        each!(self, s => s.stats().nodes)
+        self.0.frame_of(k, height_px, legend)
     }
 }

@@ -143,8 +143,8 @@ pub fn run(state: Viewer, options: WindowOptions) -> Result<WindowReport, Window
         .as_ref()
         .and_then(|g| g.views.first())
         .map(|v| v.renderer.tree_buffer());
-    let nodes = app.state.nodes();
-    let (expansions, expanding_s) = app.state.expansions_and_time();
+    let numbers = app.state.run_numbers();
+    let (expansions, nodes, expanding_s) = numbers.first().copied().unwrap_or_default();
     Ok(WindowReport {
         frames: app.frames,
         frames_per_s: if seconds > 0.0 {

@@ -3,15 +3,14 @@
 //! and the data of Fig. 6: along each path, at 100 evenly spaced steps, the tension range
 //! (lowest `t_min` and highest `t_max` over the six cables, Eq. 4–6) and the force range
 //! (lowest and highest required thrust `m_ij` over the three robots, Eq. 7), then the envelope
-//! of each over the runs. Cost-map scenes (2-D, [`run_costmap`]) have Table I's cost, time
-//! and tree columns but no tensions or forces: their records carry no Fig. 6 profile.
+//! of each over the runs. Written once over [`Problem`]: a problem without ranges (a 2-D
+//! cost map) has Table I's cost, time and tree columns, and its records carry no Fig. 6
+//! profile.
 
-use crate::model::Configuration;
 use crate::planner::metrics::{PathMetrics, arc_lengths, point_at};
 use crate::planner::parameters::{PARAMETERS, Settings};
 use crate::planning::{self, Job};
-use crate::scene::{CostMapScene, Scene};
-use crate::spaces::FlyCraneSpace;
+use crate::problem::{Problem, StateOf};
 use crate::validity::Inspection;
 use rayon::prelude::*;
 
@@ -43,6 +42,18 @@ pub struct Ranges {
     pub force_high: f64,
 }
 
+/// The limits Fig. 6 draws the ranges against (dashed): the lowest `f_min` and highest
+/// `f_max` over the cables, the highest `h` over the robots, N.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RangeLimits {
+    /// Lowest `tension_min`.
+    pub tension_min: f64,
+    /// Highest `tension_max`.
+    pub tension_max: f64,
+    /// Highest `max_thrust`.
+    pub thrust_max: f64,
+}
+
 /// What one run produced.
 #[derive(Clone, Debug)]
 pub struct Record {
@@ -68,21 +79,21 @@ pub struct Record {
     pub settings: Settings,
 }
 
-/// The ranges at `steps` configurations evenly spaced (by distance) along `path`.
-pub fn profile(scene: &Scene, path: &[Configuration], steps: usize) -> Vec<Ranges> {
-    let space = FlyCraneSpace::new(scene);
-    let validator = space.validator();
-    let arc = arc_lengths(&space, path);
+/// The ranges at `steps` states evenly spaced (by distance) along `path` (none where the
+/// problem has no ranges).
+pub fn profile<P: Problem>(problem: &P, path: &[StateOf<P>], steps: usize) -> Vec<Ranges> {
+    let space = problem.space();
+    let arc = arc_lengths(space, path);
     let total = arc.last().copied().unwrap_or(0.0);
     (0..steps)
         .filter_map(|k| {
             let s = total * k as f64 / (steps.max(2) - 1) as f64;
             let q = match path {
                 [] => return None,
-                [only] => *only,
-                _ => point_at(&space, path, &arc, s).1,
+                [only] => only.clone(),
+                _ => point_at(space, path, &arc, s).1,
             };
-            ranges(&validator.inspect(&q))
+            problem.ranges(&q)
         })
         .collect()
 }
@@ -98,42 +109,25 @@ pub fn ranges(r: &Inspection) -> Option<Ranges> {
     })
 }
 
-/// Runs every entry `runs` times (seeds 1..=runs) on every scene, in parallel on `threads`
+/// Runs every entry `runs` times (seeds 1..=runs) on `problem`, in parallel on `threads`
 /// threads (`None`: one per core); `done` is called after each run (for a progress bar).
-/// Records come back in (scene, entry, seed) order whatever the threads did.
-pub fn run(
-    scenes: &[Scene],
+/// Records come back in (entry, seed) order whatever the threads did, with scene index 0.
+pub fn run<P: Problem>(
+    problem: &P,
     entries: &[Entry],
     runs: u64,
     threads: Option<usize>,
     done: &(dyn Fn() + Sync),
 ) -> Result<Vec<Record>, String> {
-    run_all(scenes.len(), entries, runs, threads, done, &|s, job| {
-        let scene = &scenes[s];
-        let r = planning::run(scene, job, &mut crate::planner::Unobserved)
-            .map_err(|err| format!("{}: {err}", scene.source))?;
+    run_all(1, entries, runs, threads, done, &|s, job| {
+        let r = planning::run(problem, job, &mut crate::planner::Unobserved)
+            .map_err(|err| format!("{}: {err}", problem.source()))?;
         let profile = r
             .path
             .as_ref()
-            .map(|p| profile(scene, p, PROFILE_STEPS))
+            .map(|p| profile(problem, p, PROFILE_STEPS))
             .unwrap_or_default();
         Ok(record(s, job, &r, profile))
-    })
-}
-
-/// [`run`] on cost-map scenes: the same records, without Fig. 6 profiles.
-pub fn run_costmap(
-    scenes: &[CostMapScene],
-    entries: &[Entry],
-    runs: u64,
-    threads: Option<usize>,
-    done: &(dyn Fn() + Sync),
-) -> Result<Vec<Record>, String> {
-    run_all(scenes.len(), entries, runs, threads, done, &|s, job| {
-        let scene = &scenes[s];
-        let r = planning::run_costmap(scene, job, &mut crate::planner::Unobserved)
-            .map_err(|err| format!("{}: {err}", scene.source))?;
-        Ok(record(s, job, &r, Vec::new()))
     })
 }
 
@@ -244,18 +238,8 @@ pub fn row(records: &[Record], scene: usize, entry: usize) -> Row {
     }
 }
 
-/// Table I as Markdown: one row per scene and planner.
-pub fn table_markdown(scenes: &[Scene], entries: &[Entry], records: &[Record]) -> String {
-    table_markdown_named(&scene_names(scenes), entries, records)
-}
-
-/// The names of `scenes`, for the `_named` reports.
-pub fn scene_names(scenes: &[Scene]) -> Vec<&str> {
-    scenes.iter().map(|s| s.name.as_str()).collect()
-}
-
-/// Table I as Markdown for scenes of any kind, by name (records index `scene_names`).
-pub fn table_markdown_named(scene_names: &[&str], entries: &[Entry], records: &[Record]) -> String {
+/// Table I as Markdown, one row per scene and planner (records index `scene_names`).
+pub fn table_markdown(scene_names: &[&str], entries: &[Entry], records: &[Record]) -> String {
     let mut out = String::from(
         "| scene | planner | solved | avgC | maxC | MW | IC | t (s) | median t (s) | N | X |\n\
          |---|---|---|---|---|---|---|---|---|---|---|\n",
@@ -284,13 +268,8 @@ pub fn table_markdown_named(scene_names: &[&str], entries: &[Entry], records: &[
     out
 }
 
-/// One CSV row per run.
-pub fn runs_csv(scenes: &[Scene], entries: &[Entry], records: &[Record]) -> String {
-    runs_csv_named(&scene_names(scenes), entries, records)
-}
-
-/// One CSV row per run, for scenes of any kind, by name (records index `scene_names`).
-pub fn runs_csv_named(scene_names: &[&str], entries: &[Entry], records: &[Record]) -> String {
+/// One CSV row per run (records index `scene_names`).
+pub fn runs_csv(scene_names: &[&str], entries: &[Entry], records: &[Record]) -> String {
     let mut out = String::from(
         "scene,planner,seed,solved,time_s,nodes,expansions,avg_cost,max_cost,mechanical_work,integral_cost,length",
     );
@@ -362,20 +341,16 @@ pub fn envelope(records: &[Record], scene: usize, entry: usize) -> Vec<[(f64, f6
         .collect()
 }
 
-/// Fig. 6 as CSV: for each scene, planner and step, the envelope over the runs.
-pub fn fig6_csv(scenes: &[Scene], entries: &[Entry], records: &[Record]) -> String {
+/// Fig. 6 as CSV: for each scene, planner and step, the envelope over the runs (no rows for
+/// a scene whose records have no profiles).
+pub fn fig6_csv(scene_names: &[&str], entries: &[Entry], records: &[Record]) -> String {
     let mut out = String::from(
         "scene,planner,step,tension_low_min,tension_low_max,tension_high_min,tension_high_max,force_low_min,force_low_max,force_high_min,force_high_max\n",
     );
-    for (s, scene) in scenes.iter().enumerate() {
+    for (s, scene) in scene_names.iter().enumerate() {
         for (e, entry) in entries.iter().enumerate() {
             for (k, env) in envelope(records, s, e).iter().enumerate() {
-                let _ = write!(
-                    out,
-                    "{},{},{k}",
-                    csv_field(&scene.name),
-                    csv_field(&entry.name)
-                );
+                let _ = write!(out, "{},{},{k}", csv_field(scene), csv_field(&entry.name));
                 for (lo, hi) in env {
                     let _ = write!(out, ",{lo},{hi}");
                 }

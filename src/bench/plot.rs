@@ -3,8 +3,7 @@
 //! dashed. Drawn by `plotters` into memory with a font embedded in the binary (so text renders
 //! on a machine with no system fonts), encoded as PNG. No file I/O here.
 
-use super::{Entry, PROFILE_STEPS, Record, envelope};
-use crate::scene::Scene;
+use super::{Entry, PROFILE_STEPS, RangeLimits, Record, envelope};
 use plotters::prelude::*;
 use plotters::style::FontStyle;
 use std::sync::Once;
@@ -33,14 +32,22 @@ const COLOURS: [RGBColor; 4] = [
 
 /// The Fig. 6 picture of scene `s` as PNG bytes, `width` × `height` pixels.
 pub fn fig6_png(
-    scene: &Scene,
+    (name, limits): (&str, RangeLimits),
     s: usize,
     entries: &[Entry],
     records: &[Record],
     (width, height): (u32, u32),
 ) -> Result<Vec<u8>, String> {
     let mut rgb = vec![255u8; width as usize * height as usize * 3];
-    draw(scene, s, entries, records, (width, height), &mut rgb).map_err(|e| e.to_string())?;
+    draw(
+        (name, limits),
+        s,
+        entries,
+        records,
+        (width, height),
+        &mut rgb,
+    )
+    .map_err(|e| e.to_string())?;
     let mut png = Vec::new();
     image::RgbImage::from_raw(width, height, rgb)
         .ok_or("the plot buffer has the wrong size")?
@@ -50,7 +57,7 @@ pub fn fig6_png(
 }
 
 fn draw(
-    scene: &Scene,
+    (name, limits): (&str, RangeLimits),
     s: usize,
     entries: &[Entry],
     records: &[Record],
@@ -60,24 +67,10 @@ fn draw(
     let family = font();
     let root = BitMapBackend::with_buffer(rgb, size).into_drawing_area();
     root.fill(&WHITE)?;
-    let title = format!(
-        "{}: tension and force ranges along the paths (Fig. 6)",
-        scene.name
-    );
+    let title = format!("{name}: tension and force ranges along the paths (Fig. 6)");
     let root = root.titled(&title, (family, 22))?;
     let panels = root.split_evenly((2, 1));
-    let p = scene.crane.params();
-    let f_min = p.tension_min.iter().copied().fold(f64::INFINITY, f64::min);
-    let f_max = p
-        .tension_max
-        .iter()
-        .copied()
-        .fold(f64::NEG_INFINITY, f64::max);
-    let h = p
-        .max_thrust
-        .iter()
-        .copied()
-        .fold(f64::NEG_INFINITY, f64::max);
+    let (f_min, f_max, h) = (limits.tension_min, limits.tension_max, limits.thrust_max);
     let envelopes: Vec<_> = (0..entries.len())
         .map(|e| envelope(records, s, e))
         .collect();

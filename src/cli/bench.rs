@@ -1,17 +1,76 @@
 //! `flycrane bench`: scenes × planners × runs in parallel with a progress bar; prints Table I
 //! and writes it, one CSV row per run and the Fig. 6 data (CSV and a PNG per scene) to
-//! `--out DIR`. Cost-map scenes may be mixed with FlyCrane ones: they get Table I's rows
-//! (avgC, maxC, MW, IC, t, N, X) and runs.csv rows, but no Fig. 6, which plots tensions and
-//! forces a cost map does not have.
+//! `--out DIR`. Written once over [`Kind`]: a problem without tension and force ranges (a
+//! cost map) gets Table I's rows and runs.csv rows, but no Fig. 6.
 
+use super::output::write_whole;
 use super::plan::{algorithm, smoothing};
-use crate::{BenchArgs, load_any_scene};
-use anyhow::{Context, Result, bail};
-use flycrane::bench::{self, Entry, Record};
+use crate::{BenchArgs, PlannerArg, load_any_scene};
+use anyhow::{Context, Result, anyhow, bail};
+use flycrane::bench::{self, Entry, RangeLimits, Record};
+use flycrane::kinds::{self, Kind, Visit};
 use flycrane::planning::Job;
-use flycrane::scene::{Scene, SceneFile};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::process::ExitCode;
+
+/// One scene, ready to run: its name, its entries (its own `[planner]` table with the
+/// flags on top), δ as the header prints it, and Fig. 6's limits where it has ranges.
+struct Prepared {
+    name: String,
+    entries: Vec<Entry>,
+    step: String,
+    limits: Option<RangeLimits>,
+}
+
+/// Checks a problem's start and goal and makes its entries.
+struct Prepare<'a> {
+    args: &'a BenchArgs,
+    planners: &'a [PlannerArg],
+}
+
+impl Visit for Prepare<'_> {
+    type Output = Result<Prepared>;
+
+    fn visit<K: Kind>(self, problem: K) -> Result<Prepared> {
+        super::ends_valid(&problem)?;
+        let mut entries = Vec::new();
+        for &p in self.planners {
+            let mut job = Job::for_problem(&problem, algorithm(p), 1);
+            job.settings = self.args.tuning.apply(job.settings)?;
+            job.smoothing = smoothing(self.args.smooth);
+            entries.push(Entry {
+                name: job.planner_name(),
+                job,
+            });
+        }
+        let unit = match problem.length_unit() {
+            "" => String::new(),
+            u => format!(" {u}"),
+        };
+        Ok(Prepared {
+            name: problem.name().to_string(),
+            step: format!("{}{unit}", entries[0].job.settings.params.step),
+            entries,
+            limits: problem.range_limits(),
+        })
+    }
+}
+
+/// Runs a problem's entries.
+struct RunScene<'a> {
+    entries: &'a [Entry],
+    runs: u64,
+    threads: Option<usize>,
+    tick: &'a (dyn Fn() + Sync),
+}
+
+impl Visit for RunScene<'_> {
+    type Output = Result<Vec<Record>, String>;
+
+    fn visit<K: Kind>(self, problem: K) -> Result<Vec<Record>, String> {
+        bench::run(&problem, self.entries, self.runs, self.threads, self.tick)
+    }
+}
 
 /// `flycrane bench`.
 pub fn bench(args: &BenchArgs) -> Result<ExitCode> {
@@ -28,186 +87,126 @@ pub fn bench(args: &BenchArgs) -> Result<ExitCode> {
     if planners.is_empty() {
         bail!("argument --planners: name at least one of rrt, trrt");
     }
-    // Check every scene's start and goal before spending minutes.
-    for scene in &scenes {
-        for (label, violations) in start_goal_violations(scene) {
-            if !violations.is_empty() {
-                bail!(
-                    "{}: the {label} configuration is invalid: {}",
-                    scene.source(),
-                    violations.join("; ")
-                );
-            }
-        }
-    }
+    // Every scene's start and goal checked, and its entries made, before spending minutes.
+    let prepared = scenes
+        .iter()
+        .map(|s| {
+            let prepare = Prepare {
+                args,
+                planners: &planners,
+            };
+            kinds::dispatch(s.clone(), prepare)?
+        })
+        .collect::<Result<Vec<_>>>()?;
     if let Some(dir) = &args.out {
         std::fs::create_dir_all(dir)
             .with_context(|| format!("argument --out: cannot create {}", dir.display()))?;
     }
-    // One entry per planner and scene: each scene's own [planner] table (for a cost map, δ
-    // and the resolution scaled to it) with the flags on top.
-    let mut per_scene_entries = Vec::new();
-    for scene in &scenes {
-        let mut entries = Vec::new();
-        for &p in &planners {
-            let mut job = match scene {
-                SceneFile::FlyCrane(s) => Job::for_scene(s, algorithm(p), 1),
-                SceneFile::CostMap(s) => Job::for_costmap(s, algorithm(p), 1),
-            };
-            job.settings = args.tuning.apply(job.settings)?;
-            job.smoothing = smoothing(args.smooth);
-            entries.push(Entry {
-                name: job.planner_name(),
-                job,
-            });
-        }
-        per_scene_entries.push(entries);
-    }
-    let total = scenes.len() as u64 * planners.len() as u64 * args.runs;
-    let bar = if args.quiet || !std::io::IsTerminal::is_terminal(&std::io::stderr()) {
-        ProgressBar::hidden()
-    } else {
-        let b = ProgressBar::new(total);
-        if let Ok(style) =
-            ProgressStyle::with_template("[{elapsed_precise}] {bar:40} {pos}/{len} runs, eta {eta}")
-        {
-            b.set_style(style);
-        }
-        b
-    };
-    let threads = args.threads.map(|t| t as usize);
+    let bar = progress_bar(
+        args,
+        scenes.len() as u64 * planners.len() as u64 * args.runs,
+    );
+    let tick = || bar.inc(1);
     let mut records = Vec::new();
-    for (s, scene) in scenes.iter().enumerate() {
-        let entries = &per_scene_entries[s];
-        let tick = || bar.inc(1);
-        let mut r = match scene {
-            SceneFile::FlyCrane(scene) => bench::run(
-                std::slice::from_ref(scene),
-                entries,
-                args.runs,
-                threads,
-                &tick,
-            ),
-            SceneFile::CostMap(scene) => bench::run_costmap(
-                std::slice::from_ref(scene),
-                entries,
-                args.runs,
-                threads,
-                &tick,
-            ),
-        }
-        .map_err(|m| anyhow::anyhow!(m))?;
-        for rec in &mut r {
-            rec.scene = s;
-        }
-        records.extend(r);
+    for (s, scene) in scenes.into_iter().enumerate() {
+        let run = RunScene {
+            entries: &prepared[s].entries,
+            runs: args.runs,
+            threads: args.threads.map(|t| t as usize),
+            tick: &tick,
+        };
+        let r = kinds::dispatch(scene, run)?.map_err(|m| anyhow!(m))?;
+        records.extend(r.into_iter().map(|rec| Record { scene: s, ..rec }));
     }
     bar.finish_and_clear();
-    let names: Vec<&str> = scenes.iter().map(SceneFile::name).collect();
-    let entries = &per_scene_entries[0];
-    let table = bench::table_markdown_named(&names, entries, &records);
-    let p = &entries[0].job.settings.params;
-    // δ, once when every scene has the same, else scene by scene.
-    let step_of = |s: usize| {
-        let unit = match scenes[s] {
-            SceneFile::FlyCrane(_) => " m",
-            SceneFile::CostMap(_) => "",
-        };
-        format!("{}{unit}", per_scene_entries[s][0].job.settings.params.step)
-    };
-    let steps: Vec<String> = (0..scenes.len()).map(step_of).collect();
-    let step = if steps.iter().all(|s| *s == steps[0]) {
-        steps[0].clone()
-    } else {
-        let named: Vec<String> = names
-            .iter()
-            .zip(&steps)
-            .map(|(n, s)| format!("{n} {s}"))
-            .collect();
-        named.join(", ")
-    };
-    println!(
-        "Table I: {} runs per planner and scene, seeds 1..={}, {} smoothing, goal bias {}, δ {step}, T_rate {} (T-RRT), time limit {} s\n",
-        args.runs,
-        args.runs,
-        entries[0].job.smoothing.name(),
-        p.goal_bias,
-        p.temperature_rate,
-        entries[0].job.settings.max_time_s
-    );
+    let names: Vec<&str> = prepared.iter().map(|p| p.name.as_str()).collect();
+    let entries = &prepared[0].entries;
+    let table = bench::table_markdown(&names, entries, &records);
+    println!("{}\n", header(args, &prepared));
     println!("{table}");
     if let Some(dir) = &args.out {
-        write_out(dir, &scenes, &names, entries, &records, &table)?;
+        write_out(dir, &prepared, &names, &records, &table)?;
     }
     Ok(ExitCode::SUCCESS)
 }
 
-/// The violations of each scene's start and goal (empty lists when valid).
-fn start_goal_violations(scene: &SceneFile) -> [(&'static str, Vec<String>); 2] {
-    match scene {
-        SceneFile::FlyCrane(s) => {
-            let v = flycrane::validity::Validator::new(s);
-            [
-                ("start", v.inspect(&s.start).violations),
-                ("goal", v.inspect(&s.goal).violations),
-            ]
-        }
-        SceneFile::CostMap(s) => [
-            ("start", s.map.violations(&s.start)),
-            ("goal", s.map.violations(&s.goal)),
-        ],
+/// A progress bar over `total` runs, on a terminal unless `--quiet`.
+fn progress_bar(args: &BenchArgs, total: u64) -> ProgressBar {
+    if args.quiet || !std::io::IsTerminal::is_terminal(&std::io::stderr()) {
+        return ProgressBar::hidden();
     }
+    let b = ProgressBar::new(total);
+    if let Ok(style) =
+        ProgressStyle::with_template("[{elapsed_precise}] {bar:40} {pos}/{len} runs, eta {eta}")
+    {
+        b.set_style(style);
+    }
+    b
+}
+
+/// Table I's header line: runs, seeds, smoothing and the settings (δ once when every scene
+/// has the same, else scene by scene).
+fn header(args: &BenchArgs, prepared: &[Prepared]) -> String {
+    let first = &prepared[0].entries[0].job;
+    let p = &first.settings.params;
+    let step = if prepared.iter().all(|s| s.step == prepared[0].step) {
+        prepared[0].step.clone()
+    } else {
+        let named: Vec<String> = prepared
+            .iter()
+            .map(|s| format!("{} {}", s.name, s.step))
+            .collect();
+        named.join(", ")
+    };
+    format!(
+        "Table I: {} runs per planner and scene, seeds 1..={}, {} smoothing, goal bias {}, δ {step}, T_rate {} (T-RRT), time limit {} s",
+        args.runs,
+        args.runs,
+        first.smoothing.name(),
+        p.goal_bias,
+        p.temperature_rate,
+        first.settings.max_time_s
+    )
 }
 
 /// Writes table.md and runs.csv for every scene, and fig6.csv and a Fig. 6 picture for the
-/// FlyCrane scenes among them.
+/// scenes with tension and force ranges; each file whole.
 fn write_out(
     dir: &std::path::Path,
-    scenes: &[SceneFile],
+    prepared: &[Prepared],
     names: &[&str],
-    entries: &[Entry],
     records: &[Record],
     table: &str,
 ) -> Result<()> {
-    let write = |name: &str, bytes: &[u8]| {
-        let path = dir.join(name);
-        std::fs::write(&path, bytes)
-            .with_context(|| format!("argument --out: cannot write {}", path.display()))
-    };
+    let entries = &prepared[0].entries;
+    let write = |name: &str, bytes: &[u8]| write_whole(&dir.join(name), "--out", bytes);
     write("table.md", table.as_bytes())?;
     write(
         "runs.csv",
-        bench::runs_csv_named(names, entries, records).as_bytes(),
+        bench::runs_csv(names, entries, records).as_bytes(),
     )?;
-    // Fig. 6 over the FlyCrane scenes only, their records renumbered to match.
-    let mut fly: Vec<Scene> = Vec::new();
-    let mut fly_records = Vec::new();
-    for (s, scene) in scenes.iter().enumerate() {
-        if let SceneFile::FlyCrane(scene) = scene {
-            let k = fly.len();
-            fly.push(scene.clone());
-            fly_records.extend(records.iter().filter(|r| r.scene == s).map(|r| Record {
-                scene: k,
-                ..r.clone()
-            }));
-        }
-    }
     let mut written = vec!["table.md".to_string(), "runs.csv".to_string()];
-    if !fly.is_empty() {
+    let ranged: Vec<(usize, &Prepared, RangeLimits)> = prepared
+        .iter()
+        .enumerate()
+        .filter_map(|(s, p)| p.limits.map(|l| (s, p, l)))
+        .collect();
+    if !ranged.is_empty() {
         write(
             "fig6.csv",
-            bench::fig6_csv(&fly, entries, &fly_records).as_bytes(),
+            bench::fig6_csv(names, entries, records).as_bytes(),
         )?;
         written.push("fig6.csv".to_string());
-        for (s, scene) in fly.iter().enumerate() {
+        for (s, scene, limits) in &ranged {
             let name = format!("fig6_{}.png", file_stem(&scene.name));
-            let png = bench::plot::fig6_png(scene, s, entries, &fly_records, (900, 700))
-                .map_err(|m| anyhow::anyhow!("drawing {name}: {m}"))?;
+            let png =
+                bench::plot::fig6_png((&scene.name, *limits), *s, entries, records, (900, 700))
+                    .map_err(|m| anyhow!("drawing {name}: {m}"))?;
             write(&name, &png)?;
             written.push(name);
         }
     }
-    let note = if fly.len() < scenes.len() {
+    let note = if ranged.len() < prepared.len() {
         " (no Fig. 6 for cost-map scenes: they have no tensions or forces)"
     } else {
         ""

@@ -1,19 +1,15 @@
 //! `flycrane plan`: settings from the scene and the command line, a progress bar on a
-//! terminal, a one-screen summary, the path JSON (DESIGN.md §7), exit 1 when no path is found.
-//! FlyCrane and cost-map scenes alike; only the path's waypoints differ.
+//! terminal, a one-screen summary with a legend, the path JSON (docs/design.md §Interface)
+//! written whole, exit 1 when no path is found. Written once over [`Kind`].
 
-use crate::{PlanArgs, PlannerArg, SmoothArg, load_any_scene};
-use anyhow::{Context, Result};
-use flycrane::planner::{
-    Algorithm, Control, Expansion, Outcome, Planner, Smoothing, Space, StartError,
-};
+use super::output::Output;
+use crate::{PlanArgs, PlannerArg, SmoothArg};
+use anyhow::{Result, bail};
+use flycrane::kinds::{Kind, Visit};
+use flycrane::planner::{Algorithm, Control, Expansion, Outcome, Planner, Smoothing, Space};
 use flycrane::planning::{self, Job, PathReport, Run};
-use flycrane::scene::SceneFile;
-use flycrane::spaces::{CostMap, FlyCraneSpace};
+use flycrane::problem::Problem;
 use indicatif::{ProgressBar, ProgressStyle};
-use serde::Serialize;
-use std::fs::File;
-use std::io::Write;
 use std::process::ExitCode;
 use std::time::{Duration, Instant};
 
@@ -76,8 +72,13 @@ impl Progress {
             .iter()
             .map(|t| format!("{t:.2e}"))
             .collect();
+        let trees = if t.len() > 1 {
+            " (start/goal tree)"
+        } else {
+            ""
+        };
         bar.set_message(format!(
-            "X {}  N {}  T {}",
+            "{} expansions, {} nodes, temperature{trees} {}",
             planner.expansions(),
             planner.nodes(),
             t.join("/")
@@ -97,113 +98,80 @@ pub fn plan(args: &PlanArgs) -> Result<ExitCode> {
         super::tuning::list_parameters();
         return Ok(ExitCode::SUCCESS);
     }
-    match load_any_scene(args.scene.as_deref())? {
-        SceneFile::FlyCrane(scene) => {
-            let job = job(
-                args,
-                Job::for_scene(&scene, algorithm(args.planner), args.seed),
-            )?;
-            let out = open_out(args)?;
-            let mut progress = progress(args, &job);
-            let started = Instant::now();
-            let mut observer = |p: &Planner<FlyCraneSpace>, _: &Expansion| {
-                progress.update(started, p);
-                Control::Continue
-            };
-            let run = planning::run(&scene, &job, &mut observer);
-            progress.finish();
-            let run = started_or_why(run, &scene.source)?;
-            let report = PathReport::new(&scene, &job, &run);
-            finish(args, out, &report, &job, &run, " m")
+    crate::with_scene(args.scene.as_deref(), Plan { args })?
+}
+
+/// `plan` on one problem.
+struct Plan<'a> {
+    args: &'a PlanArgs,
+}
+
+impl Visit for Plan<'_> {
+    type Output = Result<ExitCode>;
+
+    fn visit<K: Kind>(self, problem: K) -> Result<ExitCode> {
+        let args = self.args;
+        let mut job = Job::for_problem(&problem, algorithm(args.planner), args.seed);
+        job.settings = args.tuning.apply(job.settings)?;
+        job.smoothing = smoothing(args.smooth);
+        // Checked before planning: a bad path fails now, not after a minute.
+        let out = args
+            .out
+            .as_deref()
+            .map(|p| Output::check(p, "--out"))
+            .transpose()?;
+        super::ends_valid(&problem)?;
+        let show = !args.quiet && std::io::IsTerminal::is_terminal(&std::io::stderr());
+        let mut progress = Progress::new(show, job.settings.limits().max_time);
+        let started = Instant::now();
+        let mut observer = |p: &Planner<_>, _: &Expansion| {
+            progress.update(started, p);
+            Control::Continue
+        };
+        let run = planning::run(&problem, &job, &mut observer);
+        progress.finish();
+        let Ok(run) = run else {
+            bail!("{}: the planner cannot start", problem.source());
+        };
+        let report = PathReport::new(&problem, &job, &run);
+        if let Some(out) = &out {
+            let mut json = serde_json::to_string_pretty(&report)?;
+            json.push('\n');
+            out.write(json.as_bytes())?;
         }
-        SceneFile::CostMap(scene) => {
-            let job = job(
-                args,
-                Job::for_costmap(&scene, algorithm(args.planner), args.seed),
-            )?;
-            let out = open_out(args)?;
-            let mut progress = progress(args, &job);
-            let started = Instant::now();
-            let mut observer = |p: &Planner<CostMap>, _: &Expansion| {
-                progress.update(started, p);
-                Control::Continue
-            };
-            let run = planning::run_costmap(&scene, &job, &mut observer);
-            progress.finish();
-            let run = started_or_why(run, &scene.source)?;
-            let report = PathReport::for_costmap(&scene, &job, &run);
-            finish(args, out, &report, &job, &run, "")
+        if !args.quiet {
+            print_summary(&problem, &report, &job, &run);
         }
+        if let Some(out) = &out {
+            let _ = std::io::Write::flush(&mut std::io::stdout());
+            eprintln!("wrote {}", out.path().display());
+        }
+        if run.path.is_none() {
+            eprintln!(
+                "no path found in {:.1} s ({} nodes, {} expansions): stopped by {}",
+                run.time_s,
+                run.nodes,
+                run.expansions,
+                run.outcome.describe(&job.settings.limits())
+            );
+            return Ok(ExitCode::from(1));
+        }
+        Ok(ExitCode::SUCCESS)
     }
 }
 
-/// The scene's job with the command line's settings and smoothing on top.
-fn job(args: &PlanArgs, mut job: Job) -> Result<Job> {
-    job.settings = args.tuning.apply(job.settings)?;
-    job.smoothing = smoothing(args.smooth);
-    Ok(job)
-}
-
-/// Opens `--out` first: a bad path fails now, not after a minute of planning.
-fn open_out(args: &PlanArgs) -> Result<Option<File>> {
-    args.out
-        .as_ref()
-        .map(|p| {
-            File::create(p).with_context(|| format!("argument --out: cannot write {}", p.display()))
-        })
-        .transpose()
-}
-
-/// The progress bar, on a terminal unless `--quiet`.
-fn progress(args: &PlanArgs, job: &Job) -> Progress {
-    let show = !args.quiet && std::io::IsTerminal::is_terminal(&std::io::stderr());
-    Progress::new(show, job.settings.limits().max_time)
-}
-
-/// A planner that could not start (an invalid start or goal) as bad input (exit 2).
-fn started_or_why<T>(run: Result<Run<T>, StartError>, source: &str) -> Result<Run<T>> {
-    run.map_err(|e| anyhow::anyhow!("{source}: {e}; run `flycrane check` on it for the reasons"))
-}
-
-/// Writes the path JSON and the summary; exit 1 when no path was found.
-fn finish<W: Serialize, T>(
-    args: &PlanArgs,
-    mut out: Option<File>,
-    report: &PathReport<W>,
-    job: &Job,
-    run: &Run<T>,
-    unit: &str,
-) -> Result<ExitCode> {
-    if let (Some(file), Some(path)) = (&mut out, &args.out) {
-        let json = serde_json::to_string_pretty(report)?;
-        file.write_all(json.as_bytes())
-            .and_then(|()| file.write_all(b"\n"))
-            .with_context(|| format!("argument --out: cannot write {}", path.display()))?;
-    }
-    if !args.quiet {
-        print_summary(report, job, run.outcome, unit);
-    }
-    if run.path.is_none() {
-        eprintln!(
-            "no path found in {:.1} s ({} nodes, {} expansions): stopped by {}",
-            run.time_s,
-            run.nodes,
-            run.expansions,
-            run.outcome.describe(&job.settings.limits())
-        );
-        return Ok(ExitCode::from(1));
-    }
-    Ok(ExitCode::SUCCESS)
-}
-
-/// The summary; `unit` is the space's unit of distance (` m`, or nothing for a cost map).
-fn print_summary<W>(r: &PathReport<W>, job: &Job, outcome: Outcome, unit: &str) {
+/// The summary, each figure named once in a legend line.
+fn print_summary<P: Problem, W, T>(problem: &P, r: &PathReport<W>, job: &Job, run: &Run<T>) {
     let p = &job.settings.params;
+    let unit = match problem.length_unit() {
+        "" => String::new(),
+        u => format!(" {u}"),
+    };
     println!(
-        "{} on {}: {} (seed {}, δ {}{unit}, goal bias {}, T_rate {}, ρ {}, T_init {:e})",
+        "{} on {}: {} (seed {}, δ {}{unit}, goal bias {}, T_rate {}, ρ {}, T_init {:e}; {} cost)",
         r.planner,
         r.scene,
-        if outcome == Outcome::Solved {
+        if run.outcome == Outcome::Solved {
             "solved"
         } else {
             "no path"
@@ -213,7 +181,8 @@ fn print_summary<W>(r: &PathReport<W>, job: &Job, outcome: Outcome, unit: &str) 
         p.goal_bias,
         p.temperature_rate,
         p.refinement_ratio,
-        p.initial_temperature
+        p.initial_temperature,
+        problem.cost_kind()
     );
     let s = &r.stats;
     println!("  t {:.3} s   N {}   X {}", s.time_s, s.nodes, s.expansions);
@@ -234,4 +203,14 @@ fn print_summary<W>(r: &PathReport<W>, job: &Job, outcome: Outcome, unit: &str) 
         );
         println!("  avgC {avg:.4e}   maxC {max:.4e}   MW {mw:.4e}   IC {ic:.4e}");
     }
+    println!(
+        "  legend: t planning time (s), N nodes in the trees, X expansion attempts; avgC and maxC\n          \
+the mean and highest cost c(q) along the path, MW its mechanical work (the sum of c's\n          \
+rises), IC the integral of c over the path's length{}",
+        if unit.is_empty() {
+            String::new()
+        } else {
+            format!(" ({})", unit.trim())
+        }
+    );
 }

@@ -4,19 +4,20 @@
 //! with no adapter fails at once with exit 2. Without `--render`, the desktop window
 //! ([`window`]): refused with exit 2 where there is no display.
 
+use super::output::Output;
 use crate::cli::plan::algorithm;
 use crate::{ViewArgs, load_any_scene};
-use anyhow::{Context, Result, bail};
-use flycrane::app::domain::{Moment, StateOf};
+use anyhow::{Result, anyhow, bail};
 use flycrane::app::frame_builder::share_scale;
-use flycrane::app::{CostMapDomain, Domain, FlyCraneDomain, TreeSegments, Viewer, WindowOptions};
+use flycrane::app::{TreeSegments, Viewer, WindowOptions};
+use flycrane::kinds::{self, Kind, Visit};
 use flycrane::planner::metrics::{arc_lengths, path_metrics, point_at};
+use flycrane::planner::parameters::Settings;
 use flycrane::planner::{Algorithm, Control, Expansion, Outcome, Planner};
 use flycrane::planning::Job;
+use flycrane::problem::{Moment, Problem, StateOf};
 use flycrane::render::compare::render_side_by_side;
 use flycrane::render::{FrameDesc, Headless};
-use flycrane::scene::SceneFile;
-use std::path::Path;
 use std::process::ExitCode;
 use std::sync::Arc;
 use std::time::Instant;
@@ -42,18 +43,16 @@ set); render a picture instead with --render OUT.png, or run under a virtual dis
         );
     }
     if let Some(path) = &args.screenshot {
-        // Fail before opening the window, and leave no empty file behind on success's way.
-        drop(OutputFile::create(path, "--screenshot")?);
+        // Fail before opening the window; nothing is created.
+        Output::check(path, "--screenshot")?;
     }
-    let mut scene = load_any_scene(args.scene.as_deref())?;
-    if let Some(n) = args.iterations {
-        limit_expansions(&mut scene, n)?;
-    }
-    let mut viewer = Viewer::for_scene(scene, algorithm(args.planner), args.seed)
-        .map_err(|e| anyhow::anyhow!(e))?;
-    viewer
-        .set_compare(args.compare)
-        .map_err(|e| anyhow::anyhow!(e))?;
+    let scene = load_any_scene(args.scene.as_deref())?;
+    // The flags fail here, on any settings, so that the viewer's own can take them as given.
+    tune(args, Settings::default())?;
+    let mut viewer = Viewer::for_scene_with(scene, algorithm(args.planner), args.seed, |s| {
+        tune(args, s).unwrap_or(s)
+    })?;
+    viewer.set_compare(args.compare)?;
     let options = WindowOptions {
         size: [args.width, args.height],
         run: true,
@@ -84,34 +83,14 @@ time; median frame {} while planning, {} with the planner stopped",
     Ok(ExitCode::SUCCESS)
 }
 
-/// Creates `path` (so that an unwritable path fails before planning) and returns a guard
-/// that removes it unless [`OutputFile::keep`] is called.
-struct OutputFile<'a> {
-    path: &'a Path,
-    keep: bool,
-}
-
-impl<'a> OutputFile<'a> {
-    fn create(path: &'a Path, flag: &str) -> Result<Self> {
-        if path.is_dir() {
-            bail!("argument {flag}: {} is a directory", path.display());
-        }
-        std::fs::File::create(path)
-            .with_context(|| format!("argument {flag}: cannot write {}", path.display()))?;
-        Ok(Self { path, keep: false })
+/// `settings` with `view`'s tuning flags and `--iterations` (a limit on X) on top.
+fn tune(args: &ViewArgs, settings: Settings) -> Result<Settings> {
+    let mut s = args.tuning.apply(settings)?;
+    if let Some(n) = args.iterations {
+        s.set("max_expansions", n as f64)
+            .map_err(|m| anyhow!("argument --iterations: {m}"))?;
     }
-
-    fn keep(&mut self) {
-        self.keep = true;
-    }
-}
-
-impl Drop for OutputFile<'_> {
-    fn drop(&mut self) {
-        if !self.keep {
-            let _ = std::fs::remove_file(self.path);
-        }
-    }
+    Ok(s)
 }
 
 /// `flycrane view`.
@@ -119,37 +98,41 @@ pub fn view(args: &ViewArgs) -> Result<ExitCode> {
     let Some(out_path) = &args.render else {
         return window(args);
     };
-    let mut out = OutputFile::create(out_path, "--render")?;
+    let out = Output::check(out_path, "--render")?;
     let scene = load_any_scene(args.scene.as_deref())?;
-    let mut job = match &scene {
-        SceneFile::FlyCrane(s) => Job::for_scene(s, algorithm(args.planner), args.seed),
-        SceneFile::CostMap(s) => Job::for_costmap(s, algorithm(args.planner), args.seed),
-    };
-    if let Some(n) = args.iterations {
-        job.settings
-            .set("max_expansions", n as f64)
-            .map_err(|m| anyhow::anyhow!("argument --iterations: {m}"))?;
+    kinds::dispatch(scene, Render { args, out })?
+}
+
+/// `view --render` on one problem: plan, draw the final frame, write the PNG whole.
+struct Render<'a> {
+    args: &'a ViewArgs,
+    out: Output,
+}
+
+impl Visit for Render<'_> {
+    type Output = Result<ExitCode>;
+
+    fn visit<K: Kind>(self, problem: K) -> Result<ExitCode> {
+        let args = self.args;
+        let mut job = Job::for_problem(&problem, algorithm(args.planner), args.seed);
+        job.settings = tune(args, job.settings)?;
+        super::ends_valid(&problem)?;
+        let mut headless = Headless::new()?;
+        eprintln!("adapter: {}", headless.gpu.describe());
+        let (image, summary) = render(&problem, &job, args, &mut headless)?;
+        let mut png = Vec::new();
+        image
+            .write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)
+            .map_err(|e| anyhow!("argument --render: cannot encode the picture: {e}"))?;
+        self.out.write(&png)?;
+        eprintln!(
+            "wrote {} ({}x{}): {summary}",
+            self.out.path().display(),
+            image.width(),
+            image.height()
+        );
+        Ok(ExitCode::SUCCESS)
     }
-    let mut headless = Headless::new()?;
-    eprintln!("adapter: {}", headless.gpu.describe());
-    let (image, summary) = match scene {
-        SceneFile::FlyCrane(s) => render(&FlyCraneDomain::new(s), &job, args, &mut headless)?,
-        SceneFile::CostMap(s) => {
-            let domain = CostMapDomain::new(s).context("the cost map cannot be drawn")?;
-            render(&domain, &job, args, &mut headless)?
-        }
-    };
-    image
-        .save_with_format(out_path, image::ImageFormat::Png)
-        .with_context(|| format!("argument --render: cannot write {}", out_path.display()))?;
-    out.keep();
-    eprintln!(
-        "wrote {} ({}x{}): {summary}",
-        out_path.display(),
-        image.width(),
-        image.height()
-    );
-    Ok(ExitCode::SUCCESS)
 }
 
 /// One planner's run for a picture: its tree, its smoothed path and the summary line.
@@ -164,7 +147,7 @@ struct Pictured<St> {
 
 /// Plans with `algorithm` as `job` says on `domain` and keeps what the picture shows (with
 /// `with_costs`, the path's MW and maxC among the status lines).
-fn plan_for_picture<D: Domain>(
+fn plan_for_picture<D: Problem>(
     domain: &D,
     job: &Job,
     algorithm: Algorithm,
@@ -181,12 +164,7 @@ fn plan_for_picture<D: Domain>(
         params,
         job.seed,
     )
-    .map_err(|e| {
-        anyhow::anyhow!(
-            "{}: {e}; run `flycrane check` on it for the reasons",
-            domain.source()
-        )
-    })?;
+    .map_err(|e| anyhow!("{}: {e}", domain.source()))?;
     let started = Instant::now();
     let mut observer = |_: &Planner<Arc<D::Space>>, _: &Expansion| Control::Continue;
     let outcome = planner.run(&job.settings.limits(), &mut observer);
@@ -249,7 +227,7 @@ fn plan_for_picture<D: Domain>(
 
 /// Plans on `domain` and draws the final frame (with `--compare`, RRT's beside T-RRT's, the
 /// two trees on one cost scale); returns the picture and a summary line.
-fn render<D: Domain>(
+fn render<D: Problem>(
     domain: &D,
     job: &Job,
     args: &ViewArgs,
@@ -310,23 +288,6 @@ fn render<D: Domain>(
         })
         .collect();
     Ok((image, summary.join("; ")))
-}
-
-/// `--iterations` in the window: the scene's planner stops after `n` expansions, as if its
-/// `[planner]` table said `max_expansions = n`.
-fn limit_expansions(scene: &mut SceneFile, n: u64) -> Result<()> {
-    let planner = match scene {
-        SceneFile::FlyCrane(s) => &mut s.planner,
-        SceneFile::CostMap(s) => &mut s.planner,
-    };
-    let value = n as f64;
-    planner
-        .settings()
-        .set("max_expansions", value)
-        .map_err(|m| anyhow::anyhow!("argument --iterations: {m}"))?;
-    planner.values.retain(|(name, _)| *name != "max_expansions");
-    planner.values.push(("max_expansions", value));
-    Ok(())
 }
 
 fn milliseconds(ms: Option<f64>) -> String {

@@ -1,8 +1,8 @@
 //! Scenes built into the binary: the Rescue scene is the default when no scene file is named.
 //! Its mesh files are embedded too, so the binary needs nothing beside it.
 
-use super::load::{AssetSource, load_str};
-use super::{Scene, SceneError};
+use super::load::{AssetSource, load_any_str, load_str};
+use super::{Scene, SceneError, SceneFile};
 
 /// The Rescue scene's text (`scenes/rescue.toml`).
 pub const RESCUE_TOML: &str = include_str!("../../scenes/rescue.toml");
@@ -34,4 +34,10 @@ impl AssetSource for Embedded {
 /// The built-in Rescue scene.
 pub fn rescue() -> Result<Scene, SceneError> {
     load_str(RESCUE_TOML, "<built-in rescue>", Some("rescue"), &Embedded)
+}
+
+/// The scene used where none is named: the built-in Rescue scene, as the loader gives any
+/// scene file.
+pub fn default_scene() -> Result<SceneFile, SceneError> {
+    load_any_str(RESCUE_TOML, "<built-in rescue>", Some("rescue"), &Embedded)
 }

@@ -10,6 +10,7 @@ use crate::common;
 use common::{flycrane, manifest_dir};
 use flycrane::planner::{Algorithm, Space, Unobserved};
 use flycrane::planning::{self, Job};
+use flycrane::problem::CostMapProblem;
 use flycrane::scene::load::DiskAssets;
 use flycrane::scene::{CostMapScene, SceneFile, load_any_file, load_any_str};
 use proptest::prelude::*;
@@ -215,9 +216,10 @@ fn plan_solves_every_shipped_cost_map_and_writes_a_valid_path_json() {
 /// refinement control refused, for `algorithm` on `scene`.
 fn means(scene: &CostMapScene, algorithm: Algorithm) -> (f64, f64, u64) {
     let (mut mw, mut max_cost, mut refused) = (0.0, 0.0, 0);
+    let problem = CostMapProblem::new(scene.clone()).expect("the map is drawable");
     for seed in 1..=20 {
-        let job = Job::for_costmap(scene, algorithm, seed);
-        let run = planning::run_costmap(scene, &job, &mut Unobserved).expect("the planner starts");
+        let job = Job::for_problem(&problem, algorithm, seed);
+        let run = planning::run(&problem, &job, &mut Unobserved).expect("the planner starts");
         let m = run
             .metrics
             .unwrap_or_else(|| panic!("{}: {algorithm:?} seed {seed} found no path", scene.name));

@@ -11,6 +11,7 @@ use egui_kittest::kittest::Queryable;
 use flycrane::app::{Viewer, ViewerState, ViewerUi};
 use flycrane::planner::Algorithm;
 use flycrane::planner::parameters::{Kind, PARAMETERS, Parameter};
+use flycrane::problem::FlyCraneProblem;
 use serde_json::Value;
 use std::path::Path;
 
@@ -161,7 +162,7 @@ fn every_slider_sets_its_parameter() {
                 |ui, (view, viewer): &mut (ViewerUi, Viewer)| {
                     view.controls_ui(ui, viewer);
                 },
-                (ViewerUi::default(), Viewer::FlyCrane(state)),
+                (ViewerUi::default(), Viewer::new(state)),
             );
         h.run();
         if p.default.is_infinite() {
@@ -179,7 +180,7 @@ fn every_slider_sets_its_parameter() {
             .set_value_accesskit(v);
         h.run();
         let viewer = h.into_state().1;
-        let state = viewer.as_flycrane().expect("a FlyCrane scene");
+        let state = viewer.state::<FlyCraneProblem>().expect("a FlyCrane scene");
         assert_eq!(state.settings().get(p.name), Some(v), "{}", p.name);
     }
 }

@@ -582,7 +582,11 @@ fn each_frame_uploads_only_the_new_part_of_the_tree() {
 fn tree_segments_grow_with_the_planner_trees() {
     use flycrane::planner::{Planner, Unobserved};
     let scene = rescue();
-    let job = flycrane::planning::Job::for_scene(&scene, flycrane::planner::Algorithm::Trrt, 3);
+    let job = flycrane::planning::Job::new(
+        scene.planner.settings(),
+        flycrane::planner::Algorithm::Trrt,
+        3,
+    );
     let space = flycrane::spaces::FlyCraneSpace::new(&scene);
     let mut planner =
         Planner::new(space, scene.start, scene.goal, job.settings.params, 3).expect("valid");

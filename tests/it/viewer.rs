@@ -13,6 +13,7 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use flycrane::app::{Viewer, ViewerState, ViewerUi};
 use flycrane::planner::Algorithm;
+use flycrane::problem::{CostMapProblem, FlyCraneProblem};
 use flycrane::scene::builtin;
 use std::time::{Duration, Instant};
 
@@ -21,20 +22,24 @@ type App = (ViewerUi, Viewer);
 fn app() -> App {
     let scene = builtin::rescue().expect("the built-in scene loads");
     let state = ViewerState::new(scene, Algorithm::Trrt, 1).expect("its start and goal are valid");
-    (ViewerUi::default(), Viewer::FlyCrane(state))
+    (ViewerUi::default(), Viewer::new(state))
 }
 
 /// The FlyCrane state of the viewer (every test here opens FlyCrane scenes).
 fn fc(viewer: &Viewer) -> &ViewerState {
-    viewer.as_flycrane().expect("a FlyCrane scene")
+    viewer.state::<FlyCraneProblem>().expect("a FlyCrane scene")
 }
 
 fn fc_mut(viewer: &mut Viewer) -> &mut ViewerState {
-    viewer.as_flycrane_mut().expect("a FlyCrane scene")
+    viewer
+        .state_mut::<FlyCraneProblem>()
+        .expect("a FlyCrane scene")
 }
 
 fn into_fc(app: App) -> ViewerState {
-    app.1.into_flycrane().expect("a FlyCrane scene")
+    app.1
+        .into_state::<FlyCraneProblem>()
+        .expect("a FlyCrane scene")
 }
 
 fn harness(app: App) -> Harness<'static, App> {
@@ -81,7 +86,7 @@ fn moving_the_t_rate_slider_changes_the_running_planners_parameter() {
     let scene = flycrane::scene::load_file(&common::manifest_dir().join("scenes/puzzle.toml"))
         .expect("scenes/puzzle.toml loads");
     let state = ViewerState::new(scene, Algorithm::Trrt, 1).expect("valid start and goal");
-    let mut h = harness((ViewerUi::default(), Viewer::FlyCrane(state)));
+    let mut h = harness((ViewerUi::default(), Viewer::new(state)));
     fc_mut(&mut h.state_mut().1).run();
     wait_for(fc_mut(&mut h.state_mut().1), "the planner to run", |s| {
         expansions(s) > 0 && s.is_running()
@@ -230,7 +235,7 @@ fn a_solution_is_drawn_and_played_back() {
         "a valid path is feasible all along"
     );
     assert!(!state.temperature_history().is_empty());
-    let mut h = harness((ViewerUi::default(), Viewer::FlyCrane(state)));
+    let mut h = harness((ViewerUi::default(), Viewer::new(state)));
     h.get_by_label("Plots");
     h.get_by_role_and_label(Role::Slider, "along the path")
         .set_value_accesskit(0.0);
@@ -633,7 +638,12 @@ fn step_by_step_mode_captions_each_expansion_and_marks_its_points_on_a_cost_map(
             flycrane::scene::SceneFile::CostMap(s) => s,
             flycrane::scene::SceneFile::FlyCrane(_) => panic!("ridges is a cost map"),
         };
-    let viewer = Viewer::costmap(scene, Algorithm::Trrt, 1).expect("valid ends");
+    let viewer = Viewer::for_scene(
+        flycrane::scene::SceneFile::CostMap(scene),
+        Algorithm::Trrt,
+        1,
+    )
+    .expect("valid ends");
     let mut h = harness((ViewerUi::default(), viewer));
     h.get_by_label("step by step: explain each expansion")
         .click();
@@ -642,7 +652,11 @@ fn step_by_step_mode_captions_each_expansion_and_marks_its_points_on_a_cost_map(
     for step in 1..=3u64 {
         h.get_by_label("Step").click();
         h.run();
-        let state = h.state_mut().1.as_costmap_mut().expect("a cost map");
+        let state = h
+            .state_mut()
+            .1
+            .state_mut::<CostMapProblem>()
+            .expect("a cost map");
         let start = Instant::now();
         loop {
             state.update();
@@ -657,7 +671,7 @@ fn step_by_step_mode_captions_each_expansion_and_marks_its_points_on_a_cost_map(
         }
         h.run();
     }
-    let state = h.state().1.as_costmap().expect("a cost map");
+    let state = h.state().1.state::<CostMapProblem>().expect("a cost map");
     let trace = state.runs()[0].trace().expect("the last step's trace");
     let caption = trace.caption();
     assert!(caption.contains("Alg. 1"), "{caption}");
@@ -675,7 +689,11 @@ fn step_by_step_mode_captions_each_expansion_and_marks_its_points_on_a_cost_map(
         .click();
     h.run();
     assert!(
-        h.state().1.as_costmap().expect("a cost map").runs()[0]
+        h.state()
+            .1
+            .state::<CostMapProblem>()
+            .expect("a cost map")
+            .runs()[0]
             .trace()
             .is_none()
     );
@@ -719,7 +737,11 @@ fn opening_a_cost_map_from_a_flycrane_scene_switches_the_viewer_and_keeps_compar
         "{:?}",
         h.state().0.scene_error
     );
-    let state = h.state().1.as_costmap().expect("now a cost map");
+    let state = h
+        .state()
+        .1
+        .state::<CostMapProblem>()
+        .expect("now a cost map");
     assert_eq!(state.domain().scene().name, "Ridges");
     assert!(state.is_comparing(), "compare mode kept");
     assert_eq!(state.runs().len(), 2);
@@ -746,7 +768,7 @@ fn a_run_stopped_by_a_limit_names_the_limit_under_the_table() {
     state.reset().expect("valid ends");
     state.run();
     wait_for(&mut state, "the limit", |s| s.finished().is_some());
-    let mut h = harness((ViewerUi::default(), Viewer::FlyCrane(state)));
+    let mut h = harness((ViewerUi::default(), Viewer::new(state)));
     h.run();
     h.get_by_label("stopped");
     h.get_by_label_contains("stopped by the limit of 200 expansions");

@@ -1,0 +1,195 @@
+//! A 2-D cost-map scene as a [`Problem`] (the teaching demos): the map is the planning
+//! space, a state is a point `x,y` in the map's own units, the landscape is drawn as a
+//! coloured height field. It has no tensions or forces, so no Fig. 6.
+
+use super::{Moment, Problem, StateError, Verdict, parse_numbers};
+use crate::app::costmap_frame::{
+    CostMapContent, CostMapFrameBuilder, CostMapFrameError, StepMarkers,
+};
+use crate::bench::{RangeLimits, Ranges};
+use crate::planner::Space;
+use crate::planner::parameters::Settings;
+use crate::render::{Camera, FrameDesc};
+use crate::scene::costmap::CostMapScene;
+use crate::spaces::CostMap;
+use crate::spaces::costmap::CostMapInspection;
+use glam::Vec3;
+use serde::Serialize;
+use std::sync::Arc;
+
+/// The command line's names of a point's two numbers.
+const SYNTAX: &str = "x,y";
+
+/// A 2-D cost-map scene: the scene, its map as the planning space and its landscape.
+pub struct CostMapProblem {
+    scene: CostMapScene,
+    space: Arc<CostMap>,
+    builder: CostMapFrameBuilder,
+}
+
+/// One waypoint of a cost-map path JSON.
+#[derive(Clone, Debug, Serialize)]
+pub struct CostMapWaypoint {
+    /// The point, in the map's units.
+    pub position: [f64; 2],
+    /// Its cost (null where invalid, which a returned path never is).
+    pub cost: Option<f64>,
+}
+
+impl CostMapProblem {
+    /// `scene`'s landscape, made once.
+    pub fn new(scene: CostMapScene) -> Result<Self, CostMapFrameError> {
+        Ok(Self {
+            builder: CostMapFrameBuilder::new(&scene.map, scene.name.clone())?,
+            space: Arc::new(scene.map.clone()),
+            scene,
+        })
+    }
+
+    /// The scene.
+    pub fn scene(&self) -> &CostMapScene {
+        &self.scene
+    }
+
+    /// The landscape's frame builder.
+    pub fn builder(&self) -> &CostMapFrameBuilder {
+        &self.builder
+    }
+}
+
+impl Problem for CostMapProblem {
+    type Space = CostMap;
+    type Report = CostMapInspection;
+    type Waypoint = CostMapWaypoint;
+
+    fn name(&self) -> &str {
+        &self.scene.name
+    }
+
+    fn source(&self) -> &str {
+        &self.scene.source
+    }
+
+    fn description(&self) -> &str {
+        &self.scene.description
+    }
+
+    fn summary(&self) -> Vec<String> {
+        let m = &self.scene.map;
+        vec![format!(
+            "bounds x [{}, {}], y [{}, {}]; {} hill(s), height field: {}; {} disc(s), {} polygon(s)",
+            m.min[0],
+            m.max[0],
+            m.min[1],
+            m.max[1],
+            m.hills.len(),
+            m.heightfield
+                .as_ref()
+                .map_or("none".to_string(), |f| format!(
+                    "{}x{} pixels, scale {}",
+                    f.width, f.height, f.scale
+                )),
+            m.discs.len(),
+            m.polygons.len()
+        )]
+    }
+
+    fn kind_note(&self) -> Option<&'static str> {
+        Some("cost map")
+    }
+
+    fn cost_kind(&self) -> &'static str {
+        "the map's"
+    }
+
+    fn space(&self) -> &Arc<CostMap> {
+        &self.space
+    }
+
+    fn ends(&self) -> [[f64; 2]; 2] {
+        [self.scene.start, self.scene.goal]
+    }
+
+    fn settings(&self) -> Settings {
+        self.scene.settings()
+    }
+
+    fn state_syntax(&self) -> &'static str {
+        SYNTAX
+    }
+
+    fn parse_state(&self, text: &str) -> Result<[f64; 2], StateError> {
+        parse_numbers::<2>(text, SYNTAX)
+    }
+
+    fn inspect(&self, p: &[f64; 2]) -> CostMapInspection {
+        self.space.inspect(p)
+    }
+
+    fn verdict(&self, p: &[f64; 2]) -> Verdict {
+        let r = self.space.inspect(p);
+        Verdict {
+            valid: r.valid,
+            cost: r.cost,
+            violations: r.violations,
+            factors: Vec::new(),
+        }
+    }
+
+    fn waypoint(&self, p: &[f64; 2]) -> CostMapWaypoint {
+        CostMapWaypoint {
+            position: *p,
+            cost: self.space.cost(p),
+        }
+    }
+
+    fn node_point(&self, p: &[f64; 2]) -> [f32; 3] {
+        self.builder.tree_point(p)
+    }
+
+    fn view_box(&self) -> (Vec3, Vec3) {
+        self.builder.view_box()
+    }
+
+    fn camera(&self, aspect: f32) -> Camera {
+        self.builder.camera(aspect)
+    }
+
+    fn frame<'a>(&'a self, m: &Moment<'a, [f64; 2]>) -> FrameDesc<'a> {
+        self.builder.frame(&CostMapContent {
+            camera: m.camera,
+            tree: m.tree,
+            path: m.path,
+            start: Some(*m.ends[0].0),
+            goal: Some(*m.ends[1].0),
+            ends_valid: [m.ends[0].1, m.ends[1].1],
+            step: m.step.map(|s| StepMarkers {
+                q_rand: s.q_rand,
+                q_near: s.q_near,
+                q_new: s.q_new,
+            }),
+            status: m.status.clone(),
+            height_px: m.height_px,
+        })
+    }
+
+    fn cost(&self, p: &[f64; 2]) -> Option<f64> {
+        self.space.cost(p)
+    }
+
+    fn ranges(&self, _: &[f64; 2]) -> Option<Ranges> {
+        None
+    }
+
+    fn range_limits(&self) -> Option<RangeLimits> {
+        None
+    }
+
+    fn violations(&self, p: &[f64; 2]) -> Vec<String> {
+        self.space.violations(p)
+    }
+
+    fn length_unit(&self) -> &'static str {
+        ""
+    }
+}
