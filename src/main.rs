@@ -206,12 +206,16 @@ enum SmoothArg {
 
 /// The scene at `path`, of either kind (the built-in Rescue scene without one).
 fn load_any_scene(path: Option<&Path>) -> Result<SceneFile> {
-    Ok(match path {
+    let scene = match path {
         Some(p) => scene::load_any_file(p)?,
         None => {
             scene::builtin::default_scene().context("the built-in Rescue scene does not load")?
         }
-    })
+    };
+    for w in scene.warnings() {
+        eprintln!("warning: {w}");
+    }
+    Ok(scene)
 }
 
 /// Hands the scene at `path` (the built-in one without) to `visit`, whatever its kind.
@@ -220,7 +224,16 @@ fn with_scene<V: Visit>(path: Option<&Path>, visit: V) -> Result<V::Output> {
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let _runtime_dir = cli::typos::ensure_runtime_dir();
+    let args: Vec<std::ffi::OsString> = std::env::args_os().collect();
+    let command = <Cli as clap::CommandFactory>::command();
+    let mut names: Vec<&str> = command.get_subcommands().map(|c| c.get_name()).collect();
+    names.push("help");
+    if let Some(message) = cli::typos::unknown_subcommand(&args, &names) {
+        eprintln!("error: {message}");
+        return ExitCode::from(2);
+    }
+    let cli = Cli::parse_from(args);
     let result = match &cli.command {
         None => cli::view::view(&cli.view),
         Some(Command::View(args)) => cli::view::view(args),

@@ -6,6 +6,7 @@ pub mod inspect;
 pub mod output;
 pub mod plan;
 pub mod tuning;
+pub mod typos;
 pub mod view;
 
 use anyhow::{Result, bail};

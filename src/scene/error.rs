@@ -23,10 +23,30 @@ impl fmt::Display for SceneError {
         }
         write!(f, ": ")?;
         if let Some(key) = &self.key {
-            write!(f, "key `{key}`: ")?;
+            write!(f, "key `{}`: ", counted_from_one(key))?;
         }
         write!(f, "{}", self.message)
     }
+}
+
+/// `key` (a dotted path whose indices count from 0, as TOML's arrays do) as messages write
+/// it: every index counted from 1, as a person counts a file's entries, so that
+/// `obstacles[1]` is the first `[[obstacles]]` entry, as "obstacle 1" is in a collision.
+pub fn counted_from_one(key: &str) -> String {
+    let mut out = String::with_capacity(key.len());
+    let mut rest = key;
+    while let Some(open) = rest.find('[') {
+        out.push_str(&rest[..=open]);
+        rest = &rest[open + 1..];
+        let close = rest.find(']').unwrap_or(rest.len());
+        match rest[..close].parse::<usize>() {
+            Ok(i) => out.push_str(&(i + 1).to_string()),
+            Err(_) => out.push_str(&rest[..close]),
+        }
+        rest = &rest[close..];
+    }
+    out.push_str(rest);
+    out
 }
 
 /// 1-based line and column of a byte offset in `text`.
@@ -50,6 +70,23 @@ mod tests {
         assert_eq!(line_column(t, 6), (2, 1));
         assert_eq!(line_column(t, 9), (2, 4));
         assert_eq!(line_column(t, 1000), (3, 1));
+    }
+
+    #[test]
+    fn indices_in_keys_count_from_one() {
+        assert_eq!(
+            counted_from_one("obstacles[0].radius"),
+            "obstacles[1].radius"
+        );
+        assert_eq!(
+            counted_from_one("obstacles[11].half_extents[2]"),
+            "obstacles[12].half_extents[3]"
+        );
+        assert_eq!(
+            counted_from_one("flycrane.cable_length"),
+            "flycrane.cable_length"
+        );
+        assert_eq!(counted_from_one("a[x]"), "a[x]");
     }
 
     #[test]

@@ -128,7 +128,9 @@ pub(super) fn toml_error(ctx: &Ctx, text: &str, e: &toml::de::Error) -> SceneErr
 }
 
 /// Loads a scene from its text; `file` names it in errors, `default_name` is used when the
-/// scene has no `name`.
+/// scene has no `name`. Values that look like radians in keys in degrees
+/// ([`super::units`]) are the scene's warnings, or, where it does not load, notes under the
+/// error (they are often why).
 pub fn load_str(
     text: &str,
     file: &str,
@@ -143,16 +145,39 @@ pub fn load_str(
         return Err(ctx.err(
             "kind",
             "this is a 2-D cost-map scene (kind = \"costmap\"), and only a FlyCrane scene is \
-             taken here (the viewer and the renderer do not show cost maps yet; `flycrane plan`, \
-             `bench`, `check` and `inspect` take them)",
+             taken here (`flycrane::scene::load_any_file` takes both kinds)",
         ));
     }
-    let raw: RawScene = toml::from_str(text).map_err(|e| toml_error(&ctx, text, &e))?;
+    let warnings = toml::from_str::<toml::Table>(text)
+        .map(|t| super::units::warnings(&ctx, &t))
+        .unwrap_or_default();
+    match load_flycrane(&ctx, text, default_name, assets) {
+        Ok(scene) => Ok(Scene { warnings, ..scene }),
+        Err(mut e) => {
+            for w in &warnings {
+                e.message.push_str(&format!("\n  note: {w}"));
+            }
+            Err(e)
+        }
+    }
+}
+
+/// [`load_str`] past the kind check, without the warnings.
+fn load_flycrane(
+    ctx: &Ctx,
+    text: &str,
+    default_name: Option<&str>,
+    assets: &dyn AssetSource,
+) -> Result<Scene, SceneError> {
+    let file = ctx.file;
+    let raw: RawScene = toml::from_str(text).map_err(|e| toml_error(ctx, text, &e))?;
     let Some(raw_crane) = &raw.flycrane else {
         return Err(ctx.err("flycrane", "missing table [flycrane]"));
     };
+    // Without [cost], the normalized cost: the paper's raw product is ~1e-8 for
+    // quadrotor-sized cranes, where T_init = 1e-6 accepts every uphill move (docs/scenes.md).
     let cost_kind = match raw.cost.as_ref().and_then(|c| c.kind.as_deref()) {
-        None => CostKind::Paper,
+        None => CostKind::Normalized,
         Some(k) => CostKind::from_name(k).ok_or_else(|| {
             ctx.err(
                 "cost.kind",
@@ -160,25 +185,25 @@ pub fn load_str(
             )
         })?,
     };
-    let (crane, platform_side, robot_radius, cable_radius) = crane(&ctx, raw_crane, cost_kind)?;
+    let (crane, platform_side, robot_radius, cable_radius) = crane(ctx, raw_crane, cost_kind)?;
     let Some(raw_bounds) = &raw.bounds else {
         return Err(ctx.err("bounds", "missing table [bounds]"));
     };
-    let bounds = bounds(&ctx, raw_bounds)?;
-    let start = config(&ctx, "start", raw.start.as_ref(), &bounds)?;
-    let goal = config(&ctx, "goal", raw.goal.as_ref(), &bounds)?;
-    let planner = planner(&ctx, raw.planner.as_ref())?;
+    let bounds = bounds(ctx, raw_bounds)?;
+    let start = config(ctx, "start", raw.start.as_ref(), &bounds)?;
+    let goal = config(ctx, "goal", raw.goal.as_ref(), &bounds)?;
+    let planner = planner(ctx, raw.planner.as_ref())?;
     let load = raw
         .load
         .as_ref()
-        .map(|s| body(&ctx, "load", s, assets))
+        .map(|s| body(ctx, "load", s, assets))
         .transpose()?;
     let obstacles = raw
         .obstacles
         .iter()
         .flatten()
         .enumerate()
-        .map(|(i, s)| body(&ctx, &format!("obstacles[{i}]"), s, assets))
+        .map(|(i, s)| body(ctx, &format!("obstacles[{i}]"), s, assets))
         .collect::<Result<Vec<_>, _>>()?;
     Ok(Scene {
         name: raw
@@ -198,6 +223,7 @@ pub fn load_str(
         planner,
         load,
         obstacles,
+        warnings: Vec::new(),
     })
 }
 

@@ -14,6 +14,7 @@ pub mod load;
 pub mod locate;
 pub mod mesh;
 pub mod raw;
+pub mod units;
 
 pub use bounds::Bounds;
 pub use costmap::CostMapScene;
@@ -43,6 +44,15 @@ impl SceneFile {
         match self {
             SceneFile::FlyCrane(s) => &s.name,
             SceneFile::CostMap(s) => &s.name,
+        }
+    }
+
+    /// What loaded but looks wrong, each naming its file, line and key (only FlyCrane
+    /// scenes have keys in degrees).
+    pub fn warnings(&self) -> &[SceneError] {
+        match self {
+            SceneFile::FlyCrane(s) => &s.warnings,
+            SceneFile::CostMap(_) => &[],
         }
     }
 
@@ -84,6 +94,8 @@ pub struct Scene {
     pub load: Option<Body>,
     /// `[[obstacles]]`, in the world frame, in file order.
     pub obstacles: Vec<Body>,
+    /// What loaded but looks wrong (a value in radians in a key in degrees), to print.
+    pub warnings: Vec<SceneError>,
 }
 
 /// The `[planner]` keys a scene sets, by their names in [`crate::planner::parameters`], each

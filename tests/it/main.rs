@@ -8,6 +8,7 @@ mod cli;
 mod collision;
 mod cost_slice;
 mod costmap;
+mod first_hour;
 mod flycrane_space;
 mod model_properties;
 mod model_reference;
