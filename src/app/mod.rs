@@ -7,19 +7,23 @@
 //!
 //! | module | owns |
 //! |---|---|
-//! | [`domain`] | what the viewer needs of a kind of scene (the FlyCrane's; the cost maps') |
+//! | [`crate::problem`] | (moved out of the app) what every subcommand and the viewer need of a kind of scene |
 //! | [`frame_builder`] | scene + configuration + tree + path → a `FrameDesc` |
 //! | [`costmap_frame`] | a 2-D cost map as a coloured landscape + tree + path + step markers → a `FrameDesc` |
 //! | [`state`] | the viewer's state without a window: scene, worker, drawn tree, camera, settings, stats |
-//! | [`slice_panel`] | the cost-slice panel: two coordinates picked, c(q) over them computed in the background and shown as a heat map with a marker, hover read-out and legend |
-//! | [`ui`] | the egui side panel, the 3-D viewport's mouse controls, the keyboard shortcuts |
+//! | [`panels`] | the side panel's panels, one struct and file each: scene picker, planner controls, parameters, start and goal, stats, playback, plots, cost slices ([`panels::slices`]), view options |
+//! | [`problem_ui`] | what the side panel shows differently per kind of scene |
+//! | [`shortcuts`] | the one table of keyboard shortcuts: the key handler and the help text |
+//! | [`ui`] | the side panel's layout of the panels, the 3-D viewport's mouse controls |
 //! | [`viewer`] | the state for whichever kind of scene is open; opening a scene file of any kind |
 //! | [`window`] | winit + wgpu surface + egui-winit/egui-wgpu; the 3-D view offscreen, shown as a texture; screenshots |
 
 pub mod costmap_frame;
 
 pub mod frame_builder;
-pub mod slice_panel;
+pub mod panels;
+pub mod problem_ui;
+pub mod shortcuts;
 pub mod state;
 pub mod ui;
 pub mod viewer;
@@ -28,8 +32,9 @@ pub mod window;
 pub use crate::problem::{CostMapProblem, FlyCraneProblem, Problem};
 pub use costmap_frame::{CostMapContent, CostMapFrameBuilder, CostMapFrameError, StepMarkers};
 pub use frame_builder::{FrameBuilder, FrameContent, TreeSegments};
-pub use slice_panel::SlicePanel;
+pub use panels::slices::SlicePanel;
+pub use problem_ui::ProblemUi;
 pub use state::{End, ViewerError, ViewerState};
-pub use ui::{ProblemUi, ViewerUi};
+pub use ui::ViewerUi;
 pub use viewer::Viewer;
 pub use window::{WindowError, WindowOptions, WindowReport};

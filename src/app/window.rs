@@ -464,7 +464,7 @@ impl App {
         g.ensure_views(self.state.views(), view_px)?;
         for (k, view) in g.views.iter_mut().enumerate() {
             if let Some((target, _)) = &view.target {
-                let frame = self.state.frame_of(k, view_px[1], self.ui.legend);
+                let frame = self.state.frame_of(k, view_px[1], self.ui.view.legend);
                 let renderer = &mut view.renderer;
                 g.gpu.checked(|| {
                     renderer.render(&frame, &target.target());
@@ -511,9 +511,9 @@ impl App {
         }
         if let Some(path) = screenshot {
             match g.screenshot(&path, &primitives, &screen) {
-                Ok(()) => self.ui.screenshot_note = Some(format!("wrote {}", path.display())),
+                Ok(()) => self.ui.view.screenshot_note = Some(format!("wrote {}", path.display())),
                 Err(e) if last_frame => return Err(e),
-                Err(e) => self.ui.screenshot_note = Some(e.to_string()),
+                Err(e) => self.ui.view.screenshot_note = Some(e.to_string()),
             }
         }
         for id in &freed {
@@ -524,7 +524,7 @@ impl App {
         let (since, count) = self.fps_window;
         let seconds = since.elapsed().as_secs_f64();
         if seconds >= 1.0 {
-            self.ui.frames_per_s = (self.frames - count) as f64 / seconds;
+            self.ui.view.frames_per_s = (self.frames - count) as f64 / seconds;
             self.fps_window = (Instant::now(), self.frames);
         }
         let busy = self.state.is_busy()
@@ -536,7 +536,7 @@ impl App {
         let planning = self.state.is_planning();
         let took = frame_started.elapsed();
         self.frame_times[usize::from(!planning)].push(took);
-        let wait = if self.ui.planner_first && planning {
+        let wait = if self.ui.view.planner_first && planning {
             took * PLANNER_FIRST_WAIT
         } else {
             Duration::ZERO

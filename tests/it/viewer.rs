@@ -289,7 +289,7 @@ fn a_bad_scene_file_shows_its_error_and_keeps_the_scene() {
     h.get_by_label("Open").click();
     h.run();
     assert_eq!(fc(&h.state().1).scene().name, "Rescue", "the scene is kept");
-    let error = h.state().0.scene_error.clone().expect("an error is shown");
+    let error = h.state().0.scene.error.clone().expect("an error is shown");
     assert!(
         error.contains("bounds_position_min_above_max.toml"),
         "{error}"
@@ -303,13 +303,13 @@ fn a_bad_scene_file_shows_its_error_and_keeps_the_scene() {
     });
 
     let good = common::manifest_dir().join("scenes/slot.toml");
-    h.state_mut().0.scene_path = good.to_string_lossy().into_owned();
+    h.state_mut().0.scene.path = good.to_string_lossy().into_owned();
     h.run();
     h.get_by_label("Open").click();
     h.run();
     let (view, state) = h.state();
     let state = fc(state);
-    assert!(view.scene_error.is_none());
+    assert!(view.scene.error.is_none());
     assert!(
         state.scene().source.ends_with("slot.toml"),
         "{}",
@@ -728,14 +728,14 @@ fn opening_a_cost_map_from_a_flycrane_scene_switches_the_viewer_and_keeps_compar
     h.get_by_label("compare").click();
     h.run();
     let ridges = common::manifest_dir().join("scenes/ridges.toml");
-    h.state_mut().0.scene_path = ridges.to_string_lossy().into_owned();
+    h.state_mut().0.scene.path = ridges.to_string_lossy().into_owned();
     h.run();
     h.get_by_label("Open").click();
     h.run();
     assert!(
-        h.state().0.scene_error.is_none(),
+        h.state().0.scene.error.is_none(),
         "{:?}",
-        h.state().0.scene_error
+        h.state().0.scene.error
     );
     let state = h
         .state()
@@ -747,7 +747,7 @@ fn opening_a_cost_map_from_a_flycrane_scene_switches_the_viewer_and_keeps_compar
     assert_eq!(state.runs().len(), 2);
     // And back to a FlyCrane scene.
     let slot = common::manifest_dir().join("scenes/slot.toml");
-    h.state_mut().0.scene_path = slot.to_string_lossy().into_owned();
+    h.state_mut().0.scene.path = slot.to_string_lossy().into_owned();
     h.run();
     h.get_by_label("Open").click();
     h.run();

@@ -1,0 +1,109 @@
+//! The planner-controls panel: RRT or T-RRT, compare mode, run / pause / step / reset, and
+//! step-by-step mode with each run's last expansion in words.
+
+use super::reset;
+use crate::app::shortcuts::{Action, hint};
+use crate::app::state::{ViewerState, algorithm_title};
+use crate::planner::Algorithm;
+use crate::problem::Problem;
+use egui::RichText;
+
+/// The planner-controls panel.
+pub struct PlannerControls;
+
+impl PlannerControls {
+    /// The planner choice, the run buttons and step-by-step mode.
+    pub fn ui<D: Problem>(&self, ui: &mut egui::Ui, state: &mut ViewerState<D>) {
+        ui.horizontal(|ui| {
+            ui.label("planner");
+            let comparing = state.is_comparing();
+            let mut algorithm = state.algorithm();
+            ui.add_enabled_ui(!comparing, |ui| {
+                ui.selectable_value(&mut algorithm, Algorithm::Rrt, "RRT");
+                ui.selectable_value(&mut algorithm, Algorithm::Trrt, "T-RRT");
+            });
+            if algorithm != state.algorithm() {
+                state.set_algorithm(algorithm);
+                reset(state);
+                state.notice = None;
+            }
+            let mut compare = comparing;
+            if ui
+                .checkbox(&mut compare, "compare")
+                .on_hover_text("RRT and T-RRT side by side: same scene, start, goal and seed")
+                .changed()
+                && let Err(e) = state.set_compare(compare)
+            {
+                state.notice = Some(e.to_string());
+            }
+        });
+        ui.horizontal(|ui| {
+            let running = state.is_running();
+            if ui
+                .button(if running { "Pause" } else { "Run" })
+                .on_hover_text(hint(Action::RunPause))
+                .clicked()
+            {
+                state.toggle_run();
+            }
+            if ui
+                .button("Step")
+                .on_hover_text(hint(Action::Step))
+                .clicked()
+            {
+                state.step(1);
+            }
+            if ui.button("Step ×100").clicked() {
+                state.step(100);
+            }
+            if ui
+                .button("Reset")
+                .on_hover_text(hint(Action::Reset))
+                .clicked()
+            {
+                reset(state);
+            }
+        });
+        let mut tracing = state.is_tracing();
+        if ui
+            .checkbox(&mut tracing, "step by step: explain each expansion")
+            .on_hover_text(
+                "Step shows q_rand, q_near and q_new and the transition test's verdict with \
+                 the temperature before and after (Algorithms 1-3, line by line)",
+            )
+            .changed()
+        {
+            state.set_tracing(tracing);
+        }
+        if state.is_tracing() {
+            step_captions_ui(ui, state);
+        }
+    }
+}
+
+/// The last expansion of each run in words (step-by-step mode), and where its points are
+/// drawn.
+fn step_captions_ui<D: Problem>(ui: &mut egui::Ui, state: &ViewerState<D>) {
+    let runs = state.runs();
+    for run in runs {
+        if runs.len() > 1 {
+            ui.label(
+                RichText::new(algorithm_title(run.algorithm()))
+                    .strong()
+                    .small(),
+            );
+        }
+        match run.trace() {
+            Some(trace) => {
+                ui.label(RichText::new(trace.caption()).monospace().small());
+            }
+            None => {
+                ui.label(
+                    RichText::new("press Step (S): one expansion at a time")
+                        .small()
+                        .weak(),
+                );
+            }
+        }
+    }
+}

@@ -1,0 +1,75 @@
+//! The view-options panel: the screenshot button, the legend, planner-first pacing, fitting
+//! the camera, the frame rate and the help line of the mouse and the shortcuts.
+
+use crate::app::shortcuts::{Action, help_text, hint};
+use egui::RichText;
+
+/// What the window shows and how it paces itself: the panel's own state.
+#[derive(Clone, Debug)]
+pub struct ViewOptions {
+    /// Draw the colour legends over the 3-D view.
+    pub legend: bool,
+    /// Frames per second of the window (the window measures it).
+    pub frames_per_s: f64,
+    /// The last screenshot written, or why it failed.
+    pub screenshot_note: Option<String>,
+    /// While a planner runs, draw fewer frames so that drawing takes at most a sixth of the
+    /// time (the window paces itself; on a GPU it changes nothing visible).
+    pub planner_first: bool,
+}
+
+impl Default for ViewOptions {
+    fn default() -> Self {
+        Self {
+            legend: true,
+            frames_per_s: 0.0,
+            screenshot_note: None,
+            planner_first: true,
+        }
+    }
+}
+
+/// What the panel's buttons asked for.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Asked {
+    /// A screenshot.
+    pub screenshot: bool,
+    /// The camera fitted to the scene.
+    pub fit: bool,
+}
+
+impl ViewOptions {
+    /// The buttons, checkboxes, frame rate and help.
+    pub fn ui(&mut self, ui: &mut egui::Ui) -> Asked {
+        let mut asked = Asked::default();
+        ui.horizontal(|ui| {
+            if ui
+                .button("Screenshot")
+                .on_hover_text(hint(Action::Screenshot))
+                .clicked()
+            {
+                asked.screenshot = true;
+            }
+            ui.checkbox(&mut self.legend, "legend");
+            ui.checkbox(&mut self.planner_first, "planner first")
+                .on_hover_text(
+                    "while planning, fewer frames: drawing takes at most a sixth of the time \
+                     (matters on software rendering)",
+                );
+            asked.fit = ui.button("Fit").on_hover_text(hint(Action::Fit)).clicked();
+        });
+        if let Some(note) = &self.screenshot_note {
+            ui.label(RichText::new(note).small());
+        }
+        ui.label(RichText::new(format!("{:.1} frames/s", self.frames_per_s)).small());
+        ui.label(
+            RichText::new(format!(
+                "left drag orbit · right/middle drag pan · wheel zoom\n{}",
+                help_text()
+            ))
+            .small()
+            .weak(),
+        );
+        asked
+    }
+}
