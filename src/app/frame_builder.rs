@@ -49,6 +49,11 @@ const TREE_WIDTH_PX: f32 = 1.5;
 const PATH_WIDTH_PX: f32 = 5.0;
 const PATH_OUTLINE_WIDTH_PX: f32 = 8.5;
 const GRID_WIDTH_PX: f32 = 1.0;
+/// The world axes x, y, z (red, green, blue), 1 m long from the origin, on the ground.
+const AXES: [[u8; 3]; 3] = [[215, 50, 40], [40, 160, 60], [40, 90, 220]];
+const AXIS_WIDTH_PX: f32 = 3.0;
+/// The grid's spacing and the axes' length, m (the overlay says so).
+const GRID_SPACING_M: f32 = 1.0;
 
 fn v3(v: &MVec3) -> Vec3 {
     Vec3::new(v.x as f32, v.y as f32, v.z as f32)
@@ -248,6 +253,8 @@ pub struct FrameBuilder {
     rotors: Arc<Geometry>,
     ground: (Arc<Geometry>, Mat4),
     grid: Vec<LineSegment>,
+    /// Where the world axes start (the grid's first corner).
+    axes_at: Vec3,
     view_box: (Vec3, Vec3),
 }
 
@@ -288,14 +295,16 @@ impl FrameBuilder {
             [view_max.x + margin, view_max.y + margin],
         );
         let ground = primitives::rectangle(gmin, gmax);
-        let grid = primitives::grid(
+        let mut grid = primitives::grid(
             [gmin[0].ceil(), gmin[1].ceil()],
             [gmax[0].floor(), gmax[1].floor()],
-            1.0,
+            GRID_SPACING_M,
             0.0,
             srgb8(GRID, 1.0),
             GRID_WIDTH_PX,
         );
+        let axes_at = Vec3::new(gmin[0].ceil(), gmin[1].ceil(), 0.0);
+        grid.extend(world_axes(axes_at));
         Self {
             name: scene.name.clone(),
             crane: scene.crane.clone(),
@@ -308,6 +317,7 @@ impl FrameBuilder {
             rotors: Arc::new(rotors),
             ground: (Arc::new(ground), Mat4::from_translation(Vec3::Z * -0.01)),
             grid,
+            axes_at,
             view_box: (view_min, view_max),
         }
     }
@@ -498,6 +508,10 @@ impl FrameBuilder {
         let steps = 32;
         let mut color_bars = Vec::new();
         let mut lines = status.to_vec();
+        let [x, y] = [self.axes_at.x, self.axes_at.y];
+        lines.push(format!(
+            "grid {GRID_SPACING_M} m; axes x y z (red green blue) at ({x}, {y})"
+        ));
         if let Some(scale) = costs {
             let (lo, hi) = scale.bounds();
             lines.push(format!("cost range {lo:.3e} .. {hi:.3e}"));
@@ -534,4 +548,21 @@ impl FrameBuilder {
             ],
         }
     }
+}
+
+/// The world axes from `at` (the grid's first corner, where the scene does not hide them),
+/// [`GRID_SPACING_M`] long, a hair above the ground.
+fn world_axes(at: Vec3) -> impl Iterator<Item = LineSegment> {
+    let origin = at + Vec3::Z * 0.005;
+    [Vec3::X, Vec3::Y, Vec3::Z]
+        .into_iter()
+        .zip(AXES)
+        .map(move |(axis, color)| {
+            LineSegment::new(
+                origin,
+                origin + axis * GRID_SPACING_M,
+                srgb8(color, 1.0),
+                AXIS_WIDTH_PX,
+            )
+        })
 }

@@ -618,3 +618,42 @@ fn tree_segments_grow_with_the_planner_trees() {
     let (plo, phi) = planner.cost_bounds();
     assert!((lo / plo - 1.0).abs() < 1e-9 && (hi / phi - 1.0).abs() < 1e-9);
 }
+
+#[test]
+fn the_scene_shows_world_axes_and_says_the_grids_scale() {
+    let scene = rescue();
+    let builder = FrameBuilder::new(&scene);
+    let camera = builder.camera(1.6);
+    let frame = builder.frame(&FrameContent {
+        ends: None,
+        camera,
+        crane_at: None,
+        tree: None,
+        path: None,
+        status: Some(vec![]),
+        height_px: 400,
+    });
+    let grid = frame
+        .lines
+        .iter()
+        .find(|b| b.label == "grid")
+        .expect("the grid's lines");
+    let upright: Vec<_> = grid
+        .segments
+        .iter()
+        .filter(|s| (s.a.position[2] - s.b.position[2]).abs() > 0.5)
+        .collect();
+    assert_eq!(upright.len(), 1, "one z axis, the grid lies flat");
+    let z = upright[0];
+    let length = (Vec3::from(z.b.position) - Vec3::from(z.a.position)).length();
+    assert!((length - 1.0).abs() < 1e-6, "1 m long, not {length}");
+    let overlay = frame.overlay.expect("an overlay");
+    assert!(
+        overlay
+            .lines
+            .iter()
+            .any(|l| l.starts_with("grid 1 m; axes x y z")),
+        "{:?}",
+        overlay.lines
+    );
+}

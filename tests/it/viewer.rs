@@ -773,3 +773,61 @@ fn a_run_stopped_by_a_limit_names_the_limit_under_the_table() {
     h.get_by_label("stopped");
     h.get_by_label_contains("stopped by the limit of 200 expansions");
 }
+
+#[test]
+fn at_1400_by_860_the_side_panel_scrolls_to_its_last_plot_and_cable() {
+    let mut state = into_fc(app());
+    state.run();
+    wait_for(&mut state, "the smoothed path", |s| {
+        s.smoothed_path().is_some() && s.playback().is_some()
+    });
+    let (width, height) = (1400.0, 860.0);
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(width, height))
+        .build_ui_state(
+            |ui, (view, viewer): &mut App| {
+                view.show(ui, viewer, &[]);
+            },
+            (ViewerUi::default(), Viewer::new(state)),
+        );
+    h.run();
+    let last = "tension and force ranges along the path (N)";
+    assert!(
+        h.get_by_label(last).rect().top() > height,
+        "the panel is taller than the window (else there is nothing to test)"
+    );
+    for label in ["cable 6", last] {
+        h.get_by_label(label).scroll_to_me();
+        h.run();
+        let r = h.get_by_label(label).rect();
+        assert!(
+            r.top() >= 0.0 && r.bottom() <= height,
+            "{label} is out of reach at {r:?}"
+        );
+    }
+}
+
+#[test]
+fn compare_mode_writes_its_stats_as_large_as_one_run_does() {
+    let height_of_paused = |compare: bool| {
+        let (ui, viewer) = app();
+        let mut h = harness((ui, viewer));
+        if compare {
+            fc_mut(&mut h.state_mut().1)
+                .set_compare(true)
+                .expect("compare mode");
+            h.run();
+        }
+        let heights: Vec<f32> = h
+            .get_all_by_label("paused")
+            .map(|n| n.rect().height())
+            .collect();
+        assert_eq!(heights.len(), if compare { 2 } else { 1 });
+        heights[0]
+    };
+    let (one, two) = (height_of_paused(false), height_of_paused(true));
+    assert!(
+        two >= one,
+        "compare mode's stats are smaller: {two} < {one}"
+    );
+}

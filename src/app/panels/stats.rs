@@ -38,87 +38,98 @@ impl StatsPanel {
                 })
             })
             .collect();
-        egui::Grid::new("stats")
-            .num_columns(runs.len() + 1)
+        // Full-size text in compare mode too: where two columns are wider than the panel,
+        // the table scrolls sideways instead of shrinking.
+        egui::ScrollArea::horizontal()
+            .id_salt("stats")
             .show(ui, |ui| {
-                let compact = runs.len() > 1;
-                let mut row = |name: &str, values: Vec<String>, strong: bool| {
-                    ui.label(name);
-                    for v in values {
-                        let text = RichText::new(v).monospace();
-                        let text = if compact { text.small() } else { text };
-                        ui.label(if strong { text.strong() } else { text });
-                    }
-                    ui.end_row();
-                };
-                if runs.len() > 1 {
-                    row(
-                        "",
-                        runs.iter()
-                            .map(|r| algorithm_title(r.algorithm()).to_string())
-                            .collect(),
-                        true,
-                    );
-                }
-                row("", status, true);
-                let each = |f: &dyn Fn(&crate::app::state::Stats) -> String| -> Vec<String> {
-                    stats.iter().map(f).collect()
-                };
-                row("N nodes", each(&|s| s.nodes.to_string()), false);
-                row("X expansions", each(&|s| s.expansions.to_string()), false);
-                row(
-                    "temperature",
-                    each(&|s| {
-                        let t: Vec<String> =
-                            s.temperatures.iter().map(|t| format!("{t:.2e}")).collect();
-                        t.join(" / ")
-                    }),
-                    false,
-                );
-                row(
-                    "cost range",
-                    each(&|s| {
-                        s.cost_bounds
-                            .map_or("-".into(), |(lo, hi)| format!("{lo:.2e} .. {hi:.2e}"))
-                    }),
-                    false,
-                );
-                row(
-                    "uphill acc/rej",
-                    each(&|s| format!("{} / {}", s.uphill_accepted, s.uphill_rejected)),
-                    false,
-                );
-                row("elapsed", each(&|s| format!("{:.2} s", s.elapsed_s)), false);
-                row(
-                    "expansions/s",
-                    each(&|s| format!("{:.0}", s.expansions_per_s)),
-                    false,
-                );
-                if runs.iter().any(|r| r.raw_path().is_some()) {
-                    row(
-                        "path",
-                        runs.iter()
-                            .map(|r| match (r.raw_path(), r.smoothed_path()) {
-                                (None, _) => "-".into(),
-                                (Some(raw), None) => format!("{} raw, smoothing…", raw.len()),
-                                (Some(raw), Some(s)) => {
-                                    format!("{} raw, {} smoothed", raw.len(), s.len())
-                                }
-                            })
-                            .collect(),
-                        false,
-                    );
-                    let metric = |f: &dyn Fn(&crate::planner::metrics::PathMetrics) -> f64| {
-                        runs.iter()
-                            .map(|r| r.metrics().map_or("-".into(), |m| format!("{:.3e}", f(m))))
-                            .collect::<Vec<_>>()
-                    };
-                    row("avgC", metric(&|m| m.avg_cost), false);
-                    row("maxC", metric(&|m| m.max_cost), false);
-                    row("MW", metric(&|m| m.mechanical_work), false);
-                    row("IC", metric(&|m| m.integral_cost), false);
-                    row("length", metric(&|m| m.length), false);
-                }
+                egui::Grid::new("stats")
+                    .num_columns(runs.len() + 1)
+                    .show(ui, |ui| {
+                        let mut row = |name: &str, values: Vec<String>, strong: bool| {
+                            ui.label(name);
+                            for v in values {
+                                let text = RichText::new(v).monospace();
+                                ui.label(if strong { text.strong() } else { text });
+                            }
+                            ui.end_row();
+                        };
+                        if runs.len() > 1 {
+                            row(
+                                "",
+                                runs.iter()
+                                    .map(|r| algorithm_title(r.algorithm()).to_string())
+                                    .collect(),
+                                true,
+                            );
+                        }
+                        row("", status, true);
+                        let each =
+                            |f: &dyn Fn(&crate::app::state::Stats) -> String| -> Vec<String> {
+                                stats.iter().map(f).collect()
+                            };
+                        row("N nodes", each(&|s| s.nodes.to_string()), false);
+                        row("X expansions", each(&|s| s.expansions.to_string()), false);
+                        row(
+                            "temperature",
+                            each(&|s| {
+                                let t: Vec<String> =
+                                    s.temperatures.iter().map(|t| format!("{t:.2e}")).collect();
+                                t.join(" / ")
+                            }),
+                            false,
+                        );
+                        row(
+                            "cost range",
+                            each(&|s| {
+                                s.cost_bounds
+                                    .map_or("-".into(), |(lo, hi)| format!("{lo:.2e} .. {hi:.2e}"))
+                            }),
+                            false,
+                        );
+                        row(
+                            "uphill acc/rej",
+                            each(&|s| format!("{} / {}", s.uphill_accepted, s.uphill_rejected)),
+                            false,
+                        );
+                        row("elapsed", each(&|s| format!("{:.2} s", s.elapsed_s)), false);
+                        row(
+                            "expansions/s",
+                            each(&|s| format!("{:.0}", s.expansions_per_s)),
+                            false,
+                        );
+                        if runs.iter().any(|r| r.raw_path().is_some()) {
+                            row(
+                                "path",
+                                runs.iter()
+                                    .map(|r| match (r.raw_path(), r.smoothed_path()) {
+                                        (None, _) => "-".into(),
+                                        (Some(raw), None) => {
+                                            format!("{} raw, smoothing…", raw.len())
+                                        }
+                                        (Some(raw), Some(s)) => {
+                                            format!("{} raw, {} smoothed", raw.len(), s.len())
+                                        }
+                                    })
+                                    .collect(),
+                                false,
+                            );
+                            let metric =
+                                |f: &dyn Fn(&crate::planner::metrics::PathMetrics) -> f64| {
+                                    runs.iter()
+                                        .map(|r| {
+                                            r.metrics()
+                                                .map_or("-".into(), |m| format!("{:.3e}", f(m)))
+                                        })
+                                        .collect::<Vec<_>>()
+                                };
+                            row("avgC", metric(&|m| m.avg_cost), false);
+                            row("maxC", metric(&|m| m.max_cost), false);
+                            row("MW", metric(&|m| m.mechanical_work), false);
+                            row("IC", metric(&|m| m.integral_cost), false);
+                            row("length", metric(&|m| m.length), false);
+                        }
+                    });
             });
         for why in stopped {
             ui.label(RichText::new(why).small());
