@@ -20,6 +20,22 @@ use std::fmt::Write as _;
 /// Steps along each path for Fig. 6.
 pub const PROFILE_STEPS: usize = 100;
 
+/// Why a benchmark cannot run.
+#[derive(Debug, thiserror::Error)]
+pub enum BenchError {
+    /// A planner cannot start (an invalid start or goal).
+    #[error("{scene}: {error}")]
+    Start {
+        /// The scene's source.
+        scene: String,
+        /// Which end.
+        error: crate::planner::StartError,
+    },
+    /// The worker threads cannot be started.
+    #[error("cannot start the worker threads: {0}")]
+    Threads(String),
+}
+
 /// One planner's settings in a benchmark, with the name the reports give it.
 #[derive(Clone, Debug)]
 pub struct Entry {
@@ -118,10 +134,14 @@ pub fn run<P: Problem>(
     runs: u64,
     threads: Option<usize>,
     done: &(dyn Fn() + Sync),
-) -> Result<Vec<Record>, String> {
+) -> Result<Vec<Record>, BenchError> {
     run_all(1, entries, runs, threads, done, &|s, job| {
-        let r = planning::run(problem, job, &mut crate::planner::Unobserved)
-            .map_err(|err| format!("{}: {err}", problem.source()))?;
+        let r = planning::run(problem, job, &mut crate::planner::Unobserved).map_err(|error| {
+            BenchError::Start {
+                scene: problem.source().to_string(),
+                error,
+            }
+        })?;
         let profile = r
             .path
             .as_ref()
@@ -154,15 +174,15 @@ fn run_all(
     runs: u64,
     threads: Option<usize>,
     done: &(dyn Fn() + Sync),
-    one: &(dyn Fn(usize, &Job) -> Result<Record, String> + Sync),
-) -> Result<Vec<Record>, String> {
+    one: &(dyn Fn(usize, &Job) -> Result<Record, BenchError> + Sync),
+) -> Result<Vec<Record>, BenchError> {
     let tasks: Vec<(usize, usize, u64)> = (0..scenes)
         .flat_map(|s| (0..entries.len()).flat_map(move |e| (1..=runs).map(move |k| (s, e, k))))
         .collect();
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads.unwrap_or(0))
         .build()
-        .map_err(|e| format!("cannot start the worker threads: {e}"))?;
+        .map_err(|e| BenchError::Threads(e.to_string()))?;
     pool.install(|| {
         tasks
             .par_iter()

@@ -37,7 +37,7 @@ pub fn fig6_png(
     entries: &[Entry],
     records: &[Record],
     (width, height): (u32, u32),
-) -> Result<Vec<u8>, String> {
+) -> Result<Vec<u8>, PlotError> {
     let mut rgb = vec![255u8; width as usize * height as usize * 3];
     draw(
         (name, limits),
@@ -47,14 +47,19 @@ pub fn fig6_png(
         (width, height),
         &mut rgb,
     )
-    .map_err(|e| e.to_string())?;
+    .map_err(|e| PlotError(e.to_string()))?;
     let mut png = Vec::new();
     image::RgbImage::from_raw(width, height, rgb)
-        .ok_or("the plot buffer has the wrong size")?
+        .ok_or_else(|| PlotError("the plot buffer has the wrong size".into()))?
         .write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)
-        .map_err(|e| e.to_string())?;
+        .map_err(|e| PlotError(e.to_string()))?;
     Ok(png)
 }
+
+/// Why Fig. 6 cannot be drawn (plotters' or the PNG encoder's message).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{0}")]
+pub struct PlotError(pub String);
 
 fn draw(
     (name, limits): (&str, RangeLimits),

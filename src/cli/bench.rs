@@ -65,9 +65,9 @@ struct RunScene<'a> {
 }
 
 impl Visit for RunScene<'_> {
-    type Output = Result<Vec<Record>, String>;
+    type Output = Result<Vec<Record>, bench::BenchError>;
 
-    fn visit<K: Kind>(self, problem: K) -> Result<Vec<Record>, String> {
+    fn visit<K: Kind>(self, problem: K) -> Result<Vec<Record>, bench::BenchError> {
         bench::run(&problem, self.entries, self.runs, self.threads, self.tick)
     }
 }
@@ -115,7 +115,7 @@ pub fn bench(args: &BenchArgs) -> Result<ExitCode> {
             threads: args.threads.map(|t| t as usize),
             tick: &tick,
         };
-        let r = kinds::dispatch(scene, run)?.map_err(|m| anyhow!(m))?;
+        let r = kinds::dispatch(scene, run)??;
         records.extend(r.into_iter().map(|rec| Record { scene: s, ..rec }));
     }
     bar.finish_and_clear();

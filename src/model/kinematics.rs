@@ -20,33 +20,59 @@ pub struct RobotFrame {
     pub normal: Vec3,
 }
 
+/// Why two cables cannot hold a robot (Eq. 2 has no circle to move on).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum GeometryError {
+    /// The two attachment points are one point.
+    #[error("attachment points {first} and {second} coincide, so the cable plane is undefined")]
+    Coincident {
+        /// 1-based.
+        first: usize,
+        /// 1-based.
+        second: usize,
+    },
+    /// The triangle inequality fails.
+    #[error(
+        "attachment points {apart:.6} m apart cannot be closed by cables of {} m and {} m \
+         (needs |l_i - l_j| < d < l_i + l_j)",
+        lengths[0],
+        lengths[1]
+    )]
+    CannotClose {
+        /// d, m.
+        apart: f64,
+        /// l_i and l_j, m.
+        lengths: [f64; 2],
+    },
+    /// The side is along the platform's normal.
+    #[error("the side between its attachment points is parallel to the platform normal")]
+    ParallelToNormal,
+}
+
 impl RobotFrame {
     /// The frame of the robot holding cables `i` and `j` (0-based), or why their geometry
     /// cannot close.
-    pub fn new(params: &CraneParams, i: usize, j: usize) -> Result<Self, String> {
+    pub fn new(params: &CraneParams, i: usize, j: usize) -> Result<Self, GeometryError> {
         let (bi, bj) = (params.attachments[i], params.attachments[j]);
         let (li, lj) = (params.cable_lengths[i], params.cable_lengths[j]);
         let d = (bj - bi).norm();
         if d < 1e-9 {
-            return Err(format!(
-                "attachment points {} and {} coincide, so the cable plane is undefined",
-                i + 1,
-                j + 1
-            ));
+            return Err(GeometryError::Coincident {
+                first: i + 1,
+                second: j + 1,
+            });
         }
         if d >= li + lj || (li - lj).abs() >= d {
-            return Err(format!(
-                "attachment points {d:.6} m apart cannot be closed by cables of {li} m and {lj} m \
-                 (needs |l_i - l_j| < d < l_i + l_j)"
-            ));
+            return Err(GeometryError::CannotClose {
+                apart: d,
+                lengths: [li, lj],
+            });
         }
         let e = (bj - bi) / d;
         let z = Vec3::z();
         let n1_raw = z - e * z.dot(&e);
         if n1_raw.norm() < 1e-9 {
-            return Err(
-                "the side between its attachment points is parallel to the platform normal".into(),
-            );
+            return Err(GeometryError::ParallelToNormal);
         }
         let n1 = n1_raw.normalize();
         let mut w = e.cross(&n1);

@@ -1,7 +1,7 @@
 //! Scenes built into the binary: the Rescue scene is the default when no scene file is named.
 //! Its mesh files are embedded too, so the binary needs nothing beside it.
 
-use super::load::{AssetSource, load_any_str, load_str};
+use super::load::{AssetError, AssetSource, load_any_str, load_str};
 use super::{Scene, SceneError, SceneFile};
 
 /// The Rescue scene's text (`scenes/rescue.toml`).
@@ -22,12 +22,15 @@ const EMBEDDED: &[(&str, &str)] = &[
 struct Embedded;
 
 impl AssetSource for Embedded {
-    fn read(&self, relative: &str) -> Result<String, String> {
+    fn read(&self, relative: &str) -> Result<String, AssetError> {
         EMBEDDED
             .iter()
             .find(|(path, _)| *path == relative)
             .map(|(_, text)| text.to_string())
-            .ok_or_else(|| format!("{relative} is not embedded in the binary"))
+            .ok_or_else(|| AssetError {
+                path: relative.to_string(),
+                why: "it is not embedded in the binary".into(),
+            })
     }
 }
 

@@ -17,14 +17,24 @@ use crate::planner::parameters::{Kind, PARAMETERS, known_names, parameter};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
+/// A file a scene names that cannot be read.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("cannot read {path}: {why}")]
+pub struct AssetError {
+    /// Where it was looked for.
+    pub path: String,
+    /// Why not.
+    pub why: String,
+}
+
 /// Where a scene's mesh files come from: the disk beside the scene file, or the binary.
 pub trait AssetSource {
     /// The text of the file at `relative` (as written in the scene), or why it cannot be read.
-    fn read(&self, relative: &str) -> Result<String, String>;
+    fn read(&self, relative: &str) -> Result<String, AssetError>;
 
     /// The bytes of the file at `relative` (a picture), or why it cannot be read. By default
     /// the text [`AssetSource::read`] gives.
-    fn read_bytes(&self, relative: &str) -> Result<Vec<u8>, String> {
+    fn read_bytes(&self, relative: &str) -> Result<Vec<u8>, AssetError> {
         self.read(relative).map(String::into_bytes)
     }
 }
@@ -36,14 +46,21 @@ pub struct DiskAssets {
 }
 
 impl AssetSource for DiskAssets {
-    fn read(&self, relative: &str) -> Result<String, String> {
+    fn read(&self, relative: &str) -> Result<String, AssetError> {
         let path = self.dir.join(relative);
-        std::fs::read_to_string(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))
+        std::fs::read_to_string(&path).map_err(|e| asset_error(&path, e))
     }
 
-    fn read_bytes(&self, relative: &str) -> Result<Vec<u8>, String> {
+    fn read_bytes(&self, relative: &str) -> Result<Vec<u8>, AssetError> {
         let path = self.dir.join(relative);
-        std::fs::read(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))
+        std::fs::read(&path).map_err(|e| asset_error(&path, e))
+    }
+}
+
+fn asset_error(path: &Path, e: std::io::Error) -> AssetError {
+    AssetError {
+        path: path.display().to_string(),
+        why: e.to_string(),
     }
 }
 

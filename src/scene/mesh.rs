@@ -1,5 +1,30 @@
 //! Triangle meshes read from Wavefront OBJ text (via `tobj`), for loads and obstacles.
 
+/// Why OBJ text is no usable mesh.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum MeshError {
+    /// `tobj` cannot read it.
+    #[error("not a valid OBJ file ({0})")]
+    NotObj(String),
+    /// More vertices than 32-bit indices reach.
+    #[error("too many vertices")]
+    TooManyVertices,
+    /// A position is NaN or infinite (after scaling).
+    #[error("a vertex position is not finite")]
+    NotFinite,
+    /// A face names a vertex that is not there.
+    #[error("a face refers to vertex {vertex} of {count}")]
+    NoSuchVertex {
+        /// 1-based.
+        vertex: usize,
+        /// How many there are.
+        count: usize,
+    },
+    /// Nothing to collide with or draw.
+    #[error("it has no triangles")]
+    NoTriangles,
+}
+
 /// A triangle mesh, in the body's frame, already scaled.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TriangleMesh {
@@ -11,7 +36,7 @@ pub struct TriangleMesh {
 
 impl TriangleMesh {
     /// Parses OBJ text (every object and group, triangulated), scaling positions by `scale`.
-    pub fn from_obj(text: &str, scale: f64) -> Result<Self, String> {
+    pub fn from_obj(text: &str, scale: f64) -> Result<Self, MeshError> {
         let options = tobj::LoadOptions {
             single_index: true,
             triangulate: true,
@@ -22,7 +47,7 @@ impl TriangleMesh {
         let (models, _materials) = tobj::load_obj_buf(&mut reader, &options, |_| {
             Err(tobj::LoadError::OpenFileFailed)
         })
-        .map_err(|e| format!("not a valid OBJ file ({e})"))?;
+        .map_err(|e| MeshError::NotObj(e.to_string()))?;
         let mut mesh = TriangleMesh {
             vertices: Vec::new(),
             triangles: Vec::new(),
@@ -30,27 +55,27 @@ impl TriangleMesh {
         for model in &models {
             let m = &model.mesh;
             let base =
-                u32::try_from(mesh.vertices.len()).map_err(|_| "too many vertices".to_string())?;
+                u32::try_from(mesh.vertices.len()).map_err(|_| MeshError::TooManyVertices)?;
             let count = m.positions.len() / 3;
             for v in m.positions.chunks_exact(3) {
                 let p = [v[0], v[1], v[2]].map(|c| (c as f64 * scale) as f32);
                 if p.iter().any(|c| !c.is_finite()) {
-                    return Err("a vertex position is not finite".into());
+                    return Err(MeshError::NotFinite);
                 }
                 mesh.vertices.push(p);
             }
             for t in m.indices.chunks_exact(3) {
                 if t.iter().any(|&i| i as usize >= count) {
-                    return Err(format!(
-                        "a face refers to vertex {} of {count}",
-                        t.iter().max().copied().unwrap_or(0) + 1
-                    ));
+                    return Err(MeshError::NoSuchVertex {
+                        vertex: t.iter().max().copied().unwrap_or(0) as usize + 1,
+                        count,
+                    });
                 }
                 mesh.triangles.push([t[0] + base, t[1] + base, t[2] + base]);
             }
         }
         if mesh.triangles.is_empty() {
-            return Err("it has no triangles".into());
+            return Err(MeshError::NoTriangles);
         }
         Ok(mesh)
     }
