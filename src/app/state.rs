@@ -582,12 +582,10 @@ impl<D: Problem> ViewerState<D> {
                     run.path = path;
                     self.refresh_playback(k);
                 }
+                Report::Trace(trace) => run.trace = Some(trace),
             }
         }
         let run = &mut self.runs[k];
-        if let Some(trace) = run.worker.drain_traces().pop() {
-            run.trace = Some(trace);
-        }
         if let Some(rx) = &run.smoothing {
             match rx.try_recv() {
                 Ok(smoothed) => {

@@ -7,9 +7,9 @@
 //!
 //! For teaching, [`Command::SetTracing`] switches the planner's step tracing on
 //! ([`Planner::set_tracing`]); then every batch that expanded also sends the [`StepTrace`] of its
-//! last expansion on a channel of its own, read with [`Worker::drain_traces`] (after a
-//! `Command::Step(1)`, the trace of that one step; its caption is its `Display`). Traces travel beside the reports rather than as a `Report` variant so that code
-//! matching on the three reports keeps compiling unchanged.
+//! last expansion as a [`Report::Trace`], in order with the other reports: after the batch's
+//! nodes, before its status (after a `Command::Step(1)`, the trace of that one step; its
+//! caption is its `Display`).
 
 use super::observer::{Limits, Outcome};
 use super::space::Space;
@@ -79,13 +79,14 @@ pub enum Report<St> {
     Status(Status),
     /// The search ended: why, and the path when solved. Sent once.
     Finished(Outcome, Option<Vec<St>>),
+    /// The last expansion of a batch, traced (only while tracing is on).
+    Trace(StepTrace<St>),
 }
 
 /// The handle of a planner running on its own thread.
 pub struct Worker<S: Space + 'static> {
     commands: Sender<Command>,
     reports: Receiver<Report<S::State>>,
-    traces: Receiver<StepTrace<S::State>>,
     handle: Option<JoinHandle<Planner<S>>>,
 }
 
@@ -97,21 +98,13 @@ impl<S: Space + 'static> Worker<S> {
     pub fn spawn(planner: Planner<S>, limits: Limits) -> Self {
         let (commands, command_rx) = mpsc::channel();
         let (report_tx, reports) = mpsc::channel();
-        let (trace_tx, traces) = mpsc::channel();
         let handle = std::thread::Builder::new()
             .name("flycrane-planner".into())
-            .spawn(move || {
-                let channels = Channels {
-                    reports: report_tx,
-                    traces: trace_tx,
-                };
-                work(planner, limits, &command_rx, &channels)
-            })
+            .spawn(move || work(planner, limits, &command_rx, &report_tx))
             .ok();
         Self {
             commands,
             reports,
-            traces,
             handle,
         }
     }
@@ -124,12 +117,6 @@ impl<S: Space + 'static> Worker<S> {
     /// Every report that has arrived, without waiting.
     pub fn drain(&self) -> Vec<Report<S::State>> {
         self.reports.try_iter().collect()
-    }
-
-    /// Every step trace that has arrived, oldest first, without waiting: one per batch that
-    /// expanded while tracing was on (the last one is the latest expansion's).
-    pub fn drain_traces(&self) -> Vec<StepTrace<S::State>> {
-        self.traces.try_iter().collect()
     }
 
     /// Waits up to `timeout` for the next report.
@@ -167,20 +154,13 @@ fn status<S: Space>(p: &Planner<S>, running: bool, elapsed: Duration) -> Status 
     }
 }
 
-/// Where the thread sends what it has to say.
-struct Channels<St> {
-    reports: Sender<Report<St>>,
-    traces: Sender<StepTrace<St>>,
-}
-
 /// The thread's loop. Returns the planner when the command channel closes.
 fn work<S: Space>(
     mut planner: Planner<S>,
     limits: Limits,
     commands: &Receiver<Command>,
-    channels: &Channels<S::State>,
+    reports: &Sender<Report<S::State>>,
 ) -> Planner<S> {
-    let reports = &channels.reports;
     let mut running = false;
     let mut steps_left: u64 = 0;
     let mut elapsed = Duration::ZERO;
@@ -264,7 +244,7 @@ fn work<S: Space>(
             let _ = reports.send(Report::Nodes(nodes));
         }
         if expanded && let Some(trace) = planner.last_trace() {
-            let _ = channels.traces.send(trace.clone());
+            let _ = reports.send(Report::Trace(trace.clone()));
         }
         if outcome.is_some() {
             running = false;

@@ -395,7 +395,7 @@ fn the_worker_reports_the_path_once_solved() {
                 assert_eq!(outcome, Outcome::Solved);
                 break path.expect("a path");
             }
-            Some(Report::Status(_)) => {}
+            Some(Report::Status(_) | Report::Trace(_)) => {}
             None => panic!("not solved in time"),
         }
     };

@@ -539,15 +539,17 @@ fn the_worker_sends_the_trace_of_a_single_step() {
     let worker = Worker::spawn(planner, Limits::default());
     worker.send(Command::SetTracing(true));
     worker.send(Command::Step(1));
+    // The trace comes in order with the reports: after the step's nodes, before its status.
+    let mut traces = Vec::new();
     let status = loop {
         match worker.next(Duration::from_secs(10)) {
             Some(Report::Status(s)) if s.expansions == 1 && !s.running => break s,
+            Some(Report::Trace(t)) => traces.push(t),
             Some(_) => {}
             None => panic!("the worker went quiet"),
         }
     };
     assert!(status.tracing);
-    let traces = worker.drain_traces();
     assert_eq!(traces.len(), 1);
     let t = &traces[0];
     assert_eq!(t.iteration, 1);
@@ -564,9 +566,16 @@ fn the_worker_sends_the_trace_of_a_single_step() {
                 assert!(!s.tracing);
                 break;
             }
+            Some(Report::Trace(t)) => panic!("a trace with tracing off: {t}"),
             Some(_) => {}
             None => panic!("the worker went quiet"),
         }
     }
-    assert!(worker.drain_traces().is_empty());
+    std::thread::sleep(Duration::from_millis(50));
+    assert!(
+        worker
+            .drain()
+            .iter()
+            .all(|r| !matches!(r, Report::Trace(_)))
+    );
 }
