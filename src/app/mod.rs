@@ -10,7 +10,9 @@
 //! | [`domain`] | what the viewer needs of a kind of scene (the FlyCrane's; the cost maps') |
 //! | [`frame_builder`] | scene + configuration + tree + path → a `FrameDesc` |
 //! | [`costmap_frame`] | a 2-D cost map as a coloured landscape + tree + path + step markers → a `FrameDesc` |
-//! | [`state`] | the viewer's state without a window: scene, worker, drawn tree, camera, settings, stats |
+//! | [`state`] | the viewer's state without a window: scene, start and goal, the runs, camera, settings |
+//! | [`run`] | one planner run: its worker, the tree mirrored from it, status, trace, path, playback, stats |
+//! | [`playback`] | where along the path the crane is shown, and the path's cost and range profile |
 //! | [`slice_panel`] | the cost-slice panel: two coordinates picked, c(q) over them computed in the background and shown as a heat map with a marker, hover read-out and legend |
 //! | [`ui`] | the egui side panel, the 3-D viewport's mouse controls, the keyboard shortcuts |
 //! | [`viewer`] | the state for whichever kind of scene is open; opening a scene file of any kind |
@@ -19,6 +21,8 @@
 pub mod costmap_frame;
 
 pub mod frame_builder;
+pub mod playback;
+pub mod run;
 pub mod slice_panel;
 pub mod state;
 pub mod ui;

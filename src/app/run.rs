@@ -1,0 +1,396 @@
+//! One planner run of the viewer ([`PlannerRun`]): the planner on its worker thread, its trees
+//! mirrored from the worker's node events (the drawn segments only ever appended), the latest
+//! status and step trace, the outcome and the path (smoothed on a thread of its own), the
+//! path's playback and metrics, the temperature history and the live statistics. The viewer's
+//! state ([`super::state`]) holds one, or two in compare mode, and says when to take reports.
+
+use super::frame_builder::TreeSegments;
+use super::playback::Playback;
+use super::state::ViewerError;
+use crate::planner::metrics::{PathMetrics, path_metrics};
+use crate::planner::parameters::Settings;
+use crate::planner::smoothing::{self, Smoothing};
+use crate::planner::trace::StepTrace;
+use crate::planner::worker::{Command, NodeEvent, Report, Status, Worker};
+use crate::planner::{Algorithm, Limits, Outcome, Planner, Space, StartError};
+use crate::problem::{Problem, StateOf};
+use std::sync::Arc;
+use std::sync::mpsc::{self, Receiver, TryRecvError};
+
+/// The space the viewer's planners run in (shared with the UI thread for costs and checks).
+pub type SharedSpace<D> = Arc<<D as Problem>::Space>;
+
+/// The counters the side panel shows.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Stats {
+    /// Nodes in all trees (N).
+    pub nodes: usize,
+    /// Expansion attempts (X).
+    pub expansions: u64,
+    /// Each tree's temperature.
+    pub temperatures: Vec<f64>,
+    /// Lowest and highest node cost.
+    pub cost_bounds: Option<(f64, f64)>,
+    /// Uphill moves accepted.
+    pub uphill_accepted: u64,
+    /// Uphill moves rejected.
+    pub uphill_rejected: u64,
+    /// Time spent expanding, s.
+    pub elapsed_s: f64,
+    /// Expansions per second of expanding time.
+    pub expansions_per_s: f64,
+    /// The worker is expanding now.
+    pub running: bool,
+}
+
+/// The planner's name as the paper writes it: `RRT`, `T-RRT`.
+pub fn algorithm_title(algorithm: Algorithm) -> &'static str {
+    match algorithm {
+        Algorithm::Rrt => "RRT",
+        Algorithm::Trrt => "T-RRT",
+    }
+}
+
+/// One planner on its worker thread and what it has shown so far.
+pub struct PlannerRun<D: Problem> {
+    algorithm: Algorithm,
+    worker: Worker<SharedSpace<D>>,
+    /// Drawn positions and costs of every node received, per tree (roots first).
+    nodes: Vec<Vec<([f32; 3], f64)>>,
+    tree: TreeSegments,
+    status: Option<Status>,
+    finished: Option<Outcome>,
+    limits: Limits,
+    path: Option<Vec<StateOf<D>>>,
+    /// The path smoothed by random shortcuts (by length), once its thread is done.
+    smoothed: Option<Vec<StateOf<D>>>,
+    smoothing: Option<Receiver<Vec<StateOf<D>>>>,
+    playback: Option<Playback>,
+    /// avgC, maxC, MW, IC and length of the path shown.
+    metrics: Option<PathMetrics>,
+    temperature_history: Vec<[f64; 2]>,
+    /// The last expansion's trace, in step-by-step mode.
+    trace: Option<StepTrace<StateOf<D>>>,
+}
+
+impl<D: Problem> PlannerRun<D> {
+    /// A paused worker with a new `algorithm` planner from `ends[0]` to `ends[1]`, its trees'
+    /// roots drawn; `id` names its tree for the renderer.
+    pub(super) fn spawn(
+        domain: &D,
+        ends: &[StateOf<D>; 2],
+        settings: &Settings,
+        algorithm: Algorithm,
+        seed: u64,
+        id: u64,
+    ) -> Result<Self, ViewerError> {
+        let mut params = settings.params;
+        params.algorithm = algorithm;
+        let planner = Planner::new(
+            Arc::clone(domain.space()),
+            ends[0].clone(),
+            ends[1].clone(),
+            params,
+            seed,
+        )
+        .map_err(|error| {
+            let end = match error {
+                StartError::InvalidStart => &ends[0],
+                StartError::InvalidGoal => &ends[1],
+            };
+            ViewerError::Start {
+                scene: domain.source().to_string(),
+                error,
+                reasons: domain.violations(end),
+            }
+        })?;
+        let nodes = planner
+            .trees()
+            .iter()
+            .map(|t| {
+                t.nodes()
+                    .iter()
+                    .map(|n| (domain.node_point(&n.state), n.cost))
+                    .collect()
+            })
+            .collect();
+        let limits = settings.limits();
+        Ok(Self {
+            algorithm,
+            worker: Worker::spawn(planner, limits),
+            nodes,
+            tree: TreeSegments::new(id),
+            status: None,
+            finished: None,
+            limits,
+            path: None,
+            smoothed: None,
+            smoothing: None,
+            playback: None,
+            metrics: None,
+            temperature_history: Vec::new(),
+            trace: None,
+        })
+    }
+
+    /// avgC, maxC, MW, IC and length (DESIGN.md §5) of the path shown, once there is one.
+    pub fn metrics(&self) -> Option<&PathMetrics> {
+        self.metrics.as_ref()
+    }
+
+    /// The last expansion's trace (q_rand, q_near, q_new, the transition test, the
+    /// temperatures), once a step was made in step-by-step mode.
+    pub fn trace(&self) -> Option<&StepTrace<StateOf<D>>> {
+        self.trace.as_ref()
+    }
+
+    /// RRT or T-RRT.
+    pub fn algorithm(&self) -> Algorithm {
+        self.algorithm
+    }
+
+    /// The drawn tree's segments.
+    pub fn tree(&self) -> &TreeSegments {
+        &self.tree
+    }
+
+    /// Nodes received so far, roots included (equals the planner's N once the reports are in).
+    pub fn nodes_drawn(&self) -> usize {
+        self.nodes.iter().map(Vec::len).sum()
+    }
+
+    /// The latest status from the worker.
+    pub fn status(&self) -> Option<&Status> {
+        self.status.as_ref()
+    }
+
+    /// How the search ended, once it has.
+    pub fn finished(&self) -> Option<Outcome> {
+        self.finished
+    }
+
+    /// The outcome in words (`solved`, `stopped by the limit of …`).
+    pub fn outcome_text(&self) -> Option<String> {
+        self.finished.map(|o| match o {
+            Outcome::Solved => "solved".to_string(),
+            other => format!("stopped by {}", other.describe(&self.limits)),
+        })
+    }
+
+    /// The raw path as the planner found it.
+    pub fn raw_path(&self) -> Option<&[StateOf<D>]> {
+        self.path.as_deref()
+    }
+
+    /// The smoothed path, once its thread is done.
+    pub fn smoothed_path(&self) -> Option<&[StateOf<D>]> {
+        self.smoothed.as_deref()
+    }
+
+    /// The path shown: smoothed when asked and ready, else raw.
+    pub(super) fn path_shown(&self, smoothed: bool) -> Option<&[StateOf<D>]> {
+        match (&self.smoothed, smoothed) {
+            (Some(s), true) => Some(s),
+            _ => self.path.as_deref(),
+        }
+    }
+
+    /// The path's playback, once there is a path of two waypoints or more.
+    pub fn playback(&self) -> Option<&Playback> {
+        self.playback.as_ref()
+    }
+
+    /// The playback, to move it.
+    pub(super) fn playback_mut(&mut self) -> Option<&mut Playback> {
+        self.playback.as_mut()
+    }
+
+    /// (expansions X, temperature of the start tree) after each batch.
+    pub fn temperature_history(&self) -> &[[f64; 2]] {
+        &self.temperature_history
+    }
+
+    /// Whether the worker reported itself expanding.
+    pub fn is_running(&self) -> bool {
+        self.status.as_ref().is_some_and(|s| s.running)
+    }
+
+    /// The live statistics.
+    pub fn stats(&self) -> Stats {
+        let Some(s) = &self.status else {
+            return Stats {
+                nodes: self.nodes_drawn(),
+                ..Stats::default()
+            };
+        };
+        let elapsed_s = s.elapsed.as_secs_f64();
+        Stats {
+            nodes: s.nodes,
+            expansions: s.expansions,
+            temperatures: s.temperatures.clone(),
+            cost_bounds: (s.cost_bounds.0 <= s.cost_bounds.1).then_some(s.cost_bounds),
+            uphill_accepted: s.counters.uphill_accepted,
+            uphill_rejected: s.counters.uphill_rejected,
+            elapsed_s,
+            expansions_per_s: if elapsed_s > 0.0 {
+                s.expansions as f64 / elapsed_s
+            } else {
+                0.0
+            },
+            running: s.running,
+        }
+    }
+
+    /// Sends `command` to the worker.
+    pub(super) fn send(&self, command: Command) {
+        self.worker.send(command);
+    }
+
+    /// Forgets the last step trace (step-by-step mode switched off).
+    pub(super) fn clear_trace(&mut self) {
+        self.trace = None;
+    }
+
+    /// The drawn tree, to share its colour scale with the other run's.
+    pub(super) fn tree_mut(&mut self) -> &mut TreeSegments {
+        &mut self.tree
+    }
+
+    /// Stops the worker and hands the planner back.
+    pub(super) fn into_planner(self) -> Option<Planner<SharedSpace<D>>> {
+        self.worker.stop()
+    }
+
+    /// Takes every report that has arrived (never waits): the new nodes drawn, the latest
+    /// status and trace kept and, once, the outcome and the path (whose smoothing starts on
+    /// its own thread, by `settings` with `seed`). Returns the number of nodes appended and
+    /// whether the path arrived.
+    pub(super) fn take_reports(
+        &mut self,
+        domain: &D,
+        settings: &Settings,
+        seed: u64,
+    ) -> (usize, bool) {
+        let mut added = 0;
+        let mut path_arrived = false;
+        for report in self.worker.drain() {
+            match report {
+                Report::Nodes(batch) => {
+                    added += batch.len();
+                    for event in &batch {
+                        self.add_node(domain, event);
+                    }
+                }
+                Report::Status(status) => {
+                    if let Some(t) = status.temperatures.first() {
+                        let x = status.expansions as f64;
+                        if self.temperature_history.last().is_none_or(|p| p[0] < x) {
+                            self.temperature_history.push([x, *t]);
+                        }
+                    }
+                    self.status = Some(status);
+                }
+                Report::Finished(outcome, path) => {
+                    self.finished = Some(outcome);
+                    if let Some(p) = &path {
+                        self.smoothing = Some(smooth_in_background(
+                            domain.space(),
+                            settings,
+                            seed,
+                            p.clone(),
+                        ));
+                    }
+                    self.path = path;
+                    path_arrived = true;
+                }
+                Report::Trace(trace) => self.trace = Some(trace),
+            }
+        }
+        (added, path_arrived)
+    }
+
+    /// Takes the smoothed path if its thread is done (never waits); whether it arrived.
+    pub(super) fn take_smoothed(&mut self) -> bool {
+        let Some(rx) = &self.smoothing else {
+            return false;
+        };
+        match rx.try_recv() {
+            Ok(smoothed) => {
+                self.smoothed = Some(smoothed);
+                self.smoothing = None;
+                true
+            }
+            Err(TryRecvError::Empty) => false,
+            Err(TryRecvError::Disconnected) => {
+                self.smoothing = None;
+                false
+            }
+        }
+    }
+
+    /// The playback and metrics of the path shown (smoothed when `smoothed` and ready), at
+    /// `place` (fraction, playing) along it.
+    pub(super) fn show_path(
+        &mut self,
+        domain: &D,
+        resolution: f64,
+        smoothed: bool,
+        place: (f64, bool),
+    ) {
+        let path = self.path_shown(smoothed);
+        let metrics = path.map(|p| path_metrics(domain.space(), p, resolution));
+        let mut playback = path
+            .filter(|p| p.len() >= 2)
+            .map(|p| Playback::along(domain, p));
+        if let Some(p) = &mut playback {
+            (p.fraction, p.playing) = place;
+        }
+        self.playback = playback;
+        self.metrics = metrics;
+    }
+
+    fn add_node(&mut self, domain: &D, event: &NodeEvent<StateOf<D>>) {
+        if self.nodes.len() <= event.tree {
+            self.nodes.resize(event.tree + 1, Vec::new());
+        }
+        let child = (domain.node_point(&event.state), event.cost);
+        let tree = &mut self.nodes[event.tree];
+        if let Some(&parent) = tree.get(event.parent as usize) {
+            self.tree.push_edge(parent, child);
+        }
+        tree.push(child);
+    }
+
+    /// The configuration a fraction of the way along the shown path, if there is one.
+    pub(super) fn shown(&self, domain: &D, smoothed: bool) -> Option<StateOf<D>> {
+        let (path, p) = (self.path_shown(smoothed)?, self.playback.as_ref()?);
+        Some(p.configuration(domain, path))
+    }
+}
+
+/// Smooths `path` by length on its own thread (the UI never waits for it).
+fn smooth_in_background<S: Space + 'static>(
+    space: &Arc<S>,
+    settings: &Settings,
+    seed: u64,
+    path: Vec<S::State>,
+) -> Receiver<Vec<S::State>> {
+    let (tx, rx) = mpsc::channel();
+    let space = Arc::clone(space);
+    let resolution = settings.params.edge_resolution;
+    // Where no thread can be made, the sender is dropped and the raw path stays shown.
+    let _ = std::thread::Builder::new()
+        .name("flycrane-smoothing".into())
+        .spawn(move || {
+            let smoothed = smoothing::shortcut(
+                &space,
+                &path,
+                resolution,
+                Smoothing::Length,
+                smoothing::DEFAULT_ATTEMPTS,
+                seed,
+            );
+            let _ = tx.send(smoothed);
+        });
+    rx
+}
