@@ -1,0 +1,259 @@
+//! The desktop window: a winit 0.30 [`ApplicationHandler`] that owns the window and runs its
+//! event loop. Each frame: take the planner's reports
+//! ([`ViewerState::update`](crate::app::state::ViewerState::update)), lay out the UI
+//! ([`ViewerUi::show`]), render the 3-D views at the size the UI gave them and paint egui into
+//! the surface (`paint`), write a screenshot when one is due (`screenshot`), then schedule the
+//! next frame (`pacing`: planner first, frames per second, frame-time statistics). It knows
+//! the planner only through the state.
+
+mod pacing;
+mod paint;
+mod screenshot;
+
+pub use pacing::FrameTimes;
+
+use super::ui::ViewerUi;
+use super::viewer::Viewer;
+use crate::render::RenderError;
+use pacing::{FrameDone, Pacing};
+use paint::Graphics;
+use std::path::PathBuf;
+use std::time::Instant;
+use winit::application::ApplicationHandler;
+use winit::event::WindowEvent;
+use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
+use winit::window::WindowId;
+
+/// How the window runs.
+#[derive(Clone, Debug, Default)]
+pub struct WindowOptions {
+    /// Inner size, logical pixels.
+    pub size: [u32; 2],
+    /// Start the planner running.
+    pub run: bool,
+    /// Close after this many frames (smoke tests).
+    pub frames: Option<u64>,
+    /// Write a screenshot here when closing after `frames`.
+    pub screenshot: Option<PathBuf>,
+}
+
+/// What a window session did.
+#[derive(Clone, Debug, PartialEq)]
+pub struct WindowReport {
+    /// Frames presented.
+    pub frames: u64,
+    /// Frames per second over the session.
+    pub frames_per_s: f64,
+    /// The adapter used.
+    pub adapter: String,
+    /// The surface's format.
+    pub surface_format: String,
+    /// Nodes in the planner's trees at the end (N).
+    pub nodes: usize,
+    /// Segments in the renderer's tree buffer at the end.
+    pub tree_segments: u64,
+    /// Uploads into the tree buffer over the session (one per frame that brought new nodes).
+    pub tree_writes: u64,
+    /// Times the tree buffer was reallocated to grow.
+    pub tree_grows: u64,
+    /// The first run's expansions (X) when the window closed.
+    pub expansions: u64,
+    /// The first run's expanding time, s.
+    pub expanding_s: f64,
+    /// The median time the window spent drawing a frame (UI, 3-D views, presenting), ms,
+    /// over the frames drawn while a planner was expanding and over the others; `None` where
+    /// there were none.
+    pub frame_ms: FrameTimes,
+}
+
+/// What went wrong with the window.
+#[derive(Debug, thiserror::Error)]
+pub enum WindowError {
+    /// No display (or winit could not reach it).
+    #[error("cannot open a window: {0}")]
+    EventLoop(String),
+    /// The window could not be made.
+    #[error("cannot create the window: {0}")]
+    Window(String),
+    /// No surface or no adapter that can present to it.
+    #[error("cannot draw into the window: {0}")]
+    Surface(String),
+    /// The renderer failed.
+    #[error(transparent)]
+    Render(#[from] RenderError),
+    /// A screenshot could not be written.
+    #[error("cannot write the screenshot {path}: {message}")]
+    Screenshot {
+        /// Where.
+        path: PathBuf,
+        /// Why not.
+        message: String,
+    },
+}
+
+/// Opens the window on `state` and runs it until it is closed (or `options.frames` ran).
+pub fn run(state: Viewer, options: WindowOptions) -> Result<WindowReport, WindowError> {
+    let event_loop = EventLoop::new().map_err(|e| WindowError::EventLoop(e.to_string()))?;
+    let mut app = App {
+        state,
+        ui: ViewerUi::default(),
+        options,
+        graphics: None,
+        error: None,
+        frames: 0,
+        pacing: Pacing::new(),
+    };
+    event_loop
+        .run_app(&mut app)
+        .map_err(|e| WindowError::EventLoop(e.to_string()))?;
+    match app.error.take() {
+        Some(e) => Err(e),
+        None => Ok(app.report()),
+    }
+}
+
+struct App {
+    state: Viewer,
+    ui: ViewerUi,
+    options: WindowOptions,
+    graphics: Option<Graphics>,
+    error: Option<WindowError>,
+    /// Frames presented.
+    frames: u64,
+    pacing: Pacing,
+}
+
+impl App {
+    /// What the session did, once the window has closed.
+    fn report(&mut self) -> WindowReport {
+        let (adapter, surface_format) = self
+            .graphics
+            .as_ref()
+            .map(Graphics::describe)
+            .unwrap_or_default();
+        let (tree_segments, tree_writes, tree_grows) = self
+            .graphics
+            .as_ref()
+            .and_then(Graphics::tree_buffer)
+            .unwrap_or_default();
+        let numbers = self.state.run_numbers();
+        let (expansions, nodes, expanding_s) = numbers.first().copied().unwrap_or_default();
+        WindowReport {
+            frames: self.frames,
+            frames_per_s: self.pacing.session_frames_per_s(self.frames),
+            adapter,
+            surface_format,
+            nodes,
+            tree_segments,
+            tree_writes,
+            tree_grows,
+            expansions,
+            expanding_s,
+            frame_ms: self.pacing.medians(),
+        }
+    }
+
+    /// One frame; `Ok(true)` when the window should close.
+    fn frame(&mut self) -> Result<bool, WindowError> {
+        let started = Instant::now();
+        let Some(g) = self.graphics.as_mut() else {
+            return Ok(false);
+        };
+        self.state.update();
+        self.state.advance_playback(self.pacing.playback_step());
+        let pass = g.run_ui(&mut self.ui, &mut self.state);
+        g.render_views(&self.state, pass.view_px, self.ui.legend)?;
+        if g.present(&pass) {
+            self.frames += 1;
+        }
+        let last_frame = self.options.frames.is_some_and(|n| self.frames >= n);
+        if let Some(path) = screenshot::due(pass.actions.screenshot, last_frame, &self.options) {
+            let written = g.screenshot(&path, &pass);
+            self.ui.screenshot_note = Some(screenshot::note(written, &path, last_frame)?);
+        }
+        let (quit, repaint_now) = (pass.actions.quit || last_frame, pass.repaint_now);
+        g.finish(pass);
+        self.pace(started, repaint_now);
+        Ok(quit)
+    }
+
+    /// Measures the frame that began at `started` and schedules the next (at once where
+    /// `repaint_now`: egui animates).
+    fn pace(&mut self, started: Instant, repaint_now: bool) {
+        if let Some(fps) = self.pacing.frames_per_s(self.frames) {
+            self.ui.frames_per_s = fps;
+        }
+        let busy = self.state.is_busy() || self.options.frames.is_some() || repaint_now;
+        self.pacing.frame_done(FrameDone {
+            took: started.elapsed(),
+            planning: self.state.is_planning(),
+            busy,
+            planner_first: self.ui.planner_first,
+        });
+    }
+}
+
+impl ApplicationHandler for App {
+    fn resumed(&mut self, event_loop: &ActiveEventLoop) {
+        if self.graphics.is_some() {
+            return;
+        }
+        match Graphics::new(event_loop, self.options.size) {
+            Ok(g) => {
+                let size = g.window.inner_size();
+                self.state
+                    .fit_camera(size.width.max(1) as f32 / size.height.max(1) as f32);
+                g.window.request_redraw();
+                self.graphics = Some(g);
+                self.pacing.start();
+                if self.options.run {
+                    self.state.run();
+                }
+            }
+            Err(e) => {
+                self.error = Some(e);
+                event_loop.exit();
+            }
+        }
+    }
+
+    fn window_event(&mut self, event_loop: &ActiveEventLoop, _: WindowId, event: WindowEvent) {
+        let Some(g) = self.graphics.as_mut() else {
+            return;
+        };
+        let response = g.egui_state.on_window_event(&g.window, &event);
+        match event {
+            WindowEvent::CloseRequested => event_loop.exit(),
+            WindowEvent::Resized(size) => {
+                g.resize(size.width, size.height);
+                g.window.request_redraw();
+            }
+            WindowEvent::RedrawRequested => match self.frame() {
+                Ok(true) => event_loop.exit(),
+                Ok(false) => {}
+                Err(e) => {
+                    self.error = Some(e);
+                    event_loop.exit();
+                }
+            },
+            _ => {
+                if response.repaint {
+                    g.window.request_redraw();
+                }
+            }
+        }
+    }
+
+    fn about_to_wait(&mut self, event_loop: &ActiveEventLoop) {
+        let Some(g) = &self.graphics else {
+            return;
+        };
+        let next_frame = self.pacing.next_frame();
+        if Instant::now() >= next_frame {
+            g.window.request_redraw();
+            event_loop.set_control_flow(ControlFlow::Wait);
+        } else {
+            event_loop.set_control_flow(ControlFlow::WaitUntil(next_frame));
+        }
+    }
+}
