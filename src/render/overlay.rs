@@ -20,6 +20,38 @@ pub fn pixels_per_point(size: [u32; 2]) -> f32 {
     (h / 600.0).min(w / 700.0).clamp(0.5, 2.5)
 }
 
+/// Records the painting of egui's `primitives` (their buffers already updated) by `renderer`
+/// into `view`, in one render pass of `encoder` that first `load`s the target: cleared, or
+/// kept to paint over. The viewer's window paints its whole UI this way.
+pub fn paint_egui(
+    renderer: &egui_wgpu::Renderer,
+    encoder: &mut wgpu::CommandEncoder,
+    view: &wgpu::TextureView,
+    load: wgpu::LoadOp<wgpu::Color>,
+    primitives: &[egui::ClippedPrimitive],
+    screen: &egui_wgpu::ScreenDescriptor,
+) {
+    let mut pass = encoder
+        .begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("egui"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load,
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            depth_stencil_attachment: None,
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        })
+        .forget_lifetime();
+    renderer.render(&mut pass, primitives, screen);
+}
+
 fn color(c: Srgba8) -> Color32 {
     Color32::from_rgba_unmultiplied(c[0], c[1], c[2], c[3])
 }
@@ -157,27 +189,8 @@ impl OverlayRenderer {
         if !extra.is_empty() {
             queue.submit(extra);
         }
-        {
-            let mut pass = encoder
-                .begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some("overlay"),
-                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                        view,
-                        depth_slice: None,
-                        resolve_target: None,
-                        ops: wgpu::Operations {
-                            load: wgpu::LoadOp::Load,
-                            store: wgpu::StoreOp::Store,
-                        },
-                    })],
-                    depth_stencil_attachment: None,
-                    timestamp_writes: None,
-                    occlusion_query_set: None,
-                    multiview_mask: None,
-                })
-                .forget_lifetime();
-            self.renderer.render(&mut pass, &primitives, &screen);
-        }
+        let load = wgpu::LoadOp::Load;
+        paint_egui(&self.renderer, encoder, view, load, &primitives, &screen);
         for id in delta.free.drain() {
             self.renderer.free_texture(&id);
         }

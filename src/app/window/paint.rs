@@ -10,6 +10,7 @@ use super::screenshot;
 use crate::app::ui::{Actions, ViewerUi};
 use crate::app::viewer::Viewer;
 use crate::render::offscreen::{Offscreen, view_formats};
+use crate::render::overlay::paint_egui;
 use crate::render::{Gpu, Renderer};
 use std::path::Path;
 use std::sync::Arc;
@@ -303,7 +304,7 @@ impl Graphics {
             _ => return false,
         };
         let view = texture.texture.create_view(&Default::default());
-        self.paint_egui(&view, pass);
+        self.paint(&view, pass);
         self.window.pre_present_notify();
         self.gpu.queue.present(texture);
         true
@@ -314,7 +315,7 @@ impl Graphics {
     pub(super) fn screenshot(&mut self, path: &Path, pass: &UiPass) -> Result<(), WindowError> {
         let size = [self.config.width, self.config.height];
         let texture = screenshot::texture(&self.gpu, self.config.format, size);
-        self.paint_egui(&texture.create_view(&Default::default()), pass);
+        self.paint(&texture.create_view(&Default::default()), pass);
         screenshot::save(&self.gpu, &texture, path)
     }
 
@@ -325,8 +326,8 @@ impl Graphics {
         }
     }
 
-    /// Paints `pass`'s primitives into `view` (cleared first).
-    fn paint_egui(&mut self, view: &wgpu::TextureView, pass: &UiPass) {
+    /// Paints `pass`'s primitives into `view` (cleared first) and submits.
+    fn paint(&mut self, view: &wgpu::TextureView, pass: &UiPass) {
         let (primitives, screen) = (&pass.primitives, &pass.screen);
         let device = &self.gpu.device;
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
@@ -339,27 +340,15 @@ impl Graphics {
             primitives,
             screen,
         );
-        {
-            let mut pass = encoder
-                .begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some("egui"),
-                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                        view,
-                        depth_slice: None,
-                        resolve_target: None,
-                        ops: wgpu::Operations {
-                            load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                            store: wgpu::StoreOp::Store,
-                        },
-                    })],
-                    depth_stencil_attachment: None,
-                    timestamp_writes: None,
-                    occlusion_query_set: None,
-                    multiview_mask: None,
-                })
-                .forget_lifetime();
-            self.egui_renderer.render(&mut pass, primitives, screen);
-        }
+        let clear = wgpu::LoadOp::Clear(wgpu::Color::BLACK);
+        paint_egui(
+            &self.egui_renderer,
+            &mut encoder,
+            view,
+            clear,
+            primitives,
+            screen,
+        );
         self.gpu
             .queue
             .submit(extra.into_iter().chain([encoder.finish()]));
