@@ -3,7 +3,7 @@
 //! which kind it is. Opening a scene file goes through [`crate::kinds::dispatch`], the one
 //! place that does.
 
-use super::state::{ViewerError, ViewerState};
+use super::state::{ViewerError, ViewerState, algorithm_title};
 use super::ui::{Actions, ViewerUi};
 use crate::kinds::{self, Kind, Visit};
 use crate::planner::Algorithm;
@@ -45,6 +45,9 @@ pub trait OpenViewer: Any {
     fn is_planning(&self) -> bool;
     /// Each run's expansions (X), nodes (N) and expanding time in seconds.
     fn run_numbers(&self) -> Vec<(u64, usize, f64)>;
+    /// Each run's planner as the paper writes it (`RRT`, `T-RRT`), in the order of
+    /// [`Self::run_numbers`].
+    fn run_names(&self) -> Vec<&'static str>;
     /// Fits the camera to the scene at `aspect`.
     fn fit_camera(&mut self, aspect: f32);
     /// The number of views (runs): one, two in compare mode.
@@ -117,6 +120,12 @@ impl<P: Kind> OpenViewer for ViewerState<P> {
                 let s = r.stats();
                 (s.expansions, s.nodes, s.elapsed_s)
             })
+            .collect()
+    }
+    fn run_names(&self) -> Vec<&'static str> {
+        self.runs()
+            .iter()
+            .map(|r| algorithm_title(r.algorithm()))
             .collect()
     }
     fn fit_camera(&mut self, aspect: f32) {
@@ -271,6 +280,11 @@ impl Viewer {
     /// Each run's expansions (X), nodes (N) and expanding time in seconds.
     pub fn run_numbers(&self) -> Vec<(u64, usize, f64)> {
         self.0.run_numbers()
+    }
+
+    /// Each run's planner as the paper writes it (`RRT`, `T-RRT`).
+    pub fn run_names(&self) -> Vec<&'static str> {
+        self.0.run_names()
     }
 
     /// Fits the camera to the scene at `aspect`.

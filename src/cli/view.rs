@@ -9,7 +9,8 @@ use crate::cli::plan::algorithm;
 use crate::{ViewArgs, load_any_scene};
 use anyhow::{Result, anyhow, bail};
 use flycrane::app::frame_builder::share_scale;
-use flycrane::app::{TreeSegments, Viewer, WindowOptions};
+use flycrane::app::window::RunReport;
+use flycrane::app::{TreeSegments, Viewer, WindowOptions, WindowReport};
 use flycrane::kinds::{self, Kind, Visit};
 use flycrane::planner::metrics::{arc_lengths, path_metrics, point_at};
 use flycrane::planner::parameters::Settings;
@@ -60,27 +61,44 @@ set); render a picture instead with --render OUT.png, or run under a virtual dis
         screenshot: args.screenshot.clone(),
     };
     let report = flycrane::app::window::run(viewer, options)?;
-    eprintln!(
-        "window closed after {} frames ({:.1} frames/s; adapter {}, surface {}); N {} nodes, \
-tree buffer {} segments in {} writes, grown {} times; X {} expansions in {:.2} s of expanding \
-time; median frame {} while planning, {} with the planner stopped",
-        report.frames,
-        report.frames_per_s,
-        report.adapter,
-        report.surface_format,
-        report.nodes,
-        report.tree_segments,
-        report.tree_writes,
-        report.tree_grows,
-        report.expansions,
-        report.expanding_s,
-        milliseconds(report.frame_ms.planning),
-        milliseconds(report.frame_ms.stopped),
-    );
+    eprintln!("{}", exit_line(&report));
     if let Some(path) = &args.screenshot {
         eprintln!("wrote {}", path.display());
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// The line the window prints when it closes: frames, adapter, each run's N, X and expanding
+/// time (both runs' in compare mode), the first view's tree buffer and the median frame times.
+fn exit_line(report: &WindowReport) -> String {
+    let runs: Vec<String> = report.runs.iter().map(run_numbers).collect();
+    let buffer = match report.runs.as_slice() {
+        [first, _, ..] => format!("{}'s tree buffer", first.name),
+        _ => "tree buffer".to_owned(),
+    };
+    format!(
+        "window closed after {} frames ({:.1} frames/s; adapter {}, surface {}); {}; {buffer} \
+{} segments in {} writes, grown {} times; median frame {} while planning, {} with the planner \
+stopped",
+        report.frames,
+        report.frames_per_s,
+        report.adapter,
+        report.surface_format,
+        runs.join("; "),
+        report.tree_segments,
+        report.tree_writes,
+        report.tree_grows,
+        milliseconds(report.frame_ms.planning),
+        milliseconds(report.frame_ms.stopped),
+    )
+}
+
+/// `RRT: N … nodes, X … expansions in … s of expanding time`.
+fn run_numbers(run: &RunReport) -> String {
+    format!(
+        "{}: N {} nodes, X {} expansions in {:.2} s of expanding time",
+        run.name, run.nodes, run.expansions, run.expanding_s
+    )
 }
 
 /// `settings` with `view`'s tuning flags and `--iterations` (a limit on X) on top.
@@ -290,6 +308,7 @@ fn render<D: Problem>(
     Ok((image, summary.join("; ")))
 }
 
+/// A median frame time: `12.3 ms`, or `not measured` where no frame was drawn.
 fn milliseconds(ms: Option<f64>) -> String {
-    ms.map_or_else(|| "-".to_owned(), |ms| format!("{ms:.1} ms"))
+    ms.map_or_else(|| "not measured".to_owned(), |ms| format!("{ms:.1} ms"))
 }

@@ -490,6 +490,51 @@ fn has_xvfb() -> bool {
         .is_ok_and(|o| o.status.success())
 }
 
+/// Whether a window test must be skipped: `xvfb-run` is missing (a failure instead where
+/// `FLYCRANE_REQUIRE_XVFB=1`).
+fn skipped_without_xvfb() -> bool {
+    if has_xvfb() {
+        return false;
+    }
+    assert!(
+        std::env::var("FLYCRANE_REQUIRE_XVFB").as_deref() != Ok("1"),
+        "FLYCRANE_REQUIRE_XVFB=1 but xvfb-run is not installed (apt-get install xvfb)"
+    );
+    eprintln!("skipped: xvfb-run is not installed");
+    true
+}
+
+/// The line the window prints on closing, out of its standard error.
+fn exit_line(stderr: &str) -> &str {
+    stderr
+        .lines()
+        .find(|l| l.starts_with("window closed after"))
+        .unwrap_or_else(|| panic!("no exit line in {stderr}"))
+}
+
+/// Asserts that both median frame times in the exit `line` are a number of milliseconds or
+/// "not measured" (never a bare "-").
+fn assert_medians_in_words(line: &str) {
+    let (_, medians) = line
+        .split_once("median frame ")
+        .unwrap_or_else(|| panic!("no median frame in {line}"));
+    let (planning, stopped) = medians
+        .split_once(", ")
+        .unwrap_or_else(|| panic!("two medians in {line}"));
+    for (median, when) in [
+        (planning, " while planning"),
+        (stopped, " with the planner stopped"),
+    ] {
+        let value = median
+            .strip_suffix(when)
+            .unwrap_or_else(|| panic!("{when:?} after the median in {line}"));
+        let ms = value
+            .strip_suffix(" ms")
+            .is_some_and(|v| v.parse::<f64>().is_ok());
+        assert!(ms || value == "not measured", "median {value:?}: {line}");
+    }
+}
+
 /// Runs `flycrane ARGS` under Xvfb on a `screen`-sized display; asserts exit 0 and returns
 /// its standard error.
 fn window(screen: &str, args: &[&str]) -> String {
@@ -509,12 +554,7 @@ fn window(screen: &str, args: &[&str]) -> String {
 
 #[test]
 fn the_window_runs_under_xvfb_and_its_screenshot_shows_the_panel_and_the_scene() {
-    if !has_xvfb() {
-        assert!(
-            std::env::var("FLYCRANE_REQUIRE_XVFB").as_deref() != Ok("1"),
-            "FLYCRANE_REQUIRE_XVFB=1 but xvfb-run is not installed (apt-get install xvfb)"
-        );
-        eprintln!("skipped: xvfb-run is not installed");
+    if skipped_without_xvfb() {
         return;
     }
     let dir = tempfile::tempdir().expect("a temporary folder");
@@ -599,34 +639,61 @@ fn the_window_runs_under_xvfb_and_its_screenshot_shows_the_panel_and_the_scene()
     eprintln!("sky {sky_share:.2}, dark panel {dark:.2}, orange-ish {orange}");
 }
 
+/// `view` on the walled-off fixture with `extra` flags, its planners stopped at 300
+/// expansions, for 12 frames of an 800 × 560 window under Xvfb; its standard error.
+fn walled_off_300(extra: &[&str]) -> String {
+    let mut args = vec![
+        "view",
+        "tests/fixtures/walled_off.toml",
+        "--iterations",
+        "300",
+        "--frames",
+        "12",
+        "--width",
+        "800",
+        "--height",
+        "560",
+    ];
+    args.extend_from_slice(extra);
+    window("1024x700", &args)
+}
+
 /// `--iterations` stops the window's planner at that many expansions (how the README times
 /// frames with a 50,000-node tree), and the exit line gives the median frame times.
 #[test]
 fn the_window_stops_its_planner_at_iterations_and_reports_frame_times() {
-    if !has_xvfb() {
-        eprintln!("skipped: xvfb-run is not installed");
+    if skipped_without_xvfb() {
         return;
     }
-    let stderr = window(
-        "1024x700",
-        &[
-            "view",
-            "tests/fixtures/walled_off.toml",
-            "--iterations",
-            "300",
-            "--frames",
-            "12",
-            "--width",
-            "800",
-            "--height",
-            "560",
-        ],
-    );
+    let stderr = walled_off_300(&[]);
     assert!(stderr.contains("X 300 expansions"), "{stderr}");
     assert!(
         stderr.contains(" ms with the planner stopped"),
         "frames were drawn after the limit: {stderr}"
     );
+    assert_medians_in_words(exit_line(&stderr));
+}
+
+/// With `--compare` the exit line gives each run's N, X and expanding time, RRT's and
+/// T-RRT's, and a median frame time with no frames is "not measured", never "-".
+#[test]
+fn the_windows_exit_line_in_compare_mode_names_both_runs_numbers() {
+    if skipped_without_xvfb() {
+        return;
+    }
+    let stderr = walled_off_300(&["--compare"]);
+    let line = exit_line(&stderr);
+    for run in ["; RRT: N ", "; T-RRT: N "] {
+        assert!(line.contains(run), "{run:?} in {line}");
+    }
+    // Both planners stop at the limit of 300 expansions: each run's X is its own.
+    assert_eq!(
+        line.matches(" nodes, X 300 expansions in ").count(),
+        2,
+        "{line}"
+    );
+    assert!(line.contains("RRT's tree buffer"), "{line}");
+    assert_medians_in_words(line);
 }
 
 #[test]

@@ -48,22 +48,31 @@ pub struct WindowReport {
     pub adapter: String,
     /// The surface's format.
     pub surface_format: String,
-    /// Nodes in the planner's trees at the end (N).
-    pub nodes: usize,
-    /// Segments in the renderer's tree buffer at the end.
+    /// Each run's numbers at the end: one run, or RRT then T-RRT in compare mode.
+    pub runs: Vec<RunReport>,
+    /// Segments in the first 3-D view's tree buffer at the end.
     pub tree_segments: u64,
     /// Uploads into the tree buffer over the session (one per frame that brought new nodes).
     pub tree_writes: u64,
     /// Times the tree buffer was reallocated to grow.
     pub tree_grows: u64,
-    /// The first run's expansions (X) when the window closed.
-    pub expansions: u64,
-    /// The first run's expanding time, s.
-    pub expanding_s: f64,
     /// The median time the window spent drawing a frame (UI, 3-D views, presenting), ms,
     /// over the frames drawn while a planner was expanding and over the others; `None` where
     /// there were none.
     pub frame_ms: FrameTimes,
+}
+
+/// One planner run's numbers when the window closed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RunReport {
+    /// Its planner as the paper writes it: `RRT`, `T-RRT`.
+    pub name: String,
+    /// Expansion attempts (X).
+    pub expansions: u64,
+    /// Nodes in its trees (N).
+    pub nodes: usize,
+    /// Its expanding time, s.
+    pub expanding_s: f64,
 }
 
 /// What went wrong with the window.
@@ -136,19 +145,27 @@ impl App {
             .as_ref()
             .and_then(Graphics::tree_buffer)
             .unwrap_or_default();
-        let numbers = self.state.run_numbers();
-        let (expansions, nodes, expanding_s) = numbers.first().copied().unwrap_or_default();
+        let runs = self
+            .state
+            .run_names()
+            .into_iter()
+            .zip(self.state.run_numbers())
+            .map(|(name, (expansions, nodes, expanding_s))| RunReport {
+                name: name.to_string(),
+                expansions,
+                nodes,
+                expanding_s,
+            })
+            .collect();
         WindowReport {
             frames: self.frames,
             frames_per_s: self.pacing.session_frames_per_s(self.frames),
             adapter,
             surface_format,
-            nodes,
+            runs,
             tree_segments,
             tree_writes,
             tree_grows,
-            expansions,
-            expanding_s,
             frame_ms: self.pacing.medians(),
         }
     }
