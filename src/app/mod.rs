@@ -10,7 +10,9 @@
 //! | [`crate::problem`] | (moved out of the app) what every subcommand and the viewer need of a kind of scene |
 //! | [`frame_builder`] | scene + configuration + tree + path → a `FrameDesc` |
 //! | [`costmap_frame`] | a 2-D cost map as a coloured landscape + tree + path + step markers → a `FrameDesc` |
-//! | [`state`] | the viewer's state without a window: scene, worker, drawn tree, camera, settings, stats |
+//! | [`state`] | the viewer's state without a window: scene, start and goal, the runs, camera, settings |
+//! | [`run`] | one planner run: its worker, the tree mirrored from it, status, trace, path, playback, stats |
+//! | [`playback`] | where along the path the crane is shown, and the path's cost and range profile |
 //! | [`panels`] | the side panel's panels, one struct and file each: scene picker, planner controls, parameters, start and goal, stats, playback, plots, cost slices ([`panels::slices`]), view options |
 //! | [`problem_ui`] | what the side panel shows differently per kind of scene |
 //! | [`shortcuts`] | the one table of keyboard shortcuts: the key handler and the help text |
@@ -22,7 +24,9 @@ pub mod costmap_frame;
 
 pub mod frame_builder;
 pub mod panels;
+pub mod playback;
 pub mod problem_ui;
+pub mod run;
 pub mod shortcuts;
 pub mod state;
 pub mod ui;
