@@ -1,0 +1,263 @@
+//! RRT and T-RRT (Algorithm 1), one expansion at a time, with one tree (the paper's) or two.
+//!
+//! Each [`Planner::step`] is one iteration of the main loop (one expansion attempt, X).
+//!
+//! **One tree** (`bidirectional = false`, Algorithm 1 as printed): sample (the goal with
+//! probability `goal_bias`), find the nearest node, for T-RRT apply refinement control
+//! (Algorithm 3), extend by at most δ, check the new configuration and the edge at
+//! `edge_resolution`, for T-RRT apply the transition test (Algorithm 2), add the node; after each
+//! new node within δ of the goal, try the edge to the goal (for T-RRT through the transition
+//! test).
+//!
+//! **Two trees** (`bidirectional = true`, the bidirectional T-RRT of Devaurs, Siméon and Cortés,
+//! 2013): one tree grows from the start and one from the goal, each with its own temperature and
+//! cost range. Each iteration extends one tree toward a sample exactly as above, then greedily
+//! extends the other tree toward the new node, step by step, until it reaches it (the trees are
+//! joined and the search ends) or a step fails. A transition test judges each move in the
+//! direction its tree grows (as OMPL's BiTRRT does), so both trees follow the valleys of the
+//! cost; judging the goal tree's moves in the path's direction instead sends that tree up every
+//! ridge, and its paths measured 10–1000× more mechanical work on `scenes/open.toml`. The first
+//! iteration, and a `goal_bias` share of the others, extend toward the other tree's root
+//! instead of a sample, so a straight, level connection is found at once where there is one.
+//! RRT with two trees is RRT-Connect's extend–connect scheme.
+//!
+//! Defaults: two trees and T_rate = 1.0; [`Params::paper`] is the paper's planner (one tree,
+//! T_rate = 0.1), and the command line's `--paper` selects it.
+//!
+//! The planner is deterministic for a seed (ChaCha8) and `Send`, so it can run on a worker
+//! thread; T_rate, ρ, δ, c_max and the goal bias may be changed between steps.
+//!
+//! This module owns the [`Planner`]'s state, its making, what it reports and the step that
+//! dispatches one iteration; `one_tree` and `two_trees` run an iteration, `extend` extends a
+//! tree by one step, `recording` traces an iteration, `params` holds the parameters and
+//! `outcome` the types a step reports.
+
+mod extend;
+mod one_tree;
+mod outcome;
+mod params;
+mod recording;
+mod two_trees;
+
+pub use outcome::{Added, Counters, Expansion, StartError, TreeIndex};
+pub use params::{Algorithm, PAPER_TEMPERATURE_RATE, Params};
+
+use super::space::Space;
+use super::trace::{StepTrace, TransitionTrace};
+use super::transition_test::Temperature;
+use super::tree::Tree;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use recording::Recording;
+
+/// How a completed search ends.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Solution {
+    /// One tree: the goal's node in it.
+    Goal(u32),
+    /// Two trees: a start-tree node and a goal-tree node joined by a valid edge.
+    Joined { start: u32, goal: u32 },
+}
+
+/// A running RRT or T-RRT.
+pub struct Planner<S: Space> {
+    space: S,
+    params: Params,
+    trees: Vec<Tree<S::State>>,
+    temperatures: Vec<Temperature>,
+    goal: S::State,
+    goal_cost: f64,
+    rng: ChaCha8Rng,
+    counters: Counters,
+    solution: Option<Solution>,
+    added: Vec<Added>,
+    scratch: Vec<f64>,
+    tracing: bool,
+    recording: Recording<S::State>,
+    last_transition: Option<TransitionTrace>,
+    trace: Option<StepTrace<S::State>>,
+}
+
+impl<S: Space> Planner<S> {
+    /// A planner from `start` to `goal`, seeded.
+    pub fn new(
+        space: S,
+        start: S::State,
+        goal: S::State,
+        params: Params,
+        seed: u64,
+    ) -> Result<Self, StartError> {
+        let start_cost = space.cost(&start).ok_or(StartError::InvalidStart)?;
+        let goal_cost = space.cost(&goal).ok_or(StartError::InvalidGoal)?;
+        let mut scratch = vec![0.0; space.embedding_dim()];
+        space.embed(&start, &mut scratch);
+        let mut trees = vec![Tree::with_strategy(
+            start,
+            start_cost,
+            &scratch,
+            params.nearest,
+        )];
+        if params.bidirectional {
+            space.embed(&goal, &mut scratch);
+            trees.push(Tree::with_strategy(
+                goal.clone(),
+                goal_cost,
+                &scratch,
+                params.nearest,
+            ));
+        }
+        let temperature = Temperature {
+            value: params.initial_temperature,
+            rate: params.temperature_rate,
+        };
+        Ok(Self {
+            space,
+            params,
+            temperatures: vec![temperature; trees.len()],
+            trees,
+            goal,
+            goal_cost,
+            rng: ChaCha8Rng::seed_from_u64(seed),
+            counters: Counters::default(),
+            solution: None,
+            added: Vec::new(),
+            scratch,
+            tracing: false,
+            recording: Recording::default(),
+            last_transition: None,
+            trace: None,
+        })
+    }
+
+    /// The space.
+    pub fn space(&self) -> &S {
+        &self.space
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    /// Changes parameters between steps (T_rate, ρ, δ, c_max, goal bias, resolution, the
+    /// transition mode); the temperatures keep their values. The algorithm, the number of
+    /// trees, T_init and the nearest-neighbour strategy are fixed when the planner is made.
+    pub fn set_params(&mut self, params: Params) {
+        let fixed = self.params;
+        self.params = Params {
+            algorithm: fixed.algorithm,
+            bidirectional: fixed.bidirectional,
+            initial_temperature: fixed.initial_temperature,
+            nearest: fixed.nearest,
+            ..params
+        };
+        for t in &mut self.temperatures {
+            t.rate = params.temperature_rate;
+        }
+    }
+
+    /// The start tree.
+    pub fn tree(&self) -> &Tree<S::State> {
+        &self.trees[0]
+    }
+
+    /// The trees: the start tree, then (bidirectional) the goal tree.
+    pub fn trees(&self) -> &[Tree<S::State>] {
+        &self.trees
+    }
+
+    /// Nodes in all trees (N).
+    pub fn nodes(&self) -> usize {
+        self.trees.iter().map(Tree::len).sum()
+    }
+
+    /// The start tree's temperature T.
+    pub fn temperature(&self) -> f64 {
+        self.temperatures[0].value
+    }
+
+    /// Each tree's temperature.
+    pub fn temperatures(&self) -> Vec<f64> {
+        self.temperatures.iter().map(|t| t.value).collect()
+    }
+
+    /// Lowest and highest node cost over all trees.
+    pub fn cost_bounds(&self) -> (f64, f64) {
+        self.trees.iter().fold((f64::INFINITY, 0.0), |(lo, hi), t| {
+            let (a, b) = t.cost_bounds();
+            (lo.min(a), hi.max(b))
+        })
+    }
+
+    /// Expansion attempts so far (X).
+    pub fn expansions(&self) -> u64 {
+        self.counters.expansions
+    }
+
+    /// Everything counted so far.
+    pub fn counters(&self) -> &Counters {
+        &self.counters
+    }
+
+    /// The nodes added by the last step, in order (with one tree, the goal's node too).
+    pub fn last_added(&self) -> &[Added] {
+        &self.added
+    }
+
+    /// Switches step tracing on or off (off when made). While on, each [`Planner::step`]
+    /// records a [`StepTrace`] of what it did; while off nothing is recorded or cloned.
+    pub fn set_tracing(&mut self, on: bool) {
+        self.tracing = on;
+        if !on {
+            self.trace = None;
+        }
+    }
+
+    /// True while step tracing is on.
+    pub fn is_tracing(&self) -> bool {
+        self.tracing
+    }
+
+    /// The trace of the last step that expanded (not one refused as already solved), while
+    /// tracing is on.
+    pub fn last_trace(&self) -> Option<&StepTrace<S::State>> {
+        self.trace.as_ref()
+    }
+
+    /// True once the path is complete.
+    pub fn is_solved(&self) -> bool {
+        self.solution.is_some()
+    }
+
+    /// The path from start to goal, once solved.
+    pub fn path(&self) -> Option<Vec<S::State>> {
+        Some(match self.solution? {
+            Solution::Goal(g) => self.trees[0].path_to(g).into_iter().cloned().collect(),
+            Solution::Joined { start, goal } => {
+                let mut path: Vec<S::State> =
+                    self.trees[0].path_to(start).into_iter().cloned().collect();
+                path.extend(self.trees[1].path_to(goal).into_iter().rev().cloned());
+                path
+            }
+        })
+    }
+
+    /// One iteration of the main loop.
+    pub fn step(&mut self) -> Expansion {
+        self.added.clear();
+        if self.solution.is_some() {
+            return Expansion::AlreadySolved;
+        }
+        self.counters.expansions += 1;
+        let temperatures_before = self.tracing.then(|| self.temperatures());
+        let expansion = if self.params.bidirectional {
+            self.step_bidirectional()
+        } else {
+            self.step_single()
+        };
+        if let Some(before) = temperatures_before {
+            self.trace = self.finish_trace(before, &expansion);
+        }
+        expansion
+    }
+}

@@ -1,0 +1,98 @@
+//! One iteration with one tree (Algorithm 1 as printed): sample (the goal with probability
+//! `goal_bias`), extend toward it, and after each new node within δ of the goal try the edge
+//! to the goal (for T-RRT through the transition test).
+
+use super::extend::Extend;
+use super::{Added, Algorithm, Expansion, Planner, Solution};
+use crate::planner::space::Space;
+use crate::planner::trace::{GoalTrace, Target};
+use rand::RngExt;
+
+impl<S: Space> Planner<S> {
+    pub(super) fn step_single(&mut self) -> Expansion {
+        let (target, q_rand) = if self.rng.random_range(0.0..1.0) < self.params.goal_bias {
+            (Target::Goal, self.goal.clone())
+        } else {
+            (Target::Sample, self.space.sample(&mut self.rng))
+        };
+        self.record_target(target, &q_rand);
+        let near = self.nearest(0, &q_rand);
+        let (node, transition) = match self.extend(0, near, &q_rand, None, true) {
+            Extend::Added { node, .. } => (node, self.added.last().and_then(|a| a.transition)),
+            Extend::Failed { why, .. } => return why.expansion(),
+            Extend::Reaches => return Expansion::Invalid,
+        };
+        let q_new = self.trees[0].node(node).state.clone();
+        let c_new = self.trees[0].node(node).cost;
+        let solved = self.space.distance(&q_new, &self.goal) <= self.params.step
+            && self.try_goal(node, c_new);
+        Expansion::Added {
+            tree: 0,
+            node,
+            parent: near,
+            transition,
+            solved,
+        }
+    }
+
+    /// Tries the edge from `node` to the goal (one tree); on success the goal joins the tree.
+    fn try_goal(&mut self, node: u32, c_node: f64) -> bool {
+        let from = self.trees[0].node(node).state.clone();
+        let goal_distance = self.space.distance(&from, &self.goal);
+        let mut goal = GoalTrace {
+            distance: goal_distance,
+            at_goal: goal_distance <= 1e-12,
+            edge_valid: true,
+            transition: None,
+            reached: false,
+        };
+        let reached = self.goal_edge(node, c_node, &from, goal_distance, &mut goal);
+        if self.tracing {
+            goal.reached = reached;
+            self.recording.goal = Some(goal);
+        }
+        reached
+    }
+
+    fn goal_edge(
+        &mut self,
+        node: u32,
+        c_node: f64,
+        from: &S::State,
+        goal_distance: f64,
+        trace: &mut GoalTrace,
+    ) -> bool {
+        if trace.at_goal {
+            // The new node is the goal itself (a goal-biased sample within δ).
+            self.solution = Some(Solution::Goal(node));
+            return true;
+        }
+        if !self
+            .space
+            .edge_valid(from, &self.goal, self.params.edge_resolution)
+        {
+            trace.edge_valid = false;
+            return false;
+        }
+        if self.params.algorithm == Algorithm::Trrt {
+            let tested = self.transition(0, c_node, self.goal_cost);
+            trace.transition = Some(tested);
+            if !tested.verdict.accepted() {
+                return false;
+            }
+        }
+        self.space.embed(&self.goal, &mut self.scratch);
+        let goal = self.goal.clone();
+        let refinement = goal_distance < self.params.step;
+        let g = self.trees[0].push(goal, node, self.goal_cost, &self.scratch, refinement);
+        self.added.push(Added {
+            tree: 0,
+            node: g,
+            parent: node,
+            cost: self.goal_cost,
+            transition: None,
+        });
+        self.solution = Some(Solution::Goal(g));
+        true
+    }
+}

@@ -1,0 +1,64 @@
+//! One iteration with two trees (the bidirectional T-RRT of Devaurs, Siméon and Cortés, 2013;
+//! RRT-Connect's extend–connect scheme for RRT): extend one tree toward a sample or the other
+//! tree's root, then greedily connect the other tree to the new node.
+
+use super::extend::Extend;
+use super::{Expansion, Planner, Solution, TreeIndex};
+use crate::planner::space::Space;
+use crate::planner::trace::Target;
+use rand::RngExt;
+
+impl<S: Space> Planner<S> {
+    pub(super) fn step_bidirectional(&mut self) -> Expansion {
+        // Odd iterations grow the start tree, even ones the goal tree.
+        let a = ((self.counters.expansions + 1) % 2) as TreeIndex;
+        let b = 1 - a;
+        // The first iteration, and then a `goal_bias` share, aim at the other tree's root.
+        let aim_at_root = self.counters.expansions == 1
+            || self.rng.random_range(0.0..1.0) < self.params.goal_bias;
+        let (target, q_rand) = if aim_at_root {
+            (Target::OtherRoot, self.trees[b].node(0).state.clone())
+        } else {
+            (Target::Sample, self.space.sample(&mut self.rng))
+        };
+        self.record_target(target, &q_rand);
+        let near = self.nearest(a, &q_rand);
+        let node = match self.extend(a, near, &q_rand, None, true) {
+            Extend::Added { node, .. } => node,
+            Extend::Failed { why, .. } => return why.expansion(),
+            Extend::Reaches => return Expansion::Invalid,
+        };
+        let transition = self.added.last().and_then(|x| x.transition);
+        let solved = self.connect(b, a, node);
+        Expansion::Added {
+            tree: a,
+            node,
+            parent: near,
+            transition,
+            solved,
+        }
+    }
+
+    /// Greedily extends tree `b` toward node `target` of tree `a` until it is reached (the
+    /// trees are joined) or an extension fails.
+    fn connect(&mut self, b: TreeIndex, a: TreeIndex, target: u32) -> bool {
+        let q = self.trees[a].node(target).state.clone();
+        let c = self.trees[a].node(target).cost;
+        let mut near = self.nearest(b, &q);
+        loop {
+            match self.extend(b, near, &q, Some(c), false) {
+                Extend::Added { node, .. } => near = node,
+                Extend::Reaches => {
+                    let (start, goal) = if b == 0 {
+                        (near, target)
+                    } else {
+                        (target, near)
+                    };
+                    self.solution = Some(Solution::Joined { start, goal });
+                    return true;
+                }
+                Extend::Failed { .. } => return false,
+            }
+        }
+    }
+}
