@@ -6,14 +6,17 @@
 //! into the binary ([`builtin`]). Files are read only here;
 //! everything downstream receives plain data.
 
+pub mod assets;
 pub mod bounds;
 pub mod builtin;
+pub mod context;
 pub mod costmap;
 pub mod error;
 pub mod load;
 pub mod locate;
 pub mod mesh;
 pub mod raw;
+pub mod tables;
 pub mod units;
 
 pub use bounds::Bounds;
