@@ -39,6 +39,7 @@ pub mod collision;
 pub mod cost_slice;
 pub mod kinds;
 pub mod model;
+pub mod output;
 pub mod planner;
 pub mod planning;
 pub mod problem;

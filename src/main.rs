@@ -130,6 +130,10 @@ struct ViewArgs {
     /// RRT beside T-RRT on the same scene, start, goal and seed (the viewer's compare mode).
     #[arg(long)]
     compare: bool,
+    /// Play back this path JSON (`plan --out`'s, or saved by the viewer) in the window; the
+    /// planner waits for Run.
+    #[arg(long, value_name = "PATH.json", conflicts_with = "render")]
+    path: Option<PathBuf>,
     #[command(flatten)]
     tuning: TuningArgs,
 }

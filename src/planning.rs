@@ -241,3 +241,29 @@ impl<W> PathReport<W> {
         }
     }
 }
+
+/// A path JSON that cannot be played back.
+#[derive(Debug, thiserror::Error)]
+pub enum PathFileError {
+    /// Not JSON, or not the path JSON of this kind of scene.
+    #[error("not a path JSON of this kind of scene: {0}")]
+    Json(#[from] serde_json::Error),
+    /// Fewer than two waypoints.
+    #[error("it holds {0} waypoint(s); a path needs at least 2")]
+    TooShort(usize),
+}
+
+/// The waypoints of a path JSON, as written by `plan --out` or the viewer.
+#[derive(Debug, serde::Deserialize)]
+struct PathFile<W> {
+    waypoints: Vec<W>,
+}
+
+/// The path a path JSON `text` holds, as states of `problem`.
+pub fn read_path<P: Problem>(problem: &P, text: &str) -> Result<Vec<StateOf<P>>, PathFileError> {
+    let file: PathFile<P::Waypoint> = serde_json::from_str(text)?;
+    if file.waypoints.len() < 2 {
+        return Err(PathFileError::TooShort(file.waypoints.len()));
+    }
+    Ok(file.waypoints.iter().map(|w| problem.state_of(w)).collect())
+}

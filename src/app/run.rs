@@ -309,6 +309,14 @@ impl<D: Problem> PlannerRun<D> {
         (added, path_arrived)
     }
 
+    /// `path` as this run's path, raw and smoothed alike (a saved path played back); any
+    /// smoothing under way is dropped.
+    pub(super) fn load_path(&mut self, path: Vec<StateOf<D>>) {
+        self.smoothing = None;
+        self.smoothed = Some(path.clone());
+        self.path = Some(path);
+    }
+
     /// Takes the smoothed path if its thread is done (never waits); whether it arrived.
     pub(super) fn take_smoothed(&mut self) -> bool {
         let Some(rx) = &self.smoothing else {

@@ -21,6 +21,7 @@ use crate::validity::Inspection;
 pub use super::playback::{PLAYBACK_S, PROFILE_STEPS, Playback, ProfilePoint};
 pub use super::run::{PlannerRun, SharedSpace, Stats, algorithm_title};
 
+mod path_file;
 mod shown;
 
 /// The FlyCrane viewer's space.

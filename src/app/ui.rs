@@ -51,6 +51,8 @@ pub struct ViewerUi {
     pub slice: SlicePanel,
     /// The view options (legend, pacing, the last screenshot, the frame rate).
     pub view: ViewOptions,
+    /// The playback (and where paths are saved).
+    pub playback: PlaybackPanel,
     /// The 3-D view's aspect ratio last frame (for the camera's fit).
     aspect: Aspect,
 }
@@ -152,7 +154,7 @@ impl ViewerUi {
         StatsPanel.ui(ui, state);
         ui.separator();
         if state.playback().is_some() {
-            PlaybackPanel.ui(ui, state);
+            self.playback.ui(ui, state);
             ui.separator();
         }
         D::extra_ui(ui, &mut self.slice, state);

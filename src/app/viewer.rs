@@ -54,6 +54,8 @@ pub trait OpenViewer: Any {
     fn views(&self) -> usize;
     /// Run `k`'s frame (see [`ViewerState::frame_of`]).
     fn frame_of(&self, k: usize, height_px: u32, legend: bool) -> FrameDesc<'_>;
+    /// Plays back the path in a path JSON (see [`ViewerState::load_path_json`]).
+    fn load_path_json(&mut self, text: &str) -> Result<(), crate::planning::PathFileError>;
     /// The side panel's contents and the shortcuts; a scene file asked for lands in `open`.
     fn controls_ui(
         &mut self,
@@ -136,6 +138,9 @@ impl<P: Kind> OpenViewer for ViewerState<P> {
     }
     fn frame_of(&self, k: usize, height_px: u32, legend: bool) -> FrameDesc<'_> {
         ViewerState::frame_of(self, k, height_px, legend)
+    }
+    fn load_path_json(&mut self, text: &str) -> Result<(), crate::planning::PathFileError> {
+        ViewerState::load_path_json(self, text)
     }
     fn controls_ui(
         &mut self,

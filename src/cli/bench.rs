@@ -3,12 +3,12 @@
 //! `--out DIR`. Written once over [`Kind`]: a problem without tension and force ranges (a
 //! cost map) gets Table I's rows and runs.csv rows, but no Fig. 6.
 
-use super::output::write_whole;
 use super::plan::{algorithm, smoothing};
 use crate::{BenchArgs, PlannerArg, load_any_scene};
 use anyhow::{Context, Result, anyhow, bail};
 use flycrane::bench::{self, Entry, RangeLimits, Record};
 use flycrane::kinds::{self, Kind, Visit};
+use flycrane::output::write_whole;
 use flycrane::planning::Job;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::process::ExitCode;

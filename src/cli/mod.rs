@@ -3,7 +3,6 @@
 
 pub mod bench;
 pub mod inspect;
-pub mod output;
 pub mod plan;
 pub mod tuning;
 pub mod typos;

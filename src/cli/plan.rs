@@ -2,10 +2,10 @@
 //! terminal, a one-screen summary with a legend, the path JSON (docs/design.md §Interface)
 //! written whole, exit 1 when no path is found. Written once over [`Kind`].
 
-use super::output::Output;
 use crate::{PlanArgs, PlannerArg, SmoothArg};
 use anyhow::{Result, bail};
 use flycrane::kinds::{Kind, Visit};
+use flycrane::output::Output;
 use flycrane::planner::{Algorithm, Control, Expansion, Outcome, Planner, Smoothing, Space};
 use flycrane::planning::{self, Job, PathReport, Run};
 use flycrane::problem::Problem;

@@ -4,7 +4,6 @@
 //! with no adapter fails at once with exit 2. Without `--render`, the desktop window
 //! ([`window`]): refused with exit 2 where there is no display.
 
-use super::output::Output;
 use crate::cli::plan::algorithm;
 use crate::{ViewArgs, load_any_scene};
 use anyhow::{Result, anyhow, bail};
@@ -12,6 +11,7 @@ use flycrane::app::frame_builder::share_scale;
 use flycrane::app::window::RunReport;
 use flycrane::app::{TreeSegments, Viewer, WindowOptions, WindowReport};
 use flycrane::kinds::{self, Kind, Visit};
+use flycrane::output::Output;
 use flycrane::planner::metrics::{arc_lengths, path_metrics, point_at};
 use flycrane::planner::parameters::Settings;
 use flycrane::planner::{Algorithm, Control, Expansion, Outcome, Planner};
@@ -54,9 +54,18 @@ set); render a picture instead with --render OUT.png, or run under a virtual dis
         tune(args, s).unwrap_or(s)
     })?;
     viewer.set_compare(args.compare)?;
+    if let Some(path) = &args.path {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| anyhow!("argument --path: cannot read {}: {e}", path.display()))?;
+        viewer
+            .open_mut()
+            .load_path_json(&text)
+            .map_err(|e| anyhow!("argument --path: {}: {e}", path.display()))?;
+    }
     let options = WindowOptions {
         size: [args.width, args.height],
-        run: true,
+        // A path to play back: the planner waits for Run, so the path stays.
+        run: args.path.is_none(),
         frames: args.frames,
         screenshot: args.screenshot.clone(),
     };

@@ -14,7 +14,7 @@ use crate::scene::costmap::CostMapScene;
 use crate::spaces::CostMap;
 use crate::spaces::costmap::CostMapInspection;
 use glam::Vec3;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 
 /// The command line's names of a point's two numbers.
@@ -28,11 +28,12 @@ pub struct CostMapProblem {
 }
 
 /// One waypoint of a cost-map path JSON.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct CostMapWaypoint {
     /// The point, in the map's units.
     pub position: [f64; 2],
     /// Its cost (null where invalid, which a returned path never is).
+    #[serde(default)]
     pub cost: Option<f64>,
 }
 
@@ -141,6 +142,10 @@ impl Problem for CostMapProblem {
             position: *p,
             cost: self.space.cost(p),
         }
+    }
+
+    fn state_of(&self, w: &CostMapWaypoint) -> [f64; 2] {
+        w.position
     }
 
     fn node_point(&self, p: &[f64; 2]) -> [f32; 3] {

@@ -13,7 +13,7 @@ use crate::scene::Scene;
 use crate::spaces::FlyCraneSpace;
 use crate::validity::Inspection;
 use glam::Vec3;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 
 /// The command line's names of a configuration's nine numbers (angles in degrees).
@@ -27,7 +27,7 @@ pub struct FlyCraneProblem {
 }
 
 /// One waypoint of a FlyCrane path JSON (docs/design.md §Interface).
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Waypoint {
     /// Platform reference point, m.
     pub position: [f64; 3],
@@ -36,8 +36,10 @@ pub struct Waypoint {
     /// α16, α23, α45, degrees.
     pub alpha_deg: [f64; 3],
     /// c(q) (null where invalid, which a returned path never is).
+    #[serde(default)]
     pub cost: Option<f64>,
-    /// Robot positions, m.
+    /// Robot positions, m (not needed to read a path back).
+    #[serde(default)]
     pub robots: [[f64; 3]; 3],
 }
 
@@ -181,6 +183,10 @@ impl Problem for FlyCraneProblem {
             cost: r.cost,
             robots: r.robots,
         }
+    }
+
+    fn state_of(&self, w: &Waypoint) -> Configuration {
+        Configuration::from_degrees(w.position, w.tilt_torsion_deg, w.alpha_deg)
     }
 
     fn node_point(&self, q: &Configuration) -> [f32; 3] {

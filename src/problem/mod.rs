@@ -22,6 +22,7 @@ use crate::planner::parameters::Settings;
 use crate::render::{Camera, FrameDesc};
 use glam::Vec3;
 use serde::Serialize;
+use serde::de::DeserializeOwned;
 use std::sync::Arc;
 
 /// A planning state of problem `P`.
@@ -129,8 +130,8 @@ pub trait Problem: Send + Sync + 'static {
     type Space: Space + 'static;
     /// `inspect`'s JSON for one state.
     type Report: Serialize;
-    /// One waypoint of the path JSON.
-    type Waypoint: Serialize;
+    /// One waypoint of the path JSON (read back to play a saved path).
+    type Waypoint: Serialize + DeserializeOwned;
 
     /// The scene's name.
     fn name(&self) -> &str;
@@ -175,6 +176,9 @@ pub trait Problem: Send + Sync + 'static {
 
     /// `s` as a waypoint of the path JSON.
     fn waypoint(&self, s: &StateOf<Self>) -> Self::Waypoint;
+
+    /// The state a waypoint of the path JSON describes.
+    fn state_of(&self, w: &Self::Waypoint) -> StateOf<Self>;
 
     /// Where a tree node in state `s` is drawn (world).
     fn node_point(&self, s: &StateOf<Self>) -> [f32; 3];

@@ -898,3 +898,83 @@ fn compare_mode_writes_its_stats_as_large_as_one_run_does() {
         "compare mode's stats are smaller: {two} < {one}"
     );
 }
+
+#[test]
+fn the_viewer_saves_its_path_as_plans_json_and_plays_a_saved_one_back() {
+    let mut state = into_fc(app());
+    state.run();
+    wait_for(&mut state, "the smoothed path", |s| {
+        s.smoothed_path().is_some() && s.playback().is_some()
+    });
+    let dir = tempfile::tempdir().expect("a folder");
+    let file = dir.path().join("saved.json");
+    let mut h = harness((ViewerUi::default(), Viewer::new(state)));
+    h.state_mut().0.playback.file = file.to_string_lossy().into_owned();
+    h.get_by_label("save path").click_accesskit();
+    h.run();
+    let note = h.state().0.playback.note.clone();
+    assert_eq!(note, Some(format!("wrote {}", file.display())));
+    let text = std::fs::read_to_string(&file).expect("the saved path");
+    let json: serde_json::Value = serde_json::from_str(&text).expect("JSON");
+    for key in [
+        "scene",
+        "planner",
+        "seed",
+        "solved",
+        "stats",
+        "parameters",
+        "waypoints",
+    ] {
+        assert!(json.get(key).is_some(), "no {key} in {text}");
+    }
+    let shown = fc(&h.state().1).path().expect("a path").to_vec();
+    assert_eq!(
+        json["waypoints"].as_array().map(Vec::len),
+        Some(shown.len())
+    );
+
+    let mut fresh = into_fc(app());
+    assert!(fresh.playback().is_none());
+    fresh.load_path_json(&text).expect("a path JSON");
+    let loaded = fresh.path().expect("the loaded path").to_vec();
+    assert_eq!(loaded.len(), shown.len());
+    for (a, b) in loaded.iter().zip(&shown) {
+        assert!((a.position - b.position).norm() < 1e-12, "{a:?} vs {b:?}");
+        for k in 0..3 {
+            assert!((a.alpha[k] - b.alpha[k]).abs() < 1e-12);
+        }
+    }
+    assert!(fresh.playback().is_some(), "the loaded path plays back");
+    assert!(fresh.load_path_json("{\"waypoints\": []}").is_err());
+    assert!(fresh.load_path_json("not json").is_err());
+}
+
+#[test]
+fn view_plays_back_a_path_from_plan_under_xvfb_and_refuses_a_bad_one() {
+    if skipped_without_xvfb() {
+        return;
+    }
+    let dir = tempfile::tempdir().expect("a folder");
+    let path = dir.path().join("open.json");
+    let out = flycrane()
+        .args(["plan", "scenes/open.toml", "--quiet", "--out"])
+        .arg(&path)
+        .output()
+        .expect("plan runs");
+    assert!(out.status.success());
+    let p = path.to_string_lossy().into_owned();
+    window(
+        "800x600",
+        &["view", "scenes/open.toml", "--path", &p, "--frames", "3"],
+    );
+    std::fs::write(&path, "{\"waypoints\": 3}").expect("write");
+    let out = std::process::Command::new("xvfb-run")
+        .args(["-a", "-s", "-screen 0 800x600x24"])
+        .arg(assert_cmd::cargo::cargo_bin("flycrane"))
+        .args(["view", "scenes/open.toml", "--path", &p, "--frames", "3"])
+        .current_dir(common::manifest_dir())
+        .output()
+        .expect("xvfb-run runs");
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("argument --path"));
+}

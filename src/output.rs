@@ -3,9 +3,31 @@
 //! temporary file beside it and renamed into place. A failed or interrupted command leaves
 //! no partial or empty file, and never replaces a good file with a bad one.
 
-use anyhow::{Context, Result, bail};
 use std::io::Write;
 use std::path::{Path, PathBuf};
+
+/// An output file that cannot be written.
+#[derive(Debug, thiserror::Error)]
+pub enum OutputError {
+    /// The path names a folder.
+    #[error("argument {flag}: {} is a directory", path.display())]
+    Folder {
+        /// The argument that named it.
+        flag: &'static str,
+        /// The path.
+        path: PathBuf,
+    },
+    /// The folder does not take the file, or writing failed.
+    #[error("argument {flag}: cannot write {}: {error}", path.display())]
+    Write {
+        /// The argument that named it.
+        flag: &'static str,
+        /// The path.
+        path: PathBuf,
+        /// Why.
+        error: std::io::Error,
+    },
+}
 
 /// A file to be written later, its path checked now.
 #[derive(Clone, Debug)]
@@ -25,16 +47,27 @@ fn folder(path: &Path) -> &Path {
 impl Output {
     /// Checks that `path` (named by argument `flag`) can be written: not a folder, in a folder
     /// that takes a new file. Nothing is left behind.
-    pub fn check(path: &Path, flag: &'static str) -> Result<Self> {
-        if path.is_dir() {
-            bail!("argument {flag}: {} is a directory", path.display());
-        }
-        tempfile::NamedTempFile::new_in(folder(path))
-            .with_context(|| format!("argument {flag}: cannot write {}", path.display()))?;
-        Ok(Self {
+    pub fn check(path: &Path, flag: &'static str) -> Result<Self, OutputError> {
+        let out = Self {
             path: path.to_path_buf(),
             flag,
-        })
+        };
+        if path.is_dir() {
+            return Err(OutputError::Folder {
+                flag,
+                path: out.path,
+            });
+        }
+        temporary(folder(path)).map_err(|e| out.error(e))?;
+        Ok(out)
+    }
+
+    fn error(&self, error: std::io::Error) -> OutputError {
+        OutputError::Write {
+            flag: self.flag,
+            path: self.path.clone(),
+            error,
+        }
     }
 
     /// The path.
@@ -43,20 +76,11 @@ impl Output {
     }
 
     /// Writes `bytes` whole: to a temporary file beside the path, then renamed into place.
-    pub fn write(&self, bytes: &[u8]) -> Result<()> {
-        let fail = || {
-            format!(
-                "argument {}: cannot write {}",
-                self.flag,
-                self.path.display()
-            )
-        };
-        let mut tmp = temporary(folder(&self.path)).with_context(fail)?;
-        tmp.write_all(bytes).with_context(fail)?;
-        tmp.as_file().sync_all().with_context(fail)?;
-        tmp.persist(&self.path)
-            .map_err(|e| e.error)
-            .with_context(fail)?;
+    pub fn write(&self, bytes: &[u8]) -> Result<(), OutputError> {
+        let mut tmp = temporary(folder(&self.path)).map_err(|e| self.error(e))?;
+        tmp.write_all(bytes).map_err(|e| self.error(e))?;
+        tmp.as_file().sync_all().map_err(|e| self.error(e))?;
+        tmp.persist(&self.path).map_err(|e| self.error(e.error))?;
         Ok(())
     }
 }
@@ -72,7 +96,7 @@ fn temporary(dir: &Path) -> std::io::Result<tempfile::NamedTempFile> {
 }
 
 /// Writes `bytes` to `path` whole (see [`Output::write`]).
-pub fn write_whole(path: &Path, flag: &'static str, bytes: &[u8]) -> Result<()> {
+pub fn write_whole(path: &Path, flag: &'static str, bytes: &[u8]) -> Result<(), OutputError> {
     Output {
         path: path.to_path_buf(),
         flag,

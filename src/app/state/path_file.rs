@@ -1,0 +1,53 @@
+//! A run's path as `plan`'s path JSON, and a saved path played back: the viewer and `plan`
+//! speak the same file. Saving takes the path shown (smoothed when shown and ready) with the
+//! run's numbers; loading puts a path in the first run for its playback, paused.
+
+use super::ViewerState;
+use crate::planner::Outcome;
+use crate::planner::smoothing::Smoothing;
+use crate::planning::{self, Job, PathFileError, PathReport};
+use crate::problem::{Problem, StateOf};
+
+impl<D: Problem> ViewerState<D> {
+    /// Run `k`'s path as the path JSON `plan --out` writes, once it has one.
+    pub fn path_report(&self, k: usize) -> Option<PathReport<D::Waypoint>> {
+        let run = self.runs.get(k)?;
+        let raw = run.raw_path()?.to_vec();
+        let shown = run.path_shown(self.show_smoothed)?.to_vec();
+        let mut job = Job::new(self.settings, run.algorithm(), self.seed);
+        if run.smoothed_path().is_none() || !self.show_smoothed {
+            job.smoothing = Smoothing::None;
+        }
+        let stats = run.stats();
+        let result = planning::Run {
+            outcome: run.finished().unwrap_or(Outcome::Solved),
+            time_s: stats.elapsed_s,
+            smoothing_time_s: 0.0,
+            nodes: stats.nodes,
+            expansions: stats.expansions,
+            counters: run.status().map(|s| s.counters).unwrap_or_default(),
+            temperature: stats.temperatures.first().copied().unwrap_or(f64::NAN),
+            raw_path: Some(raw),
+            path: Some(shown),
+            metrics: run.metrics().copied(),
+        };
+        Some(PathReport::new(&self.domain, &job, &result))
+    }
+
+    /// Shows `path` (at least two states) as the first run's path, for its playback; the
+    /// run's planner keeps its tree, and a path it finds later replaces this one.
+    pub fn load_path(&mut self, path: Vec<StateOf<D>>) {
+        if path.len() < 2 || self.runs.is_empty() {
+            return;
+        }
+        self.runs[0].load_path(path);
+        self.refresh_playback(0);
+    }
+
+    /// Plays back the path in a path JSON `text` (`plan --out`'s or the viewer's own).
+    pub fn load_path_json(&mut self, text: &str) -> Result<(), PathFileError> {
+        let path = planning::read_path(&self.domain, text)?;
+        self.load_path(path);
+        Ok(())
+    }
+}
