@@ -1,8 +1,9 @@
 //! The kinds of scene, and the one place that dispatches on which kind a loaded scene is.
 //! Everything else is written once over [`Problem`] (and, in the viewer, the side panel's
 //! per-kind fields, [`ProblemUi`]): a subcommand is a [`Visit`] that [`dispatch`] hands the
-//! scene's problem to. Adding a kind of scene is one module (its scene file, its
-//! [`Problem`] and [`ProblemUi`]) and one line here (see docs/architecture.md).
+//! scene's problem to. A kind of scene brings its scene file (under `scene`), its
+//! [`Problem`] and its [`ProblemUi`], a `SceneFile` variant, and one line here
+//! (docs/architecture.md lists every place).
 
 use crate::app::ProblemUi;
 use crate::app::costmap_frame::CostMapFrameError;

@@ -1,4 +1,4 @@
-//! The `flycrane` command line: the glue between the library and the user (DESIGN.md §7).
+//! The `flycrane` command line: the glue between the library and the user (docs/design.md §Interface, docs/usage.md).
 //! Exit codes: 0 success, 1 planning found no path within its limits, 2 bad input.
 
 use anyhow::{Context, Result};

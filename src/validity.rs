@@ -1,4 +1,4 @@
-//! The full verdict on one configuration (DESIGN.md §4): statically feasible, inside the
+//! The full verdict on one configuration (docs/design.md §Validity): statically feasible, inside the
 //! scene bounds, and collision-free — and, for `inspect`, every violated constraint named.
 //!
 //! It joins the model, the bounds and the collision world; the planning space will call
@@ -20,7 +20,7 @@ pub struct Validator {
     pub world: CollisionWorld,
 }
 
-/// What `flycrane inspect` prints (DESIGN.md §7). Tension and thrust entries are `null`
+/// What `flycrane inspect` prints (docs/design.md §Interface). Tension and thrust entries are `null`
 /// where the screw Jacobian is singular; `cost` is `null` where infeasible.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Inspection {

@@ -133,7 +133,7 @@ impl<D: Problem> PlannerRun<D> {
         })
     }
 
-    /// avgC, maxC, MW, IC and length (DESIGN.md §5) of the path shown, once there is one.
+    /// avgC, maxC, MW, IC and length (docs/design.md §Metrics) of the path shown, once there is one.
     pub fn metrics(&self) -> Option<&PathMetrics> {
         self.metrics.as_ref()
     }

@@ -14,11 +14,12 @@ use indicatif::{ProgressBar, ProgressStyle};
 use std::process::ExitCode;
 
 /// One scene, ready to run: its name, its entries (its own `[planner]` table with the
-/// flags on top), δ as the header prints it, and Fig. 6's limits where it has ranges.
+/// flags on top), its tuned parameters as the header prints them, and Fig. 6's limits
+/// where it has ranges.
 struct Prepared {
     name: String,
     entries: Vec<Entry>,
-    step: String,
+    settings: String,
     limits: Option<RangeLimits>,
 }
 
@@ -43,13 +44,9 @@ impl Visit for Prepare<'_> {
                 job,
             });
         }
-        let unit = match problem.length_unit() {
-            "" => String::new(),
-            u => format!(" {u}"),
-        };
         Ok(Prepared {
             name: problem.name().to_string(),
-            step: format!("{}{unit}", entries[0].job.settings.params.step),
+            settings: entries[0].job.settings.summary(problem.length_unit()),
             entries,
             limits: problem.range_limits(),
         })
@@ -144,27 +141,24 @@ fn progress_bar(args: &BenchArgs, total: u64) -> ProgressBar {
     b
 }
 
-/// Table I's header line: runs, seeds, smoothing and the settings (δ once when every scene
-/// has the same, else scene by scene).
+/// Table I's header line: runs, seeds, smoothing, the time limit and the tuned parameters
+/// (once when every scene has the same, else scene by scene).
 fn header(args: &BenchArgs, prepared: &[Prepared]) -> String {
     let first = &prepared[0].entries[0].job;
-    let p = &first.settings.params;
-    let step = if prepared.iter().all(|s| s.step == prepared[0].step) {
-        prepared[0].step.clone()
+    let settings = if prepared.iter().all(|s| s.settings == prepared[0].settings) {
+        prepared[0].settings.clone()
     } else {
         let named: Vec<String> = prepared
             .iter()
-            .map(|s| format!("{} {}", s.name, s.step))
+            .map(|s| format!("{}: {}", s.name, s.settings))
             .collect();
-        named.join(", ")
+        named.join("; ")
     };
     format!(
-        "Table I: {} runs per planner and scene, seeds 1..={}, {} smoothing, goal bias {}, δ {step}, T_rate {} (T-RRT), time limit {} s",
+        "Table I: {} runs per planner and scene, seeds 1..={}, {} smoothing, time limit {} s, {settings}",
         args.runs,
         args.runs,
         first.smoothing.name(),
-        p.goal_bias,
-        p.temperature_rate,
         first.settings.max_time_s
     )
 }

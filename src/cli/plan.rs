@@ -162,13 +162,12 @@ impl Visit for Plan<'_> {
 
 /// The summary, each figure named once in a legend line.
 fn print_summary<P: Problem, W, T>(problem: &P, r: &PathReport<W>, job: &Job, run: &Run<T>) {
-    let p = &job.settings.params;
     let unit = match problem.length_unit() {
         "" => String::new(),
         u => format!(" {u}"),
     };
     println!(
-        "{} on {}: {} (seed {}, δ {}{unit}, goal bias {}, T_rate {}, ρ {}, T_init {:e}; {} cost)",
+        "{} on {}: {} (seed {}, {}; {} cost)",
         r.planner,
         r.scene,
         if run.outcome == Outcome::Solved {
@@ -177,11 +176,7 @@ fn print_summary<P: Problem, W, T>(problem: &P, r: &PathReport<W>, job: &Job, ru
             "no path"
         },
         r.seed,
-        p.step,
-        p.goal_bias,
-        p.temperature_rate,
-        p.refinement_ratio,
-        p.initial_temperature,
+        job.settings.summary(problem.length_unit()),
         problem.cost_kind()
     );
     let s = &r.stats;

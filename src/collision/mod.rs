@@ -1,7 +1,7 @@
 //! The static collision world of a scene and the per-configuration collision queries
 //! (parry3d, f32).
 //!
-//! Checked at one configuration (DESIGN.md §4): robots (spheres of `robot_radius`), cables
+//! Checked at one configuration (docs/design.md §Collision): robots (spheres of `robot_radius`), cables
 //! (capsules of `cable_radius` from robot to attachment point), the platform (a prism of
 //! [`PLATFORM_THICKNESS`] over its attachment points) and the load against the obstacles;
 //! robots against each other; cables against the load. A cable ends on the platform, so its

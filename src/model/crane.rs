@@ -1,4 +1,4 @@
-//! The crane's parameters (Section III-A, DESIGN.md §1) and the constants derived from them
+//! The crane's parameters (Section III-A, docs/design.md §System) and the constants derived from them
 //! once: each robot's cable-pair frame used by Eq. 2.
 //!
 //! It owns the validation of physical parameters (positive lengths and masses, a positive

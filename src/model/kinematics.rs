@@ -1,4 +1,4 @@
-//! Robot positions (Eq. 2, as pinned in DESIGN.md §2) and the world positions of every point
+//! Robot positions (Eq. 2, as pinned in docs/design.md §Kinematics) and the world positions of every point
 //! of the crane at one configuration.
 //!
 //! For the robot holding cables `(i, j)`: `d = |b'_j − b'_i|`, `e = (b'_j − b'_i)/d`,

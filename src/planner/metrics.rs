@@ -1,4 +1,4 @@
-//! Path metrics (Table I, DESIGN.md §5) over configurations sampled every `edge_resolution`
+//! Path metrics (Table I, docs/design.md §Metrics) over configurations sampled every `edge_resolution`
 //! along the path: avgC (mean cost), maxC, MW (mechanical work, Σ max(0, c_{k+1} − c_k)),
 //! IC (integral of cost, Σ ½ (c_k + c_{k+1}) · d(q_k, q_{k+1})) and the path length.
 

@@ -454,6 +454,34 @@ impl Settings {
             .collect()
     }
 
+    /// The tuned parameters (the rows with a slider span) as summaries write them: symbol,
+    /// value and unit, e.g. `δ 0.3 m, bias 0.05, T_rate 1, T_init 1e-6, ρ 0.1, c_max inf`;
+    /// `length_unit` is the space's unit of distance (the rows in `m`).
+    pub fn summary(&self, length_unit: &str) -> String {
+        PARAMETERS
+            .iter()
+            .filter(|p| p.slider.is_some())
+            .map(|p| {
+                let v = (p.get)(self);
+                let unit = match p.unit {
+                    "m" => length_unit,
+                    "cost" => "",
+                    u => u,
+                };
+                let value = if p.log_scale && v.is_finite() {
+                    format!("{v:e}")
+                } else {
+                    p.format(v)
+                };
+                match unit {
+                    "" => format!("{} {value}", p.symbol),
+                    u => format!("{} {value} {u}", p.symbol),
+                }
+            })
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+
     /// The run limits these settings describe.
     pub fn limits(&self) -> Limits {
         Limits {

@@ -1,4 +1,4 @@
-//! Path smoothing by random shortcut (DESIGN.md §5): pick two points on the path, uniformly by
+//! Path smoothing by random shortcut (docs/design.md §Smoothing): pick two points on the path, uniformly by
 //! arc length, and replace the stretch between them by the straight edge when that edge is
 //! valid at the edge resolution and the mode accepts it. `length` accepts a shorter stretch;
 //! `cost` accepts one whose mechanical work does not rise (so the path's MW never rises).

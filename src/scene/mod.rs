@@ -1,4 +1,4 @@
-//! Scene files (TOML, DESIGN.md §6) → a validated [`Scene`].
+//! Scene files (TOML, docs/scenes.md) → a validated [`Scene`].
 //!
 //! It owns parsing ([`raw`]), validation with errors naming file, line, column and key
 //! ([`load`], [`error`], [`locate`]), the configuration bounds ([`bounds`]), OBJ meshes

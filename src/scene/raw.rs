@@ -1,4 +1,4 @@
-//! The scene file as written: serde structs mirroring DESIGN.md §6 key for key. Unknown keys
+//! The scene file as written: serde structs mirroring docs/scenes.md key for key. Unknown keys
 //! are refused here (`deny_unknown_fields`); values are checked in `load`.
 
 use serde::Deserialize;

@@ -1,4 +1,4 @@
-//! The FlyCrane planning space (DESIGN.md §5): configurations `q = (p, τ, α)`, valid when
+//! The FlyCrane planning space (docs/design.md §Space): configurations `q = (p, τ, α)`, valid when
 //! statically feasible, inside the bounds and collision-free, with the cost c(q).
 //!
 //! - Distance: the RMS displacement of the platform's distinct attachment points (three for an

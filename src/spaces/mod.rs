@@ -1,5 +1,5 @@
 //! Planning spaces: implementations of [`crate::planner::Space`]. The 2-D cost map
-//! ([`costmap`]) serves the planner's own tests and, later, the teaching demos; the FlyCrane
+//! ([`costmap`]) serves the planner's own tests and the teaching demos; the FlyCrane
 //! space ([`flycrane`]) joins the model, the collision world and the bounds.
 
 pub mod costmap;

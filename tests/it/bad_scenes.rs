@@ -1,4 +1,4 @@
-//! Bad scene files (DESIGN.md §6, §7): every file in `tests/fixtures/bad/*.toml` must make
+//! Bad scene files (docs/scenes.md, docs/design.md §Interface): every file in `tests/fixtures/bad/*.toml` must make
 //! `flycrane check FILE` and `flycrane inspect FILE` exit 2, without a panic, with a message
 //! that names the file, a `:LINE:COL` location and the key or text the fixture expects.
 //!

@@ -1,4 +1,4 @@
-//! The command line as users and scripts see it (DESIGN.md §7): help, `inspect`'s JSON,
+//! The command line as users and scripts see it (docs/design.md §Interface): help, `inspect`'s JSON,
 //! `--config` parsing, `check`, exit codes, and no panics.
 
 use crate::common;
@@ -408,7 +408,7 @@ fn check_and_inspect(scene: &str) -> (String, serde_json::Map<String, Value>) {
     (text(&out.stdout), inspect_json(&[&path]))
 }
 
-/// A valid configuration has a finite, positive cost (DESIGN.md §4), whatever the scale of
+/// A valid configuration has a finite, positive cost (docs/design.md §Cost), whatever the scale of
 /// the parameters.
 fn assert_valid_means_positive_cost(stdout: &str, map: &serde_json::Map<String, Value>) {
     if map["valid"] == Value::Bool(true) {

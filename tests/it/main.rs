@@ -1,5 +1,5 @@
-//! Every integration test in one binary (one link instead of sixteen): each module is one
-//! former test file, named for what it tests.
+//! Every integration test in one binary (one link instead of one per file): each module
+//! tests one thing, named for it.
 
 mod common;
 

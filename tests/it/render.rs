@@ -3,7 +3,7 @@
 //! appending, and `view`'s refusals. Needs a Vulkan or GL adapter: on a machine without a GPU,
 //! Mesa's lavapipe (`apt-get install mesa-vulkan-drivers libvulkan1`).
 //!
-//! Goldens live in `tests/golden/`; `UPDATE_GOLDEN=1 cargo test --test render` rewrites them
+//! Goldens live in `tests/golden/`; `UPDATE_GOLDEN=1 cargo test --test it render` rewrites them
 //! (on the software rasterizer CI uses). A mismatch writes the actual picture and a
 //! difference image under `target/render-tests/` and names them.
 
@@ -95,7 +95,7 @@ fn assert_matches_golden(name: &str, actual: &RgbaImage) {
                 .expect("the actual picture can be written");
             panic!(
                 "no golden {} ({e}); the actual picture is {}; make goldens with \
-                 UPDATE_GOLDEN=1 cargo test --test render",
+                 UPDATE_GOLDEN=1 cargo test --test it render",
                 golden_path.display(),
                 actual_path.display()
             );

@@ -6,7 +6,7 @@
 //!
 //! Conventions of the ABI:
 //! - A configuration is nine doubles `x, y, z, φ, θ, σ, α16, α23, α45`: metres and **radians**
-//!   (DESIGN.md §2; `R = Rz(φ) · Ry(θ) · Rz(σ − φ)`).
+//!   (docs/design.md §Configuration; `R = Rz(φ) · Ry(θ) · Rz(σ − φ)`).
 //! - Errors: a null handle or a negative return, with [`fc_last_error`] saying why (per thread).
 //! - Nothing panics across the boundary: every entry point runs inside `catch_unwind`, and a
 //!   panic becomes an error return.
@@ -276,7 +276,7 @@ pub unsafe extern "C" fn fc_valid(h: *const FcScene, q: *const f64) -> c_int {
     })
 }
 
-/// c(q) (DESIGN.md §4, in the scene's cost kind) where `q` is valid; NaN where it is not or on
+/// c(q) (docs/design.md §Cost, in the scene's cost kind) where `q` is valid; NaN where it is not or on
 /// error.
 ///
 /// # Safety
