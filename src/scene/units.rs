@@ -32,30 +32,33 @@ fn radian_like(v: f64) -> bool {
 /// The warnings of one scene text: each `_deg` value anywhere, and the degree bounds.
 pub(super) fn warnings(ctx: &Ctx, table: &toml::Table) -> Vec<SceneError> {
     let mut out = Vec::new();
-    walk(ctx, "", &toml::Value::Table(table.clone()), &mut out);
+    walk_table(ctx, "", table, &mut out);
     if let Some(bounds) = table.get("bounds").and_then(toml::Value::as_table) {
         narrow_bounds(ctx, bounds, &mut out);
     }
     out
 }
 
-/// Every number under a key ending in `_deg`, at any depth.
+/// Every number under a key of `t` ending in `_deg`, at any depth.
+fn walk_table(ctx: &Ctx, path: &str, t: &toml::Table, out: &mut Vec<SceneError>) {
+    for (k, val) in t {
+        let p = if path.is_empty() {
+            k.clone()
+        } else {
+            format!("{path}.{k}")
+        };
+        if k.ends_with("_deg") {
+            degrees(ctx, &p, val, out);
+        } else {
+            walk(ctx, &p, val, out);
+        }
+    }
+}
+
+/// [`walk_table`] through a value: into tables and arrays.
 fn walk(ctx: &Ctx, path: &str, v: &toml::Value, out: &mut Vec<SceneError>) {
     match v {
-        toml::Value::Table(t) => {
-            for (k, val) in t {
-                let p = if path.is_empty() {
-                    k.clone()
-                } else {
-                    format!("{path}.{k}")
-                };
-                if k.ends_with("_deg") {
-                    degrees(ctx, &p, val, out);
-                } else {
-                    walk(ctx, &p, val, out);
-                }
-            }
-        }
+        toml::Value::Table(t) => walk_table(ctx, path, t, out),
         toml::Value::Array(a) => {
             for (i, val) in a.iter().enumerate() {
                 walk(ctx, &format!("{path}[{i}]"), val, out);

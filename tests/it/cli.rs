@@ -3,28 +3,11 @@
 
 use crate::common;
 
-use common::{flycrane, manifest_dir};
+use common::{describe, flycrane, manifest_dir, run, text};
 use serde_json::Value;
 use std::collections::BTreeSet;
 use std::io::Write;
 use std::process::Output;
-
-fn run(args: &[&str]) -> Output {
-    flycrane().args(args).output().expect("flycrane runs")
-}
-
-fn text(bytes: &[u8]) -> String {
-    String::from_utf8_lossy(bytes).into_owned()
-}
-
-fn describe(out: &Output) -> String {
-    format!(
-        "status {:?}\nstdout: {}\nstderr: {}",
-        out.status.code(),
-        text(&out.stdout),
-        text(&out.stderr)
-    )
-}
 
 fn assert_no_panic(out: &Output) {
     assert!(

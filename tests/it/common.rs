@@ -9,6 +9,26 @@ pub fn manifest_dir() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
 }
 
+/// `flycrane ARGS`, run from the crate's root, to its end.
+pub fn run(args: &[&str]) -> std::process::Output {
+    flycrane().args(args).output().expect("flycrane runs")
+}
+
+/// Output bytes as text.
+pub fn text(bytes: &[u8]) -> String {
+    String::from_utf8_lossy(bytes).into_owned()
+}
+
+/// A finished command's exit code, stdout and stderr, for assertion messages.
+pub fn describe(out: &std::process::Output) -> String {
+    format!(
+        "status {:?}\nstdout: {}\nstderr: {}",
+        out.status.code(),
+        text(&out.stdout),
+        text(&out.stderr)
+    )
+}
+
 /// The `flycrane` binary, run from the crate's root.
 pub fn flycrane() -> Command {
     let mut cmd = Command::cargo_bin("flycrane").expect("the flycrane binary is built");

@@ -7,7 +7,7 @@
 
 use crate::common;
 
-use common::{flycrane, manifest_dir};
+use common::{describe, flycrane, manifest_dir, text};
 use flycrane::planner::{Algorithm, Space, Unobserved};
 use flycrane::planning::{self, Job};
 use flycrane::problem::CostMapProblem;
@@ -18,19 +18,6 @@ use serde_json::Value;
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 use std::process::Output;
-
-fn text(bytes: &[u8]) -> String {
-    String::from_utf8_lossy(bytes).into_owned()
-}
-
-fn describe(out: &Output) -> String {
-    format!(
-        "status {:?}\nstdout: {}\nstderr: {}",
-        out.status.code(),
-        text(&out.stdout),
-        text(&out.stderr)
-    )
-}
 
 fn assert_no_panic(out: &Output) {
     let all = text(&out.stdout) + &text(&out.stderr);

@@ -2,17 +2,8 @@
 //! with names, where output went and no debris, typos in subcommands, values in radians in
 //! keys in degrees, one numbering of obstacles, `view`'s tuning flags, a quiet render.
 
-use crate::common::{flycrane, manifest_dir};
+use crate::common::{flycrane, manifest_dir, run, text};
 use std::path::Path;
-use std::process::Output;
-
-fn run(args: &[&str]) -> Output {
-    flycrane().args(args).output().expect("flycrane runs")
-}
-
-fn text(bytes: &[u8]) -> String {
-    String::from_utf8_lossy(bytes).into_owned()
-}
 
 fn open_scene() -> String {
     std::fs::read_to_string(manifest_dir().join("scenes/open.toml")).expect("open.toml")
