@@ -76,6 +76,7 @@ fn frame(c: &mut Criterion) {
         f.tree = TreeLines {
             id,
             segments: &tree,
+            rewritten: &[],
             value_range: (0.0, 5.0),
             width_px: 1.5,
         };

@@ -4,6 +4,7 @@
 use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
 use flycrane::kinds::{self, Visit};
+use flycrane::planner::Algorithm;
 use flycrane::scene::{self, SceneFile};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -119,7 +120,7 @@ struct ViewArgs {
     height: u32,
     /// The planner.
     #[arg(long, value_enum, default_value = "trrt")]
-    planner: PlannerArg,
+    planner: Algorithm,
     /// Seed of the planner's random numbers: the same seed gives the same picture.
     #[arg(long, default_value_t = 1)]
     seed: u64,
@@ -144,12 +145,13 @@ struct PlanArgs {
     scene: Option<PathBuf>,
     /// The planner.
     #[arg(long, value_enum, default_value = "trrt")]
-    planner: PlannerArg,
+    planner: Algorithm,
     /// Seed of the planner's random numbers: the same seed gives the same path.
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// Smoothing by random shortcut after planning.
-    #[arg(long, value_enum, default_value = "length")]
+    /// Smoothing by random shortcut after planning (auto: by length, none after an anytime
+    /// planner, whose path is already optimised for its cost).
+    #[arg(long, value_enum, default_value = "auto")]
     smooth: SmoothArg,
     /// Write the path JSON here (also when no path is found).
     #[arg(long, value_name = "PATH.json")]
@@ -170,15 +172,16 @@ struct BenchArgs {
     scenes: Vec<PathBuf>,
     /// Planners to compare, comma-separated.
     #[arg(long, value_enum, value_delimiter = ',', default_value = "rrt,trrt")]
-    planners: Vec<PlannerArg>,
+    planners: Vec<Algorithm>,
     /// Runs per scene and planner (seeds 1..=runs, the same for every planner).
     #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u64).range(1..))]
     runs: u64,
     /// Worker threads (default: one per core); each run is single-threaded.
     #[arg(long, value_parser = clap::value_parser!(u64).range(1..=1024))]
     threads: Option<u64>,
-    /// Smoothing of every path before its metrics (the paper smooths by random shortcut).
-    #[arg(long, value_enum, default_value = "length")]
+    /// Smoothing of every path before its metrics (the paper smooths by random shortcut; auto:
+    /// by length, none after an anytime planner).
+    #[arg(long, value_enum, default_value = "auto")]
     smooth: SmoothArg,
     /// Write table.md, runs.csv and fig6.csv here (created if missing).
     #[arg(long, value_name = "DIR")]
@@ -200,6 +203,8 @@ enum PlannerArg {
 
 #[derive(Clone, Copy, clap::ValueEnum)]
 enum SmoothArg {
+    /// The planner's own: by length, none after an anytime planner.
+    Auto,
     /// Shortcuts that make the path shorter.
     Length,
     /// Shortcuts that do not raise its mechanical work.

@@ -8,7 +8,9 @@ use crate::model::Configuration;
 use crate::planner::metrics::{PathMetrics, path_metrics};
 use crate::planner::parameters::Settings;
 use crate::planner::smoothing::{self, Smoothing};
-use crate::planner::{Algorithm, Counters, Observer, Outcome, Planner, Space, StartError};
+use crate::planner::{
+    Algorithm, Counters, Improvement, Observer, Outcome, Planner, Space, StartError,
+};
 use crate::problem::{Problem, StateOf};
 use serde::Serialize;
 use std::sync::Arc;
@@ -28,13 +30,14 @@ pub struct Job {
 }
 
 impl Job {
-    /// `settings` for `algorithm`, seeded, smoothed by length.
+    /// `settings` for `algorithm`, seeded, smoothed as the planner's default
+    /// ([`Smoothing::default_for`]).
     pub fn new(mut settings: Settings, algorithm: Algorithm, seed: u64) -> Self {
         settings.params.algorithm = algorithm;
         Self {
             settings,
             seed,
-            smoothing: Smoothing::Length,
+            smoothing: Smoothing::default_for(algorithm),
             smoothing_attempts: smoothing::DEFAULT_ATTEMPTS,
         }
     }
@@ -56,12 +59,10 @@ impl Job {
         )
     }
 
-    /// The planner's name as reports give it: `trrt`, `rrt`, with `-1tree` for the paper's
-    /// single tree.
+    /// The planner's name as reports give it: `trrt`, `rrt`, `rrtstar`, …, with `-1tree`
+    /// for the paper's single tree.
     pub fn planner_name(&self) -> String {
-        let p = &self.settings.params;
-        let trees = if p.bidirectional { "" } else { "-1tree" };
-        format!("{}{trees}", p.algorithm.name())
+        self.settings.params.effective().planner_name()
     }
 }
 
@@ -88,6 +89,14 @@ pub struct Run<T = Configuration> {
     pub path: Option<Vec<T>>,
     /// Metrics of `path`.
     pub metrics: Option<PathMetrics>,
+    /// The best path's cost (docs/design.md §Path cost) when planning ended, unsmoothed.
+    pub best_cost: Option<f64>,
+    /// The first path: when it was found and its metrics (unsmoothed).
+    pub first_solution: Option<(Improvement, PathMetrics)>,
+    /// Metrics of the path as planned (unsmoothed).
+    pub raw_metrics: Option<PathMetrics>,
+    /// Each fall of the best path's cost.
+    pub progress: Vec<Improvement>,
 }
 
 /// The planner `job` describes on `problem`, from its start to its goal, not yet run (a
@@ -130,7 +139,12 @@ pub fn run_planner<S: Space>(
     let metrics = path
         .as_ref()
         .map(|p| path_metrics(planner.space(), p, resolution));
+    let measure = |p: &[S::State]| path_metrics(planner.space(), p, resolution);
     Run {
+        best_cost: planner.best_cost(),
+        first_solution: planner.first_solution().map(|f| (f.at, measure(&f.path))),
+        raw_metrics: raw_path.as_deref().map(measure),
+        progress: planner.progress().to_vec(),
         outcome,
         time_s,
         smoothing_time_s,
@@ -173,6 +187,33 @@ pub struct Stats {
     pub temperature: f64,
     /// What the planner counted: transition-test verdicts, refinement and validity rejections.
     pub counters: Counters,
+    /// The best path's cost, unsmoothed: its mechanical work plus w × length
+    /// (docs/design.md §Path cost).
+    pub best_cost: Option<f64>,
+}
+
+/// `first_solution` of the path JSON: when the first path was found and its metrics
+/// (unsmoothed).
+#[derive(Clone, Debug, Serialize)]
+pub struct FirstSolutionReport {
+    /// Seconds after the planner started.
+    pub time_s: f64,
+    /// Nodes then (N).
+    pub nodes: usize,
+    /// Expansion attempts then (X).
+    pub expansions: u64,
+    /// Its path cost.
+    pub cost: f64,
+    /// avgC.
+    pub avg_cost: f64,
+    /// maxC.
+    pub max_cost: f64,
+    /// MW.
+    pub mechanical_work: f64,
+    /// IC.
+    pub integral_cost: f64,
+    /// Length.
+    pub length: f64,
 }
 
 /// The path JSON (docs/design.md §Interface), with the problem's waypoints `W`.
@@ -192,6 +233,10 @@ pub struct PathReport<W> {
     pub stats: Stats,
     /// Every parameter by its table name (∞ written as null).
     pub parameters: serde_json::Map<String, serde_json::Value>,
+    /// The first path found (also for planners that stop there).
+    pub first_solution: Option<FirstSolutionReport>,
+    /// Each fall of the best path's cost: time, expansions, nodes and cost.
+    pub progress: Vec<Improvement>,
     /// The path, start to goal (empty when not solved).
     pub waypoints: Vec<W>,
 }
@@ -214,7 +259,10 @@ impl<W> PathReport<W> {
     /// `waypoints`.
     pub fn assemble<T>(scene: &str, job: &Job, run: &Run<T>, waypoints: Vec<W>) -> Self {
         let m = run.metrics;
-        let parameters = job.settings.to_json();
+        // As the planner ran them (the optimal planners grow one tree whatever was asked).
+        let mut settings = job.settings;
+        settings.params = settings.params.effective();
+        let parameters = settings.to_json();
         Self {
             scene: scene.to_string(),
             planner: job.planner_name(),
@@ -235,8 +283,21 @@ impl<W> PathReport<W> {
                 raw_waypoints: run.raw_path.as_ref().map_or(0, Vec::len),
                 temperature: run.temperature,
                 counters: run.counters,
+                best_cost: run.best_cost,
             },
             parameters,
+            first_solution: run.first_solution.map(|(at, m)| FirstSolutionReport {
+                time_s: at.time_s,
+                nodes: at.nodes,
+                expansions: at.expansions,
+                cost: at.cost,
+                avg_cost: m.avg_cost,
+                max_cost: m.max_cost,
+                mechanical_work: m.mechanical_work,
+                integral_cost: m.integral_cost,
+                length: m.length,
+            }),
+            progress: run.progress.clone(),
             waypoints,
         }
     }

@@ -103,6 +103,7 @@ fn body_mesh(body: &Body) -> (Arc<Geometry>, Mat4) {
 pub struct TreeSegments {
     id: u64,
     segments: Vec<TreeSegment>,
+    rewritten: Vec<u32>,
     seen: Vec<usize>,
     scale: Option<LogScale>,
     /// The scale drawn with, where it is not this tree's own (compare mode: both trees').
@@ -157,6 +158,21 @@ impl TreeSegments {
         });
     }
 
+    /// Redraws segment `index` as the edge parent → child (a rewired node's new edge): in
+    /// place, noted for the renderer to rewrite that segment alone.
+    pub fn set_edge(&mut self, index: u32, parent: ([f32; 3], f64), child: ([f32; 3], f64)) {
+        let Some(segment) = self.segments.get_mut(index as usize) else {
+            return;
+        };
+        *segment = TreeSegment {
+            a: parent.0,
+            a_value: ln_cost(parent.1),
+            b: child.0,
+            b_value: ln_cost(child.1),
+        };
+        self.rewritten.push(index);
+    }
+
     fn note_cost(&mut self, cost: f64) {
         if let Some(s) = LogScale::spanning([cost]) {
             self.scale = Some(self.scale.map_or(s, |old| old.union(s)));
@@ -193,6 +209,7 @@ impl TreeSegments {
         TreeLines {
             id: self.id,
             segments: &self.segments,
+            rewritten: &self.rewritten,
             value_range: (low, high),
             width_px,
         }

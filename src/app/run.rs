@@ -12,7 +12,9 @@ use crate::planner::parameters::Settings;
 use crate::planner::smoothing::{self, Smoothing};
 use crate::planner::trace::StepTrace;
 use crate::planner::worker::{Command, NodeEvent, Report, Status, Worker};
-use crate::planner::{Algorithm, Limits, Outcome, Planner, Space, StartError};
+use crate::planner::{
+    Algorithm, Improvement, Limits, Outcome, Planner, Rewired, Space, StartError,
+};
 use crate::problem::{Problem, StateOf};
 use std::sync::Arc;
 use std::sync::mpsc::{self, Receiver, TryRecvError};
@@ -43,12 +45,9 @@ pub struct Stats {
     pub running: bool,
 }
 
-/// The planner's name as the paper writes it: `RRT`, `T-RRT`.
+/// The planner's name as the literature writes it: `RRT`, `T-RRT`, `RRT*`.
 pub fn algorithm_title(algorithm: Algorithm) -> &'static str {
-    match algorithm {
-        Algorithm::Rrt => "RRT",
-        Algorithm::Trrt => "T-RRT",
-    }
+    algorithm.label()
 }
 
 /// One planner on its worker thread and what it has shown so far.
@@ -57,6 +56,8 @@ pub struct PlannerRun<D: Problem> {
     worker: Worker<SharedSpace<D>>,
     /// Drawn positions and costs of every node received, per tree (roots first).
     nodes: Vec<Vec<([f32; 3], f64)>>,
+    /// Each tree's node → the index of its edge in `tree` (roots: none).
+    segment_of: Vec<Vec<Option<u32>>>,
     tree: TreeSegments,
     status: Option<Status>,
     finished: Option<Outcome>,
@@ -71,6 +72,10 @@ pub struct PlannerRun<D: Problem> {
     temperature_history: Vec<[f64; 2]>,
     /// The last expansion's trace, in step-by-step mode.
     trace: Option<StepTrace<StateOf<D>>>,
+    /// Each fall of the best path's cost (the live best-cost plot).
+    progress: Vec<Improvement>,
+    /// Rewires applied to the drawn tree (the optimal planners).
+    rewires: u64,
 }
 
 impl<D: Problem> PlannerRun<D> {
@@ -104,7 +109,7 @@ impl<D: Problem> PlannerRun<D> {
                 reasons: domain.violations(end),
             }
         })?;
-        let nodes = planner
+        let nodes: Vec<Vec<([f32; 3], f64)>> = planner
             .trees()
             .iter()
             .map(|t| {
@@ -118,6 +123,7 @@ impl<D: Problem> PlannerRun<D> {
         Ok(Self {
             algorithm,
             worker: Worker::spawn(planner, limits),
+            segment_of: nodes_roots(&nodes),
             nodes,
             tree: TreeSegments::new(id),
             status: None,
@@ -130,6 +136,8 @@ impl<D: Problem> PlannerRun<D> {
             metrics: None,
             temperature_history: Vec::new(),
             trace: None,
+            progress: Vec::new(),
+            rewires: 0,
         })
     }
 
@@ -241,6 +249,21 @@ impl<D: Problem> PlannerRun<D> {
         }
     }
 
+    /// Each fall of the best path's cost so far, the first path's included.
+    pub fn progress(&self) -> &[Improvement] {
+        &self.progress
+    }
+
+    /// The best path's cost (docs/design.md §Path cost), once there is a path.
+    pub fn best_cost(&self) -> Option<f64> {
+        self.progress.last().map(|i| i.cost)
+    }
+
+    /// Rewires applied to the drawn tree so far.
+    pub fn rewires(&self) -> u64 {
+        self.rewires
+    }
+
     /// Sends `command` to the worker.
     pub(super) fn send(&self, command: Command) {
         self.worker.send(command);
@@ -304,6 +327,17 @@ impl<D: Problem> PlannerRun<D> {
                     path_arrived = true;
                 }
                 Report::Trace(trace) => self.trace = Some(trace),
+                Report::Rewired(batch) => {
+                    for r in &batch {
+                        self.rewire(r);
+                    }
+                }
+                Report::Improved(at, path) => {
+                    self.progress.push(at);
+                    self.smoothed = None;
+                    self.path = Some(path);
+                    path_arrived = true;
+                }
             }
         }
         (added, path_arrived)
@@ -362,11 +396,34 @@ impl<D: Problem> PlannerRun<D> {
             self.nodes.resize(event.tree + 1, Vec::new());
         }
         let child = (domain.node_point(&event.state), event.cost);
+        if self.segment_of.len() <= event.tree {
+            self.segment_of.resize(event.tree + 1, Vec::new());
+        }
         let tree = &mut self.nodes[event.tree];
+        let mut segment = None;
         if let Some(&parent) = tree.get(event.parent as usize) {
+            segment = Some(self.tree.segments().len() as u32);
             self.tree.push_edge(parent, child);
         }
         tree.push(child);
+        self.segment_of[event.tree].push(segment);
+    }
+
+    /// Redraws a rewired node's edge from its new parent, in place.
+    fn rewire(&mut self, r: &Rewired) {
+        let nodes = self.nodes.get(r.tree);
+        let parent = nodes.and_then(|n| n.get(r.new_parent as usize));
+        let child = nodes.and_then(|n| n.get(r.node as usize));
+        let segment = self
+            .segment_of
+            .get(r.tree)
+            .and_then(|s| s.get(r.node as usize))
+            .copied()
+            .flatten();
+        if let (Some(&parent), Some(&child), Some(segment)) = (parent, child, segment) {
+            self.tree.set_edge(segment, parent, child);
+            self.rewires += 1;
+        }
     }
 
     /// The configuration a fraction of the way along the shown path, if there is one.
@@ -374,6 +431,11 @@ impl<D: Problem> PlannerRun<D> {
         let (path, p) = (self.path_shown(smoothed)?, self.playback.as_ref()?);
         Some(p.configuration(domain, path))
     }
+}
+
+/// No edges yet: each tree's nodes (its root) without one.
+fn nodes_roots<T>(nodes: &[Vec<T>]) -> Vec<Vec<Option<u32>>> {
+    nodes.iter().map(|t| vec![None; t.len()]).collect()
 }
 
 /// Smooths `path` by length on its own thread (the UI never waits for it).

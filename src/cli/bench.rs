@@ -3,12 +3,13 @@
 //! `--out DIR`. Written once over [`Kind`]: a problem without tension and force ranges (a
 //! cost map) gets Table I's rows and runs.csv rows, but no Fig. 6.
 
-use super::plan::{algorithm, smoothing};
-use crate::{BenchArgs, PlannerArg, load_any_scene};
+use super::plan::smoothing;
+use crate::{BenchArgs, load_any_scene};
 use anyhow::{Context, Result, anyhow, bail};
 use flycrane::bench::{self, Entry, RangeLimits, Record};
 use flycrane::kinds::{self, Kind, Visit};
 use flycrane::output::write_whole;
+use flycrane::planner::Algorithm;
 use flycrane::planning::Job;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::process::ExitCode;
@@ -26,7 +27,7 @@ struct Prepared {
 /// Checks a problem's start and goal and makes its entries.
 struct Prepare<'a> {
     args: &'a BenchArgs,
-    planners: &'a [PlannerArg],
+    planners: &'a [Algorithm],
 }
 
 impl Visit for Prepare<'_> {
@@ -36,9 +37,9 @@ impl Visit for Prepare<'_> {
         super::ends_valid(&problem)?;
         let mut entries = Vec::new();
         for &p in self.planners {
-            let mut job = Job::for_problem(&problem, algorithm(p), 1);
+            let mut job = Job::for_problem(&problem, p, 1);
             job.settings = self.args.tuning.apply(job.settings)?;
-            job.smoothing = smoothing(self.args.smooth);
+            job.smoothing = smoothing(self.args.smooth, p);
             entries.push(Entry {
                 name: job.planner_name(),
                 job,

@@ -2,7 +2,7 @@
 //! terminal, a one-screen summary with a legend, the path JSON (docs/design.md §Interface)
 //! written whole, exit 1 when no path is found. Written once over [`Kind`].
 
-use crate::{PlanArgs, PlannerArg, SmoothArg};
+use crate::{PlanArgs, SmoothArg};
 use anyhow::{Result, bail};
 use flycrane::kinds::{Kind, Visit};
 use flycrane::output::Output;
@@ -13,17 +13,10 @@ use indicatif::{ProgressBar, ProgressStyle};
 use std::process::ExitCode;
 use std::time::{Duration, Instant};
 
-/// The algorithm a `--planner` value names.
-pub fn algorithm(p: PlannerArg) -> Algorithm {
-    match p {
-        PlannerArg::Trrt => Algorithm::Trrt,
-        PlannerArg::Rrt => Algorithm::Rrt,
-    }
-}
-
-/// The smoothing a `--smooth` value names.
-pub fn smoothing(s: SmoothArg) -> Smoothing {
+/// The smoothing a `--smooth` value names for `algorithm`.
+pub fn smoothing(s: SmoothArg, algorithm: Algorithm) -> Smoothing {
     match s {
+        SmoothArg::Auto => Smoothing::default_for(algorithm),
         SmoothArg::Length => Smoothing::Length,
         SmoothArg::Cost => Smoothing::Cost,
         SmoothArg::None => Smoothing::None,
@@ -111,9 +104,9 @@ impl Visit for Plan<'_> {
 
     fn visit<K: Kind>(self, problem: K) -> Result<ExitCode> {
         let args = self.args;
-        let mut job = Job::for_problem(&problem, algorithm(args.planner), args.seed);
+        let mut job = Job::for_problem(&problem, args.planner, args.seed);
         job.settings = args.tuning.apply(job.settings)?;
-        job.smoothing = smoothing(args.smooth);
+        job.smoothing = smoothing(args.smooth, args.planner);
         // Checked before planning: a bad path fails now, not after a minute.
         let out = args
             .out

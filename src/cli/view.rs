@@ -4,7 +4,6 @@
 //! with no adapter fails at once with exit 2. Without `--render`, the desktop window
 //! ([`window`]): refused with exit 2 where there is no display.
 
-use crate::cli::plan::algorithm;
 use crate::{ViewArgs, load_any_scene};
 use anyhow::{Result, anyhow, bail};
 use flycrane::app::frame_builder::share_scale;
@@ -50,7 +49,7 @@ set); render a picture instead with --render OUT.png, or run under a virtual dis
     let scene = load_any_scene(args.scene.as_deref())?;
     // The flags fail here, on any settings, so that the viewer's own can take them as given.
     tune(args, Settings::default())?;
-    let mut viewer = Viewer::for_scene_with(scene, algorithm(args.planner), args.seed, |s| {
+    let mut viewer = Viewer::for_scene_with(scene, args.planner, args.seed, |s| {
         tune(args, s).unwrap_or(s)
     })?;
     viewer.set_compare(args.compare)?;
@@ -141,7 +140,7 @@ impl Visit for Render<'_> {
 
     fn visit<K: Kind>(self, problem: K) -> Result<ExitCode> {
         let args = self.args;
-        let mut job = Job::for_problem(&problem, algorithm(args.planner), args.seed);
+        let mut job = Job::for_problem(&problem, args.planner, args.seed);
         job.settings = tune(args, job.settings)?;
         super::ends_valid(&problem)?;
         let mut headless = Headless::new()?;

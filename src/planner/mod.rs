@@ -10,6 +10,7 @@ pub mod metrics;
 pub mod nearest;
 pub mod observer;
 pub mod parameters;
+pub mod path_cost;
 pub mod refinement_control;
 pub mod smoothing;
 pub mod space;
@@ -25,4 +26,7 @@ pub use space::Space;
 pub use trace::StepTrace;
 pub use transition_test::{Transition, TransitionMode};
 pub use tree::Tree;
-pub use trrt::{Added, Algorithm, Counters, Expansion, Params, Planner, StartError};
+pub use trrt::{
+    Added, Algorithm, Counters, Expansion, FirstSolution, Improvement, Params, Planner, Rewired,
+    StartError,
+};

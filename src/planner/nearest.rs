@@ -7,7 +7,7 @@
 use kiddo::leaf_strategies::VecOfArrays;
 use kiddo::{Eytzinger, KdTree, SquaredEuclidean};
 
-use super::bucket_kd::{BucketKd, squared_distance};
+use super::bucket_kd::{BucketKd, keep_best, squared_distance};
 
 /// Points per leaf bucket: 8 and 16 measured slower on the FlyCrane's R¹⁸, 64 no faster.
 const BUCKET: usize = 32;
@@ -208,6 +208,25 @@ impl NearestIndex {
     }
 }
 
+impl NearestIndex {
+    /// The `k` points nearest to `q`, nearest first (ties to the lower index), as
+    /// `(squared distance, index)` in `found` (cleared first). The bucketed tree answers it
+    /// where it is built; otherwise (below [`KD_THRESHOLD`] nodes, or with the other
+    /// strategies, which only RRT and T-RRT's nearest query uses) a scan.
+    pub fn k_nearest(&self, q: &[f64], k: usize, found: &mut Vec<(f64, u32)>) {
+        if let Some(tree) = &self.buckets {
+            return tree.k_nearest(&self.embeddings, q, k, found);
+        }
+        found.clear();
+        if k == 0 {
+            return;
+        }
+        for (i, e) in self.embeddings.chunks_exact(self.dim).enumerate() {
+            keep_best(found, k, squared_distance(e, q), i as u32);
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -301,6 +320,44 @@ mod tests {
             q[1] = 0.6;
             assert_eq!(index.nearest(&q).0, 500);
             assert_eq!(index.nearest(&vec![0.5; dim]).1, 0.0);
+        }
+    }
+
+    #[test]
+    fn k_nearest_agrees_with_sorting_every_point() {
+        for (dim, strategy) in [
+            (2, NearestStrategy::Buckets),
+            (18, NearestStrategy::Buckets),
+            (3, NearestStrategy::Linear),
+        ] {
+            let mut rng = ChaCha8Rng::seed_from_u64(11);
+            let mut index = NearestIndex::new(dim, strategy);
+            let mut points: Vec<Vec<f64>> = Vec::new();
+            for n in 0..2500 {
+                // Every tenth point repeats an earlier one: ties must go to the lower index.
+                let p: Vec<f64> = if n % 10 == 9 {
+                    points[n / 2].clone()
+                } else {
+                    (0..dim).map(|_| rng.random_range(-1.0..1.0)).collect()
+                };
+                index.push(&p);
+                points.push(p);
+            }
+            let mut found = Vec::new();
+            for k in [0, 1, 7, 40] {
+                for _ in 0..50 {
+                    let q: Vec<f64> = (0..dim).map(|_| rng.random_range(-1.2..1.2)).collect();
+                    let mut all: Vec<(f64, u32)> = points
+                        .iter()
+                        .enumerate()
+                        .map(|(i, p)| (squared_distance(p, &q), i as u32))
+                        .collect();
+                    all.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+                    all.truncate(k);
+                    index.k_nearest(&q, k, &mut found);
+                    assert_eq!(found, all, "dim {dim}, k {k}");
+                }
+            }
         }
     }
 }

@@ -46,6 +46,8 @@ pub struct Limits {
     pub max_nodes: Option<usize>,
     /// Wall-clock time of this run.
     pub max_time: Option<Duration>,
+    /// An anytime planner's goal: stop once the best path costs at most this.
+    pub target_cost: Option<f64>,
 }
 
 impl Limits {
@@ -60,7 +62,7 @@ impl Limits {
 /// Why a run ended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Outcome {
-    /// The path is complete.
+    /// The path is complete (an anytime planner's: its best path reached the target cost).
     Solved,
     /// `max_expansions` was reached.
     ExpansionLimit,
@@ -97,11 +99,18 @@ impl Outcome {
 }
 
 impl<S: Space> Planner<S> {
-    /// Steps until solved, a limit is hit or the observer stops the run.
+    /// True when the best path costs at most `target`.
+    pub fn reached(&self, target: Option<f64>) -> bool {
+        target.is_some_and(|t| self.best_cost().is_some_and(|b| b <= t))
+    }
+
+    /// Steps until solved (an anytime planner: until its best path reaches the target
+    /// cost), a limit is hit or the observer stops the run. An anytime planner stopped by a
+    /// limit keeps its best path.
     pub fn run(&mut self, limits: &Limits, observer: &mut impl Observer<S>) -> Outcome {
         let started = Instant::now();
         loop {
-            if self.is_solved() {
+            if self.is_finished() || self.reached(limits.target_cost) {
                 return Outcome::Solved;
             }
             if limits
@@ -121,7 +130,7 @@ impl<S: Space> Planner<S> {
             }
             let e = self.step();
             if observer.observe(self, &e) == Control::Stop {
-                return if self.is_solved() {
+                return if self.is_finished() {
                     Outcome::Solved
                 } else {
                     Outcome::Stopped

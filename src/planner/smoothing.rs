@@ -21,6 +21,17 @@ pub enum Smoothing {
 }
 
 impl Smoothing {
+    /// What follows `algorithm` unless told otherwise: by length, none after an anytime
+    /// planner (its path is already optimised for its cost, which a shortcut by length would
+    /// undo).
+    pub fn default_for(algorithm: crate::planner::Algorithm) -> Self {
+        if algorithm.is_anytime() {
+            Smoothing::None
+        } else {
+            Smoothing::Length
+        }
+    }
+
     /// The name used on the command line and in reports.
     pub fn name(self) -> &'static str {
         match self {

@@ -25,6 +25,12 @@ pub trait Space: Send + Sync {
     /// Length of [`Space::embed`]'s output.
     fn embedding_dim(&self) -> usize;
 
+    /// The space's dimension d (the optimal planners' neighbourhood size grows with it):
+    /// the embedding's unless the space says otherwise.
+    fn dimension(&self) -> usize {
+        self.embedding_dim()
+    }
+
     /// Writes the Euclidean embedding of `s` into `out` (`embedding_dim` numbers).
     fn embed(&self, s: &Self::State, out: &mut [f64]);
 
@@ -67,6 +73,10 @@ impl<S: Space> Space for std::sync::Arc<S> {
 
     fn embed(&self, s: &Self::State, out: &mut [f64]) {
         (**self).embed(s, out)
+    }
+
+    fn dimension(&self) -> usize {
+        (**self).dimension()
     }
 
     fn edge_valid(&self, a: &Self::State, b: &Self::State, resolution: f64) -> bool {

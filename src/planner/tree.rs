@@ -1,6 +1,7 @@
 //! The search tree: nodes with their parent and cost, the cost range (costRange of
-//! Algorithm 2), the count of refinement nodes (Algorithm 3), and nearest-neighbour search on
-//! the nodes' embeddings ([`NearestIndex`]).
+//! Algorithm 2), the count of refinement nodes (Algorithm 3), and nearest and k-nearest
+//! search on the nodes' embeddings ([`NearestIndex`]). The optimal planners re-parent nodes
+//! ([`Tree::set_parent`]); RRT and T-RRT only add them.
 
 use super::nearest::{NearestIndex, NearestStrategy};
 
@@ -107,6 +108,19 @@ impl<S> Tree<S> {
     /// The node nearest to `query` (an embedding) and its squared distance.
     pub fn nearest(&self, query: &[f64]) -> (u32, f64) {
         self.index.nearest(query)
+    }
+
+    /// The `k` nodes nearest to `query` (an embedding), nearest first, as `(squared
+    /// distance, node)` in `found`.
+    pub fn k_nearest(&self, query: &[f64], k: usize, found: &mut Vec<(f64, u32)>) {
+        self.index.k_nearest(query, k, found);
+    }
+
+    /// Makes `parent` node `i`'s parent (RRT*'s choose-parent and rewiring). The caller keeps
+    /// the tree a tree: `parent` must not descend from `i`.
+    pub fn set_parent(&mut self, i: u32, parent: u32) {
+        debug_assert_ne!(i, 0, "the root has no parent");
+        self.nodes[i as usize].parent = Some(parent);
     }
 
     /// The embedding of node `i`.

@@ -2,8 +2,9 @@
 //! needs to keep its UI responsive while the tree grows. Commands: run, pause, step N
 //! expansions, change the live parameters (T_rate, ρ, δ, …), stop (which hands the planner
 //! back). Reports: the nodes added since the last batch (with their configurations), a status
-//! (counters, temperatures, cost range, elapsed running time) and, once, the path or the reason
-//! the search ended.
+//! (counters, temperatures, cost range, best cost, elapsed running time), the nodes an optimal
+//! planner rewired, its path each time it improves, and, once, the path or the reason the
+//! search ended.
 //!
 //! For teaching, [`Command::SetTracing`] switches the planner's step tracing on
 //! ([`Planner::set_tracing`]); then every batch that expanded also sends the [`StepTrace`] of its
@@ -14,7 +15,7 @@
 use super::observer::{Limits, Outcome};
 use super::space::Space;
 use super::trace::StepTrace;
-use super::trrt::{Counters, Params, Planner, TreeIndex};
+use super::trrt::{Counters, Improvement, Params, Planner, Rewired, TreeIndex};
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender, TryRecvError};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
@@ -68,6 +69,8 @@ pub struct Status {
     pub elapsed: Duration,
     /// Step tracing is on.
     pub tracing: bool,
+    /// The best path's cost (docs/design.md §Path cost), once there is a path.
+    pub best_cost: Option<f64>,
 }
 
 /// What the worker sends back.
@@ -81,6 +84,12 @@ pub enum Report<St> {
     Finished(Outcome, Option<Vec<St>>),
     /// The last expansion of a batch, traced (only while tracing is on).
     Trace(StepTrace<St>),
+    /// Nodes the batch moved to a new parent (the optimal planners), in order, after the
+    /// batch's nodes.
+    Rewired(Vec<Rewired>),
+    /// The best path's cost fell during the batch (or the first path was found): the
+    /// improvement and the path now (an anytime planner's path, sent as it improves).
+    Improved(Improvement, Vec<St>),
 }
 
 /// The handle of a planner running on its own thread.
@@ -151,6 +160,7 @@ fn status<S: Space>(p: &Planner<S>, running: bool, elapsed: Duration) -> Status 
         running,
         elapsed,
         tracing: p.is_tracing(),
+        best_cost: p.best_cost(),
     }
 }
 
@@ -203,6 +213,8 @@ fn work<S: Space>(
         // One batch of expansions.
         let started = Instant::now();
         let mut nodes = Vec::new();
+        let mut rewired = Vec::new();
+        let improvements = planner.progress().len();
         let mut outcome = None;
         let mut expanded = false;
         while started.elapsed() < BATCH_TIME && (running || steps_left > 0) {
@@ -234,7 +246,8 @@ fn work<S: Space>(
                 cost: a.cost,
                 state: planner.trees()[a.tree].node(a.node).state.clone(),
             }));
-            if planner.is_solved() {
+            rewired.extend_from_slice(planner.last_rewired());
+            if planner.is_finished() || planner.reached(limits.target_cost) {
                 outcome = Some(Outcome::Solved);
                 break;
             }
@@ -242,6 +255,14 @@ fn work<S: Space>(
         elapsed += started.elapsed();
         if !nodes.is_empty() {
             let _ = reports.send(Report::Nodes(nodes));
+        }
+        if !rewired.is_empty() {
+            let _ = reports.send(Report::Rewired(rewired));
+        }
+        if planner.progress().len() > improvements
+            && let (Some(&at), Some(path)) = (planner.progress().last(), planner.path())
+        {
+            let _ = reports.send(Report::Improved(at, path));
         }
         if expanded && let Some(trace) = planner.last_trace() {
             let _ = reports.send(Report::Trace(trace.clone()));

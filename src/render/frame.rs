@@ -120,15 +120,20 @@ pub struct TreeSegment {
     pub b_value: f32,
 }
 
-/// The tree, drawn in one call from a GPU buffer that only grows: each frame the renderer
-/// uploads the segments past those it already holds (one `write_buffer`). A new `id` (another
-/// tree) or a shorter list starts the buffer over.
+/// The tree, drawn in one call from a GPU buffer that grows: each frame the renderer uploads
+/// the segments past those it already holds (one `write_buffer`), and rewrites in place the
+/// held ones `rewritten` names since its last frame (an optimal planner's rewired edges: one
+/// `write_buffer` per run of neighbouring segments, never the whole tree). A new `id`
+/// (another tree) or a shorter list starts the buffer over.
 #[derive(Clone, Copy, Debug)]
 pub struct TreeLines<'a> {
     /// Which tree this is; keep it while the tree only grows.
     pub id: u64,
     /// Every segment so far, in the order they were added.
     pub segments: &'a [TreeSegment],
+    /// The indices of segments rewritten since they were added, in order, ever growing
+    /// (the renderer reads the entries past those it has applied).
+    pub rewritten: &'a [u32],
     /// The values mapped to the colormap's ends (values outside are clamped).
     pub value_range: (f32, f32),
     /// Line width, pixels.
@@ -140,6 +145,7 @@ impl TreeLines<'_> {
     pub const EMPTY: TreeLines<'static> = TreeLines {
         id: 0,
         segments: &[],
+        rewritten: &[],
         value_range: (0.0, 1.0),
         width_px: 1.0,
     };

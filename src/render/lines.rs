@@ -19,6 +19,8 @@ pub struct TreeBuffer {
     len: u64,
     id: Option<u64>,
     writes: u64,
+    /// Entries of [`TreeLines::rewritten`] applied.
+    rewrites_seen: usize,
     grows: u64,
 }
 
@@ -34,6 +36,7 @@ impl TreeBuffer {
             len: 0,
             id: None,
             writes: 0,
+            rewrites_seen: 0,
             grows: 0,
         }
     }
@@ -83,17 +86,53 @@ impl TreeBuffer {
     pub fn clear(&mut self) {
         self.len = 0;
         self.id = None;
+        self.rewrites_seen = 0;
     }
 
-    /// Brings the buffer up to `tree`: appends the segments past those it holds; starts over
-    /// for another tree (another `id`) or a shorter list.
+    /// Brings the buffer up to `tree`: rewrites the held segments rewritten since the last
+    /// sync, then appends the segments past those it holds; starts over for another tree
+    /// (another `id`) or a shorter list.
     pub fn sync(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, tree: &TreeLines<'_>) {
-        if self.id != Some(tree.id) || (tree.segments.len() as u64) < self.len {
+        if self.id != Some(tree.id)
+            || (tree.segments.len() as u64) < self.len
+            || tree.rewritten.len() < self.rewrites_seen
+        {
             self.clear();
             self.id = Some(tree.id);
+            self.rewrites_seen = tree.rewritten.len();
         }
         let held = self.len as usize;
+        self.rewrite(queue, tree, held);
         self.append(device, queue, &tree.segments[held..]);
+    }
+
+    /// Writes again the held segments (below `held`) that `tree` rewrote since the last
+    /// sync: one `write_buffer` per run of consecutive indices.
+    fn rewrite(&mut self, queue: &wgpu::Queue, tree: &TreeLines<'_>, held: usize) {
+        let mut dirty: Vec<u32> = tree.rewritten[self.rewrites_seen..]
+            .iter()
+            .copied()
+            .filter(|&i| (i as usize) < held)
+            .collect();
+        self.rewrites_seen = tree.rewritten.len();
+        dirty.sort_unstable();
+        dirty.dedup();
+        let mut k = 0;
+        while k < dirty.len() {
+            let start = dirty[k] as usize;
+            let mut end = start + 1;
+            while k + 1 < dirty.len() && dirty[k + 1] as usize == end {
+                k += 1;
+                end += 1;
+            }
+            k += 1;
+            queue.write_buffer(
+                &self.buffer,
+                start as u64 * Self::STRIDE,
+                bytemuck::cast_slice(&tree.segments[start..end]),
+            );
+            self.writes += 1;
+        }
     }
 
     /// The capacity that holds `needed` segments, doubling from `capacity`.

@@ -166,6 +166,12 @@ impl Space for FlyCraneSpace {
         3 * self.points()
     }
 
+    /// Nine: the platform's position, tilt, torsion and the three α (docs/design.md
+    /// §Configuration).
+    fn dimension(&self) -> usize {
+        9
+    }
+
     fn embed(&self, q: &Configuration, out: &mut [f64]) {
         let dim = self.axes.nrows();
         let mut x = [0.0; 27];

@@ -12,6 +12,7 @@ mod first_hour;
 mod flycrane_space;
 mod model_properties;
 mod model_reference;
+mod optimal;
 mod parameters;
 mod pinned_paths;
 mod planner;

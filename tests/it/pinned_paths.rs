@@ -1,10 +1,25 @@
 //! Behaviour pinned bit for bit: `plan` on every shipped scene (and the built-in one), seeds
 //! 1-2, both planners, must give the path JSON that `tests/fixtures/paths/` holds, made by the
-//! binary before the redesign (`tests/fixtures/paths/make.sh`). Only wall times may differ.
+//! binary before the redesign (`tests/fixtures/paths/make.sh`). Only wall times may differ,
+//! and keys added since (the optimal planners' `first_solution`, `progress`, `best_cost`,
+//! their parameters and counters): every value the fixture holds must be there, unchanged.
 
 use crate::common::{flycrane, manifest_dir};
 use serde_json::Value;
 use std::path::Path;
+
+/// Whether `new` holds every key of `old` with the same value (objects may gain keys).
+fn holds(new: &Value, old: &Value) -> bool {
+    match (new, old) {
+        (Value::Object(n), Value::Object(o)) => {
+            o.iter().all(|(k, v)| n.get(k).is_some_and(|m| holds(m, v)))
+        }
+        (Value::Array(n), Value::Array(o)) => {
+            n.len() == o.len() && n.iter().zip(o).all(|(a, b)| holds(a, b))
+        }
+        _ => new == old,
+    }
+}
 
 /// The JSON without what a clock measures.
 fn without_times(mut v: Value) -> Value {
@@ -52,7 +67,10 @@ fn every_shipped_scene_plans_the_pinned_path() {
             .arg(&out);
         let status = cmd.output().expect("flycrane runs").status;
         assert!(status.success(), "{stem}: plan exited {status}");
-        if without_times(read_json(&out)) != without_times(read_json(fixture)) {
+        if !holds(
+            &without_times(read_json(&out)),
+            &without_times(read_json(fixture)),
+        ) {
             differ.push(stem.to_string());
         }
     }

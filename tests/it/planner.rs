@@ -395,7 +395,8 @@ fn the_worker_reports_the_path_once_solved() {
                 assert_eq!(outcome, Outcome::Solved);
                 break path.expect("a path");
             }
-            Some(Report::Status(_) | Report::Trace(_)) => {}
+            Some(Report::Status(_) | Report::Trace(_) | Report::Improved(..)) => {}
+            Some(Report::Rewired(_)) => panic!("T-RRT rewired a node"),
             None => panic!("not solved in time"),
         }
     };

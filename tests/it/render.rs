@@ -564,6 +564,7 @@ fn each_frame_uploads_only_the_new_part_of_the_tree() {
         frame.tree = TreeLines {
             id,
             segments: &all[..n],
+            rewritten: &[],
             value_range: (0.0, 30.0),
             width_px: 1.0,
         };

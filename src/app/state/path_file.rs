@@ -30,6 +30,10 @@ impl<D: Problem> ViewerState<D> {
             raw_path: Some(raw),
             path: Some(shown),
             metrics: run.metrics().copied(),
+            best_cost: run.best_cost(),
+            first_solution: None,
+            raw_metrics: None,
+            progress: run.progress().to_vec(),
         };
         Some(PathReport::new(&self.domain, &job, &result))
     }

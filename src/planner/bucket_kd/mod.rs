@@ -31,11 +31,13 @@
 
 mod filter;
 mod insert;
+mod k_nearest;
 mod kernels;
 mod search;
 #[cfg(test)]
 mod tests;
 
+pub(crate) use k_nearest::keep_best;
 pub(crate) use kernels::squared_distance;
 
 /// Points per leaf before it splits. Instructions an expansion at 10,000 nodes, δ 0.3 / 0.05 m,

@@ -2,7 +2,7 @@
 //! control (Algorithm 3), the step of at most δ to q_new, the validity of q_new and its edge,
 //! and the transition test (Algorithm 2), counted and, while tracing, recorded.
 
-use super::{Added, Algorithm, Expansion, Planner, TreeIndex};
+use super::{Added, Expansion, Planner, TreeIndex};
 use crate::planner::refinement_control::refinement_control;
 use crate::planner::space::Space;
 use crate::planner::trace::{ExtendOutcome, ExtendTrace, RefinementTrace, TransitionTrace};
@@ -167,7 +167,8 @@ impl<S: Space> Planner<S> {
         refine: bool,
     ) -> Extend<S::State> {
         let p = self.params;
-        let trrt = p.algorithm == Algorithm::Trrt;
+        let solved = self.solution.is_some();
+        let tests_transitions = p.algorithm.tests_transitions(solved);
         let tree = &self.trees[t];
         let fail = |why| Extend::Failed {
             why,
@@ -175,7 +176,7 @@ impl<S: Space> Planner<S> {
             c_new: None,
         };
         if refine
-            && trrt
+            && p.algorithm.controls_refinement(solved)
             && !refinement_control(
                 d,
                 p.step,
@@ -218,15 +219,15 @@ impl<S: Space> Planner<S> {
                 c_new: None,
             };
         };
-        if !self.space.edge_valid(near_state, &q_new, p.edge_resolution) {
+        let Some(edge_cost) = self.edge(near_state, near_cost, &q_new) else {
             self.counters.invalid += 1;
             return Extend::Failed {
                 why: Failure::InvalidEdge,
                 q_new: Some(q_new),
                 c_new: Some(c_new),
             };
-        }
-        let transition = if trrt {
+        };
+        let transition = if tests_transitions {
             let tested = self.transition(t, near_cost, c_new);
             let verdict = tested.verdict;
             if !verdict.accepted() {
@@ -246,6 +247,7 @@ impl<S: Space> Planner<S> {
         let d_new = self.space.distance(near_state, &q_new);
         self.space.embed(&q_new, &mut self.scratch);
         let node = self.trees[t].push(q_new, near, c_new, &self.scratch, d_new < p.step);
+        self.track(node, near, edge_cost);
         self.counters.added += 1;
         self.added.push(Added {
             tree: t,

@@ -1,4 +1,5 @@
-//! RRT and T-RRT (Algorithm 1), one expansion at a time, with one tree (the paper's) or two.
+//! RRT and T-RRT (Algorithm 1), one expansion at a time, with one tree (the paper's) or two,
+//! and the optimal planners RRT*, T-RRT* and AT-RRT on one tree (`optimal`).
 //!
 //! Each [`Planner::step`] is one iteration of the main loop (one expansion attempt, X).
 //!
@@ -34,21 +35,25 @@
 
 mod extend;
 mod one_tree;
+mod optimal;
 mod outcome;
 mod params;
 mod recording;
 mod two_trees;
 
-pub use outcome::{Added, Counters, Expansion, StartError, TreeIndex};
+pub use optimal::FirstSolution;
+pub use outcome::{Added, Counters, Expansion, Improvement, Rewired, StartError, TreeIndex};
 pub use params::{Algorithm, PAPER_TEMPERATURE_RATE, Params};
 
 use super::space::Space;
 use super::trace::{StepTrace, TransitionTrace};
 use super::transition_test::Temperature;
 use super::tree::Tree;
+use optimal::CostToCome;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use recording::Recording;
+use std::time::Instant;
 
 /// How a completed search ends.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -76,6 +81,16 @@ pub struct Planner<S: Space> {
     recording: Recording<S::State>,
     last_transition: Option<TransitionTrace>,
     trace: Option<StepTrace<S::State>>,
+    /// Cost-to-come of the start tree's nodes, for the optimal planners.
+    costs: Option<CostToCome>,
+    /// The cost of the edge the last extension added (0 unless `costs` is kept).
+    last_edge_cost: f64,
+    rewired: Vec<Rewired>,
+    neighbours: Vec<(f64, u32)>,
+    best: Option<f64>,
+    progress: Vec<Improvement>,
+    first: Option<FirstSolution<S::State>>,
+    made: Instant,
 }
 
 impl<S: Space> Planner<S> {
@@ -87,6 +102,7 @@ impl<S: Space> Planner<S> {
         params: Params,
         seed: u64,
     ) -> Result<Self, StartError> {
+        let params = params.effective();
         let start_cost = space.cost(&start).ok_or(StartError::InvalidStart)?;
         let goal_cost = space.cost(&goal).ok_or(StartError::InvalidGoal)?;
         let mut scratch = vec![0.0; space.embedding_dim()];
@@ -126,6 +142,14 @@ impl<S: Space> Planner<S> {
             recording: Recording::default(),
             last_transition: None,
             trace: None,
+            costs: params.algorithm.is_anytime().then(CostToCome::new),
+            last_edge_cost: 0.0,
+            rewired: Vec::new(),
+            neighbours: Vec::new(),
+            best: None,
+            progress: Vec::new(),
+            first: None,
+            made: Instant::now(),
         })
     }
 
@@ -149,6 +173,7 @@ impl<S: Space> Planner<S> {
             bidirectional: fixed.bidirectional,
             initial_temperature: fixed.initial_temperature,
             nearest: fixed.nearest,
+            length_weight: fixed.length_weight,
             ..params
         };
         for t in &mut self.temperatures {
@@ -229,6 +254,12 @@ impl<S: Space> Planner<S> {
         self.solution.is_some()
     }
 
+    /// True when stepping on can change nothing: a planner that is not anytime has its
+    /// path.
+    pub fn is_finished(&self) -> bool {
+        self.is_solved() && !self.params.algorithm.is_anytime()
+    }
+
     /// The path from start to goal, once solved.
     pub fn path(&self) -> Option<Vec<S::State>> {
         Some(match self.solution? {
@@ -245,18 +276,24 @@ impl<S: Space> Planner<S> {
     /// One iteration of the main loop.
     pub fn step(&mut self) -> Expansion {
         self.added.clear();
-        if self.solution.is_some() {
+        self.rewired.clear();
+        if self.is_finished() {
             return Expansion::AlreadySolved;
         }
         self.counters.expansions += 1;
         let temperatures_before = self.tracing.then(|| self.temperatures());
         let expansion = if self.params.bidirectional {
             self.step_bidirectional()
+        } else if self.rewiring() {
+            self.step_optimal()
         } else {
             self.step_single()
         };
         if let Some(before) = temperatures_before {
             self.trace = self.finish_trace(before, &expansion);
+        }
+        if self.solution.is_some() {
+            self.note_best();
         }
         expansion
     }

@@ -3,7 +3,7 @@
 //! to the goal (for T-RRT through the transition test).
 
 use super::extend::Extend;
-use super::{Added, Algorithm, Expansion, Planner, Solution};
+use super::{Added, Expansion, Planner, Solution};
 use crate::planner::space::Space;
 use crate::planner::trace::{GoalTrace, Target};
 use rand::RngExt;
@@ -36,7 +36,7 @@ impl<S: Space> Planner<S> {
     }
 
     /// Tries the edge from `node` to the goal (one tree); on success the goal joins the tree.
-    fn try_goal(&mut self, node: u32, c_node: f64) -> bool {
+    pub(super) fn try_goal(&mut self, node: u32, c_node: f64) -> bool {
         let from = self.trees[0].node(node).state.clone();
         let goal_distance = self.space.distance(&from, &self.goal);
         let mut goal = GoalTrace {
@@ -67,14 +67,16 @@ impl<S: Space> Planner<S> {
             self.solution = Some(Solution::Goal(node));
             return true;
         }
-        if !self
-            .space
-            .edge_valid(from, &self.goal, self.params.edge_resolution)
-        {
+        let goal = self.goal.clone();
+        let Some(edge_cost) = self.edge(from, c_node, &goal) else {
             trace.edge_valid = false;
             return false;
-        }
-        if self.params.algorithm == Algorithm::Trrt {
+        };
+        if self
+            .params
+            .algorithm
+            .tests_transitions(self.solution.is_some())
+        {
             let tested = self.transition(0, c_node, self.goal_cost);
             trace.transition = Some(tested);
             if !tested.verdict.accepted() {
@@ -82,9 +84,9 @@ impl<S: Space> Planner<S> {
             }
         }
         self.space.embed(&self.goal, &mut self.scratch);
-        let goal = self.goal.clone();
         let refinement = goal_distance < self.params.step;
         let g = self.trees[0].push(goal, node, self.goal_cost, &self.scratch, refinement);
+        self.track(g, node, edge_cost);
         self.added.push(Added {
             tree: 0,
             node: g,

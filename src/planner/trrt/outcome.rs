@@ -1,4 +1,5 @@
-//! What the planner reports: the nodes a step added ([`Added`]), what the iteration's main
+//! What the planner reports: the nodes a step added ([`Added`]) and rewired ([`Rewired`]),
+//! the best cost's fall ([`Improvement`]), what the iteration's main
 //! extension did ([`Expansion`]), the running [`Counters`], and why a planner cannot start
 //! ([`StartError`]).
 
@@ -20,6 +21,32 @@ pub struct Added {
     pub cost: f64,
     /// The transition test's verdict (T-RRT), `None` for RRT.
     pub transition: Option<Transition>,
+}
+
+/// A node the optimal planners moved to a cheaper parent during a step (RRT*'s rewiring).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Rewired {
+    /// Its tree.
+    pub tree: TreeIndex,
+    /// The node.
+    pub node: u32,
+    /// Its parent before.
+    pub old_parent: u32,
+    /// Its parent now.
+    pub new_parent: u32,
+}
+
+/// The best path's cost at a moment it fell (docs/design.md §Path cost).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct Improvement {
+    /// Seconds since the planner was made.
+    pub time_s: f64,
+    /// Expansion attempts so far (X).
+    pub expansions: u64,
+    /// Nodes so far (N).
+    pub nodes: usize,
+    /// The best path's cost: its mechanical work plus w × length.
+    pub cost: f64,
 }
 
 /// What the main extension of one iteration did.
@@ -67,6 +94,10 @@ pub struct Counters {
     pub refinement_rejected: u64,
     /// Extensions that hit an invalid configuration or edge.
     pub invalid: u64,
+    /// New nodes that chose a cheaper parent than their nearest node (RRT*).
+    pub parents_chosen: u64,
+    /// Nodes moved under a new node, their path then cheaper (RRT*'s rewiring).
+    pub rewired: u64,
 }
 
 /// Why a planner cannot start.

@@ -1,4 +1,4 @@
-//! Which planner (RRT or T-RRT) and its parameters: δ, the edge resolution, the goal bias,
+//! Which planner (RRT, T-RRT, RRT*, T-RRT*, AT-RRT) and its parameters: δ, the edge resolution, the goal bias,
 //! T_rate, T_init, ρ and c_max of Algorithms 1–3, the transition mode and the
 //! nearest-neighbour strategy (the table of names, ranges and units is
 //! [`crate::planner::parameters`]).
@@ -6,22 +6,101 @@
 use crate::planner::nearest::NearestStrategy;
 use crate::planner::transition_test::TransitionMode;
 
-/// Which planner.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+/// Which planner. Each is described once here, by what it does in an iteration; the planner
+/// asks these questions and nothing outside `crate::planner` asks which planner it runs.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, clap::ValueEnum)]
 pub enum Algorithm {
-    /// RRT over valid configurations only.
+    /// RRT over valid configurations.
     Rrt,
-    /// Transition-based RRT.
+    /// Transition-based RRT (Algorithms 1-3).
     #[default]
     Trrt,
+    /// RRT* (anytime): choose-parent and rewiring for the path cost.
+    #[value(name = "rrtstar")]
+    RrtStar,
+    /// T-RRT* (anytime): RRT* whose new nodes pass T-RRT's transition test.
+    #[value(name = "trrtstar")]
+    TrrtStar,
+    /// AT-RRT (anytime): T-RRT until a first path, then RRT* improving it.
+    #[value(name = "atrrt")]
+    AtRrt,
 }
 
 impl Algorithm {
+    /// Every planner, in the order pickers list them.
+    pub const ALL: [Algorithm; 5] = [
+        Algorithm::Rrt,
+        Algorithm::Trrt,
+        Algorithm::RrtStar,
+        Algorithm::TrrtStar,
+        Algorithm::AtRrt,
+    ];
+
     /// The name used on the command line and in reports.
     pub fn name(self) -> &'static str {
         match self {
             Algorithm::Rrt => "rrt",
             Algorithm::Trrt => "trrt",
+            Algorithm::RrtStar => "rrtstar",
+            Algorithm::TrrtStar => "trrtstar",
+            Algorithm::AtRrt => "atrrt",
+        }
+    }
+
+    /// The name as the literature writes it (the viewer's labels).
+    pub fn label(self) -> &'static str {
+        match self {
+            Algorithm::Rrt => "RRT",
+            Algorithm::Trrt => "T-RRT",
+            Algorithm::RrtStar => "RRT*",
+            Algorithm::TrrtStar => "T-RRT*",
+            Algorithm::AtRrt => "AT-RRT",
+        }
+    }
+
+    /// The planner called `name` ([`Algorithm::name`]).
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|a| a.name() == name)
+    }
+
+    /// Anytime: it goes on improving its path after the first one, until a limit.
+    pub fn is_anytime(self) -> bool {
+        matches!(
+            self,
+            Algorithm::RrtStar | Algorithm::TrrtStar | Algorithm::AtRrt
+        )
+    }
+
+    /// Whether it may grow a second tree from the goal (the optimal planners grow one).
+    pub fn may_grow_two_trees(self) -> bool {
+        !self.is_anytime()
+    }
+
+    /// Whether new nodes pass the transition test (Algorithm 2), once a path exists or not.
+    pub fn tests_transitions(self, solved: bool) -> bool {
+        match self {
+            Algorithm::Trrt | Algorithm::TrrtStar => true,
+            Algorithm::AtRrt => !solved,
+            Algorithm::Rrt | Algorithm::RrtStar => false,
+        }
+    }
+
+    /// Whether refinement control (Algorithm 3) applies. T-RRT* drops it: it caps the
+    /// nodes that densify explored regions, which asymptotic optimality needs.
+    pub fn controls_refinement(self, solved: bool) -> bool {
+        match self {
+            Algorithm::Trrt => true,
+            Algorithm::AtRrt => !solved,
+            _ => false,
+        }
+    }
+
+    /// Whether new nodes choose their parent and rewire their neighbours (RRT*).
+    pub fn rewires(self, solved: bool) -> bool {
+        match self {
+            Algorithm::RrtStar | Algorithm::TrrtStar => true,
+            Algorithm::AtRrt => solved,
+            Algorithm::Rrt | Algorithm::Trrt => false,
         }
     }
 }
@@ -57,6 +136,10 @@ pub struct Params {
     pub transition: TransitionMode,
     /// How the nearest node is found (fixed when the planner is made).
     pub nearest: NearestStrategy,
+    /// The optimal planners' neighbours: k = ⌈factor · e · (1 + 1/d) · ln N⌉.
+    pub rewire_factor: f64,
+    /// w: the path cost's weight on length (fixed when the planner is made).
+    pub length_weight: f64,
 }
 
 impl Default for Params {
@@ -82,7 +165,28 @@ impl Params {
             max_cost: 0.0,
             transition: TransitionMode::Deterministic,
             nearest: NearestStrategy::default(),
+            rewire_factor: 0.0,
+            length_weight: 0.0,
         }
+    }
+
+    /// These parameters as the planner runs them: the optimal planners grow one tree.
+    pub fn effective(self) -> Self {
+        Self {
+            bidirectional: self.bidirectional && self.algorithm.may_grow_two_trees(),
+            ..self
+        }
+    }
+
+    /// The planner's name as reports give it: `trrt`, `rrtstar`, with `-1tree` where a
+    /// planner that may grow two trees grows one (the paper's).
+    pub fn planner_name(&self) -> String {
+        let one_tree = self.algorithm.may_grow_two_trees() && !self.bidirectional;
+        format!(
+            "{}{}",
+            self.algorithm.name(),
+            if one_tree { "-1tree" } else { "" }
+        )
     }
 
     /// The paper's planner: one tree, Algorithms 1–3 as printed, with the paper's T_rate = 0.1.

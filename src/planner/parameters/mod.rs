@@ -6,6 +6,10 @@
 //! `--list-parameters`, the bench CSV's columns and the path JSON's `parameters`. Adding a
 //! parameter is adding one row (and the field it sets).
 
+mod table;
+
+pub use table::PARAMETERS;
+
 use super::observer::Limits;
 use super::trrt::Params;
 use std::time::Duration;
@@ -105,194 +109,6 @@ pub fn known_names() -> String {
         .collect::<Vec<_>>()
         .join(", ")
 }
-
-/// A real parameter with a slider over its whole range; rows override what differs.
-#[allow(clippy::too_many_arguments)]
-const fn real(
-    name: &'static str,
-    symbol: &'static str,
-    default: f64,
-    (min, min_inclusive): (f64, bool),
-    max: f64,
-    unit: &'static str,
-    help: &'static str,
-    (get, put): (Getter, Putter),
-) -> Parameter {
-    Parameter {
-        name,
-        symbol,
-        default,
-        paper: None,
-        min,
-        min_inclusive,
-        max,
-        infinite: false,
-        kind: Kind::Real,
-        unit,
-        log_scale: false,
-        slider: Some((min, max)),
-        flag: None,
-        live: true,
-        help,
-        get,
-        put,
-    }
-}
-
-/// Every parameter, in the order reports list them.
-pub const PARAMETERS: &[Parameter] = &[
-    Parameter {
-        slider: Some((0.02, 1.5)),
-        ..real(
-            "step",
-            "δ",
-            0.3,
-            (1e-4, true),
-            f64::MAX,
-            "m",
-            "largest extension of a tree, in the configuration distance",
-            (|s| s.params.step, |s, v| s.params.step = v),
-        )
-    },
-    Parameter {
-        slider: None,
-        ..real(
-            "edge_resolution",
-            "res",
-            0.05,
-            (1e-4, true),
-            f64::MAX,
-            "m",
-            "spacing of the configurations checked along an edge and sampled for metrics",
-            (
-                |s| s.params.edge_resolution,
-                |s, v| s.params.edge_resolution = v,
-            ),
-        )
-    },
-    real(
-        "goal_bias",
-        "bias",
-        0.05,
-        (0.0, true),
-        1.0,
-        "",
-        "probability of aiming at the goal (with two trees: at the other tree's root)",
-        (|s| s.params.goal_bias, |s, v| s.params.goal_bias = v),
-    ),
-    Parameter {
-        slider: Some((0.0, 5.0)),
-        paper: Some(super::trrt::PAPER_TEMPERATURE_RATE),
-        ..real(
-            "temperature_rate",
-            "T_rate",
-            1.0,
-            (0.0, true),
-            f64::MAX,
-            "",
-            "on a rejected uphill move T is multiplied by 2^T_rate (the paper: 0.1)",
-            (
-                |s| s.params.temperature_rate,
-                |s, v| s.params.temperature_rate = v,
-            ),
-        )
-    },
-    Parameter {
-        log_scale: true,
-        live: false,
-        slider: Some((1e-9, 1e-1)),
-        ..real(
-            "initial_temperature",
-            "T_init",
-            1e-6,
-            (0.0, false),
-            f64::MAX,
-            "cost",
-            "the temperature T each tree starts with",
-            (
-                |s| s.params.initial_temperature,
-                |s, v| s.params.initial_temperature = v,
-            ),
-        )
-    },
-    real(
-        "refinement_ratio",
-        "ρ",
-        0.1,
-        (0.0, true),
-        1.0,
-        "",
-        "refinement control rejects short expansions once refinement nodes exceed ρ · nodes",
-        (
-            |s| s.params.refinement_ratio,
-            |s, v| s.params.refinement_ratio = v,
-        ),
-    ),
-    Parameter {
-        infinite: true,
-        log_scale: true,
-        slider: Some((1e-4, 1e4)),
-        ..real(
-            "max_cost",
-            "c_max",
-            f64::INFINITY,
-            (0.0, false),
-            f64::INFINITY,
-            "cost",
-            "configurations costlier than c_max are rejected (inf: none)",
-            (|s| s.params.max_cost, |s, v| s.params.max_cost = v),
-        )
-    },
-    Parameter {
-        kind: Kind::Switch,
-        live: false,
-        slider: None,
-        paper: Some(0.0),
-        ..real(
-            "bidirectional",
-            "trees",
-            1.0,
-            (0.0, true),
-            1.0,
-            "",
-            "grow a second tree from the goal, each tree with its own temperature (0: the paper's one tree)",
-            (
-                |s| f64::from(u8::from(s.params.bidirectional)),
-                |s, v| s.params.bidirectional = v != 0.0,
-            ),
-        )
-    },
-    Parameter {
-        infinite: true,
-        slider: None,
-        flag: Some("max-time"),
-        ..real(
-            "max_time_s",
-            "t_max",
-            60.0,
-            (0.0, false),
-            f64::INFINITY,
-            "s",
-            "wall-clock limit of one run (inf: none)",
-            (|s| s.max_time_s, |s, v| s.max_time_s = v),
-        )
-    },
-    Parameter {
-        infinite: true,
-        kind: Kind::Count,
-        slider: None,
-        ..real(
-            "max_expansions",
-            "X_max",
-            f64::INFINITY,
-            (1.0, true),
-            f64::INFINITY,
-            "",
-            "limit on expansion attempts X (inf: none)",
-            (|s| s.max_expansions, |s, v| s.max_expansions = v),
-        )
-    },
-];
 
 /// The parameter called `name`.
 pub fn parameter(name: &str) -> Option<&'static Parameter> {
@@ -406,6 +222,8 @@ pub struct Settings {
     pub max_time_s: f64,
     /// `max_expansions` (∞: none).
     pub max_expansions: f64,
+    /// `target_cost` (0: none).
+    pub target_cost: f64,
 }
 
 impl Default for Settings {
@@ -416,6 +234,7 @@ impl Default for Settings {
             params: Params::untabled(),
             max_time_s: 0.0,
             max_expansions: 0.0,
+            target_cost: 0.0,
         };
         for p in PARAMETERS {
             (p.put)(&mut s, p.default);
@@ -494,106 +313,10 @@ impl Settings {
                 .max_time_s
                 .is_finite()
                 .then(|| Duration::from_secs_f64(self.max_time_s)),
+            target_cost: (self.target_cost > 0.0).then_some(self.target_cost),
         }
     }
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn defaults_round_trip_through_the_table() {
-        let s = Settings::default();
-        for p in PARAMETERS {
-            assert_eq!(s.get(p.name), Some(p.default), "{}", p.name);
-            assert!(p.check(p.default).is_ok(), "{}", p.name);
-        }
-        assert_eq!(s.params, Params::default());
-    }
-
-    #[test]
-    fn every_row_reads_back_what_it_writes_and_touches_nothing_else() {
-        for p in PARAMETERS {
-            let (lo, hi) = p.slider.unwrap_or((p.min.max(1.0), p.min.max(1.0) + 1.0));
-            let v = if p.kind == Kind::Switch {
-                0.0
-            } else {
-                0.5 * (lo + hi)
-            };
-            let v = if p.kind == Kind::Count { v.round() } else { v };
-            let mut s = Settings::default();
-            s.set(p.name, v).unwrap();
-            assert_eq!(s.get(p.name), Some(v), "{}", p.name);
-            for other in PARAMETERS.iter().filter(|o| o.name != p.name) {
-                assert_eq!(
-                    s.get(other.name),
-                    Some(other.default),
-                    "{} moved {}",
-                    p.name,
-                    other.name
-                );
-            }
-        }
-    }
-
-    #[test]
-    fn every_slider_lies_within_its_range_and_is_finite() {
-        for p in PARAMETERS {
-            let Some((lo, hi)) = p.slider else { continue };
-            assert!(lo.is_finite() && hi.is_finite() && lo < hi, "{}", p.name);
-            assert!(p.check(lo).is_ok() && p.check(hi).is_ok(), "{}", p.name);
-            assert!(!p.log_scale || lo > 0.0, "{}: a log slider from 0", p.name);
-        }
-    }
-
-    #[test]
-    fn the_paper_means_one_tree_and_its_temperature_rate() {
-        let mut s = Settings::default();
-        s.apply_paper();
-        assert!(!s.params.bidirectional);
-        assert_eq!(
-            s.params.temperature_rate,
-            super::super::trrt::PAPER_TEMPERATURE_RATE
-        );
-    }
-
-    #[test]
-    fn set_checks_ranges_and_names() {
-        let mut s = Settings::default();
-        assert!(s.set("step", 0.2).is_ok());
-        assert_eq!(s.params.step, 0.2);
-        let e = s.set("step", 0.0).unwrap_err();
-        assert!(e.to_string().contains("within [0.0001, inf)"), "{e}");
-        assert!(
-            s.set("edge_resolution", 1e-9).is_err(),
-            "a resolution that would never finish"
-        );
-        assert!(s.set("goal_bias", 1.5).is_err());
-        assert!(s.set("max_cost", f64::INFINITY).is_ok());
-        assert!(s.set("step", f64::INFINITY).is_err());
-        assert!(s.set("max_expansions", 2.5).is_err());
-        assert!(s.set("bidirectional", 0.0).is_ok());
-        assert!(!s.params.bidirectional);
-        assert!(s.set("bidirectional", 2.0).is_err());
-        assert!(s.set("nope", 1.0).unwrap_err().to_string().contains("step"));
-        s.set("max_expansions", 1000.0).unwrap();
-        assert_eq!(s.limits().max_expansions, Some(1000));
-    }
-
-    #[test]
-    fn parse_reads_numbers_infinity_and_switches() {
-        let p = |n| parameter(n).unwrap();
-        assert_eq!(p("bidirectional").parse("false"), Ok(0.0));
-        assert_eq!(p("max_cost").parse(" inf "), Ok(f64::INFINITY));
-        assert_eq!(p("step").parse("0.25"), Ok(0.25));
-        assert!(matches!(
-            p("step").parse("abc"),
-            Err(ParameterError::NotNumeric(_))
-        ));
-        assert!(matches!(
-            p("goal_bias").parse("nan"),
-            Err(ParameterError::NaN)
-        ));
-    }
-}
+mod tests;

@@ -1,0 +1,109 @@
+//! The path cost the optimal planners (RRT*, T-RRT*, AT-RRT) minimise, docs/design.md §Path
+//! cost: the mechanical work of the path (the paper's MW, Section IV-A: the sum of the
+//! positive cost increases between successive configurations), as OMPL's
+//! `MechanicalWorkOptimizationObjective` defines it, plus `w` × length so that among paths
+//! of equal work (across a plateau) the shorter is cheaper.
+//!
+//! Unlike OMPL, which compares only an edge's two ends, an edge's work is summed over the
+//! configurations at most `edge_resolution` apart that the validity check visits (the same
+//! ones [`super::metrics::sample_path`] measures): so a tree node's cost-to-come is exactly
+//! the MW (+ w·length) the metrics give its path, however often it was rewired, and an edge
+//! over a ridge costs the ridge.
+
+use super::Space;
+
+/// OMPL's default `w` (`MechanicalWorkOptimizationObjective`'s path-length weight, 1e-5):
+/// costs then compare with OMPL's directly, and on the FlyCrane (costs of order 0.1–1 over
+/// paths of a few metres) length only breaks ties between paths of equal work.
+pub const DEFAULT_LENGTH_WEIGHT: f64 = 1e-5;
+
+/// The cost of moving from `a` (whose cost is `c_a`) to `b`: Σ max(0, c_k − c_{k−1}) over
+/// the configurations at most `resolution` apart from `a` to `b` (`c_0 = c_a`), plus
+/// `weight` · d(a, b); `None` where one of them is invalid (so it also checks the edge, as
+/// [`Space::edge_valid`] does, with the same configurations).
+pub fn edge_cost<S: Space>(
+    space: &S,
+    a: &S::State,
+    c_a: f64,
+    b: &S::State,
+    resolution: f64,
+    weight: f64,
+) -> Option<f64> {
+    let d = space.distance(a, b);
+    let n = (d / resolution).ceil().max(1.0) as usize;
+    let mut work = 0.0;
+    let mut previous = c_a;
+    for k in 1..=n {
+        let c = space.cost(&space.interpolate(a, b, k as f64 / n as f64))?;
+        work += (c - previous).max(0.0);
+        previous = c;
+    }
+    Some(work + weight * d)
+}
+
+/// The cost of `path` (the sum of its edges' [`edge_cost`]); `None` where it passes an
+/// invalid configuration.
+pub fn path_cost<S: Space>(
+    space: &S,
+    path: &[S::State],
+    resolution: f64,
+    weight: f64,
+) -> Option<f64> {
+    let mut total = 0.0;
+    let mut c_from = space.cost(path.first()?)?;
+    for w in path.windows(2) {
+        total += edge_cost(space, &w[0], c_from, &w[1], resolution, weight)?;
+        c_from = space.cost(&w[1])?;
+    }
+    Some(total)
+}
+
+/// A lower bound of [`edge_cost`] from the two ends alone: the work is at least the rise
+/// from `c_a` to `c_b`. It lets choose-parent and rewiring skip edges that cannot win.
+pub fn edge_cost_bound(c_a: f64, c_b: f64, distance: f64, weight: f64) -> f64 {
+    (c_b - c_a).max(0.0) + weight * distance
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::planner::metrics::path_metrics;
+    use rand_chacha::ChaCha8Rng;
+
+    /// A line with cost sin(3x) (valid where x < 4).
+    struct Wave;
+
+    impl Space for Wave {
+        type State = f64;
+        fn sample(&self, _: &mut ChaCha8Rng) -> f64 {
+            0.0
+        }
+        fn distance(&self, a: &f64, b: &f64) -> f64 {
+            (a - b).abs()
+        }
+        fn interpolate(&self, a: &f64, b: &f64, t: f64) -> f64 {
+            a + (b - a) * t
+        }
+        fn cost(&self, x: &f64) -> Option<f64> {
+            (*x < 4.0).then(|| (3.0 * x).sin())
+        }
+        fn embedding_dim(&self) -> usize {
+            1
+        }
+        fn embed(&self, x: &f64, out: &mut [f64]) {
+            out[0] = *x;
+        }
+    }
+
+    #[test]
+    fn a_path_costs_its_metrics_mechanical_work_plus_weighted_length() {
+        let path = [0.0, 0.7, 2.9, 1.3, 3.5];
+        let m = path_metrics(&Wave, &path, 0.01);
+        let cost = path_cost(&Wave, &path, 0.01, 0.5).expect("valid");
+        assert!((cost - (m.mechanical_work + 0.5 * m.length)).abs() < 1e-12);
+        // Over a ridge, the ends alone see no rise; the samples see the climb.
+        let over = edge_cost(&Wave, &0.0, 0.0, &2.0, 0.01, 0.0).expect("valid");
+        assert!(over > 0.99 && edge_cost_bound(0.0, (6.0f64).sin(), 2.0, 0.0) == 0.0);
+        assert_eq!(edge_cost(&Wave, &3.0, 0.4, &4.5, 0.01, 0.0), None);
+    }
+}

@@ -1,0 +1,179 @@
+//! The optimal planners on one tree (docs/design.md §Optimal planners): RRT* (Karaman and
+//! Frazzoli, 2011), T-RRT* and AT-RRT (Devaurs, Siméon and Cortés, 2016), minimising the path
+//! cost of [`crate::planner::path_cost`].
+//!
+//! An iteration samples (the goal with probability `goal_bias` until the goal is in the
+//! tree), extends the nearest node by at most δ exactly as RRT does (T-RRT*: with the
+//! transition test as a filter on the new node, without refinement control), then
+//! - **choose-parent**: of the new node's k nearest nodes, the one through which it is
+//!   cheapest to reach becomes its parent (edges checked at the edge resolution);
+//! - **rewire**: each of those neighbours that is cheaper to reach through the new node is
+//!   moved under it, its subtree's costs updated at once;
+//! - the goal: once within δ of a new node it is connected as in one-tree RRT (through the
+//!   transition test for T-RRT*) and becomes a node like any other, rewired in its turn;
+//!   while a new node lies within δ of it the goal is one of its rewiring neighbours.
+//!
+//! k = ⌈rewire_factor · e · (1 + 1/d) · ln N⌉ (OMPL's k-nearest RRT*, d the space's
+//! dimension, N the tree's size). AT-RRT runs one-tree T-RRT (`super::one_tree`) until its
+//! first path, then these iterations without the transition test. Every planner here keeps
+//! each node's cost-to-come from the start ([`CostToCome`]), so the best path's cost is the
+//! goal node's, exact after every rewire.
+
+mod costs;
+mod rewire;
+
+pub(crate) use costs::CostToCome;
+
+use super::extend::Extend;
+use super::{Expansion, Improvement, Planner, Rewired, Solution};
+use crate::planner::path_cost::{edge_cost, path_cost};
+use crate::planner::space::Space;
+use crate::planner::trace::Target;
+use rand::RngExt;
+
+/// The first path a planner found, as it was then.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FirstSolution<St> {
+    /// When, how far along and at what cost.
+    pub at: Improvement,
+    /// The path, start to goal.
+    pub path: Vec<St>,
+}
+
+impl<S: Space> Planner<S> {
+    /// Whether this iteration chooses parents and rewires.
+    pub(super) fn rewiring(&self) -> bool {
+        self.params.algorithm.rewires(self.solution.is_some())
+    }
+
+    /// Checks the edge from `a` (cost `c_a`) to `b`: its cost where cost-to-come is kept,
+    /// otherwise 0 (RRT and T-RRT check validity only, as before); `None` where invalid.
+    pub(super) fn edge(&self, a: &S::State, c_a: f64, b: &S::State) -> Option<f64> {
+        let p = &self.params;
+        if self.costs.is_some() {
+            edge_cost(&self.space, a, c_a, b, p.edge_resolution, p.length_weight)
+        } else {
+            self.space
+                .edge_valid(a, b, p.edge_resolution)
+                .then_some(0.0)
+        }
+    }
+
+    /// Keeps cost-to-come for a node just added under `parent` by an edge of cost `edge`.
+    pub(super) fn track(&mut self, node: u32, parent: u32, edge: f64) {
+        self.last_edge_cost = edge;
+        if let Some(costs) = &mut self.costs {
+            costs.push(node, parent, edge);
+        }
+    }
+
+    /// One optimal iteration (RRT*'s, T-RRT*'s, AT-RRT's once it has a path).
+    pub(super) fn step_optimal(&mut self) -> Expansion {
+        let aim_at_goal = self.rng.random_range(0.0..1.0) < self.params.goal_bias;
+        let (target, q_rand) = if aim_at_goal && self.solution.is_none() {
+            (Target::Goal, self.goal.clone())
+        } else {
+            (Target::Sample, self.space.sample(&mut self.rng))
+        };
+        self.record_target(target, &q_rand);
+        let near = self.nearest(0, &q_rand);
+        let node = match self.extend(0, near, &q_rand, None, true) {
+            Extend::Added { node } => node,
+            Extend::Failed { why, .. } => return why.expansion(),
+            Extend::Reaches => return Expansion::Invalid,
+        };
+        let transition = self.added.last().and_then(|a| a.transition);
+        let parent = self.choose_parent(node);
+        if let Some(added) = self.added.last_mut() {
+            added.parent = parent;
+        }
+        let solved = self.connect_goal(node);
+        self.rewire(node);
+        Expansion::Added {
+            tree: 0,
+            node,
+            parent,
+            transition,
+            solved,
+        }
+    }
+
+    /// Connects the goal to `node` where it is within δ and not yet in the tree; true when
+    /// this completed the first path.
+    fn connect_goal(&mut self, node: u32) -> bool {
+        if self.solution.is_some() {
+            return false;
+        }
+        let q = self.trees[0].node(node).state.clone();
+        if self.space.distance(&q, &self.goal) > self.params.step {
+            return false;
+        }
+        let c = self.trees[0].node(node).cost;
+        if !self.try_goal(node, c) {
+            return false;
+        }
+        if let Some(Solution::Goal(g)) = self.solution
+            && g != node
+        {
+            let parent = self.choose_parent(g);
+            if let Some(added) = self.added.last_mut() {
+                added.parent = parent;
+            }
+        }
+        true
+    }
+
+    /// Records the best path's cost where it fell (and the first path).
+    pub(super) fn note_best(&mut self) {
+        let cost = match (&self.costs, self.solution) {
+            (Some(costs), Some(Solution::Goal(g))) => Some(costs.g(g)),
+            _ if self.best.is_none() => self.path().and_then(|path| {
+                let p = &self.params;
+                path_cost(&self.space, &path, p.edge_resolution, p.length_weight)
+            }),
+            _ => None,
+        };
+        let Some(cost) = cost else { return };
+        if self.best.is_some_and(|b| cost >= b) {
+            return;
+        }
+        self.best = Some(cost);
+        let at = Improvement {
+            time_s: self.made.elapsed().as_secs_f64(),
+            expansions: self.counters.expansions,
+            nodes: self.nodes(),
+            cost,
+        };
+        self.progress.push(at);
+        if self.first.is_none() {
+            let path = self.path().unwrap_or_default();
+            self.first = Some(FirstSolution { at, path });
+        }
+    }
+
+    /// The best path's cost so far (docs/design.md §Path cost); `None` before a path.
+    pub fn best_cost(&self) -> Option<f64> {
+        self.best
+    }
+
+    /// Each fall of the best path's cost, the first path's included.
+    pub fn progress(&self) -> &[Improvement] {
+        &self.progress
+    }
+
+    /// The first path, as found.
+    pub fn first_solution(&self) -> Option<&FirstSolution<S::State>> {
+        self.first.as_ref()
+    }
+
+    /// The nodes the last step moved to a new parent (the optimal planners' rewiring).
+    pub fn last_rewired(&self) -> &[Rewired] {
+        &self.rewired
+    }
+
+    /// Node `i`'s cost-to-come from the start, where the planner keeps it (the optimal
+    /// planners).
+    pub fn cost_to_come(&self, i: u32) -> Option<f64> {
+        self.costs.as_ref().map(|c| c.g(i))
+    }
+}

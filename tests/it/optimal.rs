@@ -1,0 +1,323 @@
+//! The optimal planners (RRT*, T-RRT*, AT-RRT) from first principles: every node's
+//! cost-to-come is its path's cost after every rewire, the best cost never rises, a target
+//! cost stops the run, on a ramp whose optimum is known in closed form the best cost
+//! approaches it as the tree grows, AT-RRT is T-RRT until its first path, and the same seed
+//! gives the same run.
+
+use flycrane::planner::path_cost::path_cost;
+use flycrane::planner::{Algorithm, Limits, Outcome, Params, Planner, Space, Unobserved};
+use flycrane::spaces::{CostMap, Hill};
+use rand::RngExt;
+use rand_chacha::ChaCha8Rng;
+
+const OPTIMAL: [Algorithm; 3] = [Algorithm::RrtStar, Algorithm::TrrtStar, Algorithm::AtRrt];
+
+/// The unit square with cost c(x, y) = x, and a wall with a gap.
+struct Ramp {
+    wall: bool,
+}
+
+impl Space for Ramp {
+    type State = [f64; 2];
+    fn sample(&self, rng: &mut ChaCha8Rng) -> [f64; 2] {
+        [rng.random_range(0.0..1.0), rng.random_range(0.0..1.0)]
+    }
+    fn distance(&self, a: &[f64; 2], b: &[f64; 2]) -> f64 {
+        (a[0] - b[0]).hypot(a[1] - b[1])
+    }
+    fn interpolate(&self, a: &[f64; 2], b: &[f64; 2], t: f64) -> [f64; 2] {
+        [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t]
+    }
+    fn cost(&self, p: &[f64; 2]) -> Option<f64> {
+        let inside = (0.0..=1.0).contains(&p[0]) && (0.0..=1.0).contains(&p[1]);
+        let walled = self.wall && (p[0] - 0.5).abs() < 0.03 && p[1] < 0.7;
+        (inside && !walled).then_some(p[0])
+    }
+    fn embedding_dim(&self) -> usize {
+        2
+    }
+    fn embed(&self, p: &[f64; 2], out: &mut [f64]) {
+        out.copy_from_slice(p);
+    }
+}
+
+/// A landscape with a hill, a valley and two pillars (tests/it/planner.rs's, smaller).
+fn hills() -> CostMap {
+    CostMap {
+        min: [0.0, 0.0],
+        max: [10.0, 10.0],
+        base: 2.0,
+        hills: vec![
+            Hill {
+                centre: [5.0, 5.0],
+                height: 30.0,
+                sigma: 1.6,
+            },
+            Hill {
+                centre: [5.0, 1.2],
+                height: -1.5,
+                sigma: 1.5,
+            },
+        ],
+        discs: vec![([5.0, 8.8], 0.8), ([5.0, 5.0], 0.5)],
+        floor: 0.2,
+        ..CostMap::default()
+    }
+}
+
+fn params(algorithm: Algorithm, step: f64, weight: f64) -> Params {
+    Params {
+        algorithm,
+        step,
+        edge_resolution: step / 8.0,
+        length_weight: weight,
+        ..Params::default()
+    }
+}
+
+/// Every node's cost-to-come equals its path's cost from the root, recomputed edge by edge.
+fn assert_costs_consistent<S: Space>(p: &Planner<S>, what: &str) {
+    let tree = p.tree();
+    let (res, w) = (p.params().edge_resolution, p.params().length_weight);
+    for i in 0..tree.len() as u32 {
+        let path: Vec<S::State> = tree.path_to(i).into_iter().cloned().collect();
+        assert!(path.len() <= tree.len(), "{what}: a cycle above node {i}");
+        let expected = path_cost(p.space(), &path, res, w).expect("tree edges are valid");
+        let g = p.cost_to_come(i).expect("an optimal planner keeps g");
+        assert!(
+            (g - expected).abs() <= 1e-9 * expected.max(1.0),
+            "{what}: node {i} has g {g}, its path costs {expected}"
+        );
+    }
+}
+
+#[test]
+fn costs_to_come_stay_consistent_after_every_rewire() {
+    for algorithm in OPTIMAL {
+        for seed in 1..=3 {
+            let space = hills();
+            let mut p = Planner::new(
+                space,
+                [1.0, 5.0],
+                [9.0, 5.0],
+                params(algorithm, 0.6, 1e-3),
+                seed,
+            )
+            .expect("valid ends");
+            let mut checked = 0;
+            for k in 0..1500 {
+                p.step();
+                if !p.last_rewired().is_empty() && (k % 7 == 0 || checked < 5) {
+                    assert_costs_consistent(&p, &format!("{algorithm:?} seed {seed} step {k}"));
+                    checked += 1;
+                }
+            }
+            assert!(
+                checked > 5,
+                "{algorithm:?} seed {seed}: only {checked} steps rewired"
+            );
+            assert_costs_consistent(&p, &format!("{algorithm:?} seed {seed} at the end"));
+            assert!(p.counters().rewired > 0 && p.counters().parents_chosen > 0);
+        }
+    }
+}
+
+#[test]
+fn the_best_cost_never_rises_and_is_the_paths_cost() {
+    for algorithm in OPTIMAL {
+        let space = hills();
+        let mut p = Planner::new(
+            space,
+            [1.0, 5.0],
+            [9.0, 5.0],
+            params(algorithm, 0.6, 1e-3),
+            5,
+        )
+        .expect("valid ends");
+        let mut best = f64::INFINITY;
+        for _ in 0..4000 {
+            p.step();
+            if let Some(b) = p.best_cost() {
+                assert!(
+                    b <= best,
+                    "{algorithm:?}: the best cost rose from {best} to {b}"
+                );
+                best = b;
+            }
+        }
+        assert!(
+            best.is_finite(),
+            "{algorithm:?}: no path in 4000 expansions"
+        );
+        let path = p.path().expect("a path");
+        let (res, w) = (p.params().edge_resolution, p.params().length_weight);
+        let cost = path_cost(p.space(), &path, res, w).expect("a valid path");
+        assert!(
+            (cost - best).abs() <= 1e-9 * best,
+            "{algorithm:?}: {cost} vs {best}"
+        );
+        let progress: Vec<f64> = p.progress().iter().map(|i| i.cost).collect();
+        assert!(
+            progress.windows(2).all(|w| w[1] < w[0]),
+            "{algorithm:?}: {progress:?}"
+        );
+        assert_eq!(progress.last(), Some(&best));
+        assert!(
+            progress.len() > 1,
+            "{algorithm:?} never improved its first path"
+        );
+    }
+}
+
+#[test]
+fn a_target_cost_stops_the_run_once_reached() {
+    for algorithm in OPTIMAL {
+        let space = hills();
+        let mut p = Planner::new(
+            space,
+            [1.0, 5.0],
+            [9.0, 5.0],
+            params(algorithm, 0.6, 1e-3),
+            2,
+        )
+        .expect("valid ends");
+        let limits = Limits {
+            max_expansions: Some(3000),
+            ..Limits::default()
+        };
+        let outcome = p.run(&limits, &mut Unobserved);
+        assert_eq!(
+            outcome,
+            Outcome::ExpansionLimit,
+            "{algorithm:?}: anytime runs to the limit"
+        );
+        let first = p.progress()[0].cost;
+        let target = 0.5 * (first + p.best_cost().expect("solved"));
+        let mut again = Planner::new(
+            hills(),
+            [1.0, 5.0],
+            [9.0, 5.0],
+            params(algorithm, 0.6, 1e-3),
+            2,
+        )
+        .expect("valid ends");
+        let limits = Limits {
+            target_cost: Some(target),
+            ..limits
+        };
+        assert_eq!(
+            again.run(&limits, &mut Unobserved),
+            Outcome::Solved,
+            "{algorithm:?}"
+        );
+        assert!(again.best_cost().is_some_and(|b| b <= target));
+        assert!(
+            again.expansions() < 3000,
+            "{algorithm:?} ran on past its target"
+        );
+        let before = again.progress()[again.progress().len() - 2].cost;
+        assert!(
+            before > target,
+            "{algorithm:?}: it stopped at the first improvement below"
+        );
+    }
+}
+
+/// The mean best cost of five seeds after `n` expansions from (0.1, 0.5) to (0.9, 0.5) on
+/// the ramp.
+fn mean_best_on_ramp(algorithm: Algorithm, n: u64, weight: f64) -> f64 {
+    let total: f64 = (1..=5)
+        .map(|seed| {
+            let mut p = Planner::new(
+                Ramp { wall: false },
+                [0.1, 0.5],
+                [0.9, 0.5],
+                params(algorithm, 0.1, weight),
+                seed,
+            )
+            .expect("valid ends");
+            let limits = Limits {
+                max_expansions: Some(n),
+                ..Limits::default()
+            };
+            p.run(&limits, &mut Unobserved);
+            p.best_cost().expect("the ramp is open")
+        })
+        .sum();
+    total / 5.0
+}
+
+#[test]
+fn on_a_ramp_the_best_cost_approaches_the_closed_form_optimum() {
+    // c = x: every path from x = 0.1 to 0.9 does at least 0.8 of work, exactly that when x
+    // never falls, and is at least 0.8 long, exactly that when straight: the optimum is
+    // 0.8 + w · 0.8.
+    let w = 0.5;
+    let optimum = 0.8 + w * 0.8;
+    for algorithm in OPTIMAL {
+        let early = mean_best_on_ramp(algorithm, 300, w) - optimum;
+        let late = mean_best_on_ramp(algorithm, 6000, w) - optimum;
+        assert!(
+            early >= -1e-12 && late >= -1e-12,
+            "{algorithm:?}: below the optimum"
+        );
+        assert!(
+            late < 0.5 * early,
+            "{algorithm:?}: {early} after 300, {late} after 6000"
+        );
+        assert!(
+            late < 0.01 * optimum,
+            "{algorithm:?}: {late} above the optimum after 6000"
+        );
+    }
+}
+
+#[test]
+fn at_rrt_is_one_tree_t_rrt_until_its_first_path() {
+    for seed in 1..=4 {
+        let mut trrt = Params {
+            bidirectional: false,
+            ..params(Algorithm::Trrt, 0.6, 1e-3)
+        };
+        let mut t = Planner::new(hills(), [1.0, 5.0], [9.0, 5.0], trrt, seed).expect("valid");
+        trrt.algorithm = Algorithm::AtRrt;
+        let mut a = Planner::new(hills(), [1.0, 5.0], [9.0, 5.0], trrt, seed).expect("valid");
+        while !t.is_solved() {
+            t.step();
+            a.step();
+            assert!(t.expansions() < 100_000);
+        }
+        assert!(
+            a.is_solved() && a.expansions() == t.expansions(),
+            "seed {seed}"
+        );
+        let first = a.first_solution().expect("a first path");
+        assert_eq!(first.path, t.path().expect("solved"), "seed {seed}");
+        assert_eq!(Some(first.at.cost), t.best_cost(), "seed {seed}");
+    }
+}
+
+#[test]
+fn the_same_seed_gives_the_same_run() {
+    for algorithm in OPTIMAL {
+        let run = |seed| {
+            let mut p = Planner::new(
+                Ramp { wall: true },
+                [0.1, 0.2],
+                [0.9, 0.2],
+                params(algorithm, 0.1, 1e-2),
+                seed,
+            )
+            .expect("valid ends");
+            for _ in 0..2500 {
+                p.step();
+            }
+            let costs: Vec<f64> = p.progress().iter().map(|i| i.cost).collect();
+            (p.path(), costs, *p.counters())
+        };
+        let one = run(3);
+        assert!(one.0.is_some(), "{algorithm:?}: no path around the wall");
+        assert_eq!(one, run(3), "{algorithm:?}");
+        assert_ne!(one.1, run(4).1, "{algorithm:?}: another seed, the same run");
+    }
+}
