@@ -76,9 +76,11 @@ pub struct ViewerState<D: Problem = FlyCraneProblem> {
     ends: [StateOf<D>; 2],
     /// What each end violates (empty: valid).
     end_violations: [Vec<String>; 2],
-    /// One run, or RRT and T-RRT in compare mode.
+    /// One run, or two in compare mode: `versus` beside the chosen planner.
     runs: Vec<PlannerRun<D>>,
     compare: bool,
+    /// The planner on the left in compare mode (RRT unless chosen).
+    versus: Algorithm,
     /// Step-by-step mode: the planners trace each expansion.
     tracing: bool,
     generation: u64,
@@ -134,6 +136,7 @@ impl<D: Problem> ViewerState<D> {
             ends,
             runs: vec![run],
             compare: false,
+            versus: Algorithm::Rrt,
             tracing: false,
             generation: 1,
             show_smoothed: true,
@@ -167,18 +170,34 @@ impl<D: Problem> ViewerState<D> {
         self.seed
     }
 
-    /// The runs: one, or RRT then T-RRT in compare mode.
+    /// The planner beside the chosen one in compare mode (RRT unless chosen).
+    pub fn versus(&self) -> Algorithm {
+        self.versus
+    }
+
+    /// Chooses the planner beside the chosen one in compare mode; when comparing, the runs
+    /// start afresh, paused.
+    pub fn set_versus(&mut self, versus: Algorithm) -> Result<(), ViewerError> {
+        if self.versus == versus {
+            return Ok(());
+        }
+        self.versus = versus;
+        if self.compare { self.reset() } else { Ok(()) }
+    }
+
+    /// The runs: one, or the `versus` planner then the chosen one in compare mode.
     pub fn runs(&self) -> &[PlannerRun<D>] {
         &self.runs
     }
 
-    /// Whether RRT and T-RRT run side by side.
+    /// Whether two planners run side by side.
     pub fn is_comparing(&self) -> bool {
         self.compare
     }
 
-    /// Switches compare mode: RRT and T-RRT on the same scene, start, goal and seed, side by
-    /// side; or back to the chosen planner alone. The runs start afresh, paused.
+    /// Switches compare mode: the `versus` planner (RRT unless chosen) and the chosen one
+    /// (T-RRT unless chosen) on the same scene, start, goal and seed, side by side; or back
+    /// to the chosen planner alone. The runs start afresh, paused.
     pub fn set_compare(&mut self, compare: bool) -> Result<(), ViewerError> {
         if self.compare == compare {
             return Ok(());
@@ -245,7 +264,7 @@ impl<D: Problem> ViewerState<D> {
     /// invalid start or goal nothing changes and the error says which.
     pub fn reset(&mut self) -> Result<(), ViewerError> {
         let algorithms = if self.compare {
-            vec![Algorithm::Rrt, Algorithm::Trrt]
+            vec![self.versus, self.algorithm()]
         } else {
             vec![self.algorithm()]
         };
@@ -285,7 +304,7 @@ impl<D: Problem> ViewerState<D> {
         Ok(())
     }
 
-    /// Chooses RRT or T-RRT for the next reset.
+    /// Chooses the planner for the next reset.
     pub fn set_algorithm(&mut self, algorithm: Algorithm) {
         if self.settings.params.algorithm != algorithm {
             self.settings.params.algorithm = algorithm;

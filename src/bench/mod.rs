@@ -14,7 +14,10 @@ use crate::problem::{Problem, StateOf};
 use crate::validity::Inspection;
 use rayon::prelude::*;
 
+pub mod anytime;
 pub mod plot;
+
+pub use anytime::First;
 use std::fmt::Write as _;
 
 /// Steps along each path for Fig. 6.
@@ -93,6 +96,14 @@ pub struct Record {
     pub profile: Vec<Ranges>,
     /// The parameters it ran with (runs.csv's last columns).
     pub settings: Settings,
+    /// The first path: when, and its mechanical work (unsmoothed).
+    pub first: Option<First>,
+    /// The mechanical work of the path at the end, unsmoothed.
+    pub raw_mechanical_work: Option<f64>,
+    /// The best path cost at the end (docs/design.md §Path cost).
+    pub best_cost: Option<f64>,
+    /// Each fall of the best path cost.
+    pub progress: Vec<crate::planner::Improvement>,
 }
 
 /// The ranges at `steps` states evenly spaced (by distance) along `path` (none where the
@@ -164,6 +175,14 @@ fn record<T>(scene: usize, job: &Job, r: &planning::Run<T>, profile: Vec<Ranges>
         metrics: r.metrics,
         profile,
         settings: job.settings,
+        first: r.first_solution.map(|(at, m)| First {
+            time_s: at.time_s,
+            expansions: at.expansions,
+            mechanical_work: m.mechanical_work,
+        }),
+        raw_mechanical_work: r.raw_metrics.map(|m| m.mechanical_work),
+        best_cost: r.best_cost,
+        progress: r.progress.clone(),
     }
 }
 
@@ -293,6 +312,8 @@ pub fn runs_csv(scene_names: &[&str], entries: &[Entry], records: &[Record]) -> 
     let mut out = String::from(
         "scene,planner,seed,solved,time_s,nodes,expansions,avg_cost,max_cost,mechanical_work,integral_cost,length",
     );
+    let times = anytime::checkpoints_of(records);
+    out.push_str(&anytime::csv_header(&times));
     for p in PARAMETERS {
         let _ = write!(out, ",{}", p.csv_column());
     }
@@ -322,6 +343,7 @@ pub fn runs_csv(scene_names: &[&str], entries: &[Entry], records: &[Record]) -> 
             v(m.integral_cost),
             v(m.length)
         );
+        out.push_str(&anytime::csv_fields(r, &times));
         for p in PARAMETERS {
             let _ = write!(out, ",{}", p.format((p.get)(&r.settings)));
         }

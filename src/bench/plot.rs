@@ -1,6 +1,6 @@
-//! Fig. 6 as a picture: for one scene, the tension range (top) and the force range (bottom)
+//! The benchmark's pictures. Fig. 6: for one scene, the tension range (top) and the force range (bottom)
 //! along the paths, each planner's envelope over its runs as a pair of lines, the limits
-//! dashed. Drawn by `plotters` into memory with a font embedded in the binary (so text renders
+//! dashed; and the convergence figure of the anytime planners. Drawn by `plotters` into memory with a font embedded in the binary (so text renders
 //! on a machine with no system fonts), encoded as PNG. No file I/O here.
 
 use super::{Entry, PROFILE_STEPS, RangeLimits, Record, envelope};
@@ -23,11 +23,13 @@ fn font() -> &'static str {
 }
 
 /// One colour per planner, in entry order.
-const COLOURS: [RGBColor; 4] = [
+const COLOURS: [RGBColor; 6] = [
     RGBColor(214, 39, 40),
     RGBColor(31, 119, 180),
     RGBColor(44, 160, 44),
     RGBColor(148, 103, 189),
+    RGBColor(255, 127, 14),
+    RGBColor(23, 190, 207),
 ];
 
 /// The Fig. 6 picture of scene `s` as PNG bytes, `width` × `height` pixels.
@@ -48,12 +50,113 @@ pub fn fig6_png(
         &mut rgb,
     )
     .map_err(|e| PlotError(e.to_string()))?;
+    encode(width, height, rgb)
+}
+
+/// Points of the convergence figure's time axis.
+const CONVERGENCE_POINTS: usize = 80;
+
+/// The convergence figure of scene `s` as PNG bytes: the median best path cost over the
+/// runs against time (log axis, from 1 ms to the time limit), one line per planner, drawn
+/// where at least half the runs have a path.
+pub fn convergence_png(
+    name: &str,
+    s: usize,
+    entries: &[Entry],
+    records: &[Record],
+    (width, height): (u32, u32),
+) -> Result<Vec<u8>, PlotError> {
+    let mut rgb = vec![255u8; width as usize * height as usize * 3];
+    draw_convergence(name, s, entries, records, (width, height), &mut rgb)
+        .map_err(|e| PlotError(e.to_string()))?;
+    encode(width, height, rgb)
+}
+
+/// RGB bytes as PNG.
+fn encode(width: u32, height: u32, rgb: Vec<u8>) -> Result<Vec<u8>, PlotError> {
     let mut png = Vec::new();
     image::RgbImage::from_raw(width, height, rgb)
         .ok_or_else(|| PlotError("the plot buffer has the wrong size".into()))?
         .write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)
         .map_err(|e| PlotError(e.to_string()))?;
     Ok(png)
+}
+
+fn draw_convergence(
+    name: &str,
+    s: usize,
+    entries: &[Entry],
+    records: &[Record],
+    size: (u32, u32),
+    rgb: &mut [u8],
+) -> Result<(), Box<dyn std::error::Error>> {
+    let family = font();
+    let mine = || records.iter().filter(|r| r.scene == s);
+    let end = mine()
+        .map(|r| r.time_s.max(r.progress.last().map_or(0.0, |i| i.time_s)))
+        .fold(1e-2, f64::max);
+    let start = 1e-3f64.min(end / 10.0);
+    let times: Vec<f64> = (0..CONVERGENCE_POINTS)
+        .map(|k| start * (end / start).powf(k as f64 / (CONVERGENCE_POINTS - 1) as f64))
+        .collect();
+    let lines: Vec<Vec<f64>> = (0..entries.len())
+        .map(|e| super::anytime::convergence(records, s, e, &times))
+        .collect();
+    let finite = lines
+        .iter()
+        .flatten()
+        .copied()
+        .filter(|c| c.is_finite() && *c > 0.0);
+    let (lo, hi) = finite.fold((f64::INFINITY, 0.0f64), |(l, h), c| (l.min(c), h.max(c)));
+    let (lo, hi) = if lo.is_finite() {
+        (lo / 1.2, hi * 1.2)
+    } else {
+        (1e-3, 1.0)
+    };
+    let root = BitMapBackend::with_buffer(rgb, size).into_drawing_area();
+    root.fill(&WHITE)?;
+    let title = format!("{name}: median best path cost against time");
+    let root = root.titled(&title, (family, 22))?;
+    let mut chart = ChartBuilder::on(&root)
+        .margin(14)
+        .x_label_area_size(40)
+        .y_label_area_size(70)
+        .build_cartesian_2d((start..end).log_scale(), (lo..hi).log_scale())?;
+    chart
+        .configure_mesh()
+        .x_desc("time (s)")
+        .y_desc("best cost: MW + w x length")
+        .label_style((family, 14))
+        .axis_desc_style((family, 15))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()?;
+    for (e, line) in lines.iter().enumerate() {
+        let colour = COLOURS[e % COLOURS.len()];
+        let points: Vec<(f64, f64)> = times
+            .iter()
+            .zip(line)
+            .filter(|(_, c)| c.is_finite())
+            .map(|(&t, &c)| (t, c))
+            .collect();
+        if points.is_empty() {
+            continue;
+        }
+        chart
+            .draw_series(LineSeries::new(points, colour.stroke_width(2)))?
+            .label(entries[e].name.clone())
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 18, y)], colour.stroke_width(2))
+            });
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .label_font((family, 14))
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .draw()?;
+    root.present()?;
+    Ok(())
 }
 
 /// Why Fig. 6 cannot be drawn (plotters' or the PNG encoder's message).

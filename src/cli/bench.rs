@@ -83,7 +83,7 @@ pub fn bench(args: &BenchArgs) -> Result<ExitCode> {
     let mut planners = args.planners.clone();
     planners.dedup();
     if planners.is_empty() {
-        bail!("argument --planners: name at least one of rrt, trrt");
+        bail!("argument --planners: name at least one planner");
     }
     // Every scene's start and goal checked, and its entries made, before spending minutes.
     let prepared = scenes
@@ -119,7 +119,11 @@ pub fn bench(args: &BenchArgs) -> Result<ExitCode> {
     bar.finish_and_clear();
     let names: Vec<&str> = prepared.iter().map(|p| p.name.as_str()).collect();
     let entries = &prepared[0].entries;
-    let table = bench::table_markdown(&names, entries, &records);
+    let table = format!(
+        "{}\n{}",
+        bench::table_markdown(&names, entries, &records),
+        bench::anytime::table_markdown(&names, entries, &records)
+    );
     println!("{}\n", header(args, &prepared));
     println!("{table}");
     if let Some(dir) = &args.out {
@@ -155,12 +159,19 @@ fn header(args: &BenchArgs, prepared: &[Prepared]) -> String {
             .collect();
         named.join("; ")
     };
+    let entries = &prepared[0].entries;
+    let smoothing = if entries.iter().all(|e| e.job.smoothing == first.smoothing) {
+        format!("{} smoothing", first.smoothing.name())
+    } else {
+        let each: Vec<String> = entries
+            .iter()
+            .map(|e| format!("{} {}", e.name, e.job.smoothing.name()))
+            .collect();
+        format!("smoothing {}", each.join(", "))
+    };
     format!(
-        "Table I: {} runs per planner and scene, seeds 1..={}, {} smoothing, time limit {} s, {settings}",
-        args.runs,
-        args.runs,
-        first.smoothing.name(),
-        first.settings.max_time_s
+        "Table I: {} runs per planner and scene, seeds 1..={}, {smoothing}, time limit {} s, {settings}",
+        args.runs, args.runs, first.settings.max_time_s
     )
 }
 
@@ -181,6 +192,13 @@ fn write_out(
         bench::runs_csv(names, entries, records).as_bytes(),
     )?;
     let mut written = vec!["table.md".to_string(), "runs.csv".to_string()];
+    for (s, scene) in prepared.iter().enumerate() {
+        let name = format!("convergence_{}.png", file_stem(&scene.name));
+        let png = bench::plot::convergence_png(&scene.name, s, entries, records, (900, 560))
+            .map_err(|m| anyhow!("drawing {name}: {m}"))?;
+        write(&name, &png)?;
+        written.push(name);
+    }
     let ranged: Vec<(usize, &Prepared, RangeLimits)> = prepared
         .iter()
         .enumerate()

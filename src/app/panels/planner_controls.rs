@@ -1,4 +1,5 @@
-//! The planner-controls panel: RRT or T-RRT, compare mode, run / pause / step / reset, and
+//! The planner-controls panel: the planner (RRT, T-RRT, RRT*, T-RRT*, AT-RRT), compare mode
+//! with the planner beside it, run / pause / step / reset, and
 //! step-by-step mode with each run's last expansion in words.
 
 use super::reset;
@@ -14,29 +15,45 @@ pub struct PlannerControls;
 impl PlannerControls {
     /// The planner choice, the run buttons and step-by-step mode.
     pub fn ui<D: Problem>(&self, ui: &mut egui::Ui, state: &mut ViewerState<D>) {
-        ui.horizontal(|ui| {
-            ui.label("planner");
-            let comparing = state.is_comparing();
-            let mut algorithm = state.algorithm();
-            ui.add_enabled_ui(!comparing, |ui| {
-                ui.selectable_value(&mut algorithm, Algorithm::Rrt, "RRT");
-                ui.selectable_value(&mut algorithm, Algorithm::Trrt, "T-RRT");
+        ui.horizontal_wrapped(|ui| {
+            ui.label(if state.is_comparing() {
+                "right"
+            } else {
+                "planner"
             });
+            let mut algorithm = state.algorithm();
+            for a in Algorithm::ALL {
+                ui.selectable_value(&mut algorithm, a, a.label());
+            }
             if algorithm != state.algorithm() {
                 state.set_algorithm(algorithm);
                 reset(state);
                 state.notice = None;
             }
-            let mut compare = comparing;
-            if ui
-                .checkbox(&mut compare, "compare")
-                .on_hover_text("RRT and T-RRT side by side: same scene, start, goal and seed")
-                .changed()
-                && let Err(e) = state.set_compare(compare)
-            {
-                state.notice = Some(e.to_string());
-            }
         });
+        if state.is_comparing() {
+            ui.horizontal_wrapped(|ui| {
+                ui.label("left");
+                let mut versus = state.versus();
+                for a in Algorithm::ALL {
+                    ui.push_id("versus", |ui| {
+                        ui.selectable_value(&mut versus, a, a.label())
+                    });
+                }
+                if let Err(e) = state.set_versus(versus) {
+                    state.notice = Some(e.to_string());
+                }
+            });
+        }
+        let mut compare = state.is_comparing();
+        if ui
+            .checkbox(&mut compare, "compare")
+            .on_hover_text("two planners side by side (RRT and T-RRT unless chosen): same scene, start, goal and seed")
+            .changed()
+            && let Err(e) = state.set_compare(compare)
+        {
+            state.notice = Some(e.to_string());
+        }
         ui.horizontal(|ui| {
             let running = state.is_running();
             if ui
