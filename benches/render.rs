@@ -8,9 +8,8 @@
 //! step markers and the overlay.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use flycrane::app::{
-    CostMapContent, CostMapFrameBuilder, FrameBuilder, FrameContent, StepMarkers, TreeSegments,
-};
+use flycrane::app::{CostMapContent, CostMapFrameBuilder, FrameBuilder, FrameContent, StepMarkers};
+use flycrane::problem::TreeSegments;
 use flycrane::render::lines::TreeBuffer;
 use flycrane::render::{Headless, TreeLines, TreeSegment};
 use flycrane::spaces::{CostMap, Hill};

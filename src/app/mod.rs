@@ -35,7 +35,7 @@ pub mod window;
 
 pub use crate::problem::{CostMapProblem, FlyCraneProblem, Problem};
 pub use costmap_frame::{CostMapContent, CostMapFrameBuilder, CostMapFrameError, StepMarkers};
-pub use frame_builder::{FrameBuilder, FrameContent, TreeSegments};
+pub use frame_builder::{FrameBuilder, FrameContent};
 pub use panels::slices::SlicePanel;
 pub use problem_ui::ProblemUi;
 pub use state::{End, ViewerError, ViewerState};

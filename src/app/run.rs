@@ -4,7 +4,6 @@
 //! path's playback and metrics, the temperature history and the live statistics. The viewer's
 //! state ([`super::state`]) holds one, or two in compare mode, and says when to take reports.
 
-use super::frame_builder::TreeSegments;
 use super::playback::Playback;
 use super::state::ViewerError;
 use crate::planner::metrics::{PathMetrics, path_metrics};
@@ -13,7 +12,7 @@ use crate::planner::smoothing::{self, Smoothing};
 use crate::planner::trace::StepTrace;
 use crate::planner::worker::{Command, NodeEvent, Report, Status, Worker};
 use crate::planner::{Algorithm, Limits, Outcome, Planner, Space, StartError};
-use crate::problem::{Problem, StateOf};
+use crate::problem::{Problem, StateOf, TreeSegments};
 use std::sync::Arc;
 use std::sync::mpsc::{self, Receiver, TryRecvError};
 

@@ -8,12 +8,11 @@
 //! ([`super::window`]) draws it; tests drive it directly. It never waits on a planner:
 //! [`ViewerState::update`] takes what has arrived.
 
-use super::frame_builder::share_scale;
 use crate::model::Configuration;
 use crate::planner::parameters::{ParameterError, Settings, lookup};
 use crate::planner::worker::Command;
 use crate::planner::{Algorithm, Planner, StartError};
-use crate::problem::{FlyCraneProblem, Problem, StateOf};
+use crate::problem::{FlyCraneProblem, Problem, StateOf, share_scale};
 use crate::render::Camera;
 use crate::scene::Scene;
 use crate::validity::Inspection;

@@ -7,16 +7,15 @@
 use crate::cli::plan::algorithm;
 use crate::{ViewArgs, load_any_scene};
 use anyhow::{Result, anyhow, bail};
-use flycrane::app::frame_builder::share_scale;
 use flycrane::app::window::RunReport;
-use flycrane::app::{TreeSegments, Viewer, WindowOptions, WindowReport};
+use flycrane::app::{Viewer, WindowOptions, WindowReport};
 use flycrane::kinds::{self, Kind, Visit};
 use flycrane::output::Output;
 use flycrane::planner::metrics::{arc_lengths, path_metrics, point_at};
 use flycrane::planner::parameters::Settings;
 use flycrane::planner::{Algorithm, Control, Expansion, Outcome, Planner};
 use flycrane::planning::Job;
-use flycrane::problem::{Moment, Problem, StateOf};
+use flycrane::problem::{Moment, Problem, StateOf, TreeSegments, share_scale};
 use flycrane::render::compare::render_side_by_side;
 use flycrane::render::{FrameDesc, Headless};
 use std::process::ExitCode;

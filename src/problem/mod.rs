@@ -11,11 +11,12 @@
 
 pub mod costmap;
 pub mod flycrane;
+pub mod tree;
 
 pub use costmap::CostMapProblem;
 pub use flycrane::FlyCraneProblem;
+pub use tree::{TreeSegments, share_scale};
 
-use crate::app::frame_builder::TreeSegments;
 use crate::bench::{RangeLimits, Ranges};
 use crate::planner::Space;
 use crate::planner::parameters::Settings;

@@ -12,6 +12,7 @@
 //! | [`frame`] | the frame description: plain data, linear colours |
 //! | [`camera`] | orbit, pan, zoom, fit to a box; view, projection, world → pixel |
 //! | [`colormap`] | viridis on a log scale, the tension-margin ramp, sRGB ↔ linear |
+//! | [`palette`] | the colours every kind of scene shares: sky, start and goal ghosts, path |
 //! | [`primitives`] | box, sphere, cylinder, capsule, disc, prism, quadrotor, grid geometry |
 //! | [`height_field`] | a grid of heights and colours → a coloured surface, raised walls, a skirt |
 //! | [`gpu`] | instance, adapter, device; the renderer's errors |
@@ -34,6 +35,7 @@ pub mod lines;
 pub mod meshes;
 pub mod offscreen;
 pub mod overlay;
+pub mod palette;
 pub mod primitives;
 pub mod renderer;
 

@@ -10,11 +10,12 @@
 use crate::common;
 
 use common::{flycrane, manifest_dir};
-use flycrane::app::frame_builder::{GOAL_GHOST, PATH, START_GHOST};
-use flycrane::app::{FrameBuilder, FrameContent, TreeSegments};
+use flycrane::app::{FrameBuilder, FrameContent};
 use flycrane::model::Configuration;
+use flycrane::problem::TreeSegments;
 use flycrane::render::colormap::margin_srgb;
 use flycrane::render::lines::TreeBuffer;
+use flycrane::render::palette::{GOAL_GHOST, PATH, START_GHOST};
 use flycrane::render::{Camera, Gpu, Headless, TreeLines, TreeSegment};
 use flycrane::scene::{self, Scene};
 use glam::Vec3;

@@ -10,14 +10,15 @@
 use crate::common;
 
 use common::manifest_dir;
-use flycrane::app::frame_builder::PATH;
 use flycrane::app::{
-    CostMapContent, CostMapFrameBuilder, StepMarkers, TreeSegments,
+    CostMapContent, CostMapFrameBuilder, StepMarkers,
     costmap_frame::{OBSTACLE, Q_NEAR, Q_NEW, Q_RAND},
 };
 use flycrane::planner::{Algorithm, Params, Planner, Space};
+use flycrane::problem::TreeSegments;
 use flycrane::render::colormap::{srgb_to_linear, viridis};
 use flycrane::render::compare::render_side_by_side;
+use flycrane::render::palette::PATH;
 use flycrane::render::{FrameDesc, Headless};
 use flycrane::spaces::{CostMap, Hill};
 use image::{Rgba, RgbaImage};

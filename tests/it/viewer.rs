@@ -387,7 +387,7 @@ fn compare_mode_runs_rrt_beside_t_rrt_on_the_same_seed() {
 #[test]
 fn editing_the_start_shows_its_violations_turns_the_ghost_red_and_applies_at_reset() {
     use flycrane::app::End;
-    use flycrane::app::frame_builder::INVALID_GHOST;
+    use flycrane::render::palette::INVALID_GHOST;
     let mut h = harness(app());
     h.get_by_label("Start and goal").click();
     h.run();
@@ -407,7 +407,7 @@ fn editing_the_start_shows_its_violations_turns_the_ghost_red_and_applies_at_res
         "the goal stays valid"
     );
     let red =
-        flycrane::render::colormap::srgb8(INVALID_GHOST, flycrane::app::frame_builder::GHOST_ALPHA);
+        flycrane::render::colormap::srgb8(INVALID_GHOST, flycrane::render::palette::GHOST_ALPHA);
     let frame = fc(&h.state().1).frame(300, false);
     assert!(
         frame.meshes.iter().any(|m| m.color == red),

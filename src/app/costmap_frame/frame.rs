@@ -1,13 +1,13 @@
 //! A frame of the landscape: its meshes (surface, skirt, walls, start and goal spheres), the
 //! contour lines, the path, one expansion step's markers and pins, and the tree on top.
 
-use super::super::frame_builder::{BACKGROUND, GOAL_GHOST, INVALID_GHOST, PATH, START_GHOST};
 use super::{
     CostMapContent, CostMapFrameBuilder, ENDPOINT_RADIUS, MARKER_OUTLINE_PX, MARKER_PX, OBSTACLE,
     OUTLINE, PATH_LIFT, PATH_OUTLINE_WIDTH_PX, PATH_WIDTH_PX, PIN_WIDTH_PX, Q_NEAR, Q_NEW, Q_RAND,
     SKIRT, STEP_LINE_WIDTH_PX, TREE_LIFT, TREE_OUTLINE, TREE_OUTLINE_PX, TREE_WIDTH_PX,
 };
 use crate::render::colormap::srgb8;
+use crate::render::palette::{BACKGROUND, GOAL_GHOST, INVALID_GHOST, PATH, START_GHOST};
 use crate::render::{FrameDesc, LineBatch, LineSegment, MeshInstance, TreeLines, TreeOutline};
 use glam::Vec3;
 use std::sync::Arc;

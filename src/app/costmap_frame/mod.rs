@@ -23,7 +23,7 @@ mod placement;
 #[cfg(test)]
 mod tests;
 
-use super::frame_builder::TreeSegments;
+use crate::problem::TreeSegments;
 use crate::render::colormap::LogScale;
 use crate::render::height_field::{HeightField, HeightFieldError};
 use crate::render::{Camera, Geometry, LineSegment};

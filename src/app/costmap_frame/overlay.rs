@@ -1,11 +1,11 @@
 //! The overlay: the title, the planner's status lines and the cost range, the colour bar of
 //! the log cost scale, and a swatch for each thing drawn.
 
-use super::super::frame_builder::{GOAL_GHOST, PATH, START_GHOST};
 use super::{CostMapContent, CostMapFrameBuilder, OBSTACLE, Q_NEAR, Q_NEW, Q_RAND};
 use crate::render::Overlay;
 use crate::render::colormap;
 use crate::render::frame::{ColorBar, Srgba8};
+use crate::render::palette::{GOAL_GHOST, PATH, START_GHOST};
 
 impl CostMapFrameBuilder {
     pub(super) fn overlay(&self, status: &[String], content: &CostMapContent<'_>) -> Overlay {

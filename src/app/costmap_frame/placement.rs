@@ -1,9 +1,9 @@
 //! Placing on the landscape: the surface point over a map point, lifted for the tree, the
 //! path and the step markers, and straight lines of the plane laid on the surface.
 
-use super::super::frame_builder::TreeSegments;
 use super::{CostMapFrameBuilder, MARKER_LIFT, TREE_LIFT};
 use crate::planner::Tree;
+use crate::problem::TreeSegments;
 use glam::Vec3;
 
 impl CostMapFrameBuilder {

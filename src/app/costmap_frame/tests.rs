@@ -1,8 +1,8 @@
 //! Tests of the cost-map frame: the grid and relief, refused maps, the tree's colour scale
 //! and the legends.
 
-use super::super::frame_builder::TreeSegments;
 use super::*;
+use crate::problem::TreeSegments;
 use crate::spaces::{CostMap, Hill};
 
 fn map() -> CostMap {

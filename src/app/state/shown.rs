@@ -5,10 +5,9 @@
 //! playback's controls.
 
 use super::{PlannerRun, Playback, Stats, ViewerState, algorithm_title};
-use crate::app::frame_builder::TreeSegments;
 use crate::planner::Outcome;
 use crate::planner::worker::Status;
-use crate::problem::{Moment, Problem, StateOf, StepPoints};
+use crate::problem::{Moment, Problem, StateOf, StepPoints, TreeSegments};
 use crate::render::FrameDesc;
 
 impl<D: Problem> ViewerState<D> {

@@ -1,0 +1,138 @@
+//! The planner's trees as the renderer's segments, for every kind of scene: [`TreeSegments`]
+//! grows node by node from the planner's trees (or the viewer's node events), each end
+//! carrying ln of its node's cost, and [`share_scale`] colours trees side by side on one
+//! scale. A problem's [`super::Moment`] carries one to its frame.
+
+use crate::model::Configuration;
+use crate::planner::Tree;
+use crate::render::colormap::LogScale;
+use crate::render::{TreeLines, TreeSegment};
+
+/// The tree's segments, appended as the planner's trees grow (parent → child between the
+/// platform positions of nodes, each end carrying ln of its node's cost).
+#[derive(Clone, Debug, Default)]
+pub struct TreeSegments {
+    id: u64,
+    segments: Vec<TreeSegment>,
+    seen: Vec<usize>,
+    scale: Option<LogScale>,
+    /// The scale drawn with, where it is not this tree's own (compare mode: both trees').
+    shown_scale: Option<LogScale>,
+}
+
+impl TreeSegments {
+    /// No segments yet; `id` names this tree for the renderer's buffer.
+    pub fn new(id: u64) -> Self {
+        Self {
+            id,
+            ..Self::default()
+        }
+    }
+
+    /// Appends the nodes of `trees` not seen before (a tree only grows).
+    pub fn extend_from(&mut self, trees: &[Tree<Configuration>]) {
+        self.extend_from_placed(trees, |q| {
+            [
+                q.position.x as f32,
+                q.position.y as f32,
+                q.position.z as f32,
+            ]
+        });
+    }
+
+    /// Appends the nodes of `trees` not seen before, each drawn at `place(state)` (world):
+    /// [`Self::extend_from`] for trees of any state (a cost map's points on its landscape).
+    pub fn extend_from_placed<S>(&mut self, trees: &[Tree<S>], place: impl Fn(&S) -> [f32; 3]) {
+        self.seen.resize(trees.len(), 0);
+        for (t, tree) in trees.iter().enumerate() {
+            let nodes = tree.nodes();
+            for node in &nodes[self.seen[t].min(nodes.len())..] {
+                self.note_cost(node.cost);
+                let Some(parent) = node.parent else { continue };
+                let parent = tree.node(parent);
+                self.segments.push(TreeSegment {
+                    a: place(&parent.state),
+                    a_value: ln_cost(parent.cost),
+                    b: place(&node.state),
+                    b_value: ln_cost(node.cost),
+                });
+            }
+            self.seen[t] = nodes.len();
+        }
+    }
+
+    /// Appends one edge, parent → child (platform positions, world, m), with the nodes'
+    /// costs: how the viewer grows the tree from the worker's node events.
+    pub fn push_edge(&mut self, parent: ([f32; 3], f64), child: ([f32; 3], f64)) {
+        self.note_cost(parent.1);
+        self.note_cost(child.1);
+        self.segments.push(TreeSegment {
+            a: parent.0,
+            a_value: ln_cost(parent.1),
+            b: child.0,
+            b_value: ln_cost(child.1),
+        });
+    }
+
+    fn note_cost(&mut self, cost: f64) {
+        if let Some(s) = LogScale::spanning([cost]) {
+            self.scale = Some(self.scale.map_or(s, |old| old.union(s)));
+        }
+    }
+
+    /// The segments so far.
+    pub fn segments(&self) -> &[TreeSegment] {
+        &self.segments
+    }
+
+    /// The log scale of the node costs seen (`None` before any finite positive cost).
+    pub fn own_scale(&self) -> Option<LogScale> {
+        self.scale
+    }
+
+    /// The log scale the tree is coloured with: its own, or the one [`Self::show_with_scale`]
+    /// set.
+    pub fn scale(&self) -> Option<LogScale> {
+        self.shown_scale.or(self.scale)
+    }
+
+    /// Colours the tree with `scale` instead of its own (`None`: its own again), so that two
+    /// trees side by side mean the same cost by the same colour.
+    pub fn show_with_scale(&mut self, scale: Option<LogScale>) {
+        self.shown_scale = scale;
+    }
+
+    /// The renderer's view of them.
+    pub fn lines(&self, width_px: f32) -> TreeLines<'_> {
+        let (low, high) = self
+            .scale()
+            .map_or((0.0, 1.0), |s| (s.ln_low as f32, s.ln_high as f32));
+        TreeLines {
+            id: self.id,
+            segments: &self.segments,
+            value_range: (low, high),
+            width_px,
+        }
+    }
+}
+
+/// Colours every tree of `trees` on one scale, the union of their own: trees side by side
+/// (compare mode) then mean the same cost by the same colour.
+pub fn share_scale(trees: &mut [&mut TreeSegments]) {
+    let shared = trees
+        .iter()
+        .filter_map(|t| t.own_scale())
+        .reduce(LogScale::union);
+    for t in trees {
+        t.show_with_scale(shared);
+    }
+}
+
+/// ln of a cost for the GPU (infinite or non-positive costs become the largest finite f32).
+fn ln_cost(cost: f64) -> f32 {
+    if cost.is_finite() && cost > 0.0 {
+        cost.ln() as f32
+    } else {
+        f32::MAX
+    }
+}
