@@ -8,7 +8,8 @@
 //! step markers and the overlay.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use flycrane::app::{CostMapContent, CostMapFrameBuilder, FrameBuilder, FrameContent, StepMarkers};
+use flycrane::kinds::costmap::{CostMapContent, CostMapFrameBuilder, StepMarkers};
+use flycrane::kinds::flycrane::{FrameBuilder, FrameContent};
 use flycrane::problem::TreeSegments;
 use flycrane::render::lines::TreeBuffer;
 use flycrane::render::{Headless, TreeLines, TreeSegment};

@@ -1,16 +1,12 @@
 //! What differs in the side panel between kinds of scene: a state's numeric fields, what the
 //! playback shows about the configuration drawn, and sections only one kind has. The
 //! FlyCrane shows its six tension ranges and three thrusts and has cost slices; a cost map
-//! shows its point. A new kind of scene implements [`ProblemUi`] beside its
-//! [`crate::problem::Problem`].
+//! shows its point. Each kind of scene implements [`ProblemUi`] in its own module under
+//! [`crate::kinds`], beside its [`crate::problem::Problem`].
 
 use super::panels::slices::SlicePanel;
-use super::panels::widgets::range_bar;
-use super::panels::{GREEN, RED};
 use super::state::ViewerState;
-use crate::model::Configuration;
-use crate::problem::{CostMapProblem, FlyCraneProblem, Problem, StateOf};
-use egui::RichText;
+use crate::problem::{Problem, StateOf};
 
 /// What differs in the side panel between kinds of scene.
 pub trait ProblemUi: Problem + Sized {
@@ -24,129 +20,4 @@ pub trait ProblemUi: Problem + Sized {
 
     /// Sections only this kind of scene has (the FlyCrane's cost slices), after the playback.
     fn extra_ui(_ui: &mut egui::Ui, _slice: &mut SlicePanel, _state: &ViewerState<Self>) {}
-}
-
-impl ProblemUi for FlyCraneProblem {
-    fn extra_ui(ui: &mut egui::Ui, slice: &mut SlicePanel, state: &ViewerState<Self>) {
-        egui::CollapsingHeader::new("Cost slice")
-            .default_open(false)
-            .show(ui, |ui| {
-                ui.label(
-                    RichText::new(
-                        "c(q) over two coordinates, the other seven at the shown configuration",
-                    )
-                    .small()
-                    .weak(),
-                );
-                slice.ui(ui, state.space(), &state.shown_configuration());
-            });
-    }
-
-    fn state_fields(ui: &mut egui::Ui, id: &str, q: &mut Configuration) -> bool {
-        let mut changed = false;
-        let mut row = |ui: &mut egui::Ui, name: &str, unit: &str, values: [&mut f64; 3], speed| {
-            ui.horizontal(|ui| {
-                ui.label(RichText::new(name).small().monospace());
-                for v in values {
-                    changed |= ui
-                        .add(
-                            egui::DragValue::new(v)
-                                .speed(speed)
-                                .max_decimals(3)
-                                .suffix(unit),
-                        )
-                        .changed();
-                }
-            });
-        };
-        ui.push_id(id, |ui| {
-            let mut p = [q.position.x, q.position.y, q.position.z];
-            let [x, y, z] = &mut p;
-            row(ui, "x y z  ", " m", [x, y, z], 0.01);
-            q.position = crate::model::Vec3::new(p[0], p[1], p[2]);
-            let mut tt = [
-                q.tilt_torsion.phi.to_degrees(),
-                q.tilt_torsion.theta.to_degrees(),
-                q.tilt_torsion.sigma.to_degrees(),
-            ];
-            let [a, b, c] = &mut tt;
-            row(ui, "φ θ σ  ", "°", [a, b, c], 0.2);
-            q.tilt_torsion.phi = tt[0].to_radians();
-            q.tilt_torsion.theta = tt[1].to_radians();
-            q.tilt_torsion.sigma = tt[2].to_radians();
-            let mut alpha = q.alpha.map(f64::to_degrees);
-            let [a, b, c] = &mut alpha;
-            row(ui, "α16 α23 α45", "°", [a, b, c], 0.2);
-            q.alpha = alpha.map(f64::to_radians);
-        });
-        changed
-    }
-
-    fn shown_details(ui: &mut egui::Ui, state: &ViewerState<Self>, k: usize) {
-        let q = state.shown_of(k);
-        let report = state.inspect(&q);
-        let params = state.scene().crane.params();
-        match (report.tension_min, report.tension_max) {
-            (Some(low), Some(high)) => {
-                ui.label(RichText::new("tension ranges (N) in [f_min, f_max]").small());
-                for i in 0..6 {
-                    let (f_min, f_max) = (params.tension_min[i], params.tension_max[i]);
-                    let inside = low[i] >= f_min && high[i] <= f_max;
-                    range_bar(
-                        ui,
-                        &format!("cable {}", i + 1),
-                        (f_min, f_max),
-                        (low[i], high[i]),
-                        if inside { GREEN } else { RED },
-                    );
-                }
-            }
-            _ => {
-                ui.label(RichText::new("statically infeasible here").color(RED));
-            }
-        }
-        if let Some(thrust) = report.thrust_max {
-            ui.label(RichText::new("largest thrust (N) against the robot's maximum").small());
-            for (j, t) in thrust.iter().enumerate() {
-                let h = params.max_thrust[j];
-                range_bar(
-                    ui,
-                    &format!("robot {}", j + 1),
-                    (0.0, h),
-                    (0.0, *t),
-                    if *t <= h { GREEN } else { RED },
-                );
-            }
-        }
-        if !report.valid {
-            for v in &report.violations {
-                ui.label(RichText::new(v).color(RED).small());
-            }
-        }
-    }
-}
-
-impl ProblemUi for CostMapProblem {
-    fn state_fields(ui: &mut egui::Ui, id: &str, p: &mut [f64; 2]) -> bool {
-        let mut changed = false;
-        ui.push_id(id, |ui| {
-            ui.horizontal(|ui| {
-                ui.label(RichText::new("x y").small().monospace());
-                for v in p.iter_mut() {
-                    changed |= ui
-                        .add(egui::DragValue::new(v).speed(0.02).max_decimals(3))
-                        .changed();
-                }
-            });
-        });
-        changed
-    }
-
-    fn shown_details(ui: &mut egui::Ui, state: &ViewerState<Self>, k: usize) {
-        let p = state.shown_of(k);
-        ui.label(RichText::new(format!("at x {:.3}, y {:.3}", p[0], p[1])).small());
-        for v in state.domain().violations(&p) {
-            ui.label(RichText::new(v).color(RED).small());
-        }
-    }
 }

@@ -8,11 +8,12 @@
 //! ([`super::window`]) draws it; tests drive it directly. It never waits on a planner:
 //! [`ViewerState::update`] takes what has arrived.
 
+use crate::kinds::FlyCraneProblem;
 use crate::model::Configuration;
 use crate::planner::parameters::{ParameterError, Settings, lookup};
 use crate::planner::worker::Command;
 use crate::planner::{Algorithm, Planner, StartError};
-use crate::problem::{FlyCraneProblem, Problem, StateOf, share_scale};
+use crate::problem::{Problem, StateOf, share_scale};
 use crate::render::Camera;
 use crate::scene::Scene;
 use crate::validity::Inspection;

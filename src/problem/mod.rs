@@ -2,19 +2,17 @@
 //! behind the [`Problem`] trait. A problem is a loaded scene with its planning space, start
 //! and goal, its parameter defaults (the scene's `[planner]` over the table), the state
 //! parsed from command-line text, the `inspect` report, the path JSON's waypoints, the
-//! validity verdict with its violations, and the frame to draw at a moment.
+//! validity verdict with its violations, and the frame to draw at a moment ([`Moment`], with
+//! the tree as [`TreeSegments`], [`tree`]).
 //!
-//! [`FlyCraneProblem`] is the paper's 9-D FlyCrane scene ([`flycrane`]), [`CostMapProblem`]
-//! a 2-D teaching cost map ([`costmap`]). `plan`, `bench`, `check`, `inspect`, `view` and
-//! `--render` are written once, generic over the trait; the one place that picks the kind of
-//! a loaded scene is [`crate::kinds`].
+//! This module holds the trait and the types every kind shares; the kinds themselves (the
+//! FlyCrane, the 2-D cost map) each live in their own module under `kinds`, which is also
+//! the one place that picks the kind of a loaded scene. `plan`, `bench`, `check`, `inspect`,
+//! `view` and `--render` are written once, generic over the trait. This module imports
+//! neither `kinds` nor `app`.
 
-pub mod costmap;
-pub mod flycrane;
 pub mod tree;
 
-pub use costmap::CostMapProblem;
-pub use flycrane::FlyCraneProblem;
 pub use tree::{TreeSegments, share_scale};
 
 use crate::bench::{RangeLimits, Ranges};

@@ -8,9 +8,9 @@
 use crate::common;
 
 use common::{describe, flycrane, manifest_dir, text};
+use flycrane::kinds::CostMapProblem;
 use flycrane::planner::{Algorithm, Space, Unobserved};
 use flycrane::planning::{self, Job};
-use flycrane::problem::CostMapProblem;
 use flycrane::scene::load::DiskAssets;
 use flycrane::scene::{CostMapScene, SceneFile, load_any_file, load_any_str};
 use proptest::prelude::*;

@@ -9,9 +9,9 @@ use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use flycrane::app::{Viewer, ViewerState, ViewerUi};
+use flycrane::kinds::FlyCraneProblem;
 use flycrane::planner::Algorithm;
 use flycrane::planner::parameters::{Kind, PARAMETERS, Parameter};
-use flycrane::problem::FlyCraneProblem;
 use serde_json::Value;
 use std::path::Path;
 

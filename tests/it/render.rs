@@ -10,7 +10,7 @@
 use crate::common;
 
 use common::{flycrane, manifest_dir};
-use flycrane::app::{FrameBuilder, FrameContent};
+use flycrane::kinds::flycrane::{FrameBuilder, FrameContent};
 use flycrane::model::Configuration;
 use flycrane::problem::TreeSegments;
 use flycrane::render::colormap::margin_srgb;

@@ -10,9 +10,8 @@
 use crate::common;
 
 use common::manifest_dir;
-use flycrane::app::{
-    CostMapContent, CostMapFrameBuilder, StepMarkers,
-    costmap_frame::{OBSTACLE, Q_NEAR, Q_NEW, Q_RAND},
+use flycrane::kinds::costmap::draw::{
+    CostMapContent, CostMapFrameBuilder, OBSTACLE, Q_NEAR, Q_NEW, Q_RAND, StepMarkers,
 };
 use flycrane::planner::{Algorithm, Params, Planner, Space};
 use flycrane::problem::TreeSegments;

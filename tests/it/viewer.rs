@@ -12,8 +12,8 @@ use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use flycrane::app::{Viewer, ViewerState, ViewerUi};
+use flycrane::kinds::{CostMapProblem, FlyCraneProblem};
 use flycrane::planner::Algorithm;
-use flycrane::problem::{CostMapProblem, FlyCraneProblem};
 use flycrane::scene::builtin;
 use std::time::{Duration, Instant};
 

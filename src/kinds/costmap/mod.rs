@@ -2,13 +2,15 @@
 //! space, a state is a point `x,y` in the map's own units, the landscape is drawn as a
 //! coloured height field. It has no tensions or forces, so no Fig. 6.
 
-use super::{Moment, Problem, StateError, Verdict, parse_numbers};
-use crate::app::costmap_frame::{
-    CostMapContent, CostMapFrameBuilder, CostMapFrameError, StepMarkers,
-};
+pub mod draw;
+mod ui;
+
+pub use draw::{CostMapContent, CostMapFrameBuilder, CostMapFrameError, StepMarkers};
+
 use crate::bench::{RangeLimits, Ranges};
 use crate::planner::Space;
 use crate::planner::parameters::Settings;
+use crate::problem::{Moment, Problem, StateError, Verdict, parse_numbers};
 use crate::render::{Camera, FrameDesc};
 use crate::scene::costmap::CostMapScene;
 use crate::spaces::CostMap;

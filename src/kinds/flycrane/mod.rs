@@ -3,11 +3,15 @@
 //! angles in degrees, Fig. 6's tension and force ranges, and frames of the crane, the
 //! obstacles and the tree.
 
-use super::{Moment, Problem, StateError, Verdict, parse_numbers};
-use crate::app::frame_builder::{FrameBuilder, FrameContent};
+pub mod draw;
+mod ui;
+
+pub use draw::{FrameBuilder, FrameContent};
+
 use crate::bench::{RangeLimits, Ranges, ranges};
 use crate::model::Configuration;
 use crate::planner::parameters::Settings;
+use crate::problem::{Moment, Problem, StateError, Verdict, parse_numbers};
 use crate::render::{Camera, FrameDesc};
 use crate::scene::Scene;
 use crate::spaces::FlyCraneSpace;

@@ -5,10 +5,16 @@
 //! [`Problem`] and its [`ProblemUi`], a `SceneFile` variant, and one line here
 //! (docs/architecture.md lists every place).
 
+pub mod costmap;
+pub mod flycrane;
+
+pub use costmap::CostMapProblem;
+pub use flycrane::FlyCraneProblem;
+
 use crate::app::ProblemUi;
-use crate::app::costmap_frame::CostMapFrameError;
-use crate::problem::{CostMapProblem, FlyCraneProblem, Problem};
+use crate::problem::Problem;
 use crate::scene::SceneFile;
+use costmap::CostMapFrameError;
 
 /// A kind of scene: a [`Problem`] the viewer can also show.
 pub trait Kind: Problem + ProblemUi {}
