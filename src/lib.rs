@@ -11,19 +11,19 @@
 //! | module | owns |
 //! |---|---|
 //! | [`model`] | the FlyCrane's mathematics: configuration, Eq. 1–8, feasibility report. No I/O. |
-//! | [`scene`] | scene files (TOML) → a validated [`scene::Scene`] or, for `kind = "costmap"`, a [`scene::CostMapScene`] ([`scene::load_any_file`]), errors with file:line:column and key; OBJ meshes; built-in scenes |
+//! | [`scene`] | scene files (TOML) → a validated [`scene::Scene`] or, for `kind = "costmap"`, a [`scene::CostMapScene`], errors with file:line:column and key; OBJ meshes; built-in scenes |
 //! | [`collision`] | the static obstacle world (a BVH, built once) and allocation-free per-configuration queries (parry3d) |
 //! | [`planner`] | the `Space` trait, the tree, RRT and T-RRT (Algorithms 1–3), stepwise and seeded, with an optional trace of each step naming the algorithms' lines (teaching); knows nothing of FlyCranes |
 //! | [`spaces`] | planning spaces: the FlyCrane (model + collision + bounds) and the 2-D cost map (tests and teaching) |
 //! | [`cost_slice`] | c(q) over a grid of two of the nine coordinates, the other seven fixed: cost or why infeasible per cell, in parallel (the viewer's slice panel) |
 //! | [`validity`] | the full verdict on one configuration: statics + bounds + collision, every violation named; what `inspect` prints |
-//! | [`problem`] | one trait for every kind of scene: space, ends, settings, the state from text, `inspect`'s report, waypoints, verdicts, frames; the FlyCrane and the cost map |
-//! | [`kinds`] | the one place that dispatches on the kind of a loaded scene; every subcommand is a `Visit` |
+//! | [`problem`] | one trait for every kind of scene: space, ends, settings, the state from text, `inspect`'s report, waypoints, verdicts, frames; the types they share (the tree's segments) |
+//! | [`kinds`] | each kind of scene in its own module (the FlyCrane, the cost map), one `Kind` impl each, and the registry listing them: [`kinds::SceneFile`], [`kinds::load_any_file`] (the `kind` key picks the loader), [`kinds::dispatch`]; every subcommand is a `Visit` |
 //! | [`planning`] | one planning job on a problem (settings → planner → smoothing → metrics) and the path JSON, written and read back; what `plan` runs |
 //! | [`bench`](mod@bench) | runs × planners × scenes in parallel, Table I, the Fig. 6 tension and force ranges; what `bench` runs |
 //! | [`output`] | output files checked first and written whole (a temporary file renamed into place) |
 //! | [`render`] | wgpu: draws a frame description (meshes, lines, the tree, an egui overlay) offscreen or into a surface; camera, colormaps; knows nothing of planning |
-//! | [`app`] | scene + configuration + trees + path → the renderer's frame description; the desktop viewer: its state, runs and playback, the side panel's panels, the shortcuts, the winit window |
+//! | [`app`] | the desktop viewer: its state, runs and playback, the side panel's panels (`ProblemUi`: what differs per kind), the shortcuts, the winit window |
 //!
 //! docs/architecture.md walks the data flow and says how to add a parameter, a kind of
 //! scene, a planner and a panel.

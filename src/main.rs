@@ -3,8 +3,7 @@
 
 use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
-use flycrane::kinds::{self, Visit};
-use flycrane::scene::{self, SceneFile};
+use flycrane::kinds::{self, SceneFile, Visit};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -211,10 +210,8 @@ enum SmoothArg {
 /// The scene at `path`, of either kind (the built-in Rescue scene without one).
 fn load_any_scene(path: Option<&Path>) -> Result<SceneFile> {
     let scene = match path {
-        Some(p) => scene::load_any_file(p)?,
-        None => {
-            scene::builtin::default_scene().context("the built-in Rescue scene does not load")?
-        }
+        Some(p) => kinds::load_any_file(p)?,
+        None => kinds::default_scene().context("the built-in Rescue scene does not load")?,
     };
     for w in scene.warnings() {
         eprintln!("warning: {w}");

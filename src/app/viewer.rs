@@ -5,11 +5,10 @@
 
 use super::state::{ViewerError, ViewerState, algorithm_title};
 use super::ui::{Actions, ViewerUi};
-use crate::kinds::{self, Kind, Visit};
+use crate::kinds::{self, Kind, SceneFile, Visit};
 use crate::planner::Algorithm;
 use crate::planner::parameters::Settings;
 use crate::render::{Camera, FrameDesc};
-use crate::scene::SceneFile;
 use std::any::Any;
 use std::path::Path;
 
@@ -244,7 +243,7 @@ impl Viewer {
     /// error (unreadable or invalid file, an invalid start or goal) nothing changes and the
     /// error says why.
     pub fn open_scene(&mut self, path: &Path) -> Result<(), ViewerError> {
-        let scene = crate::scene::load_any_file(path)?;
+        let scene = kinds::load_any_file(path)?;
         let mut next = Viewer::for_scene(scene, self.0.algorithm(), self.0.seed())?;
         next.0.set_compare(self.0.is_comparing())?;
         next.0.set_camera(self.0.camera());

@@ -1,25 +1,70 @@
 //! The kinds of scene, and the one place that dispatches on which kind a loaded scene is.
-//! Everything else is written once over [`Problem`] (and, in the viewer, the side panel's
-//! per-kind fields, [`ProblemUi`]): a subcommand is a [`Visit`] that [`dispatch`] hands the
-//! scene's problem to. A kind of scene brings its scene file (under `scene`), its
-//! [`Problem`] and its [`ProblemUi`], a `SceneFile` variant, and one line here
-//! (docs/architecture.md lists every place).
+//!
+//! A kind of scene is one module here implementing one trait, [`Kind`] (its [`Problem`], its
+//! side-panel fields [`ProblemUi`], and what the loader needs: its `kind = "..."` keyword, its
+//! scene type and loader, and how the scene becomes the problem), plus one line in the
+//! `registry!` below. From that list the registry makes [`SceneFile`]
+//! (a loaded file of any kind), [`load_any_str`] (the `kind` key picks the loader; absent,
+//! the first kind listed), [`KEYWORDS`] and [`dispatch`]. Everything else is written once
+//! over [`Kind`]: a subcommand is a [`Visit`] that [`dispatch`] hands the scene's problem to.
+//! docs/architecture.md §4 says how to add a kind.
+//!
+//! | module | the kind |
+//! |---|---|
+//! | [`flycrane`] | the paper's 9-D FlyCrane scene (`kind = "flycrane"`, or no `kind`) |
+//! | [`costmap`] | a 2-D teaching cost map (`kind = "costmap"`) |
 
 pub mod costmap;
 pub mod flycrane;
+mod registry;
 
 pub use costmap::CostMapProblem;
 pub use flycrane::FlyCraneProblem;
 
 use crate::app::ProblemUi;
 use crate::problem::Problem;
-use crate::scene::SceneFile;
-use costmap::CostMapFrameError;
+use crate::scene::load::AssetSource;
+use crate::scene::{SceneError, builtin};
+use registry::registry;
+use std::path::Path;
 
-/// A kind of scene: a [`Problem`] the viewer can also show.
-pub trait Kind: Problem + ProblemUi {}
+registry! {
+    FlyCrane => flycrane::FlyCraneProblem,
+    CostMap => costmap::CostMapProblem,
+}
 
-impl<P: Problem + ProblemUi> Kind for P {}
+/// A kind of scene: a [`Problem`] the viewer can also show, and what the loader needs of it.
+/// Implemented once per kind, in its module; listed once in the registry.
+pub trait Kind: Problem + ProblemUi {
+    /// The value of `kind` in its scene files (`kind = "costmap"`).
+    const KEYWORD: &'static str;
+
+    /// Its loaded, validated scene.
+    type Scene: Clone + std::fmt::Debug;
+
+    /// Loads its scene from a file's text: `file` names it in errors, `default_name` is the
+    /// scene's name where it has none, files it names come from `assets`.
+    fn load(
+        text: &str,
+        file: &str,
+        default_name: Option<&str>,
+        assets: &dyn AssetSource,
+    ) -> Result<Self::Scene, SceneError>;
+
+    /// The scene's name.
+    fn scene_name(scene: &Self::Scene) -> &str;
+
+    /// Where the scene came from (file or built-in name).
+    fn scene_source(scene: &Self::Scene) -> &str;
+
+    /// What loaded but looks wrong, to print (none by default).
+    fn scene_warnings(_scene: &Self::Scene) -> &[SceneError] {
+        &[]
+    }
+
+    /// The problem of `scene`; an error where the scene loaded but cannot become one.
+    fn from_scene(scene: Self::Scene) -> Result<Self, KindError>;
+}
 
 /// What is done with a problem, whatever its kind: a subcommand, opening the viewer.
 pub trait Visit {
@@ -30,28 +75,90 @@ pub trait Visit {
     fn visit<K: Kind>(self, problem: K) -> Self::Output;
 }
 
-/// A scene that loaded but cannot become a problem.
+/// A scene that loaded but cannot become a problem (a cost map whose landscape cannot be
+/// built): `{source_name}: {what}: {error}`.
 #[derive(Debug, thiserror::Error)]
-pub enum KindError {
-    /// The cost map's landscape cannot be built.
-    #[error("{source_name}: the cost map cannot be drawn: {error}")]
-    CostMap {
-        /// The scene's source.
-        source_name: String,
-        /// Why.
-        error: CostMapFrameError,
-    },
+#[error("{source_name}: {what}: {error}")]
+pub struct KindError {
+    /// The scene's source.
+    pub source_name: String,
+    /// What cannot be done, in words (`the cost map cannot be drawn`).
+    pub what: &'static str,
+    /// Why.
+    pub error: Box<dyn std::error::Error + Send + Sync>,
 }
 
-/// Hands `scene`'s problem to `visit`: the one match on the kind of scene.
-pub fn dispatch<V: Visit>(scene: SceneFile, visit: V) -> Result<V::Output, KindError> {
-    Ok(match scene {
-        SceneFile::FlyCrane(s) => visit.visit(FlyCraneProblem::new(s)),
-        SceneFile::CostMap(s) => {
-            let source_name = s.source.clone();
-            let problem = CostMapProblem::new(s)
-                .map_err(|error| KindError::CostMap { source_name, error })?;
-            visit.visit(problem)
+impl KindError {
+    /// `what` cannot be done with the scene from `source_name`, because of `error`.
+    pub fn new(
+        source_name: impl Into<String>,
+        what: &'static str,
+        error: impl std::error::Error + Send + Sync + 'static,
+    ) -> Self {
+        Self {
+            source_name: source_name.into(),
+            what,
+            error: Box::new(error),
         }
-    })
+    }
+}
+
+/// Loads the scene file at `path`, of any kind, by its `kind` ([`load_any_str`]); files it
+/// names resolve relative to its folder.
+pub fn load_any_file(path: &Path) -> Result<SceneFile, SceneError> {
+    let f = crate::scene::load::read_scene_file(path)?;
+    load_any_str(&f.text, &f.file, f.stem.as_deref(), &f.assets)
+}
+
+/// The scene used where none is named: the built-in Rescue scene, loaded as any scene file.
+pub fn default_scene() -> Result<SceneFile, SceneError> {
+    load_any_str(
+        builtin::RESCUE_TOML,
+        builtin::RESCUE_FILE,
+        Some("rescue"),
+        &builtin::Embedded,
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::load::DiskAssets;
+
+    #[test]
+    fn the_keywords_are_distinct_and_the_default_is_first() {
+        let mut sorted = KEYWORDS.to_vec();
+        sorted.sort_unstable();
+        sorted.dedup();
+        assert_eq!(sorted.len(), KEYWORDS.len(), "{KEYWORDS:?}");
+        assert_eq!(KEYWORDS[0], FlyCraneProblem::KEYWORD);
+    }
+
+    #[test]
+    fn an_unknown_kind_is_told_every_keyword() {
+        let text = "name = \"x\"\nkind = \"crane\"\n";
+        let e = load_any_str(
+            text,
+            "x.toml",
+            None,
+            &DiskAssets {
+                dir: Default::default(),
+            },
+        )
+        .unwrap_err();
+        assert_eq!(e.key.as_deref(), Some("kind"));
+        assert_eq!(e.location, Some((2, 8)));
+        assert_eq!(
+            e.message,
+            "unknown scene kind \"crane\": expected \"flycrane\" or \"costmap\""
+        );
+    }
+
+    #[test]
+    fn the_default_scene_is_a_flycrane_scene() {
+        let scene = default_scene().expect("the built-in scene loads");
+        assert!(matches!(scene, SceneFile::FlyCrane(_)));
+        assert_eq!(scene.keyword(), "flycrane");
+        assert_eq!(scene.source(), builtin::RESCUE_FILE);
+    }
 }

@@ -1,11 +1,14 @@
-//! Scenes built into the binary: the Rescue scene is the default when no scene file is named.
-//! Its mesh files are embedded too, so the binary needs nothing beside it.
+//! Scenes built into the binary: the Rescue scene is the default when no scene file is named
+//! (`kinds::default_scene` loads it as it loads any scene file). Its mesh files are embedded
+//! too, so the binary needs nothing beside it.
 
-use super::load::{AssetError, AssetSource, load_any_str, load_str};
-use super::{Scene, SceneError, SceneFile};
+use super::load::{AssetError, AssetSource, load_str};
+use super::{Scene, SceneError};
 
 /// The Rescue scene's text (`scenes/rescue.toml`).
 pub const RESCUE_TOML: &str = include_str!("../../scenes/rescue.toml");
+/// The Rescue scene's name in errors, as a file's path would be.
+pub const RESCUE_FILE: &str = "<built-in rescue>";
 
 /// The embedded files the built-in scenes refer to, by the path the scene file uses.
 const EMBEDDED: &[(&str, &str)] = &[
@@ -19,7 +22,8 @@ const EMBEDDED: &[(&str, &str)] = &[
     ),
 ];
 
-struct Embedded;
+/// The files embedded in the binary, as the built-in scenes name them.
+pub struct Embedded;
 
 impl AssetSource for Embedded {
     fn read(&self, relative: &str) -> Result<String, AssetError> {
@@ -36,11 +40,5 @@ impl AssetSource for Embedded {
 
 /// The built-in Rescue scene.
 pub fn rescue() -> Result<Scene, SceneError> {
-    load_str(RESCUE_TOML, "<built-in rescue>", Some("rescue"), &Embedded)
-}
-
-/// The scene used where none is named: the built-in Rescue scene, as the loader gives any
-/// scene file.
-pub fn default_scene() -> Result<SceneFile, SceneError> {
-    load_any_str(RESCUE_TOML, "<built-in rescue>", Some("rescue"), &Embedded)
+    load_str(RESCUE_TOML, RESCUE_FILE, Some("rescue"), &Embedded)
 }

@@ -1,53 +1,45 @@
 //! Scene text → validated [`Scene`]: every check of docs/scenes.md, each failure a
-//! [`SceneError`] that names the file, the line and column, and the key. [`load_any_file`]
-//! reads a file's `kind` first and hands a `kind = "costmap"` file to [`super::costmap`].
-//! The tables' checks are [`super::tables`]; where errors point, [`super::context`]; where
-//! mesh and picture files come from, [`super::assets`].
+//! [`SceneError`] that names the file, the line and column, and the key. It also gives every
+//! kind of scene what picking the kind needs: a scene file's text ([`read_scene_file`]), its
+//! `kind` key ([`kind_keyword`]) and an error there ([`kind_error`]); the registry of kinds
+//! (`kinds`, above this module) reads a file's `kind` with them and hands the text to that
+//! kind's loader. The tables' checks are [`super::tables`]; where errors point,
+//! [`super::context`]; where mesh and picture files come from, [`super::assets`].
 
 pub use super::assets::{AssetError, AssetSource, DiskAssets};
 pub(super) use super::context::{Ctx, toml_error};
 pub(super) use super::tables::planner;
 
+use super::Scene;
 use super::error::SceneError;
 use super::locate::Locator;
 use super::raw::{RawKind, RawScene};
 use super::tables::{body, bounds, config, crane};
-use super::{Scene, SceneFile};
 use crate::model::CostKind;
 use std::path::Path;
 
 /// Loads the FlyCrane scene file at `path`; mesh files resolve relative to its folder. A
-/// cost-map file is an error that says so (see [`load_any_file`]).
+/// file of another kind is an error that says so (`flycrane::kinds::load_any_file` takes
+/// every kind).
 pub fn load_file(path: &Path) -> Result<Scene, SceneError> {
-    let (text, file, stem, assets) = read_scene_file(path)?;
-    load_str(&text, &file, stem.as_deref(), &assets)
+    let f = read_scene_file(path)?;
+    load_str(&f.text, &f.file, f.stem.as_deref(), &f.assets)
 }
 
-/// Loads the scene file at `path`, FlyCrane or cost map, by its `kind`; files it names
-/// resolve relative to its folder.
-pub fn load_any_file(path: &Path) -> Result<SceneFile, SceneError> {
-    let (text, file, stem, assets) = read_scene_file(path)?;
-    load_any_str(&text, &file, stem.as_deref(), &assets)
-}
-
-/// Loads a scene of either kind from its text (as [`load_str`] does for FlyCrane scenes).
-pub fn load_any_str(
-    text: &str,
-    file: &str,
-    default_name: Option<&str>,
-    assets: &dyn AssetSource,
-) -> Result<SceneFile, SceneError> {
-    match scene_kind(text, file)? {
-        SceneKind::CostMap => super::costmap::load_costmap_str(text, file, default_name, assets)
-            .map(SceneFile::CostMap),
-        SceneKind::FlyCrane => load_str(text, file, default_name, assets).map(SceneFile::FlyCrane),
-    }
+/// A scene file as read from disk, before it is parsed.
+pub struct SceneText {
+    /// The file's text.
+    pub text: String,
+    /// Its name for errors (the path as given).
+    pub file: String,
+    /// Its stem, the scene's name where it has no `name`.
+    pub stem: Option<String>,
+    /// Its folder, where the files it names are read.
+    pub assets: DiskAssets,
 }
 
 /// The text of the scene file at `path`, its name for errors, its stem and its folder.
-fn read_scene_file(
-    path: &Path,
-) -> Result<(String, String, Option<String>, DiskAssets), SceneError> {
+pub fn read_scene_file(path: &Path) -> Result<SceneText, SceneError> {
     let file = path.display().to_string();
     let text = std::fs::read_to_string(path).map_err(|e| SceneError {
         file: file.clone(),
@@ -57,32 +49,32 @@ fn read_scene_file(
     })?;
     let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
     let stem = path.file_stem().map(|s| s.to_string_lossy().into_owned());
-    Ok((text, file, stem, DiskAssets { dir }))
+    Ok(SceneText {
+        text,
+        file,
+        stem,
+        assets: DiskAssets { dir },
+    })
 }
 
-/// The two kinds of scene file.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum SceneKind {
-    FlyCrane,
-    CostMap,
-}
-
-/// Reads only the `kind` key (absent: `flycrane`); a text that is not TOML fails here, with
-/// its location, as it would in either loader.
-fn scene_kind(text: &str, file: &str) -> Result<SceneKind, SceneError> {
+/// Reads only the `kind` key (`None` where absent); a text that is not TOML fails here, with
+/// its location, as it would in any kind's loader.
+pub fn kind_keyword(text: &str, file: &str) -> Result<Option<String>, SceneError> {
     let ctx = Ctx {
         file,
         loc: Locator::new(text),
     };
     let raw: RawKind = toml::from_str(text).map_err(|e| toml_error(&ctx, text, &e))?;
-    match raw.kind.as_deref() {
-        None | Some("flycrane") => Ok(SceneKind::FlyCrane),
-        Some("costmap") => Ok(SceneKind::CostMap),
-        Some(other) => Err(ctx.err(
-            "kind",
-            format!("unknown scene kind \"{other}\": expected \"flycrane\" or \"costmap\""),
-        )),
+    Ok(raw.kind)
+}
+
+/// An error at the `kind` key of `text` (at the file's start where it has none).
+pub fn kind_error(text: &str, file: &str, message: impl Into<String>) -> SceneError {
+    Ctx {
+        file,
+        loc: Locator::new(text),
     }
+    .err("kind", message)
 }
 
 /// Loads a scene from its text; `file` names it in errors, `default_name` is used when the
@@ -99,12 +91,22 @@ pub fn load_str(
         file,
         loc: Locator::new(text),
     };
-    if scene_kind(text, file)? == SceneKind::CostMap {
-        return Err(ctx.err(
-            "kind",
-            "this is a 2-D cost-map scene (kind = \"costmap\"), and only a FlyCrane scene is \
-             taken here (`flycrane::scene::load_any_file` takes both kinds)",
-        ));
+    match kind_keyword(text, file)?.as_deref() {
+        None | Some("flycrane") => {}
+        Some(other) => {
+            let what = if other == "costmap" {
+                "a 2-D cost-map scene (kind = \"costmap\")".to_string()
+            } else {
+                format!("a kind = \"{other}\" scene")
+            };
+            return Err(ctx.err(
+                "kind",
+                format!(
+                    "this is {what}, and only a FlyCrane scene is taken here \
+                     (`flycrane::kinds::load_any_file` takes every kind)"
+                ),
+            ));
+        }
     }
     let warnings = toml::from_str::<toml::Table>(text)
         .map(|t| super::units::warnings(&ctx, &t))

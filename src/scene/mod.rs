@@ -1,10 +1,13 @@
-//! Scene files (TOML, docs/scenes.md) → a validated [`Scene`].
+//! Scene files (TOML, docs/scenes.md) → a validated [`Scene`] (FlyCrane) or
+//! [`CostMapScene`].
 //!
 //! It owns parsing ([`raw`]), validation with errors naming file, line, column and key
 //! ([`load`], [`error`], [`locate`]), the configuration bounds ([`bounds`]), OBJ meshes
 //! ([`mesh`]), the 2-D cost-map scenes (`kind = "costmap"`, [`costmap`]) and the scenes built
-//! into the binary ([`builtin`]). Files are read only here;
-//! everything downstream receives plain data.
+//! into the binary ([`builtin`]). Which loader a file goes to, by its `kind`, is decided
+//! above this module, in the registry of kinds (`kinds`: `load_any_file`, `SceneFile`);
+//! [`load`] gives it the file's text and its `kind` key. Files are read only here;
+//! everything downstream receives plain data. This module imports neither `kinds` nor `app`.
 
 pub mod assets;
 pub mod bounds;
@@ -22,51 +25,12 @@ pub mod units;
 pub use bounds::Bounds;
 pub use costmap::CostMapScene;
 pub use error::SceneError;
-pub use load::{load_any_file, load_any_str, load_file, load_str};
+pub use load::{load_file, load_str};
 pub use mesh::TriangleMesh;
 
 use crate::model::{Configuration, Crane, Mat3, Vec3};
 use crate::planner::parameters::Settings;
 use std::sync::Arc;
-
-/// A scene file of either kind, as [`load_any_file`] reads it.
-// Made once per file and unpacked at once: boxing the FlyCrane scene would only cost callers a
-// dereference.
-#[allow(clippy::large_enum_variant)]
-#[derive(Clone, Debug)]
-pub enum SceneFile {
-    /// `kind = "flycrane"` (or no `kind`).
-    FlyCrane(Scene),
-    /// `kind = "costmap"`: a 2-D teaching scene.
-    CostMap(CostMapScene),
-}
-
-impl SceneFile {
-    /// The scene's name.
-    pub fn name(&self) -> &str {
-        match self {
-            SceneFile::FlyCrane(s) => &s.name,
-            SceneFile::CostMap(s) => &s.name,
-        }
-    }
-
-    /// What loaded but looks wrong, each naming its file, line and key (only FlyCrane
-    /// scenes have keys in degrees).
-    pub fn warnings(&self) -> &[SceneError] {
-        match self {
-            SceneFile::FlyCrane(s) => &s.warnings,
-            SceneFile::CostMap(_) => &[],
-        }
-    }
-
-    /// Where it came from.
-    pub fn source(&self) -> &str {
-        match self {
-            SceneFile::FlyCrane(s) => &s.source,
-            SceneFile::CostMap(s) => &s.source,
-        }
-    }
-}
 
 /// A loaded, validated scene.
 #[derive(Clone, Debug)]

@@ -9,10 +9,11 @@ use crate::common;
 
 use common::{describe, flycrane, manifest_dir, text};
 use flycrane::kinds::CostMapProblem;
+use flycrane::kinds::{SceneFile, load_any_file, load_any_str};
 use flycrane::planner::{Algorithm, Space, Unobserved};
 use flycrane::planning::{self, Job};
+use flycrane::scene::CostMapScene;
 use flycrane::scene::load::DiskAssets;
-use flycrane::scene::{CostMapScene, SceneFile, load_any_file, load_any_str};
 use proptest::prelude::*;
 use serde_json::Value;
 use std::collections::BTreeSet;

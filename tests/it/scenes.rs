@@ -6,8 +6,9 @@ use crate::common;
 
 use common::manifest_dir;
 use flycrane::collision::CollisionWorld;
+use flycrane::kinds::{SceneFile, load_any_file};
 use flycrane::model::{Configuration, CraneState, TiltTorsion, Vec3};
-use flycrane::scene::{Scene, SceneFile, load_any_file, load_file};
+use flycrane::scene::{Scene, load_file};
 use flycrane::validity::Validator;
 
 fn scene(file: &str) -> Scene {

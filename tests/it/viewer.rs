@@ -699,14 +699,14 @@ fn the_windows_exit_line_in_compare_mode_names_both_runs_numbers() {
 #[test]
 fn step_by_step_mode_captions_each_expansion_and_marks_its_points_on_a_cost_map() {
     let scene =
-        match flycrane::scene::load_any_file(&common::manifest_dir().join("scenes/ridges.toml"))
+        match flycrane::kinds::load_any_file(&common::manifest_dir().join("scenes/ridges.toml"))
             .expect("scenes/ridges.toml loads")
         {
-            flycrane::scene::SceneFile::CostMap(s) => s,
-            flycrane::scene::SceneFile::FlyCrane(_) => panic!("ridges is a cost map"),
+            flycrane::kinds::SceneFile::CostMap(s) => s,
+            flycrane::kinds::SceneFile::FlyCrane(_) => panic!("ridges is a cost map"),
         };
     let viewer = Viewer::for_scene(
-        flycrane::scene::SceneFile::CostMap(scene),
+        flycrane::kinds::SceneFile::CostMap(scene),
         Algorithm::Trrt,
         1,
     )

@@ -7,12 +7,15 @@ mod ui;
 
 pub use draw::{CostMapContent, CostMapFrameBuilder, CostMapFrameError, StepMarkers};
 
+use super::{Kind, KindError};
 use crate::bench::{RangeLimits, Ranges};
 use crate::planner::Space;
 use crate::planner::parameters::Settings;
 use crate::problem::{Moment, Problem, StateError, Verdict, parse_numbers};
 use crate::render::{Camera, FrameDesc};
-use crate::scene::costmap::CostMapScene;
+use crate::scene::SceneError;
+use crate::scene::costmap::{CostMapScene, load_costmap_str};
+use crate::scene::load::AssetSource;
 use crate::spaces::CostMap;
 use crate::spaces::costmap::CostMapInspection;
 use glam::Vec3;
@@ -198,5 +201,33 @@ impl Problem for CostMapProblem {
 
     fn length_unit(&self) -> &'static str {
         ""
+    }
+}
+
+impl Kind for CostMapProblem {
+    const KEYWORD: &'static str = "costmap";
+    type Scene = CostMapScene;
+
+    fn load(
+        text: &str,
+        file: &str,
+        default_name: Option<&str>,
+        assets: &dyn AssetSource,
+    ) -> Result<CostMapScene, SceneError> {
+        load_costmap_str(text, file, default_name, assets)
+    }
+
+    fn scene_name(scene: &CostMapScene) -> &str {
+        &scene.name
+    }
+
+    fn scene_source(scene: &CostMapScene) -> &str {
+        &scene.source
+    }
+
+    fn from_scene(scene: CostMapScene) -> Result<Self, KindError> {
+        let source_name = scene.source.clone();
+        Self::new(scene)
+            .map_err(|error| KindError::new(source_name, "the cost map cannot be drawn", error))
     }
 }

@@ -8,12 +8,14 @@ mod ui;
 
 pub use draw::{FrameBuilder, FrameContent};
 
+use super::{Kind, KindError};
 use crate::bench::{RangeLimits, Ranges, ranges};
 use crate::model::Configuration;
 use crate::planner::parameters::Settings;
 use crate::problem::{Moment, Problem, StateError, Verdict, parse_numbers};
 use crate::render::{Camera, FrameDesc};
-use crate::scene::Scene;
+use crate::scene::load::AssetSource;
+use crate::scene::{Scene, SceneError};
 use crate::spaces::FlyCraneSpace;
 use crate::validity::Inspection;
 use glam::Vec3;
@@ -241,5 +243,35 @@ impl Problem for FlyCraneProblem {
 
     fn violations(&self, q: &Configuration) -> Vec<String> {
         self.inspection(q).violations
+    }
+}
+
+impl Kind for FlyCraneProblem {
+    const KEYWORD: &'static str = "flycrane";
+    type Scene = Scene;
+
+    fn load(
+        text: &str,
+        file: &str,
+        default_name: Option<&str>,
+        assets: &dyn AssetSource,
+    ) -> Result<Scene, SceneError> {
+        crate::scene::load_str(text, file, default_name, assets)
+    }
+
+    fn scene_name(scene: &Scene) -> &str {
+        &scene.name
+    }
+
+    fn scene_source(scene: &Scene) -> &str {
+        &scene.source
+    }
+
+    fn scene_warnings(scene: &Scene) -> &[SceneError] {
+        &scene.warnings
+    }
+
+    fn from_scene(scene: Scene) -> Result<Self, KindError> {
+        Ok(Self::new(scene))
     }
 }
