@@ -56,7 +56,7 @@ fn write_scene(body: &str) -> (tempfile::TempDir, PathBuf) {
 fn load(path: &Path) -> CostMapScene {
     match load_any_file(path) {
         Ok(SceneFile::CostMap(s)) => s,
-        Ok(SceneFile::FlyCrane(_)) => panic!("{} loaded as a FlyCrane scene", path.display()),
+        Ok(other) => panic!("{} loaded as a {} scene", path.display(), other.keyword()),
         Err(e) => panic!("{e}"),
     }
 }
@@ -677,7 +677,7 @@ proptest! {
                     let _ = m.inspect(&p);
                 }
             }
-            Ok(SceneFile::FlyCrane(_)) => prop_assert!(false, "a cost map loaded as a FlyCrane"),
+            Ok(other) => prop_assert!(false, "a cost map loaded as a {} scene", other.keyword()),
             Err(e) => {
                 prop_assert_eq!(&e.file, "fuzz.toml");
                 if let Some((line, col)) = e.location {

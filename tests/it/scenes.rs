@@ -6,13 +6,33 @@ use crate::common;
 
 use common::manifest_dir;
 use flycrane::collision::CollisionWorld;
-use flycrane::kinds::{SceneFile, load_any_file};
+use flycrane::kinds::{self, Kind, Visit, load_any_file};
 use flycrane::model::{Configuration, CraneState, TiltTorsion, Vec3};
 use flycrane::scene::{Scene, load_file};
-use flycrane::validity::Validator;
+use std::path::Path;
 
 fn scene(file: &str) -> Scene {
     load_file(&manifest_dir().join("scenes").join(file)).expect("the shipped scene loads")
+}
+
+/// Checks a shipped scene's start and goal and description, whatever its kind.
+struct EndsAreValid<'a>(&'a Path);
+
+impl Visit for EndsAreValid<'_> {
+    type Output = ();
+
+    fn visit<K: Kind>(self, problem: K) {
+        for (which, s) in ["start", "goal"].into_iter().zip(problem.ends()) {
+            let verdict = problem.verdict(&s);
+            assert!(
+                verdict.valid,
+                "{}: {which} is invalid: {:?}",
+                self.0.display(),
+                verdict.violations
+            );
+        }
+        assert!(!problem.description().is_empty(), "{}", self.0.display());
+    }
 }
 
 #[test]
@@ -23,35 +43,8 @@ fn every_shipped_scene_has_a_valid_start_and_goal() {
         if path.extension().and_then(|e| e.to_str()) != Some("toml") {
             continue;
         }
-        let scene = match load_any_file(&path).expect("the shipped scene loads") {
-            SceneFile::FlyCrane(scene) => scene,
-            SceneFile::CostMap(scene) => {
-                // Cost maps have their own checks in tests/costmap.rs; here, the same promise.
-                for (which, p) in [("start", scene.start), ("goal", scene.goal)] {
-                    let report = scene.map.inspect(&p);
-                    assert!(
-                        report.valid,
-                        "{}: {which} is invalid: {:?}",
-                        path.display(),
-                        report.violations
-                    );
-                }
-                assert!(!scene.description.is_empty(), "{}", path.display());
-                seen += 1;
-                continue;
-            }
-        };
-        let validator = Validator::new(&scene);
-        for (which, q) in [("start", scene.start), ("goal", scene.goal)] {
-            let report = validator.inspect(&q);
-            assert!(
-                report.valid,
-                "{}: {which} is invalid: {:?}",
-                path.display(),
-                report.violations
-            );
-        }
-        assert!(!scene.description.is_empty(), "{}", path.display());
+        let scene = load_any_file(&path).expect("the shipped scene loads");
+        kinds::dispatch(scene, EndsAreValid(&path)).expect("the shipped scene is a problem");
         seen += 1;
     }
     assert!(seen >= 4, "{seen} scenes");

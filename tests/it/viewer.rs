@@ -703,7 +703,7 @@ fn step_by_step_mode_captions_each_expansion_and_marks_its_points_on_a_cost_map(
             .expect("scenes/ridges.toml loads")
         {
             flycrane::kinds::SceneFile::CostMap(s) => s,
-            flycrane::kinds::SceneFile::FlyCrane(_) => panic!("ridges is a cost map"),
+            _ => panic!("ridges is a cost map"),
         };
     let viewer = Viewer::for_scene(
         flycrane::kinds::SceneFile::CostMap(scene),
