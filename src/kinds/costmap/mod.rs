@@ -1,6 +1,8 @@
-//! A 2-D cost-map scene as a [`Problem`] (the teaching demos): the map is the planning
-//! space, a state is a point `x,y` in the map's own units, the landscape is drawn as a
-//! coloured height field. It has no tensions or forces, so no Fig. 6.
+//! The 2-D cost-map kind of scene (`kind = "costmap"`, the teaching demos):
+//! [`CostMapProblem`] as a [`Problem`] — the map is the planning space, a state is a point
+//! `x,y` in the map's own units; it has no tensions or forces, so no Fig. 6 — and as a
+//! [`Kind`], loading through [`crate::scene::costmap`]. Its landscape, drawn as a coloured
+//! height field, is [`draw`]'s; its side-panel fields are in `ui`.
 
 pub mod draw;
 mod ui;

@@ -1,7 +1,9 @@
-//! The FlyCrane scene as a [`Problem`]: the paper's 9-D configuration space (model +
-//! collision world + bounds), `inspect`'s statics report, waypoints with robot positions and
-//! angles in degrees, Fig. 6's tension and force ranges, and frames of the crane, the
-//! obstacles and the tree.
+//! The FlyCrane kind of scene (`kind = "flycrane"`, or no `kind`): [`FlyCraneProblem`] as a
+//! [`Problem`] — the paper's 9-D configuration space (model + collision world + bounds),
+//! `inspect`'s statics report, waypoints with robot positions and angles in degrees, Fig. 6's
+//! tension and force ranges — and as a [`Kind`], loading through [`crate::scene::load_str`].
+//! Its frames of the crane, the obstacles and the tree are [`draw`]'s; its side-panel fields
+//! are in `ui`.
 
 pub mod draw;
 mod ui;
