@@ -17,7 +17,9 @@ macro_rules! registry {
         #[derive(Clone, Debug)]
         pub enum SceneFile {
             $(
-                #[doc = concat!("A scene of [`", stringify!($module), "::", stringify!($problem), "`].")]
+                #[doc = concat!(
+                    "A scene of [`", stringify!($module), "::", stringify!($problem), "`]."
+                )]
                 $variant(<$module::$problem as Kind>::Scene),
             )+
         }
@@ -89,7 +91,11 @@ macro_rules! registry {
         /// one match on the kind of scene.
         pub fn dispatch<V: Visit>(scene: SceneFile, visit: V) -> Result<V::Output, KindError> {
             Ok(match scene {
-                $( SceneFile::$variant(s) => visit.visit(<$module::$problem as Kind>::from_scene(s)?), )+
+                $(
+                    SceneFile::$variant(s) => {
+                        visit.visit(<$module::$problem as Kind>::from_scene(s)?)
+                    }
+                )+
             })
         }
     };
