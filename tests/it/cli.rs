@@ -720,10 +720,18 @@ fn a_scene_planner_table_sets_the_defaults_and_set_overrides_them() {
 
 /// The columns of runs.csv that do not depend on timing.
 fn untimed(csv: &str) -> Vec<String> {
+    // The columns a clock decides: times, and the best cost at a time.
+    let header: Vec<&str> = csv.lines().next().unwrap_or_default().split(',').collect();
+    let timed = |k: usize| {
+        header
+            .get(k)
+            .is_some_and(|h| h.ends_with("time_s") || h.starts_with("best_cost_at_"))
+    };
     csv.lines()
         .map(|l| {
             let f: Vec<&str> = l.split(',').collect();
-            [&f[..4], &f[5..]].concat().join(",")
+            let kept: Vec<&str> = (0..f.len()).filter(|&k| !timed(k)).map(|k| f[k]).collect();
+            kept.join(",")
         })
         .collect()
 }
@@ -748,7 +756,10 @@ fn bench_writes_table_runs_and_fig6_and_threads_do_not_change_results() {
         ]);
         assert_code(&out, 0);
         let table = std::fs::read_to_string(dir.path().join("table.md")).expect("table.md");
-        assert_eq!(table.lines().count(), 4, "{table}");
+        let table_one = table.split("\n\n").next().unwrap_or_default();
+        assert_eq!(table_one.lines().count(), 4, "{table}");
+        assert!(table.contains("Anytime") && table.contains("| Open | trrt | "));
+        assert!(dir.path().join("convergence_open.png").is_file());
         assert!(table.contains("| Open | rrt | 3/3 |") && table.contains("| Open | trrt | 3/3 |"));
         assert!(text(&out.stdout).contains(&table));
         let runs = std::fs::read_to_string(dir.path().join("runs.csv")).expect("runs.csv");

@@ -8,11 +8,12 @@
 use crate::common;
 
 use common::{describe, flycrane, manifest_dir, text};
+use flycrane::kinds::CostMapProblem;
+use flycrane::kinds::{SceneFile, load_any_file, load_any_str};
 use flycrane::planner::{Algorithm, Space, Unobserved};
 use flycrane::planning::{self, Job};
-use flycrane::problem::CostMapProblem;
+use flycrane::scene::CostMapScene;
 use flycrane::scene::load::DiskAssets;
-use flycrane::scene::{CostMapScene, SceneFile, load_any_file, load_any_str};
 use proptest::prelude::*;
 use serde_json::Value;
 use std::collections::BTreeSet;
@@ -55,7 +56,7 @@ fn write_scene(body: &str) -> (tempfile::TempDir, PathBuf) {
 fn load(path: &Path) -> CostMapScene {
     match load_any_file(path) {
         Ok(SceneFile::CostMap(s)) => s,
-        Ok(SceneFile::FlyCrane(_)) => panic!("{} loaded as a FlyCrane scene", path.display()),
+        Ok(other) => panic!("{} loaded as a {} scene", path.display(), other.keyword()),
         Err(e) => panic!("{e}"),
     }
 }
@@ -511,10 +512,13 @@ fn bench_mixes_cost_maps_and_flycrane_scenes_with_fig6_for_flycrane_only() {
         })
         .filter(|n| n.ends_with(".png"))
         .collect();
+    let fig6 = pictures.iter().filter(|n| n.starts_with("fig6_")).count();
+    assert_eq!(fig6, 1, "one Fig. 6 picture, for open: {pictures:?}");
+    let convergence = pictures.iter().filter(|n| n.starts_with("convergence_"));
     assert_eq!(
-        pictures.len(),
-        1,
-        "one Fig. 6 picture, for open: {pictures:?}"
+        convergence.count(),
+        2,
+        "a convergence figure per scene: {pictures:?}"
     );
 }
 
@@ -676,7 +680,7 @@ proptest! {
                     let _ = m.inspect(&p);
                 }
             }
-            Ok(SceneFile::FlyCrane(_)) => prop_assert!(false, "a cost map loaded as a FlyCrane"),
+            Ok(other) => prop_assert!(false, "a cost map loaded as a {} scene", other.keyword()),
             Err(e) => {
                 prop_assert_eq!(&e.file, "fuzz.toml");
                 if let Some((line, col)) = e.location {

@@ -12,8 +12,8 @@ use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use flycrane::app::{Viewer, ViewerState, ViewerUi};
+use flycrane::kinds::{CostMapProblem, FlyCraneProblem};
 use flycrane::planner::Algorithm;
-use flycrane::problem::{CostMapProblem, FlyCraneProblem};
 use flycrane::scene::builtin;
 use std::time::{Duration, Instant};
 
@@ -387,7 +387,7 @@ fn compare_mode_runs_rrt_beside_t_rrt_on_the_same_seed() {
 #[test]
 fn editing_the_start_shows_its_violations_turns_the_ghost_red_and_applies_at_reset() {
     use flycrane::app::End;
-    use flycrane::app::frame_builder::INVALID_GHOST;
+    use flycrane::render::palette::INVALID_GHOST;
     let mut h = harness(app());
     h.get_by_label("Start and goal").click();
     h.run();
@@ -407,7 +407,7 @@ fn editing_the_start_shows_its_violations_turns_the_ghost_red_and_applies_at_res
         "the goal stays valid"
     );
     let red =
-        flycrane::render::colormap::srgb8(INVALID_GHOST, flycrane::app::frame_builder::GHOST_ALPHA);
+        flycrane::render::colormap::srgb8(INVALID_GHOST, flycrane::render::palette::GHOST_ALPHA);
     let frame = fc(&h.state().1).frame(300, false);
     assert!(
         frame.meshes.iter().any(|m| m.color == red),
@@ -699,14 +699,14 @@ fn the_windows_exit_line_in_compare_mode_names_both_runs_numbers() {
 #[test]
 fn step_by_step_mode_captions_each_expansion_and_marks_its_points_on_a_cost_map() {
     let scene =
-        match flycrane::scene::load_any_file(&common::manifest_dir().join("scenes/ridges.toml"))
+        match flycrane::kinds::load_any_file(&common::manifest_dir().join("scenes/ridges.toml"))
             .expect("scenes/ridges.toml loads")
         {
-            flycrane::scene::SceneFile::CostMap(s) => s,
-            flycrane::scene::SceneFile::FlyCrane(_) => panic!("ridges is a cost map"),
+            flycrane::kinds::SceneFile::CostMap(s) => s,
+            _ => panic!("ridges is a cost map"),
         };
     let viewer = Viewer::for_scene(
-        flycrane::scene::SceneFile::CostMap(scene),
+        flycrane::kinds::SceneFile::CostMap(scene),
         Algorithm::Trrt,
         1,
     )

@@ -1,15 +1,23 @@
-//! The FlyCrane scene as a [`Problem`]: the paper's 9-D configuration space (model +
-//! collision world + bounds), `inspect`'s statics report, waypoints with robot positions and
-//! angles in degrees, Fig. 6's tension and force ranges, and frames of the crane, the
-//! obstacles and the tree.
+//! The FlyCrane kind of scene (`kind = "flycrane"`, or no `kind`): [`FlyCraneProblem`] as a
+//! [`Problem`] — the paper's 9-D configuration space (model + collision world + bounds),
+//! `inspect`'s statics report, waypoints with robot positions and angles in degrees, Fig. 6's
+//! tension and force ranges — and as a [`Kind`], loading through [`crate::scene::load_str`].
+//! Its frames of the crane, the obstacles and the tree are [`draw`]'s; its side-panel fields
+//! are in `ui`.
 
-use super::{Moment, Problem, StateError, Verdict, parse_numbers};
-use crate::app::frame_builder::{FrameBuilder, FrameContent};
+pub mod draw;
+mod ui;
+
+pub use draw::{FrameBuilder, FrameContent};
+
+use super::{Kind, KindError};
 use crate::bench::{RangeLimits, Ranges, ranges};
 use crate::model::Configuration;
 use crate::planner::parameters::Settings;
+use crate::problem::{Moment, Problem, StateError, Verdict, parse_numbers};
 use crate::render::{Camera, FrameDesc};
-use crate::scene::Scene;
+use crate::scene::load::AssetSource;
+use crate::scene::{Scene, SceneError};
 use crate::spaces::FlyCraneSpace;
 use crate::validity::Inspection;
 use glam::Vec3;
@@ -237,5 +245,35 @@ impl Problem for FlyCraneProblem {
 
     fn violations(&self, q: &Configuration) -> Vec<String> {
         self.inspection(q).violations
+    }
+}
+
+impl Kind for FlyCraneProblem {
+    const KEYWORD: &'static str = "flycrane";
+    type Scene = Scene;
+
+    fn load(
+        text: &str,
+        file: &str,
+        default_name: Option<&str>,
+        assets: &dyn AssetSource,
+    ) -> Result<Scene, SceneError> {
+        crate::scene::load_str(text, file, default_name, assets)
+    }
+
+    fn scene_name(scene: &Scene) -> &str {
+        &scene.name
+    }
+
+    fn scene_source(scene: &Scene) -> &str {
+        &scene.source
+    }
+
+    fn scene_warnings(scene: &Scene) -> &[SceneError] {
+        &scene.warnings
+    }
+
+    fn from_scene(scene: Scene) -> Result<Self, KindError> {
+        Ok(Self::new(scene))
     }
 }

@@ -1,16 +1,23 @@
-//! A 2-D cost-map scene as a [`Problem`] (the teaching demos): the map is the planning
-//! space, a state is a point `x,y` in the map's own units, the landscape is drawn as a
-//! coloured height field. It has no tensions or forces, so no Fig. 6.
+//! The 2-D cost-map kind of scene (`kind = "costmap"`, the teaching demos):
+//! [`CostMapProblem`] as a [`Problem`] — the map is the planning space, a state is a point
+//! `x,y` in the map's own units; it has no tensions or forces, so no Fig. 6 — and as a
+//! [`Kind`], loading through [`crate::scene::costmap`]. Its landscape, drawn as a coloured
+//! height field, is [`draw`]'s; its side-panel fields are in `ui`.
 
-use super::{Moment, Problem, StateError, Verdict, parse_numbers};
-use crate::app::costmap_frame::{
-    CostMapContent, CostMapFrameBuilder, CostMapFrameError, StepMarkers,
-};
+pub mod draw;
+mod ui;
+
+pub use draw::{CostMapContent, CostMapFrameBuilder, CostMapFrameError, StepMarkers};
+
+use super::{Kind, KindError};
 use crate::bench::{RangeLimits, Ranges};
 use crate::planner::Space;
 use crate::planner::parameters::Settings;
+use crate::problem::{Moment, Problem, StateError, Verdict, parse_numbers};
 use crate::render::{Camera, FrameDesc};
-use crate::scene::costmap::CostMapScene;
+use crate::scene::SceneError;
+use crate::scene::costmap::{CostMapScene, load_costmap_str};
+use crate::scene::load::AssetSource;
 use crate::spaces::CostMap;
 use crate::spaces::costmap::CostMapInspection;
 use glam::Vec3;
@@ -196,5 +203,33 @@ impl Problem for CostMapProblem {
 
     fn length_unit(&self) -> &'static str {
         ""
+    }
+}
+
+impl Kind for CostMapProblem {
+    const KEYWORD: &'static str = "costmap";
+    type Scene = CostMapScene;
+
+    fn load(
+        text: &str,
+        file: &str,
+        default_name: Option<&str>,
+        assets: &dyn AssetSource,
+    ) -> Result<CostMapScene, SceneError> {
+        load_costmap_str(text, file, default_name, assets)
+    }
+
+    fn scene_name(scene: &CostMapScene) -> &str {
+        &scene.name
+    }
+
+    fn scene_source(scene: &CostMapScene) -> &str {
+        &scene.source
+    }
+
+    fn from_scene(scene: CostMapScene) -> Result<Self, KindError> {
+        let source_name = scene.source.clone();
+        Self::new(scene)
+            .map_err(|error| KindError::new(source_name, "the cost map cannot be drawn", error))
     }
 }
