@@ -127,9 +127,13 @@ struct ViewArgs {
     /// --render, or to time the window with a tree of a given size.
     #[arg(long, value_name = "N")]
     iterations: Option<u64>,
-    /// RRT beside T-RRT on the same scene, start, goal and seed (the viewer's compare mode).
+    /// Two planners side by side on the same scene, start, goal and seed (the viewer's
+    /// compare mode): --versus (RRT) on the left, --planner (T-RRT) on the right.
     #[arg(long)]
     compare: bool,
+    /// With --compare: the planner on the left.
+    #[arg(long, value_enum, default_value = "rrt", requires = "compare")]
+    versus: Algorithm,
     /// Play back this path JSON (`plan --out`'s, or saved by the viewer) in the window; the
     /// planner waits for Run.
     #[arg(long, value_name = "PATH.json", conflicts_with = "render")]

@@ -253,6 +253,13 @@ impl<D: Problem> PlannerRun<D> {
         &self.progress
     }
 
+    /// Seconds the planner has spent expanding.
+    pub fn elapsed_s(&self) -> f64 {
+        self.status
+            .as_ref()
+            .map_or(0.0, |s| s.elapsed.as_secs_f64())
+    }
+
     /// The best path's cost (docs/design.md §Path cost), once there is a path.
     pub fn best_cost(&self) -> Option<f64> {
         self.progress.last().map(|i| i.cost)
@@ -325,7 +332,7 @@ impl<D: Problem> PlannerRun<D> {
                     self.path = path;
                     path_arrived = true;
                 }
-                Report::Trace(trace) => self.trace = Some(trace),
+                Report::Trace(trace) => self.trace = Some(*trace),
                 Report::Rewired(batch) => {
                     for r in &batch {
                         self.rewire(r);

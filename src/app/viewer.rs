@@ -32,6 +32,8 @@ pub trait OpenViewer: Any {
     fn set_camera(&mut self, camera: Camera);
     /// Switches compare mode (see [`ViewerState::set_compare`]).
     fn set_compare(&mut self, compare: bool) -> Result<(), ViewerError>;
+    /// The planner beside the chosen one in compare mode (see [`ViewerState::set_versus`]).
+    fn set_versus(&mut self, versus: Algorithm) -> Result<(), ViewerError>;
     /// Takes the planners' reports (see [`ViewerState::update`]).
     fn update(&mut self) -> usize;
     /// Advances the playbacks.
@@ -98,6 +100,9 @@ impl<P: Kind> OpenViewer for ViewerState<P> {
     }
     fn set_compare(&mut self, compare: bool) -> Result<(), ViewerError> {
         ViewerState::set_compare(self, compare)
+    }
+    fn set_versus(&mut self, versus: Algorithm) -> Result<(), ViewerError> {
+        ViewerState::set_versus(self, versus)
     }
     fn update(&mut self) -> usize {
         ViewerState::update(self)
@@ -254,6 +259,11 @@ impl Viewer {
     /// Switches compare mode (see [`ViewerState::set_compare`]).
     pub fn set_compare(&mut self, compare: bool) -> Result<(), ViewerError> {
         self.0.set_compare(compare)
+    }
+
+    /// The planner beside the chosen one in compare mode (see [`ViewerState::set_versus`]).
+    pub fn set_versus(&mut self, versus: Algorithm) -> Result<(), ViewerError> {
+        self.0.set_versus(versus)
     }
 
     /// Takes the planners' reports (see [`ViewerState::update`]).

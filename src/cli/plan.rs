@@ -163,10 +163,10 @@ fn print_summary<P: Problem, W, T>(problem: &P, r: &PathReport<W>, job: &Job, ru
         "{} on {}: {} (seed {}, {}; {} cost)",
         r.planner,
         r.scene,
-        if run.outcome == Outcome::Solved {
-            "solved"
-        } else {
-            "no path"
+        match (run.path.is_some(), run.outcome) {
+            (true, Outcome::Solved) => "solved".to_string(),
+            (true, o) => format!("best path at {}", o.describe(&job.settings.limits())),
+            (false, _) => "no path".to_string(),
         },
         r.seed,
         job.settings.summary(problem.length_unit()),
@@ -174,6 +174,15 @@ fn print_summary<P: Problem, W, T>(problem: &P, r: &PathReport<W>, job: &Job, ru
     );
     let s = &r.stats;
     println!("  t {:.3} s   N {}   X {}", s.time_s, s.nodes, s.expansions);
+    if let (Some(first), Some(best)) = (&r.first_solution, s.best_cost) {
+        println!(
+            "  first path at t {:.3} s (X {}), cost {:.4e}; best cost {best:.4e} after {} improvement(s)",
+            first.time_s,
+            first.expansions,
+            first.cost,
+            r.progress.len().saturating_sub(1)
+        );
+    }
     if let (Some(avg), Some(max), Some(mw), Some(ic), Some(len)) = (
         s.avg_cost,
         s.max_cost,
@@ -194,7 +203,7 @@ fn print_summary<P: Problem, W, T>(problem: &P, r: &PathReport<W>, job: &Job, ru
     println!(
         "  legend: t planning time (s), N nodes in the trees, X expansion attempts; avgC and maxC\n          \
 the mean and highest cost c(q) along the path, MW its mechanical work (the sum of c's\n          \
-rises), IC the integral of c over the path's length{}",
+rises), IC the integral of c over the path's length{}; cost: MW + w x length, unsmoothed",
         if unit.is_empty() {
             String::new()
         } else {

@@ -12,7 +12,7 @@ use flycrane::kinds::{self, Kind, Visit};
 use flycrane::output::Output;
 use flycrane::planner::metrics::{arc_lengths, path_metrics, point_at};
 use flycrane::planner::parameters::Settings;
-use flycrane::planner::{Algorithm, Control, Expansion, Outcome, Planner};
+use flycrane::planner::{Algorithm, Control, Expansion, Outcome, Planner, Smoothing};
 use flycrane::planning::Job;
 use flycrane::problem::{Moment, Problem, StateOf, TreeSegments, share_scale};
 use flycrane::render::compare::render_side_by_side;
@@ -51,6 +51,7 @@ set); render a picture instead with --render OUT.png, or run under a virtual dis
     let mut viewer = Viewer::for_scene_with(scene, args.planner, args.seed, |s| {
         tune(args, s).unwrap_or(s)
     })?;
+    viewer.set_versus(args.versus)?;
     viewer.set_compare(args.compare)?;
     if let Some(path) = &args.path {
         let text = std::fs::read_to_string(path)
@@ -196,7 +197,11 @@ fn plan_for_picture<D: Problem>(
     let time_s = started.elapsed().as_secs_f64();
     let mut tree = TreeSegments::new(id);
     tree.extend_from_placed(planner.trees(), |s| domain.node_point(s));
-    let path = planner.path().map(|p| job.smooth(planner.space(), &p));
+    let own = Job {
+        smoothing: Smoothing::default_for(algorithm),
+        ..*job
+    };
+    let path = planner.path().map(|p| own.smooth(planner.space(), &p));
     // The configuration drawn solid: half way along the path, else the start.
     let shown = match &path {
         Some(p) if p.len() >= 2 => {
@@ -206,12 +211,17 @@ fn plan_for_picture<D: Problem>(
         }
         _ => start,
     };
-    let result = match outcome {
-        Outcome::Solved => format!(
+    let result = match (outcome, &path, planner.best_cost()) {
+        (Outcome::Solved, _, _) => format!(
             "solved in {time_s:.2} s, path of {} waypoints",
             path.as_ref().map_or(0, Vec::len)
         ),
-        other => format!(
+        (other, Some(p), Some(cost)) => format!(
+            "best path ({} waypoints, cost {cost:.3e}) at {}",
+            p.len(),
+            other.describe(&job.settings.limits())
+        ),
+        (other, _, _) => format!(
             "no path yet: stopped by {}",
             other.describe(&job.settings.limits())
         ),
@@ -250,7 +260,7 @@ fn plan_for_picture<D: Problem>(
     })
 }
 
-/// Plans on `domain` and draws the final frame (with `--compare`, RRT's beside T-RRT's, the
+/// Plans on `domain` and draws the final frame (with `--compare`, `--versus`'s beside the planner's, the
 /// two trees on one cost scale); returns the picture and a summary line.
 fn render<D: Problem>(
     domain: &D,
@@ -259,7 +269,7 @@ fn render<D: Problem>(
     headless: &mut Headless,
 ) -> Result<(image::RgbaImage, String)> {
     let algorithms = if args.compare {
-        vec![Algorithm::Rrt, Algorithm::Trrt]
+        vec![args.versus, job.settings.params.algorithm]
     } else {
         vec![job.settings.params.algorithm]
     };

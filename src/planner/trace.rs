@@ -132,6 +132,30 @@ pub struct ExtendTrace<St> {
     pub outcome: ExtendOutcome,
 }
 
+/// A neighbour an optimal planner moved under the new node (RRT*'s rewire).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RewireTrace {
+    /// The neighbour.
+    pub node: u32,
+    /// Its parent before.
+    pub old_parent: u32,
+    /// Its cost-to-come before and after.
+    pub g: (f64, f64),
+}
+
+/// What an optimal planner did around its new node: choose-parent and rewire.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct OptimalTrace {
+    /// The neighbours considered (k, and the goal where near).
+    pub neighbours: usize,
+    /// The parent chosen, when it is not q_near.
+    pub chosen: Option<u32>,
+    /// The new node's cost-to-come through q_near, and through its parent.
+    pub g: (f64, f64),
+    /// The neighbours moved under it.
+    pub rewired: Vec<RewireTrace>,
+}
+
 /// One tree's attempt on the goal after a new node within δ of it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GoalTrace {
@@ -183,6 +207,8 @@ pub struct StepTrace<St> {
     pub temperatures_after: Vec<f64>,
     /// The iteration completed the path.
     pub solved: bool,
+    /// The optimal planners: choose-parent and rewire.
+    pub optimal: Option<OptimalTrace>,
 }
 
 impl<St> StepTrace<St> {
@@ -383,6 +409,40 @@ impl<St> fmt::Display for StepTrace<St> {
         if self.solved {
             write!(f, "; path complete")?;
         }
+        if let Some(o) = &self.optimal {
+            optimal_caption(f, o)?;
+        }
         Ok(())
+    }
+}
+
+/// The third line: choose-parent, then the rewired neighbours (the first three).
+fn optimal_caption(f: &mut fmt::Formatter<'_>, o: &OptimalTrace) -> fmt::Result {
+    write!(f, "\nchoose-parent: of {} neighbours, ", o.neighbours)?;
+    match o.chosen {
+        Some(p) => write!(
+            f,
+            "node {p} is cheaper than q_near (g {} instead of {})",
+            Num(o.g.1),
+            Num(o.g.0)
+        )?,
+        None => write!(f, "q_near stays the parent (g {})", Num(o.g.0))?,
+    }
+    match o.rewired.len() {
+        0 => write!(f, "; rewire: no neighbour is cheaper through q_new"),
+        n => {
+            write!(f, "; rewire: {n} moved under q_new (")?;
+            for (k, r) in o.rewired.iter().take(3).enumerate() {
+                let sep = if k > 0 { ", " } else { "" };
+                write!(
+                    f,
+                    "{sep}node {}: g {} -> {}",
+                    r.node,
+                    Num(r.g.0),
+                    Num(r.g.1)
+                )?;
+            }
+            write!(f, "{})", if n > 3 { ", ..." } else { "" })
+        }
     }
 }

@@ -83,7 +83,7 @@ pub enum Report<St> {
     /// The search ended: why, and the path when solved. Sent once.
     Finished(Outcome, Option<Vec<St>>),
     /// The last expansion of a batch, traced (only while tracing is on).
-    Trace(StepTrace<St>),
+    Trace(Box<StepTrace<St>>),
     /// Nodes the batch moved to a new parent (the optimal planners), in order, after the
     /// batch's nodes.
     Rewired(Vec<Rewired>),
@@ -265,7 +265,7 @@ fn work<S: Space>(
             let _ = reports.send(Report::Improved(at, path));
         }
         if expanded && let Some(trace) = planner.last_trace() {
-            let _ = reports.send(Report::Trace(trace.clone()));
+            let _ = reports.send(Report::Trace(Box::new(trace.clone())));
         }
         if outcome.is_some() {
             running = false;

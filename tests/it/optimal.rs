@@ -321,3 +321,43 @@ fn the_same_seed_gives_the_same_run() {
         assert_ne!(one.1, run(4).1, "{algorithm:?}: another seed, the same run");
     }
 }
+
+#[test]
+fn step_by_step_captions_tell_choose_parent_and_rewire() {
+    let mut p = Planner::new(
+        hills(),
+        [1.0, 5.0],
+        [9.0, 5.0],
+        params(Algorithm::TrrtStar, 0.6, 1e-3),
+        1,
+    )
+    .expect("valid ends");
+    p.set_tracing(true);
+    let (mut chose, mut rewired) = (false, false);
+    for _ in 0..3000 {
+        p.step();
+        let Some(trace) = p.last_trace() else {
+            continue;
+        };
+        let caption = trace.caption();
+        let Some(o) = &trace.optimal else { continue };
+        assert!(caption.contains("choose-parent: of"), "{caption}");
+        if let Some(parent) = o.chosen {
+            chose = true;
+            assert!(caption.contains(&format!("node {parent} is cheaper than q_near")));
+            assert!(o.g.1 < o.g.0, "a chosen parent must be cheaper: {caption}");
+        }
+        if let Some(r) = o.rewired.first() {
+            rewired = true;
+            assert!(
+                caption.contains("moved under q_new") && r.g.1 < r.g.0,
+                "{caption}"
+            );
+            assert_eq!(p.last_rewired()[0].node, r.node);
+        }
+    }
+    assert!(
+        chose && rewired,
+        "3000 traced steps chose no parent or rewired nothing"
+    );
+}

@@ -581,6 +581,79 @@ fn each_frame_uploads_only_the_new_part_of_the_tree() {
 }
 
 #[test]
+fn rewired_segments_are_rewritten_in_place_one_write_per_run() {
+    let mut h = headless();
+    let scene = rescue();
+    let builder = FrameBuilder::new(&scene);
+    let camera = builder.camera(1.5);
+    fn tree_frame<'a>(
+        builder: &'a FrameBuilder,
+        camera: Camera,
+        (id, segments, rewritten): (u64, &'a [TreeSegment], &'a [u32]),
+    ) -> flycrane::render::FrameDesc<'a> {
+        let mut frame = builder.frame(&FrameContent {
+            ends: None,
+            camera,
+            crane_at: None,
+            tree: None,
+            path: None,
+            status: None,
+            height_px: 60,
+        });
+        frame.tree = TreeLines {
+            id,
+            segments,
+            rewritten,
+            value_range: (0.0, 30.0),
+            width_px: 2.0,
+        };
+        frame
+    }
+    let mut all = segments(2000, 0);
+    let before = h
+        .render(&tree_frame(&builder, camera, (7, &all, &[])), 160, 120)
+        .expect("a picture");
+    assert_eq!(h.renderer.tree_buffer().writes(), 1);
+    // Rewire: nodes 5-7 (one run of segments), 100 and 1999 move to parents far away.
+    let moved = [5u32, 6, 7, 100, 1999, 6];
+    for &i in &moved {
+        let s = &mut all[i as usize];
+        s.a = [s.a[0] + 3.0, s.a[1] - 2.0, s.a[2] + 1.5];
+        s.a_value = 25.0;
+    }
+    let in_place = h
+        .render(&tree_frame(&builder, camera, (7, &all, &moved)), 160, 120)
+        .expect("a picture");
+    let b = h.renderer.tree_buffer();
+    assert_eq!(
+        (b.writes(), b.len()),
+        (4, 2000),
+        "three runs rewritten, nothing re-uploaded"
+    );
+    let again = h
+        .render(&tree_frame(&builder, camera, (7, &all, &moved)), 160, 120)
+        .expect("a picture");
+    assert_eq!(
+        h.renderer.tree_buffer().writes(),
+        4,
+        "a rewrite is applied once"
+    );
+    let fresh = h
+        .render(&tree_frame(&builder, camera, (9, &all, &[])), 160, 120)
+        .expect("a picture");
+    assert_eq!(
+        h.renderer.tree_buffer().writes(),
+        5,
+        "another tree: one upload"
+    );
+    assert!(
+        in_place == fresh && again == fresh,
+        "the rewritten buffer draws what a fresh one does"
+    );
+    assert!(in_place != before, "the rewired edges moved on screen");
+}
+
+#[test]
 fn tree_segments_grow_with_the_planner_trees() {
     use flycrane::planner::{Planner, Unobserved};
     let scene = rescue();

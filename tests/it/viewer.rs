@@ -978,3 +978,50 @@ fn view_plays_back_a_path_from_plan_under_xvfb_and_refuses_a_bad_one() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("argument --path"));
 }
+
+#[test]
+fn rewired_edges_are_drawn_where_they_now_are_and_the_best_path_follows() {
+    let path = common::manifest_dir().join("scenes/ridges.toml");
+    let scene = match flycrane::kinds::load_any_file(&path).expect("scenes/ridges.toml loads") {
+        flycrane::kinds::SceneFile::CostMap(s) => s,
+        _ => panic!("ridges is a cost map"),
+    };
+    let problem = CostMapProblem::new(scene.clone()).expect("drawable");
+    let mut state = ViewerState::with_domain(problem, Algorithm::TrrtStar, 1).expect("valid");
+    state.step(4000);
+    let start = Instant::now();
+    loop {
+        state.update();
+        let run = &state.runs()[0];
+        if run
+            .status()
+            .is_some_and(|s| s.expansions == 4000 && !s.running)
+        {
+            break;
+        }
+        assert!(
+            start.elapsed() < Duration::from_secs(30),
+            "4000 steps in 30 s"
+        );
+    }
+    state.update();
+    let run = &state.runs()[0];
+    assert!(run.rewires() > 100, "only {} rewires drawn", run.rewires());
+    assert!(run.progress().len() > 1, "the best path never improved");
+    let drawn = run.tree().segments().to_vec();
+    let shown = run.raw_path().map(<[_]>::to_vec);
+    let best = run.best_cost();
+    let planner = state.into_planner().expect("the planner");
+    let problem = CostMapProblem::new(scene).expect("drawable");
+    let mut fresh = flycrane::problem::TreeSegments::new(0);
+    fresh.extend_from_placed(planner.trees(), |s| {
+        flycrane::problem::Problem::node_point(&problem, s)
+    });
+    assert_eq!(
+        drawn,
+        fresh.segments(),
+        "every edge drawn from its node's parent now"
+    );
+    assert_eq!(shown, planner.path(), "the path shown is the best path");
+    assert_eq!(best, planner.best_cost());
+}

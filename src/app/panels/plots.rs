@@ -1,13 +1,32 @@
-//! The plots panel: the temperature against the expansions and, once a path is found, the
+//! The plots panel: the temperature against the expansions, the best path cost against time
+//! (the anytime planners improving it) and, once a path is found, the
 //! cost and the tension and force ranges along it (the paper's Fig. 6 for one path), with
 //! the playback's place marked; one line per run in compare mode.
 
 use crate::app::state::{ProfilePoint, ViewerState, algorithm_title};
+use crate::planner::Improvement;
 use crate::problem::Problem;
 use egui::{Color32, RichText};
 
 /// The plots panel.
 pub struct PlotsPanel;
+
+/// The best cost as a step line in (log10 time, log10 cost): each fall at its time, held
+/// until the next and up to `now_s` (the run's expanding time so far).
+pub fn best_cost_steps(progress: &[Improvement], now_s: f64) -> Vec<[f64; 2]> {
+    let log = |x: f64| x.max(1e-6).log10();
+    let mut points = Vec::with_capacity(2 * progress.len() + 1);
+    for (k, i) in progress.iter().enumerate() {
+        if k > 0 {
+            points.push([log(i.time_s), log(progress[k - 1].cost)]);
+        }
+        points.push([log(i.time_s), log(i.cost)]);
+    }
+    if let Some(last) = progress.last() {
+        points.push([log(now_s.max(last.time_s)), log(last.cost)]);
+    }
+    points
+}
 
 impl PlotsPanel {
     /// The temperature against the iterations; after a solution, the cost along the path and
@@ -34,6 +53,17 @@ impl PlotsPanel {
                 plot.line(egui_plot::Line::new(label(k, "T (start tree)"), points));
             }
         });
+        if runs.iter().any(|r| !r.progress().is_empty()) {
+            ui.label(RichText::new("best path cost (MW + w x length) against log10 time since the planner started (s)").small());
+            small_plot("best cost", "log10 cost").show(ui, |plot| {
+                for (k, run) in runs.iter().enumerate() {
+                    plot.line(egui_plot::Line::new(
+                        label(k, "best cost"),
+                        best_cost_steps(run.progress(), run.elapsed_s()),
+                    ));
+                }
+            });
+        }
         let Some(here) = state.playback().map(|p| p.fraction) else {
             return;
         };

@@ -4,7 +4,7 @@
 use super::{Expansion, Planner};
 use crate::planner::space::Space;
 use crate::planner::trace::{
-    ConnectTrace, ExtendOutcome, ExtendTrace, GoalTrace, StepTrace, Target,
+    ConnectTrace, ExtendOutcome, ExtendTrace, GoalTrace, OptimalTrace, StepTrace, Target,
 };
 
 /// What a traced iteration has recorded so far (see [`crate::planner::trace`]).
@@ -13,6 +13,7 @@ pub(super) struct Recording<St> {
     pub(super) q_rand: Option<St>,
     pub(super) extends: Vec<ExtendTrace<St>>,
     pub(super) goal: Option<GoalTrace>,
+    pub(super) optimal: Option<OptimalTrace>,
 }
 
 impl<St> Default for Recording<St> {
@@ -22,6 +23,7 @@ impl<St> Default for Recording<St> {
             q_rand: None,
             extends: Vec::new(),
             goal: None,
+            optimal: None,
         }
     }
 }
@@ -68,6 +70,7 @@ impl<S: Space> Planner<S> {
             temperatures_before,
             temperatures_after: self.temperatures(),
             solved,
+            optimal: recording.optimal,
         })
     }
 }

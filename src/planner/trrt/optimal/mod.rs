@@ -28,7 +28,7 @@ use super::extend::Extend;
 use super::{Expansion, Improvement, Planner, Rewired, Solution};
 use crate::planner::path_cost::{edge_cost, path_cost};
 use crate::planner::space::Space;
-use crate::planner::trace::Target;
+use crate::planner::trace::{OptimalTrace, Target};
 use rand::RngExt;
 
 /// The first path a planner found, as it was then.
@@ -83,11 +83,22 @@ impl<S: Space> Planner<S> {
             Extend::Reaches => return Expansion::Invalid,
         };
         let transition = self.added.last().and_then(|a| a.transition);
+        let g_via_near = self.cost_to_come(node).unwrap_or(f64::NAN);
         let parent = self.choose_parent(node);
         if let Some(added) = self.added.last_mut() {
             added.parent = parent;
         }
+        if self.tracing {
+            self.recording.optimal = Some(OptimalTrace {
+                neighbours: self.neighbours.len(),
+                chosen: (parent != near).then_some(parent),
+                g: (g_via_near, self.cost_to_come(node).unwrap_or(f64::NAN)),
+                rewired: Vec::new(),
+            });
+        }
+        let neighbours = std::mem::take(&mut self.neighbours);
         let solved = self.connect_goal(node);
+        self.neighbours = neighbours;
         self.rewire(node);
         Expansion::Added {
             tree: 0,

@@ -7,6 +7,7 @@
 use super::super::{Planner, Rewired, Solution};
 use crate::planner::path_cost::edge_cost_bound;
 use crate::planner::space::Space;
+use crate::planner::trace::RewireTrace;
 
 /// Relative margin a rewire must win by: rounding never moves a node (nor makes a cycle).
 const MARGIN: f64 = 1e-12;
@@ -112,6 +113,13 @@ impl<S: Space> Planner<S> {
                 costs.reparent(m, old, n, e);
             }
             self.counters.rewired += 1;
+            if let Some(trace) = self.recording.optimal.as_mut().filter(|_| self.tracing) {
+                trace.rewired.push(RewireTrace {
+                    node: m,
+                    old_parent: old,
+                    g: (g_m, g_n + e),
+                });
+            }
             self.rewired.push(Rewired {
                 tree: 0,
                 node: m,
