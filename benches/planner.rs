@@ -5,7 +5,10 @@
 //! transition test and refinement control, the tree. The step δ is the scenes' default 0.3 m
 //! and 0.05 m (a denser tree, so that most random samples lie far from it: the hard case for an
 //! exact nearest neighbour); `trrt_traced` is T-RRT with step tracing on
-//! (`Planner::set_tracing`), the cost of recording a [`flycrane::planner::StepTrace`].
+//! (`Planner::set_tracing`), the cost of recording a [`flycrane::planner::StepTrace`];
+//! `rrtstar` and `trrtstar` add choose-parent and rewiring over the k = 31 nearest nodes
+//! (k-nearest query, edge costs at the edge resolution, subtree updates): the optimal
+//! planners' overhead beside T-RRT's.
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use flycrane::planner::nearest::{NearestIndex, NearestStrategy};
@@ -71,6 +74,8 @@ fn overhead(c: &mut Criterion) {
         ("trrt_traced", Algorithm::Trrt, true, 0.3, &ours[..]),
         ("trrt_step_0.05", Algorithm::Trrt, false, 0.05, &all[..]),
         ("rrt_step_0.05", Algorithm::Rrt, false, 0.05, &ours[..]),
+        ("rrtstar", Algorithm::RrtStar, false, 0.3, &ours[..]),
+        ("trrtstar", Algorithm::TrrtStar, false, 0.3, &ours[..]),
     ] {
         for &strategy in strategies {
             let params = Params {
@@ -90,7 +95,7 @@ fn overhead(c: &mut Criterion) {
                     let mut total = std::time::Duration::ZERO;
                     let mut left = iters;
                     while left > 0 {
-                        if planner.nodes() > 11_000 || planner.is_solved() {
+                        if planner.nodes() > 11_000 || planner.is_finished() {
                             planner = grown();
                         }
                         let run = left.min(100);

@@ -7,7 +7,7 @@
 // Usage: harness SCENE.toml PLANNER SEED TIME_LIMIT_S [--header]
 //        harness SCENE.toml --check          (the quaternion conversion against flycrane's R)
 //        harness SCENE.toml --score FILE     (flycrane's metrics of a path of 9-number rows)
-// PLANNER: trrt | bitrrt | rrt | rrtconnect.
+// PLANNER: trrt | bitrrt | rrt | rrtconnect | rrtstar (anytime: runs to the limit).
 //
 // The setup (see ompl/README.md):
 // - State space: SE3StateSpace (position bounded by the scene's box; orientation a unit
@@ -26,6 +26,7 @@
 #include "bridge/flycrane_bridge.h"
 
 #include <ompl/base/PlannerData.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/base/objectives/MechanicalWorkOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
@@ -270,7 +271,7 @@ int main(int argc, char **argv) {
     return score(*p, argv[3]);
   }
   if (argc < 5) {
-    std::fprintf(stderr, "usage: harness SCENE.toml trrt|bitrrt|rrt|rrtconnect SEED TIME_LIMIT_S [--header]\n"
+    std::fprintf(stderr, "usage: harness SCENE.toml trrt|bitrrt|rrt|rrtconnect|rrtstar SEED TIME_LIMIT_S [--header]\n"
                          "       harness SCENE.toml --check\n");
     return 2;
   }
@@ -327,6 +328,12 @@ int main(int argc, char **argv) {
     planner = t;
   } else if (planner_name == "rrt") {
     auto t = std::make_shared<og::RRT>(si);
+    t->setRange(step);
+    planner = t;
+  } else if (planner_name == "rrtstar") {
+    // RRT* minimising the same objective (mechanical work + 1e-5 x length, OMPL's default
+    // weight, as ours); OMPL's defaults otherwise (k-nearest, rewire factor 1.1).
+    auto t = std::make_shared<og::RRTstar>(si);
     t->setRange(step);
     planner = t;
   } else if (planner_name == "rrtconnect") {

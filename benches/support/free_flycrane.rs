@@ -69,6 +69,9 @@ impl Space for FreeFlyCrane {
     fn embedding_dim(&self) -> usize {
         18
     }
+    fn dimension(&self) -> usize {
+        9
+    }
     fn embed(&self, s: &[f64; 18], out: &mut [f64]) {
         out.copy_from_slice(s);
     }

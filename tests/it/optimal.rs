@@ -298,6 +298,34 @@ fn at_rrt_is_one_tree_t_rrt_until_its_first_path() {
 }
 
 #[test]
+fn two_tree_at_rrt_is_t_rrt_until_its_first_path_then_one_tree_improves_it() {
+    for seed in 1..=4 {
+        let mut p = params(Algorithm::Trrt, 0.6, 1e-3);
+        assert!(p.bidirectional, "two trees by default");
+        let mut t = Planner::new(hills(), [1.0, 5.0], [9.0, 5.0], p, seed).expect("valid");
+        p.algorithm = Algorithm::AtRrt;
+        let mut a = Planner::new(hills(), [1.0, 5.0], [9.0, 5.0], p, seed).expect("valid");
+        while !t.is_solved() {
+            t.step();
+            a.step();
+            assert!(t.expansions() < 100_000);
+        }
+        assert!(a.is_solved(), "seed {seed}");
+        let first = a.first_solution().expect("a first path").clone();
+        assert_eq!(Some(&first.path), t.path().as_ref(), "seed {seed}");
+        assert_eq!(a.path(), Some(first.path.clone()), "the start tree now holds it");
+        let cost = first.at.cost;
+        assert!((cost - t.best_cost().expect("solved")).abs() <= 1e-9 * cost);
+        for _ in 0..2000 {
+            a.step();
+        }
+        assert_costs_consistent(&a, &format!("seed {seed}"));
+        assert!(a.best_cost().expect("solved") < cost, "seed {seed}: not improved");
+        assert_eq!(a.trees().len(), 2, "the goal tree stays, no longer grown");
+    }
+}
+
+#[test]
 fn the_same_seed_gives_the_same_run() {
     for algorithm in OPTIMAL {
         let run = |seed| {

@@ -247,7 +247,7 @@ impl<S: Space> Planner<S> {
         let d_new = self.space.distance(near_state, &q_new);
         self.space.embed(&q_new, &mut self.scratch);
         let node = self.trees[t].push(q_new, near, c_new, &self.scratch, d_new < p.step);
-        self.track(node, near, edge_cost);
+        self.track(t, node, near, edge_cost);
         self.counters.added += 1;
         self.added.push(Added {
             tree: t,

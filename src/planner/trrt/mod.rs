@@ -83,8 +83,6 @@ pub struct Planner<S: Space> {
     trace: Option<StepTrace<S::State>>,
     /// Cost-to-come of the start tree's nodes, for the optimal planners.
     costs: Option<CostToCome>,
-    /// The cost of the edge the last extension added (0 unless `costs` is kept).
-    last_edge_cost: f64,
     rewired: Vec<Rewired>,
     neighbours: Vec<(f64, u32)>,
     best: Option<f64>,
@@ -143,7 +141,6 @@ impl<S: Space> Planner<S> {
             last_transition: None,
             trace: None,
             costs: params.algorithm.is_anytime().then(CostToCome::new),
-            last_edge_cost: 0.0,
             rewired: Vec::new(),
             neighbours: Vec::new(),
             best: None,
@@ -282,10 +279,10 @@ impl<S: Space> Planner<S> {
         }
         self.counters.expansions += 1;
         let temperatures_before = self.tracing.then(|| self.temperatures());
-        let expansion = if self.params.bidirectional {
-            self.step_bidirectional()
-        } else if self.rewiring() {
+        let expansion = if self.rewiring() {
             self.step_optimal()
+        } else if self.params.bidirectional {
+            self.step_bidirectional()
         } else {
             self.step_single()
         };
@@ -293,6 +290,9 @@ impl<S: Space> Planner<S> {
             self.trace = self.finish_trace(before, &expansion);
         }
         if self.solution.is_some() {
+            if self.costs.is_some() {
+                self.adopt_joined_path();
+            }
             self.note_best();
         }
         expansion

@@ -86,7 +86,7 @@ impl<S: Space> Planner<S> {
         self.space.embed(&self.goal, &mut self.scratch);
         let refinement = goal_distance < self.params.step;
         let g = self.trees[0].push(goal, node, self.goal_cost, &self.scratch, refinement);
-        self.track(g, node, edge_cost);
+        self.track(0, g, node, edge_cost);
         self.added.push(Added {
             tree: 0,
             node: g,

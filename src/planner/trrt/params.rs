@@ -21,7 +21,8 @@ pub enum Algorithm {
     /// T-RRT* (anytime): RRT* whose new nodes pass T-RRT's transition test.
     #[value(name = "trrtstar")]
     TrrtStar,
-    /// AT-RRT (anytime): T-RRT until a first path, then RRT* improving it.
+    /// AT-RRT (anytime): T-RRT (two trees unless told otherwise) until a first path, then
+    /// RRT* improving it.
     #[value(name = "atrrt")]
     AtRrt,
 }
@@ -71,9 +72,10 @@ impl Algorithm {
         )
     }
 
-    /// Whether it may grow a second tree from the goal (the optimal planners grow one).
+    /// Whether it may grow a second tree from the goal: RRT, T-RRT and AT-RRT until its
+    /// first path (RRT* and T-RRT* grow one).
     pub fn may_grow_two_trees(self) -> bool {
-        !self.is_anytime()
+        !matches!(self, Algorithm::RrtStar | Algorithm::TrrtStar)
     }
 
     /// Whether new nodes pass the transition test (Algorithm 2), once a path exists or not.
@@ -170,7 +172,7 @@ impl Params {
         }
     }
 
-    /// These parameters as the planner runs them: the optimal planners grow one tree.
+    /// These parameters as the planner runs them: RRT* and T-RRT* grow one tree.
     pub fn effective(self) -> Self {
         Self {
             bidirectional: self.bidirectional && self.algorithm.may_grow_two_trees(),

@@ -59,9 +59,13 @@ impl<S: Space> Planner<S> {
         }
     }
 
-    /// Keeps cost-to-come for a node just added under `parent` by an edge of cost `edge`.
-    pub(super) fn track(&mut self, node: u32, parent: u32, edge: f64) {
-        self.last_edge_cost = edge;
+    /// Keeps cost-to-come for a node just added to tree `t` under `parent` by an edge of
+    /// cost `edge` (the start tree's only: the goal tree's part of a path joins it when
+    /// AT-RRT switches).
+    pub(super) fn track(&mut self, t: usize, node: u32, parent: u32, edge: f64) {
+        if t != 0 {
+            return;
+        }
         if let Some(costs) = &mut self.costs {
             costs.push(node, parent, edge);
         }
@@ -132,6 +136,46 @@ impl<S: Space> Planner<S> {
             }
         }
         true
+    }
+
+    /// AT-RRT's switch after two-tree T-RRT: the goal tree's part of the first path (from
+    /// the node the trees joined at to the goal) joins the start tree as a chain, so that the
+    /// path is the start tree's path to the goal's node, with exact costs-to-come; the rest
+    /// of the goal tree stays as it is, no longer grown.
+    pub(super) fn adopt_joined_path(&mut self) {
+        let Some(Solution::Joined { start, goal }) = self.solution else {
+            return;
+        };
+        // From the join node to the goal (the goal tree's root), with each node's cost.
+        let tree = &self.trees[1];
+        let mut chain = Vec::new();
+        let mut at = Some(goal);
+        while let Some(k) = at {
+            chain.push((tree.node(k).state.clone(), tree.node(k).cost));
+            at = tree.node(k).parent;
+        }
+        let mut parent = start;
+        for (state, cost) in chain {
+            let from = self.trees[0].node(parent);
+            let (p, w) = (&self.params, self.params.length_weight);
+            let d = self.space.distance(&from.state, &state);
+            // The edge was checked from the goal's side; a rounding that fails it this way
+            // round is charged its lower bound.
+            let edge = edge_cost(&self.space, &from.state, from.cost, &state, p.edge_resolution, w)
+                .unwrap_or_else(|| (cost - from.cost).max(0.0) + w * d);
+            self.space.embed(&state, &mut self.scratch);
+            let node = self.trees[0].push(state, parent, cost, &self.scratch, d < p.step);
+            self.track(0, node, parent, edge);
+            self.added.push(super::Added {
+                tree: 0,
+                node,
+                parent,
+                cost,
+                transition: None,
+            });
+            parent = node;
+        }
+        self.solution = Some(Solution::Goal(parent));
     }
 
     /// Records the best path's cost where it fell (and the first path).
