@@ -126,6 +126,8 @@ fn draw_convergence(
         .configure_mesh()
         .x_desc("time (s)")
         .y_desc("best cost: MW + w x length")
+        .x_label_formatter(&|t| format!("{t}"))
+        .y_label_formatter(&|c| format!("{c:.1e}"))
         .label_style((family, 14))
         .axis_desc_style((family, 15))
         .light_line_style(RGBColor(235, 235, 235))

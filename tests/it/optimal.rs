@@ -313,14 +313,21 @@ fn two_tree_at_rrt_is_t_rrt_until_its_first_path_then_one_tree_improves_it() {
         assert!(a.is_solved(), "seed {seed}");
         let first = a.first_solution().expect("a first path").clone();
         assert_eq!(Some(&first.path), t.path().as_ref(), "seed {seed}");
-        assert_eq!(a.path(), Some(first.path.clone()), "the start tree now holds it");
+        assert_eq!(
+            a.path(),
+            Some(first.path.clone()),
+            "the start tree now holds it"
+        );
         let cost = first.at.cost;
         assert!((cost - t.best_cost().expect("solved")).abs() <= 1e-9 * cost);
         for _ in 0..2000 {
             a.step();
         }
         assert_costs_consistent(&a, &format!("seed {seed}"));
-        assert!(a.best_cost().expect("solved") < cost, "seed {seed}: not improved");
+        assert!(
+            a.best_cost().expect("solved") < cost,
+            "seed {seed}: not improved"
+        );
         assert_eq!(a.trees().len(), 2, "the goal tree stays, no longer grown");
     }
 }

@@ -161,8 +161,15 @@ impl<S: Space> Planner<S> {
             let d = self.space.distance(&from.state, &state);
             // The edge was checked from the goal's side; a rounding that fails it this way
             // round is charged its lower bound.
-            let edge = edge_cost(&self.space, &from.state, from.cost, &state, p.edge_resolution, w)
-                .unwrap_or_else(|| (cost - from.cost).max(0.0) + w * d);
+            let edge = edge_cost(
+                &self.space,
+                &from.state,
+                from.cost,
+                &state,
+                p.edge_resolution,
+                w,
+            )
+            .unwrap_or_else(|| (cost - from.cost).max(0.0) + w * d);
             self.space.embed(&state, &mut self.scratch);
             let node = self.trees[0].push(state, parent, cost, &self.scratch, d < p.step);
             self.track(0, node, parent, edge);
