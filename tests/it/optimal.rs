@@ -6,7 +6,6 @@
 
 use flycrane::planner::path_cost::path_cost;
 use flycrane::planner::{Algorithm, Limits, Outcome, Params, Planner, Space, Unobserved};
-use flycrane::spaces::{CostMap, Hill};
 use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
 
@@ -41,28 +40,9 @@ impl Space for Ramp {
     }
 }
 
-/// A landscape with a hill, a valley and two pillars (tests/it/planner.rs's, smaller).
-fn hills() -> CostMap {
-    CostMap {
-        min: [0.0, 0.0],
-        max: [10.0, 10.0],
-        base: 2.0,
-        hills: vec![
-            Hill {
-                centre: [5.0, 5.0],
-                height: 30.0,
-                sigma: 1.6,
-            },
-            Hill {
-                centre: [5.0, 1.2],
-                height: -1.5,
-                sigma: 1.5,
-            },
-        ],
-        discs: vec![([5.0, 8.8], 0.8), ([5.0, 5.0], 0.5)],
-        floor: 0.2,
-        ..CostMap::default()
-    }
+/// tests/it/planner.rs's landscape: a hill, a valley and two pillars.
+fn hills() -> flycrane::spaces::CostMap {
+    crate::planner::map()
 }
 
 fn params(algorithm: Algorithm, step: f64, weight: f64) -> Params {

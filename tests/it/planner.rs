@@ -10,8 +10,8 @@ use flycrane::spaces::{CostMap, Hill};
 use std::collections::HashSet;
 
 /// A 10 × 10 plain with a high hill between start and goal, a pillar on its top and a valley
-/// curving around it.
-fn map() -> CostMap {
+/// curving around it (also the optimal planners' test map).
+pub(crate) fn map() -> CostMap {
     CostMap {
         min: [0.0, 0.0],
         max: [10.0, 10.0],
