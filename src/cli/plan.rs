@@ -23,7 +23,8 @@ pub fn smoothing(s: SmoothArg, algorithm: Algorithm) -> Smoothing {
     }
 }
 
-/// A progress bar against the time limit, updated a few times a second.
+/// A progress bar against the time limit, updated a few times a second (with the best
+/// path's cost once there is one: an anytime planner's falls as it runs).
 struct Progress {
     bar: Option<ProgressBar>,
     last: Instant,
@@ -70,8 +71,11 @@ impl Progress {
         } else {
             ""
         };
+        let best = planner
+            .best_cost()
+            .map_or(String::new(), |c| format!(", best cost {c:.4e}"));
         bar.set_message(format!(
-            "{} expansions, {} nodes, temperature{trees} {}",
+            "{} expansions, {} nodes, temperature{trees} {}{best}",
             planner.expansions(),
             planner.nodes(),
             t.join("/")
