@@ -73,8 +73,6 @@ pub struct PlannerRun<D: Problem> {
     trace: Option<StepTrace<StateOf<D>>>,
     /// Each fall of the best path's cost (the live best-cost plot).
     progress: Vec<Improvement>,
-    /// Rewires applied to the drawn tree (the optimal planners).
-    rewires: u64,
 }
 
 impl<D: Problem> PlannerRun<D> {
@@ -136,7 +134,6 @@ impl<D: Problem> PlannerRun<D> {
             temperature_history: Vec::new(),
             trace: None,
             progress: Vec::new(),
-            rewires: 0,
         })
     }
 
@@ -267,7 +264,7 @@ impl<D: Problem> PlannerRun<D> {
 
     /// Rewires applied to the drawn tree so far.
     pub fn rewires(&self) -> u64 {
-        self.rewires
+        self.tree.rewritten().len() as u64
     }
 
     /// Sends `command` to the worker.
@@ -428,7 +425,6 @@ impl<D: Problem> PlannerRun<D> {
             .flatten();
         if let (Some(&parent), Some(&child), Some(segment)) = (parent, child, segment) {
             self.tree.set_edge(segment, parent, child);
-            self.rewires += 1;
         }
     }
 

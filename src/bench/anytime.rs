@@ -23,11 +23,16 @@ pub struct First {
     pub mechanical_work: f64,
 }
 
+/// Whether `t` s lies within a time limit of `limit_s` (∞: no limit).
+fn within(t: f64, limit_s: f64) -> bool {
+    t <= limit_s * (1.0 + 1e-9)
+}
+
 /// The checkpoints within a time limit of `limit_s` (all of them for no limit).
 pub fn checkpoints(limit_s: f64) -> Vec<f64> {
     CHECKPOINTS_S
         .into_iter()
-        .filter(|&t| t <= limit_s * (1.0 + 1e-9))
+        .filter(|&t| within(t, limit_s))
         .collect()
 }
 
@@ -100,8 +105,8 @@ pub fn csv_fields(r: &Record, times: &[f64]) -> String {
         e(r.best_cost)
     );
     for &t in times {
-        let within = t <= r.settings.max_time_s * (1.0 + 1e-9);
-        let _ = write!(out, ",{}", e(best_at(&r.progress, t).filter(|_| within)));
+        let kept = best_at(&r.progress, t).filter(|_| within(t, r.settings.max_time_s));
+        let _ = write!(out, ",{}", e(kept));
     }
     out
 }

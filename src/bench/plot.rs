@@ -146,10 +146,26 @@ fn draw_convergence(
         chart
             .draw_series(LineSeries::new(points, colour.stroke_width(2)))?
             .label(entries[e].name.clone())
-            .legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 18, y)], colour.stroke_width(2))
-            });
+            .legend(swatch(colour));
     }
+    draw_legend(&mut chart, family)?;
+    root.present()?;
+    Ok(())
+}
+
+/// A planner's line in the legend.
+fn swatch(colour: RGBColor) -> impl Fn((i32, i32)) -> PathElement<(i32, i32)> {
+    move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], colour.stroke_width(2))
+}
+
+/// The legend of `chart`'s labelled series, top right.
+fn draw_legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    family: &str,
+) -> Result<(), Box<dyn std::error::Error>>
+where
+    DB::ErrorType: 'static,
+{
     chart
         .configure_series_labels()
         .position(SeriesLabelPosition::UpperRight)
@@ -157,7 +173,6 @@ fn draw_convergence(
         .background_style(WHITE.mix(0.8))
         .border_style(BLACK)
         .draw()?;
-    root.present()?;
     Ok(())
 }
 
@@ -239,18 +254,10 @@ fn draw(
             chart
                 .draw_series(LineSeries::new(low, colour.stroke_width(2)))?
                 .label(entries[e].name.clone())
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 18, y)], colour.stroke_width(2))
-                });
+                .legend(swatch(colour));
             chart.draw_series(LineSeries::new(high, colour.stroke_width(2)))?;
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .label_font((family, 14))
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()?;
+        draw_legend(&mut chart, family)?;
     }
     root.present()?;
     Ok(())

@@ -3,6 +3,7 @@
 //! IC (integral of cost, Σ ½ (c_k + c_{k+1}) · d(q_k, q_{k+1})) and the path length.
 
 use super::Space;
+use super::space::edge_steps;
 
 /// The quality of one path.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -49,7 +50,7 @@ pub fn sample_path<S: Space>(space: &S, path: &[S::State], resolution: f64) -> V
     let mut out: Vec<S::State> = path.first().cloned().into_iter().collect();
     for w in path.windows(2) {
         let d = space.distance(&w[0], &w[1]);
-        let n = (d / resolution).ceil().max(1.0) as usize;
+        let n = edge_steps(d, resolution);
         out.extend((1..=n).map(|k| space.interpolate(&w[0], &w[1], k as f64 / n as f64)));
     }
     out

@@ -11,6 +11,7 @@
 //! over a ridge costs the ridge.
 
 use super::Space;
+use super::space::edge_steps;
 
 /// OMPL's default `w` (`MechanicalWorkOptimizationObjective`'s path-length weight, 1e-5):
 /// costs then compare with OMPL's directly, and on the FlyCrane (costs of order 0.1–1 over
@@ -30,7 +31,7 @@ pub fn edge_cost<S: Space>(
     weight: f64,
 ) -> Option<f64> {
     let d = space.distance(a, b);
-    let n = (d / resolution).ceil().max(1.0) as usize;
+    let n = edge_steps(d, resolution);
     let mut work = 0.0;
     let mut previous = c_a;
     for k in 1..=n {

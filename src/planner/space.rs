@@ -3,6 +3,13 @@
 
 use rand_chacha::ChaCha8Rng;
 
+/// How many equal steps an edge of length `distance` is cut into so that its configurations
+/// lie at most `resolution` apart (at least one): what the validity check, the metrics and
+/// the path cost all visit.
+pub fn edge_steps(distance: f64, resolution: f64) -> usize {
+    (distance / resolution).ceil().max(1.0) as usize
+}
+
 /// A configuration space with a cost. Distances must be a metric; the embedding must be
 /// Euclidean for that metric (`distance(a, b) = |embed(a) − embed(b)|`), so that nearest
 /// neighbours can be searched on it.
@@ -38,7 +45,7 @@ pub trait Space: Send + Sync {
     /// (`a` itself is assumed checked).
     fn edge_valid(&self, a: &Self::State, b: &Self::State, resolution: f64) -> bool {
         let d = self.distance(a, b);
-        let n = (d / resolution).ceil().max(1.0) as usize;
+        let n = edge_steps(d, resolution);
         (1..=n).all(|k| {
             self.cost(&self.interpolate(a, b, k as f64 / n as f64))
                 .is_some()

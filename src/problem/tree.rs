@@ -90,6 +90,11 @@ impl TreeSegments {
         self.rewritten.push(index);
     }
 
+    /// The segments rewritten so far, in order (a segment rewritten twice, twice).
+    pub fn rewritten(&self) -> &[u32] {
+        &self.rewritten
+    }
+
     fn note_cost(&mut self, cost: f64) {
         if let Some(s) = LogScale::spanning([cost]) {
             self.scale = Some(self.scale.map_or(s, |old| old.union(s)));

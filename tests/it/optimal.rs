@@ -45,6 +45,11 @@ fn hills() -> flycrane::spaces::CostMap {
     crate::planner::map()
 }
 
+/// A planner on [`hills`] from (1, 5) to (9, 5).
+fn on_hills(params: Params, seed: u64) -> Planner<flycrane::spaces::CostMap> {
+    Planner::new(hills(), [1.0, 5.0], [9.0, 5.0], params, seed).expect("valid ends")
+}
+
 fn params(algorithm: Algorithm, step: f64, weight: f64) -> Params {
     Params {
         algorithm,
@@ -75,15 +80,7 @@ fn assert_costs_consistent<S: Space>(p: &Planner<S>, what: &str) {
 fn costs_to_come_stay_consistent_after_every_rewire() {
     for algorithm in OPTIMAL {
         for seed in 1..=3 {
-            let space = hills();
-            let mut p = Planner::new(
-                space,
-                [1.0, 5.0],
-                [9.0, 5.0],
-                params(algorithm, 0.6, 1e-3),
-                seed,
-            )
-            .expect("valid ends");
+            let mut p = on_hills(params(algorithm, 0.6, 1e-3), seed);
             let mut checked = 0;
             for k in 0..1500 {
                 p.step();
@@ -105,15 +102,7 @@ fn costs_to_come_stay_consistent_after_every_rewire() {
 #[test]
 fn the_best_cost_never_rises_and_is_the_paths_cost() {
     for algorithm in OPTIMAL {
-        let space = hills();
-        let mut p = Planner::new(
-            space,
-            [1.0, 5.0],
-            [9.0, 5.0],
-            params(algorithm, 0.6, 1e-3),
-            5,
-        )
-        .expect("valid ends");
+        let mut p = on_hills(params(algorithm, 0.6, 1e-3), 5);
         let mut best = f64::INFINITY;
         for _ in 0..4000 {
             p.step();
@@ -152,15 +141,7 @@ fn the_best_cost_never_rises_and_is_the_paths_cost() {
 #[test]
 fn a_target_cost_stops_the_run_once_reached() {
     for algorithm in OPTIMAL {
-        let space = hills();
-        let mut p = Planner::new(
-            space,
-            [1.0, 5.0],
-            [9.0, 5.0],
-            params(algorithm, 0.6, 1e-3),
-            2,
-        )
-        .expect("valid ends");
+        let mut p = on_hills(params(algorithm, 0.6, 1e-3), 2);
         let limits = Limits {
             max_expansions: Some(3000),
             ..Limits::default()
@@ -173,14 +154,7 @@ fn a_target_cost_stops_the_run_once_reached() {
         );
         let first = p.progress()[0].cost;
         let target = 0.5 * (first + p.best_cost().expect("solved"));
-        let mut again = Planner::new(
-            hills(),
-            [1.0, 5.0],
-            [9.0, 5.0],
-            params(algorithm, 0.6, 1e-3),
-            2,
-        )
-        .expect("valid ends");
+        let mut again = on_hills(params(algorithm, 0.6, 1e-3), 2);
         let limits = Limits {
             target_cost: Some(target),
             ..limits
@@ -259,9 +233,9 @@ fn at_rrt_is_one_tree_t_rrt_until_its_first_path() {
             bidirectional: false,
             ..params(Algorithm::Trrt, 0.6, 1e-3)
         };
-        let mut t = Planner::new(hills(), [1.0, 5.0], [9.0, 5.0], trrt, seed).expect("valid");
+        let mut t = on_hills(trrt, seed);
         trrt.algorithm = Algorithm::AtRrt;
-        let mut a = Planner::new(hills(), [1.0, 5.0], [9.0, 5.0], trrt, seed).expect("valid");
+        let mut a = on_hills(trrt, seed);
         while !t.is_solved() {
             t.step();
             a.step();
@@ -282,9 +256,9 @@ fn two_tree_at_rrt_is_t_rrt_until_its_first_path_then_one_tree_improves_it() {
     for seed in 1..=4 {
         let mut p = params(Algorithm::Trrt, 0.6, 1e-3);
         assert!(p.bidirectional, "two trees by default");
-        let mut t = Planner::new(hills(), [1.0, 5.0], [9.0, 5.0], p, seed).expect("valid");
+        let mut t = on_hills(p, seed);
         p.algorithm = Algorithm::AtRrt;
-        let mut a = Planner::new(hills(), [1.0, 5.0], [9.0, 5.0], p, seed).expect("valid");
+        let mut a = on_hills(p, seed);
         while !t.is_solved() {
             t.step();
             a.step();
@@ -339,14 +313,7 @@ fn the_same_seed_gives_the_same_run() {
 
 #[test]
 fn step_by_step_captions_tell_choose_parent_and_rewire() {
-    let mut p = Planner::new(
-        hills(),
-        [1.0, 5.0],
-        [9.0, 5.0],
-        params(Algorithm::TrrtStar, 0.6, 1e-3),
-        1,
-    )
-    .expect("valid ends");
+    let mut p = on_hills(params(Algorithm::TrrtStar, 0.6, 1e-3), 1);
     p.set_tracing(true);
     let (mut chose, mut rewired) = (false, false);
     for _ in 0..3000 {

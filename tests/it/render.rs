@@ -553,22 +553,7 @@ fn each_frame_uploads_only_the_new_part_of_the_tree() {
     let all = segments(3000, 0);
     let mut writes = Vec::new();
     for (id, n) in [(7, 1000), (7, 2000), (7, 2000), (7, 3000), (8, 500)] {
-        let mut frame = builder.frame(&FrameContent {
-            ends: None,
-            camera,
-            crane_at: None,
-            tree: None,
-            path: None,
-            status: None,
-            height_px: 60,
-        });
-        frame.tree = TreeLines {
-            id,
-            segments: &all[..n],
-            rewritten: &[],
-            value_range: (0.0, 30.0),
-            width_px: 1.0,
-        };
+        let frame = tree_frame(&builder, camera, (id, &all[..n], &[]), 1.0);
         h.render(&frame, 90, 60).expect("a picture");
         let b = h.renderer.tree_buffer();
         writes.push((b.writes(), b.len()));
@@ -580,38 +565,41 @@ fn each_frame_uploads_only_the_new_part_of_the_tree() {
     );
 }
 
+/// A frame of the Rescue scene with nothing but the tree `segments` (as [`TreeLines`]).
+fn tree_frame<'a>(
+    builder: &'a FrameBuilder,
+    camera: Camera,
+    (id, segments, rewritten): (u64, &'a [TreeSegment], &'a [u32]),
+    width_px: f32,
+) -> flycrane::render::FrameDesc<'a> {
+    let mut frame = builder.frame(&FrameContent {
+        ends: None,
+        camera,
+        crane_at: None,
+        tree: None,
+        path: None,
+        status: None,
+        height_px: 60,
+    });
+    frame.tree = TreeLines {
+        id,
+        segments,
+        rewritten,
+        value_range: (0.0, 30.0),
+        width_px,
+    };
+    frame
+}
+
 #[test]
 fn rewired_segments_are_rewritten_in_place_one_write_per_run() {
     let mut h = headless();
     let scene = rescue();
     let builder = FrameBuilder::new(&scene);
     let camera = builder.camera(1.5);
-    fn tree_frame<'a>(
-        builder: &'a FrameBuilder,
-        camera: Camera,
-        (id, segments, rewritten): (u64, &'a [TreeSegment], &'a [u32]),
-    ) -> flycrane::render::FrameDesc<'a> {
-        let mut frame = builder.frame(&FrameContent {
-            ends: None,
-            camera,
-            crane_at: None,
-            tree: None,
-            path: None,
-            status: None,
-            height_px: 60,
-        });
-        frame.tree = TreeLines {
-            id,
-            segments,
-            rewritten,
-            value_range: (0.0, 30.0),
-            width_px: 2.0,
-        };
-        frame
-    }
     let mut all = segments(2000, 0);
     let before = h
-        .render(&tree_frame(&builder, camera, (7, &all, &[])), 160, 120)
+        .render(&tree_frame(&builder, camera, (7, &all, &[]), 2.0), 160, 120)
         .expect("a picture");
     assert_eq!(h.renderer.tree_buffer().writes(), 1);
     // Rewire: nodes 5-7 (one run of segments), 100 and 1999 move to parents far away.
@@ -622,7 +610,11 @@ fn rewired_segments_are_rewritten_in_place_one_write_per_run() {
         s.a_value = 25.0;
     }
     let in_place = h
-        .render(&tree_frame(&builder, camera, (7, &all, &moved)), 160, 120)
+        .render(
+            &tree_frame(&builder, camera, (7, &all, &moved), 2.0),
+            160,
+            120,
+        )
         .expect("a picture");
     let b = h.renderer.tree_buffer();
     assert_eq!(
@@ -631,7 +623,11 @@ fn rewired_segments_are_rewritten_in_place_one_write_per_run() {
         "three runs rewritten, nothing re-uploaded"
     );
     let again = h
-        .render(&tree_frame(&builder, camera, (7, &all, &moved)), 160, 120)
+        .render(
+            &tree_frame(&builder, camera, (7, &all, &moved), 2.0),
+            160,
+            120,
+        )
         .expect("a picture");
     assert_eq!(
         h.renderer.tree_buffer().writes(),
@@ -639,7 +635,7 @@ fn rewired_segments_are_rewritten_in_place_one_write_per_run() {
         "a rewrite is applied once"
     );
     let fresh = h
-        .render(&tree_frame(&builder, camera, (9, &all, &[])), 160, 120)
+        .render(&tree_frame(&builder, camera, (9, &all, &[]), 2.0), 160, 120)
         .expect("a picture");
     assert_eq!(
         h.renderer.tree_buffer().writes(),

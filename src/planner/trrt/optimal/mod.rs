@@ -26,7 +26,7 @@ pub(crate) use costs::CostToCome;
 
 use super::extend::Extend;
 use super::{Expansion, Improvement, Planner, Rewired, Solution};
-use crate::planner::path_cost::{edge_cost, path_cost};
+use crate::planner::path_cost::{edge_cost, edge_cost_bound, path_cost};
 use crate::planner::space::Space;
 use crate::planner::trace::{OptimalTrace, Target};
 use rand::RngExt;
@@ -119,8 +119,11 @@ impl<S: Space> Planner<S> {
         if self.solution.is_some() {
             return false;
         }
-        let q = self.trees[0].node(node).state.clone();
-        if self.space.distance(&q, &self.goal) > self.params.step {
+        if self
+            .space
+            .distance(&self.trees[0].node(node).state, &self.goal)
+            > self.params.step
+        {
             return false;
         }
         let c = self.trees[0].node(node).cost;
@@ -169,7 +172,7 @@ impl<S: Space> Planner<S> {
                 p.edge_resolution,
                 w,
             )
-            .unwrap_or_else(|| (cost - from.cost).max(0.0) + w * d);
+            .unwrap_or_else(|| edge_cost_bound(from.cost, cost, d, w));
             self.space.embed(&state, &mut self.scratch);
             let node = self.trees[0].push(state, parent, cost, &self.scratch, d < p.step);
             self.track(0, node, parent, edge);
