@@ -170,7 +170,10 @@ struct PlanArgs {
 }
 
 #[derive(clap::Args)]
+#[command(args_conflicts_with_subcommands = true)]
 struct BenchArgs {
+    #[command(subcommand)]
+    command: Option<BenchCommand>,
     /// Scene files (TOML); the built-in Rescue scene if none.
     scenes: Vec<PathBuf>,
     /// Planners to compare, comma-separated.
@@ -186,14 +189,52 @@ struct BenchArgs {
     /// by length, none after an anytime planner).
     #[arg(long, value_enum, default_value = "auto")]
     smooth: SmoothArg,
-    /// Write table.md, runs.csv and fig6.csv here (created if missing).
+    /// Keep the benchmark here (created if missing): each run as it finishes (records.jsonl,
+    /// runs.csv), then table.md and the figures.
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
+    /// Finish the benchmark in --out DIR: skip the runs it holds (the same scenes, planners,
+    /// parameters and shard, or refused) and run the rest.
+    #[arg(long, requires = "out")]
+    resume: bool,
+    /// Sweep a planner parameter over values, e.g. --sweep temperature_rate=0.1,0.5,1
+    /// (repeatable: every combination runs).
+    #[arg(long, value_name = "NAME=V1,V2,...")]
+    sweep: Vec<String>,
+    /// Run shard K of N: every N-th run of the benchmark's run list from the K-th (K from 1);
+    /// `bench merge` joins the shards' folders.
+    #[arg(long, value_name = "K/N")]
+    shard: Option<flycrane::bench::Shard>,
+    /// Also write OMPL's benchmark log (Planner Arena): one experiment per scene, several
+    /// scenes as FILE's name with _<scene> added.
+    #[arg(long, value_name = "FILE")]
+    ompl_log: Option<PathBuf>,
     #[command(flatten)]
     tuning: TuningArgs,
     /// No progress bar.
     #[arg(long, short)]
     quiet: bool,
+}
+
+#[derive(Subcommand)]
+enum BenchCommand {
+    /// Join the folders of one benchmark's shards into one: the same tables, CSVs and figures
+    /// as a single machine would write. Refused when they are of different benchmarks, hold
+    /// a run twice, or miss runs (named).
+    Merge(MergeArgs),
+}
+
+#[derive(clap::Args)]
+struct MergeArgs {
+    /// The shards' folders (each a `bench --out DIR --shard K/N`).
+    #[arg(required = true)]
+    dirs: Vec<PathBuf>,
+    /// The merged benchmark's folder (created; must not hold a benchmark).
+    #[arg(long, value_name = "DIR")]
+    out: PathBuf,
+    /// Also write OMPL's benchmark log of the merged runs.
+    #[arg(long, value_name = "FILE")]
+    ompl_log: Option<PathBuf>,
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]

@@ -13,7 +13,7 @@ use std::fmt::Write as _;
 pub const CHECKPOINTS_S: [f64; 6] = [0.1, 0.3, 1.0, 3.0, 10.0, 30.0];
 
 /// The first path of a run.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct First {
     /// When, s after the planner started.
     pub time_s: f64,
@@ -133,7 +133,7 @@ pub fn table_markdown(scene_names: &[&str], entries: &[Entry], records: &[Record
             let _ = write!(
                 out,
                 "| {scene} | {} | {:.3} | {:.3e} | {:.3e} |",
-                entry.name,
+                entry.label(),
                 first(|f| f.time_s),
                 first(|f| f.mechanical_work),
                 median(mine.iter().map(|r| r.raw_mechanical_work))

@@ -8,17 +8,27 @@
 //! profile.
 
 use crate::planner::metrics::{PathMetrics, arc_lengths, point_at};
-use crate::planner::parameters::{PARAMETERS, Settings};
+use crate::planner::parameters::{self, PARAMETERS, Settings};
 use crate::planning::{self, Job};
 use crate::problem::{Problem, StateOf};
 use crate::validity::Inspection;
 use rayon::prelude::*;
 
 pub mod anytime;
+pub mod definition;
+pub mod merge;
+pub mod ompl_log;
 pub mod plot;
+pub mod plot_sweep;
+pub mod runs;
+pub mod store;
+pub mod sweep;
 
 pub use anytime::First;
+pub use definition::{Bench, BenchScene, Entry};
+pub use runs::{RunId, Shard};
 use std::fmt::Write as _;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Steps along each path for Fig. 6.
 pub const PROFILE_STEPS: usize = 100;
@@ -39,17 +49,10 @@ pub enum BenchError {
     Threads(String),
 }
 
-/// One planner's settings in a benchmark, with the name the reports give it.
-#[derive(Clone, Debug)]
-pub struct Entry {
-    /// `rrt`, `trrt`, … (see [`Job::planner_name`]).
-    pub name: String,
-    /// What to run; the seed is replaced by each run's.
-    pub job: Job,
-}
-
-/// The tension and force ranges at one step of a path.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+/// The tension and force ranges at one step of a path (stored as four numbers in
+/// [`Ranges`]' field order).
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(into = "[f64; 4]", from = "[f64; 4]")]
 pub struct Ranges {
     /// Lowest `t_min` over the cables, N.
     pub tension_low: f64,
@@ -61,9 +64,26 @@ pub struct Ranges {
     pub force_high: f64,
 }
 
+impl From<Ranges> for [f64; 4] {
+    fn from(r: Ranges) -> Self {
+        [r.tension_low, r.tension_high, r.force_low, r.force_high]
+    }
+}
+
+impl From<[f64; 4]> for Ranges {
+    fn from([tension_low, tension_high, force_low, force_high]: [f64; 4]) -> Self {
+        Self {
+            tension_low,
+            tension_high,
+            force_low,
+            force_high,
+        }
+    }
+}
+
 /// The limits Fig. 6 draws the ranges against (dashed): the lowest `f_min` and highest
 /// `f_max` over the cables, the highest `h` over the robots, N.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct RangeLimits {
     /// Lowest `tension_min`.
     pub tension_min: f64,
@@ -73,8 +93,8 @@ pub struct RangeLimits {
     pub thrust_max: f64,
 }
 
-/// What one run produced.
-#[derive(Clone, Debug)]
+/// What one run produced (a line of the folder's `records.jsonl`, [`store`]).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Record {
     /// Index of the scene in the benchmark.
     pub scene: usize,
@@ -94,7 +114,9 @@ pub struct Record {
     pub metrics: Option<PathMetrics>,
     /// Fig. 6 ranges at [`PROFILE_STEPS`] steps along the path.
     pub profile: Vec<Ranges>,
-    /// The parameters it ran with (runs.csv's last columns).
+    /// The parameters it ran with (runs.csv's last columns; the folder keeps them once, in
+    /// the entry's definition).
+    #[serde(skip)]
     pub settings: Settings,
     /// The first path: when, and its mechanical work (unsmoothed).
     pub first: Option<First>,
@@ -136,18 +158,52 @@ pub fn ranges(r: &Inspection) -> Option<Ranges> {
     })
 }
 
-/// Runs every entry `runs` times (seeds 1..=runs) on `problem`, in parallel on `threads`
-/// threads (`None`: one per core); `done` is called after each run (for a progress bar).
-/// Records come back in (entry, seed) order whatever the threads did, with scene index 0.
+impl Record {
+    /// Which run it is.
+    pub fn id(&self) -> RunId {
+        RunId {
+            scene: self.scene,
+            entry: self.entry,
+            seed: self.seed,
+        }
+    }
+}
+
+/// How a benchmark's runs go: on how many threads, when to stop starting runs, and what is
+/// done with each run as it finishes.
+pub struct Control<'a> {
+    /// Worker threads (`None`: one per core); each run is single-threaded.
+    pub threads: Option<usize>,
+    /// Once set, no further run starts; those in flight finish.
+    pub stop: &'a AtomicBool,
+    /// Called with each finished run, from the thread that ran it (to store it at once).
+    pub finished: &'a (dyn Fn(&Record) + Sync),
+}
+
+/// Runs `ids` (all of scene `scene`, whose entries are `entries`) on `problem`, in
+/// parallel, each single-threaded and seeded by its id. Runs not started when
+/// `control.stop` is set are skipped. The finished runs come back in `ids` order, whatever
+/// the threads did.
 pub fn run<P: Problem>(
     problem: &P,
+    scene: usize,
     entries: &[Entry],
-    runs: u64,
-    threads: Option<usize>,
-    done: &(dyn Fn() + Sync),
+    ids: &[RunId],
+    control: &Control,
 ) -> Result<Vec<Record>, BenchError> {
-    run_all(1, entries, runs, threads, done, &|s, job| {
-        let r = planning::run(problem, job, &mut crate::planner::Unobserved).map_err(|error| {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(control.threads.unwrap_or(0))
+        .build()
+        .map_err(|e| BenchError::Threads(e.to_string()))?;
+    let one = |id: &RunId| -> Result<Option<Record>, BenchError> {
+        if control.stop.load(Ordering::SeqCst) {
+            return Ok(None);
+        }
+        let job = Job {
+            seed: id.seed,
+            ..entries[id.entry].job
+        };
+        let r = planning::run(problem, &job, &mut crate::planner::Unobserved).map_err(|error| {
             BenchError::Start {
                 scene: problem.source().to_string(),
                 error,
@@ -158,14 +214,26 @@ pub fn run<P: Problem>(
             .as_ref()
             .map(|p| profile(problem, p, PROFILE_STEPS))
             .unwrap_or_default();
-        Ok(record(s, job, &r, profile))
-    })
+        let record = Record {
+            scene,
+            entry: id.entry,
+            ..record(&job, &r, profile)
+        };
+        (control.finished)(&record);
+        Ok(Some(record))
+    };
+    let done: Vec<Option<Record>> = pool.install(|| {
+        ids.par_iter()
+            .map(one)
+            .collect::<Result<Vec<_>, BenchError>>()
+    })?;
+    Ok(done.into_iter().flatten().collect())
 }
 
-/// The record of run `r` of `job` on scene `scene` (its entry set by the caller).
-fn record<T>(scene: usize, job: &Job, r: &planning::Run<T>, profile: Vec<Ranges>) -> Record {
+/// The record of run `r` of `job` (its scene and entry set by the caller).
+fn record<T>(job: &Job, r: &planning::Run<T>, profile: Vec<Ranges>) -> Record {
     Record {
-        scene,
+        scene: 0,
         entry: 0,
         seed: job.seed,
         solved: r.path.is_some(),
@@ -184,40 +252,6 @@ fn record<T>(scene: usize, job: &Job, r: &planning::Run<T>, profile: Vec<Ranges>
         best_cost: r.best_cost,
         progress: r.progress.clone(),
     }
-}
-
-/// Every (scene, entry, seed) task through `one`, in parallel; records in task order.
-fn run_all(
-    scenes: usize,
-    entries: &[Entry],
-    runs: u64,
-    threads: Option<usize>,
-    done: &(dyn Fn() + Sync),
-    one: &(dyn Fn(usize, &Job) -> Result<Record, BenchError> + Sync),
-) -> Result<Vec<Record>, BenchError> {
-    let tasks: Vec<(usize, usize, u64)> = (0..scenes)
-        .flat_map(|s| (0..entries.len()).flat_map(move |e| (1..=runs).map(move |k| (s, e, k))))
-        .collect();
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads.unwrap_or(0))
-        .build()
-        .map_err(|e| BenchError::Threads(e.to_string()))?;
-    pool.install(|| {
-        tasks
-            .par_iter()
-            .map(|&(s, e, seed)| {
-                let job = Job {
-                    seed,
-                    ..entries[e].job
-                };
-                let result = one(s, &job);
-                done();
-                let mut r = result?;
-                r.entry = e;
-                Ok(r)
-            })
-            .collect()
-    })
 }
 
 /// One row of Table I.
@@ -277,20 +311,32 @@ pub fn row(records: &[Record], scene: usize, entry: usize) -> Row {
     }
 }
 
-/// Table I as Markdown, one row per scene and planner (records index `scene_names`).
+/// Table I as Markdown, one row per scene and entry, a column per swept parameter (records
+/// index `scene_names`).
 pub fn table_markdown(scene_names: &[&str], entries: &[Entry], records: &[Record]) -> String {
-    let mut out = String::from(
-        "| scene | planner | solved | avgC | maxC | MW | IC | t (s) | median t (s) | N | X |\n\
-         |---|---|---|---|---|---|---|---|---|---|---|\n",
-    );
+    let swept: Vec<&str> = entries
+        .first()
+        .map(|e| e.swept.iter().map(|(n, _)| n.as_str()).collect())
+        .unwrap_or_default();
+    let mut out = String::from("| scene | planner |");
+    for name in &swept {
+        let _ = write!(out, " {name} |");
+    }
+    out.push_str(" solved | avgC | maxC | MW | IC | t (s) | median t (s) | N | X |\n");
+    out.push_str(&"|---".repeat(11 + swept.len()));
+    out.push_str("|\n");
     for (s, scene) in scene_names.iter().enumerate() {
         for (e, entry) in entries.iter().enumerate() {
             let r = row(records, s, e);
+            let _ = write!(out, "| {scene} | {} |", entry.name);
+            for (name, v) in &entry.swept {
+                let shown =
+                    parameters::lookup(name).map_or_else(|_| v.to_string(), |p| p.format(*v));
+                let _ = write!(out, " {shown} |");
+            }
             let _ = writeln!(
                 out,
-                "| {} | {} | {}/{} | {:.3e} | {:.3e} | {:.3e} | {:.3e} | {:.3} | {:.3} | {:.0} | {:.0} |",
-                scene,
-                entry.name,
+                " {}/{} | {:.3e} | {:.3e} | {:.3e} | {:.3e} | {:.3} | {:.3} | {:.0} | {:.0} |",
                 r.solved,
                 r.runs,
                 r.avg_cost,
@@ -307,48 +353,52 @@ pub fn table_markdown(scene_names: &[&str], entries: &[Entry], records: &[Record
     out
 }
 
-/// One CSV row per run (records index `scene_names`).
-pub fn runs_csv(scene_names: &[&str], entries: &[Entry], records: &[Record]) -> String {
+/// runs.csv's header line: the run, its metrics, the best cost at each of `checkpoints`
+/// and every parameter.
+pub fn csv_header(checkpoints: &[f64]) -> String {
     let mut out = String::from(
         "scene,planner,seed,solved,time_s,nodes,expansions,avg_cost,max_cost,mechanical_work,integral_cost,length",
     );
-    let times = anytime::checkpoints_of(records);
-    out.push_str(&anytime::csv_header(&times));
+    out.push_str(&anytime::csv_header(checkpoints));
     for p in PARAMETERS {
         let _ = write!(out, ",{}", p.csv_column());
     }
     out.push('\n');
-    for r in records {
-        let m = r.metrics.unwrap_or_default();
-        let v = |x: f64| {
-            if r.metrics.is_some() {
-                format!("{x:e}")
-            } else {
-                String::new()
-            }
-        };
-        let _ = write!(
-            out,
-            "{},{},{},{},{},{},{},{},{},{},{},{}",
-            csv_field(scene_names[r.scene]),
-            csv_field(&entries[r.entry].name),
-            r.seed,
-            r.solved,
-            r.time_s,
-            r.nodes,
-            r.expansions,
-            v(m.avg_cost),
-            v(m.max_cost),
-            v(m.mechanical_work),
-            v(m.integral_cost),
-            v(m.length)
-        );
-        out.push_str(&anytime::csv_fields(r, &times));
-        for p in PARAMETERS {
-            let _ = write!(out, ",{}", p.format((p.get)(&r.settings)));
+    out
+}
+
+/// One whole runs.csv line for `r`, a run of `bench`.
+pub fn csv_row(bench: &Bench, r: &Record, checkpoints: &[f64]) -> String {
+    let m = r.metrics.unwrap_or_default();
+    let v = |x: f64| {
+        if r.metrics.is_some() {
+            format!("{x:e}")
+        } else {
+            String::new()
         }
-        out.push('\n');
+    };
+    let scene = bench.scenes.get(r.scene);
+    let entry = scene.and_then(|s| s.entries.get(r.entry));
+    let mut out = format!(
+        "{},{},{},{},{},{},{},{},{},{},{},{}",
+        csv_field(scene.map_or("", |s| s.name.as_str())),
+        csv_field(entry.map_or("", |e| e.name.as_str())),
+        r.seed,
+        r.solved,
+        r.time_s,
+        r.nodes,
+        r.expansions,
+        v(m.avg_cost),
+        v(m.max_cost),
+        v(m.mechanical_work),
+        v(m.integral_cost),
+        v(m.length)
+    );
+    out.push_str(&anytime::csv_fields(r, checkpoints));
+    for p in PARAMETERS {
+        let _ = write!(out, ",{}", p.format((p.get)(&r.settings)));
     }
+    out.push('\n');
     out
 }
 
@@ -392,7 +442,12 @@ pub fn fig6_csv(scene_names: &[&str], entries: &[Entry], records: &[Record]) -> 
     for (s, scene) in scene_names.iter().enumerate() {
         for (e, entry) in entries.iter().enumerate() {
             for (k, env) in envelope(records, s, e).iter().enumerate() {
-                let _ = write!(out, "{},{},{k}", csv_field(scene), csv_field(&entry.name));
+                let _ = write!(
+                    out,
+                    "{},{},{k}",
+                    csv_field(scene),
+                    csv_field(&entry.label())
+                );
                 for (lo, hi) in env {
                     let _ = write!(out, ",{lo},{hi}");
                 }

@@ -9,7 +9,7 @@ use plotters::style::FontStyle;
 use std::sync::Once;
 
 /// Registers the embedded font under the family name the plots use.
-fn font() -> &'static str {
+pub(super) fn font() -> &'static str {
     static REGISTER: Once = Once::new();
     REGISTER.call_once(|| {
         // The bytes are a valid TrueType font; a failure would only leave text undrawn.
@@ -23,7 +23,7 @@ fn font() -> &'static str {
 }
 
 /// One colour per planner, in entry order.
-const COLOURS: [RGBColor; 6] = [
+pub(super) const COLOURS: [RGBColor; 6] = [
     RGBColor(214, 39, 40),
     RGBColor(31, 119, 180),
     RGBColor(44, 160, 44),
@@ -73,7 +73,7 @@ pub fn convergence_png(
 }
 
 /// RGB bytes as PNG.
-fn encode(width: u32, height: u32, rgb: Vec<u8>) -> Result<Vec<u8>, PlotError> {
+pub(super) fn encode(width: u32, height: u32, rgb: Vec<u8>) -> Result<Vec<u8>, PlotError> {
     let mut png = Vec::new();
     image::RgbImage::from_raw(width, height, rgb)
         .ok_or_else(|| PlotError("the plot buffer has the wrong size".into()))?
@@ -145,7 +145,7 @@ fn draw_convergence(
         }
         chart
             .draw_series(LineSeries::new(points, colour.stroke_width(2)))?
-            .label(entries[e].name.clone())
+            .label(entries[e].label())
             .legend(swatch(colour));
     }
     draw_legend(&mut chart, family)?;
@@ -154,12 +154,12 @@ fn draw_convergence(
 }
 
 /// A planner's line in the legend.
-fn swatch(colour: RGBColor) -> impl Fn((i32, i32)) -> PathElement<(i32, i32)> {
+pub(super) fn swatch(colour: RGBColor) -> impl Fn((i32, i32)) -> PathElement<(i32, i32)> {
     move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], colour.stroke_width(2))
 }
 
 /// The legend of `chart`'s labelled series, top right.
-fn draw_legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(
+pub(super) fn draw_legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(
     chart: &mut ChartContext<'a, DB, CT>,
     family: &str,
 ) -> Result<(), Box<dyn std::error::Error>>
@@ -253,7 +253,7 @@ fn draw(
                 .map(|(k, v)| (k as f64, v[series[1]].1));
             chart
                 .draw_series(LineSeries::new(low, colour.stroke_width(2)))?
-                .label(entries[e].name.clone())
+                .label(entries[e].label())
                 .legend(swatch(colour));
             chart.draw_series(LineSeries::new(high, colour.stroke_width(2)))?;
         }

@@ -6,7 +6,7 @@ use super::Space;
 use super::space::edge_steps;
 
 /// The quality of one path.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PathMetrics {
     /// Mean cost of the sampled configurations.
     pub avg_cost: f64,

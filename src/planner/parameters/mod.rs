@@ -273,6 +273,25 @@ impl Settings {
             .collect()
     }
 
+    /// Settings from [`Settings::to_json`]'s map (`null` is ∞, a bool a switch), every value
+    /// checked; a row the map lacks keeps its default, an unknown name is refused.
+    pub fn from_json(
+        map: &serde_json::Map<String, serde_json::Value>,
+    ) -> Result<Self, ParameterError> {
+        let mut s = Self::default();
+        for (name, value) in map {
+            let p = lookup(name)?;
+            let v = match value {
+                serde_json::Value::Null => f64::INFINITY,
+                serde_json::Value::Bool(b) => f64::from(u8::from(*b)),
+                serde_json::Value::Number(n) => n.as_f64().unwrap_or(f64::NAN),
+                other => return Err(ParameterError::NotNumeric(other.to_string())),
+            };
+            (p.put)(&mut s, p.check(v)?);
+        }
+        Ok(s)
+    }
+
     /// The tuned parameters (the rows with a slider span) as summaries write them: symbol,
     /// value and unit, e.g. `δ 0.3 m, bias 0.05, T_rate 1, T_init 1e-6, ρ 0.1, c_max inf`;
     /// `length_unit` is the space's unit of distance (the rows in `m`).

@@ -96,3 +96,34 @@ fn parse_reads_numbers_infinity_and_switches() {
         Err(ParameterError::NaN)
     ));
 }
+
+#[test]
+fn settings_round_trip_through_json_and_refuse_what_is_wrong() {
+    let mut s = Settings::default();
+    for (k, p) in PARAMETERS.iter().enumerate() {
+        let v = match p.kind {
+            Kind::Switch => (k % 2) as f64,
+            _ if p.infinite && k % 3 == 0 => f64::INFINITY,
+            _ => p.slider.map_or(p.default, |(lo, hi)| lo + (hi - lo) / 3.0),
+        };
+        let v = if p.kind == Kind::Count && v.is_finite() {
+            v.round()
+        } else {
+            v
+        };
+        s.set(p.name, v).unwrap();
+    }
+    assert_eq!(Settings::from_json(&s.to_json()), Ok(s));
+    let mut bad = s.to_json();
+    bad.insert("no_such".into(), serde_json::json!(1));
+    assert!(matches!(
+        Settings::from_json(&bad),
+        Err(ParameterError::Unknown { .. })
+    ));
+    let mut bad = s.to_json();
+    bad.insert("goal_bias".into(), serde_json::json!(7));
+    assert!(matches!(
+        Settings::from_json(&bad),
+        Err(ParameterError::OutOfRange { .. })
+    ));
+}

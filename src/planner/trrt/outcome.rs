@@ -37,7 +37,7 @@ pub struct Rewired {
 }
 
 /// The best path's cost at a moment it fell (docs/design.md §Path cost).
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Improvement {
     /// Seconds since the planner was made.
     pub time_s: f64,

@@ -1,0 +1,162 @@
+//! What a benchmark reports, from its definition and its records alone (so a merge reports
+//! exactly what one machine would): Table I and the anytime table printed and written to
+//! `table.md`; `runs.csv` (by the folder); Fig. 6's CSV and pictures for the scenes with
+//! ranges; a convergence figure per scene; a sweep figure per swept parameter; and OMPL's
+//! benchmark log with `--ompl-log`. Every file is written whole.
+
+use anyhow::{Result, anyhow};
+use flycrane::bench::{self, Bench, Record, ompl_log};
+use flycrane::output::write_whole;
+use std::path::{Path, PathBuf};
+
+/// Table I and the anytime table, as printed and as `table.md` holds them.
+pub fn tables(bench: &Bench, records: &[Record]) -> String {
+    let names = bench.names();
+    let entries = bench.entries();
+    format!(
+        "{}\n{}",
+        bench::table_markdown(&names, entries, records),
+        bench::anytime::table_markdown(&names, entries, records)
+    )
+}
+
+/// Table I's header line: runs, seeds, smoothing, the time limit, the tuned parameters
+/// (once when every scene has the same, else scene by scene) and the swept ones.
+pub fn header(bench: &Bench) -> String {
+    let summaries: Vec<String> = bench
+        .scenes
+        .iter()
+        .map(|s| {
+            s.entries
+                .first()
+                .map_or_else(String::new, |e| e.job.settings.summary(&s.length_unit))
+        })
+        .collect();
+    let settings = if summaries.iter().all(|s| *s == summaries[0]) {
+        summaries[0].clone()
+    } else {
+        let named: Vec<String> = bench
+            .scenes
+            .iter()
+            .zip(&summaries)
+            .map(|(s, m)| format!("{}: {m}", s.name))
+            .collect();
+        named.join("; ")
+    };
+    let entries = bench.entries();
+    let first = &entries[0].job;
+    let smoothing = if entries.iter().all(|e| e.job.smoothing == first.smoothing) {
+        format!("{} smoothing", first.smoothing.name())
+    } else {
+        let mut each: Vec<String> = entries
+            .iter()
+            .map(|e| format!("{} {}", e.name, e.job.smoothing.name()))
+            .collect();
+        each.dedup();
+        format!("smoothing {}", each.join(", "))
+    };
+    let swept = if bench.swept.is_empty() {
+        String::new()
+    } else {
+        format!("; swept: {}", bench.swept.join(", "))
+    };
+    format!(
+        "Table I: {} runs per planner and scene, seeds 1..={}, {smoothing}, time limit {} s, {settings}{swept}",
+        bench.runs, bench.runs, first.settings.max_time_s
+    )
+}
+
+/// Writes `table.md` (`table` as printed), Fig. 6's CSV and pictures, the convergence and
+/// sweep figures into `dir`; returns the names written.
+pub fn write_figures(
+    dir: &Path,
+    bench: &Bench,
+    records: &[Record],
+    table: &str,
+) -> Result<Vec<String>> {
+    let names = bench.names();
+    let entries = bench.entries();
+    let write = |name: &str, bytes: &[u8]| write_whole(&dir.join(name), "--out", bytes);
+    write("table.md", table.as_bytes())?;
+    let mut written = vec!["table.md".to_string(), "runs.csv".to_string()];
+    let mut picture = |name: String, png: Result<Vec<u8>, bench::plot::PlotError>| -> Result<()> {
+        let png = png.map_err(|m| anyhow!("drawing {name}: {m}"))?;
+        write(&name, &png)?;
+        written.push(name);
+        Ok(())
+    };
+    for (s, scene) in bench.scenes.iter().enumerate() {
+        picture(
+            format!("convergence_{}.png", file_stem(&scene.name)),
+            bench::plot::convergence_png(&scene.name, s, entries, records, (900, 560)),
+        )?;
+    }
+    for (k, name) in bench.swept.iter().enumerate() {
+        picture(
+            format!("sweep_{}.png", file_stem(name)),
+            bench::plot_sweep::sweep_png(bench, k, records, (1100, 520)),
+        )?;
+    }
+    let ranged: Vec<_> = bench
+        .scenes
+        .iter()
+        .enumerate()
+        .filter_map(|(s, scene)| scene.limits.map(|l| (s, scene, l)))
+        .collect();
+    for (s, scene, limits) in &ranged {
+        picture(
+            format!("fig6_{}.png", file_stem(&scene.name)),
+            bench::plot::fig6_png((&scene.name, *limits), *s, entries, records, (900, 700)),
+        )?;
+    }
+    if !ranged.is_empty() {
+        write(
+            "fig6.csv",
+            bench::fig6_csv(&names, entries, records).as_bytes(),
+        )?;
+        written.push("fig6.csv".to_string());
+    }
+    Ok(written)
+}
+
+/// Where `--ompl-log FILE` puts each scene's experiment.
+pub fn ompl_log_paths(file: &Path, bench: &Bench) -> Vec<PathBuf> {
+    let stems: Vec<String> = bench.scenes.iter().map(|s| file_stem(&s.name)).collect();
+    ompl_log::log_paths(file, &stems)
+}
+
+/// Writes OMPL's benchmark log: one experiment per scene, at [`ompl_log_paths`].
+pub fn write_ompl_log(file: &Path, bench: &Bench, records: &[Record]) -> Result<Vec<PathBuf>> {
+    let host = ompl_log::Host {
+        name: gethostname::gethostname().to_string_lossy().into_owned(),
+        date: humantime::format_rfc3339_seconds(std::time::SystemTime::now()).to_string(),
+        cpu: cpu_model(),
+    };
+    let paths = ompl_log_paths(file, bench);
+    for (s, path) in paths.iter().enumerate() {
+        let text = ompl_log::experiment(bench, s, records, &host);
+        write_whole(path, "--ompl-log", text.as_bytes())?;
+    }
+    Ok(paths)
+}
+
+/// The CPU's model name from `/proc/cpuinfo`, where there is one.
+fn cpu_model() -> Option<String> {
+    let text = std::fs::read_to_string("/proc/cpuinfo").ok()?;
+    let line = text.lines().find(|l| l.starts_with("model name"))?;
+    Some(line.split_once(':')?.1.trim().to_string())
+}
+
+/// A scene or parameter name as a file name: lower case, letters and digits, `_` for the
+/// rest.
+pub fn file_stem(name: &str) -> String {
+    name.chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() {
+                c.to_ascii_lowercase()
+            } else {
+                '_'
+            }
+        })
+        .collect()
+}
