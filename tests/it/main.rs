@@ -4,6 +4,7 @@
 mod common;
 
 mod bad_scenes;
+mod bench_store;
 mod cli;
 mod collision;
 mod cost_slice;
@@ -12,6 +13,7 @@ mod first_hour;
 mod flycrane_space;
 mod model_properties;
 mod model_reference;
+mod ompl_log;
 mod optimal;
 mod parameters;
 mod pinned_paths;
@@ -21,5 +23,6 @@ mod render_costmap;
 mod scene_fuzz;
 mod scenes;
 mod slice_panel;
+mod slurm;
 mod step_mode;
 mod viewer;
