@@ -19,7 +19,7 @@ use cli::tuning::TuningArgs;
     long_about = "Plan and explore 6-D manipulation with the FlyCrane: a platform hung from three \
 flying robots by six fixed-length cables (Manubens et al., RSS 2013).\n\n\
 Angles are in degrees on the command line and in scene files. Without a SCENE, the built-in \
-Rescue scene is used.\n\nExit codes: 0 success; 1 planning found no path within its limits; 2 bad input (scene file or arguments), with a \
+Rescue scene is used.\n\nExit codes: 0 success; 1 planning found no path within its limits; 130 a benchmark stopped by Ctrl-C (its finished runs kept); 2 bad input (scene file or arguments), with a \
 message naming the file, line and key, or the argument.\n\n\
 Without a subcommand, `view` is meant: `flycrane [SCENE] --render OUT.png` is `flycrane view [SCENE] \
 --render OUT.png`.",
@@ -83,9 +83,13 @@ enum Command {
     /// Run planners many times over scenes in parallel and report Table I and Fig. 6.
     ///
     /// Prints Table I (avgC, maxC, MW, IC, t, N, X averaged over the solved runs, success rate,
-    /// median t) as Markdown; with --out, writes it with one CSV row per run and the Fig. 6
-    /// data (tension and force ranges along the paths). Cost-map scenes get Table I's rows
-    /// but no Fig. 6.
+    /// median t) as Markdown; with --out, keeps every run as it finishes (records.jsonl,
+    /// runs.csv) and writes the tables, the Fig. 6 data (tension and force ranges along the
+    /// paths) and the figures. Cost-map scenes get Table I's rows but no Fig. 6.
+    ///
+    /// Ctrl-C stops after the runs in flight and exits 130; --resume finishes the rest.
+    /// --sweep runs parameters over values, --shard K/N a part of the runs, and
+    /// `bench merge` joins the parts (scripts/slurm/ runs them as a Slurm job array).
     Bench(BenchArgs),
     /// Load and validate a scene; report whether its start and goal are valid and why not.
     ///
