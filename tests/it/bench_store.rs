@@ -299,3 +299,54 @@ fn sweeps_run_the_product_and_shards_merge_into_the_whole() {
     };
     assert_eq!(without_times(&merged), without_times(&whole));
 }
+
+#[test]
+fn a_torn_last_record_is_dropped_and_a_bad_one_named() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("b");
+    let d = dir.to_str().unwrap();
+    let args = [
+        "bench",
+        "scenes/ridges.toml",
+        "--runs",
+        "4",
+        "--planners",
+        "trrt",
+        "-q",
+        "--out",
+        d,
+    ];
+    let out = run(&args);
+    assert!(out.status.success(), "{}", describe(&out));
+    let want = rows(&dir);
+    let records = dir.join("records.jsonl");
+    let text_of = std::fs::read_to_string(&records).unwrap();
+    let lines: Vec<&str> = text_of.lines().collect();
+    // A kill in the middle of the last write: half a line, no newline.
+    let torn = format!(
+        "{}\n{}",
+        lines[..3].join("\n"),
+        &lines[3][..lines[3].len() / 2]
+    );
+    std::fs::write(&records, torn).unwrap();
+    let resumed = run(&[&args[..], &["--resume"]].concat());
+    assert!(resumed.status.success(), "{}", describe(&resumed));
+    assert!(
+        text(&resumed.stderr).contains("3 of 4 runs done"),
+        "{}",
+        describe(&resumed)
+    );
+    assert_eq!(rows(&dir), want);
+    // A line that is no record, not at the end: refused, naming the file and line.
+    let text_of = std::fs::read_to_string(&records).unwrap();
+    let mut lines: Vec<&str> = text_of.lines().collect();
+    lines[1] = "{\"scene\": \"oops\"}";
+    std::fs::write(&records, lines.join("\n") + "\n").unwrap();
+    let refused = run(&[&args[..], &["--resume"]].concat());
+    assert_eq!(refused.status.code(), Some(2), "{}", describe(&refused));
+    assert!(
+        text(&refused.stderr).contains("records.jsonl:2"),
+        "{}",
+        describe(&refused)
+    );
+}

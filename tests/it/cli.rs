@@ -804,6 +804,18 @@ fn bench_refuses_bad_arguments_with_exit_2() {
         (&["bench", "--planners", "rrt,prm"], "--planners"),
         (&["bench", "--threads", "0"], "--threads"),
         (&["bench", "no/such.toml"], "no/such.toml"),
+        (&["bench", "--sweep", "no_such=1,2"], "no_such"),
+        (&["bench", "--sweep", "goal_bias=0.1,2"], "--sweep"),
+        (&["bench", "--sweep", "goal_bias"], "NAME=V1,V2"),
+        (&["bench", "--shard", "0/4"], "--shard"),
+        (&["bench", "--shard", "5/4"], "--shard"),
+        (&["bench", "--shard", "two"], "--shard"),
+        (&["bench", "--resume"], "--out"),
+        (&["bench", "merge", "--out", "x"], "DIRS"),
+        (
+            &["bench", "merge", "no/such/dir", "--out", "x"],
+            "no/such/dir",
+        ),
         // A broken scene among good ones: refused before any run, naming file, line and key.
         (
             &[

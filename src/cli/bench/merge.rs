@@ -12,7 +12,9 @@ use std::process::ExitCode;
 pub fn merge(args: &MergeArgs) -> Result<ExitCode> {
     let mut parts = Vec::new();
     for dir in &args.dirs {
-        if dir.canonicalize().ok() == args.out.canonicalize().ok() {
+        if let (Ok(a), Ok(b)) = (dir.canonicalize(), args.out.canonicalize())
+            && a == b
+        {
             bail!(
                 "argument --out: {} is one of the folders merged; choose another",
                 args.out.display()
