@@ -67,6 +67,7 @@ fn frame(c: &mut Criterion) {
             "N 50001  X 250000".into(),
         ]),
         height_px: h,
+        gauges: false,
     };
     let mut group = c.benchmark_group("render");
     group.sample_size(10);

@@ -20,8 +20,9 @@
 //! | [`problem`] | one trait for every kind of scene: space, ends, settings, the state from text, `inspect`'s report, waypoints, verdicts, frames; the types they share (the tree's segments) |
 //! | [`kinds`] | each kind of scene in its own module (the FlyCrane, the cost map), one `Kind` impl each, and the registry listing them: [`kinds::SceneFile`], [`kinds::load_any_file`] (the `kind` key picks the loader), [`kinds::dispatch`]; every subcommand is a `Visit` |
 //! | [`planning`] | one planning job on a problem (settings → planner → smoothing → metrics) and the path JSON, written and read back; what `plan` runs |
-//! | [`bench`](mod@bench) | runs × planners × scenes in parallel, Table I, the Fig. 6 tension and force ranges; what `bench` runs |
+//! | [`bench`](mod@bench) | runs × planners × scenes in parallel, Table I, the Fig. 6 tension and force ranges; the benchmark's folder (kept as runs finish, resumed, sharded, merged) and OMPL's log; what `bench` runs |
 //! | [`output`] | output files checked first and written whole (a temporary file renamed into place) |
+//! | [`recording`] | films of the planner (`view --record`): the schedule of frames, GIF and MP4 encoders |
 //! | [`render`] | wgpu: draws a frame description (meshes, lines, the tree, an egui overlay) offscreen or into a surface; camera, colormaps; knows nothing of planning |
 //! | [`app`] | the desktop viewer: its state, runs and playback, the side panel's panels (`ProblemUi`: what differs per kind), the shortcuts, the winit window |
 //!
@@ -42,6 +43,7 @@ pub mod output;
 pub mod planner;
 pub mod planning;
 pub mod problem;
+pub mod recording;
 pub mod render;
 pub mod scene;
 pub mod spaces;

@@ -115,12 +115,27 @@ struct ViewArgs {
     /// With --frames: write a picture of the window (side panel and 3-D view) here at the end.
     #[arg(long, value_name = "OUT.png", requires = "frames")]
     screenshot: Option<PathBuf>,
-    /// Picture width, pixels (the window's width in logical pixels).
-    #[arg(long, default_value_t = 1280, value_parser = clap::value_parser!(u32).range(16..=8192))]
-    width: u32,
-    /// Picture height, pixels (the window's height in logical pixels).
-    #[arg(long, default_value_t = 720, value_parser = clap::value_parser!(u32).range(16..=8192))]
-    height: u32,
+    /// Picture width, pixels (the window's width in logical pixels) [default: 1280; a
+    /// recording's 640].
+    #[arg(long, value_parser = clap::value_parser!(u32).range(16..=8192))]
+    width: Option<u32>,
+    /// Picture height, pixels (the window's height in logical pixels) [default: 720; a
+    /// recording's 360].
+    #[arg(long, value_parser = clap::value_parser!(u32).range(16..=8192))]
+    height: Option<u32>,
+    /// Film the planner at work into OUT.gif or OUT.mp4 (MP4 through ffmpeg), headless: the
+    /// tree growing at a steady pace until the first path, then the path played back.
+    #[arg(long, value_name = "OUT.gif|OUT.mp4", conflicts_with_all = ["render", "frames", "path"])]
+    record: Option<PathBuf>,
+    /// A recording's frames per second.
+    #[arg(long, default_value_t = 15, requires = "record", value_parser = clap::value_parser!(u32).range(1..=60))]
+    fps: u32,
+    /// A recording's length, seconds.
+    #[arg(long, default_value_t = 10.0, requires = "record", value_parser = positive_seconds)]
+    duration: f64,
+    /// A recording's camera: still, or orbiting the scene once over the film.
+    #[arg(long, value_enum, default_value = "still", requires = "record")]
+    camera: CameraArg,
     /// The planner.
     #[arg(long, value_enum, default_value = "trrt")]
     planner: Algorithm,
@@ -247,6 +262,35 @@ enum PlannerArg {
     Trrt,
     /// RRT over valid configurations.
     Rrt,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum CameraArg {
+    /// The scene's own view, fixed.
+    Still,
+    /// Once round the scene over the film.
+    Orbit,
+}
+
+/// A duration in seconds: finite, above 0, at most 10 minutes.
+fn positive_seconds(text: &str) -> Result<f64, String> {
+    match text.trim().parse::<f64>() {
+        Ok(v) if v > 0.0 && v <= 600.0 => Ok(v),
+        Ok(v) => Err(format!("must be within (0, 600] s, got {v}")),
+        Err(_) => Err(format!("\"{text}\" is not a number of seconds")),
+    }
+}
+
+impl ViewArgs {
+    /// The picture's size: the flags, else 1280 × 720 (640 × 360 for a recording).
+    fn size(&self) -> (u32, u32) {
+        let (w, h) = if self.record.is_some() {
+            (640, 360)
+        } else {
+            (1280, 720)
+        };
+        (self.width.unwrap_or(w), self.height.unwrap_or(h))
+    }
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]

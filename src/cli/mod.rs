@@ -4,6 +4,7 @@
 pub mod bench;
 pub mod inspect;
 pub mod plan;
+pub mod record;
 pub mod tuning;
 pub mod typos;
 pub mod view;

@@ -62,7 +62,10 @@ set); render a picture instead with --render OUT.png, or run under a virtual dis
             .map_err(|e| anyhow!("argument --path: {}: {e}", path.display()))?;
     }
     let options = WindowOptions {
-        size: [args.width, args.height],
+        size: {
+            let (w, h) = args.size();
+            [w, h]
+        },
         // A path to play back: the planner waits for Run, so the path stays.
         run: args.path.is_none(),
         frames: args.frames,
@@ -110,7 +113,7 @@ fn run_numbers(run: &RunReport) -> String {
 }
 
 /// `settings` with `view`'s tuning flags and `--iterations` (a limit on X) on top.
-fn tune(args: &ViewArgs, settings: Settings) -> Result<Settings> {
+pub(super) fn tune(args: &ViewArgs, settings: Settings) -> Result<Settings> {
     let mut s = args.tuning.apply(settings)?;
     if let Some(n) = args.iterations {
         s.set("max_expansions", n as f64)
@@ -121,6 +124,9 @@ fn tune(args: &ViewArgs, settings: Settings) -> Result<Settings> {
 
 /// `flycrane view`.
 pub fn view(args: &ViewArgs) -> Result<ExitCode> {
+    if args.record.is_some() {
+        return super::record::record(args);
+    }
     let Some(out_path) = &args.render else {
         return window(args);
     };
@@ -287,7 +293,7 @@ fn render<D: Problem>(
         let mut trees: Vec<_> = runs.iter_mut().map(|r| &mut r.tree).collect();
         share_scale(&mut trees);
     }
-    let (width, height) = (args.width, args.height);
+    let (width, height) = args.size();
     let camera = domain.camera(width as f32 / height as f32);
     let [start, goal] = domain.ends();
     let frames: Vec<FrameDesc<'_>> = runs
@@ -302,6 +308,7 @@ fn render<D: Problem>(
                 status: Some(r.status.clone()),
                 height_px: height,
                 step: None,
+                gauges: false,
             })
         })
         .collect();

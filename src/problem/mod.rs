@@ -46,6 +46,9 @@ pub struct Moment<'a, St> {
     pub height_px: u32,
     /// The last expansion's points, in step-by-step mode (drawn where the problem can).
     pub step: Option<StepPoints<St>>,
+    /// Whether the overlay shows gauges of `shown` (a recording's playback: the FlyCrane's
+    /// cable tension ranges), where the problem has them.
+    pub gauges: bool,
 }
 
 /// The points of one expansion (Algorithm 1): the sample, its nearest node and the new node

@@ -189,6 +189,33 @@ pub struct Overlay {
     pub color_bars: Vec<ColorBar>,
     /// Named swatches (the path, the start and goal ghosts).
     pub swatches: Vec<(String, Srgba8)>,
+    /// Range bars under a title (a recording's playback: the cables' tension ranges).
+    pub gauges: Option<Gauges>,
+}
+
+/// Bars that each show a range within an axis, under one title.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Gauges {
+    /// What they show, with the axis ("cables: tension range within [0.5, 10] N").
+    pub title: String,
+    /// One bar each.
+    pub bars: Vec<Gauge>,
+}
+
+/// One range bar: its label, the range's ends as fractions of the axis, its colour and the
+/// range in words.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Gauge {
+    /// "cable 1".
+    pub label: String,
+    /// Where the range starts, 0..=1 of the axis.
+    pub low: f32,
+    /// Where it ends, 0..=1 of the axis.
+    pub high: f32,
+    /// The fill.
+    pub color: Srgba8,
+    /// The range in words ("2.10-6.33 N").
+    pub value: String,
 }
 
 /// Everything one frame shows.

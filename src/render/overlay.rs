@@ -95,6 +95,9 @@ fn overlay_ui(ui: &mut egui::Ui, overlay: &Overlay) {
                 });
             });
         }
+        if let Some(g) = &overlay.gauges {
+            gauges_ui(ui, g, white);
+        }
         if !overlay.swatches.is_empty() {
             ui.add_space(4.0);
             ui.horizontal_wrapped(|ui| {
@@ -107,6 +110,37 @@ fn overlay_ui(ui: &mut egui::Ui, overlay: &Overlay) {
             });
         }
     });
+}
+
+/// The range bars: a title, then per bar its label, the axis with the range filled, and the
+/// range in words.
+fn gauges_ui(ui: &mut egui::Ui, gauges: &super::frame::Gauges, text: Color32) {
+    ui.add_space(4.0);
+    ui.label(egui::RichText::new(&gauges.title).color(text));
+    for g in &gauges.bars {
+        ui.horizontal(|ui| {
+            ui.label(
+                egui::RichText::new(&g.label)
+                    .color(text)
+                    .small()
+                    .monospace(),
+            );
+            let (rect, _) = ui.allocate_exact_size(Vec2::new(110.0, 10.0), egui::Sense::hover());
+            ui.painter().rect_filled(rect, 2.0, Color32::from_gray(70));
+            let at = |f: f32| rect.left() + rect.width() * f.clamp(0.0, 1.0);
+            let fill = Rect::from_min_max(
+                Pos2::new(at(g.low), rect.top()),
+                Pos2::new(at(g.high).max(at(g.low) + 1.5), rect.bottom()),
+            );
+            ui.painter().rect_filled(fill, 2.0, color(g.color));
+            ui.label(
+                egui::RichText::new(&g.value)
+                    .color(text)
+                    .small()
+                    .monospace(),
+            );
+        });
+    }
 }
 
 impl OverlayRenderer {

@@ -18,6 +18,7 @@ mod optimal;
 mod parameters;
 mod pinned_paths;
 mod planner;
+mod recording;
 mod render;
 mod render_costmap;
 mod scene_fuzz;

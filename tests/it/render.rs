@@ -333,6 +333,7 @@ fn the_ghosts_are_drawn_where_the_camera_projects_start_and_goal() {
         path: None,
         status: None,
         height_px: h,
+        gauges: false,
     });
     let img = headless().render(&frame, w, h).expect("a picture");
     for (q, tint, other) in [
@@ -442,6 +443,7 @@ fn a_cable_at_its_tension_limit_is_drawn_red() {
         path: None,
         status: None,
         height_px: h,
+        gauges: false,
     });
     let img = headless().render(&frame, w, h).expect("a picture");
     let cables = builder.cables(&q);
@@ -485,6 +487,7 @@ fn the_path_is_drawn_thick_in_its_colour() {
         path: Some(&path),
         status: None,
         height_px: h,
+        gauges: false,
     });
     let img = headless().render(&frame, w, h).expect("a picture");
     let mid = camera
@@ -580,6 +583,7 @@ fn tree_frame<'a>(
         path: None,
         status: None,
         height_px: 60,
+        gauges: false,
     });
     frame.tree = TreeLines {
         id,
@@ -703,6 +707,7 @@ fn the_scene_shows_world_axes_and_says_the_grids_scale() {
         path: None,
         status: Some(vec![]),
         height_px: 400,
+        gauges: false,
     });
     let grid = frame
         .lines

@@ -189,6 +189,7 @@ impl<D: Problem> ViewerState<D> {
                 q_near: t.extension.q_near.clone(),
                 q_new: t.extension.q_new.clone(),
             }),
+            gauges: false,
         })
     }
 }

@@ -10,7 +10,7 @@ use crate::problem::TreeSegments;
 use crate::render::colormap::{
     self, INFEASIBLE_GREY, LogScale, margin_srgb, srgb8, tension_margin, tension_margin_color,
 };
-use crate::render::frame::{ColorBar, Rgba, Srgba8};
+use crate::render::frame::{ColorBar, Gauge, Gauges, Rgba, Srgba8};
 use crate::render::palette::{
     BACKGROUND, GHOST_ALPHA, GOAL_GHOST, INVALID_GHOST, PATH, START_GHOST,
 };
@@ -105,6 +105,8 @@ pub struct FrameContent<'a> {
     pub status: Option<Vec<String>>,
     /// The picture's height in pixels (line widths scale with it).
     pub height_px: u32,
+    /// The overlay shows `crane_at`'s cable tension ranges as gauges.
+    pub gauges: bool,
 }
 
 /// Builds frames of one scene.
@@ -235,6 +237,37 @@ impl FrameBuilder {
         }))
     }
 
+    /// The six cables' tension ranges `[t_min, t_max]` at `q` (Eq. 4–6) on the axis
+    /// `[lowest f_min, highest f_max]`, each coloured by its margin; `None` where `q` is
+    /// statically infeasible.
+    pub fn tension_gauges(&self, q: &Configuration) -> Option<Gauges> {
+        let margins = self.cable_margins(q)?;
+        let s = self.crane.evaluate(q).statics.ok()?;
+        let p = self.crane.params();
+        let lo = p.tension_min.iter().copied().fold(f64::INFINITY, f64::min);
+        let hi = p
+            .tension_max
+            .iter()
+            .copied()
+            .fold(f64::NEG_INFINITY, f64::max);
+        let at = |t: f64| ((t - lo) / (hi - lo).max(1e-12)) as f32;
+        Some(Gauges {
+            title: format!("cables: tension range in [{lo}, {hi}] N"),
+            bars: (0..6)
+                .map(|i| Gauge {
+                    label: format!("cable {}", i + 1),
+                    low: at(s.tension_min[i]),
+                    high: at(s.tension_max[i]),
+                    color: {
+                        let [r, g, b] = margin_srgb(margins[i]);
+                        [r, g, b, 255]
+                    },
+                    value: format!("{:.2}-{:.2}", s.tension_min[i], s.tension_max[i]),
+                })
+                .collect(),
+        })
+    }
+
     /// The colour each cable is drawn in at `q` (linear).
     pub fn cable_colors(&self, q: &Configuration) -> [Rgba; 6] {
         let margins = self.cable_margins(q);
@@ -354,10 +387,16 @@ impl FrameBuilder {
         let tree = content
             .tree
             .map_or(TreeLines::EMPTY, |t| t.lines(TREE_WIDTH_PX * scale));
-        let overlay = content
-            .status
-            .as_ref()
-            .map(|status| self.overlay(status, content.tree.and_then(|t| t.scale())));
+        let overlay = content.status.as_ref().map(|status| {
+            let gauges = content
+                .crane_at
+                .filter(|_| content.gauges)
+                .and_then(|q| self.tension_gauges(&q));
+            Overlay {
+                gauges,
+                ..self.overlay(status, content.tree.and_then(|t| t.scale()))
+            }
+        });
         FrameDesc {
             camera: content.camera,
             background: srgb8(BACKGROUND, 1.0),
@@ -407,6 +446,7 @@ impl FrameBuilder {
             title: self.name.clone(),
             lines,
             color_bars,
+            gauges: None,
             swatches: vec![
                 ("path".into(), opaque(PATH)),
                 ("start".into(), opaque(START_GHOST)),

@@ -222,6 +222,7 @@ impl Problem for FlyCraneProblem {
             path: m.path,
             status: m.status.clone(),
             height_px: m.height_px,
+            gauges: m.gauges,
         })
     }
 

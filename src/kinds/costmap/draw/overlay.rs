@@ -36,6 +36,7 @@ impl CostMapFrameBuilder {
         }
         Overlay {
             title: self.title.clone(),
+            gauges: None,
             lines,
             color_bars: vec![ColorBar {
                 title: "landscape and tree: cost (log scale)".into(),
