@@ -6,7 +6,7 @@
 //! films two planners side by side at the same pace; `--camera orbit` circles the scene
 //! once. The path, the format and (for MP4) ffmpeg are checked before any planning.
 
-use super::view::tune;
+use super::view::{headless_job, shown_algorithms};
 use crate::{CameraArg, ViewArgs, load_any_scene};
 use anyhow::{Result, anyhow, bail};
 use flycrane::kinds::{self, Kind, Visit};
@@ -142,16 +142,8 @@ impl Visit for Film<'_> {
 
     fn visit<K: Kind>(self, problem: K) -> Result<ExitCode> {
         let args = self.args;
-        let mut job = Job::for_problem(&problem, args.planner, args.seed);
-        job.settings = tune(args, job.settings)?;
-        super::ends_valid(&problem)?;
-        let mut headless = Headless::new()?;
-        eprintln!("adapter: {}", headless.gpu.describe());
-        let algorithms = if args.compare {
-            vec![args.versus, job.settings.params.algorithm]
-        } else {
-            vec![job.settings.params.algorithm]
-        };
+        let (job, mut headless) = headless_job(&problem, args)?;
+        let algorithms = shown_algorithms(args, &job);
         let frames = ((f64::from(args.fps) * args.duration).round() as u32).max(1);
         let mut solved_at = None;
         let mut ended_at = 0;

@@ -113,7 +113,7 @@ fn run_numbers(run: &RunReport) -> String {
 }
 
 /// `settings` with `view`'s tuning flags and `--iterations` (a limit on X) on top.
-pub(super) fn tune(args: &ViewArgs, settings: Settings) -> Result<Settings> {
+fn tune(args: &ViewArgs, settings: Settings) -> Result<Settings> {
     let mut s = args.tuning.apply(settings)?;
     if let Some(n) = args.iterations {
         s.set("max_expansions", n as f64)
@@ -146,11 +146,7 @@ impl Visit for Render<'_> {
 
     fn visit<K: Kind>(self, problem: K) -> Result<ExitCode> {
         let args = self.args;
-        let mut job = Job::for_problem(&problem, args.planner, args.seed);
-        job.settings = tune(args, job.settings)?;
-        super::ends_valid(&problem)?;
-        let mut headless = Headless::new()?;
-        eprintln!("adapter: {}", headless.gpu.describe());
+        let (job, mut headless) = headless_job(&problem, args)?;
         let (image, summary) = render(&problem, &job, args, &mut headless)?;
         let mut png = Vec::new();
         image
@@ -164,6 +160,27 @@ impl Visit for Render<'_> {
             image.height()
         );
         Ok(ExitCode::SUCCESS)
+    }
+}
+
+/// The job `view`'s flags describe on `problem` (its ends checked) and the headless
+/// renderer, its adapter named on stderr: what `--render` and `--record` start with.
+pub(super) fn headless_job<P: Problem>(problem: &P, args: &ViewArgs) -> Result<(Job, Headless)> {
+    let mut job = Job::for_problem(problem, args.planner, args.seed);
+    job.settings = tune(args, job.settings)?;
+    super::ends_valid(problem)?;
+    let headless = Headless::new()?;
+    eprintln!("adapter: {}", headless.gpu.describe());
+    Ok((job, headless))
+}
+
+/// The planners a picture or film shows: `--versus` then `--planner` with `--compare`,
+/// else the job's.
+pub(super) fn shown_algorithms(args: &ViewArgs, job: &Job) -> Vec<Algorithm> {
+    if args.compare {
+        vec![args.versus, job.settings.params.algorithm]
+    } else {
+        vec![job.settings.params.algorithm]
     }
 }
 
@@ -274,11 +291,7 @@ fn render<D: Problem>(
     args: &ViewArgs,
     headless: &mut Headless,
 ) -> Result<(image::RgbaImage, String)> {
-    let algorithms = if args.compare {
-        vec![args.versus, job.settings.params.algorithm]
-    } else {
-        vec![job.settings.params.algorithm]
-    };
+    let algorithms = shown_algorithms(args, job);
     let mut runs = Vec::new();
     for (k, a) in algorithms.into_iter().enumerate() {
         runs.push(plan_for_picture(

@@ -30,22 +30,28 @@ fn path_pixels(img: &image::RgbaImage) -> usize {
         .count()
 }
 
+/// `flycrane view SCENE --record OUT` with `flags`, which must succeed.
+fn record(scene: &str, out: &Path, flags: &[&str]) -> std::process::Output {
+    let o = crate::common::flycrane()
+        .args(["view", scene, "--record"])
+        .arg(out)
+        .args(flags)
+        .output()
+        .expect("flycrane runs");
+    assert!(o.status.success(), "{}", describe(&o));
+    o
+}
+
 #[test]
 fn a_film_grows_the_tree_then_plays_the_path_and_is_the_same_for_the_same_seed() {
     let tmp = tempfile::tempdir().unwrap();
     let (a, b) = (tmp.path().join("a.gif"), tmp.path().join("b.gif"));
     for out in [&a, &b] {
-        let o = run(&[
-            "view",
+        let o = record(
             "scenes/ridges.toml",
-            "--record",
-            out.to_str().unwrap(),
-            "--fps",
-            "8",
-            "--duration",
-            "2",
-        ]);
-        assert!(o.status.success(), "{}", describe(&o));
+            out,
+            &["--fps", "8", "--duration", "2"],
+        );
         assert!(text(&o.stderr).contains("16 frames"), "{}", describe(&o));
     }
     let f = frames(&a);
@@ -65,11 +71,7 @@ fn a_film_grows_the_tree_then_plays_the_path_and_is_the_same_for_the_same_seed()
 fn two_planners_film_side_by_side_with_the_camera_orbiting() {
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("c.gif");
-    let o = run(&[
-        "view",
-        "scenes/narrow_valley.toml",
-        "--record",
-        out.to_str().unwrap(),
+    let flags = [
         "--compare",
         "--camera",
         "orbit",
@@ -77,12 +79,13 @@ fn two_planners_film_side_by_side_with_the_camera_orbiting() {
         "4",
         "--duration",
         "1.5",
-        "--width",
-        "480",
-        "--height",
-        "200",
-    ]);
-    assert!(o.status.success(), "{}", describe(&o));
+    ];
+    let size = ["--width", "480", "--height", "200"];
+    let o = record(
+        "scenes/narrow_valley.toml",
+        &out,
+        &[&flags[..], &size].concat(),
+    );
     let f = frames(&out);
     assert_eq!(f.len(), 6);
     assert_eq!(f[0].dimensions(), (480, 200));
@@ -147,17 +150,11 @@ fn an_mp4_is_written_through_ffmpeg_where_it_is_installed() {
     }
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("f.mp4");
-    let o = run(&[
-        "view",
+    record(
         "scenes/ridges.toml",
-        "--record",
-        out.to_str().unwrap(),
-        "--fps",
-        "6",
-        "--duration",
-        "1",
-    ]);
-    assert!(o.status.success(), "{}", describe(&o));
+        &out,
+        &["--fps", "6", "--duration", "1"],
+    );
     let bytes = std::fs::read(&out).expect("the MP4");
     assert_eq!(&bytes[4..8], b"ftyp", "not an MP4");
     let probe = std::process::Command::new("ffprobe")
