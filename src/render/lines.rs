@@ -22,6 +22,9 @@ pub struct TreeBuffer {
     /// Entries of [`TreeLines::rewritten`] applied.
     rewrites_seen: usize,
     grows: u64,
+    /// Counts the changes other than appending (a clear, a rewrite): what the tree's layer
+    /// drew from is stale when it moved.
+    generation: u64,
 }
 
 impl TreeBuffer {
@@ -38,6 +41,7 @@ impl TreeBuffer {
             writes: 0,
             rewrites_seen: 0,
             grows: 0,
+            generation: 0,
         }
     }
 
@@ -87,6 +91,13 @@ impl TreeBuffer {
         self.len = 0;
         self.id = None;
         self.rewrites_seen = 0;
+        self.generation += 1;
+    }
+
+    /// Changes other than appending so far: the segments below [`Self::len`] are the same
+    /// as at an earlier call while this is.
+    pub fn generation(&self) -> u64 {
+        self.generation
     }
 
     /// Brings the buffer up to `tree`: rewrites the held segments rewritten since the last
@@ -132,6 +143,7 @@ impl TreeBuffer {
                 bytemuck::cast_slice(&tree.segments[start..end]),
             );
             self.writes += 1;
+            self.generation += 1;
         }
     }
 
@@ -330,21 +342,23 @@ impl Lines {
     /// Draws the tree (one call), after its outline (a second call from the same buffer,
     /// writing no depth) when `outline`.
     pub fn draw_tree(&self, pass: &mut wgpu::RenderPass<'_>, outline: bool) {
-        if self.tree.is_empty() {
+        self.draw_tree_from(pass, outline, 0);
+    }
+
+    /// Draws the tree's segments from `first` on (with `outline`, their outline first).
+    pub fn draw_tree_from(&self, pass: &mut wgpu::RenderPass<'_>, outline: bool, first: u64) {
+        let len = self.tree.len();
+        if first >= len {
             return;
         }
-        pass.set_vertex_buffer(
-            0,
-            self.tree
-                .buffer()
-                .slice(..self.tree.len() * TreeBuffer::STRIDE),
-        );
+        pass.set_vertex_buffer(0, self.tree.buffer().slice(..len * TreeBuffer::STRIDE));
+        let instances = first as u32..len as u32;
         if outline {
             pass.set_pipeline(&self.tree_outline_pipeline);
-            pass.draw(0..6, 0..self.tree.len() as u32);
+            pass.draw(0..6, instances.clone());
         }
         pass.set_pipeline(&self.tree_pipeline);
-        pass.draw(0..6, 0..self.tree.len() as u32);
+        pass.draw(0..6, instances);
     }
 
     /// Draws the coloured batches, in order.

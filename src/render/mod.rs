@@ -38,6 +38,7 @@ pub mod overlay;
 pub mod palette;
 pub mod primitives;
 pub mod renderer;
+pub mod tree_layer;
 
 pub use camera::Camera;
 pub use frame::{

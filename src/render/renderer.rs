@@ -10,6 +10,7 @@ use super::gpu::{Gpu, RenderError};
 use super::lines::{Lines, TreeBuffer};
 use super::meshes::Meshes;
 use super::overlay::OverlayRenderer;
+use super::tree_layer::{LayerKey, LayerStats, LayerWork, TreeLayer};
 use bytemuck::{Pod, Zeroable};
 
 /// The depth buffer's format.
@@ -46,8 +47,11 @@ pub struct RenderTarget<'a> {
 
 struct Targets {
     size: [u32; 2],
-    msaa: Option<wgpu::TextureView>,
-    depth: wgpu::TextureView,
+    msaa: Option<(wgpu::Texture, wgpu::TextureView)>,
+    depth: (wgpu::Texture, wgpu::TextureView),
+    /// The tree's kept layer (with MSAA only: the frame's own colour target is then the
+    /// renderer's, so the layer can be copied into it).
+    layer: Option<TreeLayer>,
 }
 
 /// Draws frames.
@@ -161,6 +165,15 @@ impl Renderer {
         self.lines.tree.clear();
     }
 
+    /// How often the tree's layer was drawn whole, appended to or reused (zero without
+    /// MSAA, which draws every frame whole).
+    pub fn layer_stats(&self) -> LayerStats {
+        self.targets
+            .as_ref()
+            .and_then(|t| t.layer.as_ref())
+            .map_or_else(LayerStats::default, TreeLayer::stats)
+    }
+
     /// Geometries held on the GPU.
     pub fn cached_geometries(&self) -> usize {
         self.meshes.cached_geometries()
@@ -173,24 +186,34 @@ impl Renderer {
                 height: size[1],
                 depth_or_array_layers: 1,
             };
-            let make = |label, format| {
-                self.device
-                    .create_texture(&wgpu::TextureDescriptor {
-                        label: Some(label),
-                        size: extent,
-                        mip_level_count: 1,
-                        sample_count: self.samples,
-                        dimension: wgpu::TextureDimension::D2,
-                        format,
-                        usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
-                        view_formats: &[],
-                    })
-                    .create_view(&Default::default())
+            let texture = |label, format, copy| {
+                self.device.create_texture(&wgpu::TextureDescriptor {
+                    label: Some(label),
+                    size: extent,
+                    mip_level_count: 1,
+                    sample_count: self.samples,
+                    dimension: wgpu::TextureDimension::D2,
+                    format,
+                    usage: wgpu::TextureUsages::RENDER_ATTACHMENT | copy,
+                    view_formats: &[],
+                })
             };
+            let with_view = |t: wgpu::Texture| {
+                let v = t.create_view(&Default::default());
+                (t, v)
+            };
+            let (src, dst) = (wgpu::TextureUsages::COPY_SRC, wgpu::TextureUsages::COPY_DST);
+            let msaa = self.samples > 1;
             self.targets = Some(Targets {
                 size,
-                msaa: (self.samples > 1).then(|| make("msaa colour", self.scene_format)),
-                depth: make("depth", DEPTH_FORMAT),
+                msaa: msaa.then(|| with_view(texture("msaa colour", self.scene_format, dst))),
+                depth: with_view(texture("depth", DEPTH_FORMAT, dst)),
+                layer: msaa.then(|| {
+                    TreeLayer::new(
+                        texture("tree layer colour", self.scene_format, src),
+                        texture("tree layer depth", DEPTH_FORMAT, src),
+                    )
+                }),
             });
         }
     }
@@ -235,41 +258,75 @@ impl Renderer {
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("frame"),
             });
-        let [r, g, b, a] = frame.background.map(f64::from);
-        if let Some(targets) = &self.targets {
-            let (view, resolve) = match &targets.msaa {
-                Some(msaa) => (msaa, Some(target.scene_view)),
-                None => (target.scene_view, None),
-            };
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("scene"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view,
-                    depth_slice: None,
-                    resolve_target: resolve,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                    view: &targets.depth,
-                    depth_ops: Some(wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(1.0),
-                        store: wgpu::StoreOp::Discard,
-                    }),
-                    stencil_ops: None,
-                }),
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
-            pass.set_bind_group(0, &self.bind_group, &[]);
-            self.meshes.draw_opaque(&mut pass);
-            self.lines
-                .draw_tree(&mut pass, frame.tree_outline.is_some());
-            self.lines.draw_batches(&mut pass);
-            self.meshes.draw_translucent(&mut pass);
+        let clear = wgpu::Color {
+            r: f64::from(frame.background[0]),
+            g: f64::from(frame.background[1]),
+            b: f64::from(frame.background[2]),
+            a: f64::from(frame.background[3]),
+        };
+        let outline = frame.tree_outline.is_some();
+        if let Some(targets) = self.targets.as_mut() {
+            match (&targets.msaa, targets.layer.as_mut()) {
+                (Some(msaa), Some(layer)) => {
+                    let key = LayerKey::of(frame, target.size);
+                    let (generation, len) = (self.lines.tree.generation(), self.lines.tree.len());
+                    let work = layer.work(key, generation, len, outline);
+                    let (load, first) = match work {
+                        LayerWork::Whole => (wgpu::LoadOp::Clear(clear), Some(0)),
+                        LayerWork::Append(from) => (wgpu::LoadOp::Load, Some(from)),
+                        LayerWork::None => (wgpu::LoadOp::Load, None),
+                    };
+                    if let Some(first) = first {
+                        let depth_load = match work {
+                            LayerWork::Whole => wgpu::LoadOp::Clear(1.0),
+                            _ => wgpu::LoadOp::Load,
+                        };
+                        let mut pass = scene_pass(
+                            &mut encoder,
+                            "tree layer",
+                            (&layer.color, None, load),
+                            (&layer.depth, depth_load, wgpu::StoreOp::Store),
+                        );
+                        pass.set_bind_group(0, &self.bind_group, &[]);
+                        if work == LayerWork::Whole {
+                            self.meshes.draw_opaque(&mut pass);
+                        }
+                        self.lines.draw_tree_from(&mut pass, outline, first);
+                    }
+                    layer.drawn(work, key, generation, len);
+                    layer.copy_into(&mut encoder, &msaa.0, &targets.depth.0);
+                    let mut pass = scene_pass(
+                        &mut encoder,
+                        "scene over the tree layer",
+                        (&msaa.1, Some(target.scene_view), wgpu::LoadOp::Load),
+                        (&targets.depth.1, wgpu::LoadOp::Load, wgpu::StoreOp::Discard),
+                    );
+                    pass.set_bind_group(0, &self.bind_group, &[]);
+                    self.lines.draw_batches(&mut pass);
+                    self.meshes.draw_translucent(&mut pass);
+                }
+                (msaa, _) => {
+                    let (view, resolve) = match msaa {
+                        Some((_, v)) => (v, Some(target.scene_view)),
+                        None => (target.scene_view, None),
+                    };
+                    let mut pass = scene_pass(
+                        &mut encoder,
+                        "scene",
+                        (view, resolve, wgpu::LoadOp::Clear(clear)),
+                        (
+                            &targets.depth.1,
+                            wgpu::LoadOp::Clear(1.0),
+                            wgpu::StoreOp::Discard,
+                        ),
+                    );
+                    pass.set_bind_group(0, &self.bind_group, &[]);
+                    self.meshes.draw_opaque(&mut pass);
+                    self.lines.draw_tree(&mut pass, outline);
+                    self.lines.draw_batches(&mut pass);
+                    self.meshes.draw_translucent(&mut pass);
+                }
+            }
         }
         if let Some(overlay) = &frame.overlay {
             self.overlay.render(
@@ -283,4 +340,41 @@ impl Renderer {
         }
         self.queue.submit([encoder.finish()]);
     }
+}
+
+/// A 3-D render pass: `color` (its view, where it resolves to, how it starts) and `depth`
+/// (its view, how it starts, whether it is kept).
+fn scene_pass<'e>(
+    encoder: &'e mut wgpu::CommandEncoder,
+    label: &'static str,
+    (view, resolve, load): (
+        &'e wgpu::TextureView,
+        Option<&'e wgpu::TextureView>,
+        wgpu::LoadOp<wgpu::Color>,
+    ),
+    (depth, depth_load, depth_store): (&'e wgpu::TextureView, wgpu::LoadOp<f32>, wgpu::StoreOp),
+) -> wgpu::RenderPass<'e> {
+    encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: Some(label),
+        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+            view,
+            depth_slice: None,
+            resolve_target: resolve,
+            ops: wgpu::Operations {
+                load,
+                store: wgpu::StoreOp::Store,
+            },
+        })],
+        depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+            view: depth,
+            depth_ops: Some(wgpu::Operations {
+                load: depth_load,
+                store: depth_store,
+            }),
+            stencil_ops: None,
+        }),
+        timestamp_writes: None,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    })
 }

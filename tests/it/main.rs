@@ -26,4 +26,5 @@ mod scenes;
 mod slice_panel;
 mod slurm;
 mod step_mode;
+mod tree_layer;
 mod viewer;
