@@ -90,7 +90,7 @@ fn exit_line(report: &WindowReport) -> String {
     format!(
         "window closed after {} frames ({:.1} frames/s; adapter {}, surface {}); {}; {buffer} \
 {} segments in {} writes, grown {} times; median frame {} while planning, {} with the planner \
-stopped",
+stopped; tree layer drawn whole {} times, appended to {}, reused {}, reduced {}",
         report.frames,
         report.frames_per_s,
         report.adapter,
@@ -101,6 +101,10 @@ stopped",
         report.tree_grows,
         milliseconds(report.frame_ms.planning),
         milliseconds(report.frame_ms.stopped),
+        report.tree_layer.whole,
+        report.tree_layer.appended,
+        report.tree_layer.reused,
+        report.tree_layer.reduced,
     )
 }
 

@@ -67,6 +67,10 @@ pub struct Renderer {
     lines: Lines,
     overlay: OverlayRenderer,
     targets: Option<Targets>,
+    /// With the camera moving, draw at most this many of the tree's newest segments.
+    level_of_detail: Option<u64>,
+    /// The last frame's camera and size (to tell a moving camera).
+    last_view: Option<(crate::render::Camera, [u32; 2])>,
 }
 
 impl Renderer {
@@ -134,6 +138,8 @@ impl Renderer {
                 lines: Lines::new(device, &layout, scene_format, samples),
                 overlay: OverlayRenderer::new(device, overlay_format),
                 targets: None,
+                level_of_detail: None,
+                last_view: None,
             })
         })
     }
@@ -163,6 +169,12 @@ impl Renderer {
     /// two plans), whose trees may share an id.
     pub fn forget_tree(&mut self) {
         self.lines.tree.clear();
+    }
+
+    /// While the camera moves, draw only the newest `budget` segments of the tree (`None`,
+    /// the default: always all of them); the first frame with the camera still draws all.
+    pub fn set_level_of_detail(&mut self, budget: Option<u64>) {
+        self.level_of_detail = budget;
     }
 
     /// How often the tree's layer was drawn whole, appended to or reused (zero without
@@ -265,14 +277,25 @@ impl Renderer {
             a: f64::from(frame.background[3]),
         };
         let outline = frame.tree_outline.is_some();
+        let view = (frame.camera, target.size);
+        let moving = self.last_view.is_some_and(|v| v != view);
+        self.last_view = Some(view);
         if let Some(targets) = self.targets.as_mut() {
             match (&targets.msaa, targets.layer.as_mut()) {
                 (Some(msaa), Some(layer)) => {
                     let key = LayerKey::of(frame, target.size);
                     let (generation, len) = (self.lines.tree.generation(), self.lines.tree.len());
                     let work = layer.work(key, generation, len, outline);
+                    let reduced = match (work, self.level_of_detail) {
+                        (LayerWork::Whole, Some(budget)) if moving && len > budget => {
+                            Some(len - budget)
+                        }
+                        _ => None,
+                    };
                     let (load, first) = match work {
-                        LayerWork::Whole => (wgpu::LoadOp::Clear(clear), Some(0)),
+                        LayerWork::Whole => {
+                            (wgpu::LoadOp::Clear(clear), Some(reduced.unwrap_or(0)))
+                        }
                         LayerWork::Append(from) => (wgpu::LoadOp::Load, Some(from)),
                         LayerWork::None => (wgpu::LoadOp::Load, None),
                     };
@@ -293,7 +316,11 @@ impl Renderer {
                         }
                         self.lines.draw_tree_from(&mut pass, outline, first);
                     }
-                    layer.drawn(work, key, generation, len);
+                    if reduced.is_some() {
+                        layer.drawn_reduced();
+                    } else {
+                        layer.drawn(work, key, generation, len);
+                    }
                     layer.copy_into(&mut encoder, &msaa.0, &targets.depth.0);
                     let mut pass = scene_pass(
                         &mut encoder,

@@ -7,6 +7,11 @@
 //! in the order a single pass draws them, so the picture equals a full redraw. Anything else
 //! redraws the layer whole. (With an outline, the outline of new segments would cover old
 //! segments, so new segments under an outline redraw it whole too.)
+//!
+//! The level of detail ([`crate::render::Renderer::set_level_of_detail`], the window's on a
+//! software renderer): while the camera moves, a whole redraw draws only the newest
+//! segments up to a budget, so that orbiting a tree of a million stays interactive; the
+//! first frame with the camera still draws it whole, as a full redraw would.
 
 use super::frame::FrameDesc;
 use std::hash::{Hash, Hasher};
@@ -71,6 +76,9 @@ pub struct LayerStats {
     pub appended: u64,
     /// Frames that drew nothing into it.
     pub reused: u64,
+    /// Frames with the camera moving that drew only the newest segments (the level of
+    /// detail); the next frame with a still camera draws the layer whole.
+    pub reduced: u64,
 }
 
 /// The kept targets and what they hold.
@@ -113,6 +121,13 @@ impl TreeLayer {
             }
             _ => LayerWork::Whole,
         }
+    }
+
+    /// Notes that the layer holds a reduced tree (the level of detail while the camera
+    /// moves): the next frame draws it whole.
+    pub fn drawn_reduced(&mut self) {
+        self.stats.reduced += 1;
+        self.held = None;
     }
 
     /// Notes that the layer now holds `key`'s frame with `len` segments of `generation`.

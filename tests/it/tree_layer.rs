@@ -102,13 +102,15 @@ fn growing_draws_only_new_segments_and_equals_a_full_redraw() {
         whole: s.whole - start.whole,
         appended: s.appended - start.appended,
         reused: s.reused - start.reused,
+        reduced: s.reduced - start.reduced,
     };
     assert_eq!(
         counts,
         LayerStats {
             whole: 3,
             appended: 1,
-            reused: 1
+            reused: 1,
+            reduced: 0,
         },
         "the first frame, the camera move and the move back draw it whole; then one append and one reuse"
     );
@@ -125,4 +127,41 @@ fn growing_draws_only_new_segments_and_equals_a_full_redraw() {
     rewired[5].b = [0.0, 0.0, 3.0];
     draw(&mut h, &frame(&builder, camera, &rewired, &[5]));
     assert_eq!(h.renderer.layer_stats().whole, s.whole + 1);
+}
+
+#[test]
+fn a_moving_camera_draws_the_newest_segments_and_a_still_one_all() {
+    let path = crate::common::manifest_dir().join("scenes/rescue.toml");
+    let scene = scene::load_file(&path).expect("rescue loads");
+    let builder = FrameBuilder::new(&scene);
+    let camera = builder.camera(SIZE.0 as f32 / SIZE.1 as f32);
+    let tree = tangle(20_000);
+    let mut h = Headless::new().expect("an adapter");
+    if h.renderer.samples() < 2 {
+        eprintln!("skipped: no MSAA, so no layer");
+        return;
+    }
+    h.renderer.set_level_of_detail(Some(2_000));
+    let full_at_rest = draw(&mut h, &frame(&builder, camera, &tree, &[]));
+    let mut moved = camera;
+    moved.orbit(0.3, 0.0);
+    let moving = draw(&mut h, &frame(&builder, moved, &tree, &[]));
+    let stopped = draw(&mut h, &frame(&builder, moved, &tree, &[]));
+    assert_eq!(
+        h.renderer.layer_stats().reduced,
+        1,
+        "the moving frame was not reduced"
+    );
+    let mut fresh = Headless::new().expect("an adapter");
+    let full = draw(&mut fresh, &frame(&builder, moved, &tree, &[]));
+    assert!(
+        differing(&moving, &full) > 1000,
+        "the moving frame drew the whole tree"
+    );
+    assert_eq!(
+        differing(&stopped, &full),
+        0,
+        "the still camera's frame is not whole"
+    );
+    assert_ne!(full_at_rest, stopped, "the camera did not move");
 }

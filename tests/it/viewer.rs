@@ -518,6 +518,7 @@ fn assert_medians_in_words(line: &str) {
     let (_, medians) = line
         .split_once("median frame ")
         .unwrap_or_else(|| panic!("no median frame in {line}"));
+    let medians = medians.split("; ").next().unwrap_or(medians);
     let (planning, stopped) = medians
         .split_once(", ")
         .unwrap_or_else(|| panic!("two medians in {line}"));
@@ -672,6 +673,13 @@ fn the_window_stops_its_planner_at_iterations_and_reports_frame_times() {
         "frames were drawn after the limit: {stderr}"
     );
     assert_medians_in_words(exit_line(&stderr));
+    // With the planner stopped and the camera still, frames reuse the tree's layer.
+    let reused = exit_line(&stderr)
+        .split("reused ")
+        .nth(1)
+        .and_then(|r| r.split(',').next())
+        .and_then(|n| n.parse::<u64>().ok());
+    assert!(reused.is_some_and(|n| n > 0), "the layer was never reused: {stderr}");
 }
 
 /// With `--compare` the exit line gives each run's N, X and expanding time, RRT's and

@@ -56,6 +56,8 @@ pub struct WindowReport {
     pub tree_writes: u64,
     /// Times the tree buffer was reallocated to grow.
     pub tree_grows: u64,
+    /// How the first 3-D view's tree layer was drawn, frame by frame.
+    pub tree_layer: crate::render::tree_layer::LayerStats,
     /// The median time the window spent drawing a frame (UI, 3-D views, presenting), ms,
     /// over the frames drawn while a planner was expanding and over the others; `None` where
     /// there were none.
@@ -166,6 +168,11 @@ impl App {
             tree_segments,
             tree_writes,
             tree_grows,
+            tree_layer: self
+                .graphics
+                .as_ref()
+                .and_then(Graphics::layer_stats)
+                .unwrap_or_default(),
             frame_ms: self.pacing.medians(),
         }
     }

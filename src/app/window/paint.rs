@@ -39,6 +39,13 @@ struct View {
     target: Option<(Offscreen, egui::TextureId)>,
 }
 
+/// A view's level of detail while the camera moves: on a software renderer (lavapipe), the
+/// newest 50,000 segments of the tree (about 100 ms of drawing at 1280 × 720 on two cores);
+/// on a GPU, every segment.
+fn level_of_detail(gpu: &Gpu) -> Option<u64> {
+    (gpu.adapter.get_info().device_type == wgpu::DeviceType::Cpu).then_some(50_000)
+}
+
 /// One egui pass, laid out and tessellated: what the UI asked for and what to paint.
 pub(super) struct UiPass {
     /// The buttons and shortcuts used.
@@ -119,7 +126,8 @@ impl Graphics {
         })?;
         let view_formats = view_formats(&gpu);
         // Fail now, not at the first frame, where the renderer cannot be made.
-        let first = Renderer::new(&gpu, view_formats.0, view_formats.1)?;
+        let mut first = Renderer::new(&gpu, view_formats.0, view_formats.1)?;
+        first.set_level_of_detail(level_of_detail(&gpu));
         let egui_ctx = egui::Context::default();
         egui_ctx.set_visuals(egui::Visuals::dark());
         let max_side = gpu.device.limits().max_texture_dimension_2d as usize;
@@ -158,6 +166,12 @@ impl Graphics {
     pub(super) fn tree_buffer(&self) -> Option<(u64, u64, u64)> {
         let tree = self.views.first()?.renderer.tree_buffer();
         Some((tree.len(), tree.writes(), tree.grows()))
+    }
+
+    /// How often the first 3-D view's tree layer was drawn whole, appended to, reused and
+    /// reduced.
+    pub(super) fn layer_stats(&self) -> Option<crate::render::tree_layer::LayerStats> {
+        Some(self.views.first()?.renderer.layer_stats())
     }
 
     /// Reconfigures the surface at `width` × `height` pixels (not at zero).
@@ -258,8 +272,10 @@ impl Graphics {
         }
         while self.views.len() < n {
             let (scene, overlay) = self.view_formats;
+            let mut renderer = Renderer::new(&self.gpu, scene, overlay)?;
+            renderer.set_level_of_detail(level_of_detail(&self.gpu));
             self.views.push(View {
-                renderer: Renderer::new(&self.gpu, scene, overlay)?,
+                renderer,
                 target: None,
             });
         }
