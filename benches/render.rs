@@ -94,6 +94,7 @@ fn frame(c: &mut Criterion) {
             black_box(headless.render(&f, w, h).expect("a picture"))
         })
     });
+    big_trees(&mut group, &mut headless, &builder, &content);
     let gpu = &headless.gpu;
     let mut buffer = TreeBuffer::new(&gpu.device, 1 << 20);
     let batch = random_tree(1_000);
@@ -108,6 +109,45 @@ fn frame(c: &mut Criterion) {
         })
     });
     group.finish();
+}
+
+/// The tree's layer with trees of Rescue's size and of a million edges: a still camera
+/// (the layer reused: a stopped planner's frame), and an orbiting one with the window's
+/// level of detail on a software renderer (the newest 50,000 edges) and without it.
+fn big_trees(
+    group: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    headless: &mut Headless,
+    builder: &FrameBuilder,
+    content: &FrameContent<'_>,
+) {
+    let (w, h) = (1280, 720);
+    for (label, n) in [("602", 602), ("50k", 50_000), ("1m", 1_000_000)] {
+        let tree = random_tree(n);
+        let mut f = builder.frame(content);
+        f.tree = TreeLines {
+            id: 1_000 + n as u64,
+            segments: &tree,
+            rewritten: &[],
+            value_range: (0.0, 5.0),
+            width_px: 1.5,
+        };
+        group.bench_function(format!("frame_1280x720_{label}_edges_still"), |b| {
+            b.iter(|| black_box(headless.render(&f, w, h).expect("a picture")))
+        });
+        if n < 1_000_000 {
+            continue;
+        }
+        for (lod, budget) in [("lod_50k", Some(50_000)), ("full", None)] {
+            headless.renderer.set_level_of_detail(budget);
+            group.bench_function(format!("frame_1280x720_1m_edges_orbit_{lod}"), |b| {
+                b.iter(|| {
+                    f.camera.orbit(0.01, 0.0);
+                    black_box(headless.render(&f, w, h).expect("a picture"))
+                })
+            });
+        }
+        headless.renderer.set_level_of_detail(None);
+    }
 }
 
 /// A 10 × 10 map: a hill, a valley, a disc.

@@ -71,6 +71,18 @@ fn signal(child: &Child, name: &str) {
     assert!(ok.success());
 }
 
+/// Waits until the benchmark in `dir` has stored its first run, or `child` has ended.
+fn started(child: &mut Child, dir: &Path) {
+    let t = Instant::now();
+    while std::fs::metadata(dir.join("records.jsonl")).map_or(true, |m| m.len() == 0) {
+        if child.try_wait().expect("wait").is_some() {
+            return;
+        }
+        assert!(t.elapsed() < Duration::from_secs(60), "the benchmark does not start");
+        std::thread::sleep(Duration::from_millis(5));
+    }
+}
+
 /// Waits for `child`, at most a minute; its exit code (`None`: killed by a signal).
 fn wait(child: &mut Child) -> (Option<i32>, String) {
     let t = Instant::now();
@@ -108,7 +120,10 @@ fn interrupted_benchmarks_resume_to_the_uninterrupted_result() {
     {
         let dir = tmp.path().join(format!("trial{trial}"));
         let mut child = spawn(&BENCH, &dir);
-        std::thread::sleep(Duration::from_millis(rng.random_range(150..1200)));
+        // Once a run is stored, the benchmark watches for signals (before, a signal finds
+        // the program starting up); then a random moment of the rest.
+        started(&mut child, &dir);
+        std::thread::sleep(Duration::from_millis(rng.random_range(0..900)));
         match *how {
             "twice" => {
                 signal(&child, "-INT");
