@@ -1,7 +1,10 @@
 //! The renderer: draws a [`FrameDesc`] into a [`RenderTarget`] (an offscreen texture here, the
-//! window's surface in the viewer). One 3-D pass with depth and MSAA 4× (opaque meshes, the
-//! tree in one call (two with its outline), the other lines, translucent meshes back to front), resolved into the
-//! target's sRGB view, then the egui overlay over it into the target's non-sRGB view. It owns
+//! window's surface in the viewer). The 3-D picture has depth and MSAA 4×: opaque meshes, the
+//! tree in one call (two with its outline), the other lines, translucent meshes back to front.
+//! With MSAA the first two live in the kept [`super::tree_layer`] (only new edges drawn onto
+//! it), copied into the frame's targets before the rest is drawn over them; without, one pass
+//! draws all. The picture is resolved into the target's sRGB view, then the egui overlay is
+//! drawn over it into the target's non-sRGB view. It owns
 //! the per-frame uniforms, the MSAA and depth targets (remade when the size changes) and the
 //! pipelines of [`super::meshes`], [`super::lines`] and [`super::overlay`].
 

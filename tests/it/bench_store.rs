@@ -78,7 +78,10 @@ fn started(child: &mut Child, dir: &Path) {
         if child.try_wait().expect("wait").is_some() {
             return;
         }
-        assert!(t.elapsed() < Duration::from_secs(60), "the benchmark does not start");
+        assert!(
+            t.elapsed() < Duration::from_secs(60),
+            "the benchmark does not start"
+        );
         std::thread::sleep(Duration::from_millis(5));
     }
 }

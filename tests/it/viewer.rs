@@ -679,7 +679,10 @@ fn the_window_stops_its_planner_at_iterations_and_reports_frame_times() {
         .nth(1)
         .and_then(|r| r.split(',').next())
         .and_then(|n| n.parse::<u64>().ok());
-    assert!(reused.is_some_and(|n| n > 0), "the layer was never reused: {stderr}");
+    assert!(
+        reused.is_some_and(|n| n > 0),
+        "the layer was never reused: {stderr}"
+    );
 }
 
 /// With `--compare` the exit line gives each run's N, X and expanding time, RRT's and
