@@ -133,8 +133,9 @@ struct ViewArgs {
     /// A recording's length, seconds.
     #[arg(long, default_value_t = 10.0, requires = "record", value_parser = positive_seconds)]
     duration: f64,
-    /// A recording's camera: still, or orbiting the scene once over the film.
-    #[arg(long, value_enum, default_value = "still", requires = "record")]
+    /// The camera: still, or orbiting the scene once (over a recording, or over --frames in
+    /// the window: to time frames with the camera moving).
+    #[arg(long, value_enum, default_value = "still")]
     camera: CameraArg,
     /// The planner.
     #[arg(long, value_enum, default_value = "trrt")]

@@ -70,6 +70,7 @@ set); render a picture instead with --render OUT.png, or run under a virtual dis
         run: args.path.is_none(),
         frames: args.frames,
         screenshot: args.screenshot.clone(),
+        orbit: args.camera == crate::CameraArg::Orbit,
     };
     let report = flycrane::app::window::run(viewer, options)?;
     eprintln!("{}", exit_line(&report));

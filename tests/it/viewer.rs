@@ -685,6 +685,33 @@ fn the_window_stops_its_planner_at_iterations_and_reports_frame_times() {
     );
 }
 
+/// `--camera orbit` turns the window's camera every frame: each frame then draws the tree's
+/// layer whole (the smoke test of the scripted orbit that times a moving camera).
+#[test]
+fn a_scripted_orbit_moves_the_camera_every_frame() {
+    if skipped_without_xvfb() {
+        return;
+    }
+    let stderr = walled_off_300(&["--camera", "orbit"]);
+    let line = exit_line(&stderr);
+    let whole = line
+        .split("drawn whole ")
+        .nth(1)
+        .and_then(|r| r.split(' ').next())
+        .and_then(|n| n.parse::<u64>().ok())
+        .unwrap_or(0);
+    let frames = line
+        .split("after ")
+        .nth(1)
+        .and_then(|r| r.split(' ').next())
+        .and_then(|n| n.parse::<u64>().ok())
+        .unwrap_or(u64::MAX);
+    assert!(
+        whole + 1 >= frames,
+        "the camera did not move every frame: {line}"
+    );
+}
+
 /// With `--compare` the exit line gives each run's N, X and expanding time, RRT's and
 /// T-RRT's, and a median frame time with no frames is "not measured", never "-".
 #[test]

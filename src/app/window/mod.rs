@@ -35,6 +35,9 @@ pub struct WindowOptions {
     pub frames: Option<u64>,
     /// Write a screenshot here when closing after `frames`.
     pub screenshot: Option<PathBuf>,
+    /// Turn the camera round the scene every frame, once over `frames` (else a degree a
+    /// frame): a scripted orbit, to time frames with the camera moving.
+    pub orbit: bool,
 }
 
 /// What a window session did.
@@ -185,6 +188,15 @@ impl App {
         };
         self.state.update();
         self.state.advance_playback(self.pacing.playback_step());
+        if self.options.orbit {
+            let turn = self
+                .options
+                .frames
+                .map_or(1f32.to_radians(), |n| std::f32::consts::TAU / n as f32);
+            let mut camera = self.state.open().camera();
+            camera.orbit(turn, 0.0);
+            self.state.open_mut().set_camera(camera);
+        }
         let pass = g.run_ui(&mut self.ui, &mut self.state);
         g.render_views(&self.state, pass.view_px, self.ui.view.legend)?;
         if g.present(&pass) {

@@ -40,10 +40,11 @@ struct View {
 }
 
 /// A view's level of detail while the camera moves: on a software renderer (lavapipe), the
-/// newest 50,000 segments of the tree (about 100 ms of drawing at 1280 × 720 on two cores);
-/// on a GPU, every segment.
+/// newest 10,000 segments of the tree (orbiting a million-node tree then takes about 220 ms a
+/// frame at 1280 × 720 under Xvfb, against 180 ms with no tree to speak of); on a GPU, every
+/// segment.
 fn level_of_detail(gpu: &Gpu) -> Option<u64> {
-    (gpu.adapter.get_info().device_type == wgpu::DeviceType::Cpu).then_some(50_000)
+    (gpu.adapter.get_info().device_type == wgpu::DeviceType::Cpu).then_some(10_000)
 }
 
 /// One egui pass, laid out and tessellated: what the UI asked for and what to paint.
