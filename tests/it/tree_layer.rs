@@ -65,6 +65,15 @@ fn frame<'a>(
     f
 }
 
+/// Rescue's frame builder and its camera at the test's size.
+fn rescue() -> (FrameBuilder, Camera) {
+    let path = crate::common::manifest_dir().join("scenes/rescue.toml");
+    let scene = scene::load_file(&path).expect("rescue loads");
+    let builder = FrameBuilder::new(&scene);
+    let camera = builder.camera(SIZE.0 as f32 / SIZE.1 as f32);
+    (builder, camera)
+}
+
 fn draw(h: &mut Headless, f: &FrameDesc<'_>) -> RgbaImage {
     h.render(f, SIZE.0, SIZE.1).expect("a picture")
 }
@@ -79,10 +88,7 @@ fn differing(a: &RgbaImage, b: &RgbaImage) -> usize {
 
 #[test]
 fn growing_draws_only_new_segments_and_equals_a_full_redraw() {
-    let path = crate::common::manifest_dir().join("scenes/rescue.toml");
-    let scene = scene::load_file(&path).expect("rescue loads");
-    let builder = FrameBuilder::new(&scene);
-    let camera = builder.camera(SIZE.0 as f32 / SIZE.1 as f32);
+    let (builder, camera) = rescue();
     let tree = tangle(30_000);
     let mut h = Headless::new().expect("an adapter");
     if h.renderer.samples() < 2 {
@@ -131,10 +137,7 @@ fn growing_draws_only_new_segments_and_equals_a_full_redraw() {
 
 #[test]
 fn a_moving_camera_draws_the_newest_segments_and_a_still_one_all() {
-    let path = crate::common::manifest_dir().join("scenes/rescue.toml");
-    let scene = scene::load_file(&path).expect("rescue loads");
-    let builder = FrameBuilder::new(&scene);
-    let camera = builder.camera(SIZE.0 as f32 / SIZE.1 as f32);
+    let (builder, camera) = rescue();
     let tree = tangle(20_000);
     let mut h = Headless::new().expect("an adapter");
     if h.renderer.samples() < 2 {
