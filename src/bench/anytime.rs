@@ -36,15 +36,6 @@ pub fn checkpoints(limit_s: f64) -> Vec<f64> {
         .collect()
 }
 
-/// The checkpoints within the longest time limit of `records`.
-pub fn checkpoints_of(records: &[Record]) -> Vec<f64> {
-    let limit = records
-        .iter()
-        .map(|r| r.settings.max_time_s)
-        .fold(0.0, f64::max);
-    checkpoints(limit)
-}
-
 /// The best path cost `t` s into a run with `progress`; `None` before its first path.
 pub fn best_at(progress: &[Improvement], t: f64) -> Option<f64> {
     let k = progress.partition_point(|i| i.time_s <= t);
@@ -113,14 +104,19 @@ pub fn csv_fields(r: &Record, times: &[f64]) -> String {
 
 /// table.md's anytime table: per scene and planner, the medians over the runs of the first
 /// path's time and MW, the final MW (unsmoothed) and the best cost at each checkpoint
-/// (∞: fewer than half the runs had a path by then).
-pub fn table_markdown(scene_names: &[&str], entries: &[Entry], records: &[Record]) -> String {
-    let times = checkpoints_of(records);
+/// (∞: fewer than half the runs had a path by then), at the checkpoints `times`
+/// ([`super::Bench::checkpoints`]).
+pub fn table_markdown(
+    scene_names: &[&str],
+    entries: &[Entry],
+    records: &[Record],
+    times: &[f64],
+) -> String {
     let mut out = String::from(
         "Anytime (medians over the runs, unsmoothed; best cost = MW + w x length):\n\n\
          | scene | planner | t first (s) | MW first | MW end |",
     );
-    for t in &times {
+    for t in times {
         let _ = write!(out, " best at {t} s |");
     }
     out.push_str("\n|---|---|---|---|---|");
@@ -138,7 +134,7 @@ pub fn table_markdown(scene_names: &[&str], entries: &[Entry], records: &[Record
                 first(|f| f.mechanical_work),
                 median(mine.iter().map(|r| r.raw_mechanical_work))
             );
-            for cost in convergence(records, s, e, &times) {
+            for cost in convergence(records, s, e, times) {
                 let _ = write!(out, " {cost:.3e} |");
             }
             out.push('\n');

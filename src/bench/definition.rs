@@ -69,6 +69,18 @@ impl Bench {
         self.scenes.iter().map(|s| s.name.as_str()).collect()
     }
 
+    /// The checkpoint times (s) of runs.csv's and the anytime table's best costs: those
+    /// within the longest time limit of any entry.
+    pub fn checkpoints(&self) -> Vec<f64> {
+        let limit = self
+            .scenes
+            .iter()
+            .flat_map(|s| &s.entries)
+            .map(|e| e.job.settings.max_time_s)
+            .fold(0.0, f64::max);
+        super::anytime::checkpoints(limit)
+    }
+
     /// Every run of the benchmark, all shards.
     pub fn all_runs(&self) -> Vec<RunId> {
         run_list(self.scenes.len(), self.entries().len(), self.runs)

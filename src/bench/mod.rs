@@ -8,7 +8,7 @@
 //! profile.
 
 use crate::planner::metrics::{PathMetrics, arc_lengths, point_at};
-use crate::planner::parameters::{self, PARAMETERS, Settings};
+use crate::planner::parameters::{PARAMETERS, Settings};
 use crate::planning::{self, Job};
 use crate::problem::{Problem, StateOf};
 use crate::validity::Inspection;
@@ -180,13 +180,11 @@ pub struct Control<'a> {
     pub finished: &'a (dyn Fn(&Record) + Sync),
 }
 
-/// Runs `ids` (all of scene `scene`, whose entries are `entries`) on `problem`, in
-/// parallel, each single-threaded and seeded by its id. Runs not started when
-/// `control.stop` is set are skipped. The finished runs come back in `ids` order, whatever
-/// the threads did.
+/// Runs `ids` (all of one scene, `problem`, whose entries are `entries`) in parallel, each
+/// single-threaded and seeded by its id. Runs not started when `control.stop` is set are
+/// skipped. The finished runs come back in `ids` order, whatever the threads did.
 pub fn run<P: Problem>(
     problem: &P,
-    scene: usize,
     entries: &[Entry],
     ids: &[RunId],
     control: &Control,
@@ -214,11 +212,7 @@ pub fn run<P: Problem>(
             .as_ref()
             .map(|p| profile(problem, p, PROFILE_STEPS))
             .unwrap_or_default();
-        let record = Record {
-            scene,
-            entry: id.entry,
-            ..record(&job, &r, profile)
-        };
+        let record = record(*id, &job, &r, profile);
         (control.finished)(&record);
         Ok(Some(record))
     };
@@ -230,12 +224,12 @@ pub fn run<P: Problem>(
     Ok(done.into_iter().flatten().collect())
 }
 
-/// The record of run `r` of `job` (its scene and entry set by the caller).
-fn record<T>(job: &Job, r: &planning::Run<T>, profile: Vec<Ranges>) -> Record {
+/// The record of run `id`, `r`, made by `job`.
+fn record<T>(id: RunId, job: &Job, r: &planning::Run<T>, profile: Vec<Ranges>) -> Record {
     Record {
-        scene: 0,
-        entry: 0,
-        seed: job.seed,
+        scene: id.scene,
+        entry: id.entry,
+        seed: id.seed,
         solved: r.path.is_some(),
         time_s: r.time_s,
         nodes: r.nodes,
@@ -330,9 +324,7 @@ pub fn table_markdown(scene_names: &[&str], entries: &[Entry], records: &[Record
             let r = row(records, s, e);
             let _ = write!(out, "| {scene} | {} |", entry.name);
             for (name, v) in &entry.swept {
-                let shown =
-                    parameters::lookup(name).map_or_else(|_| v.to_string(), |p| p.format(*v));
-                let _ = write!(out, " {shown} |");
+                let _ = write!(out, " {} |", sweep::shown(name, *v));
             }
             let _ = writeln!(
                 out,

@@ -14,7 +14,7 @@
 
 use super::definition::{Bench, FORMAT};
 use super::runs::RunId;
-use super::{Record, anytime, csv_header, csv_row};
+use super::{Record, csv_header, csv_row};
 use std::collections::HashSet;
 use std::fs::{File, OpenOptions};
 use std::io::Write;
@@ -123,7 +123,7 @@ impl Folder {
             })?;
             whole(&manifest, text.as_bytes())?;
         }
-        let checkpoints = checkpoints(bench);
+        let checkpoints = bench.checkpoints();
         let records_path = dir.join(RECORDS);
         rewrite_records(&records_path, &held)?;
         let csv_path = dir.join(RUNS_CSV);
@@ -177,17 +177,6 @@ impl Folder {
             records,
         )
     }
-}
-
-/// The checkpoint times runs.csv has columns for: those within the longest time limit.
-pub fn checkpoints(bench: &Bench) -> Vec<f64> {
-    let limit = bench
-        .scenes
-        .iter()
-        .flat_map(|s| &s.entries)
-        .map(|e| e.job.settings.max_time_s)
-        .fold(0.0, f64::max);
-    anytime::checkpoints(limit)
 }
 
 /// The definition and the records of the benchmark in `dir` (records in run-list order,

@@ -116,14 +116,16 @@ pub fn apply(mut settings: Settings, combination: &Combination) -> Settings {
     settings
 }
 
+/// A swept value as reports write it (`true`/`false` for a switch).
+pub fn shown(name: &str, v: f64) -> String {
+    lookup(name).map_or_else(|_| v.to_string(), |p| p.format(v))
+}
+
 /// A combination as reports label it: `temperature_rate=0.5 goal_bias=0.2`.
 pub fn label(combination: &[(String, f64)]) -> String {
     combination
         .iter()
-        .map(|(n, v)| {
-            let shown = lookup(n).map_or_else(|_| v.to_string(), |p| p.format(*v));
-            format!("{n}={shown}")
-        })
+        .map(|(n, v)| format!("{n}={}", shown(n, *v)))
         .collect::<Vec<_>>()
         .join(" ")
 }

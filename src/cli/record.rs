@@ -78,7 +78,7 @@ impl<D: Problem> Filmed<D> {
     }
 
     /// Steps until the first path, `target` expansions, or the run's limits.
-    fn advance(&mut self, target: u64, job: &Job, domain: &D) {
+    fn step_until(&mut self, target: u64) {
         let (max_x, max_t) = self.limit;
         while !self.planner.is_solved()
             && self.planner.expansions() < target.min(max_x)
@@ -86,6 +86,11 @@ impl<D: Problem> Filmed<D> {
         {
             self.planner.step();
         }
+    }
+
+    /// Steps as [`Self::step_until`] does, then brings the drawn tree and path up to date.
+    fn advance(&mut self, target: u64, job: &Job, domain: &D) {
+        self.step_until(target);
         if self.algorithm.rewires(self.planner.is_solved()) {
             // Rewired edges moved: draw the tree afresh.
             self.tree = TreeSegments::new(self.id);
@@ -105,13 +110,7 @@ impl<D: Problem> Filmed<D> {
 
     /// When its first path comes (expansions), or where it ends without one.
     fn first_path(mut self) -> (Option<u64>, u64) {
-        let (max_x, max_t) = self.limit;
-        while !self.planner.is_solved()
-            && self.planner.expansions() < max_x
-            && max_t.is_none_or(|t| self.started.elapsed() < t)
-        {
-            self.planner.step();
-        }
+        self.step_until(u64::MAX);
         let x = self.planner.expansions();
         (self.planner.is_solved().then_some(x), x)
     }

@@ -295,18 +295,19 @@ impl Renderer {
                         }
                         _ => None,
                     };
-                    let (load, first) = match work {
-                        LayerWork::Whole => {
-                            (wgpu::LoadOp::Clear(clear), Some(reduced.unwrap_or(0)))
+                    // How the layer's pass starts, and the first segment it draws.
+                    let layer_pass = match work {
+                        LayerWork::Whole => Some((
+                            wgpu::LoadOp::Clear(clear),
+                            wgpu::LoadOp::Clear(1.0),
+                            reduced.unwrap_or(0),
+                        )),
+                        LayerWork::Append(from) => {
+                            Some((wgpu::LoadOp::Load, wgpu::LoadOp::Load, from))
                         }
-                        LayerWork::Append(from) => (wgpu::LoadOp::Load, Some(from)),
-                        LayerWork::None => (wgpu::LoadOp::Load, None),
+                        LayerWork::None => None,
                     };
-                    if let Some(first) = first {
-                        let depth_load = match work {
-                            LayerWork::Whole => wgpu::LoadOp::Clear(1.0),
-                            _ => wgpu::LoadOp::Load,
-                        };
+                    if let Some((load, depth_load, first)) = layer_pass {
                         let mut pass = scene_pass(
                             &mut encoder,
                             "tree layer",

@@ -23,7 +23,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use std::collections::HashSet;
 use std::path::Path;
 use std::process::ExitCode;
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
 
 /// Checks a problem's start and goal and makes its entries: each planner × each
@@ -70,7 +70,6 @@ impl Visit for Prepare<'_> {
 
 /// Runs some of a problem's runs.
 struct RunScene<'a> {
-    scene: usize,
     entries: &'a [Entry],
     ids: &'a [RunId],
     control: &'a Control<'a>,
@@ -80,7 +79,7 @@ impl Visit for RunScene<'_> {
     type Output = Result<Vec<Record>, bench::BenchError>;
 
     fn visit<K: Kind>(self, problem: K) -> Result<Vec<Record>, bench::BenchError> {
-        bench::run(&problem, self.scene, self.entries, self.ids, self.control)
+        bench::run(&problem, self.entries, self.ids, self.control)
     }
 }
 
@@ -228,7 +227,6 @@ fn run_all(
         move || workers.min(total - finished.load(Ordering::SeqCst))
     };
     let interrupt = signals::Interrupt::install(folder.clone(), bar.clone(), left)?;
-    let failed_store = AtomicBool::new(false);
     let failure: Mutex<Option<anyhow::Error>> = Mutex::new(None);
     let failures = AtomicUsize::new(0);
     let stop = &interrupt.stop;
@@ -236,7 +234,6 @@ fn run_all(
         if let Some(f) = &folder
             && let Err(e) = f.append(r)
         {
-            failed_store.store(true, Ordering::SeqCst);
             stop.store(true, Ordering::SeqCst);
             let mut slot = failure.lock().unwrap_or_else(|p| p.into_inner());
             slot.get_or_insert(e.into());
@@ -260,7 +257,6 @@ fn run_all(
             continue;
         }
         let run = RunScene {
-            scene: s,
             entries: &scene.entries,
             ids: &ids,
             control: &control,
@@ -269,7 +265,8 @@ fn run_all(
     }
     bar.finish_and_clear();
     let failure = failure.into_inner().unwrap_or_else(|p| p.into_inner());
-    let stopped = interrupt.fired() && !failed_store.load(Ordering::SeqCst);
+    // A failed store also stops the runs; only a signal is an interruption.
+    let stopped = interrupt.fired() && failure.is_none();
     Ok((records, stopped, failure))
 }
 

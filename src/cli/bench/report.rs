@@ -16,7 +16,7 @@ pub fn tables(bench: &Bench, records: &[Record]) -> String {
     format!(
         "{}\n{}",
         bench::table_markdown(&names, entries, records),
-        bench::anytime::table_markdown(&names, entries, records)
+        bench::anytime::table_markdown(&names, entries, records, &bench.checkpoints())
     )
 }
 
