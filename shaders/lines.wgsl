@@ -90,11 +90,11 @@ fn corner(pa: vec3<f32>, pb: vec3<f32>, wa: f32, wb: f32, vid: u32) -> Corner {
         dir = dir / len;
     }
     let across = vec2<f32>(-dir.y, dir.x);
-    // (end, side) of the six corners of two triangles.
-    var ends = array<f32, 6>(0.0, 1.0, 1.0, 0.0, 1.0, 0.0);
-    var sides = array<f32, 6>(-1.0, -1.0, 1.0, -1.0, 1.0, 1.0);
-    let end = ends[vid];
-    let side = sides[vid];
+    // (end, side) of the six corners of two triangles: ends (0, 1, 1, 0, 1, 0) and sides
+    // (-1, -1, 1, -1, 1, 1), as bit masks (an indexed local array is slow on software
+    // renderers, which copy it for every vertex).
+    let end = f32((0x16u >> vid) & 1u);
+    let side = select(-1.0, 1.0, ((0x34u >> vid) & 1u) == 1u);
     let width = mix(wa, wb, end);
     let along = select(-1.0, 1.0, end > 0.5);
     let offset_px = (across * side + dir * along) * (0.5 * width);
@@ -133,7 +133,7 @@ struct TreeIn {
 @vertex
 fn vs_tree(@builtin(vertex_index) vid: u32, s: TreeIn) -> VertexOut {
     let w = globals.tree_width_and_bias.x;
-    let k = corner(s.a_position, s.b_position, w, w, vid);
+    let k = corner(s.a_position, s.b_position, w, w, vid % 6u);
     let low = globals.viewport_and_tree_range.z;
     let high = globals.viewport_and_tree_range.w;
     let value = mix(s.a_value, s.b_value, k.end);
@@ -151,7 +151,7 @@ fn vs_tree(@builtin(vertex_index) vid: u32, s: TreeIn) -> VertexOut {
 @vertex
 fn vs_tree_outline(@builtin(vertex_index) vid: u32, s: TreeIn) -> VertexOut {
     let w = globals.tree_width_and_bias.z;
-    let k = corner(s.a_position, s.b_position, w, w, vid);
+    let k = corner(s.a_position, s.b_position, w, w, vid % 6u);
     var out: VertexOut;
     out.clip = k.clip;
     out.color = globals.tree_outline_color;

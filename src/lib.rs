@@ -17,6 +17,7 @@
 //! | [`spaces`] | planning spaces: the FlyCrane (model + collision + bounds) and the 2-D cost map (tests and teaching) |
 //! | [`cost_slice`] | c(q) over a grid of two of the nine coordinates, the other seven fixed: cost or why infeasible per cell, in parallel (the viewer's slice panel) |
 //! | [`validity`] | the full verdict on one configuration: statics + bounds + collision, every violation named; what `inspect` prints |
+//! | [`ranges`] | the Fig. 6 tension and force ranges along a path, and their limits |
 //! | [`problem`] | one trait for every kind of scene: space, ends, settings, the state from text, `inspect`'s report, waypoints, verdicts, frames; the types they share (the tree's segments) |
 //! | [`kinds`] | each kind of scene in its own module (the FlyCrane, the cost map), one `Kind` impl each, and the registry listing them: [`kinds::SceneFile`], [`kinds::load_any_file`] (the `kind` key picks the loader), [`kinds::dispatch`]; every subcommand is a `Visit` |
 //! | [`planning`] | one planning job on a problem (settings → planner → smoothing → metrics) and the path JSON, written and read back; what `plan` runs |
@@ -24,6 +25,7 @@
 //! | [`output`] | output files checked first and written whole (a temporary file renamed into place) |
 //! | [`recording`] | films of the planner (`view --record`): the schedule of frames, GIF and MP4 encoders |
 //! | [`render`] | wgpu: draws a frame description (meshes, lines, the tree, an egui overlay) offscreen or into a surface; camera, colormaps; knows nothing of planning |
+//! | [`web`] | the viewer in the browser: the demo named in the page's address, the page's glue (wasm32) |
 //! | [`app`] | the desktop viewer: its state, runs and playback, the side panel's panels (`ProblemUi`: what differs per kind), the shortcuts, the winit window |
 //!
 //! docs/architecture.md walks the data flow and says how to add a parameter, a kind of
@@ -34,6 +36,7 @@
 //! never sees a scene or a planner.
 
 pub mod app;
+#[cfg(not(target_arch = "wasm32"))]
 pub mod bench;
 pub mod collision;
 pub mod cost_slice;
@@ -43,8 +46,11 @@ pub mod output;
 pub mod planner;
 pub mod planning;
 pub mod problem;
+pub mod ranges;
+#[cfg(not(target_arch = "wasm32"))]
 pub mod recording;
 pub mod render;
 pub mod scene;
 pub mod spaces;
 pub mod validity;
+pub mod web;

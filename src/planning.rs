@@ -14,7 +14,7 @@ use crate::planner::{
 use crate::problem::{Problem, StateOf};
 use serde::Serialize;
 use std::sync::Arc;
-use std::time::Instant;
+use web_time::Instant;
 
 /// What to run.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -3,9 +3,9 @@
 //! at [`PROFILE_STEPS`] evenly spaced steps (cost, tension and force ranges: the paper's
 //! Fig. 6 for this path), which the side panel plots under the playback slider.
 
-use crate::bench::Ranges;
 use crate::planner::metrics::{arc_lengths, point_at};
 use crate::problem::{Problem, StateOf};
+use crate::ranges::Ranges;
 
 /// Steps along the path of its profile (cost, tension and force ranges).
 pub const PROFILE_STEPS: usize = 100;

@@ -137,6 +137,28 @@ impl<D: Problem> PlannerRun<D> {
         })
     }
 
+    /// A fingerprint of the trees received so far ([`tree_fingerprint`]): equal on two
+    /// runs that grew the same trees (the browser's against the desktop's).
+    pub fn fingerprint(&self) -> u64 {
+        tree_fingerprint(self.nodes.iter().map(Vec::as_slice))
+    }
+
+    /// What the page's status shows of this run (JSON): planner, N, X, running, outcome,
+    /// fingerprint, best cost, expanding time.
+    pub fn summary(&self) -> serde_json::Value {
+        let stats = self.stats();
+        serde_json::json!({
+            "planner": self.algorithm.label(),
+            "nodes": stats.nodes,
+            "expansions": stats.expansions,
+            "running": stats.running,
+            "finished": self.outcome_text(),
+            "fingerprint": format!("{:016x}", self.fingerprint()),
+            "best_cost": self.best_cost(),
+            "expanding_s": stats.elapsed_s,
+        })
+    }
+
     /// avgC, maxC, MW, IC and length (docs/design.md §Metrics) of the path shown, once there is one.
     pub fn metrics(&self) -> Option<&PathMetrics> {
         self.metrics.as_ref()
@@ -435,12 +457,36 @@ impl<D: Problem> PlannerRun<D> {
     }
 }
 
+/// FNV-1a (64 bits) over every node of `trees`, tree by tree in the order added: the bits
+/// of its drawn position and of its cost. Two runs with the same fingerprint grew the same
+/// trees (to the last bit of every cost).
+pub fn tree_fingerprint<'a>(trees: impl IntoIterator<Item = &'a [([f32; 3], f64)]>) -> u64 {
+    const PRIME: u64 = 0x0000_0100_0000_01b3;
+    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
+    let mut eat = |bytes: &[u8]| {
+        for b in bytes {
+            hash = (hash ^ u64::from(*b)).wrapping_mul(PRIME);
+        }
+    };
+    for (t, tree) in trees.into_iter().enumerate() {
+        eat(&(t as u32).to_le_bytes());
+        for (p, cost) in tree {
+            for x in p {
+                eat(&x.to_bits().to_le_bytes());
+            }
+            eat(&cost.to_bits().to_le_bytes());
+        }
+    }
+    hash
+}
+
 /// No edges yet: each tree's nodes (its root) without one.
 fn nodes_roots<T>(nodes: &[Vec<T>]) -> Vec<Vec<Option<u32>>> {
     nodes.iter().map(|t| vec![None; t.len()]).collect()
 }
 
-/// Smooths `path` by length on its own thread (the UI never waits for it).
+/// Smooths `path` by length on its own thread (the UI never waits for it); in the browser,
+/// which has no threads, at once.
 fn smooth_in_background<S: Space + 'static>(
     space: &Arc<S>,
     settings: &Settings,
@@ -450,19 +496,24 @@ fn smooth_in_background<S: Space + 'static>(
     let (tx, rx) = mpsc::channel();
     let space = Arc::clone(space);
     let resolution = settings.params.edge_resolution;
-    // Where no thread can be made, the sender is dropped and the raw path stays shown.
-    let _ = std::thread::Builder::new()
-        .name("flycrane-smoothing".into())
-        .spawn(move || {
-            let smoothed = smoothing::shortcut(
-                &space,
-                &path,
-                resolution,
-                Smoothing::Length,
-                smoothing::DEFAULT_ATTEMPTS,
-                seed,
-            );
-            let _ = tx.send(smoothed);
-        });
+    let smooth = move || {
+        let smoothed = smoothing::shortcut(
+            &space,
+            &path,
+            resolution,
+            Smoothing::Length,
+            smoothing::DEFAULT_ATTEMPTS,
+            seed,
+        );
+        let _ = tx.send(smoothed);
+    };
+    if cfg!(target_arch = "wasm32") {
+        smooth();
+    } else {
+        // Where no thread can be made, the sender is dropped and the raw path stays shown.
+        let _ = std::thread::Builder::new()
+            .name("flycrane-smoothing".into())
+            .spawn(smooth);
+    }
     rx
 }

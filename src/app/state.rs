@@ -46,6 +46,9 @@ pub enum ViewerError {
     /// The scene cannot become a problem.
     #[error(transparent)]
     Kind(#[from] crate::kinds::KindError),
+    /// A planner parameter cannot take the value asked for.
+    #[error(transparent)]
+    Parameter(#[from] crate::planner::parameters::ParameterError),
 }
 
 /// Which end of the problem.

@@ -101,16 +101,35 @@ impl ViewerUi {
     pub fn controls_ui(&mut self, ui: &mut egui::Ui, viewer: &mut Viewer) -> Actions {
         let mut open = None;
         let actions = viewer.open_mut().controls_ui(self, ui, &mut open);
-        if let Some(path) = open {
-            match viewer.open_scene(std::path::Path::new(path.trim())) {
-                Ok(()) => {
-                    self.scene.error = None;
-                    viewer.fit_camera(self.aspect.0);
-                }
-                Err(e) => self.scene.error = Some(e.to_string()),
-            }
+        if let Some(request) = open {
+            let opened = open_request(viewer, request.trim());
+            self.opened(viewer, opened);
         }
         actions
+    }
+
+    /// Opens `scene` (a file the page was handed, in the browser) as the scene picker opens
+    /// one: on an error the open scene stays and the picker shows why.
+    pub fn open_scene(
+        &mut self,
+        viewer: &mut Viewer,
+        scene: Result<crate::kinds::SceneFile, crate::scene::SceneError>,
+    ) {
+        let opened = scene
+            .map_err(super::ViewerError::from)
+            .and_then(|s| viewer.open_scene_file(s));
+        self.opened(viewer, opened);
+    }
+
+    /// Shows the outcome of opening a scene: its view fitted, or the error.
+    fn opened(&mut self, viewer: &mut Viewer, opened: Result<(), super::ViewerError>) {
+        match opened {
+            Ok(()) => {
+                self.scene.error = None;
+                viewer.fit_camera(self.aspect.0);
+            }
+            Err(e) => self.scene.error = Some(e.to_string()),
+        }
     }
 
     /// The keyboard shortcuts of [`shortcuts::SHORTCUTS`] (when no text field has the
@@ -219,4 +238,23 @@ impl ViewerUi {
         ui.allocate_rect(rect, egui::Sense::hover());
         size
     }
+}
+
+/// Opens the scene the scene picker asked for: a file (in the browser, a built-in scene by
+/// name; files come from the user's disk through the page, [`crate::web`]).
+fn open_request(viewer: &mut Viewer, request: &str) -> Result<(), super::ViewerError> {
+    #[cfg(target_arch = "wasm32")]
+    {
+        let scene = crate::kinds::builtin_scene(request).ok_or_else(|| {
+            super::ViewerError::from(crate::scene::SceneError {
+                file: request.to_string(),
+                location: None,
+                key: None,
+                message: "no built-in scene of that name; open a file from your disk".into(),
+            })
+        })??;
+        viewer.open_scene_file(scene)
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    viewer.open_scene(std::path::Path::new(request))
 }

@@ -34,6 +34,8 @@ pub trait OpenViewer: Any {
     fn set_compare(&mut self, compare: bool) -> Result<(), ViewerError>;
     /// The planner beside the chosen one in compare mode (see [`ViewerState::set_versus`]).
     fn set_versus(&mut self, versus: Algorithm) -> Result<(), ViewerError>;
+    /// Switches step tracing (the captions) on or off (see [`ViewerState::set_tracing`]).
+    fn set_tracing(&mut self, on: bool);
     /// Takes the planners' reports (see [`ViewerState::update`]).
     fn update(&mut self) -> usize;
     /// Advances the playbacks.
@@ -51,6 +53,9 @@ pub trait OpenViewer: Any {
     fn run_names(&self) -> Vec<&'static str>;
     /// Fits the camera to the scene at `aspect`.
     fn fit_camera(&mut self, aspect: f32);
+    /// The state in brief, as JSON: scene, seed, parameters and each run's
+    /// [`summary`](super::run::PlannerRun::summary) (the browser page's status).
+    fn summary(&self) -> serde_json::Value;
     /// The number of views (runs): one, two in compare mode.
     fn views(&self) -> usize;
     /// Run `k`'s frame (see [`ViewerState::frame_of`]).
@@ -104,6 +109,9 @@ impl<P: Kind> OpenViewer for ViewerState<P> {
     fn set_versus(&mut self, versus: Algorithm) -> Result<(), ViewerError> {
         ViewerState::set_versus(self, versus)
     }
+    fn set_tracing(&mut self, on: bool) {
+        ViewerState::set_tracing(self, on)
+    }
     fn update(&mut self) -> usize {
         ViewerState::update(self)
     }
@@ -136,6 +144,15 @@ impl<P: Kind> OpenViewer for ViewerState<P> {
     }
     fn fit_camera(&mut self, aspect: f32) {
         ViewerState::fit_camera(self, aspect)
+    }
+    fn summary(&self) -> serde_json::Value {
+        serde_json::json!({
+            "scene": self.domain().name(),
+            "source": self.domain().source(),
+            "seed": self.seed(),
+            "parameters": self.settings().to_json(),
+            "runs": self.runs().iter().map(|r| r.summary()).collect::<Vec<_>>(),
+        })
     }
     fn views(&self) -> usize {
         self.runs().len()
@@ -248,7 +265,11 @@ impl Viewer {
     /// error (unreadable or invalid file, an invalid start or goal) nothing changes and the
     /// error says why.
     pub fn open_scene(&mut self, path: &Path) -> Result<(), ViewerError> {
-        let scene = kinds::load_any_file(path)?;
+        self.open_scene_file(kinds::load_any_file(path)?)
+    }
+
+    /// Replaces the scene by `scene`, as [`Viewer::open_scene`] does.
+    pub fn open_scene_file(&mut self, scene: SceneFile) -> Result<(), ViewerError> {
         let mut next = Viewer::for_scene(scene, self.0.algorithm(), self.0.seed())?;
         next.0.set_compare(self.0.is_comparing())?;
         next.0.set_camera(self.0.camera());

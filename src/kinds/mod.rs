@@ -120,6 +120,14 @@ pub fn default_scene() -> Result<SceneFile, SceneError> {
     )
 }
 
+/// The built-in scene called `name` ([`builtin::SCENES`]), loaded as any scene file; `None`
+/// where there is none of that name.
+pub fn builtin_scene(name: &str) -> Option<Result<SceneFile, SceneError>> {
+    let (name, text) = builtin::SCENES.iter().find(|(n, _)| *n == name)?;
+    let file = format!("<built-in {name}>");
+    Some(load_any_str(text, &file, Some(name), &builtin::Embedded))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -160,5 +168,16 @@ mod tests {
         assert!(matches!(scene, SceneFile::FlyCrane(_)));
         assert_eq!(scene.keyword(), "flycrane");
         assert_eq!(scene.source(), builtin::RESCUE_FILE);
+    }
+
+    #[test]
+    fn every_built_in_scene_loads_and_is_named_as_a_file() {
+        for (name, _) in builtin::SCENES {
+            let scene = builtin_scene(name)
+                .expect("listed")
+                .unwrap_or_else(|e| panic!("{name}: {e}"));
+            assert_eq!(scene.source(), format!("<built-in {name}>"));
+        }
+        assert!(builtin_scene("nowhere").is_none());
     }
 }

@@ -5,7 +5,8 @@
 
 use super::space::Space;
 use super::trrt::{Expansion, Planner};
-use std::time::{Duration, Instant};
+use std::time::Duration;
+use web_time::Instant;
 
 /// What an observer asks for after each iteration.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -1,5 +1,7 @@
-//! A planner on its own thread, driven by commands and reporting in batches: what a viewer
-//! needs to keep its UI responsive while the tree grows. Commands: run, pause, step N
+//! A planner driven by commands and reporting in batches: what a viewer needs to keep its UI
+//! responsive while the tree grows. On the desktop it runs on its own thread; in the browser,
+//! which has no threads, it runs on the caller's, one batch of a few milliseconds each time
+//! the caller takes its reports ([`Worker::inline`]): the same commands, reports and trees. Commands: run, pause, step N
 //! expansions, change the live parameters (T_rate, ρ, δ, …), stop (which hands the planner
 //! back). Reports: the nodes added since the last batch (with their configurations), a status
 //! (counters, temperatures, cost range, best cost, elapsed running time), the nodes an optimal
@@ -16,9 +18,12 @@ use super::observer::{Limits, Outcome};
 use super::space::Space;
 use super::trace::StepTrace;
 use super::trrt::{Counters, Improvement, Params, Planner, Rewired, TreeIndex};
+use std::cell::RefCell;
+use std::collections::VecDeque;
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender, TryRecvError};
 use std::thread::JoinHandle;
-use std::time::{Duration, Instant};
+use std::time::Duration;
+use web_time::Instant;
 
 /// What the worker is told to do.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -92,19 +97,33 @@ pub enum Report<St> {
     Improved(Improvement, Vec<St>),
 }
 
-/// The handle of a planner running on its own thread.
+/// The handle of a planner that runs on its own thread or, inline, on the caller's.
 pub struct Worker<S: Space + 'static> {
-    commands: Sender<Command>,
-    reports: Receiver<Report<S::State>>,
-    handle: Option<JoinHandle<Planner<S>>>,
+    inner: Inner<S>,
+}
+
+enum Inner<S: Space + 'static> {
+    Thread {
+        commands: Sender<Command>,
+        reports: Receiver<Report<S::State>>,
+        handle: Option<JoinHandle<Planner<S>>>,
+    },
+    Inline {
+        engine: Box<RefCell<Engine<S>>>,
+        reports: RefCell<VecDeque<Report<S::State>>>,
+    },
 }
 
 /// How long one batch of expansions may take before reporting.
 const BATCH_TIME: Duration = Duration::from_millis(8);
 
 impl<S: Space + 'static> Worker<S> {
-    /// Starts a thread that owns `planner`, paused; `limits` end its search.
+    /// Starts a thread that owns `planner`, paused; `limits` end its search. Where there
+    /// are no threads (the browser), the worker is [`Worker::inline`].
     pub fn spawn(planner: Planner<S>, limits: Limits) -> Self {
+        if cfg!(target_arch = "wasm32") {
+            return Self::inline(planner, limits);
+        }
         let (commands, command_rx) = mpsc::channel();
         let (report_tx, reports) = mpsc::channel();
         let handle = std::thread::Builder::new()
@@ -112,39 +131,98 @@ impl<S: Space + 'static> Worker<S> {
             .spawn(move || work(planner, limits, &command_rx, &report_tx))
             .ok();
         Self {
-            commands,
-            reports,
-            handle,
+            inner: Inner::Thread {
+                commands,
+                reports,
+                handle,
+            },
+        }
+    }
+
+    /// A worker without a thread, paused: each [`Worker::drain`] (or [`Worker::next`] with
+    /// nothing waiting) runs one batch of expansions on the caller's thread first.
+    pub fn inline(planner: Planner<S>, limits: Limits) -> Self {
+        Self {
+            inner: Inner::Inline {
+                engine: Box::new(RefCell::new(Engine::new(planner, limits))),
+                reports: RefCell::new(VecDeque::new()),
+            },
         }
     }
 
     /// Sends a command (ignored once the thread has ended).
     pub fn send(&self, command: Command) {
-        let _ = self.commands.send(command);
+        match &self.inner {
+            Inner::Thread { commands, .. } => {
+                let _ = commands.send(command);
+            }
+            Inner::Inline { engine, reports } => {
+                let status = engine.borrow_mut().command(command);
+                reports.borrow_mut().push_back(status);
+            }
+        }
     }
 
-    /// Every report that has arrived, without waiting.
+    /// Every report that has arrived, without waiting (inline: after one batch).
     pub fn drain(&self) -> Vec<Report<S::State>> {
-        self.reports.try_iter().collect()
+        match &self.inner {
+            Inner::Thread { reports, .. } => reports.try_iter().collect(),
+            Inner::Inline { engine, reports } => {
+                let mut reports = reports.borrow_mut();
+                engine
+                    .borrow_mut()
+                    .batch(BATCH_TIME, &mut |r| reports.push_back(r));
+                reports.drain(..).collect()
+            }
+        }
     }
 
-    /// Waits up to `timeout` for the next report.
+    /// Waits up to `timeout` for the next report (inline: runs batches until one comes, or
+    /// returns `None` at once when the planner is idle).
     pub fn next(&self, timeout: Duration) -> Option<Report<S::State>> {
-        self.reports.recv_timeout(timeout).ok()
+        match &self.inner {
+            Inner::Thread { reports, .. } => reports.recv_timeout(timeout).ok(),
+            Inner::Inline { engine, reports } => {
+                let mut reports = reports.borrow_mut();
+                if reports.is_empty() {
+                    engine
+                        .borrow_mut()
+                        .batch(BATCH_TIME, &mut |r| reports.push_back(r));
+                }
+                reports.pop_front()
+            }
+        }
     }
 
     /// Stops the thread and hands the planner back (`None` if the thread panicked).
     pub fn stop(mut self) -> Option<Planner<S>> {
-        let handle = self.handle.take()?;
-        drop(std::mem::replace(&mut self.commands, mpsc::channel().0));
-        handle.join().ok()
+        match std::mem::replace(
+            &mut self.inner,
+            Inner::Thread {
+                commands: mpsc::channel().0,
+                reports: mpsc::channel().1,
+                handle: None,
+            },
+        ) {
+            Inner::Thread {
+                commands, handle, ..
+            } => {
+                drop(commands);
+                handle?.join().ok()
+            }
+            Inner::Inline { engine, .. } => Some(engine.into_inner().planner),
+        }
     }
 }
 
 impl<S: Space + 'static> Drop for Worker<S> {
     fn drop(&mut self) {
-        if let Some(handle) = self.handle.take() {
-            drop(std::mem::replace(&mut self.commands, mpsc::channel().0));
+        if let Inner::Thread {
+            commands, handle, ..
+        } = &mut self.inner
+            && let Some(handle) = handle.take()
+        {
+            drop(std::mem::replace(commands, mpsc::channel().0));
             let _ = handle.join();
         }
     }
@@ -164,81 +242,87 @@ fn status<S: Space>(p: &Planner<S>, running: bool, elapsed: Duration) -> Status 
     }
 }
 
-/// The thread's loop. Returns the planner when the command channel closes.
-fn work<S: Space>(
-    mut planner: Planner<S>,
+/// The planner and what it was told: the same whether a thread or the caller drives it.
+struct Engine<S: Space> {
+    planner: Planner<S>,
     limits: Limits,
-    commands: &Receiver<Command>,
-    reports: &Sender<Report<S::State>>,
-) -> Planner<S> {
-    let mut running = false;
-    let mut steps_left: u64 = 0;
-    let mut elapsed = Duration::ZERO;
-    let mut finished = false;
-    loop {
-        let idle = finished || (!running && steps_left == 0);
-        let command = if idle {
-            match commands.recv_timeout(Duration::from_millis(200)) {
-                Ok(c) => Some(c),
-                Err(RecvTimeoutError::Timeout) => None,
-                Err(RecvTimeoutError::Disconnected) => return planner,
+    running: bool,
+    steps_left: u64,
+    elapsed: Duration,
+    finished: bool,
+}
+
+impl<S: Space> Engine<S> {
+    fn new(planner: Planner<S>, limits: Limits) -> Self {
+        Self {
+            planner,
+            limits,
+            running: false,
+            steps_left: 0,
+            elapsed: Duration::ZERO,
+            finished: false,
+        }
+    }
+
+    /// Nothing to do until the next command.
+    fn idle(&self) -> bool {
+        self.finished || (!self.running && self.steps_left == 0)
+    }
+
+    /// Obeys `c`; the status after it.
+    fn command(&mut self, c: Command) -> Report<S::State> {
+        match c {
+            Command::Run => self.running = true,
+            Command::Pause => {
+                self.running = false;
+                self.steps_left = 0;
             }
+            Command::Step(n) => {
+                self.running = false;
+                self.steps_left = n;
+            }
+            Command::SetParams(p) => self.planner.set_params(p),
+            Command::SetTracing(on) => self.planner.set_tracing(on),
+        }
+        Report::Status(status(&self.planner, self.running, self.elapsed))
+    }
+
+    /// The limit that ends the search now, if any (`batch`: the time spent in this batch).
+    fn limit_reached(&self, batch: Duration) -> Option<Outcome> {
+        let (p, l) = (&self.planner, &self.limits);
+        if l.max_expansions.is_some_and(|m| p.expansions() >= m) {
+            Some(Outcome::ExpansionLimit)
+        } else if l.max_nodes.is_some_and(|m| p.nodes() >= m) {
+            Some(Outcome::NodeLimit)
+        } else if l.max_time.is_some_and(|t| self.elapsed + batch >= t) {
+            Some(Outcome::TimeLimit)
         } else {
-            match commands.try_recv() {
-                Ok(c) => Some(c),
-                Err(TryRecvError::Empty) => None,
-                Err(TryRecvError::Disconnected) => return planner,
-            }
-        };
-        if let Some(c) = command {
-            match c {
-                Command::Run => running = true,
-                Command::Pause => {
-                    running = false;
-                    steps_left = 0;
-                }
-                Command::Step(n) => {
-                    running = false;
-                    steps_left = n;
-                }
-                Command::SetParams(p) => planner.set_params(p),
-                Command::SetTracing(on) => planner.set_tracing(on),
-            }
-            let _ = reports.send(Report::Status(status(&planner, running, elapsed)));
-            continue;
+            None
         }
-        if idle {
-            continue;
+    }
+
+    /// One batch of expansions of at most `budget` (none when idle), its reports handed to
+    /// `send` in order: nodes, rewires, the improvement, the trace, the status, and the
+    /// outcome once.
+    fn batch(&mut self, budget: Duration, send: &mut dyn FnMut(Report<S::State>)) {
+        if self.idle() {
+            return;
         }
-        // One batch of expansions.
         let started = Instant::now();
         let mut nodes = Vec::new();
         let mut rewired = Vec::new();
-        let improvements = planner.progress().len();
+        let improvements = self.planner.progress().len();
         let mut outcome = None;
         let mut expanded = false;
-        while started.elapsed() < BATCH_TIME && (running || steps_left > 0) {
-            if limits
-                .max_expansions
-                .is_some_and(|m| planner.expansions() >= m)
-            {
-                outcome = Some(Outcome::ExpansionLimit);
+        while started.elapsed() < budget && (self.running || self.steps_left > 0) {
+            if let Some(o) = self.limit_reached(started.elapsed()) {
+                outcome = Some(o);
                 break;
             }
-            if limits.max_nodes.is_some_and(|m| planner.nodes() >= m) {
-                outcome = Some(Outcome::NodeLimit);
-                break;
-            }
-            if limits
-                .max_time
-                .is_some_and(|t| elapsed + started.elapsed() >= t)
-            {
-                outcome = Some(Outcome::TimeLimit);
-                break;
-            }
+            let planner = &mut self.planner;
             planner.step();
             expanded = true;
-            steps_left = steps_left.saturating_sub(1);
+            self.steps_left = self.steps_left.saturating_sub(1);
             nodes.extend(planner.last_added().iter().map(|a| NodeEvent {
                 tree: a.tree,
                 node: a.node,
@@ -247,34 +331,68 @@ fn work<S: Space>(
                 state: planner.trees()[a.tree].node(a.node).state.clone(),
             }));
             rewired.extend_from_slice(planner.last_rewired());
-            if planner.is_finished() || planner.reached(limits.target_cost) {
+            if planner.is_finished() || planner.reached(self.limits.target_cost) {
                 outcome = Some(Outcome::Solved);
                 break;
             }
         }
-        elapsed += started.elapsed();
+        self.elapsed += started.elapsed();
+        let planner = &self.planner;
         if !nodes.is_empty() {
-            let _ = reports.send(Report::Nodes(nodes));
+            send(Report::Nodes(nodes));
         }
         if !rewired.is_empty() {
-            let _ = reports.send(Report::Rewired(rewired));
+            send(Report::Rewired(rewired));
         }
         if planner.progress().len() > improvements
             && let (Some(&at), Some(path)) = (planner.progress().last(), planner.path())
         {
-            let _ = reports.send(Report::Improved(at, path));
+            send(Report::Improved(at, path));
         }
         if expanded && let Some(trace) = planner.last_trace() {
-            let _ = reports.send(Report::Trace(Box::new(trace.clone())));
+            send(Report::Trace(Box::new(trace.clone())));
         }
         if outcome.is_some() {
-            running = false;
-            steps_left = 0;
+            self.running = false;
+            self.steps_left = 0;
         }
-        let _ = reports.send(Report::Status(status(&planner, running, elapsed)));
+        send(Report::Status(status(planner, self.running, self.elapsed)));
         if let Some(o) = outcome {
-            finished = true;
-            let _ = reports.send(Report::Finished(o, planner.path()));
+            self.finished = true;
+            send(Report::Finished(o, planner.path()));
+        }
+    }
+}
+
+/// The thread's loop. Returns the planner when the command channel closes.
+fn work<S: Space>(
+    planner: Planner<S>,
+    limits: Limits,
+    commands: &Receiver<Command>,
+    reports: &Sender<Report<S::State>>,
+) -> Planner<S> {
+    let mut engine = Engine::new(planner, limits);
+    loop {
+        let command = if engine.idle() {
+            match commands.recv_timeout(Duration::from_millis(200)) {
+                Ok(c) => Some(c),
+                Err(RecvTimeoutError::Timeout) => None,
+                Err(RecvTimeoutError::Disconnected) => return engine.planner,
+            }
+        } else {
+            match commands.try_recv() {
+                Ok(c) => Some(c),
+                Err(TryRecvError::Empty) => None,
+                Err(TryRecvError::Disconnected) => return engine.planner,
+            }
+        };
+        match command {
+            Some(c) => {
+                let _ = reports.send(engine.command(c));
+            }
+            None => engine.batch(BATCH_TIME, &mut |r| {
+                let _ = reports.send(r);
+            }),
         }
     }
 }

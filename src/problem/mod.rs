@@ -15,9 +15,9 @@ pub mod tree;
 
 pub use tree::{TreeSegments, share_scale};
 
-use crate::bench::{RangeLimits, Ranges};
 use crate::planner::Space;
 use crate::planner::parameters::Settings;
+use crate::ranges::{RangeLimits, Ranges};
 use crate::render::{Camera, FrameDesc};
 use glam::Vec3;
 use serde::Serialize;

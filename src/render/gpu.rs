@@ -44,6 +44,16 @@ pub enum RenderError {
     Blank,
 }
 
+/// The limits the renderer asks for: wgpu's downlevel defaults, in the browser those of
+/// WebGL2 (no compute, no storage buffers: the renderer uses neither).
+fn required_limits() -> wgpu::Limits {
+    if cfg!(target_arch = "wasm32") {
+        wgpu::Limits::downlevel_webgl2_defaults()
+    } else {
+        wgpu::Limits::downlevel_defaults()
+    }
+}
+
 /// An adapter, its device and queue.
 pub struct Gpu {
     /// The instance (kept for surfaces: the viewer makes its window's surface from it).
@@ -87,7 +97,7 @@ impl Gpu {
         let desc = wgpu::DeviceDescriptor {
             label: Some("flycrane"),
             required_features: wgpu::Features::empty(),
-            required_limits: wgpu::Limits::downlevel_defaults().using_resolution(adapter.limits()),
+            required_limits: required_limits().using_resolution(adapter.limits()),
             experimental_features: wgpu::ExperimentalFeatures::disabled(),
             memory_hints: wgpu::MemoryHints::Performance,
             trace: wgpu::Trace::Off,

@@ -29,6 +29,24 @@ pub struct TreeBuffer {
 
 impl TreeBuffer {
     const STRIDE: u64 = std::mem::size_of::<TreeSegment>() as u64;
+    /// Copies of each segment held: one (an instance of the quad) or, in the browser, six
+    /// (one per corner: drawn without instancing, since a software WebGL renderer such as
+    /// SwiftShader sets up every instance as a draw of its own, which made a 30,000-node
+    /// tree take over a second a frame).
+    const REPEAT: u64 = if cfg!(target_arch = "wasm32") { 6 } else { 1 };
+    /// Bytes per segment held.
+    const SPAN: u64 = Self::STRIDE * Self::REPEAT;
+
+    /// `segments` as the buffer holds them ([`Self::REPEAT`] copies of each).
+    fn held(segments: &[TreeSegment]) -> std::borrow::Cow<'_, [TreeSegment]> {
+        if Self::REPEAT == 1 {
+            return segments.into();
+        }
+        let copies = segments
+            .iter()
+            .flat_map(|s| std::iter::repeat_n(*s, Self::REPEAT as usize));
+        copies.collect::<Vec<_>>().into()
+    }
 
     /// An empty buffer with room for `capacity` segments (at least 1).
     pub fn new(device: &wgpu::Device, capacity: u64) -> Self {
@@ -48,7 +66,7 @@ impl TreeBuffer {
     fn allocate(device: &wgpu::Device, capacity: u64) -> wgpu::Buffer {
         device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("tree segments"),
-            size: capacity * Self::STRIDE,
+            size: capacity * Self::SPAN,
             usage: wgpu::BufferUsages::VERTEX
                 | wgpu::BufferUsages::COPY_DST
                 | wgpu::BufferUsages::COPY_SRC,
@@ -139,8 +157,8 @@ impl TreeBuffer {
             k += 1;
             queue.write_buffer(
                 &self.buffer,
-                start as u64 * Self::STRIDE,
-                bytemuck::cast_slice(&tree.segments[start..end]),
+                start as u64 * Self::SPAN,
+                bytemuck::cast_slice(&Self::held(&tree.segments[start..end])),
             );
             self.writes += 1;
             self.generation += 1;
@@ -171,7 +189,7 @@ impl TreeBuffer {
                 let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
                     label: Some("tree buffer growth"),
                 });
-                encoder.copy_buffer_to_buffer(&self.buffer, 0, &buffer, 0, self.len * Self::STRIDE);
+                encoder.copy_buffer_to_buffer(&self.buffer, 0, &buffer, 0, self.len * Self::SPAN);
                 queue.submit([encoder.finish()]);
             }
             self.buffer = buffer;
@@ -180,8 +198,8 @@ impl TreeBuffer {
         }
         queue.write_buffer(
             &self.buffer,
-            self.len * Self::STRIDE,
-            bytemuck::cast_slice(segments),
+            self.len * Self::SPAN,
+            bytemuck::cast_slice(&Self::held(segments)),
         );
         self.writes += 1;
         self.len = needed;
@@ -209,6 +227,19 @@ fn instance_layout(
         array_stride: stride,
         step_mode: wgpu::VertexStepMode::Instance,
         attributes,
+    }
+}
+
+/// The tree buffer's layout: per instance, or per vertex where it holds six copies of each
+/// segment ([`TreeBuffer::REPEAT`]).
+fn tree_layout(attributes: &[wgpu::VertexAttribute]) -> wgpu::VertexBufferLayout<'_> {
+    wgpu::VertexBufferLayout {
+        step_mode: if TreeBuffer::REPEAT == 1 {
+            wgpu::VertexStepMode::Instance
+        } else {
+            wgpu::VertexStepMode::Vertex
+        },
+        ..instance_layout(TreeBuffer::STRIDE, attributes)
     }
 }
 
@@ -277,16 +308,11 @@ impl Lines {
         let colored = make("lines", "vs_lines", line_layout(), true);
         let colored_no_depth_write =
             make("lines (no depth write)", "vs_lines", line_layout(), false);
-        let tree_pipeline = make(
-            "tree",
-            "vs_tree",
-            instance_layout(std::mem::size_of::<TreeSegment>() as u64, &tree_attributes),
-            true,
-        );
+        let tree_pipeline = make("tree", "vs_tree", tree_layout(&tree_attributes), true);
         let tree_outline_pipeline = make(
             "tree outline",
             "vs_tree_outline",
-            instance_layout(std::mem::size_of::<TreeSegment>() as u64, &tree_attributes),
+            tree_layout(&tree_attributes),
             false,
         );
         Self {
@@ -351,14 +377,18 @@ impl Lines {
         if first >= len {
             return;
         }
-        pass.set_vertex_buffer(0, self.tree.buffer().slice(..len * TreeBuffer::STRIDE));
-        let instances = first as u32..len as u32;
+        pass.set_vertex_buffer(0, self.tree.buffer().slice(..len * TreeBuffer::SPAN));
+        let (vertices, instances) = if TreeBuffer::REPEAT == 1 {
+            (0..6, first as u32..len as u32)
+        } else {
+            ((first * 6) as u32..(len * 6) as u32, 0..1)
+        };
         if outline {
             pass.set_pipeline(&self.tree_outline_pipeline);
-            pass.draw(0..6, instances.clone());
+            pass.draw(vertices.clone(), instances.clone());
         }
         pass.set_pipeline(&self.tree_pipeline);
-        pass.draw(0..6, instances);
+        pass.draw(vertices, instances);
     }
 
     /// Draws the coloured batches, in order.

@@ -90,7 +90,10 @@ impl Renderer {
                 .flags
                 .sample_count_supported(MSAA_SAMPLES)
         };
-        let samples = if supports(scene_format) && supports(DEPTH_FORMAT) {
+        // WebGL2 multisamples only renderbuffers, which cannot be copied: the kept tree
+        // layer copies its targets, so the browser draws without MSAA.
+        let webgl = cfg!(target_arch = "wasm32");
+        let samples = if !webgl && supports(scene_format) && supports(DEPTH_FORMAT) {
             MSAA_SAMPLES
         } else {
             1

@@ -1,6 +1,7 @@
 //! Scenes built into the binary: the Rescue scene is the default when no scene file is named
 //! (`kinds::default_scene` loads it as it loads any scene file). Its mesh files are embedded
-//! too, so the binary needs nothing beside it.
+//! too, so the binary needs nothing beside it. [`SCENES`] are the scenes the browser viewer
+//! offers by name (it has no `scenes/` folder).
 
 use super::load::{AssetError, AssetSource, load_str};
 use super::{Scene, SceneError};
@@ -9,6 +10,18 @@ use super::{Scene, SceneError};
 pub const RESCUE_TOML: &str = include_str!("../../scenes/rescue.toml");
 /// The Rescue scene's name in errors, as a file's path would be.
 pub const RESCUE_FILE: &str = "<built-in rescue>";
+
+/// The scenes built in by name, with their text: the teaching cost maps and two FlyCrane
+/// scenes (the files of the same names under `scenes/`).
+pub const SCENES: &[(&str, &str)] = &[
+    ("ridges", include_str!("../../scenes/ridges.toml")),
+    (
+        "narrow_valley",
+        include_str!("../../scenes/narrow_valley.toml"),
+    ),
+    ("rescue", RESCUE_TOML),
+    ("slot", include_str!("../../scenes/slot.toml")),
+];
 
 /// The embedded files the built-in scenes refer to, by the path the scene file uses.
 const EMBEDDED: &[(&str, &str)] = &[

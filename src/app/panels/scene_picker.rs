@@ -13,14 +13,25 @@ pub struct ScenePicker {
     pub files: Vec<String>,
     /// Why the last scene could not be opened.
     pub error: Option<String>,
+    /// In the browser: the user asked to pick a scene file from disk (the page opens its
+    /// file dialog and hands the file to the viewer).
+    pub pick_file: bool,
 }
 
 impl Default for ScenePicker {
+    /// The files under `scenes/`; in the browser, the built-in scenes by name.
     fn default() -> Self {
+        let files = if cfg!(target_arch = "wasm32") {
+            let builtin = crate::scene::builtin::SCENES.iter();
+            builtin.map(|(name, _)| name.to_string()).collect()
+        } else {
+            scene_files(std::path::Path::new("scenes"))
+        };
         Self {
             path: String::new(),
-            files: scene_files(std::path::Path::new("scenes")),
+            files,
             error: None,
+            pick_file: false,
         }
     }
 }
@@ -51,16 +62,38 @@ impl ScenePicker {
         ui.heading(name);
         ui.label(RichText::new(source).small());
         if !self.files.is_empty() {
-            egui::ComboBox::from_label("scenes/")
-                .selected_text("open a scene")
-                .show_ui(ui, |ui| {
-                    for f in &self.files {
-                        if ui.selectable_label(false, f.as_str()).clicked() {
-                            *open = Some(f.clone());
-                        }
+            egui::ComboBox::from_label(if cfg!(target_arch = "wasm32") {
+                "built in"
+            } else {
+                "scenes/"
+            })
+            .selected_text("open a scene")
+            .show_ui(ui, |ui| {
+                for f in &self.files {
+                    if ui.selectable_label(false, f.as_str()).clicked() {
+                        *open = Some(f.clone());
                     }
-                });
+                }
+            });
         }
+        if cfg!(target_arch = "wasm32") {
+            if ui
+                .button("Open a scene file…")
+                .on_hover_text("a scene file (TOML) from your disk; or drop one on the page")
+                .clicked()
+            {
+                self.pick_file = true;
+            }
+        } else {
+            self.path_ui(ui, open);
+        }
+        if let Some(e) = &self.error {
+            ui.label(RichText::new(e).color(RED).small());
+        }
+    }
+
+    /// The field for a scene file's path, and its Open button.
+    fn path_ui(&mut self, ui: &mut egui::Ui, open: &mut Option<String>) {
         ui.horizontal(|ui| {
             let label = ui.label("file");
             let field = ui
@@ -75,8 +108,5 @@ impl ScenePicker {
                 *open = Some(self.path.clone());
             }
         });
-        if let Some(e) = &self.error {
-            ui.label(RichText::new(e).color(RED).small());
-        }
     }
 }

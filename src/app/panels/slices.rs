@@ -18,7 +18,8 @@ use crate::spaces::FlyCraneSpace;
 use egui::{Color32, Pos2, Rect, Sense, Stroke, TextureHandle, TextureOptions, Vec2};
 use std::sync::Arc;
 use std::sync::mpsc::{self, Receiver, TryRecvError};
-use std::time::{Duration, Instant};
+use std::time::Duration;
+use web_time::Instant;
 
 /// Colliding cells (darker than the statics' grey).
 pub const COLLISION_GREY: [u8; 3] = [80, 80, 80];

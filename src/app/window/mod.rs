@@ -18,7 +18,7 @@ use crate::render::RenderError;
 use pacing::{FrameDone, Pacing};
 use paint::Graphics;
 use std::path::PathBuf;
-use std::time::Instant;
+use web_time::Instant;
 use winit::application::ApplicationHandler;
 use winit::event::WindowEvent;
 use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
@@ -67,6 +67,67 @@ pub struct WindowReport {
     pub frame_ms: FrameTimes,
 }
 
+/// A widget of the UI: its role and label, where it is (logical pixels from the top left:
+/// CSS pixels in the browser) and, for a slider, its value and range.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Widget {
+    /// `Button`, `Slider`, `CheckBox`, … (AccessKit's role).
+    pub role: String,
+    /// Its text.
+    pub label: String,
+    /// x, y, width, height.
+    pub rect: [f32; 4],
+    /// A slider's value.
+    pub value: Option<f64>,
+    /// A slider's range.
+    pub min: Option<f64>,
+    /// A slider's range.
+    pub max: Option<f64>,
+}
+
+/// The labelled widgets of an egui accessibility tree.
+#[cfg(target_arch = "wasm32")]
+fn widgets(update: Option<egui::accesskit::TreeUpdate>) -> Vec<Widget> {
+    let Some(update) = update else {
+        return Vec::new();
+    };
+    let by_id: std::collections::HashMap<_, _> =
+        update.nodes.iter().map(|(i, n)| (*i, n)).collect();
+    // A slider names itself through the label beside it.
+    let label = |node: &egui::accesskit::Node| {
+        node.label().map(str::to_string).or_else(|| {
+            let by = node.labelled_by().iter();
+            by.filter_map(|id| by_id.get(id).and_then(|n| n.label().or_else(|| n.value())))
+                .next()
+                .map(str::to_string)
+        })
+    };
+    update
+        .nodes
+        .iter()
+        .filter_map(|(_, node)| {
+            let (label, b) = (label(node)?, node.bounds()?);
+            Some(Widget {
+                role: format!("{:?}", node.role()),
+                label,
+                rect: [b.x0, b.y0, b.x1 - b.x0, b.y1 - b.y0].map(|v| v as f32),
+                value: node.numeric_value(),
+                min: node.min_numeric_value(),
+                max: node.max_numeric_value(),
+            })
+        })
+        .collect()
+}
+
+/// What a host does around each frame: the browser page opens the scenes the user drops on
+/// it and mirrors the viewer's status into the page. The window knows nothing else of it.
+pub trait FrameHook {
+    /// Before the frame is laid out.
+    fn before_frame(&mut self, viewer: &mut Viewer, ui: &mut ViewerUi);
+    /// After it was presented: the frames so far and the UI's widgets.
+    fn after_frame(&mut self, viewer: &Viewer, ui: &mut ViewerUi, frames: u64, widgets: &[Widget]);
+}
+
 /// One planner run's numbers when the window closed.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RunReport {
@@ -108,15 +169,7 @@ pub enum WindowError {
 /// Opens the window on `state` and runs it until it is closed (or `options.frames` ran).
 pub fn run(state: Viewer, options: WindowOptions) -> Result<WindowReport, WindowError> {
     let event_loop = EventLoop::new().map_err(|e| WindowError::EventLoop(e.to_string()))?;
-    let mut app = App {
-        state,
-        ui: ViewerUi::default(),
-        options,
-        graphics: None,
-        error: None,
-        frames: 0,
-        pacing: Pacing::new(),
-    };
+    let mut app = App::new(state, options, None);
     event_loop
         .run_app(&mut app)
         .map_err(|e| WindowError::EventLoop(e.to_string()))?;
@@ -126,7 +179,22 @@ pub fn run(state: Viewer, options: WindowOptions) -> Result<WindowReport, Window
     }
 }
 
+/// Opens the viewer in the page's canvas and returns at once: the browser runs its frames
+/// (and `hook` around each). Errors go to the page's console.
+#[cfg(target_arch = "wasm32")]
+pub fn spawn(
+    state: Viewer,
+    options: WindowOptions,
+    hook: Box<dyn FrameHook>,
+) -> Result<(), WindowError> {
+    use winit::platform::web::EventLoopExtWebSys;
+    let event_loop = EventLoop::new().map_err(|e| WindowError::EventLoop(e.to_string()))?;
+    event_loop.spawn_app(App::new(state, options, Some(hook)));
+    Ok(())
+}
+
 struct App {
+    hook: Option<Box<dyn FrameHook>>,
     state: Viewer,
     ui: ViewerUi,
     options: WindowOptions,
@@ -138,6 +206,28 @@ struct App {
 }
 
 impl App {
+    fn new(state: Viewer, options: WindowOptions, hook: Option<Box<dyn FrameHook>>) -> Self {
+        Self {
+            hook,
+            state,
+            ui: ViewerUi::default(),
+            options,
+            graphics: None,
+            error: None,
+            frames: 0,
+            pacing: Pacing::new(),
+        }
+    }
+
+    /// Ends the session on `e` (in the browser, where nobody reads the report, the error
+    /// goes to the page's console).
+    fn fail(&mut self, e: WindowError, event_loop: &ActiveEventLoop) {
+        #[cfg(target_arch = "wasm32")]
+        web_sys::console::error_1(&format!("flycrane: {e}").into());
+        self.error = Some(e);
+        event_loop.exit();
+    }
+
     /// What the session did, once the window has closed.
     fn report(&mut self) -> WindowReport {
         let (adapter, surface_format) = self
@@ -186,7 +276,14 @@ impl App {
         let Some(g) = self.graphics.as_mut() else {
             return Ok(false);
         };
+        if let Some(hook) = &mut self.hook {
+            hook.before_frame(&mut self.state, &mut self.ui);
+        }
+        let updating = Instant::now();
         self.state.update();
+        // The drawing's own time leaves out taking the reports (in the browser, the
+        // planner's batch).
+        let started = started + updating.elapsed();
         self.state.advance_playback(self.pacing.playback_step());
         if self.options.orbit {
             let turn = self
@@ -206,6 +303,9 @@ impl App {
         if let Some(path) = screenshot::due(pass.actions.screenshot, last_frame, &self.options) {
             let written = g.screenshot(&path, &pass);
             self.ui.view.screenshot_note = Some(screenshot::note(written, &path, last_frame)?);
+        }
+        if let Some(hook) = &mut self.hook {
+            hook.after_frame(&self.state, &mut self.ui, self.frames, &pass.widgets);
         }
         let (quit, repaint_now) = (pass.actions.quit || last_frame, pass.repaint_now);
         g.finish(pass);
@@ -246,10 +346,7 @@ impl ApplicationHandler for App {
                     self.state.run();
                 }
             }
-            Err(e) => {
-                self.error = Some(e);
-                event_loop.exit();
-            }
+            Err(e) => self.fail(e, event_loop),
         }
     }
 
@@ -267,10 +364,7 @@ impl ApplicationHandler for App {
             WindowEvent::RedrawRequested => match self.frame() {
                 Ok(true) => event_loop.exit(),
                 Ok(false) => {}
-                Err(e) => {
-                    self.error = Some(e);
-                    event_loop.exit();
-                }
+                Err(e) => self.fail(e, event_loop),
             },
             _ => {
                 if response.repaint {
@@ -285,6 +379,16 @@ impl ApplicationHandler for App {
             return;
         };
         let next_frame = self.pacing.next_frame();
+        if cfg!(target_arch = "wasm32") && self.state.is_planning() && Instant::now() < next_frame {
+            // The browser has no planner thread: until the next frame is due ("planner
+            // first" leaves it a few frames' time) the planner expands, a batch of a few ms
+            // at a time, the page's events handled between batches (a timer, not `Poll`:
+            // Chromium would run nothing else between them).
+            self.state.update();
+            let breath = Instant::now() + std::time::Duration::from_millis(1);
+            event_loop.set_control_flow(ControlFlow::WaitUntil(breath.min(next_frame)));
+            return;
+        }
         if Instant::now() >= next_frame {
             g.window.request_redraw();
             event_loop.set_control_flow(ControlFlow::Wait);

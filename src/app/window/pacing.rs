@@ -4,7 +4,8 @@
 //! and the frame-time statistics of the exit line (the drawing's own time, apart from the
 //! pacing, while planning and with every planner stopped).
 
-use std::time::{Duration, Instant};
+use std::time::Duration;
+use web_time::Instant;
 
 /// The longest the window sleeps between frames while nothing happens (the planner's
 /// reports after a step still show within this).

@@ -59,6 +59,9 @@ pub(super) struct UiPass {
     screen: egui_wgpu::ScreenDescriptor,
     /// egui's textures to free once painted.
     freed: Vec<egui::TextureId>,
+    /// The UI's widgets as its accessibility tree has them (in the browser; none on the
+    /// desktop, which does not build that tree).
+    pub(super) widgets: Vec<super::Widget>,
 }
 
 /// The window's surface configuration for `gpu`: its default at the window's size, in a
@@ -80,6 +83,26 @@ fn surface_config(
     Ok(config)
 }
 
+/// The window at `size` logical pixels; in the browser, the page's canvas
+/// `#flycrane-canvas` (sized by the page) or, where it has none, one appended to it.
+fn window_attributes(size: [u32; 2]) -> winit::window::WindowAttributes {
+    let attributes = Window::default_attributes().with_title("flycrane");
+    #[cfg(target_arch = "wasm32")]
+    {
+        use wasm_bindgen::JsCast;
+        use winit::platform::web::WindowAttributesExtWebSys;
+        let canvas = web_sys::window()
+            .and_then(|w| w.document())
+            .and_then(|d| d.get_element_by_id("flycrane-canvas"))
+            .and_then(|e| e.dyn_into::<web_sys::HtmlCanvasElement>().ok());
+        let append = canvas.is_none();
+        let _ = size;
+        attributes.with_canvas(canvas).with_append(append)
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    attributes.with_inner_size(winit::dpi::LogicalSize::new(size[0], size[1]))
+}
+
 /// A surface on `window` and a GPU that can present to it.
 fn surface_and_gpu(
     event_loop: &ActiveEventLoop,
@@ -89,6 +112,11 @@ fn surface_and_gpu(
         event_loop.owned_display_handle(),
     ));
     desc.flags = wgpu::InstanceFlags::empty().with_env();
+    if cfg!(target_arch = "wasm32") {
+        // WebGL2, through wgpu's own GL backend: its requests complete at once, as the
+        // renderer (which blocks on them) needs.
+        desc.backends = wgpu::Backends::GL;
+    }
     let instance = wgpu::Instance::new(desc);
     let surface = instance
         .create_surface(Arc::clone(window))
@@ -111,9 +139,7 @@ fn surface_and_gpu(
 impl Graphics {
     /// Opens the window at `size` logical pixels, with its surface, egui and one 3-D view.
     pub(super) fn new(event_loop: &ActiveEventLoop, size: [u32; 2]) -> Result<Self, WindowError> {
-        let attributes = Window::default_attributes()
-            .with_title("flycrane")
-            .with_inner_size(winit::dpi::LogicalSize::new(size[0], size[1]));
+        let attributes = window_attributes(size);
         let window = Arc::new(
             event_loop
                 .create_window(attributes)
@@ -131,6 +157,8 @@ impl Graphics {
         first.set_level_of_detail(level_of_detail(&gpu));
         let egui_ctx = egui::Context::default();
         egui_ctx.set_visuals(egui::Visuals::dark());
+        #[cfg(target_arch = "wasm32")]
+        egui_ctx.enable_accesskit();
         let max_side = gpu.device.limits().max_texture_dimension_2d as usize;
         let egui_state = egui_winit::State::new(
             egui_ctx.clone(),
@@ -200,6 +228,10 @@ impl Graphics {
             (actions, view_points) = ui.show(egui_ui, state, &textures);
         });
         let freed = self.upload_textures(std::mem::take(&mut output.textures_delta));
+        #[cfg(target_arch = "wasm32")]
+        let widgets = super::widgets(output.platform_output.accesskit_update.take());
+        #[cfg(not(target_arch = "wasm32"))]
+        let widgets = Vec::new();
         self.egui_state
             .handle_platform_output(&self.window, output.platform_output);
         let ppp = output.pixels_per_point;
@@ -209,9 +241,11 @@ impl Graphics {
             .is_some_and(|v| v.repaint_delay.is_zero());
         UiPass {
             actions,
+            // Never larger than the surface: before the window has a size (a browser's
+            // canvas before its first layout) egui lays out a huge screen.
             view_px: [
-                ((view_points.x * ppp).round() as u32).max(1),
-                ((view_points.y * ppp).round() as u32).max(1),
+                ((view_points.x * ppp).round() as u32).clamp(1, self.config.width.max(1)),
+                ((view_points.y * ppp).round() as u32).clamp(1, self.config.height.max(1)),
             ],
             repaint_now,
             primitives: self.egui_ctx.tessellate(output.shapes, ppp),
@@ -220,6 +254,7 @@ impl Graphics {
                 pixels_per_point: ppp,
             },
             freed,
+            widgets,
         }
     }
 

@@ -10,10 +10,10 @@ mod ui;
 pub use draw::{CostMapContent, CostMapFrameBuilder, CostMapFrameError, StepMarkers};
 
 use super::{Kind, KindError};
-use crate::bench::{RangeLimits, Ranges};
 use crate::planner::Space;
 use crate::planner::parameters::Settings;
 use crate::problem::{Moment, Problem, StateError, Verdict, parse_numbers};
+use crate::ranges::{RangeLimits, Ranges};
 use crate::render::{Camera, FrameDesc};
 use crate::scene::SceneError;
 use crate::scene::costmap::{CostMapScene, load_costmap_str};

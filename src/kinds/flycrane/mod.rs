@@ -11,10 +11,10 @@ mod ui;
 pub use draw::{FrameBuilder, FrameContent};
 
 use super::{Kind, KindError};
-use crate::bench::{RangeLimits, Ranges, ranges};
 use crate::model::Configuration;
 use crate::planner::parameters::Settings;
 use crate::problem::{Moment, Problem, StateError, Verdict, parse_numbers};
+use crate::ranges::{RangeLimits, Ranges, ranges};
 use crate::render::{Camera, FrameDesc};
 use crate::scene::load::AssetSource;
 use crate::scene::{Scene, SceneError};

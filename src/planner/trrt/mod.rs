@@ -53,7 +53,7 @@ use optimal::CostToCome;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use recording::Recording;
-use std::time::Instant;
+use web_time::Instant;
 
 /// How a completed search ends.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# Builds the browser viewer into web/dist/ (docs/web.md): the crate's library compiled for
+# wasm32-unknown-unknown as a cdylib, wasm-bindgen's JS glue, wasm-opt where installed, and
+# web/index.html. Serve web/dist/ with any static file server.
+#
+# Two toolchains work:
+#   - rustup with the target: `rustup target add wasm32-unknown-unknown` (a normal machine);
+#   - Debian's rustc-web with its standard library's source (`apt-get install rustc-web
+#     rust-web-src lld-22`), which compiles std for wasm32 from source (-Zbuild-std): the
+#     route on machines where rustup cannot fetch the target (this project's CI).
+# wasm-bindgen (the CLI) must be the version in Cargo.lock:
+#   cargo install wasm-bindgen-cli --version "$(scripts/build-web.sh --bindgen-version)"
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+cd "$root"
+bindgen_version="$(awk '/^name = "wasm-bindgen"$/ { getline; gsub(/"/, "", $3); print $3 }' Cargo.lock)"
+if [[ "${1:-}" == "--bindgen-version" ]]; then
+    echo "$bindgen_version"
+    exit 0
+fi
+target=wasm32-unknown-unknown
+profile="${FLYCRANE_WEB_PROFILE:-release}"
+export CARGO_TARGET_DIR="${FLYCRANE_WEB_TARGET_DIR:-$root/target/web}"
+build=(cargo rustc --locked --lib --crate-type cdylib --target "$target")
+[[ "$profile" == release ]] && build+=(--release)
+
+if rustc --print sysroot >/dev/null 2>&1 &&
+    [[ -d "$(rustc --print sysroot)/lib/rustlib/$target/lib" ]]; then
+    echo "build-web: rustc $(rustc --version | cut -d' ' -f2) with the $target target installed" >&2
+else
+    debian_rustc="${FLYCRANE_WEB_RUSTC:-/usr/bin/rustc}"
+    src="$("$debian_rustc" --print sysroot 2>/dev/null)/lib/rustlib/src/rust"
+    if [[ ! -x "$debian_rustc" || ! -d "$src/library" ]]; then
+        echo "build-web: no toolchain for $target: run \`rustup target add $target\`," >&2
+        echo "  or on Debian 12 \`apt-get install rustc-web rust-web-src lld-22\`" >&2
+        exit 2
+    fi
+    echo "build-web: $("$debian_rustc" --version) with std built from $src" >&2
+    export RUSTC="$debian_rustc" RUSTC_BOOTSTRAP=1
+    build+=(-Zbuild-std=std,panic_abort)
+fi
+
+if ! command -v wasm-bindgen >/dev/null ||
+    [[ "$(wasm-bindgen --version | cut -d' ' -f2)" != "$bindgen_version" ]]; then
+    echo "build-web: wasm-bindgen $bindgen_version is needed (the version in Cargo.lock):" >&2
+    echo "  cargo install wasm-bindgen-cli --version $bindgen_version" >&2
+    exit 2
+fi
+
+"${build[@]}"
+dist="$root/web/dist"
+rm -rf "$dist"
+mkdir -p "$dist"
+wasm-bindgen --target web --no-typescript --out-dir "$dist" --out-name flycrane \
+    "$CARGO_TARGET_DIR/$target/$profile/flycrane.wasm"
+if command -v wasm-opt >/dev/null && [[ "${FLYCRANE_WEB_OPT:-1}" == 1 ]]; then
+    wasm-opt -Os --all-features "$dist/flycrane_bg.wasm" -o "$dist/flycrane_bg.wasm.opt" &&
+        mv "$dist/flycrane_bg.wasm.opt" "$dist/flycrane_bg.wasm" ||
+        echo "build-web: wasm-opt failed; the unoptimised .wasm is kept" >&2
+fi
+cp web/index.html "$dist/"
+ls -l "$dist" >&2

@@ -1,0 +1,439 @@
+#!/usr/bin/env python3
+"""Headless-browser driver for the flycrane web build (wasm32 + WebGL2).
+
+Serves a static dist folder (index.html, flycrane.js, flycrane_bg.wasm) on
+127.0.0.1, starts chromedriver, drives Debian's headless Chromium (WebGL2 on
+SwiftShader) through the W3C WebDriver HTTP protocol with the standard library
+only, and writes OUTDIR/result.json and OUTDIR/screenshot.png.
+
+    python3 tests/web/drive.py --dist DIR --out OUTDIR \
+        [--query '?scene=ridges&planner=trrt&seed=3'] \
+        [--mode interactive|determinism] [--timeout S] [--verbose]
+
+The harness does not judge the page: it records what the page published in
+#flycrane-status, #flycrane-widgets and window.flycraneErrors, and a Rust test
+checks result.json.  Exit status: 0 when the script ran to the end (whatever
+the page did), 1 when the harness itself failed (missing chromedriver/chromium,
+page never published a status, hard timeout).  See tests/web/README.md.
+"""
+import argparse, base64, functools, http.server, json, os, shutil, signal
+import socket, subprocess, sys, tempfile, threading, time, urllib.error, urllib.request
+
+CHROME_ARGS = [
+    "--headless=new", "--no-sandbox", "--disable-gpu-sandbox", "--disable-dev-shm-usage",
+    "--disable-background-networking", "--disable-component-update", "--no-first-run",
+    "--disable-sync", "--use-gl=angle", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
+    "--ignore-gpu-blocklist", "--window-size=1280,800",
+] + os.environ.get("FLYCRANE_CHROME_ARGS", "").split()
+READ_JS = """const g = id => { const e = document.getElementById(id); return e ? e.textContent : null; };
+return [g('flycrane-status'), g('flycrane-widgets')];"""
+WEBGL_JS = """const gl = document.createElement('canvas').getContext('webgl2');
+if (!gl) return {webgl2: false};
+const e = gl.getExtension('WEBGL_debug_renderer_info');
+return {webgl2: true, version: gl.getParameter(gl.VERSION),
+        renderer: gl.getParameter(e ? e.UNMASKED_RENDERER_WEBGL : gl.RENDERER),
+        inner: [innerWidth, innerHeight], dpr: devicePixelRatio};"""
+
+
+class HarnessError(Exception):
+    """The harness (not the page) failed: exit 1."""
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def serve(dist, verbose):
+    """Serve `dist` from a daemon thread; returns (server, base_url)."""
+    class Handler(http.server.SimpleHTTPRequestHandler):
+        extensions_map = {**http.server.SimpleHTTPRequestHandler.extensions_map,
+                          ".wasm": "application/wasm", ".js": "text/javascript"}
+
+        def do_GET(self):
+            # no favicon in dist: answer 204 so the console log has no spurious 404
+            if self.path == "/favicon.ico" and not os.path.exists(os.path.join(dist, "favicon.ico")):
+                self.send_response(204)
+                self.end_headers()
+                return
+            super().do_GET()
+
+        def end_headers(self):
+            self.send_header("Cache-Control", "no-store")
+            super().end_headers()
+
+        def log_message(self, *a):
+            if verbose:
+                super().log_message(*a)
+
+    class Server(http.server.ThreadingHTTPServer):
+        daemon_threads = True
+
+        def handle_error(self, request, client_address):
+            if verbose:
+                super().handle_error(request, client_address)
+
+    srv = Server(("127.0.0.1", 0), functools.partial(Handler, directory=dist))
+    threading.Thread(target=srv.serve_forever, daemon=True).start()
+    return srv, "http://127.0.0.1:%d/" % srv.server_address[1]
+
+
+class WebDriver:
+    """Minimal W3C WebDriver client (urllib + json)."""
+
+    def __init__(self, base):
+        self.base, self.sid = base, None
+
+    def call(self, method, path, body=None, timeout=30):
+        data = None if body is None else json.dumps(body).encode()
+        url = self.base + (path if self.sid is None else path.replace("{s}", self.sid))
+        req = urllib.request.Request(url, data=data, method=method,
+                                     headers={"Content-Type": "application/json"})
+        try:
+            with urllib.request.urlopen(req, timeout=timeout) as r:
+                return json.loads(r.read() or b"{}").get("value")
+        except urllib.error.HTTPError as e:
+            try:
+                v = json.loads(e.read()).get("value", {})
+            except ValueError:
+                v = {}
+            raise HarnessError("%s %s: HTTP %d %s: %s" % (method, path, e.code, v.get("error"),
+                                                          str(v.get("message", ""))[:300]))
+
+    def js(self, script, *args):
+        return self.call("POST", "/session/{s}/execute/sync", {"script": script, "args": list(args)})
+
+    def pointer(self, steps):
+        self.call("POST", "/session/{s}/actions", {"actions": [{
+            "type": "pointer", "id": "mouse", "parameters": {"pointerType": "mouse"},
+            "actions": steps}]})
+        self.call("DELETE", "/session/{s}/actions")
+
+
+def descendants(pid):
+    """Pids of all descendants of `pid` (read from /proc)."""
+    kids = {}
+    for d in os.listdir("/proc"):
+        if d.isdigit():
+            try:
+                with open("/proc/%s/stat" % d) as f:
+                    ppid = int(f.read().rsplit(")", 1)[1].split()[1])
+                kids.setdefault(ppid, []).append(int(d))
+            except (OSError, IndexError, ValueError):
+                pass
+    out, todo = [], [pid]
+    while todo:
+        for k in kids.get(todo.pop(), []):
+            out.append(k)
+            todo.append(k)
+    return out
+
+
+class Harness:
+    def __init__(self, args):
+        self.a, self.t0 = args, time.monotonic()
+        self.statuses, self.widgets = [], []
+        self.result = {"mode": args.mode, "harness_ok": False, "harness_error": None}
+
+    def now(self):
+        return round(time.monotonic() - self.t0, 3)
+
+    # ---- setup -----------------------------------------------------------
+    def start(self, tmp):
+        chromedriver = shutil.which("chromedriver")
+        if not chromedriver:
+            raise HarnessError("chromedriver not found: apt-get install -y chromium-driver")
+        chromium = shutil.which("chromium") or shutil.which("chromium-browser")
+        if not chromium:
+            raise HarnessError("chromium not found: apt-get install -y chromium")
+        self.srv, base = serve(os.path.abspath(self.a.dist), self.a.verbose)
+        self.result["url"] = base + "index.html" + self.a.query
+        port = free_port()
+        self.cd_log = os.path.join(tmp, "chromedriver.log")
+        self.cd = subprocess.Popen(
+            [chromedriver, "--port=%d" % port, "--log-path=" + self.cd_log]
+            + (["--verbose"] if self.a.verbose else []),
+            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+        self.wd = WebDriver("http://127.0.0.1:%d" % port)
+        for _ in range(100):
+            try:
+                if self.wd.call("GET", "/status", timeout=2).get("ready"):
+                    break
+            except (OSError, HarnessError):
+                pass
+            if self.cd.poll() is not None:
+                raise HarnessError("chromedriver exited with %s" % self.cd.returncode)
+            time.sleep(0.1)
+        else:
+            raise HarnessError("chromedriver did not become ready")
+        caps = {"browserName": "chrome", "pageLoadStrategy": "normal",
+                "goog:loggingPrefs": {"browser": "ALL"},
+                "goog:chromeOptions": {"binary": chromium, "args": CHROME_ARGS + [
+                    "--user-data-dir=" + os.path.join(tmp, "profile")]}}
+        v = self.wd.call("POST", "/session", {"capabilities": {"alwaysMatch": caps}}, timeout=60)
+        self.wd.sid = v["sessionId"]
+        self.result["browser"] = {"version": v["capabilities"].get("browserVersion"),
+                                  "chromedriver": v["capabilities"].get("chrome", {})
+                                  .get("chromedriverVersion", "").split(" ")[0]}
+        self.wd.call("POST", "/session/{s}/timeouts",
+                     {"pageLoad": int(self.a.timeout * 1000), "script": 10000})
+
+    def stop(self):
+        wd, cd = getattr(self, "wd", None), getattr(self, "cd", None)
+        if wd and wd.sid:
+            try:
+                wd.call("DELETE", "/session/{s}", timeout=10)
+            except (OSError, HarnessError):
+                pass
+        if cd:
+            pids = descendants(cd.pid)
+            for sig in (signal.SIGTERM, signal.SIGKILL):
+                for p in [cd.pid] + pids:
+                    try:
+                        os.kill(p, sig)
+                    except OSError:
+                        pass
+                try:
+                    os.killpg(cd.pid, sig)
+                except OSError:
+                    pass
+                try:
+                    cd.wait(timeout=3)
+                except subprocess.TimeoutExpired:
+                    pass
+        if getattr(self, "srv", None):
+            self.srv.shutdown()
+            self.srv.server_close()
+
+    # ---- page access -----------------------------------------------------
+    def read(self, phase=None):
+        """Read status and widgets; record the status (with `phase`) when valid."""
+        raw_s, raw_w = self.wd.js(READ_JS)
+        status = None
+        try:
+            status = json.loads(raw_s) if raw_s else None
+        except ValueError:
+            pass
+        try:
+            self.widgets = json.loads(raw_w) if raw_w else self.widgets
+        except ValueError:
+            pass
+        if isinstance(status, dict):
+            self.statuses.append({"t": self.now(), "phase": phase, "status": status})
+            return status
+        return None
+
+    def sample(self, phase, seconds, until=None):
+        """Poll every 100 ms for `seconds` (or until `until(status)`); return samples."""
+        out, end = [], min(time.monotonic() + seconds, self.deadline)
+        while time.monotonic() < end:
+            s = self.read(phase)
+            if s is not None:
+                out.append({"t": self.now(), "status": s})
+                if until and until(s):
+                    break
+            time.sleep(0.1)
+        return out
+
+    def find(self, name, wait=15.0):
+        """Widget whose label is, starts with or contains `name` (case-insensitive), waiting
+        up to `wait` s for it to appear (a slow page shows a click's effect frames later)."""
+        n = name.lower()
+        deadline = time.monotonic() + wait
+        while True:
+            for test in (lambda l: l == n, lambda l: l.startswith(n), lambda l: n in l):
+                for w in self.widgets:
+                    if isinstance(w, dict) and test(str(w.get("label", "")).strip().lower()):
+                        return w
+            if time.monotonic() >= deadline:
+                break
+            time.sleep(0.1)
+            self.read()
+        print("drive.py: no widget %r; labels seen: %s" % (
+            name, [w.get("label") for w in self.widgets if isinstance(w, dict)]), file=sys.stderr)
+        self.result.setdefault("missing_widgets", []).append(name)
+        return None
+
+    def viewport(self, x, y):
+        sx, sy = self.wd.js("return [scrollX, scrollY];")
+        return int(round(x - sx)), int(round(y - sy))
+
+    def click(self, name):
+        w = self.find(name)
+        if not w:
+            return False
+        x, y, ww, h = w["rect"]
+        cx, cy = self.viewport(x + ww / 2, y + h / 2)
+        self.wd.pointer([{"type": "pointerMove", "duration": 0, "x": cx, "y": cy, "origin": "viewport"},
+                         {"type": "pointerDown", "button": 0}, {"type": "pause", "duration": 50},
+                         {"type": "pointerUp", "button": 0}])
+        self.result["clicked"][name] = w["rect"]
+        return True
+
+    def drag_slider(self, name, fraction=0.3):
+        w = self.find(name)
+        if not w:
+            return False
+        x, y, ww, h = w["rect"]
+        lo, hi, v = w.get("min"), w.get("max"), w.get("value")
+        f = 0.1   # handle position along the rail, from value/min/max when known
+        if all(isinstance(q, (int, float)) for q in (lo, hi, v)) and hi > lo:
+            f = min(max((v - lo) / (hi - lo), 0.02), 0.98)
+        x0 = x + f * ww
+        x1 = min(x0 + fraction * ww, x + ww - 2)
+        (sx, sy), (ex, _) = self.viewport(x0, y + h / 2), self.viewport(x1, y + h / 2)
+        self.wd.pointer([{"type": "pointerMove", "duration": 0, "x": sx, "y": sy, "origin": "viewport"},
+                         {"type": "pointerDown", "button": 0}, {"type": "pause", "duration": 50},
+                         {"type": "pointerMove", "duration": 300, "x": ex, "y": sy, "origin": "viewport"},
+                         {"type": "pause", "duration": 50}, {"type": "pointerUp", "button": 0}])
+        self.result["clicked"][name] = w["rect"]
+        self.result["drag"] = {"from": [sx, sy], "to": [ex, sy]}
+        return True
+
+    # ---- modes -----------------------------------------------------------
+    def load(self):
+        self.deadline = time.monotonic() + self.a.timeout
+        nav = time.monotonic()
+        self.wd.call("POST", "/session/{s}/url", {"url": self.result["url"]},
+                     timeout=self.a.timeout + 10)
+        self.result["harness_load_s"] = round(time.monotonic() - nav, 3)
+        first = self.sample("load", self.a.timeout, until=lambda s: (s.get("frame") or 0) >= 1)
+        if not first or (first[-1]["status"].get("frame") or 0) < 1:
+            raise HarnessError("page never published a status with frame >= 1 in %ss" % self.a.timeout)
+        st = first[-1]["status"]
+        self.result["load_to_first_frame_ms"] = st.get("first_frame_ms")
+        self.result["harness_first_frame_s"] = round(time.monotonic() - nav, 3)
+        try:
+            self.result["webgl2"] = self.wd.js(WEBGL_JS)
+        except HarnessError as e:
+            self.result["webgl2"] = {"error": str(e)}
+
+    def determinism(self):
+        done = lambda s: bool(s.get("runs")) and all(
+            r.get("finished") is not None for r in s["runs"])
+        got = self.sample("wait_finished", self.a.timeout, until=done)
+        final = got[-1]["status"] if got else self.statuses[-1]["status"]
+        self.result["all_finished"] = done(final)
+        self.result["final"] = final
+        if self.a.idle > 0:
+            idle = self.sample("idle", self.a.idle)
+            if len(idle) >= 2 and idle[-1]["t"] > idle[0]["t"]:
+                frames = idle[-1]["status"].get("frame", 0) - idle[0]["status"].get("frame", 0)
+                self.result["fps_idle"] = frames / (idle[-1]["t"] - idle[0]["t"])
+
+    def interactive(self):
+        ph, r = self.result["phases"], self.result
+        nodes = lambda s: ((s.get("runs") or [{}])[0].get("nodes") or 0)
+        hist = []
+
+        def grows(s):
+            hist.append(nodes(s))
+            return len(hist) >= 3 and 1 < hist[-3] < hist[-2] < hist[-1]
+        self.sample("wait_grow", self.a.timeout, until=grows)
+        r["grew"] = len(hist) >= 3 and 1 < hist[-3] < hist[-2] < hist[-1]
+        pick = lambda xs: [{"t": x["t"], "nodes": nodes(x["status"]), "frame": x["status"].get("frame"),
+                            "expansions": (x["status"].get("runs") or [{}])[0].get("expansions")}
+                           for x in xs]
+        ph["grow"] = pick(self.sample("grow", 2.0))
+        ph["before_step"] = self.read("before_step")
+        r["step_clicked"] = self.click("Step")
+        time.sleep(0.5)
+        ph["after_step"] = self.read("after_step")
+        ph["paused"] = pick(self.sample("paused", 0.5))
+        r["run_clicked"] = self.click("Run")
+        run = self.sample("run", 2.0)
+        ph["run"] = pick(run)
+        if len(run) >= 2 and run[-1]["t"] > run[0]["t"]:
+            f0, f1 = run[0]["status"].get("frame") or 0, run[-1]["status"].get("frame") or 0
+            r["fps_while_planning"] = round((f1 - f0) / (run[-1]["t"] - run[0]["t"]), 2)
+            fps = [x["status"].get("fps") for x in run if isinstance(x["status"].get("fps"), (int, float))]
+            r["page_fps_mean"] = round(sum(fps) / len(fps), 2) if fps else None
+        before = self.read("slider_before")
+        ph["slider_before"] = before and before.get("parameters")
+        r["slider_dragged"] = self.drag_slider("T_rate")
+        time.sleep(0.5)
+        after = self.read("slider_after")
+        ph["slider_after"] = after and after.get("parameters")
+        r["final"] = self.statuses[-1]["status"] if self.statuses else None
+
+    def console(self):
+        for path in ("/session/{s}/se/log", "/session/{s}/log"):
+            try:
+                self.result["console"] = self.wd.call("POST", path, {"type": "browser"})
+                self.result["console_endpoint"] = path.replace("{s}", "ID")
+                return
+            except HarnessError as e:
+                self.result.setdefault("console_endpoint_errors", []).append(str(e))
+        self.result["console"], self.result["console_endpoint"] = None, None
+
+    def run(self):
+        self.result.update(phases={}, clicked={})
+        self.load()
+        getattr(self, self.a.mode)()
+        try:
+            self.result["errors"] = self.wd.js("return window.flycraneErrors || null;")
+        except HarnessError as e:
+            self.result["errors"] = ["<harness could not read window.flycraneErrors: %s>" % e]
+        self.console()
+        png = base64.b64decode(self.wd.call("GET", "/session/{s}/screenshot"))
+        with open(os.path.join(self.a.out, "screenshot.png"), "wb") as f:
+            f.write(png)
+        self.result["screenshot_bytes"] = len(png)
+        self.result["harness_ok"] = True
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--dist", required=True)
+    p.add_argument("--out", required=True)
+    p.add_argument("--query", default=None)
+    p.add_argument("--mode", choices=("interactive", "determinism"), default="interactive")
+    p.add_argument("--timeout", type=float, default=None,
+                   help="seconds for loading and for each wait (default 60; determinism 120)")
+    p.add_argument("--verbose", action="store_true")
+    p.add_argument("--idle", type=float, default=0.0,
+                   help="determinism mode: then sample the page this long, for its frame rate")
+    a = p.parse_args()
+    if a.query is None:
+        a.query = "?scene=ridges&planner=trrt&seed=3"
+    if a.query and not a.query.startswith("?"):
+        a.query = "?" + a.query
+    if a.timeout is None:
+        a.timeout = 120.0 if a.mode == "determinism" else 60.0
+    if not os.path.isfile(os.path.join(a.dist, "index.html")):
+        print("drive.py: %s has no index.html" % a.dist, file=sys.stderr)
+        return 1
+    os.makedirs(a.out, exist_ok=True)
+
+    def watchdog(signum, _):
+        raise HarnessError("hard timeout (%ds) reached" % hard if signum == signal.SIGALRM
+                           else "killed by signal %d" % signum)
+    hard = int(a.timeout * 3 + 60)   # load + wait + fixed-length phases, with margin
+    signal.signal(signal.SIGALRM, watchdog)
+    signal.signal(signal.SIGTERM, watchdog)
+    signal.alarm(hard)
+    h, tmp, rc = Harness(a), tempfile.mkdtemp(prefix="flycrane-web-"), 0
+    try:
+        h.start(tmp)
+        h.run()
+    except (HarnessError, OSError, KeyError, TypeError, ValueError) as e:
+        h.result["harness_error"] = "%s: %s" % (type(e).__name__, e)
+        print("drive.py: harness failed: %s" % h.result["harness_error"], file=sys.stderr)
+        log = getattr(h, "cd_log", None)
+        if log and os.path.exists(log):
+            with open(log, errors="replace") as f:
+                print("--- chromedriver log tail ---\n" + "".join(f.readlines()[-15:]), file=sys.stderr)
+        rc = 1
+    finally:
+        signal.alarm(0)
+        h.stop()
+        h.result.update(wall_s=h.now(), statuses=h.statuses, widgets=h.widgets)
+        with open(os.path.join(a.out, "result.json"), "w") as f:
+            json.dump(h.result, f, indent=1)
+        shutil.rmtree(tmp, ignore_errors=True)
+    return rc
+
+
+if __name__ == "__main__":
+    sys.exit(main())
