@@ -73,6 +73,10 @@ pub struct PlannerRun<D: Problem> {
     trace: Option<StepTrace<StateOf<D>>>,
     /// Each fall of the best path's cost (the live best-cost plot).
     progress: Vec<Improvement>,
+    /// The nodes received, in brief.
+    fingerprint: Fingerprint,
+    /// Scratch for a configuration's coordinates.
+    coordinates: Vec<f64>,
 }
 
 impl<D: Problem> PlannerRun<D> {
@@ -117,6 +121,15 @@ impl<D: Problem> PlannerRun<D> {
             })
             .collect();
         let limits = settings.limits();
+        let space = domain.space();
+        let mut coordinates = vec![0.0; space.embedding_dim()];
+        let mut fingerprint = Fingerprint::default();
+        for (t, tree) in planner.trees().iter().enumerate() {
+            for n in tree.nodes() {
+                space.embed(&n.state, &mut coordinates);
+                fingerprint.node(t, n.parent, &coordinates);
+            }
+        }
         Ok(Self {
             algorithm,
             worker: Worker::spawn(planner, limits),
@@ -134,13 +147,15 @@ impl<D: Problem> PlannerRun<D> {
             temperature_history: Vec::new(),
             trace: None,
             progress: Vec::new(),
+            fingerprint,
+            coordinates,
         })
     }
 
-    /// A fingerprint of the trees received so far ([`tree_fingerprint`]): equal on two
-    /// runs that grew the same trees (the browser's against the desktop's).
+    /// A fingerprint of the trees received so far ([`Fingerprint`]): equal on two runs that
+    /// grew the same trees (the browser's against the desktop's).
     pub fn fingerprint(&self) -> u64 {
-        tree_fingerprint(self.nodes.iter().map(Vec::as_slice))
+        self.fingerprint.value()
     }
 
     /// What the page's status shows of this run (JSON): planner, N, X, running, outcome,
@@ -432,6 +447,9 @@ impl<D: Problem> PlannerRun<D> {
         }
         tree.push(child);
         self.segment_of[event.tree].push(segment);
+        domain.space().embed(&event.state, &mut self.coordinates);
+        self.fingerprint
+            .node(event.tree, Some(event.parent), &self.coordinates);
     }
 
     /// Redraws a rewired node's edge from its new parent, in place.
@@ -457,27 +475,39 @@ impl<D: Problem> PlannerRun<D> {
     }
 }
 
-/// FNV-1a (64 bits) over every node of `trees`, tree by tree in the order added: the bits
-/// of its drawn position and of its cost. Two runs with the same fingerprint grew the same
-/// trees (to the last bit of every cost).
-pub fn tree_fingerprint<'a>(trees: impl IntoIterator<Item = &'a [([f32; 3], f64)]>) -> u64 {
-    const PRIME: u64 = 0x0000_0100_0000_01b3;
-    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
-    let mut eat = |bytes: &[u8]| {
+/// FNV-1a (64 bits) over the nodes of a run's trees as they were added: for each, its tree,
+/// its parent and the bits of its configuration's coordinates (the space's embedding). Two
+/// runs with the same fingerprint grew the same trees. It leaves out costs, which go
+/// through `exp` and `ln`, whose last bits differ between platforms' maths libraries.
+#[derive(Clone, Copy, Debug)]
+pub struct Fingerprint(u64);
+
+impl Default for Fingerprint {
+    fn default() -> Self {
+        Self(0xcbf2_9ce4_8422_2325)
+    }
+}
+
+impl Fingerprint {
+    fn eat(&mut self, bytes: &[u8]) {
         for b in bytes {
-            hash = (hash ^ u64::from(*b)).wrapping_mul(PRIME);
-        }
-    };
-    for (t, tree) in trees.into_iter().enumerate() {
-        eat(&(t as u32).to_le_bytes());
-        for (p, cost) in tree {
-            for x in p {
-                eat(&x.to_bits().to_le_bytes());
-            }
-            eat(&cost.to_bits().to_le_bytes());
+            self.0 = (self.0 ^ u64::from(*b)).wrapping_mul(0x0000_0100_0000_01b3);
         }
     }
-    hash
+
+    /// Takes in a node of `tree` under `parent` (`None`: a root) at `coordinates`.
+    pub fn node(&mut self, tree: usize, parent: Option<u32>, coordinates: &[f64]) {
+        self.eat(&(tree as u32).to_le_bytes());
+        self.eat(&parent.unwrap_or(u32::MAX).to_le_bytes());
+        for x in coordinates {
+            self.eat(&x.to_bits().to_le_bytes());
+        }
+    }
+
+    /// The fingerprint so far.
+    pub fn value(self) -> u64 {
+        self.0
+    }
 }
 
 /// No edges yet: each tree's nodes (its root) without one.

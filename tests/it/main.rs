@@ -28,3 +28,4 @@ mod slurm;
 mod step_mode;
 mod tree_layer;
 mod viewer;
+mod web;

@@ -336,13 +336,16 @@ class Harness:
                             "expansions": (x["status"].get("runs") or [{}])[0].get("expansions")}
                            for x in xs]
         ph["grow"] = pick(self.sample("grow", 2.0))
+        running = lambda s: bool((s.get("runs") or [{}])[0].get("running"))
         ph["before_step"] = self.read("before_step")
         r["step_clicked"] = self.click("Step")
-        time.sleep(0.5)
+        # A slow page (a software rasteriser) shows a click's effect frames later: wait for it.
+        self.sample("wait_paused", 15.0, until=lambda s: not running(s))
         ph["after_step"] = self.read("after_step")
-        ph["paused"] = pick(self.sample("paused", 0.5))
+        ph["paused"] = pick(self.sample("paused", 1.0))
         r["run_clicked"] = self.click("Run")
-        run = self.sample("run", 2.0)
+        self.sample("wait_running", 15.0, until=running)
+        run = self.sample("run", 3.0)
         ph["run"] = pick(run)
         if len(run) >= 2 and run[-1]["t"] > run[0]["t"]:
             f0, f1 = run[0]["status"].get("frame") or 0, run[-1]["status"].get("frame") or 0
@@ -352,10 +355,27 @@ class Harness:
         before = self.read("slider_before")
         ph["slider_before"] = before and before.get("parameters")
         r["slider_dragged"] = self.drag_slider("T_rate")
-        time.sleep(0.5)
+        rate = lambda s: (s.get("parameters") or {}).get("temperature_rate")
+        was = rate(before or {})
+        self.sample("wait_slider", 15.0, until=lambda s: rate(s) != was)
         after = self.read("slider_after")
         ph["slider_after"] = after and after.get("parameters")
+        if self.a.open_scene:
+            self.open_scene(self.a.open_scene)
         r["final"] = self.statuses[-1]["status"] if self.statuses else None
+
+    def open_scene(self, path):
+        """Hands the file at `path` to the page as a user's pick would, then records the
+        status once the scene changed or an error shows."""
+        with open(path, encoding="utf-8") as f:
+            text = f.read()
+        name = os.path.basename(path)
+        before = self.read() or {}
+        self.wd.js("import('./flycrane.js').then(m => m.open_scene(arguments[0], arguments[1]));",
+                   name, text)
+        changed = lambda s: s.get("error") != before.get("error") or s.get("source") != before.get("source")
+        got = self.sample("opened", 15.0, until=changed)
+        self.result["opened"] = {"file": name, "status": got[-1]["status"] if got else None}
 
     def console(self):
         for path in ("/session/{s}/se/log", "/session/{s}/log"):
@@ -392,6 +412,8 @@ def main():
     p.add_argument("--timeout", type=float, default=None,
                    help="seconds for loading and for each wait (default 60; determinism 120)")
     p.add_argument("--verbose", action="store_true")
+    p.add_argument("--open-scene", default=None,
+                   help="interactive mode: at the end, hand this scene file to the page")
     p.add_argument("--idle", type=float, default=0.0,
                    help="determinism mode: then sample the page this long, for its frame rate")
     a = p.parse_args()
