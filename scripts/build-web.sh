@@ -21,6 +21,10 @@ fi
 target=wasm32-unknown-unknown
 profile="${FLYCRANE_WEB_PROFILE:-release}"
 export CARGO_TARGET_DIR="${FLYCRANE_WEB_TARGET_DIR:-$root/target/web}"
+# No debug info in the page's .wasm (the native release build keeps its line tables), and
+# the whole program optimised at once: a smaller and faster page for a longer build.
+export CARGO_PROFILE_RELEASE_DEBUG=false CARGO_PROFILE_RELEASE_STRIP=debuginfo \
+    CARGO_PROFILE_RELEASE_LTO=true CARGO_PROFILE_RELEASE_CODEGEN_UNITS=1
 build=(cargo rustc --locked --lib --crate-type cdylib --target "$target")
 [[ "$profile" == release ]] && build+=(--release)
 
@@ -53,10 +57,17 @@ rm -rf "$dist"
 mkdir -p "$dist"
 wasm-bindgen --target web --no-typescript --out-dir "$dist" --out-name flycrane \
     "$CARGO_TARGET_DIR/$target/$profile/flycrane.wasm"
-if command -v wasm-opt >/dev/null && [[ "${FLYCRANE_WEB_OPT:-1}" == 1 ]]; then
+# wasm-opt where it is recent: binaryen 108 (Debian 12's) rewrites the externref table that
+# wasm-bindgen's glue fills, and the page then fails to start ("WebAssembly.Table.set():
+# Argument 1 is invalid"); 117 and later are meant to handle it (not checked here).
+opt_version="$(wasm-opt --version 2>/dev/null | awk '{ print $3 }')"
+if [[ "${FLYCRANE_WEB_OPT:-1}" == 1 && "${opt_version:-0}" =~ ^[0-9]+$ ]] &&
+    ((opt_version >= 117)); then
     wasm-opt -Os --all-features "$dist/flycrane_bg.wasm" -o "$dist/flycrane_bg.wasm.opt" &&
         mv "$dist/flycrane_bg.wasm.opt" "$dist/flycrane_bg.wasm" ||
         echo "build-web: wasm-opt failed; the unoptimised .wasm is kept" >&2
+elif [[ -n "$opt_version" ]]; then
+    echo "build-web: wasm-opt $opt_version is too old for wasm-bindgen's output; not used" >&2
 fi
 cp web/index.html "$dist/"
 ls -l "$dist" >&2

@@ -26,7 +26,7 @@
 //! | [`recording`] | films of the planner (`view --record`): the schedule of frames, GIF and MP4 encoders |
 //! | [`render`] | wgpu: draws a frame description (meshes, lines, the tree, an egui overlay) offscreen or into a surface; camera, colormaps; knows nothing of planning |
 //! | [`web`] | the viewer in the browser: the demo named in the page's address, the page's glue (wasm32) |
-//! | [`app`] | the desktop viewer: its state, runs and playback, the side panel's panels (`ProblemUi`: what differs per kind), the shortcuts, the winit window |
+//! | [`app`] | the viewer (on the desktop, and in a browser built for wasm32): its state, runs and playback, the side panel's panels (`ProblemUi`: what differs per kind), the shortcuts, the winit window |
 //!
 //! docs/architecture.md walks the data flow and says how to add a parameter, a kind of
 //! scene, a planner and a panel.

@@ -169,10 +169,10 @@ fn the_page_answers_step_run_the_t_rate_slider_and_a_dropped_scene() {
         dir: Default::default(),
     };
     let stem = name.trim_end_matches(".toml");
-    let expected = kinds::load_any_str(&text, name, Some(stem), &assets)
-        .err()
-        .expect("the fixture is bad")
-        .to_string();
+    let Err(expected) = kinds::load_any_str(&text, name, Some(stem), &assets) else {
+        panic!("the fixture {bad} loads");
+    };
+    let expected = expected.to_string();
     let opened = &r["opened"]["status"];
     assert_eq!(
         opened["error"].as_str(),
