@@ -112,7 +112,10 @@ fn now_ms() -> f64 {
 impl FrameHook for Page {
     fn before_frame(&mut self, viewer: &mut Viewer, ui: &mut ViewerUi) {
         if let Some(on) = self.planner_first.take() {
+            // The first frame: the address's settings, and why it could not all be used,
+            // shown where a scene's errors are.
             ui.view.planner_first = on;
+            ui.scene.error.clone_from(&self.error);
         }
         let handed = INBOX.with(|inbox| std::mem::take(&mut *inbox.borrow_mut()));
         for (name, text) in handed {
