@@ -5,7 +5,7 @@
 //! [`Validator::cost_if_valid`] on its hot path, the CLI [`Validator::inspect`].
 
 use crate::collision::CollisionWorld;
-use crate::model::{Configuration, Crane, feasibility};
+use crate::model::{Configuration, Crane, CraneState, feasibility};
 use crate::scene::{Bounds, Scene};
 use serde::Serialize;
 
@@ -64,6 +64,21 @@ impl Validator {
         let eval = self.crane.evaluate(q);
         let cost = eval.cost(&self.crane);
         (cost.is_finite() && self.world.is_free(&eval.state)).then_some(cost)
+    }
+
+    /// `Some(c(q))` when `q` is statically feasible and inside the bounds, whatever it
+    /// touches: [`Self::cost_if_valid`] without the collision test.
+    pub fn cost_ignoring_contacts(&self, q: &Configuration) -> Option<f64> {
+        if !q.is_finite() || !self.bounds.contains(q) {
+            return None;
+        }
+        let cost = self.crane.evaluate(q).cost(&self.crane);
+        cost.is_finite().then_some(cost)
+    }
+
+    /// True when nothing touches at `q` (whatever its statics).
+    pub fn collision_free(&self, q: &Configuration) -> bool {
+        self.world.is_free(&CraneState::new(&self.crane, q))
     }
 
     /// True when `q` is valid.

@@ -42,6 +42,47 @@ pub fn edge_cost<S: Space>(
     Some(work + weight * d)
 }
 
+/// [`edge_cost`], but given up (`None`) once it is proved to exceed `budget`, and with the
+/// space's deferred checks ([`Space::passes_deferred`]) run last, only on an edge that was
+/// not: what choose-parent and rewiring ask of an edge that wins only below a budget.
+///
+/// The end's cost comes first, so that the work so far plus the rise still to come to the
+/// end bounds the edge's work from below at every configuration; a `budget` a little above
+/// the exact limit keeps rounding from giving up an edge that [`edge_cost`] would let win.
+/// Where it returns `Some`, the cost is [`edge_cost`]'s to the bit.
+pub fn edge_cost_within<S: Space>(
+    space: &S,
+    a: &S::State,
+    c_a: f64,
+    b: &S::State,
+    resolution: f64,
+    weight: f64,
+    budget: f64,
+) -> Option<f64> {
+    let d = space.distance(a, b);
+    let n = edge_steps(d, resolution);
+    let at = |k: usize| space.interpolate(a, b, k as f64 / n as f64);
+    let c_end = space.cost_deferring(&at(n))?;
+    let length = weight * d;
+    let mut work = 0.0;
+    let mut previous = c_a;
+    for k in 1..=n {
+        let c = if k == n {
+            c_end
+        } else {
+            space.cost_deferring(&at(k))?
+        };
+        work += (c - previous).max(0.0);
+        previous = c;
+        if work + (c_end - c).max(0.0) + length > budget {
+            return None;
+        }
+    }
+    (1..=n)
+        .all(|k| space.passes_deferred(&at(k)))
+        .then_some(work + length)
+}
+
 /// The cost of `path` (the sum of its edges' [`edge_cost`]); `None` where it passes an
 /// invalid configuration.
 pub fn path_cost<S: Space>(
@@ -106,5 +147,54 @@ mod tests {
         let over = edge_cost(&Wave, &0.0, 0.0, &2.0, 0.01, 0.0).expect("valid");
         assert!(over > 0.99 && edge_cost_bound(0.0, (6.0f64).sin(), 2.0, 0.0) == 0.0);
         assert_eq!(edge_cost(&Wave, &3.0, 0.4, &4.5, 0.01, 0.0), None);
+    }
+
+    /// The line of [`Wave`] whose cost ignores the wall at x = 4, checked last.
+    struct LazyWave;
+
+    impl Space for LazyWave {
+        type State = f64;
+        fn sample(&self, _: &mut ChaCha8Rng) -> f64 {
+            0.0
+        }
+        fn distance(&self, a: &f64, b: &f64) -> f64 {
+            Wave.distance(a, b)
+        }
+        fn interpolate(&self, a: &f64, b: &f64, t: f64) -> f64 {
+            Wave.interpolate(a, b, t)
+        }
+        fn cost(&self, x: &f64) -> Option<f64> {
+            Wave.cost(x)
+        }
+        fn cost_deferring(&self, x: &f64) -> Option<f64> {
+            Some((3.0 * x).sin())
+        }
+        fn passes_deferred(&self, x: &f64) -> bool {
+            *x < 4.0
+        }
+        fn embedding_dim(&self) -> usize {
+            1
+        }
+        fn embed(&self, x: &f64, out: &mut [f64]) {
+            out[0] = *x;
+        }
+    }
+
+    #[test]
+    fn an_edge_within_its_budget_costs_what_edge_cost_says_and_one_beyond_it_nothing() {
+        let ends: [(f64, f64); 5] = [(0.0, 2.0), (0.7, 2.9), (2.9, 1.3), (3.5, 4.5), (1.0, 3.9)];
+        for (a, b) in ends {
+            let c_a = (3.0 * a).sin();
+            let exact = edge_cost(&Wave, &a, c_a, &b, 0.01, 0.5);
+            for budget in [f64::INFINITY, 10.0, 1.0, 0.5, 0.0] {
+                let want = exact.filter(|&e| e <= budget).map(f64::to_bits);
+                for got in [
+                    edge_cost_within(&LazyWave, &a, c_a, &b, 0.01, 0.5, budget),
+                    edge_cost_within(&Wave, &a, c_a, &b, 0.01, 0.5, budget),
+                ] {
+                    assert_eq!(got.map(f64::to_bits), want, "{a} → {b} within {budget}");
+                }
+            }
+        }
     }
 }

@@ -29,6 +29,20 @@ pub trait Space: Send + Sync {
     /// The cost of a valid configuration, or `None` where it is invalid.
     fn cost(&self, s: &Self::State) -> Option<f64>;
 
+    /// The cost of `s` where it passes the checks that come with the cost, leaving out those
+    /// the space defers to [`Space::passes_deferred`] (the FlyCrane's collision test): `cost`
+    /// is `Some(c)` exactly where this is `Some(c)` and `passes_deferred` holds. Edge costs
+    /// that may lose anyway ([`super::path_cost::edge_cost_within`]) run the deferred checks
+    /// last, only on an edge that wins.
+    fn cost_deferring(&self, s: &Self::State) -> Option<f64> {
+        self.cost(s)
+    }
+
+    /// The checks [`Space::cost_deferring`] leaves out (none unless the space says so).
+    fn passes_deferred(&self, _s: &Self::State) -> bool {
+        true
+    }
+
     /// Length of [`Space::embed`]'s output.
     fn embedding_dim(&self) -> usize;
 
@@ -72,6 +86,14 @@ impl<S: Space> Space for std::sync::Arc<S> {
 
     fn cost(&self, s: &Self::State) -> Option<f64> {
         (**self).cost(s)
+    }
+
+    fn cost_deferring(&self, s: &Self::State) -> Option<f64> {
+        (**self).cost_deferring(s)
+    }
+
+    fn passes_deferred(&self, s: &Self::State) -> bool {
+        (**self).passes_deferred(s)
     }
 
     fn embedding_dim(&self) -> usize {

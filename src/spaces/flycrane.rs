@@ -162,6 +162,15 @@ impl Space for FlyCraneSpace {
         self.validator.cost_if_valid(q)
     }
 
+    /// The statics and the bounds; the collision test is the deferred check.
+    fn cost_deferring(&self, q: &Configuration) -> Option<f64> {
+        self.validator.cost_ignoring_contacts(q)
+    }
+
+    fn passes_deferred(&self, q: &Configuration) -> bool {
+        self.validator.collision_free(q)
+    }
+
     fn embedding_dim(&self) -> usize {
         3 * self.points()
     }

@@ -1,8 +1,9 @@
 //! The optimal planners (RRT*, T-RRT*, AT-RRT) from first principles: every node's
 //! cost-to-come is its path's cost after every rewire, the best cost never rises, a target
 //! cost stops the run, on a ramp whose optimum is known in closed form the best cost
-//! approaches it as the tree grows, AT-RRT is T-RRT until its first path, and the same seed
-//! gives the same run.
+//! approaches it as the tree grows, AT-RRT is T-RRT until its first path, T-RRT* with two
+//! trees rewires the goal tree by cost to go until they meet, and the same seed gives the
+//! same run.
 
 use flycrane::planner::path_cost::path_cost;
 use flycrane::planner::{Algorithm, Limits, Outcome, Params, Planner, Space, Unobserved};
@@ -60,43 +61,111 @@ fn params(algorithm: Algorithm, step: f64, weight: f64) -> Params {
     }
 }
 
-/// Every node's cost-to-come equals its path's cost from the root, recomputed edge by edge.
-fn assert_costs_consistent<S: Space>(p: &Planner<S>, what: &str) {
-    let tree = p.tree();
+/// Every node's cost-to-come equals its path's cost from the root, recomputed edge by edge;
+/// in a goal tree that keeps costs to go (T-RRT* with two trees), every node's cost to go
+/// equals its path's cost to the goal. Returns how many trees keep costs.
+fn assert_costs_consistent<S: Space>(p: &Planner<S>, what: &str) -> usize {
     let (res, w) = (p.params().edge_resolution, p.params().length_weight);
-    for i in 0..tree.len() as u32 {
-        let path: Vec<S::State> = tree.path_to(i).into_iter().cloned().collect();
-        assert!(path.len() <= tree.len(), "{what}: a cycle above node {i}");
-        let expected = path_cost(p.space(), &path, res, w).expect("tree edges are valid");
-        let g = p.cost_to_come(i).expect("an optimal planner keeps g");
-        assert!(
-            (g - expected).abs() <= 1e-9 * expected.max(1.0),
-            "{what}: node {i} has g {g}, its path costs {expected}"
-        );
+    let mut kept = 0;
+    for (t, tree) in p.trees().iter().enumerate() {
+        if p.tree_cost(t, 0).is_none() {
+            continue;
+        }
+        kept += 1;
+        for i in 0..tree.len() as u32 {
+            let mut path: Vec<S::State> = tree.path_to(i).into_iter().cloned().collect();
+            assert!(path.len() <= tree.len(), "{what}: a cycle above node {i}");
+            if t == 1 {
+                path.reverse();
+            }
+            let expected = path_cost(p.space(), &path, res, w).expect("tree edges are valid");
+            let g = p
+                .tree_cost(t, i)
+                .expect("a kept tree keeps every node's cost");
+            assert!(
+                (g - expected).abs() <= 1e-9 * expected.max(1.0),
+                "{what}: node {i} of tree {t} has g {g}, its path costs {expected}"
+            );
+        }
     }
+    assert!(kept > 0, "{what}: an optimal planner keeps g");
+    kept
+}
+
+/// The optimal planners with their default tree counts, and T-RRT* with one tree.
+fn optimal_variants() -> Vec<(Algorithm, bool)> {
+    let mut v: Vec<(Algorithm, bool)> = OPTIMAL.into_iter().map(|a| (a, true)).collect();
+    v.push((Algorithm::TrrtStar, false));
+    v
 }
 
 #[test]
 fn costs_to_come_stay_consistent_after_every_rewire() {
-    for algorithm in OPTIMAL {
+    for (algorithm, bidirectional) in optimal_variants() {
         for seed in 1..=3 {
-            let mut p = on_hills(params(algorithm, 0.6, 1e-3), seed);
+            let what = format!("{algorithm:?} (two trees: {bidirectional}) seed {seed}");
+            let p = Params {
+                bidirectional,
+                ..params(algorithm, 0.6, 1e-3)
+            };
+            let mut p = on_hills(p, seed);
             let mut checked = 0;
             for k in 0..1500 {
                 p.step();
                 if !p.last_rewired().is_empty() && (k % 7 == 0 || checked < 5) {
-                    assert_costs_consistent(&p, &format!("{algorithm:?} seed {seed} step {k}"));
+                    assert_costs_consistent(&p, &format!("{what} step {k}"));
                     checked += 1;
                 }
             }
-            assert!(
-                checked > 5,
-                "{algorithm:?} seed {seed}: only {checked} steps rewired"
-            );
-            assert_costs_consistent(&p, &format!("{algorithm:?} seed {seed} at the end"));
+            assert!(checked > 5, "{what}: only {checked} steps rewired");
+            let kept = assert_costs_consistent(&p, &format!("{what} at the end"));
             assert!(p.counters().rewired > 0 && p.counters().parents_chosen > 0);
+            let two_tree_star = algorithm == Algorithm::TrrtStar && bidirectional;
+            assert_eq!(kept, if two_tree_star { 2 } else { 1 }, "{what}");
         }
     }
+}
+
+#[test]
+fn two_tree_t_rrt_star_rewires_its_goal_tree_by_cost_to_go_until_the_trees_meet() {
+    let mut goal_tree = 0;
+    for seed in 1..=3 {
+        let mut p = Planner::new(
+            Ramp { wall: true },
+            [0.1, 0.2],
+            [0.9, 0.2],
+            params(Algorithm::TrrtStar, 0.05, 1e-2),
+            seed,
+        )
+        .expect("valid ends");
+        let mut after = 0;
+        for k in 0..6000 {
+            let solved = p.is_solved();
+            p.step();
+            let rewired = p.last_rewired();
+            goal_tree += rewired.iter().filter(|r| r.tree == 1).count();
+            after += rewired.iter().filter(|r| solved && r.tree == 1).count();
+            if !solved && p.is_solved() {
+                // The first path is the two halves, each already rewired, joined.
+                assert_costs_consistent(&p, &format!("seed {seed} at the join, step {k}"));
+                let path = p.path().expect("the path");
+                let (res, w) = (p.params().edge_resolution, p.params().length_weight);
+                let cost = path_cost(p.space(), &path, res, w).expect("valid");
+                let best = p.best_cost().expect("a best cost");
+                assert!(
+                    (best - cost).abs() <= 1e-9 * cost,
+                    "seed {seed}: {best} ≠ {cost}"
+                );
+            }
+        }
+        assert!(p.is_solved(), "seed {seed}: the trees never met");
+        assert_eq!(
+            after, 0,
+            "seed {seed}: the goal tree grew after the trees met"
+        );
+        assert_eq!(assert_costs_consistent(&p, &format!("seed {seed}")), 2);
+    }
+    assert!(goal_tree > 5, "{goal_tree} rewires in the goal trees");
 }
 
 #[test]

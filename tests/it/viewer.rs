@@ -1055,9 +1055,23 @@ fn rewired_edges_are_drawn_where_they_now_are_and_the_best_path_follows() {
     fresh.extend_from_placed(planner.trees(), |s| {
         flycrane::problem::Problem::node_point(&problem, s)
     });
+    // The window draws the two trees' edges in the order their nodes came, a fresh list
+    // tree by tree: the same edges, in another order.
+    let sorted = |segments: &[flycrane::render::TreeSegment]| {
+        let mut keys: Vec<Vec<u32>> = segments
+            .iter()
+            .map(|s| {
+                let (a, b) = (s.a.map(f32::to_bits), s.b.map(f32::to_bits));
+                [&a[..], &b[..], &[s.a_value.to_bits(), s.b_value.to_bits()]].concat()
+            })
+            .collect();
+        keys.sort();
+        keys
+    };
+    assert_eq!(planner.trees().len(), 2, "T-RRT* grows two trees");
     assert_eq!(
-        drawn,
-        fresh.segments(),
+        sorted(&drawn),
+        sorted(fresh.segments()),
         "every edge drawn from its node's parent now"
     );
     assert_eq!(shown, planner.path(), "the path shown is the best path");

@@ -219,7 +219,13 @@ impl<S: Space> Planner<S> {
                 c_new: None,
             };
         };
-        let Some(edge_cost) = self.edge(near_state, near_cost, &q_new) else {
+        // A goal tree that keeps costs to go costs its edges toward the goal, new to near.
+        let edge = if t == 1 && self.keeps_costs(1) {
+            self.edge(&q_new, c_new, near_state)
+        } else {
+            self.edge(near_state, near_cost, &q_new)
+        };
+        let Some(edge_cost) = edge else {
             self.counters.invalid += 1;
             return Extend::Failed {
                 why: Failure::InvalidEdge,

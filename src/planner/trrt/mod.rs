@@ -81,8 +81,9 @@ pub struct Planner<S: Space> {
     recording: Recording<S::State>,
     last_transition: Option<TransitionTrace>,
     trace: Option<StepTrace<S::State>>,
-    /// Cost-to-come of the start tree's nodes, for the optimal planners.
-    costs: Option<CostToCome>,
+    /// Cost-to-come of the start tree's nodes, for the optimal planners (and cost to go of
+    /// the goal tree's, for T-RRT* with two trees), by tree; empty for RRT and T-RRT.
+    costs: Vec<CostToCome>,
     rewired: Vec<Rewired>,
     neighbours: Vec<(f64, u32)>,
     best: Option<f64>,
@@ -140,7 +141,7 @@ impl<S: Space> Planner<S> {
             recording: Recording::default(),
             last_transition: None,
             trace: None,
-            costs: params.algorithm.is_anytime().then(CostToCome::new),
+            costs: Self::cost_trees(&params),
             rewired: Vec::new(),
             neighbours: Vec::new(),
             best: None,
@@ -148,6 +149,19 @@ impl<S: Space> Planner<S> {
             first: None,
             made: Instant::now(),
         })
+    }
+
+    /// The trees that keep costs from their roots: the start tree for the anytime planners,
+    /// and the goal tree too where T-RRT* grows one (the planners that rewire from the
+    /// first iteration).
+    fn cost_trees(params: &Params) -> Vec<CostToCome> {
+        let algorithm = params.algorithm;
+        let trees = match (algorithm.is_anytime(), params.bidirectional) {
+            (false, _) => 0,
+            (true, true) if algorithm.rewires(false) => 2,
+            (true, _) => 1,
+        };
+        vec![CostToCome::new(); trees]
     }
 
     /// The space.
@@ -279,10 +293,10 @@ impl<S: Space> Planner<S> {
         }
         self.counters.expansions += 1;
         let temperatures_before = self.tracing.then(|| self.temperatures());
-        let expansion = if self.rewiring() {
-            self.step_optimal()
-        } else if self.params.bidirectional {
+        let expansion = if self.params.bidirectional && self.solution.is_none() {
             self.step_bidirectional()
+        } else if self.rewiring() {
+            self.step_optimal()
         } else {
             self.step_single()
         };
@@ -290,7 +304,7 @@ impl<S: Space> Planner<S> {
             self.trace = self.finish_trace(before, &expansion);
         }
         if self.solution.is_some() {
-            if self.costs.is_some() {
+            if !self.costs.is_empty() {
                 self.adopt_joined_path();
             }
             self.note_best();

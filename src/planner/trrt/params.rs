@@ -72,10 +72,10 @@ impl Algorithm {
         )
     }
 
-    /// Whether it may grow a second tree from the goal: RRT, T-RRT and AT-RRT until its
-    /// first path (RRT* and T-RRT* grow one).
+    /// Whether it may grow a second tree from the goal: RRT, T-RRT, and T-RRT* and AT-RRT
+    /// until their first path (RRT* grows one, as published).
     pub fn may_grow_two_trees(self) -> bool {
-        !matches!(self, Algorithm::RrtStar | Algorithm::TrrtStar)
+        !matches!(self, Algorithm::RrtStar)
     }
 
     /// Whether new nodes pass the transition test (Algorithm 2), once a path exists or not.

@@ -1,6 +1,7 @@
 //! One iteration with two trees (the bidirectional T-RRT of Devaurs, Siméon and Cortés, 2013;
 //! RRT-Connect's extend–connect scheme for RRT): extend one tree toward a sample or the other
-//! tree's root, then greedily connect the other tree to the new node.
+//! tree's root, then greedily connect the other tree to the new node. T-RRT* chooses each
+//! new node's parent and rewires around it in its own tree (the goal tree by cost to go).
 
 use super::extend::Extend;
 use super::{Expansion, Planner, Solution, TreeIndex};
@@ -29,11 +30,16 @@ impl<S: Space> Planner<S> {
             Extend::Reaches => return Expansion::Invalid,
         };
         let transition = self.added.last().and_then(|x| x.transition);
+        let parent = if self.rewiring() {
+            self.improve(a, node, near, true)
+        } else {
+            near
+        };
         let solved = self.connect(b, a, node);
         Expansion::Added {
             tree: a,
             node,
-            parent: near,
+            parent,
             transition,
             solved,
         }
@@ -47,7 +53,12 @@ impl<S: Space> Planner<S> {
         let mut near = self.nearest(b, &q);
         loop {
             match self.extend(b, near, &q, Some(c), false) {
-                Extend::Added { node, .. } => near = node,
+                Extend::Added { node, .. } => {
+                    if self.rewiring() {
+                        self.improve(b, node, near, false);
+                    }
+                    near = node;
+                }
                 Extend::Reaches => {
                     let (start, goal) = if b == 0 {
                         (near, target)

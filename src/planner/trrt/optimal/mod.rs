@@ -26,10 +26,14 @@ pub(crate) use costs::CostToCome;
 
 use super::extend::Extend;
 use super::{Expansion, Improvement, Planner, Rewired, Solution};
-use crate::planner::path_cost::{edge_cost, edge_cost_bound, path_cost};
+use crate::planner::path_cost::{edge_cost, edge_cost_bound, edge_cost_within, path_cost};
 use crate::planner::space::Space;
 use crate::planner::trace::{OptimalTrace, Target};
 use rand::RngExt;
+
+/// How far past an edge's exact budget [`Planner::edge_within`] still costs it, relative to
+/// the costs compared: far above the rounding of a sum of a few hundred rises.
+const BUDGET_SLACK: f64 = 1e-9;
 
 /// The first path a planner found, as it was then.
 #[derive(Clone, Debug, PartialEq)]
@@ -50,7 +54,7 @@ impl<S: Space> Planner<S> {
     /// otherwise 0 (RRT and T-RRT check validity only, as before); `None` where invalid.
     pub(super) fn edge(&self, a: &S::State, c_a: f64, b: &S::State) -> Option<f64> {
         let p = &self.params;
-        if self.costs.is_some() {
+        if !self.costs.is_empty() {
             edge_cost(&self.space, a, c_a, b, p.edge_resolution, p.length_weight)
         } else {
             self.space
@@ -59,16 +63,73 @@ impl<S: Space> Planner<S> {
         }
     }
 
+    /// The cost of the edge from `a` (cost `c_a`, cost-to-come `g`) to `b` where reaching
+    /// `b` by it may cost less than `limit`; `None` where it is invalid or proved not to
+    /// ([`edge_cost_within`], with a budget wider than rounding, so that the caller's own
+    /// `g + e < limit` decides as if every edge were costed in full).
+    pub(super) fn edge_within(
+        &self,
+        a: &S::State,
+        c_a: f64,
+        b: &S::State,
+        (g, limit): (f64, f64),
+    ) -> Option<f64> {
+        let p = &self.params;
+        let budget = limit - g + BUDGET_SLACK * limit.abs().max(g.abs());
+        edge_cost_within(
+            &self.space,
+            a,
+            c_a,
+            b,
+            p.edge_resolution,
+            p.length_weight,
+            budget,
+        )
+    }
+
     /// Keeps cost-to-come for a node just added to tree `t` under `parent` by an edge of
-    /// cost `edge` (the start tree's only: the goal tree's part of a path joins it when
-    /// AT-RRT switches).
+    /// cost `edge`, where the tree keeps it (the start tree of every optimal planner; the
+    /// goal tree of T-RRT* with two trees, as cost to go; AT-RRT's goal tree's part of a
+    /// path joins the start tree when it switches).
     pub(super) fn track(&mut self, t: usize, node: u32, parent: u32, edge: f64) {
-        if t != 0 {
-            return;
-        }
-        if let Some(costs) = &mut self.costs {
+        if let Some(costs) = self.costs.get_mut(t) {
             costs.push(node, parent, edge);
         }
+    }
+
+    /// Whether tree `t` keeps its nodes' costs from its root.
+    pub(super) fn keeps_costs(&self, t: usize) -> bool {
+        t < self.costs.len()
+    }
+
+    /// Choose-parent and rewiring around node `n` of tree `t`, just added by extending
+    /// `near` (T-RRT* with two trees, before they meet); returns its parent. With `traced`
+    /// the step's trace records them.
+    pub(super) fn improve(&mut self, t: usize, n: u32, near: u32, traced: bool) -> u32 {
+        let g_via_near = self.costs.get(t).map_or(f64::NAN, |c| c.g(n));
+        let parent = self.choose_parent(t, n);
+        if let Some(added) = self.added.last_mut() {
+            added.parent = parent;
+        }
+        if self.tracing && traced {
+            self.recording.optimal = Some(OptimalTrace {
+                neighbours: self.neighbours.len(),
+                chosen: (parent != near).then_some(parent),
+                g: (g_via_near, self.costs.get(t).map_or(f64::NAN, |c| c.g(n))),
+                rewired: Vec::new(),
+            });
+        }
+        // An untraced node's rewiring stays out of the trace of the step's own node.
+        let traced_node = if traced {
+            None
+        } else {
+            self.recording.optimal.take()
+        };
+        self.rewire(t, n);
+        if !traced {
+            self.recording.optimal = traced_node;
+        }
+        parent
     }
 
     /// One optimal iteration (RRT*'s, T-RRT*'s, AT-RRT's once it has a path).
@@ -88,7 +149,7 @@ impl<S: Space> Planner<S> {
         };
         let transition = self.added.last().and_then(|a| a.transition);
         let g_via_near = self.cost_to_come(node).unwrap_or(f64::NAN);
-        let parent = self.choose_parent(node);
+        let parent = self.choose_parent(0, node);
         if let Some(added) = self.added.last_mut() {
             added.parent = parent;
         }
@@ -103,7 +164,7 @@ impl<S: Space> Planner<S> {
         let neighbours = std::mem::take(&mut self.neighbours);
         let solved = self.connect_goal(node);
         self.neighbours = neighbours;
-        self.rewire(node);
+        self.rewire(0, node);
         Expansion::Added {
             tree: 0,
             node,
@@ -133,7 +194,7 @@ impl<S: Space> Planner<S> {
         if let Some(Solution::Goal(g)) = self.solution
             && g != node
         {
-            let parent = self.choose_parent(g);
+            let parent = self.choose_parent(0, g);
             if let Some(added) = self.added.last_mut() {
                 added.parent = parent;
             }
@@ -190,7 +251,7 @@ impl<S: Space> Planner<S> {
 
     /// Records the best path's cost where it fell (and the first path).
     pub(super) fn note_best(&mut self) {
-        let cost = match (&self.costs, self.solution) {
+        let cost = match (self.costs.first(), self.solution) {
             (Some(costs), Some(Solution::Goal(g))) => Some(costs.g(g)),
             _ if self.best.is_none() => self.path().and_then(|path| {
                 let p = &self.params;
@@ -239,6 +300,13 @@ impl<S: Space> Planner<S> {
     /// Node `i`'s cost-to-come from the start, where the planner keeps it (the optimal
     /// planners).
     pub fn cost_to_come(&self, i: u32) -> Option<f64> {
-        self.costs.as_ref().map(|c| c.g(i))
+        self.costs.first().map(|c| c.g(i))
+    }
+
+    /// The path cost between node `i` of tree `t` and its tree's root along the tree, in the
+    /// path's direction, where the planner keeps it: the cost-to-come in the start tree, the
+    /// cost to go to the goal in T-RRT*'s goal tree.
+    pub fn tree_cost(&self, t: usize, i: u32) -> Option<f64> {
+        self.costs.get(t).map(|c| c.g(i))
     }
 }

@@ -4,7 +4,7 @@
 //! first ([`edge_cost_bound`]), and an edge is checked only while its bound can still win,
 //! so most neighbours cost a subtraction, not an edge's configurations.
 
-use super::super::{Planner, Rewired, Solution};
+use super::super::{Planner, Rewired, Solution, TreeIndex};
 use crate::planner::path_cost::edge_cost_bound;
 use crate::planner::space::Space;
 use crate::planner::trace::RewireTrace;
@@ -21,16 +21,17 @@ impl<S: Space> Planner<S> {
         (k_rrt * (n.max(2) as f64).ln()).ceil() as usize
     }
 
-    /// Fills `self.neighbours` with node `n`'s k nearest other nodes (and, where `n` lies
-    /// within δ of the goal's node, the goal's).
-    fn find_neighbours(&mut self, n: u32) {
-        let tree = &self.trees[0];
+    /// Fills `self.neighbours` with node `n`'s k nearest other nodes of tree `t` (and, in the
+    /// start tree, where `n` lies within δ of the goal's node, the goal's).
+    fn find_neighbours(&mut self, t: TreeIndex, n: u32) {
+        let tree = &self.trees[t];
         let k = self.neighbour_count(tree.len());
         self.scratch.copy_from_slice(tree.embedding(n));
         tree.k_nearest(&self.scratch, k + 1, &mut self.neighbours);
         self.neighbours.retain(|&(_, m)| m != n);
         self.neighbours.truncate(k);
-        if let Some(Solution::Goal(g)) = self.solution
+        if t == 0
+            && let Some(Solution::Goal(g)) = self.solution
             && g != n
             && !self.neighbours.iter().any(|&(_, m)| m == g)
         {
@@ -41,75 +42,103 @@ impl<S: Space> Planner<S> {
         }
     }
 
-    /// Gives node `n` (just added, a leaf) the neighbour through which it is cheapest to
-    /// reach as its parent; returns its parent. Leaves `self.neighbours` for [`Self::rewire`].
-    pub(super) fn choose_parent(&mut self, n: u32) -> u32 {
-        self.find_neighbours(n);
-        let Some(costs) = &self.costs else { return 0 };
-        let tree = &self.trees[0];
-        let node = tree.node(n);
-        let Some(parent) = node.parent else { return 0 };
+    /// A lower bound of the cost of tree `t`'s edge from `parent` to `child`, `d` long: in
+    /// the start tree the path runs from parent to child, in the goal tree from child to
+    /// parent (toward the goal, whose tree keeps each node's cost to go).
+    fn tree_edge_bound(&self, t: TreeIndex, parent: u32, child: u32, d: f64) -> f64 {
+        let (c_p, c_c) = (
+            self.trees[t].node(parent).cost,
+            self.trees[t].node(child).cost,
+        );
         let w = self.params.length_weight;
+        if t == 0 {
+            edge_cost_bound(c_p, c_c, d, w)
+        } else {
+            edge_cost_bound(c_c, c_p, d, w)
+        }
+    }
+
+    /// The cost of tree `t`'s edge from `parent` to `child`, in the path's direction (see
+    /// [`Self::tree_edge_bound`]), where the child reached by it may cost less than `limit`
+    /// (`g` the parent's cost from its root).
+    fn tree_edge(&self, t: TreeIndex, parent: u32, child: u32, g: f64, limit: f64) -> Option<f64> {
+        let (p, c) = (self.trees[t].node(parent), self.trees[t].node(child));
+        if t == 0 {
+            self.edge_within(&p.state, p.cost, &c.state, (g, limit))
+        } else {
+            self.edge_within(&c.state, c.cost, &p.state, (g, limit))
+        }
+    }
+
+    /// Gives node `n` of tree `t` (just added, a leaf) the neighbour through which it is
+    /// cheapest to reach as its parent; returns its parent. Leaves `self.neighbours` for
+    /// [`Self::rewire`].
+    pub(super) fn choose_parent(&mut self, t: TreeIndex, n: u32) -> u32 {
+        self.find_neighbours(t, n);
+        let Some(costs) = self.costs.get(t) else {
+            return 0;
+        };
+        let Some(parent) = self.trees[t].node(n).parent else {
+            return 0;
+        };
         let mut best = costs.g(n);
         let mut candidates: Vec<(f64, u32)> = self
             .neighbours
             .iter()
             .filter(|&&(_, m)| m != parent)
-            .map(|&(d2, m)| {
-                let bound = edge_cost_bound(tree.node(m).cost, node.cost, d2.sqrt(), w);
-                (costs.g(m) + bound, m)
-            })
+            .map(|&(d2, m)| (costs.g(m) + self.tree_edge_bound(t, m, n, d2.sqrt()), m))
             .collect();
         candidates.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
         let mut choice = None;
         for (bound, m) in candidates {
-            if bound >= best * (1.0 - MARGIN) {
+            let limit = best * (1.0 - MARGIN);
+            if bound >= limit {
                 break;
             }
-            let from = tree.node(m);
-            if let Some(e) = self.edge(&from.state, from.cost, &node.state)
-                && costs.g(m) + e < best * (1.0 - MARGIN)
+            if let Some(e) = self.tree_edge(t, m, n, costs.g(m), limit)
+                && costs.g(m) + e < limit
             {
                 best = costs.g(m) + e;
                 choice = Some((m, e));
             }
         }
         let Some((m, e)) = choice else { return parent };
-        self.trees[0].set_parent(n, m);
-        if let Some(costs) = &mut self.costs {
+        self.trees[t].set_parent(n, m);
+        if let Some(costs) = self.costs.get_mut(t) {
             costs.reparent(n, parent, m, e);
         }
         self.counters.parents_chosen += 1;
         m
     }
 
-    /// Moves under node `n` each of its neighbours (from [`Self::choose_parent`]) that is
-    /// cheaper to reach through it.
-    pub(super) fn rewire(&mut self, n: u32) {
-        let w = self.params.length_weight;
+    /// Moves under node `n` of tree `t` each of its neighbours (from [`Self::choose_parent`])
+    /// that is cheaper to reach through it.
+    pub(super) fn rewire(&mut self, t: TreeIndex, n: u32) {
         let neighbours = std::mem::take(&mut self.neighbours);
-        let own_parent = self.trees[0].node(n).parent;
+        let own_parent = self.trees[t].node(n).parent;
         for &(d2, m) in &neighbours {
-            let Some(costs) = &self.costs else { break };
-            let tree = &self.trees[0];
-            let (from, to) = (tree.node(n), tree.node(m));
-            let Some(old) = to.parent else { continue };
+            let Some(costs) = self.costs.get(t) else {
+                break;
+            };
+            let Some(old) = self.trees[t].node(m).parent else {
+                continue;
+            };
             if Some(m) == own_parent || old == n {
                 continue;
             }
             let (g_n, g_m) = (costs.g(n), costs.g(m));
             let limit = g_m * (1.0 - MARGIN);
-            if g_n + edge_cost_bound(from.cost, to.cost, d2.sqrt(), w) >= limit {
+            if g_n + self.tree_edge_bound(t, n, m, d2.sqrt()) >= limit {
                 continue;
             }
-            let Some(e) = self.edge(&from.state, from.cost, &to.state) else {
+            let Some(e) = self.tree_edge(t, n, m, g_n, limit) else {
                 continue;
             };
             if g_n + e >= limit {
                 continue;
             }
-            self.trees[0].set_parent(m, n);
-            if let Some(costs) = &mut self.costs {
+            self.trees[t].set_parent(m, n);
+            if let Some(costs) = self.costs.get_mut(t) {
                 costs.reparent(m, old, n, e);
             }
             self.counters.rewired += 1;
@@ -121,7 +150,7 @@ impl<S: Space> Planner<S> {
                 });
             }
             self.rewired.push(Rewired {
-                tree: 0,
+                tree: t,
                 node: m,
                 old_parent: old,
                 new_parent: n,
