@@ -259,7 +259,7 @@ impl<W> PathReport<W> {
     /// `waypoints`.
     pub fn assemble<T>(scene: &str, job: &Job, run: &Run<T>, waypoints: Vec<W>) -> Self {
         let m = run.metrics;
-        // As the planner ran them (the optimal planners grow one tree whatever was asked).
+        // As the planner ran them (RRT* grows one tree whatever was asked).
         let mut settings = job.settings;
         settings.params = settings.params.effective();
         let parameters = settings.to_json();

@@ -1,5 +1,6 @@
 //! RRT and T-RRT (Algorithm 1), one expansion at a time, with one tree (the paper's) or two,
-//! and the optimal planners RRT*, T-RRT* and AT-RRT on one tree (`optimal`).
+//! and the optimal planners RRT*, T-RRT* and AT-RRT (`optimal`), which improve one tree once
+//! they have a path.
 //!
 //! Each [`Planner::step`] is one iteration of the main loop (one expansion attempt, X).
 //!

@@ -172,7 +172,7 @@ impl Params {
         }
     }
 
-    /// These parameters as the planner runs them: RRT* and T-RRT* grow one tree.
+    /// These parameters as the planner runs them: RRT* grows one tree.
     pub fn effective(self) -> Self {
         Self {
             bidirectional: self.bidirectional && self.algorithm.may_grow_two_trees(),

@@ -1,4 +1,4 @@
-//! The optimal planners on one tree (docs/design.md §Optimal planners): RRT* (Karaman and
+//! The optimal planners (docs/design.md §Optimal planners): RRT* (Karaman and
 //! Frazzoli, 2011), T-RRT* and AT-RRT (Devaurs, Siméon and Cortés, 2016), minimising the path
 //! cost of [`crate::planner::path_cost`].
 //!
@@ -14,10 +14,13 @@
 //!   while a new node lies within δ of it the goal is one of its rewiring neighbours.
 //!
 //! k = ⌈rewire_factor · e · (1 + 1/d) · ln N⌉ (OMPL's k-nearest RRT*, d the space's
-//! dimension, N the tree's size). AT-RRT runs one-tree T-RRT (`super::one_tree`) until its
-//! first path, then these iterations without the transition test. Every planner here keeps
-//! each node's cost-to-come from the start ([`CostToCome`]), so the best path's cost is the
-//! goal node's, exact after every rewire.
+//! dimension, N the tree's size). AT-RRT runs T-RRT (`super::one_tree` or `super::two_trees`)
+//! until its first path, then these iterations without the transition test. T-RRT* with two
+//! trees (its default) grows them as the bidirectional T-RRT does until they meet, every new
+//! node choosing its parent and rewiring in its own tree (`Planner::improve`; the goal
+//! tree by cost to go), then these iterations. Every planner here keeps each start-tree
+//! node's cost-to-come ([`CostToCome`]), so the best path's cost is the goal node's, exact
+//! after every rewire.
 
 mod costs;
 mod rewire;
