@@ -298,6 +298,19 @@ impl CostSlice {
         centre: &Configuration,
         request: SliceRequest,
     ) -> Result<Self, SliceError> {
+        let mut slice = Self::unfilled(validator, centre, request)?;
+        slice.fill_rows(validator, 0..request.resolution[1]);
+        Ok(slice)
+    }
+
+    /// The slice of `request` through `centre` with no row computed yet (every cell
+    /// [`Infeasible::Singular`] until [`Self::fill_rows`] computes it): what a caller that
+    /// cannot wait for the whole slice computes a few rows at a time.
+    pub fn unfilled(
+        validator: &Validator,
+        centre: &Configuration,
+        request: SliceRequest,
+    ) -> Result<Self, SliceError> {
         let [a, b] = request.axes;
         if a == b {
             return Err(SliceError::SameAxis(a.label()));
@@ -316,25 +329,35 @@ impl CostSlice {
             cell_of(a.get(centre), ranges[0], nx),
             cell_of(b.get(centre), ranges[1], ny),
         ];
-        let mut slice = Self {
+        Ok(Self {
             request,
             centre: *centre,
             ranges,
             centre_cell,
             cells: vec![Cell::Infeasible(Infeasible::Singular); nx * ny],
-        };
-        let xs: Vec<f64> = (0..nx).map(|i| slice.value(0, i)).collect();
-        let mut cells = std::mem::take(&mut slice.cells);
-        cells.par_chunks_mut(nx).enumerate().for_each(|(row, out)| {
-            let mut q = *centre;
-            b.set(&mut q, slice.value(1, row));
-            for (cell, &x) in out.iter_mut().zip(&xs) {
-                a.set(&mut q, x);
-                *cell = evaluate_cell(validator, &q, request.collisions);
-            }
-        });
-        slice.cells = cells;
-        Ok(slice)
+        })
+    }
+
+    /// Computes the cells of `rows` (those of them the slice has), in parallel.
+    pub fn fill_rows(&mut self, validator: &Validator, rows: std::ops::Range<usize>) {
+        let [nx, ny] = self.request.resolution;
+        let rows = rows.start.min(ny)..rows.end.min(ny);
+        let [a, b] = self.request.axes;
+        let xs: Vec<f64> = (0..nx).map(|i| self.value(0, i)).collect();
+        let ys: Vec<f64> = rows.clone().map(|j| self.value(1, j)).collect();
+        let (centre, collisions) = (self.centre, self.request.collisions);
+        let cells = &mut self.cells[rows.start * nx..rows.end * nx];
+        cells
+            .par_chunks_mut(nx)
+            .zip(ys.par_iter())
+            .for_each(|(out, &y)| {
+                let mut q = centre;
+                b.set(&mut q, y);
+                for (cell, &x) in out.iter_mut().zip(&xs) {
+                    a.set(&mut q, x);
+                    *cell = evaluate_cell(validator, &q, collisions);
+                }
+            });
     }
 
     /// Cells along each axis.

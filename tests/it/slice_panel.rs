@@ -1,12 +1,13 @@
 //! The viewer's cost-slice panel through `egui_kittest`, with no window: it computes a slice
 //! in the background and shows it with its read-out and legend, hovering reads a cell,
-//! switching an axis recomputes, and a result for an outdated configuration is dropped.
+//! switching an axis recomputes, and a result for an outdated configuration is dropped; in
+//! rows between frames (the browser's way) it makes the same slice.
 
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use flycrane::app::SlicePanel;
-use flycrane::cost_slice::{Cell, Coordinate};
+use flycrane::cost_slice::{Cell, Coordinate, CostSlice, SliceRequest};
 use flycrane::model::Configuration;
 use flycrane::scene::builtin;
 use flycrane::spaces::FlyCraneSpace;
@@ -142,4 +143,34 @@ fn a_slice_for_an_outdated_configuration_is_dropped() {
             .and_then(|(c, r)| panel.slice()?.cell(c, r)),
         Some(own_cost(h.state()))
     );
+}
+
+#[test]
+fn in_rows_as_in_the_browser_it_spreads_the_slice_over_frames_and_drops_an_outdated_one() {
+    let mut h = harness();
+    h.state_mut().panel.set_in_rows(true);
+    h.step();
+    assert!(h.state().panel.is_computing());
+    // An 8 ms budget a frame: 256 rows of statics take more than one frame.
+    h.step();
+    assert!(
+        h.state().panel.is_computing(),
+        "the whole slice in two frames"
+    );
+    let moved = {
+        let mut q = h.state().q;
+        q.alpha[1] -= 4f64.to_radians();
+        q
+    };
+    h.state_mut().q = moved;
+    let axes = [Coordinate::Alpha16, Coordinate::Theta];
+    wait_for(&mut h, "the moved configuration's slice", |s| {
+        shows(s, axes)
+    });
+    let s = h.state();
+    // The outdated computation was given up at the next frame, not finished.
+    assert_eq!(s.panel.dropped_results(), 1);
+    let whole =
+        CostSlice::compute(s.space.validator(), &moved, SliceRequest::new(axes)).expect("a slice");
+    assert_eq!(s.panel.slice(), Some(&whole), "rows make the same slice");
 }

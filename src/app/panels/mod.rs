@@ -9,6 +9,7 @@ pub mod planner_controls;
 pub mod playback;
 pub mod plots;
 pub mod scene_picker;
+mod slice_job;
 pub mod slices;
 pub mod stats;
 pub mod view_options;

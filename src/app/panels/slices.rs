@@ -2,22 +2,24 @@
 //! ranges with the other seven fixed at the shown configuration ([`crate::cost_slice`]) — how
 //! close it is to losing a cable (Eq. 5–6) or a robot's thrust (Eq. 7).
 //!
-//! The slice is computed on a background thread whenever the configuration, the axes or the
-//! collision switch change; the UI never waits. One computation runs at a time: a change
-//! while it runs waits for it, and a result for anything but the latest request is dropped
-//! (the previous picture stays up, marked as updating, until the new one arrives). Cells are
+//! The slice is computed whenever the configuration, the axes or the collision switch change,
+//! on a background thread, or in the browser (no threads) a few rows each frame
+//! ([`super::slice_job`]); the UI never waits. One computation runs at a time: a change
+//! while a thread computes waits for it, a computation in rows is given up at once, and a
+//! result for anything but the latest request is dropped (the previous picture stays up,
+//! marked as updating, until the new one arrives). Cells are
 //! coloured with the tree's viridis on a log scale of the slice's costs, infeasible cells in
 //! the renderer's grey, colliding ones (opt-in: collision checks are far dearer than the
 //! statics) darker; a marker shows the configuration, hovering shows a cell's coordinates and
 //! cost or why it has none, and a legend explains the colours.
 
-use crate::cost_slice::{Cell, Coordinate, CostSlice, SliceError, SliceRequest};
+use super::slice_job::{Progress, SliceJob};
+use crate::cost_slice::{Cell, Coordinate, CostSlice, SliceRequest};
 use crate::model::Configuration;
 use crate::render::colormap::{INFEASIBLE_GREY, LogScale, viridis};
 use crate::spaces::FlyCraneSpace;
 use egui::{Color32, Pos2, Rect, Sense, Stroke, TextureHandle, TextureOptions, Vec2};
 use std::sync::Arc;
-use std::sync::mpsc::{self, Receiver, TryRecvError};
 use std::time::Duration;
 use web_time::Instant;
 
@@ -33,11 +35,14 @@ struct Key {
     request: SliceRequest,
 }
 
+/// The time a frame gives a slice computed in rows.
+const FRAME_BUDGET: Duration = Duration::from_millis(8);
+
 /// A computation in flight.
 struct Job {
     key: Key,
     started: Instant,
-    results: Receiver<Result<CostSlice, SliceError>>,
+    work: SliceJob,
 }
 
 /// The slice on screen.
@@ -54,6 +59,7 @@ pub struct SlicePanel {
     axes: [Coordinate; 2],
     resolution: usize,
     collisions: bool,
+    in_rows: bool,
     job: Option<Job>,
     shown: Option<Shown>,
     error: Option<(Key, String)>,
@@ -131,6 +137,7 @@ impl SlicePanel {
             axes,
             resolution: crate::cost_slice::DEFAULT_RESOLUTION,
             collisions: false,
+            in_rows: false,
             job: None,
             shown: None,
             error: None,
@@ -159,6 +166,12 @@ impl SlicePanel {
     /// Cells along each axis (1 to [`crate::cost_slice::MAX_RESOLUTION`]).
     pub fn set_resolution(&mut self, cells: usize) {
         self.resolution = cells.clamp(1, crate::cost_slice::MAX_RESOLUTION);
+    }
+
+    /// Computes slices a few rows each frame on the UI's thread, as in the browser (where it
+    /// is so without asking: no thread can be spawned there).
+    pub fn set_in_rows(&mut self, on: bool) {
+        self.in_rows = on;
     }
 
     /// Also check collisions (slower).
@@ -192,57 +205,50 @@ impl SlicePanel {
     /// Takes a finished result (keeping it only if it answers `latest`), then starts the
     /// computation of `latest` if nothing runs and it is not shown yet.
     fn poll(&mut self, ctx: &egui::Context, space: &Arc<FlyCraneSpace>, latest: Key) {
-        if let Some(job) = self.job.take() {
-            match job.results.try_recv() {
-                Ok(_) if job.key != latest => self.dropped += 1,
-                Ok(Ok(slice)) => {
-                    let scale = LogScale::spanning(slice.cells.iter().filter_map(|c| c.cost()));
-                    let texture = ctx.load_texture(
-                        "cost slice",
-                        image(&slice, scale.as_ref()),
-                        TextureOptions::NEAREST,
-                    );
-                    self.shown = Some(Shown {
-                        key: job.key,
-                        slice,
-                        texture,
-                        scale,
-                        took: job.started.elapsed(),
-                    });
-                    self.error = None;
-                }
-                Ok(Err(e)) => self.error = Some((job.key, e.to_string())),
-                Err(TryRecvError::Empty) => self.job = Some(job),
-                Err(TryRecvError::Disconnected) => {
-                    self.error = Some((job.key, "the slice computation failed".into()));
+        if let Some(mut job) = self.job.take() {
+            if job.key != latest && job.work.stops_when_dropped() {
+                self.dropped += 1;
+            } else {
+                match job.work.poll(FRAME_BUDGET) {
+                    Progress::Running => self.job = Some(job),
+                    Progress::Done(_) if job.key != latest => self.dropped += 1,
+                    Progress::Done(Ok(slice)) => self.show(ctx, job.key, slice, job.started),
+                    Progress::Done(Err(e)) => self.error = Some((job.key, e)),
                 }
             }
         }
         let shown = self.shown.as_ref().is_some_and(|s| s.key == latest)
             || self.error.as_ref().is_some_and(|(k, _)| *k == latest);
         if self.job.is_none() && !shown {
-            self.start(space, latest);
+            let work = if self.in_rows {
+                SliceJob::in_rows(space, latest.q, latest.request)
+            } else {
+                SliceJob::start(space, latest.q, latest.request)
+            };
+            self.job = Some(Job {
+                key: latest,
+                started: Instant::now(),
+                work,
+            });
         }
     }
 
-    fn start(&mut self, space: &Arc<FlyCraneSpace>, key: Key) {
-        let (tx, results) = mpsc::channel();
-        let space = Arc::clone(space);
-        let spawned = std::thread::Builder::new()
-            .name("flycrane-slice".into())
-            .spawn(move || {
-                let _ = tx.send(CostSlice::compute(space.validator(), &key.q, key.request));
-            });
-        match spawned {
-            Ok(_) => {
-                self.job = Some(Job {
-                    key,
-                    started: Instant::now(),
-                    results,
-                })
-            }
-            Err(e) => self.error = Some((key, format!("no thread for the slice: {e}"))),
-        }
+    /// Puts `slice`, computed for `key` since `started`, on screen.
+    fn show(&mut self, ctx: &egui::Context, key: Key, slice: CostSlice, started: Instant) {
+        let scale = LogScale::spanning(slice.cells.iter().filter_map(|c| c.cost()));
+        let texture = ctx.load_texture(
+            "cost slice",
+            image(&slice, scale.as_ref()),
+            TextureOptions::NEAREST,
+        );
+        self.shown = Some(Shown {
+            key,
+            slice,
+            texture,
+            scale,
+            took: started.elapsed(),
+        });
+        self.error = None;
     }
 
     /// The axis pickers and the collision switch.
