@@ -27,6 +27,15 @@ export CARGO_PROFILE_RELEASE_DEBUG=false CARGO_PROFILE_RELEASE_STRIP=debuginfo \
     CARGO_PROFILE_RELEASE_LTO=true CARGO_PROFILE_RELEASE_CODEGEN_UNITS=1
 build=(cargo rustc --locked --lib --crate-type cdylib --target "$target")
 [[ "$profile" == release ]] && build+=(--release)
+# Dependencies optimised for size, except those the planner spends its time in (the crate's
+# own code, and the generic code it instantiates, stays at opt-level 3): the viewer's GPU,
+# shader, font and UI crates make most of the page's code and none of its planning.
+if [[ "${FLYCRANE_WEB_SIZE:-1}" == 1 ]]; then
+    build+=(--config 'profile.release.package."*".opt-level="s"')
+    for hot in parry3d nalgebra simba rand_chacha rand_core compiler_builtins; do
+        build+=(--config "profile.release.package.$hot.opt-level=3")
+    done
+fi
 
 if rustc --print sysroot >/dev/null 2>&1 &&
     [[ -d "$(rustc --print sysroot)/lib/rustlib/$target/lib" ]]; then
@@ -55,7 +64,10 @@ fi
 dist="$root/web/dist"
 rm -rf "$dist"
 mkdir -p "$dist"
-wasm-bindgen --target web --no-typescript --out-dir "$dist" --out-name flycrane \
+# Without the function names (the name section was 1.4 MB of 10.5); stripping them in the
+# link instead would take the section wasm-bindgen reads the module's features from.
+wasm-bindgen --target web --no-typescript --remove-name-section --remove-producers-section \
+    --out-dir "$dist" --out-name flycrane \
     "$CARGO_TARGET_DIR/$target/$profile/flycrane.wasm"
 # wasm-opt where it is recent: binaryen 108 (Debian 12's) rewrites the externref table that
 # wasm-bindgen's glue fills, and the page then fails to start ("WebAssembly.Table.set():

@@ -245,15 +245,7 @@ impl ViewerUi {
 fn open_request(viewer: &mut Viewer, request: &str) -> Result<(), super::ViewerError> {
     #[cfg(target_arch = "wasm32")]
     {
-        let scene = crate::kinds::builtin_scene(request).ok_or_else(|| {
-            super::ViewerError::from(crate::scene::SceneError {
-                file: request.to_string(),
-                location: None,
-                key: None,
-                message: "no built-in scene of that name; open a file from your disk".into(),
-            })
-        })??;
-        viewer.open_scene_file(scene)
+        viewer.open_scene_file(crate::kinds::builtin_scene(request)?)
     }
     #[cfg(not(target_arch = "wasm32"))]
     viewer.open_scene(std::path::Path::new(request))

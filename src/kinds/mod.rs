@@ -120,12 +120,19 @@ pub fn default_scene() -> Result<SceneFile, SceneError> {
     )
 }
 
-/// The built-in scene called `name` ([`builtin::SCENES`]), loaded as any scene file; `None`
-/// where there is none of that name.
-pub fn builtin_scene(name: &str) -> Option<Result<SceneFile, SceneError>> {
-    let (name, text) = builtin::SCENES.iter().find(|(n, _)| *n == name)?;
+/// The built-in scene called `name` ([`builtin::SCENES`]), loaded as any scene file; where
+/// there is none of that name, an error naming the ones there are.
+pub fn builtin_scene(name: &str) -> Result<SceneFile, SceneError> {
+    let Some((name, text)) = builtin::SCENES.iter().find(|(n, _)| *n == name) else {
+        return Err(SceneError {
+            file: name.to_string(),
+            location: None,
+            key: None,
+            message: builtin::no_such_scene(),
+        });
+    };
     let file = format!("<built-in {name}>");
-    Some(load_any_str(text, &file, Some(name), &builtin::Embedded))
+    load_any_str(text, &file, Some(name), &builtin::Embedded)
 }
 
 #[cfg(test)]
@@ -173,11 +180,17 @@ mod tests {
     #[test]
     fn every_built_in_scene_loads_and_is_named_as_a_file() {
         for (name, _) in builtin::SCENES {
-            let scene = builtin_scene(name)
-                .expect("listed")
-                .unwrap_or_else(|e| panic!("{name}: {e}"));
+            let scene = builtin_scene(name).unwrap_or_else(|e| panic!("{name}: {e}"));
             assert_eq!(scene.source(), format!("<built-in {name}>"));
         }
-        assert!(builtin_scene("nowhere").is_none());
+        let Err(e) = builtin_scene("nowhere") else {
+            panic!("a scene called nowhere")
+        };
+        assert_eq!(e.file, "nowhere");
+        assert!(
+            e.message
+                .ends_with("one of ridges, narrow_valley, rescue, slot"),
+            "{e}"
+        );
     }
 }

@@ -23,6 +23,15 @@ pub const SCENES: &[(&str, &str)] = &[
     ("slot", include_str!("../../scenes/slot.toml")),
 ];
 
+/// What to say of a name no built-in scene has: the names there are.
+pub fn no_such_scene() -> String {
+    let names: Vec<&str> = SCENES.iter().map(|(n, _)| *n).collect();
+    format!(
+        "no built-in scene of that name: one of {}",
+        names.join(", ")
+    )
+}
+
 /// The embedded files the built-in scenes refer to, by the path the scene file uses.
 const EMBEDDED: &[(&str, &str)] = &[
     (

@@ -19,12 +19,7 @@ use query::Demo;
 
 /// The viewer on the demo `demo` names, paused (the page starts it where `demo.run`).
 pub fn open_demo(demo: &Demo) -> Result<Viewer, ViewerError> {
-    let scene = kinds::builtin_scene(&demo.scene).ok_or_else(|| crate::scene::SceneError {
-        file: demo.scene.clone(),
-        location: None,
-        key: None,
-        message: "no built-in scene of that name".into(),
-    })??;
+    let scene = kinds::builtin_scene(&demo.scene)?;
     let mut error = None;
     let mut viewer = Viewer::for_scene_with(scene, demo.planner, demo.seed, |mut s| {
         for (name, v) in &demo.parameters {

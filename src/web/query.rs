@@ -136,11 +136,7 @@ fn scene(name: &str) -> Result<String, String> {
     if SCENES.iter().any(|(n, _)| *n == name) {
         return Ok(name.to_string());
     }
-    let known: Vec<&str> = SCENES.iter().map(|(n, _)| *n).collect();
-    Err(format!(
-        "no built-in scene of that name: one of {}",
-        known.join(", ")
-    ))
+    Err(crate::scene::builtin::no_such_scene())
 }
 
 fn planner(name: &str) -> Result<Algorithm, String> {

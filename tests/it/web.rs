@@ -191,3 +191,18 @@ fn the_page_answers_step_run_the_t_rate_slider_and_a_dropped_scene() {
         r["fps_while_planning"], r["load_to_first_frame_ms"]
     );
 }
+
+#[test]
+fn the_page_computes_a_flycrane_cost_slice_between_frames() {
+    let Some(dist) = dist() else { return };
+    let _one = BROWSER.lock().unwrap_or_else(|e| e.into_inner());
+    let (r, _out) = drive(&dist, "slice", "?scene=rescue&run=0", &[]);
+    assert_eq!(r["slice_clicked"], true, "no Cost slice section: {r:#}");
+    let label = r["slice_label"].as_str().unwrap_or_default();
+    assert!(
+        label.starts_with("256 × 256 cells, "),
+        "no slice shown: {r:#}"
+    );
+    assert_eq!(r["final"]["scene"], "Rescue");
+    println!("{label}, shown {} s after the click", r["slice_wait_s"]);
+}

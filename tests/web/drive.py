@@ -8,7 +8,7 @@ only, and writes OUTDIR/result.json and OUTDIR/screenshot.png.
 
     python3 tests/web/drive.py --dist DIR --out OUTDIR \
         [--query '?scene=ridges&planner=trrt&seed=3'] \
-        [--mode interactive|determinism] [--timeout S] [--verbose]
+        [--mode interactive|determinism|slice] [--timeout S] [--verbose]
 
 The harness does not judge the page: it records what the page published in
 #flycrane-status, #flycrane-widgets and window.flycraneErrors, and a Rust test
@@ -364,6 +364,19 @@ class Harness:
             self.open_scene(self.a.open_scene)
         r["final"] = self.statuses[-1]["status"] if self.statuses else None
 
+    def slice(self):
+        """Opens the FlyCrane side panel's "Cost slice" section and waits for the slice's
+        read-out ("N × N cells, …% feasible, … ms"), computed on the page between frames."""
+        r = self.result
+        r["slice_clicked"] = self.click("Cost slice")
+        started = time.monotonic()
+        cells = lambda: next((w.get("label") for w in self.widgets if isinstance(w, dict)
+                              and "cells," in str(w.get("label", ""))), None)
+        self.sample("wait_slice", self.a.timeout, until=lambda s: cells() is not None)
+        r["slice_label"] = cells()
+        r["slice_wait_s"] = round(time.monotonic() - started, 2)
+        r["final"] = self.statuses[-1]["status"] if self.statuses else None
+
     def open_scene(self, path):
         """Hands the file at `path` to the page as a user's pick would, then records the
         status once the scene changed or an error shows."""
@@ -408,7 +421,7 @@ def main():
     p.add_argument("--dist", required=True)
     p.add_argument("--out", required=True)
     p.add_argument("--query", default=None)
-    p.add_argument("--mode", choices=("interactive", "determinism"), default="interactive")
+    p.add_argument("--mode", choices=("interactive", "determinism", "slice"), default="interactive")
     p.add_argument("--timeout", type=float, default=None,
                    help="seconds for loading and for each wait (default 60; determinism 120)")
     p.add_argument("--verbose", action="store_true")

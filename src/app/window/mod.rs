@@ -93,14 +93,21 @@ fn widgets(update: Option<egui::accesskit::TreeUpdate>) -> Vec<Widget> {
     };
     let by_id: std::collections::HashMap<_, _> =
         update.nodes.iter().map(|(i, n)| (*i, n)).collect();
-    // A slider names itself through the label beside it.
+    // A slider names itself through the label beside it; a label's text is its value.
     let label = |node: &egui::accesskit::Node| {
-        node.label().map(str::to_string).or_else(|| {
-            let by = node.labelled_by().iter();
-            by.filter_map(|id| by_id.get(id).and_then(|n| n.label().or_else(|| n.value())))
-                .next()
-                .map(str::to_string)
-        })
+        node.label()
+            .map(str::to_string)
+            .or_else(|| {
+                let by = node.labelled_by().iter();
+                by.filter_map(|id| by_id.get(id).and_then(|n| n.label().or_else(|| n.value())))
+                    .next()
+                    .map(str::to_string)
+            })
+            .or_else(|| {
+                (node.role() == egui::accesskit::Role::Label)
+                    .then(|| node.value().map(str::to_string))
+                    .flatten()
+            })
     };
     update
         .nodes
