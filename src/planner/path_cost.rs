@@ -112,8 +112,13 @@ mod tests {
     use crate::planner::metrics::path_metrics;
     use rand_chacha::ChaCha8Rng;
 
-    /// A line with cost sin(3x) (valid where x < 4).
-    struct Wave;
+    /// A line with cost sin(3x), valid where x < 4; `lazy`, that wall is its deferred check.
+    struct Wave {
+        lazy: bool,
+    }
+
+    const WAVE: Wave = Wave { lazy: false };
+    const LAZY_WAVE: Wave = Wave { lazy: true };
 
     impl Space for Wave {
         type State = f64;
@@ -129,6 +134,16 @@ mod tests {
         fn cost(&self, x: &f64) -> Option<f64> {
             (*x < 4.0).then(|| (3.0 * x).sin())
         }
+        fn cost_deferring(&self, x: &f64) -> Option<f64> {
+            if self.lazy {
+                Some((3.0 * x).sin())
+            } else {
+                self.cost(x)
+            }
+        }
+        fn passes_deferred(&self, x: &f64) -> bool {
+            !self.lazy || *x < 4.0
+        }
         fn embedding_dim(&self) -> usize {
             1
         }
@@ -140,44 +155,13 @@ mod tests {
     #[test]
     fn a_path_costs_its_metrics_mechanical_work_plus_weighted_length() {
         let path = [0.0, 0.7, 2.9, 1.3, 3.5];
-        let m = path_metrics(&Wave, &path, 0.01);
-        let cost = path_cost(&Wave, &path, 0.01, 0.5).expect("valid");
+        let m = path_metrics(&WAVE, &path, 0.01);
+        let cost = path_cost(&WAVE, &path, 0.01, 0.5).expect("valid");
         assert!((cost - (m.mechanical_work + 0.5 * m.length)).abs() < 1e-12);
         // Over a ridge, the ends alone see no rise; the samples see the climb.
-        let over = edge_cost(&Wave, &0.0, 0.0, &2.0, 0.01, 0.0).expect("valid");
+        let over = edge_cost(&WAVE, &0.0, 0.0, &2.0, 0.01, 0.0).expect("valid");
         assert!(over > 0.99 && edge_cost_bound(0.0, (6.0f64).sin(), 2.0, 0.0) == 0.0);
-        assert_eq!(edge_cost(&Wave, &3.0, 0.4, &4.5, 0.01, 0.0), None);
-    }
-
-    /// The line of [`Wave`] whose cost ignores the wall at x = 4, checked last.
-    struct LazyWave;
-
-    impl Space for LazyWave {
-        type State = f64;
-        fn sample(&self, _: &mut ChaCha8Rng) -> f64 {
-            0.0
-        }
-        fn distance(&self, a: &f64, b: &f64) -> f64 {
-            Wave.distance(a, b)
-        }
-        fn interpolate(&self, a: &f64, b: &f64, t: f64) -> f64 {
-            Wave.interpolate(a, b, t)
-        }
-        fn cost(&self, x: &f64) -> Option<f64> {
-            Wave.cost(x)
-        }
-        fn cost_deferring(&self, x: &f64) -> Option<f64> {
-            Some((3.0 * x).sin())
-        }
-        fn passes_deferred(&self, x: &f64) -> bool {
-            *x < 4.0
-        }
-        fn embedding_dim(&self) -> usize {
-            1
-        }
-        fn embed(&self, x: &f64, out: &mut [f64]) {
-            out[0] = *x;
-        }
+        assert_eq!(edge_cost(&WAVE, &3.0, 0.4, &4.5, 0.01, 0.0), None);
     }
 
     #[test]
@@ -185,12 +169,12 @@ mod tests {
         let ends: [(f64, f64); 5] = [(0.0, 2.0), (0.7, 2.9), (2.9, 1.3), (3.5, 4.5), (1.0, 3.9)];
         for (a, b) in ends {
             let c_a = (3.0 * a).sin();
-            let exact = edge_cost(&Wave, &a, c_a, &b, 0.01, 0.5);
+            let exact = edge_cost(&WAVE, &a, c_a, &b, 0.01, 0.5);
             for budget in [f64::INFINITY, 10.0, 1.0, 0.5, 0.0] {
                 let want = exact.filter(|&e| e <= budget).map(f64::to_bits);
                 for got in [
-                    edge_cost_within(&LazyWave, &a, c_a, &b, 0.01, 0.5, budget),
-                    edge_cost_within(&Wave, &a, c_a, &b, 0.01, 0.5, budget),
+                    edge_cost_within(&LAZY_WAVE, &a, c_a, &b, 0.01, 0.5, budget),
+                    edge_cost_within(&WAVE, &a, c_a, &b, 0.01, 0.5, budget),
                 ] {
                     assert_eq!(got.map(f64::to_bits), want, "{a} → {b} within {budget}");
                 }
