@@ -96,14 +96,23 @@ fn the_page_grows_the_desktop_s_trees_for_the_same_seeds() {
         "?scene=ridges&planner=rrtstar&seed=3&max_expansions=3000",
         "?scene=narrow_valley&planner=trrt&seed=2",
         "?scene=ridges&planner=trrt&seed=5&compare=1",
+        "?scene=rescue&planner=trrt&seed=1",
     ] {
+        // A FlyCrane tree's coordinates come out of sin, cos, atan2 and acos, which the
+        // browser takes from Rust's libm and the desktop from the C library: here the same
+        // nodes and expansions, but not the same bits (the fingerprint differs; docs/web.md).
+        let keys: &[&str] = if q.contains("rescue") {
+            &["planner", "nodes", "expansions", "finished"]
+        } else {
+            &["planner", "nodes", "expansions", "fingerprint", "finished"]
+        };
         let (page, _out) = drive(&dist, "determinism", q, &[]);
         assert_eq!(page["all_finished"], true, "{q}: {page:#}");
         let (page, desktop) = (&page["final"], desktop_summary(q));
         let runs = |s: &Value| s["runs"].as_array().cloned().unwrap_or_default();
         assert_eq!(runs(page).len(), runs(&desktop).len(), "{q}");
         for (p, d) in runs(page).iter().zip(runs(&desktop)) {
-            for key in ["planner", "nodes", "expansions", "fingerprint", "finished"] {
+            for &key in keys {
                 assert_eq!(p[key], d[key], "{q}: {key} differs\npage {p}\ndesktop {d}");
             }
         }
