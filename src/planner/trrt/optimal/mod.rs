@@ -109,7 +109,17 @@ impl<S: Space> Planner<S> {
     /// `near` (T-RRT* with two trees, before they meet); returns its parent. With `traced`
     /// the step's trace records them.
     pub(super) fn improve(&mut self, t: usize, n: u32, near: u32, traced: bool) -> u32 {
-        let g_via_near = self.costs.get(t).map_or(f64::NAN, |c| c.g(n));
+        let parent = self.choose_parent_traced(t, n, near, traced);
+        self.rewire(t, n, traced);
+        parent
+    }
+
+    /// [`Self::choose_parent`] for node `n` of tree `t`, extended from `near`: the node's
+    /// record takes the parent chosen and, with `traced` while tracing, the step's trace
+    /// what choose-parent did.
+    fn choose_parent_traced(&mut self, t: usize, n: u32, near: u32, traced: bool) -> u32 {
+        let g = |planner: &Self| planner.tree_cost(t, n).unwrap_or(f64::NAN);
+        let g_via_near = g(self);
         let parent = self.choose_parent(t, n);
         if let Some(added) = self.added.last_mut() {
             added.parent = parent;
@@ -118,19 +128,9 @@ impl<S: Space> Planner<S> {
             self.recording.optimal = Some(OptimalTrace {
                 neighbours: self.neighbours.len(),
                 chosen: (parent != near).then_some(parent),
-                g: (g_via_near, self.costs.get(t).map_or(f64::NAN, |c| c.g(n))),
+                g: (g_via_near, g(self)),
                 rewired: Vec::new(),
             });
-        }
-        // An untraced node's rewiring stays out of the trace of the step's own node.
-        let traced_node = if traced {
-            None
-        } else {
-            self.recording.optimal.take()
-        };
-        self.rewire(t, n);
-        if !traced {
-            self.recording.optimal = traced_node;
         }
         parent
     }
@@ -151,23 +151,11 @@ impl<S: Space> Planner<S> {
             Extend::Reaches => return Expansion::Invalid,
         };
         let transition = self.added.last().and_then(|a| a.transition);
-        let g_via_near = self.cost_to_come(node).unwrap_or(f64::NAN);
-        let parent = self.choose_parent(0, node);
-        if let Some(added) = self.added.last_mut() {
-            added.parent = parent;
-        }
-        if self.tracing {
-            self.recording.optimal = Some(OptimalTrace {
-                neighbours: self.neighbours.len(),
-                chosen: (parent != near).then_some(parent),
-                g: (g_via_near, self.cost_to_come(node).unwrap_or(f64::NAN)),
-                rewired: Vec::new(),
-            });
-        }
+        let parent = self.choose_parent_traced(0, node, near, true);
         let neighbours = std::mem::take(&mut self.neighbours);
         let solved = self.connect_goal(node);
         self.neighbours = neighbours;
-        self.rewire(0, node);
+        self.rewire(0, node, true);
         Expansion::Added {
             tree: 0,
             node,

@@ -112,8 +112,9 @@ impl<S: Space> Planner<S> {
     }
 
     /// Moves under node `n` of tree `t` each of its neighbours (from [`Self::choose_parent`])
-    /// that is cheaper to reach through it.
-    pub(super) fn rewire(&mut self, t: TreeIndex, n: u32) {
+    /// that is cheaper to reach through it; with `traced` while tracing, the step's trace
+    /// records each move.
+    pub(super) fn rewire(&mut self, t: TreeIndex, n: u32, traced: bool) {
         let neighbours = std::mem::take(&mut self.neighbours);
         let own_parent = self.trees[t].node(n).parent;
         for &(d2, m) in &neighbours {
@@ -142,7 +143,12 @@ impl<S: Space> Planner<S> {
                 costs.reparent(m, old, n, e);
             }
             self.counters.rewired += 1;
-            if let Some(trace) = self.recording.optimal.as_mut().filter(|_| self.tracing) {
+            if let Some(trace) = self
+                .recording
+                .optimal
+                .as_mut()
+                .filter(|_| self.tracing && traced)
+            {
                 trace.rewired.push(RewireTrace {
                     node: m,
                     old_parent: old,
