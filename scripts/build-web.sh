@@ -72,7 +72,7 @@ wasm-bindgen --target web --no-typescript --remove-name-section --remove-produce
 # wasm-opt where it is recent: binaryen 108 (Debian 12's) rewrites the externref table that
 # wasm-bindgen's glue fills, and the page then fails to start ("WebAssembly.Table.set():
 # Argument 1 is invalid"); 117 and later are meant to handle it (not checked here).
-opt_version="$(wasm-opt --version 2>/dev/null | awk '{ print $3 }')"
+opt_version="$( (wasm-opt --version 2>/dev/null || true) | awk '{ print $3 }')"
 if [[ "${FLYCRANE_WEB_OPT:-1}" == 1 && "${opt_version:-0}" =~ ^[0-9]+$ ]] &&
     ((opt_version >= 117)); then
     wasm-opt -Os --all-features "$dist/flycrane_bg.wasm" -o "$dist/flycrane_bg.wasm.opt" &&
