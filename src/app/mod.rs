@@ -9,6 +9,7 @@
 //! | [`state`] | the viewer's state without a window: scene, start and goal, the runs, camera, settings |
 //! | [`run`] | one planner run: its worker, the tree mirrored from it, status, trace, path, playback, stats |
 //! | [`playback`] | where along the path the crane is shown, and the path's cost and range profile |
+//! | [`deliver`] | where saved paths and screenshots go: a file on the desktop, a download in the browser |
 //! | [`panels`] | the side panel's panels, one struct and file each: scene picker, planner controls, parameters, start and goal, stats, playback, plots, cost slices ([`panels::slices`]), view options |
 //! | [`problem_ui`] | the [`ProblemUi`] trait: what the side panel shows differently per kind of scene (each kind implements it in its own module) |
 //! | [`shortcuts`] | the one table of keyboard shortcuts: the key handler and the help text |
@@ -16,6 +17,7 @@
 //! | [`viewer`] | the state for whichever kind of scene is open; opening a scene file of any kind |
 //! | [`window`] | winit + wgpu surface + egui-winit/egui-wgpu; the 3-D view offscreen, shown as a texture; screenshots |
 
+pub mod deliver;
 pub mod panels;
 pub mod playback;
 pub mod problem_ui;

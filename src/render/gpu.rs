@@ -66,6 +66,8 @@ pub struct Gpu {
     pub queue: wgpu::Queue,
     /// Errors wgpu reported outside an error scope, kept until [`Gpu::take_error`].
     uncaptured: Arc<Mutex<Option<String>>>,
+    /// The adapter's backend.
+    backend: wgpu::Backend,
 }
 
 impl Gpu {
@@ -93,6 +95,15 @@ impl Gpu {
         instance: wgpu::Instance,
         adapter: wgpu::Adapter,
     ) -> Result<Self, RenderError> {
+        pollster::block_on(Self::from_adapter_async(instance, adapter))
+    }
+
+    /// [`Gpu::from_adapter`], awaiting the device: in the browser, WebGPU's requests are
+    /// promises, which nothing on the page's thread may block on.
+    pub async fn from_adapter_async(
+        instance: wgpu::Instance,
+        adapter: wgpu::Adapter,
+    ) -> Result<Self, RenderError> {
         let info = adapter.get_info();
         let desc = wgpu::DeviceDescriptor {
             label: Some("flycrane"),
@@ -103,10 +114,13 @@ impl Gpu {
             trace: wgpu::Trace::Off,
         };
         let (device, queue) =
-            pollster::block_on(adapter.request_device(&desc)).map_err(|e| RenderError::Device {
-                adapter: info.name.clone(),
-                message: e.to_string(),
-            })?;
+            adapter
+                .request_device(&desc)
+                .await
+                .map_err(|e| RenderError::Device {
+                    adapter: info.name.clone(),
+                    message: e.to_string(),
+                })?;
         let uncaptured = Arc::new(Mutex::new(None));
         let sink = Arc::clone(&uncaptured);
         device.on_uncaptured_error(Arc::new(move |e: wgpu::Error| {
@@ -114,23 +128,69 @@ impl Gpu {
                 slot.get_or_insert_with(|| e.to_string());
             }
         }));
+        // A lost device draws nothing more (a browser's GPU process can drop it): the next
+        // frame fails with the reason instead of showing a blank canvas.
+        let sink = Arc::clone(&uncaptured);
+        device.set_device_lost_callback(move |reason, message| {
+            if let Ok(mut slot) = sink.lock() {
+                slot.get_or_insert_with(|| format!("the device was lost ({reason:?}): {message}"));
+            }
+        });
         Ok(Self {
             instance,
             adapter,
             device,
             queue,
             uncaptured,
+            backend: info.backend,
         })
+    }
+
+    /// The browser's WebGPU, where it has an adapter (none where `navigator.gpu` is missing
+    /// or gives none: the viewer then draws through WebGL2). On the web an adapter needs no
+    /// surface: every WebGPU adapter can present to a canvas.
+    #[cfg(target_arch = "wasm32")]
+    pub async fn browser_webgpu() -> Result<Self, RenderError> {
+        let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
+        desc.backends = wgpu::Backends::BROWSER_WEBGPU;
+        let instance = wgpu::Instance::new(desc);
+        let options = wgpu::RequestAdapterOptions {
+            power_preference: wgpu::PowerPreference::HighPerformance,
+            force_fallback_adapter: false,
+            compatible_surface: None,
+            apply_limit_buckets: false,
+        };
+        let adapter = instance
+            .request_adapter(&options)
+            .await
+            .map_err(|e| RenderError::NoAdapter(format!("WebGPU: {e}")))?;
+        Self::from_adapter_async(instance, adapter).await
+    }
+
+    /// Whether this is the browser's WebGPU, whose error scopes and buffer maps complete only
+    /// after the page's thread has returned to the browser.
+    pub fn is_browser_webgpu(&self) -> bool {
+        self.backend == wgpu::Backend::BrowserWebGpu
     }
 
     /// The adapter's name, type and backend, for the log: e.g. `llvmpipe (LLVM 15.0.6, 256
     /// bits) (Cpu, Vulkan)`.
     pub fn describe(&self) -> String {
         let info = self.adapter.get_info();
-        format!(
-            "{} ({:?}, {:?}, driver {} {})",
-            info.name, info.device_type, info.backend, info.driver, info.driver_info
-        )
+        // The browser's WebGPU names neither the adapter nor its driver.
+        let name = if info.name.is_empty() {
+            "unnamed adapter"
+        } else {
+            &info.name
+        };
+        let driver = format!("{} {}", info.driver, info.driver_info);
+        match driver.trim() {
+            "" => format!("{name} ({:?}, {:?})", info.device_type, info.backend),
+            driver => format!(
+                "{name} ({:?}, {:?}, driver {driver})",
+                info.device_type, info.backend
+            ),
+        }
     }
 
     /// The first error wgpu reported outside an error scope since the last call, if any.
@@ -139,11 +199,20 @@ impl Gpu {
     }
 
     /// Runs `work` in a validation and out-of-memory error scope; the first error it caused
-    /// becomes [`RenderError::Gpu`].
+    /// becomes [`RenderError::Gpu`]. On the browser's WebGPU, whose scopes resolve only
+    /// after the frame, `work` runs unscoped and its errors, reported to the device's
+    /// uncaptured-error handler, fail the next call instead.
     pub fn checked<T>(
         &self,
         work: impl FnOnce() -> Result<T, RenderError>,
     ) -> Result<T, RenderError> {
+        if self.is_browser_webgpu() {
+            let result = work();
+            if let Some(e) = self.take_error() {
+                return Err(RenderError::Gpu(e));
+            }
+            return result;
+        }
         let memory = self.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
         let validation = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
         let result = work();

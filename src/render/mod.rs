@@ -20,7 +20,8 @@
 //! | [`lines`] | screen-space thick lines; the tree's append-only buffer |
 //! | [`overlay`] | the egui panel drawn into the same image |
 //! | [`renderer`] | the frame's passes, the MSAA and depth targets |
-//! | [`offscreen`] | render to a texture, read back to an image; headless rendering |
+//! | [`offscreen`] | render to a texture; headless rendering |
+//! | [`readback`] | a texture copied back to an image, waited for or polled (the browser's WebGPU) |
 //! | [`compare`] | two frames rendered headless and joined side by side |
 //!
 //! Shaders are WGSL in `shaders/`, embedded with `include_str!`.
@@ -37,6 +38,7 @@ pub mod offscreen;
 pub mod overlay;
 pub mod palette;
 pub mod primitives;
+pub mod readback;
 pub mod renderer;
 pub mod tree_layer;
 

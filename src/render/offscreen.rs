@@ -1,9 +1,10 @@
-//! Rendering without a window: a texture to draw into, copied to a buffer with rows padded to
-//! 256 bytes, mapped and read back as an [`image::RgbaImage`] (then PNG). It refuses to hand
-//! back a picture of one colour: a blank image means something drew nothing.
+//! Rendering without a window: a texture to draw into, read back ([`super::readback`]) as an
+//! [`image::RgbaImage`] (then PNG). It refuses to hand back a picture of one colour: a blank
+//! image means something drew nothing.
 
 use super::frame::FrameDesc;
 use super::gpu::{Gpu, RenderError};
+use super::readback::read_texture;
 use super::renderer::{RenderTarget, Renderer};
 
 /// The texture's format (bytes as a PNG stores them), the view egui draws into.
@@ -119,89 +120,6 @@ impl Offscreen {
     pub fn read(&self, gpu: &Gpu) -> Result<image::RgbaImage, RenderError> {
         read_texture(gpu, &self.texture)
     }
-}
-
-/// Copies a 2-D texture of 8-bit RGBA or BGRA texels (a window's surface format) back as an
-/// RGBA image; it needs `COPY_SRC` usage.
-pub fn read_texture(gpu: &Gpu, texture: &wgpu::Texture) -> Result<image::RgbaImage, RenderError> {
-    use wgpu::TextureFormat as F;
-    let bgra = match texture.format() {
-        F::Rgba8Unorm | F::Rgba8UnormSrgb => false,
-        F::Bgra8Unorm | F::Bgra8UnormSrgb => true,
-        other => {
-            return Err(RenderError::Readback(format!(
-                "cannot read back a texture of format {other:?}"
-            )));
-        }
-    };
-    let (width, height) = (texture.width(), texture.height());
-    let row = width as u64 * 4;
-    let padded = row.next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT as u64);
-    let buffer = gpu.checked(|| {
-        let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("readback"),
-            size: padded * height as u64,
-            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-            mapped_at_creation: false,
-        });
-        let mut encoder = gpu
-            .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                label: Some("readback"),
-            });
-        encoder.copy_texture_to_buffer(
-            wgpu::TexelCopyTextureInfo {
-                texture,
-                mip_level: 0,
-                origin: wgpu::Origin3d::ZERO,
-                aspect: wgpu::TextureAspect::All,
-            },
-            wgpu::TexelCopyBufferInfo {
-                buffer: &buffer,
-                layout: wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(padded as u32),
-                    rows_per_image: Some(height),
-                },
-            },
-            wgpu::Extent3d {
-                width,
-                height,
-                depth_or_array_layers: 1,
-            },
-        );
-        gpu.queue.submit([encoder.finish()]);
-        Ok(buffer)
-    })?;
-    let (send, receive) = std::sync::mpsc::channel();
-    buffer.map_async(wgpu::MapMode::Read, .., move |r| {
-        let _ = send.send(r);
-    });
-    gpu.device
-        .poll(wgpu::PollType::wait_indefinitely())
-        .map_err(|e| RenderError::Readback(e.to_string()))?;
-    receive
-        .recv()
-        .map_err(|e| RenderError::Readback(e.to_string()))?
-        .map_err(|e| RenderError::Readback(e.to_string()))?;
-    let mut pixels = Vec::with_capacity((row * height as u64) as usize);
-    {
-        let view = buffer
-            .get_mapped_range(..)
-            .map_err(|e| RenderError::Readback(e.to_string()))?;
-        for r in 0..height as usize {
-            let start = r * padded as usize;
-            pixels.extend_from_slice(&view[start..start + row as usize]);
-        }
-    }
-    buffer.unmap();
-    if bgra {
-        for texel in pixels.chunks_exact_mut(4) {
-            texel.swap(0, 2);
-        }
-    }
-    image::RgbaImage::from_raw(width, height, pixels)
-        .ok_or_else(|| RenderError::Readback("the pixels do not fill the image".into()))
 }
 
 /// True when every pixel of `image` is the same.

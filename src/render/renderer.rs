@@ -91,8 +91,8 @@ impl Renderer {
                 .sample_count_supported(MSAA_SAMPLES)
         };
         // WebGL2 multisamples only renderbuffers, which cannot be copied: the kept tree
-        // layer copies its targets, so the browser draws without MSAA.
-        let webgl = cfg!(target_arch = "wasm32");
+        // layer copies its targets, so WebGL2 draws without MSAA (WebGPU with).
+        let webgl = cfg!(target_arch = "wasm32") && !gpu.is_browser_webgpu();
         let samples = if !webgl && supports(scene_format) && supports(DEPTH_FORMAT) {
             MSAA_SAMPLES
         } else {

@@ -8,6 +8,7 @@ use super::query::{self, Demo};
 use crate::app::window::{self, FrameHook, Widget, WindowOptions};
 use crate::app::{Viewer, ViewerUi};
 use crate::kinds;
+use crate::render::Gpu;
 use crate::scene::assets::{AssetError, AssetSource};
 use std::cell::RefCell;
 use wasm_bindgen::prelude::*;
@@ -59,9 +60,30 @@ pub fn start() {
         error,
         first_frame_ms: None,
         planner_first: Some(demo.planner_first),
+        adapter: String::new(),
     };
-    if let Err(e) = window::spawn(viewer, options, Box::new(hook)) {
-        console_error(&format!("flycrane: {e}"));
+    // WebGPU's adapter and device are promises: the window opens once they are settled.
+    wasm_bindgen_futures::spawn_local(async move {
+        let gpu = if demo.webgpu {
+            browser_webgpu().await
+        } else {
+            None
+        };
+        if let Err(e) = window::spawn(viewer, options, Box::new(hook), gpu) {
+            console_error(&format!("flycrane: {e}"));
+        }
+    });
+}
+
+/// The browser's WebGPU, or `None` (said on the console) where it has none to give.
+async fn browser_webgpu() -> Option<Gpu> {
+    match Gpu::browser_webgpu().await {
+        Ok(gpu) => Some(gpu),
+        Err(e) => {
+            let why = format!("flycrane: no WebGPU ({e}); drawing through WebGL2");
+            web_sys::console::log_1(&JsValue::from_str(&why));
+            None
+        }
     }
 }
 
@@ -77,6 +99,8 @@ struct Page {
     first_frame_ms: Option<f64>,
     /// The address's "planner first", until the first frame applies it.
     planner_first: Option<bool>,
+    /// The adapter drawing the page, in words (its backend: `BrowserWebGpu` or `Gl`).
+    adapter: String,
 }
 
 /// A scene file from the user's disk names no other file the browser could read.
@@ -110,6 +134,10 @@ fn now_ms() -> f64 {
 }
 
 impl FrameHook for Page {
+    fn opened(&mut self, adapter: &str) {
+        adapter.clone_into(&mut self.adapter);
+    }
+
     fn before_frame(&mut self, viewer: &mut Viewer, ui: &mut ViewerUi) {
         if let Some(on) = self.planner_first.take() {
             // The first frame: the address's settings, and why it could not all be used,
@@ -142,6 +170,7 @@ impl FrameHook for Page {
             map.insert("frame".into(), frames.into());
             map.insert("first_frame_ms".into(), self.first_frame_ms.into());
             map.insert("fps".into(), ui.view.frames_per_s.into());
+            map.insert("adapter".into(), self.adapter.clone().into());
             let error = self.error.clone().or_else(|| ui.scene.error.clone());
             map.insert("error".into(), error.into());
         }

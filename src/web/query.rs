@@ -4,7 +4,8 @@
 //! planner beside `versus`, RRT unless named), `versus`, `run` (`0`: start paused), `trace`
 //! (`1`: step-by-step captions), `planner_first` (`0`: the planner expands only 8 ms a
 //! frame, so that the tree grows at a pace a class can follow, and the page draws as often
-//! as it can), and any planner parameter by its table name or symbol
+//! as it can), `webgpu` (`0`: draw through WebGL2 even where the browser has WebGPU), and
+//! any planner parameter by its table name or symbol
 //! (`temperature_rate` or `T_rate`, `max_expansions` or `X_max`). Every error names its key.
 
 use crate::planner::Algorithm;
@@ -28,6 +29,8 @@ pub struct Demo {
     pub trace: bool,
     /// The side panel's "planner first".
     pub planner_first: bool,
+    /// Draw through the browser's WebGPU where it has an adapter (else WebGL2).
+    pub webgpu: bool,
     /// Parameters by table name, in the address's order.
     pub parameters: Vec<(&'static str, f64)>,
 }
@@ -43,6 +46,7 @@ impl Default for Demo {
             run: true,
             trace: false,
             planner_first: true,
+            webgpu: true,
             parameters: Vec::new(),
         }
     }
@@ -88,6 +92,7 @@ pub fn parse(query: &str) -> Result<Demo, QueryError> {
             "run" => demo.run = switch(&value).map_err(error)?,
             "trace" => demo.trace = switch(&value).map_err(error)?,
             "planner_first" => demo.planner_first = switch(&value).map_err(error)?,
+            "webgpu" => demo.webgpu = switch(&value).map_err(error)?,
             _ => {
                 let p = parameter(&key).ok_or_else(|| error(unknown_key(&key)))?;
                 let v = p.parse(&value).map_err(|e| error(e.to_string()))?;
@@ -170,6 +175,7 @@ fn unknown_key(key: &str) -> String {
         "run",
         "trace",
         "planner_first",
+        "webgpu",
     ];
     let nearest = keys
         .iter()
@@ -210,9 +216,9 @@ mod tests {
     #[test]
     fn compare_puts_rrt_beside_unless_versus_names_another() {
         assert_eq!(parse("compare=1").unwrap().versus, Some(Algorithm::Rrt));
-        let d = parse("compare=1&versus=rrtstar&run=0&planner_first=0").unwrap();
+        let d = parse("compare=1&versus=rrtstar&run=0&planner_first=0&webgpu=0").unwrap();
         assert_eq!(d.versus, Some(Algorithm::RrtStar));
-        assert!(!d.run && !d.planner_first);
+        assert!(!d.run && !d.planner_first && !d.webgpu);
     }
 
     #[test]

@@ -70,6 +70,15 @@ fn drive(dist: &Path, mode: &str, query: &str, extra: &[&str]) -> (Value, tempfi
     (result, out)
 }
 
+/// How many colours the picture at `png` has (a blank one has one).
+fn colours(png: &Path) -> usize {
+    let picture = image::open(png).unwrap_or_else(|e| panic!("{}: {e}", png.display()));
+    let mut colours: Vec<[u8; 4]> = picture.to_rgba8().pixels().map(|p| p.0).collect();
+    colours.sort_unstable();
+    colours.dedup();
+    colours.len()
+}
+
 /// The summary of the desktop viewer on the demo `q` names, run until every planner stopped.
 fn desktop_summary(q: &str) -> Value {
     let demo = query::parse(q).expect("the address");
@@ -189,12 +198,12 @@ fn the_page_answers_step_run_the_t_rate_slider_and_a_dropped_scene() {
         "{opened}"
     );
     assert_eq!(opened["scene"], "Ridges");
-    // The picture: the canvas drew a scene, not one colour.
-    let shot = image::open(out.path().join("screenshot.png")).expect("a screenshot");
-    let mut colours: Vec<[u8; 4]> = shot.to_rgba8().pixels().map(|p| p.0).collect();
-    colours.sort_unstable();
-    colours.dedup();
-    assert!(colours.len() > 200, "{} colours", colours.len());
+    // The picture: the canvas drew a scene, not one colour, through WebGL2 (this browser
+    // has no WebGPU without --enable-unsafe-webgpu).
+    let colours = colours(&out.path().join("screenshot.png"));
+    assert!(colours > 200, "{colours} colours");
+    let adapter = r["final"]["adapter"].as_str().unwrap_or_default();
+    assert!(adapter.contains(", Gl"), "not WebGL2: {adapter}");
     println!(
         "frames/s while planning {}, first frame {} ms after load",
         r["fps_while_planning"], r["load_to_first_frame_ms"]
@@ -214,4 +223,37 @@ fn the_page_computes_a_flycrane_cost_slice_between_frames() {
     );
     assert_eq!(r["final"]["scene"], "Rescue");
     println!("{label}, shown {} s after the click", r["slice_wait_s"]);
+}
+
+#[test]
+fn the_page_draws_through_webgpu_and_downloads_a_screenshot_and_its_path() {
+    let Some(dist) = dist() else { return };
+    let _one = BROWSER.lock().unwrap_or_else(|e| e.into_inner());
+    let q = "?scene=ridges&planner=trrt&seed=3";
+    let (r, out) = drive(&dist, "downloads", q, &["--webgpu"]);
+    let status = &r["final"];
+    let adapter = status["adapter"].as_str().unwrap_or_default();
+    assert!(adapter.contains("BrowserWebGpu"), "not WebGPU: {adapter}");
+    // The screenshot went the browser's way: read back from WebGPU after the frame, then
+    // downloaded as a PNG of the page's canvas.
+    let shot = &r["screenshot_download"];
+    let file = shot["file"]
+        .as_str()
+        .unwrap_or_else(|| panic!("no screenshot: {r:#}"));
+    let colours = colours(&out.path().join("downloads").join(file));
+    assert!(colours > 200, "{colours} colours");
+    // The path: the desktop's path file, as a download.
+    let path = out.path().join("downloads/path.json");
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|_| panic!("no path.json: {r:#}"));
+    let report: Value = serde_json::from_str(&text).expect("the path file is JSON");
+    assert_eq!(report["seed"], 3);
+    assert_eq!(report["solved"], true, "{report}");
+    assert!(report["waypoints"].as_array().is_some_and(|w| w.len() >= 2));
+    // Each noted in the side panel.
+    let notes = r["notes"].as_array().cloned().unwrap_or_default();
+    assert!(
+        shot["noted"] == true && r["path_download"]["noted"] == true,
+        "{notes:?}"
+    );
+    println!("{adapter}: {notes:?}");
 }

@@ -1,14 +1,16 @@
 #!/usr/bin/env python3
-"""Headless-browser driver for the flycrane web build (wasm32 + WebGL2).
+"""Headless-browser driver for the flycrane web build (wasm32 + WebGL2 or WebGPU).
 
 Serves a static dist folder (index.html, flycrane.js, flycrane_bg.wasm) on
 127.0.0.1, starts chromedriver, drives Debian's headless Chromium (WebGL2 on
-SwiftShader) through the W3C WebDriver HTTP protocol with the standard library
-only, and writes OUTDIR/result.json and OUTDIR/screenshot.png.
+SwiftShader; with --webgpu, WebGPU on SwiftShader too) through the W3C WebDriver
+HTTP protocol with the standard library only, and writes OUTDIR/result.json,
+OUTDIR/screenshot.png and the page's downloads in OUTDIR/downloads/.
 
     python3 tests/web/drive.py --dist DIR --out OUTDIR \
         [--query '?scene=ridges&planner=trrt&seed=3'] \
-        [--mode interactive|determinism|slice] [--timeout S] [--verbose]
+        [--mode interactive|determinism|slice|downloads] [--webgpu] [--timeout S]
+        [--verbose]
 
 The harness does not judge the page: it records what the page published in
 #flycrane-status, #flycrane-widgets and window.flycraneErrors, and a Rust test
@@ -25,6 +27,11 @@ CHROME_ARGS = [
     "--disable-sync", "--use-gl=angle", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
     "--ignore-gpu-blocklist", "--window-size=1280,800",
 ] + os.environ.get("FLYCRANE_CHROME_ARGS", "").split()
+# WebGPU on SwiftShader: Chromium 156 gives an adapter with --enable-unsafe-webgpu, but
+# presents a WebGPU canvas only where its compositor runs on (SwiftShader's) Vulkan too;
+# without the last two the device is lost at the first frame ("Could not find
+# SharedImageBackingFactory ... WebgpuSwapChainTexture" in Chromium's log).
+WEBGPU_ARGS = ["--enable-unsafe-webgpu", "--enable-features=Vulkan", "--use-vulkan=swiftshader"]
 READ_JS = """const g = id => { const e = document.getElementById(id); return e ? e.textContent : null; };
 return [g('flycrane-status'), g('flycrane-widgets')];"""
 WEBGL_JS = """const gl = document.createElement('canvas').getContext('webgl2');
@@ -133,6 +140,7 @@ def descendants(pid):
 class Harness:
     def __init__(self, args):
         self.a, self.t0 = args, time.monotonic()
+        self.downloads = os.path.abspath(os.path.join(args.out, "downloads"))
         self.statuses, self.widgets = [], []
         self.result = {"mode": args.mode, "harness_ok": False, "harness_error": None}
 
@@ -170,7 +178,10 @@ class Harness:
         caps = {"browserName": "chrome", "pageLoadStrategy": "normal",
                 "goog:loggingPrefs": {"browser": "ALL"},
                 "goog:chromeOptions": {"binary": chromium, "args": CHROME_ARGS + [
-                    "--user-data-dir=" + os.path.join(tmp, "profile")]}}
+                    "--user-data-dir=" + os.path.join(tmp, "profile")]
+                    + (WEBGPU_ARGS if self.a.webgpu else []),
+                    "prefs": {"download.default_directory": self.downloads,
+                              "download.prompt_for_download": False}}}
         v = self.wd.call("POST", "/session", {"capabilities": {"alwaysMatch": caps}}, timeout=60)
         self.wd.sid = v["sessionId"]
         self.result["browser"] = {"version": v["capabilities"].get("browserVersion"),
@@ -259,10 +270,32 @@ class Harness:
         sx, sy = self.wd.js("return [scrollX, scrollY];")
         return int(round(x - sx)), int(round(y - sy))
 
+    def scroll_into_view(self, name, w):
+        """Wheels the panel under the widget until it is inside the window (the side panel
+        scrolls); the widget as it then is."""
+        for _ in range(10):
+            x, y, ww, h = w["rect"]
+            height = self.wd.js("return innerHeight;")
+            if 0 <= y and y + h <= height:
+                return w
+            # egui scrolls what is under the pointer: it must have moved there first.
+            self.wd.pointer([{"type": "pointerMove", "duration": 0, "x": int(x + ww / 2),
+                              "y": int(height / 2), "origin": "viewport"}])
+            self.wd.call("POST", "/session/{s}/actions", {"actions": [{
+                "type": "wheel", "id": "wheel", "actions": [{
+                    "type": "scroll", "x": int(x + ww / 2), "y": int(height / 2),
+                    "deltaX": 0, "deltaY": int(y + h / 2 - height / 2), "origin": "viewport"}]}]})
+            self.wd.call("DELETE", "/session/{s}/actions")
+            time.sleep(1.0)
+            self.read()
+            w = self.find(name) or w
+        return w
+
     def click(self, name):
         w = self.find(name)
         if not w:
             return False
+        w = self.scroll_into_view(name, w)
         x, y, ww, h = w["rect"]
         cx, cy = self.viewport(x + ww / 2, y + h / 2)
         self.wd.pointer([{"type": "pointerMove", "duration": 0, "x": cx, "y": cy, "origin": "viewport"},
@@ -327,8 +360,13 @@ class Harness:
         nodes = lambda s: ((s.get("runs") or [{}])[0].get("nodes") or 0)
         hist = []
 
+        frames = []
+
         def grows(s):
-            hist.append(nodes(s))
+            # One count a frame: a slow page rewrites its status about once a second.
+            if not frames or s.get("frame") != frames[-1]:
+                frames.append(s.get("frame"))
+                hist.append(nodes(s))
             return len(hist) >= 3 and 1 < hist[-3] < hist[-2] < hist[-1]
         self.sample("wait_grow", self.a.timeout, until=grows)
         r["grew"] = len(hist) >= 3 and 1 < hist[-3] < hist[-2] < hist[-1]
@@ -377,6 +415,38 @@ class Harness:
         r["slice_wait_s"] = round(time.monotonic() - started, 2)
         r["final"] = self.statuses[-1]["status"] if self.statuses else None
 
+    def download(self, button, pattern):
+        """Clicks `button` and waits for a finished download whose name matches `pattern`
+        (a regular expression) in the browser's download folder: its name and bytes."""
+        import re
+        listed = lambda: set(os.listdir(self.downloads)) if os.path.isdir(self.downloads) else set()
+        before = listed()
+        clicked = self.click(button)
+        found, end = None, time.monotonic() + self.a.timeout
+        while clicked and found is None and time.monotonic() < end:
+            self.read("wait_" + button)
+            found = next((n for n in listed() - before if re.fullmatch(pattern, n)), None)
+            time.sleep(0.2)
+        size = os.path.getsize(os.path.join(self.downloads, found)) if found else None
+        # The panel's note shows from the frame after the click's.
+        noted = lambda: any(isinstance(w, dict) and str(w.get("label", "")).startswith(
+            "downloaded %s " % found) for w in self.widgets)
+        if found:
+            self.sample("wait_note", 15.0, until=lambda s: noted())
+        return {"clicked": clicked, "file": found, "bytes": size, "noted": noted()}
+
+    def downloads_mode(self):
+        """Waits for a path, then takes a screenshot and saves the path with the side
+        panel's buttons: the browser's downloads, and the notes the panel shows."""
+        r = self.result
+        has_path = lambda s: any(x.get("best_cost") is not None for x in s.get("runs") or [])
+        self.sample("wait_path", self.a.timeout, until=has_path)
+        r["screenshot_download"] = self.download("Screenshot", r"flycrane-\d+\.png")
+        r["path_download"] = self.download("save path", r"path\.json")
+        r["notes"] = [w.get("label") for w in self.widgets if isinstance(w, dict)
+                      and str(w.get("label", "")).startswith("downloaded ")]
+        r["final"] = self.statuses[-1]["status"] if self.statuses else None
+
     def open_scene(self, path):
         """Hands the file at `path` to the page as a user's pick would, then records the
         status once the scene changed or an error shows."""
@@ -403,7 +473,7 @@ class Harness:
     def run(self):
         self.result.update(phases={}, clicked={})
         self.load()
-        getattr(self, self.a.mode)()
+        getattr(self, {"downloads": "downloads_mode"}.get(self.a.mode, self.a.mode))()
         try:
             self.result["errors"] = self.wd.js("return window.flycraneErrors || null;")
         except HarnessError as e:
@@ -421,7 +491,10 @@ def main():
     p.add_argument("--dist", required=True)
     p.add_argument("--out", required=True)
     p.add_argument("--query", default=None)
-    p.add_argument("--mode", choices=("interactive", "determinism", "slice"), default="interactive")
+    p.add_argument("--mode", choices=("interactive", "determinism", "slice", "downloads"),
+                   default="interactive")
+    p.add_argument("--webgpu", action="store_true",
+                   help="give the browser WebGPU (SwiftShader's, --enable-unsafe-webgpu)")
     p.add_argument("--timeout", type=float, default=None,
                    help="seconds for loading and for each wait (default 60; determinism 120)")
     p.add_argument("--verbose", action="store_true")

@@ -116,19 +116,17 @@ impl PlaybackPanel {
     }
 }
 
-/// Writes run `k`'s path JSON to `file` whole; what happened, in words.
+/// Writes run `k`'s path JSON to `file` whole (in the browser, a download); what happened,
+/// in words.
 fn save<D: Problem>(state: &ViewerState<D>, k: usize, file: &Path) -> String {
     let Some(report) = state.path_report(k) else {
         return "no path to save yet".into();
     };
-    let written = serde_json::to_string_pretty(&report)
+    serde_json::to_string_pretty(&report)
         .map_err(|e| e.to_string())
         .and_then(|json| {
-            crate::output::write_whole(file, "save", format!("{json}\n").as_bytes())
-                .map_err(|e| e.to_string())
-        });
-    match written {
-        Ok(()) => format!("wrote {}", file.display()),
-        Err(e) => e,
-    }
+            let bytes = format!("{json}\n").into_bytes();
+            crate::app::deliver::deliver(file, &bytes, "application/json")
+        })
+        .unwrap_or_else(|e| e)
 }

@@ -129,6 +129,8 @@ fn widgets(update: Option<egui::accesskit::TreeUpdate>) -> Vec<Widget> {
 /// What a host does around each frame: the browser page opens the scenes the user drops on
 /// it and mirrors the viewer's status into the page. The window knows nothing else of it.
 pub trait FrameHook {
+    /// Once, when the window has opened: the adapter drawing it, in words.
+    fn opened(&mut self, adapter: &str);
     /// Before the frame is laid out.
     fn before_frame(&mut self, viewer: &mut Viewer, ui: &mut ViewerUi);
     /// After it was presented: the frames so far and the UI's widgets.
@@ -186,22 +188,30 @@ pub fn run(state: Viewer, options: WindowOptions) -> Result<WindowReport, Window
     }
 }
 
-/// Opens the viewer in the page's canvas and returns at once: the browser runs its frames
-/// (and `hook` around each). Errors go to the page's console.
+/// Opens the viewer in the page's canvas, drawn by `gpu` where the page made one (else
+/// WebGL2), and returns at once: the browser runs its frames (and `hook` around each).
+/// Errors go to the page's console.
 #[cfg(target_arch = "wasm32")]
 pub fn spawn(
     state: Viewer,
     options: WindowOptions,
     hook: Box<dyn FrameHook>,
+    gpu: Option<crate::render::Gpu>,
 ) -> Result<(), WindowError> {
     use winit::platform::web::EventLoopExtWebSys;
     let event_loop = EventLoop::new().map_err(|e| WindowError::EventLoop(e.to_string()))?;
-    event_loop.spawn_app(App::new(state, options, Some(hook)));
+    let mut app = App::new(state, options, Some(hook));
+    app.made = gpu;
+    event_loop.spawn_app(app);
     Ok(())
 }
 
 struct App {
     hook: Option<Box<dyn FrameHook>>,
+    /// The GPU the host made for the window, until it opens.
+    made: Option<crate::render::Gpu>,
+    /// The screenshot on its way back from the GPU.
+    screenshot: Option<screenshot::Pending>,
     state: Viewer,
     ui: ViewerUi,
     options: WindowOptions,
@@ -216,6 +226,8 @@ impl App {
     fn new(state: Viewer, options: WindowOptions, hook: Option<Box<dyn FrameHook>>) -> Self {
         Self {
             hook,
+            made: None,
+            screenshot: None,
             state,
             ui: ViewerUi::default(),
             options,
@@ -308,8 +320,17 @@ impl App {
         }
         let last_frame = self.options.frames.is_some_and(|n| self.frames >= n);
         if let Some(path) = screenshot::due(pass.actions.screenshot, last_frame, &self.options) {
-            let written = g.screenshot(&path, &pass);
-            self.ui.view.screenshot_note = Some(screenshot::note(written, &path, last_frame)?);
+            match g.screenshot(path, &pass, last_frame) {
+                Ok(pending) => self.screenshot = Some(pending),
+                Err(e) if last_frame => return Err(e),
+                Err(e) => self.ui.view.screenshot_note = Some(e.to_string()),
+            }
+        }
+        if let Some(pending) = &self.screenshot
+            && let Some(note) = g.screenshot_done(pending)
+        {
+            self.screenshot = None;
+            self.ui.view.screenshot_note = Some(note?);
         }
         if let Some(hook) = &mut self.hook {
             hook.after_frame(&self.state, &mut self.ui, self.frames, &pass.widgets);
@@ -326,7 +347,11 @@ impl App {
         if let Some(fps) = self.pacing.frames_per_s(self.frames) {
             self.ui.view.frames_per_s = fps;
         }
-        let busy = self.state.is_busy() || self.options.frames.is_some() || repaint_now;
+        // A screenshot on its way back is looked for at the next frames.
+        let busy = self.state.is_busy()
+            || self.options.frames.is_some()
+            || repaint_now
+            || self.screenshot.is_some();
         self.pacing.frame_done(FrameDone {
             took: started.elapsed(),
             planning: self.state.is_planning(),
@@ -341,8 +366,11 @@ impl ApplicationHandler for App {
         if self.graphics.is_some() {
             return;
         }
-        match Graphics::new(event_loop, self.options.size) {
+        match Graphics::new(event_loop, self.options.size, self.made.take()) {
             Ok(g) => {
+                if let Some(hook) = &mut self.hook {
+                    hook.opened(&g.describe().0);
+                }
                 let size = g.window.inner_size();
                 self.state
                     .fit_camera(size.width.max(1) as f32 / size.height.max(1) as f32);

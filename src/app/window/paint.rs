@@ -12,7 +12,7 @@ use crate::app::viewer::Viewer;
 use crate::render::offscreen::{Offscreen, view_formats};
 use crate::render::overlay::paint_egui;
 use crate::render::{Gpu, Renderer};
-use std::path::Path;
+use std::path::PathBuf;
 use std::sync::Arc;
 use winit::event_loop::ActiveEventLoop;
 use winit::window::Window;
@@ -103,18 +103,27 @@ fn window_attributes(size: [u32; 2]) -> winit::window::WindowAttributes {
     attributes.with_inner_size(winit::dpi::LogicalSize::new(size[0], size[1]))
 }
 
-/// A surface on `window` and a GPU that can present to it.
+/// A surface on `window` and a GPU that can present to it: `made`'s where the host made
+/// one (the browser's WebGPU, whose requests are promises), else one found here.
 fn surface_and_gpu(
     event_loop: &ActiveEventLoop,
     window: &Arc<Window>,
+    made: Option<Gpu>,
 ) -> Result<(wgpu::Surface<'static>, Gpu), WindowError> {
+    if let Some(gpu) = made {
+        let surface = gpu
+            .instance
+            .create_surface(Arc::clone(window))
+            .map_err(|e| WindowError::Surface(e.to_string()))?;
+        return Ok((surface, gpu));
+    }
     let mut desc = wgpu::InstanceDescriptor::new_with_display_handle_from_env(Box::new(
         event_loop.owned_display_handle(),
     ));
     desc.flags = wgpu::InstanceFlags::empty().with_env();
     if cfg!(target_arch = "wasm32") {
-        // WebGL2, through wgpu's own GL backend: its requests complete at once, as the
-        // renderer (which blocks on them) needs.
+        // WebGL2, through wgpu's own GL backend, whose requests complete at once (the
+        // page makes WebGPU's before the window opens).
         desc.backends = wgpu::Backends::GL;
     }
     let instance = wgpu::Instance::new(desc);
@@ -137,15 +146,20 @@ fn surface_and_gpu(
 }
 
 impl Graphics {
-    /// Opens the window at `size` logical pixels, with its surface, egui and one 3-D view.
-    pub(super) fn new(event_loop: &ActiveEventLoop, size: [u32; 2]) -> Result<Self, WindowError> {
+    /// Opens the window at `size` logical pixels, with its surface, egui and one 3-D view,
+    /// on the `made` GPU where the host made one.
+    pub(super) fn new(
+        event_loop: &ActiveEventLoop,
+        size: [u32; 2],
+        made: Option<Gpu>,
+    ) -> Result<Self, WindowError> {
         let attributes = window_attributes(size);
         let window = Arc::new(
             event_loop
                 .create_window(attributes)
                 .map_err(|e| WindowError::Window(e.to_string()))?,
         );
-        let (surface, gpu) = surface_and_gpu(event_loop, &window)?;
+        let (surface, gpu) = surface_and_gpu(event_loop, &window, made)?;
         let config = surface_config(&surface, &gpu, &window)?;
         gpu.checked(|| {
             surface.configure(&gpu.device, &config);
@@ -362,13 +376,27 @@ impl Graphics {
         true
     }
 
-    /// Paints `pass` once more into a texture of the surface's format and size and writes it
-    /// to `path` as a PNG.
-    pub(super) fn screenshot(&mut self, path: &Path, pass: &UiPass) -> Result<(), WindowError> {
+    /// Paints `pass` once more into a texture of the surface's format and size and starts
+    /// reading it back, for a PNG at `path`.
+    pub(super) fn screenshot(
+        &mut self,
+        path: PathBuf,
+        pass: &UiPass,
+        last_frame: bool,
+    ) -> Result<screenshot::Pending, WindowError> {
         let size = [self.config.width, self.config.height];
         let texture = screenshot::texture(&self.gpu, self.config.format, size);
         self.paint(&texture.create_view(&Default::default()), pass);
-        screenshot::save(&self.gpu, &texture, path)
+        screenshot::Pending::start(&self.gpu, &texture, path, last_frame)
+    }
+
+    /// The note on `pending`'s screenshot once it is written; `None` while it is on its way
+    /// (the browser's WebGPU maps the copy after the frame; elsewhere it is waited for).
+    pub(super) fn screenshot_done(
+        &self,
+        pending: &screenshot::Pending,
+    ) -> Option<Result<String, WindowError>> {
+        pending.poll(&self.gpu, !self.gpu.is_browser_webgpu())
     }
 
     /// Frees the egui textures `pass` is done with.

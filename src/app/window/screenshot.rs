@@ -1,13 +1,14 @@
 //! Screenshots of the whole window: which file (one asked for with the side panel's button,
 //! named by the time; the `--screenshot` path on the last of `--frames`), the texture of the
 //! surface's format and size that the frame is painted into once more, and its read-back into
-//! a PNG. A failed screenshot is a note in the side panel, except on the last frame of a smoke
-//! test, where it fails the window.
+//! a PNG (waited for on the desktop; in the browser, polled at the next frames and then
+//! downloaded). A failed screenshot is a note in the side panel, except on the last frame of
+//! a smoke test, where it fails the window.
 
 use super::{WindowError, WindowOptions};
 use crate::render::Gpu;
-use crate::render::offscreen::read_texture;
-use std::path::{Path, PathBuf};
+use crate::render::readback::Readback;
+use std::path::PathBuf;
 
 /// The file this frame's screenshot goes to, if one is due: `asked` from the side panel, or
 /// the options' screenshot on the `last_frame`.
@@ -18,8 +19,8 @@ pub(super) fn due(asked: bool, last_frame: bool, options: &WindowOptions) -> Opt
     asked.then(|| {
         PathBuf::from(format!(
             "flycrane-{}.png",
-            std::time::SystemTime::now()
-                .duration_since(std::time::UNIX_EPOCH)
+            web_time::SystemTime::now()
+                .duration_since(web_time::UNIX_EPOCH)
                 .map_or(0, |d| d.as_secs())
         ))
     })
@@ -43,28 +44,55 @@ pub(super) fn texture(gpu: &Gpu, format: wgpu::TextureFormat, size: [u32; 2]) ->
     })
 }
 
-/// Reads `texture` back and writes it to `path` as a PNG.
-pub(super) fn save(gpu: &Gpu, texture: &wgpu::Texture, path: &Path) -> Result<(), WindowError> {
-    let fail = |message: String| WindowError::Screenshot {
-        path: path.to_path_buf(),
-        message,
-    };
-    let image = read_texture(gpu, texture).map_err(|e| fail(e.to_string()))?;
-    image
-        .save_with_format(path, image::ImageFormat::Png)
-        .map_err(|e| fail(e.to_string()))
+/// A screenshot on its way back from the GPU, to be written to `path` once it is.
+pub(super) struct Pending {
+    path: PathBuf,
+    readback: Readback,
+    /// Taken on the last frame of a smoke test: a failure fails the window.
+    last_frame: bool,
 }
 
-/// The side panel's note on a screenshot to `path`; on the `last_frame` a failure is the
-/// window's error instead.
-pub(super) fn note(
-    written: Result<(), WindowError>,
-    path: &Path,
-    last_frame: bool,
-) -> Result<String, WindowError> {
-    match written {
-        Ok(()) => Ok(format!("wrote {}", path.display())),
-        Err(e) if last_frame => Err(e),
-        Err(e) => Ok(e.to_string()),
+impl Pending {
+    /// Reads `texture` (painted for the screenshot) back, for `path`.
+    pub(super) fn start(
+        gpu: &Gpu,
+        texture: &wgpu::Texture,
+        path: PathBuf,
+        last_frame: bool,
+    ) -> Result<Self, WindowError> {
+        let readback = Readback::start(gpu, texture).map_err(|e| WindowError::Screenshot {
+            path: path.clone(),
+            message: e.to_string(),
+        })?;
+        Ok(Self {
+            path,
+            readback,
+            last_frame,
+        })
+    }
+
+    /// The side panel's note once the picture is back and written (a download in the
+    /// browser); `None` while it is on its way. Blocks until it is back with `wait`. On the
+    /// last frame of a smoke test a failure is the window's error instead.
+    pub(super) fn poll(&self, gpu: &Gpu, wait: bool) -> Option<Result<String, WindowError>> {
+        let image = self.readback.poll(gpu, wait)?;
+        let written = image.map_err(|e| e.to_string()).and_then(|image| {
+            let mut png = std::io::Cursor::new(Vec::new());
+            image
+                .write_to(&mut png, image::ImageFormat::Png)
+                .map_err(|e| e.to_string())?;
+            crate::app::deliver::deliver(&self.path, png.get_ref(), "image/png")
+        });
+        Some(written.or_else(|message| {
+            let e = WindowError::Screenshot {
+                path: self.path.clone(),
+                message,
+            };
+            if self.last_frame {
+                Err(e)
+            } else {
+                Ok(e.to_string())
+            }
+        }))
     }
 }
