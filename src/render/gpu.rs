@@ -54,6 +54,19 @@ fn required_limits() -> wgpu::Limits {
     }
 }
 
+/// What the renderer asks of an adapter: the fastest there is (a GPU before a software
+/// renderer), able to present to `compatible_surface` where one is named.
+pub fn adapter_options<'a, 'b>(
+    compatible_surface: Option<&'a wgpu::Surface<'b>>,
+) -> wgpu::RequestAdapterOptions<'a, 'b> {
+    wgpu::RequestAdapterOptions {
+        power_preference: wgpu::PowerPreference::HighPerformance,
+        force_fallback_adapter: false,
+        compatible_surface,
+        apply_limit_buckets: false,
+    }
+}
+
 /// An adapter, its device and queue.
 pub struct Gpu {
     /// The instance (kept for surfaces: the viewer makes its window's surface from it).
@@ -79,12 +92,7 @@ impl Gpu {
         // validation always runs.
         desc.flags = wgpu::InstanceFlags::empty().with_env();
         let instance = wgpu::Instance::new(desc);
-        let options = wgpu::RequestAdapterOptions {
-            power_preference: wgpu::PowerPreference::HighPerformance,
-            force_fallback_adapter: false,
-            compatible_surface: None,
-            apply_limit_buckets: false,
-        };
+        let options = adapter_options(None);
         let adapter = pollster::block_on(instance.request_adapter(&options))
             .map_err(|e| RenderError::NoAdapter(e.to_string()))?;
         Self::from_adapter(instance, adapter)
@@ -154,12 +162,7 @@ impl Gpu {
         let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
         desc.backends = wgpu::Backends::BROWSER_WEBGPU;
         let instance = wgpu::Instance::new(desc);
-        let options = wgpu::RequestAdapterOptions {
-            power_preference: wgpu::PowerPreference::HighPerformance,
-            force_fallback_adapter: false,
-            compatible_surface: None,
-            apply_limit_buckets: false,
-        };
+        let options = adapter_options(None);
         let adapter = instance
             .request_adapter(&options)
             .await

@@ -130,12 +130,7 @@ fn surface_and_gpu(
     let surface = instance
         .create_surface(Arc::clone(window))
         .map_err(|e| WindowError::Surface(e.to_string()))?;
-    let options = wgpu::RequestAdapterOptions {
-        power_preference: wgpu::PowerPreference::HighPerformance,
-        force_fallback_adapter: false,
-        compatible_surface: Some(&surface),
-        apply_limit_buckets: false,
-    };
+    let options = crate::render::gpu::adapter_options(Some(&surface));
     let adapter = pollster::block_on(instance.request_adapter(&options)).map_err(|e| {
         WindowError::Surface(format!(
             "no graphics adapter can present to this window ({e}); {}",
