@@ -209,20 +209,20 @@ impl Gpu {
         &self,
         work: impl FnOnce() -> Result<T, RenderError>,
     ) -> Result<T, RenderError> {
-        if self.is_browser_webgpu() {
-            let result = work();
-            if let Some(e) = self.take_error() {
-                return Err(RenderError::Gpu(e));
-            }
-            return result;
-        }
-        let memory = self.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
-        let validation = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let scopes = (!self.is_browser_webgpu()).then(|| {
+            let memory = self.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
+            (
+                memory,
+                self.device.push_error_scope(wgpu::ErrorFilter::Validation),
+            )
+        });
         let result = work();
-        let validation = pollster::block_on(validation.pop());
-        let memory = pollster::block_on(memory.pop());
-        if let Some(e) = validation.or(memory) {
-            return Err(RenderError::Gpu(e.to_string()));
+        if let Some((memory, validation)) = scopes {
+            let validation = pollster::block_on(validation.pop());
+            let memory = pollster::block_on(memory.pop());
+            if let Some(e) = validation.or(memory) {
+                return Err(RenderError::Gpu(e.to_string()));
+            }
         }
         if let Some(e) = self.take_error() {
             return Err(RenderError::Gpu(e));

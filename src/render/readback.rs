@@ -25,7 +25,7 @@ pub struct Readback {
 /// texture as an RGBA image. It needs `COPY_SRC` usage.
 pub fn read_texture(gpu: &Gpu, texture: &wgpu::Texture) -> Result<image::RgbaImage, RenderError> {
     Readback::start(gpu, texture)?
-        .poll(gpu, true)
+        .poll(gpu)
         .unwrap_or_else(|| Err(RenderError::Readback("the GPU did not map the copy".into())))
 }
 
@@ -88,10 +88,10 @@ impl Readback {
         })
     }
 
-    /// The picture once the copy is mapped; `None` while it is still on its way. With
-    /// `wait`, blocks until the device has done its work (not on the browser's WebGPU).
-    pub fn poll(&self, gpu: &Gpu, wait: bool) -> Option<Result<image::RgbaImage, RenderError>> {
-        let how = if wait && !gpu.is_browser_webgpu() {
+    /// The picture once the copy is mapped, waited for where the device can be (everywhere
+    /// but the browser's WebGPU); there `None` while it is still on its way.
+    pub fn poll(&self, gpu: &Gpu) -> Option<Result<image::RgbaImage, RenderError>> {
+        let how = if !gpu.is_browser_webgpu() {
             wgpu::PollType::wait_indefinitely()
         } else {
             wgpu::PollType::Poll

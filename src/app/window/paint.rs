@@ -391,7 +391,7 @@ impl Graphics {
         &self,
         pending: &screenshot::Pending,
     ) -> Option<Result<String, WindowError>> {
-        pending.poll(&self.gpu, !self.gpu.is_browser_webgpu())
+        pending.poll(&self.gpu)
     }
 
     /// Frees the egui textures `pass` is done with.

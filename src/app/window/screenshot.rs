@@ -72,10 +72,11 @@ impl Pending {
     }
 
     /// The side panel's note once the picture is back and written (a download in the
-    /// browser); `None` while it is on its way. Blocks until it is back with `wait`. On the
-    /// last frame of a smoke test a failure is the window's error instead.
-    pub(super) fn poll(&self, gpu: &Gpu, wait: bool) -> Option<Result<String, WindowError>> {
-        let image = self.readback.poll(gpu, wait)?;
+    /// browser); `None` while it is on its way (on the browser's WebGPU; elsewhere it is
+    /// waited for). On the last frame of a smoke test a failure is the window's error
+    /// instead.
+    pub(super) fn poll(&self, gpu: &Gpu) -> Option<Result<String, WindowError>> {
+        let image = self.readback.poll(gpu)?;
         let written = image.map_err(|e| e.to_string()).and_then(|image| {
             let mut png = std::io::Cursor::new(Vec::new());
             image
