@@ -22,6 +22,7 @@
 //! | [`kinds`] | each kind of scene in its own module (the FlyCrane, the cost map), one `Kind` impl each, and the registry listing them: [`kinds::SceneFile`], [`kinds::load_any_file`] (the `kind` key picks the loader), [`kinds::dispatch`]; every subcommand is a `Visit` |
 //! | [`planning`] | one planning job on a problem (settings → planner → smoothing → metrics) and the path JSON, written and read back; what `plan` runs |
 //! | [`bench`](mod@bench) | runs × planners × scenes in parallel, Table I, the Fig. 6 tension and force ranges; the benchmark's folder (kept as runs finish, resumed, sharded, merged) and OMPL's log; what `bench` runs |
+//! | [`suite`](mod@suite) | the problem suite: seeded generators of problem families written out as scene files, and the suite's manifest that `bench --suite` reads |
 //! | [`output`] | output files checked first and written whole (a temporary file renamed into place) |
 //! | [`recording`] | films of the planner (`view --record`): the schedule of frames, GIF and MP4 encoders |
 //! | [`render`] | wgpu: draws a frame description (meshes, lines, the tree, an egui overlay) offscreen or into a surface; camera, colormaps; knows nothing of planning |
@@ -52,5 +53,7 @@ pub mod recording;
 pub mod render;
 pub mod scene;
 pub mod spaces;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod suite;
 pub mod validity;
 pub mod web;
