@@ -62,6 +62,7 @@ fn record(seed: u64) -> Record {
             time_s: 1.17,
             expansions: 189_805,
             mechanical_work: 1.6572e9,
+            smoothed_mechanical_work: Some(1.6572e9),
         }),
         raw_mechanical_work: Some(1.6572e9),
         best_cost: Some(1.6572e9),

@@ -172,8 +172,8 @@ struct PlanArgs {
     /// Seed of the planner's random numbers: the same seed gives the same path.
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// Smoothing by random shortcut after planning (auto: by length, none after an anytime
-    /// planner, whose path is already optimised for its cost).
+    /// Smoothing by random shortcut after planning (auto: by length after RRT and T-RRT, by
+    /// cost after an anytime planner, which never raises its mechanical work).
     #[arg(long, value_enum, default_value = "auto")]
     smooth: SmoothArg,
     /// Write the path JSON here (also when no path is found).
@@ -206,7 +206,7 @@ struct BenchArgs {
     #[arg(long, value_parser = clap::value_parser!(u64).range(1..=1024))]
     threads: Option<u64>,
     /// Smoothing of every path before its metrics (the paper smooths by random shortcut; auto:
-    /// by length, none after an anytime planner).
+    /// by length after RRT and T-RRT, by cost after an anytime planner).
     #[arg(long, value_enum, default_value = "auto")]
     smooth: SmoothArg,
     /// Keep the benchmark here (created if missing): each run as it finishes (records.jsonl,
@@ -296,7 +296,7 @@ impl ViewArgs {
 
 #[derive(Clone, Copy, clap::ValueEnum)]
 enum SmoothArg {
-    /// The planner's own: by length, none after an anytime planner.
+    /// The planner's own: by length after RRT and T-RRT, by cost after an anytime planner.
     Auto,
     /// Shortcuts that make the path shorter.
     Length,

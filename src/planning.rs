@@ -95,6 +95,9 @@ pub struct Run<T = Configuration> {
     pub first_solution: Option<(Improvement, PathMetrics)>,
     /// Metrics of the path as planned (unsmoothed).
     pub raw_metrics: Option<PathMetrics>,
+    /// Metrics of the first path after the job's smoothing (the smoothed path's own for a
+    /// planner that stops at its first path).
+    pub first_smoothed: Option<PathMetrics>,
     /// Each fall of the best path's cost.
     pub progress: Vec<Improvement>,
 }
@@ -140,7 +143,13 @@ pub fn run_planner<S: Space>(
         .as_ref()
         .map(|p| path_metrics(planner.space(), p, resolution));
     let measure = |p: &[S::State]| path_metrics(planner.space(), p, resolution);
+    let first_smoothed = match planner.first_solution() {
+        _ if !planner.params().algorithm.is_anytime() => metrics,
+        Some(first) => Some(measure(&job.smooth(planner.space(), &first.path))),
+        None => None,
+    };
     Run {
+        first_smoothed,
         best_cost: planner.best_cost(),
         first_solution: planner.first_solution().map(|f| (f.at, measure(&f.path))),
         raw_metrics: raw_path.as_deref().map(measure),
@@ -177,8 +186,10 @@ pub struct Stats {
     pub integral_cost: Option<f64>,
     /// Path length, m of the configuration distance.
     pub length: Option<f64>,
-    /// `none`, `length` or `cost`.
+    /// `none`, `length` or `cost`: how the path (and the metrics above) were smoothed.
     pub smoothing: &'static str,
+    /// MW of the path as planned, before smoothing.
+    pub raw_mechanical_work: Option<f64>,
     /// Smoothing wall time, s.
     pub smoothing_time_s: f64,
     /// Waypoints before smoothing.
@@ -214,6 +225,8 @@ pub struct FirstSolutionReport {
     pub integral_cost: f64,
     /// Length.
     pub length: f64,
+    /// Its MW after the run's smoothing (`stats.smoothing` names it), where there is one.
+    pub smoothed_mechanical_work: Option<f64>,
 }
 
 /// The path JSON (docs/design.md §Interface), with the problem's waypoints `W`.
@@ -279,6 +292,7 @@ impl<W> PathReport<W> {
                 integral_cost: m.map(|m| m.integral_cost),
                 length: m.map(|m| m.length),
                 smoothing: job.smoothing.name(),
+                raw_mechanical_work: run.raw_metrics.map(|m| m.mechanical_work),
                 smoothing_time_s: run.smoothing_time_s,
                 raw_waypoints: run.raw_path.as_ref().map_or(0, Vec::len),
                 temperature: run.temperature,
@@ -296,6 +310,7 @@ impl<W> PathReport<W> {
                 mechanical_work: m.mechanical_work,
                 integral_cost: m.integral_cost,
                 length: m.length,
+                smoothed_mechanical_work: run.first_smoothed.map(|m| m.mechanical_work),
             }),
             progress: run.progress.clone(),
             waypoints,

@@ -62,7 +62,7 @@ pub struct PlannerRun<D: Problem> {
     finished: Option<Outcome>,
     limits: Limits,
     path: Option<Vec<StateOf<D>>>,
-    /// The path smoothed by random shortcuts (by length), once its thread is done.
+    /// The path smoothed by random shortcuts (as `--smooth auto` smooths), once its thread is done.
     smoothed: Option<Vec<StateOf<D>>>,
     smoothing: Option<Receiver<Vec<StateOf<D>>>>,
     playback: Option<Playback>,
@@ -526,12 +526,15 @@ fn smooth_in_background<S: Space + 'static>(
     let (tx, rx) = mpsc::channel();
     let space = Arc::clone(space);
     let resolution = settings.params.edge_resolution;
+    // As `plan` and `bench` smooth by default: by length after RRT and T-RRT, by cost after
+    // an anytime planner.
+    let mode = Smoothing::default_for(settings.params.algorithm);
     let smooth = move || {
         let smoothed = smoothing::shortcut(
             &space,
             &path,
             resolution,
-            Smoothing::Length,
+            mode,
             smoothing::DEFAULT_ATTEMPTS,
             seed,
         );

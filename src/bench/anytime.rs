@@ -21,6 +21,10 @@ pub struct First {
     pub expansions: u64,
     /// Its mechanical work (unsmoothed).
     pub mechanical_work: f64,
+    /// Its mechanical work after the run's smoothing (absent in records written before it
+    /// was kept).
+    #[serde(default)]
+    pub smoothed_mechanical_work: Option<f64>,
 }
 
 /// Whether `t` s lies within a time limit of `limit_s` (∞: no limit).

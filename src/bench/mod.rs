@@ -167,6 +167,7 @@ fn record<T>(id: RunId, job: &Job, r: &planning::Run<T>, profile: Vec<Ranges>) -
             time_s: at.time_s,
             expansions: at.expansions,
             mechanical_work: m.mechanical_work,
+            smoothed_mechanical_work: r.first_smoothed.map(|m| m.mechanical_work),
         }),
         raw_mechanical_work: r.raw_metrics.map(|m| m.mechanical_work),
         best_cost: r.best_cost,

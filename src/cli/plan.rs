@@ -179,11 +179,27 @@ fn print_summary<P: Problem, W, T>(problem: &P, r: &PathReport<W>, job: &Job, ru
     let s = &r.stats;
     println!("  t {:.3} s   N {}   X {}", s.time_s, s.nodes, s.expansions);
     if let (Some(first), Some(best)) = (&r.first_solution, s.best_cost) {
+        let smoothed = first
+            .smoothed_mechanical_work
+            .filter(|_| s.smoothing != "none")
+            .map_or(String::new(), |w| {
+                format!(", {w:.4e} after {} smoothing", s.smoothing)
+            });
         println!(
-            "  first path at t {:.3} s (X {}), cost {:.4e}; best cost {best:.4e} after {} improvement(s)",
-            first.time_s,
-            first.expansions,
-            first.cost,
+            "  first path at t {:.3} s (X {}): MW {:.4e} as found{smoothed}",
+            first.time_s, first.expansions, first.mechanical_work,
+        );
+        let c = &s.counters;
+        let moves = if c.path_moves > 0 {
+            format!(
+                " (path optimisation: {} of {} local moves kept, {} joined the tree)",
+                c.path_moves_kept, c.path_moves, c.grafts
+            )
+        } else {
+            String::new()
+        };
+        println!(
+            "  best cost {best:.4e} after {} improvement(s){moves}",
             r.progress.len().saturating_sub(1)
         );
     }
@@ -194,8 +210,13 @@ fn print_summary<P: Problem, W, T>(problem: &P, r: &PathReport<W>, job: &Job, ru
         s.integral_cost,
         s.length,
     ) {
+        let before = match (s.smoothing, s.raw_mechanical_work) {
+            ("cost", Some(raw)) => format!(", MW {raw:.4e} before: cost smoothing never raises it"),
+            ("length", Some(raw)) => format!(", MW {raw:.4e} before"),
+            _ => String::new(),
+        };
         println!(
-            "  path ({} smoothing, {:.3} s): {} waypoints ({} before), length {:.2}{unit}",
+            "  path ({} smoothing, {:.3} s{before}): {} waypoints ({} before), length {:.2}{unit}",
             s.smoothing,
             s.smoothing_time_s,
             r.waypoints.len(),

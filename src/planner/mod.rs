@@ -11,6 +11,7 @@ pub mod nearest;
 pub mod observer;
 pub mod parameters;
 pub mod path_cost;
+pub mod path_optimisation;
 pub mod refinement_control;
 pub mod smoothing;
 pub mod space;

@@ -21,12 +21,13 @@ pub enum Smoothing {
 }
 
 impl Smoothing {
-    /// What follows `algorithm` unless told otherwise: by length, none after an anytime
-    /// planner (its path is already optimised for its cost, which a shortcut by length would
-    /// undo).
+    /// What follows `algorithm` unless told otherwise (`--smooth auto`): by length after RRT
+    /// and T-RRT, as the paper smooths; by cost after an anytime planner, whose path is
+    /// optimised for its cost, which a shortcut by length could undo and one by cost never
+    /// raises.
     pub fn default_for(algorithm: crate::planner::Algorithm) -> Self {
         if algorithm.is_anytime() {
-            Smoothing::None
+            Smoothing::Cost
         } else {
             Smoothing::Length
         }

@@ -57,7 +57,9 @@ pub enum ManifestError {
         source: serde_json::Error,
     },
     /// A version this code does not read.
-    #[error("{path}: suite manifest version {found}; this flycrane reads version {MANIFEST_VERSION}")]
+    #[error(
+        "{path}: suite manifest version {found}; this flycrane reads version {MANIFEST_VERSION}"
+    )]
     Version {
         /// The manifest's path.
         path: PathBuf,
@@ -126,7 +128,11 @@ mod tests {
         let m = Manifest {
             version: MANIFEST_VERSION,
             seed: 1,
-            problems: vec![problem("window", 0), problem("open", 0), problem("window", 1)],
+            problems: vec![
+                problem("window", 0),
+                problem("open", 0),
+                problem("window", 1),
+            ],
         };
         let back = Manifest::parse(&m.to_json(), Path::new("suite.json")).unwrap();
         assert_eq!(back, m);

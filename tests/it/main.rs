@@ -16,6 +16,7 @@ mod model_reference;
 mod ompl_log;
 mod optimal;
 mod parameters;
+mod path_optimisation;
 mod pinned_paths;
 mod planner;
 mod recording;

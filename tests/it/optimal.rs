@@ -247,15 +247,18 @@ fn a_target_cost_stops_the_run_once_reached() {
 }
 
 /// The mean best cost of five seeds after `n` expansions from (0.1, 0.5) to (0.9, 0.5) on
-/// the ramp.
-fn mean_best_on_ramp(algorithm: Algorithm, n: u64, weight: f64) -> f64 {
+/// the ramp, with path optimisation `beta` (0: the published algorithm).
+fn mean_best_on_ramp(algorithm: Algorithm, n: u64, weight: f64, beta: f64) -> f64 {
     let total: f64 = (1..=5)
         .map(|seed| {
             let mut p = Planner::new(
                 Ramp { wall: false },
                 [0.1, 0.5],
                 [0.9, 0.5],
-                params(algorithm, 0.1, weight),
+                Params {
+                    path_optimisation: beta,
+                    ..params(algorithm, 0.1, weight)
+                },
                 seed,
             )
             .expect("valid ends");
@@ -278,8 +281,9 @@ fn on_a_ramp_the_best_cost_approaches_the_closed_form_optimum() {
     let w = 0.5;
     let optimum = 0.8 + w * 0.8;
     for algorithm in OPTIMAL {
-        let early = mean_best_on_ramp(algorithm, 300, w) - optimum;
-        let late = mean_best_on_ramp(algorithm, 6000, w) - optimum;
+        // The published algorithms approach it as they grow.
+        let early = mean_best_on_ramp(algorithm, 300, w, 0.0) - optimum;
+        let late = mean_best_on_ramp(algorithm, 6000, w, 0.0) - optimum;
         assert!(
             early >= -1e-12 && late >= -1e-12,
             "{algorithm:?}: below the optimum"
@@ -291,6 +295,12 @@ fn on_a_ramp_the_best_cost_approaches_the_closed_form_optimum() {
         assert!(
             late < 0.01 * optimum,
             "{algorithm:?}: {late} above the optimum after 6000"
+        );
+        // With path optimisation (the default), sooner and never below it.
+        let optimised = mean_best_on_ramp(algorithm, 300, w, 1.0) - optimum;
+        assert!(
+            (-1e-12..=early).contains(&optimised) && optimised < 0.01 * optimum,
+            "{algorithm:?}: {optimised} above the optimum after 300 optimised, {early} published"
         );
     }
 }

@@ -33,6 +33,7 @@ impl<D: Problem> ViewerState<D> {
             best_cost: run.best_cost(),
             first_solution: None,
             raw_metrics: None,
+            first_smoothed: None,
             progress: run.progress().to_vec(),
         };
         Some(PathReport::new(&self.domain, &job, &result))

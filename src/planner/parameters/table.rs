@@ -36,6 +36,9 @@ const fn real(
     }
 }
 
+/// The default share of path optimisation (docs/decisions/0009-path-optimisation.md).
+pub const PATH_OPTIMISATION: f64 = 1.0;
+
 /// Every parameter, in the order reports list them.
 pub const PARAMETERS: &[Parameter] = &[
     Parameter {
@@ -219,6 +222,23 @@ pub const PARAMETERS: &[Parameter] = &[
             (
                 |s| s.params.length_weight,
                 |s, v| s.params.length_weight = v,
+            ),
+        )
+    },
+    Parameter {
+        slider: Some((0.0, 4.0)),
+        paper: Some(0.0),
+        ..real(
+            "path_optimisation",
+            "β",
+            PATH_OPTIMISATION,
+            (0.0, true),
+            f64::MAX,
+            "",
+            "RRT*, T-RRT*, AT-RRT: local moves on the best path (shortcut, perturb, split), in configurations checked per configuration an extension checks (0: the published algorithms)",
+            (
+                |s| s.params.path_optimisation,
+                |s, v| s.params.path_optimisation = v,
             ),
         )
     },

@@ -50,7 +50,7 @@ use super::space::Space;
 use super::trace::{StepTrace, TransitionTrace};
 use super::transition_test::Temperature;
 use super::tree::Tree;
-use optimal::CostToCome;
+use optimal::{CostToCome, Interleaved};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use recording::Recording;
@@ -90,6 +90,8 @@ pub struct Planner<S: Space> {
     best: Option<f64>,
     progress: Vec<Improvement>,
     first: Option<FirstSolution<S::State>>,
+    /// The anytime planners' path optimisation, once they have a path.
+    interleaved: Interleaved<S::State>,
     made: Instant,
 }
 
@@ -148,6 +150,7 @@ impl<S: Space> Planner<S> {
             best: None,
             progress: Vec::new(),
             first: None,
+            interleaved: Interleaved::new(seed),
             made: Instant::now(),
         })
     }
@@ -308,6 +311,7 @@ impl<S: Space> Planner<S> {
             if !self.costs.is_empty() {
                 self.adopt_joined_path();
             }
+            self.optimise_path();
             self.note_best();
         }
         expansion

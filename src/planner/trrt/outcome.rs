@@ -98,6 +98,12 @@ pub struct Counters {
     pub parents_chosen: u64,
     /// Nodes moved under a new node, their path then cheaper (RRT*'s rewiring).
     pub rewired: u64,
+    /// Local moves tried on the best path (the anytime planners' path optimisation).
+    pub path_moves: u64,
+    /// Of those, the ones that lowered its cost.
+    pub path_moves_kept: u64,
+    /// Times the optimised path joined the tree as the best path.
+    pub grafts: u64,
 }
 
 /// Why a planner cannot start.

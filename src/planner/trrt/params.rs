@@ -142,6 +142,9 @@ pub struct Params {
     pub rewire_factor: f64,
     /// w: the path cost's weight on length (fixed when the planner is made).
     pub length_weight: f64,
+    /// The anytime planners' path optimisation: configurations checked on the best path
+    /// per configuration an extension checks (0: the published algorithms).
+    pub path_optimisation: f64,
 }
 
 impl Default for Params {
@@ -169,6 +172,7 @@ impl Params {
             nearest: NearestStrategy::default(),
             rewire_factor: 0.0,
             length_weight: 0.0,
+            path_optimisation: 0.0,
         }
     }
 
@@ -181,13 +185,16 @@ impl Params {
     }
 
     /// The planner's name as reports give it: `trrt`, `rrtstar`, with `-1tree` where a
-    /// planner that may grow two trees grows one (the paper's).
+    /// planner that may grow two trees grows one (the paper's), and `-published` for an
+    /// anytime planner without path optimisation (the algorithm as published).
     pub fn planner_name(&self) -> String {
         let one_tree = self.algorithm.may_grow_two_trees() && !self.bidirectional;
+        let published = self.algorithm.is_anytime() && self.path_optimisation <= 0.0;
         format!(
-            "{}{}",
+            "{}{}{}",
             self.algorithm.name(),
-            if one_tree { "-1tree" } else { "" }
+            if one_tree { "-1tree" } else { "" },
+            if published { "-published" } else { "" }
         )
     }
 

@@ -23,9 +23,11 @@
 //! after every rewire.
 
 mod costs;
+mod interleaved;
 mod rewire;
 
 pub(crate) use costs::CostToCome;
+pub(crate) use interleaved::Interleaved;
 
 use super::extend::Extend;
 use super::{Expansion, Improvement, Planner, Rewired, Solution};
