@@ -30,6 +30,7 @@ fn definition() -> Bench {
                 job,
                 swept: Vec::new(),
             }],
+            family: None,
         }],
         swept: Vec::new(),
         shard: None,

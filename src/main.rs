@@ -196,6 +196,11 @@ struct BenchArgs {
     command: Option<BenchCommand>,
     /// Scene files (TOML); the built-in Rescue scene if none.
     scenes: Vec<PathBuf>,
+    /// Bench every problem of the suite in DIR (`DIR/suite.json`, as `flycrane suite`
+    /// writes it) instead of scene files, and report per family (families.md, families.csv,
+    /// suite_success.png, suite_mw.png).
+    #[arg(long, value_name = "DIR", conflicts_with = "scenes")]
+    suite: Option<PathBuf>,
     /// Planners to compare, comma-separated.
     #[arg(long, value_enum, value_delimiter = ',', default_value = "rrt,trrt")]
     planners: Vec<Algorithm>,

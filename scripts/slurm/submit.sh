@@ -5,14 +5,17 @@
 #   scripts/slurm/submit.sh N OUT [flycrane bench arguments...]
 #   e.g. scripts/slurm/submit.sh 16 results/sweep scenes/slot.toml --runs 100 \
 #          --planners rrt,trrt --sweep temperature_rate=0.1,0.5,1
+#   or a suite: scripts/slurm/submit.sh 16 results/suite --suite suite --runs 10 \
+#          --planners trrt,atrrt --max-time 10
 #
 # Shard K writes OUT/shard-K, the merge OUT/merged; the jobs' logs go to OUT/logs. The
 # flycrane binary is $FLYCRANE (default: the one on PATH); OMPL_LOG=FILE also writes OMPL's
 # benchmark log. Prints the two job ids ("ARRAY MERGE"). Extra sbatch options (partition,
 # time limit, ...) go in SBATCH_ARGS, e.g. SBATCH_ARGS="--partition=short --time=2:00:00".
+# The jobs run in the folder submit.sh runs in, so relative scene and suite paths work.
 set -euo pipefail
 if [ "$#" -lt 2 ]; then
-  sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'
+  sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'
   exit 2
 fi
 n=$1 out=$2

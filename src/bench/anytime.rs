@@ -28,7 +28,7 @@ pub struct First {
 }
 
 /// Whether `t` s lies within a time limit of `limit_s` (∞: no limit).
-fn within(t: f64, limit_s: f64) -> bool {
+pub(super) fn within(t: f64, limit_s: f64) -> bool {
     t <= limit_s * (1.0 + 1e-9)
 }
 

@@ -38,6 +38,10 @@ pub struct BenchScene {
     pub limits: Option<RangeLimits>,
     /// Its entries, the same planners and combinations in every scene.
     pub entries: Vec<Entry>,
+    /// The suite family of the problem (`bench --suite`; `None` for a scene given by file,
+    /// and in `bench.json` files written before suites).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub family: Option<String>,
 }
 
 /// A whole benchmark.
@@ -69,16 +73,19 @@ impl Bench {
         self.scenes.iter().map(|s| s.name.as_str()).collect()
     }
 
-    /// The checkpoint times (s) of runs.csv's and the anytime table's best costs: those
-    /// within the longest time limit of any entry.
-    pub fn checkpoints(&self) -> Vec<f64> {
-        let limit = self
-            .scenes
+    /// The longest time limit of any entry, s (∞: none).
+    pub fn time_limit(&self) -> f64 {
+        self.scenes
             .iter()
             .flat_map(|s| &s.entries)
             .map(|e| e.job.settings.max_time_s)
-            .fold(0.0, f64::max);
-        super::anytime::checkpoints(limit)
+            .fold(0.0, f64::max)
+    }
+
+    /// The checkpoint times (s) of runs.csv's and the anytime table's best costs: those
+    /// within the longest time limit of any entry.
+    pub fn checkpoints(&self) -> Vec<f64> {
+        super::anytime::checkpoints(self.time_limit())
     }
 
     /// Every run of the benchmark, all shards.
@@ -125,6 +132,20 @@ impl Bench {
                     b.name,
                     b.source,
                     a.source
+                ));
+            }
+            if a.family != b.family {
+                let show = |f: &Option<String>| {
+                    f.as_ref()
+                        .map_or("no family".to_string(), |f| format!("family {f}"))
+                };
+                return Some(format!(
+                    "scene {} ({}, read from {}) is in {} there, {} here",
+                    k + 1,
+                    b.name,
+                    b.source,
+                    show(&a.family),
+                    show(&b.family)
                 ));
             }
             if let Some(d) = entries_difference(&a.entries, &b.entries) {

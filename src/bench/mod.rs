@@ -15,9 +15,11 @@ use rayon::prelude::*;
 
 pub mod anytime;
 pub mod definition;
+pub mod families;
 pub mod merge;
 pub mod ompl_log;
 pub mod plot;
+pub mod plot_suite;
 pub mod plot_sweep;
 pub mod runs;
 pub mod store;

@@ -38,19 +38,11 @@ pub fn fig6_png(
     s: usize,
     entries: &[Entry],
     records: &[Record],
-    (width, height): (u32, u32),
+    size: (u32, u32),
 ) -> Result<Vec<u8>, PlotError> {
-    let mut rgb = vec![255u8; width as usize * height as usize * 3];
-    draw(
-        (name, limits),
-        s,
-        entries,
-        records,
-        (width, height),
-        &mut rgb,
-    )
-    .map_err(|e| PlotError(e.to_string()))?;
-    encode(width, height, rgb)
+    png(size, |rgb| {
+        draw((name, limits), s, entries, records, size, rgb)
+    })
 }
 
 /// Points of the convergence figure's time axis.
@@ -64,16 +56,25 @@ pub fn convergence_png(
     s: usize,
     entries: &[Entry],
     records: &[Record],
+    size: (u32, u32),
+) -> Result<Vec<u8>, PlotError> {
+    png(size, |rgb| {
+        draw_convergence(name, s, entries, records, size, rgb)
+    })
+}
+
+/// A picture of `size` pixels, drawn by `draw` into a white RGB buffer, as PNG bytes.
+pub(super) fn png(
     (width, height): (u32, u32),
+    draw: impl FnOnce(&mut [u8]) -> Result<(), Box<dyn std::error::Error>>,
 ) -> Result<Vec<u8>, PlotError> {
     let mut rgb = vec![255u8; width as usize * height as usize * 3];
-    draw_convergence(name, s, entries, records, (width, height), &mut rgb)
-        .map_err(|e| PlotError(e.to_string()))?;
+    draw(&mut rgb).map_err(|e| PlotError(e.to_string()))?;
     encode(width, height, rgb)
 }
 
 /// RGB bytes as PNG.
-pub(super) fn encode(width: u32, height: u32, rgb: Vec<u8>) -> Result<Vec<u8>, PlotError> {
+fn encode(width: u32, height: u32, rgb: Vec<u8>) -> Result<Vec<u8>, PlotError> {
     let mut png = Vec::new();
     image::RgbImage::from_raw(width, height, rgb)
         .ok_or_else(|| PlotError("the plot buffer has the wrong size".into()))?
@@ -166,9 +167,21 @@ pub(super) fn draw_legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(
 where
     DB::ErrorType: 'static,
 {
+    draw_legend_at(chart, family, SeriesLabelPosition::UpperRight)
+}
+
+/// The legend of `chart`'s labelled series, at `position`.
+pub(super) fn draw_legend_at<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    family: &str,
+    position: SeriesLabelPosition,
+) -> Result<(), Box<dyn std::error::Error>>
+where
+    DB::ErrorType: 'static,
+{
     chart
         .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
+        .position(position)
         .label_font((family, 14))
         .background_style(WHITE.mix(0.8))
         .border_style(BLACK)

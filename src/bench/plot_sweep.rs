@@ -5,7 +5,7 @@
 //! and span a decade or more. Drawn into memory; no file I/O here.
 
 use super::anytime::median;
-use super::plot::{COLOURS, PlotError, draw_legend, encode, font, swatch};
+use super::plot::{COLOURS, PlotError, draw_legend, font, png, swatch};
 use super::{Bench, Record};
 use plotters::prelude::*;
 
@@ -17,11 +17,9 @@ pub fn sweep_png(
     bench: &Bench,
     k: usize,
     records: &[Record],
-    (width, height): (u32, u32),
+    size: (u32, u32),
 ) -> Result<Vec<u8>, PlotError> {
-    let mut rgb = vec![255u8; width as usize * height as usize * 3];
-    draw(bench, k, records, (width, height), &mut rgb).map_err(|e| PlotError(e.to_string()))?;
-    encode(width, height, rgb)
+    png(size, |rgb| draw(bench, k, records, size, rgb))
 }
 
 /// The lines of swept parameter `k`: per scene and planner, the medians at each value.

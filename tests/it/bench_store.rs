@@ -50,6 +50,19 @@ pub fn rows(dir: &Path) -> BTreeSet<String> {
         .collect()
 }
 
+/// `flycrane ARGS --out DIR`, run to its end, which must be a success; the rows of its
+/// runs.csv ([`rows`]).
+pub fn finished_rows(args: &[&str], dir: &Path) -> BTreeSet<String> {
+    let out = flycrane()
+        .args(args)
+        .arg("--out")
+        .arg(dir)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", describe(&out));
+    rows(dir)
+}
+
 fn spawn(args: &[&str], out: &Path) -> Child {
     std::process::Command::new(cargo_bin("flycrane"))
         .current_dir(manifest_dir())
@@ -105,16 +118,10 @@ fn wait(child: &mut Child) -> (Option<i32>, String) {
 #[test]
 fn interrupted_benchmarks_resume_to_the_uninterrupted_result() {
     let tmp = tempfile::tempdir().expect("a temporary folder");
-    let reference = tmp.path().join("reference");
-    let out = flycrane()
-        .args(BENCH)
-        .arg("--out")
-        .arg(&reference)
-        .arg("-q")
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{}", describe(&out));
-    let want = rows(&reference);
+    let want = finished_rows(
+        &[&BENCH[..], &["-q"]].concat(),
+        &tmp.path().join("reference"),
+    );
     assert_eq!(want.len(), 600);
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(18);
     for (trial, how) in ["-INT", "-KILL", "-INT", "-KILL", "-TERM", "twice"]
@@ -122,43 +129,50 @@ fn interrupted_benchmarks_resume_to_the_uninterrupted_result() {
         .enumerate()
     {
         let dir = tmp.path().join(format!("trial{trial}"));
-        let mut child = spawn(&BENCH, &dir);
-        // Once a run is stored, the benchmark watches for signals (before, a signal finds
-        // the program starting up); then a random moment of the rest.
-        started(&mut child, &dir);
-        std::thread::sleep(Duration::from_millis(rng.random_range(0..900)));
-        match *how {
-            "twice" => {
-                signal(&child, "-INT");
-                std::thread::sleep(Duration::from_millis(20));
-                signal(&child, "-INT");
-            }
-            s => signal(&child, s),
-        }
-        let (code, err) = wait(&mut child);
-        match (*how, code) {
-            (_, Some(0)) => {} // it had finished
-            ("-KILL", c) => assert_eq!(c, None, "{err}"),
-            (_, c) => {
-                assert_eq!(c, Some(130), "{how}: {err}");
-                if *how != "twice" {
-                    assert!(err.contains("runs missing"), "{err}");
-                    assert!(dir.join("table.md").exists());
-                }
-            }
-        }
-        let partial = rows(&dir);
-        assert!(partial.is_subset(&want), "{how}: rows that no full run has");
-        let out = flycrane()
-            .args(BENCH)
-            .arg("--out")
-            .arg(&dir)
-            .args(["--resume", "-q"])
-            .output()
-            .unwrap();
-        assert!(out.status.success(), "{how}: {}", describe(&out));
-        assert_eq!(rows(&dir), want, "{how}: resumed ≠ uninterrupted");
+        let pause = Duration::from_millis(rng.random_range(0..900));
+        interrupt_then_resume(&BENCH, &dir, how, pause, &want);
     }
+}
+
+/// Starts `args`'s benchmark in `dir`, stops it `pause` after its first stored run (`how`:
+/// a signal for `kill`, or `twice` for two SIGINTs), checks what it kept, then resumes it
+/// and checks that its rows are `want`, the uninterrupted benchmark's.
+pub fn interrupt_then_resume(
+    args: &[&str],
+    dir: &Path,
+    how: &str,
+    pause: Duration,
+    want: &BTreeSet<String>,
+) {
+    let mut child = spawn(args, dir);
+    // Once a run is stored, the benchmark watches for signals (before, a signal finds
+    // the program starting up); then a moment of the rest.
+    started(&mut child, dir);
+    std::thread::sleep(pause);
+    match how {
+        "twice" => {
+            signal(&child, "-INT");
+            std::thread::sleep(Duration::from_millis(20));
+            signal(&child, "-INT");
+        }
+        s => signal(&child, s),
+    }
+    let (code, err) = wait(&mut child);
+    match (how, code) {
+        (_, Some(0)) => {} // it had finished
+        ("-KILL", c) => assert_eq!(c, None, "{err}"),
+        (_, c) => {
+            assert_eq!(c, Some(130), "{how}: {err}");
+            if how != "twice" {
+                assert!(err.contains("runs missing"), "{err}");
+                assert!(dir.join("table.md").exists());
+            }
+        }
+    }
+    let partial = rows(dir);
+    assert!(partial.is_subset(want), "{how}: rows that no full run has");
+    let resumed = finished_rows(&[args, &["--resume", "-q"]].concat(), dir);
+    assert_eq!(&resumed, want, "{how}: resumed ≠ uninterrupted");
 }
 
 #[test]
@@ -224,14 +238,7 @@ fn sweeps_run_the_product_and_shards_merge_into_the_whole() {
         "-q",
     ];
     let whole = tmp.path().join("whole");
-    let out = flycrane()
-        .args(args)
-        .arg("--out")
-        .arg(&whole)
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{}", describe(&out));
-    let all = rows(&whole);
+    let all = finished_rows(&args, &whole);
     assert_eq!(
         all.len(),
         2 * 3 * 2 * 4,

@@ -5,6 +5,7 @@ mod common;
 
 mod bad_scenes;
 mod bench_store;
+mod bench_suite;
 mod cli;
 mod collision;
 mod cost_slice;

@@ -35,9 +35,7 @@ pub fn merge(args: &MergeArgs) -> Result<ExitCode> {
         folder.append(r)?;
     }
     folder.finish(&records)?;
-    let table = report::tables(&bench, &records);
-    println!("{}\n", report::header(&bench));
-    println!("{table}");
+    let table = report::print(&bench, &records);
     let written = report::write_figures(&args.out, &bench, &records, &table)?;
     eprintln!(
         "merged {} runs from {} folders; wrote {} to {}",

@@ -8,6 +8,7 @@
 mod merge;
 pub mod report;
 mod signals;
+mod suite;
 
 use super::plan::smoothing;
 use crate::{BenchArgs, BenchCommand, load_any_scene};
@@ -21,7 +22,6 @@ use flycrane::planner::Algorithm;
 use flycrane::planning::Job;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::collections::HashSet;
-use std::path::Path;
 use std::process::ExitCode;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
@@ -34,6 +34,9 @@ struct Prepare<'a> {
     combinations: &'a [sweep::Combination],
     source: String,
     contents: String,
+    /// The suite problem's family and name, for `--suite`.
+    family: Option<String>,
+    name: Option<String>,
 }
 
 impl Visit for Prepare<'_> {
@@ -58,12 +61,13 @@ impl Visit for Prepare<'_> {
             }
         }
         Ok(BenchScene {
-            name: problem.name().to_string(),
+            name: self.name.unwrap_or_else(|| problem.name().to_string()),
             source: self.source,
             contents: self.contents,
             length_unit: problem.length_unit().to_string(),
             limits: problem.range_limits(),
             entries,
+            family: self.family,
         })
     }
 }
@@ -93,13 +97,9 @@ fn define(args: &BenchArgs) -> Result<(Bench, Vec<SceneFile>)> {
     if planners.is_empty() {
         bail!("argument --planners: name at least one planner");
     }
-    let paths: Vec<Option<&Path>> = if args.scenes.is_empty() {
-        vec![None]
-    } else {
-        args.scenes.iter().map(|p| Some(p.as_path())).collect()
-    };
     let (mut scenes, mut files) = (Vec::new(), Vec::new());
-    for path in paths {
+    for from in suite::sources(args)? {
+        let path = from.path.as_deref();
         let file = load_any_scene(path)?;
         let (source, contents) = match path {
             Some(p) => (
@@ -117,6 +117,8 @@ fn define(args: &BenchArgs) -> Result<(Bench, Vec<SceneFile>)> {
             combinations: &combinations,
             source,
             contents,
+            family: from.family,
+            name: from.name,
         };
         scenes.push(kinds::dispatch(file.clone(), prepare)??);
         files.push(file);
@@ -178,9 +180,7 @@ pub fn bench(args: &BenchArgs) -> Result<ExitCode> {
     if let Some(f) = &folder {
         f.finish(&records)?;
     }
-    let table = report::tables(&bench, &records);
-    println!("{}\n", report::header(&bench));
-    println!("{table}");
+    let table = report::print(&bench, &records);
     if let Some(dir) = &args.out {
         let written = report::write_figures(dir, &bench, &records, &table)?;
         eprintln!("wrote {} to {}", written.join(", "), dir.display());

@@ -1,11 +1,12 @@
 //! What a benchmark reports, from its definition and its records alone (so a merge reports
 //! exactly what one machine would): Table I and the anytime table printed and written to
 //! `table.md`; `runs.csv` (by the folder); Fig. 6's CSV and pictures for the scenes with
-//! ranges; a convergence figure per scene; a sweep figure per swept parameter; and OMPL's
-//! benchmark log with `--ompl-log`. Every file is written whole.
+//! ranges; a convergence figure per scene; a sweep figure per swept parameter; for a suite,
+//! the per-family report (printed, `families.md`, `families.csv`) and its two pictures; and
+//! OMPL's benchmark log with `--ompl-log`. Every file is written whole.
 
 use anyhow::{Result, anyhow};
-use flycrane::bench::{self, Bench, Record, ompl_log};
+use flycrane::bench::{self, Bench, Record, families, ompl_log};
 use flycrane::output::write_whole;
 use std::path::{Path, PathBuf};
 
@@ -18,6 +19,18 @@ pub fn tables(bench: &Bench, records: &[Record]) -> String {
         bench::table_markdown(&names, entries, records),
         bench::anytime::table_markdown(&names, entries, records, &bench.checkpoints())
     )
+}
+
+/// Prints Table I's header line, the tables and, for a suite, the per-family report;
+/// returns the tables as `table.md` holds them.
+pub fn print(bench: &Bench, records: &[Record]) -> String {
+    let table = tables(bench, records);
+    println!("{}\n", header(bench));
+    println!("{table}");
+    if let Some(report) = families::report(bench, records) {
+        println!("{}", families::markdown(&report));
+    }
+    table
 }
 
 /// Table I's header line: runs, seeds, smoothing, the time limit, the tuned parameters
@@ -115,6 +128,32 @@ pub fn write_figures(
             bench::fig6_csv(&names, entries, records).as_bytes(),
         )?;
         written.push("fig6.csv".to_string());
+    }
+    written.extend(write_families(dir, bench, records)?);
+    Ok(written)
+}
+
+/// For a suite, writes `families.md` (Table I's header line, then the report),
+/// `families.csv` and the two pictures into `dir`; returns the names written.
+fn write_families(dir: &Path, bench: &Bench, records: &[Record]) -> Result<Vec<String>> {
+    let Some(report) = families::report(bench, records) else {
+        return Ok(Vec::new());
+    };
+    let md = format!("{}\n\n{}", header(bench), families::markdown(&report));
+    let files = [
+        ("families.md", Ok(md.into_bytes())),
+        ("families.csv", Ok(families::csv(&report).into_bytes())),
+        (
+            "suite_success.png",
+            bench::plot_suite::success_png(bench, records),
+        ),
+        ("suite_mw.png", bench::plot_suite::mw_png(bench, records)),
+    ];
+    let mut written = Vec::new();
+    for (name, bytes) in files {
+        let bytes = bytes.map_err(|m| anyhow!("drawing {name}: {m}"))?;
+        write_whole(&dir.join(name), "--out", &bytes)?;
+        written.push(name.to_string());
     }
     Ok(written)
 }
