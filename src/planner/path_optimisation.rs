@@ -5,9 +5,9 @@
 //! A [`PathOptimiser`] holds a valid path with each waypoint's cost c(q) and each edge's
 //! cost, and tries random local moves, each kept only where it lowers the path's cost:
 //! - **shortcut**: two waypoints joined by the straight edge, those between them dropped
-//!   (cost-aware shortcutting);
-//! - **perturb**: a waypoint moved a short way (log-uniform in [δ/16, δ]) toward a random
-//!   sample, a stochastic step down the cost's slope along the path;
+//!   (cost-aware shortcutting; spans log-uniform, mostly local);
+//! - **perturb**: a waypoint moved a short way (log-uniform in [δ/8, δ/2]) toward a random
+//!   sample, the cheapest of four such candidates: a stochastic step down the cost's slope;
 //! - **split**: an edge's midpoint, moved the same way, inserted as a waypoint, so that the
 //!   path can bend where a straight edge climbs.
 //!
@@ -27,8 +27,12 @@ const MARGIN: f64 = 1e-12;
 /// The most waypoints a split may make (beyond, only shortcuts and perturbations).
 const MAX_WAYPOINTS: usize = 400;
 
-/// The smallest perturbation, as a fraction of δ.
-const SMALLEST_MOVE: f64 = 1.0 / 16.0;
+/// The perturbations' typical reach, as a fraction of δ: each is log-uniform in [δ/8, δ/2].
+const REACH: f64 = 0.25;
+
+/// Candidates a perturbation draws; the one of lowest c(q) is tried (a crude step down the
+/// cost's gradient, for a few evaluations of c where trying one costs its two edges').
+const CANDIDATES: usize = 4;
 
 /// What the moves measure by: the edge resolution, w and δ.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -117,8 +121,8 @@ impl<St: Clone> PathOptimiser<St> {
         self.edges.iter().fold(0.0, |t, e| t + e)
     }
 
-    /// One random move (a third each: shortcut, perturb, split), kept where it lowers the
-    /// cost.
+    /// One random move (a shortcut, a perturbation or a split, one, two and one times in
+    /// four), kept where it lowers the cost.
     pub fn attempt<S: Space<State = St>>(
         &mut self,
         space: &S,
@@ -126,10 +130,10 @@ impl<St: Clone> PathOptimiser<St> {
         moves: &Moves,
     ) -> Attempt {
         let n = self.path.len();
-        let choice = rng.random_range(0..3u8);
+        let choice = rng.random_range(0..4u8);
         let attempt = match choice {
             0 if n >= 3 => self.shortcut(space, rng, moves),
-            1 if n >= 3 => self.perturb(space, rng, moves),
+            1 | 2 if n >= 3 => self.perturb(space, rng, moves),
             _ if n < MAX_WAYPOINTS => self.split(space, rng, moves),
             _ => self.shortcut(space, rng, moves),
         };
@@ -148,7 +152,10 @@ impl<St: Clone> PathOptimiser<St> {
     ) -> Attempt {
         let n = self.path.len();
         let i = rng.random_range(0..n - 2);
-        let j = rng.random_range(i + 2..n);
+        // Spans log-uniform in [2, n - 1 - i]: mostly local, now and then long.
+        let longest = (n - 1 - i) as f64;
+        let span = (2.0 * (0.5 * longest).powf(rng.random_range(0.0..1.0))).round();
+        let j = i + (span as usize).clamp(2, n - 1 - i);
         let old: f64 = self.edges[i..j].iter().sum();
         let checked = edge_steps(
             space.distance(&self.path[i], &self.path[j]),
@@ -180,7 +187,7 @@ impl<St: Clone> PathOptimiser<St> {
         moves: &Moves,
     ) -> Attempt {
         let i = rng.random_range(1..self.path.len() - 1);
-        let moved = nudge(space, rng, &self.path[i], moves.step);
+        let moved = best_of(space, rng, &self.path[i], REACH * moves.step);
         let old = self.edges[i - 1] + self.edges[i];
         let (checked, found) = self.through(space, i - 1, i + 1, &moved, old, moves);
         let Some((c, e1, e2)) = found else {
@@ -210,7 +217,7 @@ impl<St: Clone> PathOptimiser<St> {
         let (a, b) = (&self.path[i], &self.path[i + 1]);
         let d = space.distance(a, b);
         let middle = space.interpolate(a, b, 0.5);
-        let moved = nudge(space, rng, &middle, moves.step.min(0.5 * d));
+        let moved = best_of(space, rng, &middle, (REACH * moves.step).min(0.5 * d));
         let (checked, found) = self.through(space, i, i + 1, &moved, self.edges[i], moves);
         let Some((c, e1, e2)) = found else {
             return Attempt {
@@ -266,11 +273,26 @@ impl<St: Clone> PathOptimiser<St> {
     }
 }
 
-/// `q` moved toward a random sample by a distance log-uniform in [δ/16, δ] (`reach` = δ),
-/// or all the way where the sample is nearer.
+/// Of [`CANDIDATES`] states near `q` ([`nudge`]), the one of lowest cost (the first where
+/// none is valid).
+fn best_of<S: Space>(space: &S, rng: &mut ChaCha8Rng, q: &S::State, reach: f64) -> S::State {
+    let first = nudge(space, rng, q, reach);
+    let mut best = (space.cost(&first).unwrap_or(f64::INFINITY), first);
+    for _ in 1..CANDIDATES {
+        let other = nudge(space, rng, q, reach);
+        let c = space.cost(&other).unwrap_or(f64::INFINITY);
+        if c < best.0 {
+            best = (c, other);
+        }
+    }
+    best.1
+}
+
+/// `q` moved toward a random sample by a distance log-uniform in [reach/2, 2 reach], or all
+/// the way where the sample is nearer.
 fn nudge<S: Space>(space: &S, rng: &mut ChaCha8Rng, q: &S::State, reach: f64) -> S::State {
     let toward = space.sample(rng);
-    let r = reach * SMALLEST_MOVE.powf(rng.random_range(0.0..1.0));
+    let r = reach * 2f64.powf(rng.random_range(-1.0..1.0));
     let d = space.distance(q, &toward);
     if d <= r {
         toward
