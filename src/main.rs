@@ -99,6 +99,14 @@ enum Command {
         /// Scene file (TOML); the built-in Rescue scene if omitted.
         scene: Option<PathBuf>,
     },
+    /// Generate a problem suite: seeded families of problems, each a scene file (docs/suite.md).
+    ///
+    /// Writes DIR/suite.json (the manifest `bench --suite` reads) and
+    /// DIR/<family>/<family>-<index>.toml, every problem checked valid (start and goal feasible,
+    /// inside the bounds, collision-free; invalid draws are drawn again). The same arguments
+    /// write the same files. --list names the families; --verify SECONDS plans each problem
+    /// with T-RRT and reports the ones it did not solve in time (DIR/verify.json).
+    Suite(cli::suite::SuiteArgs),
 }
 
 #[derive(clap::Args)]
@@ -359,6 +367,7 @@ fn main() -> ExitCode {
         Some(Command::Check { scene }) => with_scene(scene.as_deref(), cli::inspect::Check),
         Some(Command::Plan(args)) => cli::plan::plan(args),
         Some(Command::Bench(args)) => cli::bench::bench(args),
+        Some(Command::Suite(args)) => cli::suite::suite(args),
     };
     match result {
         Ok(code) => code,

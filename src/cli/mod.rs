@@ -1,10 +1,12 @@
 //! The subcommands, each written once over `flycrane::problem::Problem`: `inspect` and
-//! `check`, `plan`, `bench` and `view` (with `--render`), and the tuning flags they share.
+//! `check`, `plan`, `bench` and `view` (with `--render`), and the tuning flags they share;
+//! `suite`, which writes generated problems.
 
 pub mod bench;
 pub mod inspect;
 pub mod plan;
 pub mod record;
+pub mod suite;
 pub mod tuning;
 pub mod typos;
 pub mod view;

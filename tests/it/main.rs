@@ -28,6 +28,7 @@ mod scenes;
 mod slice_panel;
 mod slurm;
 mod step_mode;
+mod suite;
 mod tree_layer;
 mod viewer;
 mod web;
