@@ -3,8 +3,11 @@
 //! runs, the fraction solved by 1, 10 and 60 s, the median time to the first path, the
 //! median and mean mechanical work of the first and final paths after the run's smoothing,
 //! the median number of improvements after the first path, and each entry's final MW over
-//! the reference planner's (T-RRT's) on the same problems and seeds; then the problems no
-//! planner solved. Computed from the [`Bench`] and its [`Record`]s alone, so `bench merge`
+//! the reference planner's (T-RRT's) on the same problems and seeds; where each problem's
+//! lower bound of MW is known (`max(0, c(goal) − c(start))`: every path climbs at least from
+//! the start's cost to the goal's), also the share of runs at that bound and the MW above it
+//! over the reference's; then the problems no planner solved. Computed from the [`Bench`],
+//! its [`Record`]s and the bounds (which follow from the scenes' texts), so `bench merge`
 //! reports what one machine would.
 
 use super::anytime::{median, within};
@@ -118,7 +121,15 @@ pub struct FamilyRow {
     pub improvements: Option<f64>,
     /// The final MW over the reference's.
     pub ratio: Option<Ratio>,
+    /// The fraction of the solved runs whose final MW is at the problem's lower bound
+    /// (within [`AT_BOUND`]), where the bounds are known.
+    pub at_bound: Option<f64>,
+    /// The final MW above the bound over the reference's above it.
+    pub excess_ratio: Option<Ratio>,
 }
+
+/// A final MW at most this much above its problem's lower bound, relative, is at it.
+pub const AT_BOUND: f64 = 1e-3;
 
 /// A problem that no planner solved in any run.
 #[derive(Clone, Debug, PartialEq)]
@@ -144,6 +155,16 @@ pub struct Report {
 
 /// The report of `bench`'s `records`; `None` when the benchmark has no families.
 pub fn report(bench: &Bench, records: &[Record]) -> Option<Report> {
+    report_with_bounds(bench, records, &[])
+}
+
+/// [`report`], with each scene's lower bound of MW (by scene index; `None` or missing where
+/// unknown).
+pub fn report_with_bounds(
+    bench: &Bench,
+    records: &[Record],
+    bounds: &[Option<f64>],
+) -> Option<Report> {
     let families = groups(bench);
     if families.is_empty() {
         return None;
@@ -158,7 +179,7 @@ pub fn report(bench: &Bench, records: &[Record]) -> Option<Report> {
     let named = families.iter().map(|(f, s)| (*f, s.as_slice()));
     for group in named.chain([(ALL, all.as_slice())]) {
         for e in 0..bench.entries().len() {
-            rows.push(row(bench, records, group, e, &checkpoints));
+            rows.push(row(bench, (records, bounds), group, e, &checkpoints));
         }
     }
     Some(Report {
@@ -171,7 +192,7 @@ pub fn report(bench: &Bench, records: &[Record]) -> Option<Report> {
 /// The row of entry `e` over `scenes`, the problems of `family`.
 fn row(
     bench: &Bench,
-    records: &[Record],
+    (records, bounds): (&[Record], &[Option<f64>]),
     (family, scenes): (&str, &[usize]),
     e: usize,
     checkpoints: &[f64],
@@ -199,6 +220,14 @@ fn row(
         .map(|r| Some((r.progress.len() - 1) as f64))
         .collect();
     let reference = reference(entries, e);
+    let bound = |r: &Record| bounds.get(r.scene).copied().flatten();
+    let excess = |r: &Record| Some((final_mw(r)? - bound(r)?).max(0.0));
+    let at: Vec<bool> = solved
+        .iter()
+        .filter_map(|r| Some(excess(r)? <= AT_BOUND * bound(r)?))
+        .collect();
+    let at_bound =
+        (!at.is_empty()).then(|| at.iter().filter(|&&a| a).count() as f64 / at.len() as f64);
     FamilyRow {
         family: family.to_string(),
         planner: entries[e].label(),
@@ -216,7 +245,9 @@ fn row(
                 .collect::<Vec<_>>(),
         ),
         improvements: (!improvements.is_empty()).then(|| median(improvements)),
-        ratio: ratio(&mine, &of(reference)),
+        ratio: ratio(&mine, &of(reference), &final_mw),
+        at_bound,
+        excess_ratio: ratio(&mine, &of(reference), &excess),
     }
 }
 
@@ -230,15 +261,19 @@ fn divide(a: f64, b: f64) -> f64 {
     if a == b { 1.0 } else { a / b }
 }
 
-/// The final MW of `runs` over that of `reference`'s runs on the same problem and seed.
-fn ratio(runs: &[&Record], reference: &[&Record]) -> Option<Ratio> {
+/// `measure` of `runs` over that of `reference`'s runs on the same problem and seed.
+fn ratio(
+    runs: &[&Record],
+    reference: &[&Record],
+    measure: &dyn Fn(&Record) -> Option<f64>,
+) -> Option<Ratio> {
     let theirs: HashMap<(usize, u64), f64> = reference
         .iter()
-        .filter_map(|r| final_mw(r).map(|mw| ((r.scene, r.seed), mw)))
+        .filter_map(|r| measure(r).map(|mw| ((r.scene, r.seed), mw)))
         .collect();
     let pairs: Vec<(f64, f64)> = runs
         .iter()
-        .filter_map(|r| Some((final_mw(r)?, *theirs.get(&(r.scene, r.seed))?)))
+        .filter_map(|r| Some((measure(r)?, *theirs.get(&(r.scene, r.seed))?)))
         .collect();
     if pairs.is_empty() {
         return None;

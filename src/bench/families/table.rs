@@ -51,9 +51,10 @@ pub fn markdown(report: &Report) -> String {
         out,
         " t first, median (s) | MW first, median | MW first, mean | MW final, median | \
          MW final, mean | improvements, median | MW final / {reference}, median | \
-         / {reference}, of means | pairs |"
+         / {reference}, of means | pairs | at bound | above bound / {reference}, median | \
+         / {reference}, of means |"
     );
-    out.push_str(&"|---".repeat(14 + report.checkpoints.len()));
+    out.push_str(&"|---".repeat(17 + report.checkpoints.len()));
     out.push_str("|\n");
     for r in &report.rows {
         markdown_row(&mut out, r);
@@ -89,12 +90,15 @@ fn markdown_row(out: &mut String, r: &FamilyRow) {
     let [final_median, final_mean] = spread(r.final_mw);
     let _ = writeln!(
         out,
-        " {} | {first_median} | {first_mean} | {final_median} | {final_mean} | {} | {} | {} | {} |",
+        " {} | {first_median} | {first_mean} | {final_median} | {final_mean} | {} | {} | {} | {} | {} | {} | {} |",
         shown(Some(r.median_first_s), fixed3),
         shown(r.improvements, |x| format!("{x}")),
         shown(r.ratio.map(|q| q.median), fixed3),
         shown(r.ratio.map(|q| q.of_means), fixed3),
         r.ratio.map_or(0, |q| q.pairs),
+        shown(r.at_bound, fixed2),
+        shown(r.excess_ratio.map(|q| q.median), fixed3),
+        shown(r.excess_ratio.map(|q| q.of_means), fixed3),
     );
 }
 
@@ -112,7 +116,12 @@ fn legend(reference: &str) -> String {
          solved runs.\n\
          - MW final / {reference}: per problem and seed where both have a path (pairs), the \
          final MW over {reference}'s final MW; the median of those ratios, and the ratio of \
-         the two means over the same pairs ({reference}: the entry with the same swept values).\n"
+         the two means over the same pairs ({reference}: the entry with the same swept values).\n\
+         - at bound: the fraction of the solved runs whose final MW is within 0.1% of the \
+         problem's lower bound max(0, c(goal) - c(start)) (every path climbs at least from the \
+         start's cost to the goal's): no planner can do better there. above bound / \
+         {reference}: the same ratios of the MW above that bound (0/0 counting as 1), which \
+         say how much of what could be improved was.\n"
     )
 }
 
@@ -135,7 +144,8 @@ pub fn csv(report: &Report) -> String {
     }
     out.push_str(
         ",median_first_time_s,first_mw_median,first_mw_mean,final_mw_median,final_mw_mean,\
-         improvements_median,ratio_median,ratio_of_means,pairs\n",
+         improvements_median,ratio_median,ratio_of_means,pairs,at_bound,\
+         above_bound_ratio_median,above_bound_ratio_of_means\n",
     );
     let v = |x: Option<f64>| {
         x.filter(|x| !x.is_nan())
@@ -157,7 +167,7 @@ pub fn csv(report: &Report) -> String {
         }
         let _ = writeln!(
             out,
-            ",{},{},{},{},{},{},{},{},{}",
+            ",{},{},{},{},{},{},{},{},{},{},{},{}",
             v(Some(r.median_first_s)),
             v(r.first_mw.map(|s| s.median)),
             v(r.first_mw.map(|s| s.mean)),
@@ -166,7 +176,10 @@ pub fn csv(report: &Report) -> String {
             r.improvements.map_or(String::new(), |x| x.to_string()),
             v(r.ratio.map(|q| q.median)),
             v(r.ratio.map(|q| q.of_means)),
-            r.ratio.map_or(0, |q| q.pairs)
+            r.ratio.map_or(0, |q| q.pairs),
+            v(r.at_bound),
+            v(r.excess_ratio.map(|q| q.median)),
+            v(r.excess_ratio.map(|q| q.of_means))
         );
     }
     out

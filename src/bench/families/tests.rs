@@ -215,3 +215,24 @@ fn a_bench_without_families_has_no_report() {
     assert!(report(&b, &[]).is_none());
     assert!(groups(&b).is_empty());
 }
+
+#[test]
+fn runs_at_the_lower_bound_and_the_work_above_it_are_reported() {
+    let b = bench(&["a", "a", "b"], &["trrt", "atrrt"]);
+    let bounds = [Some(1.0), Some(1.0), None];
+    let report = report_with_bounds(&b, &records(), &bounds).expect("families");
+    let (trrt, atrrt) = (of(&report, "a", "trrt"), of(&report, "a", "atrrt"));
+    // Above the bound: T-RRT 3, 7, 1; AT-RRT 0, 1, 1 and 0 (below it counts as at it).
+    assert_eq!((trrt.at_bound, atrrt.at_bound), (Some(0.0), Some(0.5)));
+    let excess = atrrt.excess_ratio.expect("pairs");
+    assert_eq!(
+        (excess.median, excess.of_means, excess.pairs),
+        (1.0 / 7.0, 2.0 / 11.0, 3)
+    );
+    assert_eq!(of(&report, "b", "atrrt").at_bound, None);
+    assert!(markdown(&report).contains("| 0.50 | 0.143 | 0.182 |"));
+    assert_eq!(
+        report_with_bounds(&b, &records(), &[]).map(|r| r.rows[1].at_bound),
+        Some(None)
+    );
+}

@@ -7,7 +7,10 @@
 
 use anyhow::{Result, anyhow};
 use flycrane::bench::{self, Bench, Record, families, ompl_log};
+use flycrane::kinds::{self, Kind, Visit};
 use flycrane::output::write_whole;
+use flycrane::planner::Space;
+use flycrane::scene::assets::DiskAssets;
 use std::path::{Path, PathBuf};
 
 /// Table I and the anytime table, as printed and as `table.md` holds them.
@@ -27,10 +30,33 @@ pub fn print(bench: &Bench, records: &[Record]) -> String {
     let table = tables(bench, records);
     println!("{}\n", header(bench));
     println!("{table}");
-    if let Some(report) = families::report(bench, records) {
+    if let Some(report) = families::report_with_bounds(bench, records, &bounds(bench)) {
         println!("{}", families::markdown(&report));
     }
     table
+}
+
+/// Each scene's lower bound of mechanical work, `max(0, c(goal) − c(start))`, from its text
+/// (`None` where it no longer loads or has no cost at an end).
+fn bounds(bench: &Bench) -> Vec<Option<f64>> {
+    struct Bound;
+    impl Visit for Bound {
+        type Output = Option<f64>;
+        fn visit<K: Kind>(self, problem: K) -> Option<f64> {
+            let [start, goal] = problem.ends();
+            let space = problem.space();
+            Some((space.cost(&goal)? - space.cost(&start)?).max(0.0))
+        }
+    }
+    let bound = |scene: &bench::BenchScene| {
+        let dir = Path::new(&scene.source).parent().unwrap_or(Path::new("."));
+        let assets = DiskAssets {
+            dir: dir.to_path_buf(),
+        };
+        let file = kinds::load_any_str(&scene.contents, &scene.source, None, &assets).ok()?;
+        kinds::dispatch(file, Bound).ok().flatten()
+    };
+    bench.scenes.iter().map(bound).collect()
 }
 
 /// Table I's header line: runs, seeds, smoothing, the time limit, the tuned parameters
@@ -136,7 +162,7 @@ pub fn write_figures(
 /// For a suite, writes `families.md` (Table I's header line, then the report),
 /// `families.csv` and the two pictures into `dir`; returns the names written.
 fn write_families(dir: &Path, bench: &Bench, records: &[Record]) -> Result<Vec<String>> {
-    let Some(report) = families::report(bench, records) else {
+    let Some(report) = families::report_with_bounds(bench, records, &bounds(bench)) else {
         return Ok(Vec::new());
     };
     let md = format!("{}\n\n{}", header(bench), families::markdown(&report));

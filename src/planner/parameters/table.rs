@@ -37,7 +37,7 @@ const fn real(
 }
 
 /// The default share of path optimisation (docs/decisions/0009-path-optimisation.md).
-pub const PATH_OPTIMISATION: f64 = 1.0;
+pub const PATH_OPTIMISATION: f64 = 4.0;
 
 /// Every parameter, in the order reports list them.
 pub const PARAMETERS: &[Parameter] = &[
