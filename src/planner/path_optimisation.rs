@@ -190,19 +190,15 @@ impl<St: Clone> PathOptimiser<St> {
         let moved = best_of(space, rng, &self.path[i], REACH * moves.step);
         let old = self.edges[i - 1] + self.edges[i];
         let (checked, found) = self.through(space, i - 1, i + 1, &moved, old, moves);
-        let Some((c, e1, e2)) = found else {
-            return Attempt {
-                checked,
-                improved: false,
-            };
-        };
-        self.path[i] = moved;
-        self.costs[i] = c;
-        self.edges[i - 1] = e1;
-        self.edges[i] = e2;
+        if let Some((c, e1, e2)) = found {
+            self.path[i] = moved;
+            self.costs[i] = c;
+            self.edges[i - 1] = e1;
+            self.edges[i] = e2;
+        }
         Attempt {
             checked,
-            improved: true,
+            improved: found.is_some(),
         }
     }
 
@@ -219,19 +215,15 @@ impl<St: Clone> PathOptimiser<St> {
         let middle = space.interpolate(a, b, 0.5);
         let moved = best_of(space, rng, &middle, (REACH * moves.step).min(0.5 * d));
         let (checked, found) = self.through(space, i, i + 1, &moved, self.edges[i], moves);
-        let Some((c, e1, e2)) = found else {
-            return Attempt {
-                checked,
-                improved: false,
-            };
-        };
-        self.path.insert(i + 1, moved);
-        self.costs.insert(i + 1, c);
-        self.edges[i] = e1;
-        self.edges.insert(i + 1, e2);
+        if let Some((c, e1, e2)) = found {
+            self.path.insert(i + 1, moved);
+            self.costs.insert(i + 1, c);
+            self.edges[i] = e1;
+            self.edges.insert(i + 1, e2);
+        }
         Attempt {
             checked,
-            improved: true,
+            improved: found.is_some(),
         }
     }
 

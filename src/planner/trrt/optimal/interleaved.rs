@@ -9,7 +9,7 @@
 //! on any machine: each iteration earns β × the configurations an extension of δ checks,
 //! and each move spends those its edges check.
 
-use super::super::{Added, Planner, Rewired, Solution};
+use super::super::{Planner, Rewired, Solution};
 use crate::planner::path_optimisation::{Moves, PathOptimiser};
 use crate::planner::space::{Space, edge_steps};
 use rand::SeedableRng;
@@ -109,20 +109,9 @@ impl<S: Space> Planner<S> {
         let (path, edges) = (optimiser.path(), optimiser.edge_costs());
         let mut parent = 0;
         for k in 1..path.len() - 1 {
-            let state = path[k].clone();
             let cost = optimiser.waypoint_costs()[k];
-            let d = self.space.distance(&path[k - 1], &state);
-            self.space.embed(&state, &mut self.scratch);
-            let node = self.trees[0].push(state, parent, cost, &self.scratch, d < self.params.step);
-            self.track(0, node, parent, edges[k - 1]);
-            self.added.push(Added {
-                tree: 0,
-                node,
-                parent,
-                cost,
-                transition: None,
-            });
-            parent = node;
+            let d = self.space.distance(&path[k - 1], &path[k]);
+            parent = self.push_chain(path[k].clone(), (parent, d), cost, edges[k - 1]);
         }
         if let Some(old) = self.trees[0].node(goal).parent {
             self.trees[0].set_parent(goal, parent);

@@ -227,19 +227,32 @@ impl<S: Space> Planner<S> {
                 w,
             )
             .unwrap_or_else(|| edge_cost_bound(from.cost, cost, d, w));
-            self.space.embed(&state, &mut self.scratch);
-            let node = self.trees[0].push(state, parent, cost, &self.scratch, d < p.step);
-            self.track(0, node, parent, edge);
-            self.added.push(super::Added {
-                tree: 0,
-                node,
-                parent,
-                cost,
-                transition: None,
-            });
-            parent = node;
+            parent = self.push_chain(state, (parent, d), cost, edge);
         }
         self.solution = Some(Solution::Goal(parent));
+    }
+
+    /// Adds `state` (cost `cost`) to the start tree under `parent`, `d` away, by an edge of
+    /// cost `edge` (a chain joining the tree: AT-RRT's switch, a graft); returns its node.
+    pub(super) fn push_chain(
+        &mut self,
+        state: S::State,
+        (parent, d): (u32, f64),
+        cost: f64,
+        edge: f64,
+    ) -> u32 {
+        self.space.embed(&state, &mut self.scratch);
+        let refinement = d < self.params.step;
+        let node = self.trees[0].push(state, parent, cost, &self.scratch, refinement);
+        self.track(0, node, parent, edge);
+        self.added.push(super::Added {
+            tree: 0,
+            node,
+            parent,
+            cost,
+            transition: None,
+        });
+        node
     }
 
     /// Records the best path's cost where it fell (and the first path).
