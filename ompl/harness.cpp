@@ -4,10 +4,17 @@
 //   planner,scene,seed,solved,time_s,nodes,waypoints,mechanical_work,avg_cost,max_cost,
 //   integral_cost,length
 //
-// Usage: harness SCENE.toml PLANNER SEED TIME_LIMIT_S [--header]
+// With --first, two columns more: first_time_s,first_mechanical_work (when the first path was
+// found, s after solve() began, and its MW by our metric; the final path's for the planners
+// that stop at their first path; nan for an anytime planner that reports no intermediate
+// solutions, OMPL 2.0's ATRRT).
+//
+// Usage: harness SCENE.toml PLANNER SEED TIME_LIMIT_S [--header] [--first]
 //        harness SCENE.toml --check          (the quaternion conversion against flycrane's R)
 //        harness SCENE.toml --score FILE     (flycrane's metrics of a path of 9-number rows)
-// PLANNER: trrt | bitrrt | rrt | rrtconnect | rrtstar (anytime: runs to the limit).
+// PLANNER: trrt | bitrrt | rrt | rrtconnect | rrtstar (anytime: runs to the limit); built
+// against OMPL 2 (make harness-ompl2), also trrtstar | atrrt (anytime). The planner column
+// reads ompl-PLANNER, or ompl2-PLANNER from the OMPL 2 build.
 //
 // The setup (see ompl/README.md):
 // - State space: SE3StateSpace (position bounded by the scene's box; orientation a unit
@@ -20,7 +27,9 @@
 // - Validity: fc_valid (statics + bounds, tilt cap and torsion range included, + collision).
 // - Objective: MechanicalWorkOptimizationObjective (OMPL's default path-length weight 1e-5)
 //   with stateCost = fc_cost, our c(q). TRRT and BiTRRT use it; RRT and RRTConnect ignore it.
-// - Planner parameters: OMPL's defaults, except range = the scene's step (delta).
+// - Planner parameters: OMPL's defaults, except range = the scene's step (delta). The anytime
+//   planners (RRT*, and OMPL 2's TRRT* and AT-RRT) run to the time limit: the objective's
+//   cost threshold stays OMPL's default, which no path reaches.
 // - Time: the wall time of solve() only (setup and scene loading excluded, as for flycrane's
 //   own time_s).
 #include "bridge/flycrane_bridge.h"
@@ -38,6 +47,10 @@
 #include <ompl/geometric/planners/rrt/TRRT.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
+#if OMPL_MAJOR_VERSION >= 2
+#include <ompl/geometric/planners/rrt/ATRRT.h>
+#include <ompl/geometric/planners/rrt/TRRTstar.h>
+#endif
 
 #include <Eigen/Geometry>
 
@@ -271,8 +284,11 @@ int main(int argc, char **argv) {
     return score(*p, argv[3]);
   }
   if (argc < 5) {
-    std::fprintf(stderr, "usage: harness SCENE.toml trrt|bitrrt|rrt|rrtconnect|rrtstar SEED TIME_LIMIT_S [--header]\n"
-                         "       harness SCENE.toml --check\n");
+    std::fprintf(stderr, "usage: harness SCENE.toml PLANNER SEED TIME_LIMIT_S [--header] [--first]\n"
+                         "       harness SCENE.toml --check\n"
+                         "       harness SCENE.toml --score FILE\n"
+                         "PLANNER: trrt|bitrrt|rrt|rrtconnect|rrtstar%s\n",
+                 OMPL_MAJOR_VERSION >= 2 ? "|trrtstar|atrrt" : "");
     return 2;
   }
   const std::string planner_name = argv[2];
@@ -287,9 +303,22 @@ int main(int argc, char **argv) {
     std::fprintf(stderr, "harness: bad time limit %s\n", argv[4]);
     return 2;
   }
-  if (argc > 5 && std::string(argv[5]) == "--header")
+  bool header = false, first_columns = false;
+  for (int k = 5; k < argc; ++k) {
+    const std::string flag = argv[k];
+    if (flag == "--header") {
+      header = true;
+    } else if (flag == "--first") {
+      first_columns = true;
+    } else {
+      std::fprintf(stderr, "harness: unknown flag %s\n", argv[k]);
+      return 2;
+    }
+  }
+  if (header)
     std::printf("planner,scene,seed,solved,time_s,nodes,waypoints,mechanical_work,avg_cost,max_cost,"
-                "integral_cost,length\n");
+                "integral_cost,length%s\n",
+                first_columns ? ",first_time_s,first_mechanical_work" : "");
 
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   // Before any planner or sampler exists: every RNG made afterwards derives from this seed.
@@ -340,6 +369,20 @@ int main(int argc, char **argv) {
     auto t = std::make_shared<og::RRTConnect>(si);
     t->setRange(step);
     planner = t;
+#if OMPL_MAJOR_VERSION >= 2
+  } else if (planner_name == "trrtstar") {
+    // OMPL 2's T-RRT* (Devaurs et al.): RRT*'s rewiring behind T-RRT's transition test, on
+    // the same objective; OMPL's defaults otherwise. Anytime: runs to the limit.
+    auto t = std::make_shared<og::TRRTstar>(si);
+    t->setRange(step);
+    planner = t;
+  } else if (planner_name == "atrrt") {
+    // OMPL 2's AT-RRT: T-RRT, then useful cycles added to its graph once a path exists.
+    // Anytime; it reports no intermediate solutions, so its first path's time is unknown.
+    auto t = std::make_shared<og::ATRRT>(si);
+    t->setRange(step);
+    planner = t;
+#endif
   } else {
     std::fprintf(stderr, "harness: unknown planner %s\n", planner_name.c_str());
     return 2;
@@ -347,7 +390,25 @@ int main(int argc, char **argv) {
   ss.setPlanner(planner);
   ss.setup();
 
-  const auto t0 = std::chrono::steady_clock::now();
+  // The first path of a planner that reports its improvements (RRT*, TRRT*): when, and its
+  // states. OMPL hands over the states strictly between the start and the goal, goal first.
+  auto t0 = std::chrono::steady_clock::now();
+  double first_time_s = NAN;
+  std::vector<double> first_states;
+  ss.getProblemDefinition()->setIntermediateSolutionCallback(
+      [&](const ob::Planner *, const std::vector<const ob::State *> &between, const ob::Cost &) {
+        if (!first_states.empty()) return;
+        first_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        first_states.assign(start, start + 9);
+        for (auto it = between.rbegin(); it != between.rend(); ++it) {
+          double q[9];
+          to_q9(*it, q);
+          first_states.insert(first_states.end(), q, q + 9);
+        }
+        first_states.insert(first_states.end(), goal, goal + 9);
+      });
+
+  t0 = std::chrono::steady_clock::now();
   const ob::PlannerStatus status = ss.getPlanner()->solve(ob::timedPlannerTerminationCondition(limit_s));
   const double time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const bool solved = status == ob::PlannerStatus::EXACT_SOLUTION;
@@ -358,7 +419,17 @@ int main(int argc, char **argv) {
   double m[5] = {NAN, NAN, NAN, NAN, NAN};
   size_t waypoints = 0;
   if (solved) {
-    const og::PathGeometric &path = ss.getSolutionPath();  // as planned: no simplification
+    og::PathGeometric path = ss.getSolutionPath();  // as planned: no simplification
+    // OMPL 2.0.1's ATRRT hands its path over goal first (ATRRT.cpp appends the start-to-goal
+    // Dijkstra path back to front); scored that way, MW would count the climbs of the
+    // reversed path. Turn such a path round, and say so.
+    const double eps = 1e-9;
+    if (path.getStateCount() > 1 && si->distance(path.getState(0), g.get()) < eps &&
+        si->distance(path.getState(path.getStateCount() - 1), a.get()) < eps &&
+        si->distance(a.get(), g.get()) > eps) {
+      std::fprintf(stderr, "harness: %s's path runs from the goal to the start; reversed\n", planner_name.c_str());
+      path.reverse();
+    }
     waypoints = path.getStateCount();
     std::vector<double> states(9 * waypoints);
     for (size_t k = 0; k < waypoints; ++k) to_q9(path.getState(k), &states[9 * k]);
@@ -374,7 +445,25 @@ int main(int argc, char **argv) {
                    bad[8] * deg);
     }
   }
-  std::printf("ompl-%s,%s,%lu,%d,%.6f,%u,%zu,%.6g,%.6g,%.6g,%.6g,%.6g\n", planner_name.c_str(), p->name.c_str(),
-              seed, solved ? 1 : 0, time_s, data.numVertices(), waypoints, m[2], m[0], m[1], m[3], m[4]);
+  std::printf("%s-%s,%s,%lu,%d,%.6f,%u,%zu,%.6g,%.6g,%.6g,%.6g,%.6g", OMPL_MAJOR_VERSION >= 2 ? "ompl2" : "ompl",
+              planner_name.c_str(), p->name.c_str(), seed, solved ? 1 : 0, time_s, data.numVertices(), waypoints, m[2],
+              m[0], m[1], m[3], m[4]);
+  if (first_columns) {
+    // A planner that stops at its first path: that path. One that reported its first path:
+    // that one, scored like the final path. ATRRT reports none: unknown.
+    const bool anytime = planner_name == "rrtstar" || planner_name == "trrtstar" || planner_name == "atrrt";
+    double first_mw = NAN;
+    if (!solved) {
+      first_time_s = NAN;
+    } else if (!anytime) {
+      first_time_s = time_s;
+      first_mw = m[2];
+    } else if (!first_states.empty()) {
+      double fm[5];
+      if (fc_path_metrics(scene, first_states.data(), first_states.size() / 9, fm) == 0) first_mw = fm[2];
+    }
+    std::printf(",%.6f,%.6g", first_time_s, first_mw);
+  }
+  std::printf("\n");
   return 0;
 }

@@ -7,6 +7,10 @@
 #   ompl/run.sh                      # needs: apt-get install -y libompl-dev
 #   OPEN_SEEDS=20 SLOT_SEEDS=10 SLOT_OMPL_SEEDS=5 OPEN_LIMIT_S=10 SLOT_LIMIT_S=60 ompl/run.sh
 #   SCENES="open_generic" APPEND=1 ompl/run.sh   # one problem more, added to results.csv
+#   OMPL2_PLANNERS="trrtstar atrrt" ompl/run.sh  # OMPL 2.0.1's too (ompl/get_ompl2.sh first)
+#
+# The same on a generated problem suite: ompl/run_suite.sh (the build and the runs are
+# ompl/common.sh's, shared by both).
 #
 # Problems (SCENES, default all three): open = scenes/open.toml (octahedral crane), open_generic
 # = ompl/open_generic.toml (the same problem with a generic crane, 20 degrees of torsion), both
@@ -17,55 +21,31 @@
 # through the bridge), at the scene's edge resolution.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-ROOT=$PWD
 OPEN_SEEDS=${OPEN_SEEDS:-20}
 SLOT_SEEDS=${SLOT_SEEDS:-10}
 SLOT_OMPL_SEEDS=${SLOT_OMPL_SEEDS:-5}
 OPEN_LIMIT_S=${OPEN_LIMIT_S:-10}
 SLOT_LIMIT_S=${SLOT_LIMIT_S:-60}
 OMPL_PLANNERS=${OMPL_PLANNERS:-"trrt bitrrt rrt rrtconnect"}
+OMPL2_PLANNERS=${OMPL2_PLANNERS:-}
 OURS=${OURS:-"trrt rrt"}
 OUT=${OUT:-ompl/out}
 SCENES=${SCENES:-"open open_generic slot"}
 APPEND=${APPEND:-0}
 
-cargo build --release --locked --bin flycrane
-make -C ompl
-TARGET=${CARGO_TARGET_DIR:-$ROOT/target}
-FLYCRANE=$TARGET/release/flycrane
-HARNESS=ompl/harness
+. ompl/common.sh
+build_all
 
 mkdir -p "$OUT"
 CSV=ompl/results.csv
 if [ "$APPEND" != 1 ] || [ ! -f "$CSV" ]; then
-  echo "planner,scene,seed,solved,time_s,nodes,waypoints,mechanical_work,avg_cost,max_cost,integral_cost,length" >"$CSV"
+  python3 ompl/runs.py header results >"$CSV"
 fi
 
 ours() { # planner scene seed limit
   local json=$OUT/$1-$(basename "$2" .toml)-$3.json
-  rm -f "$json"
-  "$FLYCRANE" plan "$2" --planner "$1" --seed "$3" --smooth none --max-time "$4" --out "$json" \
-    >/dev/null 2>&1 || true
-  python3 - "$json" "$1" "$3" <<'PY' >>"$CSV"
-import json, sys
-path, planner, seed = sys.argv[1:]
-try:
-    r = json.load(open(path))
-except (OSError, ValueError):
-    print(f"flycrane-{planner},?,{seed},0,nan,0,0,nan,nan,nan,nan,nan")
-    sys.exit()
-s = r["stats"]
-num = lambda v: "nan" if v is None else f"{v:.6g}"
-print(",".join([f"flycrane-{planner}", r["scene"], seed, str(int(r["solved"])), f"{s['time_s']:.6f}",
-                str(s["nodes"]), str(s["raw_waypoints"] if r["solved"] else 0), num(s["mechanical_work"]),
-                num(s["avg_cost"]), num(s["max_cost"]), num(s["integral_cost"]), num(s["length"])]))
-PY
-}
-
-ompl() { # planner scene seed limit
-  # A crash or a hang past the limit counts as unsolved at the limit.
-  timeout $(( ${4%.*} + 30 )) "$HARNESS" "$2" "$1" "$3" "$4" >>"$CSV" 2>/dev/null ||
-    echo "ompl-$1,$(basename "$2" .toml),$3,0,$4,0,0,nan,nan,nan,nan,nan" >>"$CSV"
+  plan_ours "$1" "$2" "$3" "$4" none "$json"
+  python3 ompl/runs.py ours "$json" "$1" "$3" --format results >>"$CSV"
 }
 
 run_scene() { # scene seeds ompl_seeds limit
@@ -73,7 +53,8 @@ run_scene() { # scene seeds ompl_seeds limit
   for seed in $(seq 1 "$2"); do
     for p in $OURS; do ours "$p" "$1" "$seed" "$4"; done
     if [ "$seed" -le "$3" ]; then
-      for p in $OMPL_PLANNERS; do ompl "$p" "$1" "$seed" "$4"; done
+      for p in $OMPL_PLANNERS; do run_ompl "$HARNESS" "$p" "$1" "$seed" "$4" >>"$CSV"; done
+      for p in $OMPL2_PLANNERS; do run_ompl "$HARNESS2" "$p" "$1" "$seed" "$4" >>"$CSV"; done
     fi
     echo "  $(basename "$1") seed $seed done ($(date +%T))"
   done
