@@ -272,6 +272,14 @@ int score(const Problem &p, const char *file) {
   return 0;
 }
 
+// Planner P on si with OMPL's defaults but its range.
+template <class P>
+ob::PlannerPtr with_range(const ob::SpaceInformationPtr &si, double range) {
+  auto planner = std::make_shared<P>(si);
+  planner->setRange(range);
+  return planner;
+}
+
 }  // namespace
 
 int main(int argc, char **argv) {
@@ -346,42 +354,35 @@ int main(int argc, char **argv) {
   auto si = ss.getSpaceInformation();
   ss.setOptimizationObjective(std::make_shared<FlyCraneWork>(si, scene));
 
+  // OMPL's defaults but the range (our delta). RRT*: minimising the same objective (mechanical
+  // work + 1e-5 x length, OMPL's default weight, as ours), k-nearest, rewire factor 1.1. OMPL
+  // 2's T-RRT* (Devaurs et al.): RRT*'s rewiring behind T-RRT's transition test; its AT-RRT:
+  // T-RRT, then useful cycles added to its graph once a path exists (it reports no
+  // intermediate solutions, so its first path's time is unknown). The three run to the limit.
   ob::PlannerPtr planner;
   if (planner_name == "trrt") {
-    auto t = std::make_shared<og::TRRT>(si);
-    t->setRange(step);
-    planner = t;
+    planner = with_range<og::TRRT>(si, step);
   } else if (planner_name == "bitrrt") {
-    auto t = std::make_shared<og::BiTRRT>(si);
-    t->setRange(step);
-    planner = t;
+    planner = with_range<og::BiTRRT>(si, step);
   } else if (planner_name == "rrt") {
-    auto t = std::make_shared<og::RRT>(si);
-    t->setRange(step);
-    planner = t;
+    planner = with_range<og::RRT>(si, step);
   } else if (planner_name == "rrtstar") {
-    // RRT* minimising the same objective (mechanical work + 1e-5 x length, OMPL's default
-    // weight, as ours); OMPL's defaults otherwise (k-nearest, rewire factor 1.1).
-    auto t = std::make_shared<og::RRTstar>(si);
-    t->setRange(step);
-    planner = t;
+    planner = with_range<og::RRTstar>(si, step);
   } else if (planner_name == "rrtconnect") {
-    auto t = std::make_shared<og::RRTConnect>(si);
-    t->setRange(step);
-    planner = t;
+    planner = with_range<og::RRTConnect>(si, step);
 #if OMPL_MAJOR_VERSION >= 2
   } else if (planner_name == "trrtstar") {
-    // OMPL 2's T-RRT* (Devaurs et al.): RRT*'s rewiring behind T-RRT's transition test, on
-    // the same objective; OMPL's defaults otherwise. Anytime: runs to the limit.
+    // OMPL 2.0.1's TRRTstar keeps its temperature change factor as exp(factor) (the setter),
+    // but initialises the member to the bare 0.1 (TRRTstar.h: tempChangeFactor_{.1}); each
+    // failed transition test then divides the temperature by 10 instead of raising it by
+    // 10.5%, and it soon rejects every climb. The setter, with the default its documentation
+    // gives (and TRRT's constructor applies), restores TRRT's behaviour.
     auto t = std::make_shared<og::TRRTstar>(si);
     t->setRange(step);
+    t->setTempChangeFactor(0.1);
     planner = t;
   } else if (planner_name == "atrrt") {
-    // OMPL 2's AT-RRT: T-RRT, then useful cycles added to its graph once a path exists.
-    // Anytime; it reports no intermediate solutions, so its first path's time is unknown.
-    auto t = std::make_shared<og::ATRRT>(si);
-    t->setRange(step);
-    planner = t;
+    planner = with_range<og::ATRRT>(si, step);
 #endif
   } else {
     std::fprintf(stderr, "harness: unknown planner %s\n", planner_name.c_str());

@@ -86,14 +86,11 @@ while IFS=$'\t' read -r -u 3 family size index _seed rel file kind; do
 done 3<<<"$problems"
 elapsed=$(( $(date +%s) - started ))
 
-versions="$(dpkg-query -W -f='${Version}' libompl-dev 2>/dev/null || echo unknown) (Debian \`libompl-dev\`, \`ompl-\`)"
-[ -n "$OMPL2_PLANNERS" ] && versions+=", 2.0.1 (the PyPI wheel's libompl.so, \`ompl2-\`)"
-note=""
-[ "$APPEND" = 1 ] && note=" (APPEND=1: the wall time is this invocation's)"
-python3 ompl/runs.py table "$CSV" --csv-name "$CSV" --limit "$LIMIT_S" \
-  --what "$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["seed"])' "$SUITE/suite.json" |
-            sed 's/^/suite seed /'), seeds 1-$SEEDS, $LIMIT_S s per run" \
-  --command-note "$note" --skipped "$(IFS=,; echo "${skipped[*]:-}" | sed 's/,/, /g')" \
-  --ompl-versions "$versions" --elapsed "$elapsed" \
+ompl2_version=$(sed -n 's/^#define OMPL_VERSION "\(.*\)"/\1/p' ompl/ompl2/include/ompl/config.h 2>/dev/null || true)
+python3 ompl/runs.py table "$CSV" --csv-name "$CSV" --suite "$SUITE" --limit "$LIMIT_S" \
+  --skipped "$(IFS=,; echo "${skipped[*]:-}" | sed 's/,/, /g')" \
+  --ompl-version "$(dpkg-query -W -f='${Version}' libompl-dev 2>/dev/null || echo unknown)" \
+  --ompl2-version "${ompl2_version:-unknown}" --elapsed "$elapsed" \
+  --elapsed-note "$([ "$APPEND" = 1 ] && echo " (this invocation, APPEND=1)")" \
   --machine "$(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg) at the end" >"$RESULTS"
 cat "$RESULTS"

@@ -14,7 +14,9 @@
   runs.py hand-suite DIR
       a suite.json in DIR over copies of the repository's scenes (suite.json's format,
       src/suite/manifest.rs), for trying run_suite.sh before `flycrane suite` exists
-  runs.py table CSV [--suite DIR] [--limit S] [...]
+  runs.py table CSV [--suite DIR] [--limit S] [--skipped TEXT] [--ompl-version V]
+                    [--ompl2-version V]
+                    [--elapsed S] [--elapsed-note TEXT] [--machine TEXT]
       results_suite.csv -> the markdown of ompl/RESULTS_suite.md
 """
 import argparse
@@ -201,7 +203,7 @@ def ratio(mine, theirs, key_mine, key_theirs):
         b = fnum(t, key_theirs) if t["solved"] == "1" else math.inf
         if math.isnan(a) or math.isnan(b) or (math.isinf(a) and math.isinf(b)):
             continue
-        values.append(1.0 if a == b else (a / b if not math.isinf(b) else 0.0))
+        values.append(1.0 if a == b else (0.0 if math.isinf(b) else math.inf if b == 0 else a / b))
         lower += a < b
     return med(values), len(values), lower
 
@@ -216,8 +218,22 @@ def table(a):
     present = set(r["planner"] for r in rows)
     planners = sorted(present, key=lambda p: ORDER.index(p) if p in ORDER else len(ORDER))
     print("# flycrane against OMPL on a problem suite: results\n")
-    print(f"Made by `ompl/run_suite.sh`{a.command_note}: {a.what}. {a.elapsed // 60} min {a.elapsed % 60} s of "
-          f"wall time; {a.machine}. OMPL: {a.ompl_versions}. The raw runs are in `{a.csv_name}`.\n")
+    seeds = sorted(set(r["seed"] for r in rows), key=int)
+    suite = ""
+    if a.suite:
+        with open(os.path.join(a.suite, "suite.json")) as f:
+            suite = f" (suite seed {json.load(f)['seed']})"
+    planning = sum(t for t in (fnum(r, "time_s") for r in rows) if math.isfinite(t))
+    versions = f"{a.ompl_version} (Debian `libompl-dev`; `ompl-`)"
+    if any(p.startswith("ompl2-") for p in present):
+        versions += f", {a.ompl2_version} (the PyPI wheel's `libompl.so`, `ompl/get_ompl2.sh`; `ompl2-`)"
+    last = f"; {a.elapsed // 60} min {a.elapsed % 60} s of wall time{a.elapsed_note}" if a.elapsed else ""
+    n = len(set(r["file"] for r in rows))
+    print(f"Made by `ompl/run_suite.sh`: {n} FlyCrane problem{'s' * (n != 1)} in "
+          f"{len(families)} famil{'ies' if len(families) != 1 else 'y'}{suite}, "
+          f"seed{'s' * (len(seeds) > 1)} {', '.join(seeds)}, "
+          f"{a.limit:g} s per run; {len(rows)} runs, {planning / 60:.1f} min of planning time{last}; {a.machine}. "
+          f"OMPL: {versions}. The raw runs are in `{a.csv_name}`.\n")
     print("Every path is scored by flycrane's `path_metrics` at the scene's edge resolution (OMPL's through the "
           "bridge). Columns:\n")
     print("- solved: runs with a path at the end of the run (OMPL's verdict for OMPL's planners).")
@@ -233,9 +249,25 @@ def table(a):
           "algorithm (`vs`) in the same time limit, both unsmoothed; median over the pairs, a run without a "
           "path counting as infinite MW (pairs where neither found one are left out); `lower` counts the pairs "
           "where this planner's MW is strictly below ours. `× ours smoothed`: the same against our planner's "
-          "default output (smoothed).\n")
+          "default output (smoothed). Where ours found a path of no work at all (MW 0: all downhill), any "
+          "other path's ratio is ∞.")
+    print("- ∞ as an MW: a path OMPL accepted that is invalid at our edge resolution (OMPL's motion check is "
+          "coarser); the harness names its first invalid configuration on stderr (`OUT/harness.log`).\n")
     if a.skipped:
         print(f"Not run: {a.skipped} (the harness is FlyCrane-only).\n")
+    # The whole in one matrix: per family and planner, the median final MW as planned over the
+    # solved runs, and how many runs solved.
+    print("## Summary: median final MW as planned (solved/runs)\n")
+    print("| family | " + " | ".join(planners) + " |")
+    print("|---|" + "---|" * len(planners))
+    for family in families + (["all"] if len(families) > 1 else []):
+        cells = []
+        for p in planners:
+            runs = [r for r in rows if r["planner"] == p and (family == "all" or r["family"] == family)]
+            mw = [fnum(r, "mechanical_work") for r in runs if r["solved"] == "1"]
+            cells.append(f"{fmt(med(mw), 2)} ({len(mw)}/{len(runs)})" if runs else "")
+        print(f"| {family} | " + " | ".join(cells) + " |")
+    print()
     groups = [(f, [r for r in rows if r["family"] == f]) for f in families]
     if len(families) > 1:
         groups.append(("all families", rows))
@@ -298,11 +330,12 @@ def main():
     p.add_argument("--csv-name", default="ompl/results_suite.csv")
     p.add_argument("--families", default="")
     p.add_argument("--limit", type=float, default=0.0)
-    p.add_argument("--what", default="")
-    p.add_argument("--command-note", default="")
+    p.add_argument("--suite", default="")
     p.add_argument("--skipped", default="")
-    p.add_argument("--ompl-versions", default="unknown")
+    p.add_argument("--ompl-version", default="unknown")
+    p.add_argument("--ompl2-version", default="unknown")
     p.add_argument("--elapsed", type=int, default=0)
+    p.add_argument("--elapsed-note", default="")
     p.add_argument("--machine", default="")
     a = ap.parse_args()
     header = lambda a: print(RESULTS_HEADER if a.format == "results" else SUITE_HEADER)

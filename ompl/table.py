@@ -3,23 +3,16 @@
 import argparse
 import csv
 import math
-import statistics
+
+from runs import fmt, med  # the suite's table's helpers (ompl/runs.py)
 
 ORDER = ["flycrane-trrt", "flycrane-rrt", "ompl-trrt", "ompl-bitrrt", "ompl-rrt", "ompl-rrtconnect"]
-
-
-def med(v):
-    return statistics.median(v) if v else math.nan
 
 
 def fmt_t(s):
     if math.isnan(s):
         return "—"
     return f"{s * 1000:.1f} ms" if s < 1 else f"{s:.2f} s"
-
-
-def fmt(v, digits=3):
-    return "—" if math.isnan(v) else f"{v:.{digits}g}"
 
 
 def main():
