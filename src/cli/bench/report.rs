@@ -74,13 +74,7 @@ pub fn header(bench: &Bench) -> String {
     let settings = if summaries.iter().all(|s| *s == summaries[0]) {
         summaries[0].clone()
     } else {
-        let named: Vec<String> = bench
-            .scenes
-            .iter()
-            .zip(&summaries)
-            .map(|(s, m)| format!("{}: {m}", s.name))
-            .collect();
-        named.join("; ")
+        settings_by_group(bench, &summaries)
     };
     let entries = bench.entries();
     let first = &entries[0].job;
@@ -105,6 +99,30 @@ pub fn header(bench: &Bench) -> String {
     )
 }
 
+/// The scenes' settings where they differ, each once with the scenes that share it: named
+/// where they are at most three, counted where more (a suite's families share theirs).
+fn settings_by_group(bench: &Bench, summaries: &[String]) -> String {
+    let mut groups: Vec<(&str, Vec<&str>)> = Vec::new();
+    for (scene, summary) in bench.scenes.iter().zip(summaries) {
+        match groups.iter_mut().find(|(s, _)| s == summary) {
+            Some((_, names)) => names.push(&scene.name),
+            None => groups.push((summary, vec![&scene.name])),
+        }
+    }
+    let shown: Vec<String> = groups
+        .iter()
+        .map(|(summary, names)| match names.len() {
+            1..=3 => format!("{}: {summary}", names.join(", ")),
+            n => format!("{n} scenes ({} …): {summary}", names[0]),
+        })
+        .collect();
+    shown.join("; ")
+}
+
+/// Where a benchmark's per-scene figures go: `problems/` for a suite, whose many problems
+/// would bury the report's own files, else beside them.
+const SUITE_FIGURES: &str = "problems";
+
 /// Writes `table.md` (`table` as printed), Fig. 6's CSV and pictures, the convergence and
 /// sweep figures into `dir`; returns the names written.
 pub fn write_figures(
@@ -117,6 +135,14 @@ pub fn write_figures(
     let entries = bench.entries();
     let write = |name: &str, bytes: &[u8]| write_whole(&dir.join(name), "--out", bytes);
     write("table.md", table.as_bytes())?;
+    let suite = bench.scenes.iter().any(|s| s.family.is_some());
+    let sub = if suite {
+        let folder = dir.join(SUITE_FIGURES);
+        std::fs::create_dir_all(&folder).map_err(|e| anyhow!("--out {}: {e}", folder.display()))?;
+        format!("{SUITE_FIGURES}/")
+    } else {
+        String::new()
+    };
     let mut written = vec!["table.md".to_string(), "runs.csv".to_string()];
     let mut picture = |name: String, png: Result<Vec<u8>, bench::plot::PlotError>| -> Result<()> {
         let png = png.map_err(|m| anyhow!("drawing {name}: {m}"))?;
@@ -126,7 +152,7 @@ pub fn write_figures(
     };
     for (s, scene) in bench.scenes.iter().enumerate() {
         picture(
-            format!("convergence_{}.png", file_stem(&scene.name)),
+            format!("{sub}convergence_{}.png", file_stem(&scene.name)),
             bench::plot::convergence_png(&scene.name, s, entries, records, (900, 560)),
         )?;
     }
@@ -144,7 +170,7 @@ pub fn write_figures(
         .collect();
     for (s, scene, limits) in &ranged {
         picture(
-            format!("fig6_{}.png", file_stem(&scene.name)),
+            format!("{sub}fig6_{}.png", file_stem(&scene.name)),
             bench::plot::fig6_png((&scene.name, *limits), *s, entries, records, (900, 700)),
         )?;
     }
@@ -156,6 +182,11 @@ pub fn write_figures(
         written.push("fig6.csv".to_string());
     }
     written.extend(write_families(dir, bench, records)?);
+    if suite {
+        let inside = written.iter().filter(|w| w.starts_with(&sub)).count();
+        written.retain(|w| !w.starts_with(&sub));
+        written.push(format!("{inside} per-problem figures in {sub}"));
+    }
     Ok(written)
 }
 
