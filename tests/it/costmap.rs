@@ -524,6 +524,9 @@ fn bench_mixes_cost_maps_and_flycrane_scenes_with_fig6_for_flycrane_only() {
 
 #[test]
 fn cost_maps_render_headless_alone_and_rrt_beside_t_rrt() {
+    if crate::common::gpu_or_skip().is_none() {
+        return;
+    }
     let dir = tempfile::tempdir().expect("a temporary folder");
     for scene in ["scenes/ridges.toml", "scenes/narrow_valley.toml"] {
         for compare in [false, true] {

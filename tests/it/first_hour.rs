@@ -163,6 +163,9 @@ fn obstacles_are_counted_from_one_in_key_errors_as_in_collisions() {
 
 #[test]
 fn view_takes_plans_tuning_flags() {
+    if crate::common::gpu_or_skip().is_none() {
+        return;
+    }
     let dir = tempfile::tempdir().expect("a folder");
     let png = dir.path().join("tuned.png");
     let out = run(&[
@@ -198,6 +201,9 @@ fn view_takes_plans_tuning_flags() {
 
 #[test]
 fn a_clean_render_prints_no_error_even_without_a_runtime_folder() {
+    if crate::common::gpu_or_skip().is_none() {
+        return;
+    }
     let dir = tempfile::tempdir().expect("a folder");
     let png = dir.path().join("quiet.png");
     let out = flycrane()

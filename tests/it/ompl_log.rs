@@ -13,9 +13,11 @@ fn venv() -> Option<PathBuf> {
     match v {
         Some(p) if p.join("bin/python").exists() => Some(p),
         _ => {
-            assert!(
-                std::env::var("FLYCRANE_REQUIRE_OMPL").as_deref() != Ok("1"),
-                "FLYCRANE_REQUIRE_OMPL=1 but FLYCRANE_OMPL_VENV names no virtual environment"
+            crate::common::skip_unless_required(
+                "FLYCRANE_REQUIRE_OMPL",
+                "FLYCRANE_OMPL_VENV names no virtual environment",
+                "python3-venv, then `python3 -m venv DIR && DIR/bin/pip install ompl` \
+                 and set FLYCRANE_OMPL_VENV=DIR",
             );
             None
         }
@@ -39,7 +41,6 @@ print(json.dumps({
 #[test]
 fn the_log_becomes_planner_arenas_database_with_every_run() {
     let Some(venv) = venv() else {
-        eprintln!("skipped: FLYCRANE_OMPL_VENV is not set");
         return;
     };
     let tmp = tempfile::tempdir().unwrap();

@@ -2,9 +2,10 @@
 //! at 8 fps has 16 frames, the first and last differ, the last shows the path; the same seed
 //! makes the same film; `--compare --camera orbit` films two planners; bad paths, unknown
 //! extensions and an MP4 without ffmpeg exit 2 before any planning; with ffmpeg (CI installs
-//! it), an MP4 is written. Needs a graphics adapter (Mesa's lavapipe without a GPU).
+//! it), an MP4 is written. Needs a graphics adapter (Mesa's lavapipe without a GPU): skipped
+//! without one, unless `FLYCRANE_REQUIRE_GPU=1`.
 
-use crate::common::{describe, run, text};
+use crate::common::{describe, run, skip_unless_required, text};
 use flycrane::render::palette::PATH;
 use image::AnimationDecoder;
 use image::codecs::gif::GifDecoder;
@@ -44,6 +45,9 @@ fn record(scene: &str, out: &Path, flags: &[&str]) -> std::process::Output {
 
 #[test]
 fn a_film_grows_the_tree_then_plays_the_path_and_is_the_same_for_the_same_seed() {
+    if crate::common::gpu_or_skip().is_none() {
+        return;
+    }
     let tmp = tempfile::tempdir().unwrap();
     let (a, b) = (tmp.path().join("a.gif"), tmp.path().join("b.gif"));
     for out in [&a, &b] {
@@ -69,6 +73,9 @@ fn a_film_grows_the_tree_then_plays_the_path_and_is_the_same_for_the_same_seed()
 
 #[test]
 fn two_planners_film_side_by_side_with_the_camera_orbiting() {
+    if crate::common::gpu_or_skip().is_none() {
+        return;
+    }
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("c.gif");
     let flags = [
@@ -141,11 +148,10 @@ fn an_mp4_is_written_through_ffmpeg_where_it_is_installed() {
         .output()
         .is_ok_and(|o| o.status.success());
     if !present {
-        assert!(
-            std::env::var("FLYCRANE_REQUIRE_FFMPEG").as_deref() != Ok("1"),
-            "FLYCRANE_REQUIRE_FFMPEG=1 but ffmpeg does not run"
-        );
-        eprintln!("skipped: no ffmpeg");
+        skip_unless_required("FLYCRANE_REQUIRE_FFMPEG", "ffmpeg does not run", "ffmpeg");
+        return;
+    }
+    if crate::common::gpu_or_skip().is_none() {
         return;
     }
     let tmp = tempfile::tempdir().unwrap();

@@ -16,7 +16,7 @@ use flycrane::problem::TreeSegments;
 use flycrane::render::colormap::margin_srgb;
 use flycrane::render::lines::TreeBuffer;
 use flycrane::render::palette::{GOAL_GHOST, PATH, START_GHOST};
-use flycrane::render::{Camera, Gpu, Headless, TreeLines, TreeSegment};
+use flycrane::render::{Camera, Headless, TreeLines, TreeSegment};
 use flycrane::scene::{self, Scene};
 use glam::Vec3;
 use image::{Rgba, RgbaImage};
@@ -41,13 +41,6 @@ fn output_dir() -> PathBuf {
     let dir = manifest_dir().join("target/render-tests");
     std::fs::create_dir_all(&dir).expect("target/render-tests can be made");
     dir
-}
-
-fn headless() -> Headless {
-    match Headless::new() {
-        Ok(h) => h,
-        Err(e) => panic!("these tests need a graphics adapter: {e}"),
-    }
 }
 
 fn text(bytes: &[u8]) -> String {
@@ -151,6 +144,9 @@ fn is_uniform(img: &RgbaImage) -> bool {
 
 #[test]
 fn builtin_scene_renders_headless_at_the_requested_size_and_matches_its_golden() {
+    if common::gpu_or_skip().is_none() {
+        return;
+    }
     let out_path = output_dir().join("builtin_320x200.png");
     let _ = std::fs::remove_file(&out_path);
     let path = out_path.to_string_lossy().into_owned();
@@ -183,6 +179,9 @@ fn builtin_scene_renders_headless_at_the_requested_size_and_matches_its_golden()
 
 #[test]
 fn view_is_the_default_subcommand_and_a_scene_may_come_first() {
+    if common::gpu_or_skip().is_none() {
+        return;
+    }
     let out_path = output_dir().join("default_subcommand.png");
     let _ = std::fs::remove_file(&out_path);
     let path = out_path.to_string_lossy().into_owned();
@@ -319,6 +318,9 @@ fn pixel_at(img: &RgbaImage, at: [f32; 2]) -> Rgba<u8> {
 
 #[test]
 fn the_ghosts_are_drawn_where_the_camera_projects_start_and_goal() {
+    let Some(mut headless) = common::gpu_or_skip() else {
+        return;
+    };
     // Without its buildings, which hide the goal from the default camera.
     let mut scene = rescue();
     scene.obstacles.clear();
@@ -335,7 +337,7 @@ fn the_ghosts_are_drawn_where_the_camera_projects_start_and_goal() {
         height_px: h,
         gauges: false,
     });
-    let img = headless().render(&frame, w, h).expect("a picture");
+    let img = headless.render(&frame, w, h).expect("a picture");
     for (q, tint, other) in [
         (&scene.goal, GOAL_GHOST, START_GHOST),
         (&scene.start, START_GHOST, GOAL_GHOST),
@@ -415,6 +417,9 @@ fn cable_at_its_limit(builder: &FrameBuilder, scene: &Scene) -> (Configuration, 
 
 #[test]
 fn a_cable_at_its_tension_limit_is_drawn_red() {
+    let Some(mut headless) = common::gpu_or_skip() else {
+        return;
+    };
     let scene = rescue();
     let builder = FrameBuilder::new(&scene);
     let (q, cable) = cable_at_its_limit(&builder, &scene);
@@ -445,7 +450,7 @@ fn a_cable_at_its_tension_limit_is_drawn_red() {
         height_px: h,
         gauges: false,
     });
-    let img = headless().render(&frame, w, h).expect("a picture");
+    let img = headless.render(&frame, w, h).expect("a picture");
     let cables = builder.cables(&q);
     let along = |i: usize| -> Vec<Rgba<u8>> {
         let (a, b) = cables[i];
@@ -470,6 +475,9 @@ fn a_cable_at_its_tension_limit_is_drawn_red() {
 
 #[test]
 fn the_path_is_drawn_thick_in_its_colour() {
+    let Some(mut headless) = common::gpu_or_skip() else {
+        return;
+    };
     let scene = rescue();
     let builder = FrameBuilder::new(&scene);
     let (w, h) = (480, 300);
@@ -489,7 +497,7 @@ fn the_path_is_drawn_thick_in_its_colour() {
         height_px: h,
         gauges: false,
     });
-    let img = headless().render(&frame, w, h).expect("a picture");
+    let img = headless.render(&frame, w, h).expect("a picture");
     let mid = camera
         .project(Vec3::new(0.0, -6.0, 7.0), w, h)
         .expect("in front");
@@ -523,7 +531,9 @@ fn segments(n: usize, offset: usize) -> Vec<TreeSegment> {
 
 #[test]
 fn appending_1000_nodes_is_one_buffer_write_and_capacity_doubles() {
-    let gpu = Gpu::headless().expect("an adapter");
+    let Some(Headless { gpu, .. }) = common::gpu_or_skip() else {
+        return;
+    };
     let mut buffer = TreeBuffer::new(&gpu.device, 256);
     buffer.append(&gpu.device, &gpu.queue, &segments(1000, 0));
     assert_eq!(buffer.writes(), 1);
@@ -549,7 +559,9 @@ fn appending_1000_nodes_is_one_buffer_write_and_capacity_doubles() {
 
 #[test]
 fn each_frame_uploads_only_the_new_part_of_the_tree() {
-    let mut h = headless();
+    let Some(mut h) = common::gpu_or_skip() else {
+        return;
+    };
     let scene = rescue();
     let builder = FrameBuilder::new(&scene);
     let camera = builder.camera(1.5);
@@ -597,7 +609,9 @@ fn tree_frame<'a>(
 
 #[test]
 fn rewired_segments_are_rewritten_in_place_one_write_per_run() {
-    let mut h = headless();
+    let Some(mut h) = common::gpu_or_skip() else {
+        return;
+    };
     let scene = rescue();
     let builder = FrameBuilder::new(&scene);
     let camera = builder.camera(1.5);

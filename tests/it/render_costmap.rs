@@ -72,11 +72,9 @@ fn map() -> CostMap {
     }
 }
 
+/// Another renderer, once [`common::gpu_or_skip`] has found an adapter.
 fn headless() -> Headless {
-    match Headless::new() {
-        Ok(h) => h,
-        Err(e) => panic!("these tests need a graphics adapter: {e}"),
-    }
+    Headless::new().expect("the adapter found before")
 }
 
 fn output_dir() -> PathBuf {
@@ -207,13 +205,14 @@ fn project(frame: &FrameDesc<'_>, world: glam::Vec3) -> [f32; 2] {
 
 #[test]
 fn the_landscape_is_coloured_by_cost_and_the_obstacle_is_grey() {
+    let Some(mut headless) = common::gpu_or_skip() else {
+        return;
+    };
     let builder = CostMapFrameBuilder::new(&map(), "valley and hill").expect("a map");
     assert!(builder.has_obstacles());
     let c = content(&builder, None);
     let frame = builder.frame(&c);
-    let img = headless()
-        .render(&frame, SIZE.0, SIZE.1)
-        .expect("a picture");
+    let img = headless.render(&frame, SIZE.0, SIZE.1).expect("a picture");
     save("costmap_landscape.png", &img);
 
     let top = pixel_at(&img, project(&frame, builder.surface_point(&HILL_TOP)));
@@ -267,6 +266,9 @@ fn the_landscape_is_coloured_by_cost_and_the_obstacle_is_grey() {
 
 #[test]
 fn the_tree_path_and_step_markers_are_drawn_where_the_camera_projects_them() {
+    let Some(mut h) = common::gpu_or_skip() else {
+        return;
+    };
     let builder = CostMapFrameBuilder::new(&map(), "T-RRT on a valley and a hill").expect("a map");
     let plan = plan(&builder, Algorithm::Trrt, 1);
     assert!(plan.tree.segments().len() > 20, "a tree of some size");
@@ -276,7 +278,6 @@ fn the_tree_path_and_step_markers_are_drawn_where_the_camera_projects_them() {
         format!("N {}", plan.tree.segments().len() + 1),
     ]);
     let frame = builder.frame(&c);
-    let mut h = headless();
     let img = h.render(&frame, SIZE.0, SIZE.1).expect("a picture");
     save("costmap_trrt.png", &img);
     let bare = h
@@ -343,6 +344,9 @@ fn the_tree_path_and_step_markers_are_drawn_where_the_camera_projects_them() {
 
 #[test]
 fn side_by_side_is_twice_as_wide_and_each_half_is_its_frame_alone() {
+    let Some(mut headless) = common::gpu_or_skip() else {
+        return;
+    };
     let builder = CostMapFrameBuilder::new(&map(), "valley and hill").expect("a map");
     // Both trees share an id: the comparison must not mix them.
     let rrt = plan(&builder, Algorithm::Rrt, 7);
@@ -354,7 +358,6 @@ fn side_by_side_is_twice_as_wide_and_each_half_is_its_frame_alone() {
     right.status = status("trrt");
     let (left, right) = (builder.frame(&left), builder.frame(&right));
     let (w, h) = SIZE;
-    let mut headless = headless();
     let joined = render_side_by_side(&mut headless, &left, &right, w, h).expect("a picture");
     save("costmap_side_by_side.png", &joined);
     assert_eq!(joined.dimensions(), (2 * w, h));

@@ -88,9 +88,11 @@ fn differing(a: &RgbaImage, b: &RgbaImage) -> usize {
 
 #[test]
 fn growing_draws_only_new_segments_and_equals_a_full_redraw() {
+    let Some(mut h) = crate::common::gpu_or_skip() else {
+        return;
+    };
     let (builder, camera) = rescue();
     let tree = tangle(30_000);
-    let mut h = Headless::new().expect("an adapter");
     if h.renderer.samples() < 2 {
         eprintln!("skipped: no MSAA, so no layer");
         return;
@@ -137,9 +139,11 @@ fn growing_draws_only_new_segments_and_equals_a_full_redraw() {
 
 #[test]
 fn a_moving_camera_draws_the_newest_segments_and_a_still_one_all() {
+    let Some(mut h) = crate::common::gpu_or_skip() else {
+        return;
+    };
     let (builder, camera) = rescue();
     let tree = tangle(20_000);
-    let mut h = Headless::new().expect("an adapter");
     if h.renderer.samples() < 2 {
         eprintln!("skipped: no MSAA, so no layer");
         return;

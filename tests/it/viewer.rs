@@ -2,8 +2,8 @@
 //! with no window (the sliders reach the running planner; run, pause, step and reset drive
 //! the worker), the refusal without a display, and the real window under Xvfb through the
 //! binary (`view --frames N --screenshot OUT.png`), whose picture must show the side panel and
-//! the scene. The Xvfb test is skipped where `xvfb-run` is missing, unless
-//! `FLYCRANE_REQUIRE_XVFB=1` (CI sets it).
+//! the scene. The Xvfb tests are skipped where `xvfb-run` or a graphics adapter is missing,
+//! unless `FLYCRANE_REQUIRE_XVFB=1` or `FLYCRANE_REQUIRE_GPU=1` (CI sets both).
 
 use crate::common;
 
@@ -490,18 +490,18 @@ fn has_xvfb() -> bool {
         .is_ok_and(|o| o.status.success())
 }
 
-/// Whether a window test must be skipped: `xvfb-run` is missing (a failure instead where
-/// `FLYCRANE_REQUIRE_XVFB=1`).
-fn skipped_without_xvfb() -> bool {
-    if has_xvfb() {
-        return false;
+/// Whether a window test must be skipped: `xvfb-run` is missing or there is no graphics
+/// adapter (failures instead where `FLYCRANE_REQUIRE_XVFB=1` or `FLYCRANE_REQUIRE_GPU=1`).
+fn skipped_without_a_window() -> bool {
+    if !has_xvfb() {
+        common::skip_unless_required(
+            "FLYCRANE_REQUIRE_XVFB",
+            "xvfb-run is not installed",
+            "xvfb xauth",
+        );
+        return true;
     }
-    assert!(
-        std::env::var("FLYCRANE_REQUIRE_XVFB").as_deref() != Ok("1"),
-        "FLYCRANE_REQUIRE_XVFB=1 but xvfb-run is not installed (apt-get install xvfb)"
-    );
-    eprintln!("skipped: xvfb-run is not installed");
-    true
+    common::gpu_or_skip().is_none()
 }
 
 /// The line the window prints on closing, out of its standard error.
@@ -555,7 +555,7 @@ fn window(screen: &str, args: &[&str]) -> String {
 
 #[test]
 fn the_window_runs_under_xvfb_and_its_screenshot_shows_the_panel_and_the_scene() {
-    if skipped_without_xvfb() {
+    if skipped_without_a_window() {
         return;
     }
     let dir = tempfile::tempdir().expect("a temporary folder");
@@ -663,7 +663,7 @@ fn walled_off_300(extra: &[&str]) -> String {
 /// frames with a 50,000-node tree), and the exit line gives the median frame times.
 #[test]
 fn the_window_stops_its_planner_at_iterations_and_reports_frame_times() {
-    if skipped_without_xvfb() {
+    if skipped_without_a_window() {
         return;
     }
     let stderr = walled_off_300(&[]);
@@ -689,7 +689,7 @@ fn the_window_stops_its_planner_at_iterations_and_reports_frame_times() {
 /// layer whole (the smoke test of the scripted orbit that times a moving camera).
 #[test]
 fn a_scripted_orbit_moves_the_camera_every_frame() {
-    if skipped_without_xvfb() {
+    if skipped_without_a_window() {
         return;
     }
     let stderr = walled_off_300(&["--camera", "orbit"]);
@@ -716,7 +716,7 @@ fn a_scripted_orbit_moves_the_camera_every_frame() {
 /// T-RRT's, and a median frame time with no frames is "not measured", never "-".
 #[test]
 fn the_windows_exit_line_in_compare_mode_names_both_runs_numbers() {
-    if skipped_without_xvfb() {
+    if skipped_without_a_window() {
         return;
     }
     let stderr = walled_off_300(&["--compare"]);
@@ -989,7 +989,7 @@ fn the_viewer_saves_its_path_as_plans_json_and_plays_a_saved_one_back() {
 
 #[test]
 fn view_plays_back_a_path_from_plan_under_xvfb_and_refuses_a_bad_one() {
-    if skipped_without_xvfb() {
+    if skipped_without_a_window() {
         return;
     }
     let dir = tempfile::tempdir().expect("a folder");

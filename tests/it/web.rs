@@ -31,13 +31,14 @@ fn dist() -> Option<PathBuf> {
     if dir.join("flycrane_bg.wasm").is_file() && tools {
         return Some(dir);
     }
-    assert!(
-        std::env::var("FLYCRANE_REQUIRE_WEB").as_deref() != Ok("1"),
-        "FLYCRANE_REQUIRE_WEB=1 but {} has no flycrane_bg.wasm (scripts/build-web.sh) or \
-         chromium/chromedriver is missing",
-        dir.display()
+    crate::common::skip_unless_required(
+        "FLYCRANE_REQUIRE_WEB",
+        &format!(
+            "no web build in {} or no chromium/chromedriver",
+            dir.display()
+        ),
+        "chromium chromium-driver, and run scripts/build-web.sh",
     );
-    eprintln!("skipped: no web build in {} or no chromium", dir.display());
     None
 }
 
