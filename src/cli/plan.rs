@@ -178,7 +178,8 @@ fn print_summary<P: Problem, W, T>(problem: &P, r: &PathReport<W>, job: &Job, ru
     );
     let s = &r.stats;
     println!("  t {:.3} s   N {}   X {}", s.time_s, s.nodes, s.expansions);
-    if let (Some(first), Some(best)) = (&r.first_solution, s.best_cost) {
+    let anytime = job.settings.params.algorithm.is_anytime();
+    if let (true, Some(first), Some(best)) = (anytime, &r.first_solution, s.best_cost) {
         let smoothed = first
             .smoothed_mechanical_work
             .filter(|_| s.smoothing != "none")
