@@ -244,7 +244,7 @@ fn draw_mw(
         .configure_mesh()
         .disable_x_mesh()
         .x_labels(0)
-        .x_desc("family (above each box: runs with a path / runs)")
+        .x_desc("family (above each box: runs with a path / runs; MW 0, a path downhill all the way, at the floor)")
         .y_desc("mechanical work of the final path (solved runs)")
         .y_label_formatter(&|c| format!("{c:.1e}"))
         .label_style((family, 14))
