@@ -51,7 +51,6 @@ pub struct PathOptimiser<St> {
     path: Vec<St>,
     costs: Vec<f64>,
     edges: Vec<f64>,
-    total: f64,
 }
 
 /// What one attempt did.
@@ -86,20 +85,17 @@ impl<St: Clone> PathOptimiser<St> {
             )?;
             edges.push(e);
         }
-        let mut optimiser = Self {
+        Some(Self {
             path: path.to_vec(),
             costs,
             edges,
-            total: 0.0,
-        };
-        optimiser.total = optimiser.sum();
-        Some(optimiser)
+        })
     }
 
     /// The path's cost: its edges' costs summed in order, as [`super::path_cost::path_cost`]
     /// and a tree's cost-to-come sum them.
     pub fn cost(&self) -> f64 {
-        self.total
+        self.edges.iter().fold(0.0, |t, e| t + e)
     }
 
     /// The path, start to goal.
@@ -117,10 +113,6 @@ impl<St: Clone> PathOptimiser<St> {
         &self.edges
     }
 
-    fn sum(&self) -> f64 {
-        self.edges.iter().fold(0.0, |t, e| t + e)
-    }
-
     /// One random move (a shortcut, a perturbation or a split, one, two and one times in
     /// four), kept where it lowers the cost.
     pub fn attempt<S: Space<State = St>>(
@@ -131,16 +123,12 @@ impl<St: Clone> PathOptimiser<St> {
     ) -> Attempt {
         let n = self.path.len();
         let choice = rng.random_range(0..4u8);
-        let attempt = match choice {
+        match choice {
             0 if n >= 3 => self.shortcut(space, rng, moves),
             1 | 2 if n >= 3 => self.perturb(space, rng, moves),
             _ if n < MAX_WAYPOINTS => self.split(space, rng, moves),
             _ => self.shortcut(space, rng, moves),
-        };
-        if attempt.improved {
-            self.total = self.sum();
         }
-        attempt
     }
 
     /// Joins two waypoints at least two apart by the straight edge.
@@ -187,10 +175,10 @@ impl<St: Clone> PathOptimiser<St> {
         moves: &Moves,
     ) -> Attempt {
         let i = rng.random_range(1..self.path.len() - 1);
-        let moved = best_of(space, rng, &self.path[i], REACH * moves.step);
+        let (c, moved) = best_of(space, rng, &self.path[i], REACH * moves.step);
         let old = self.edges[i - 1] + self.edges[i];
-        let (checked, found) = self.through(space, i - 1, i + 1, &moved, old, moves);
-        if let Some((c, e1, e2)) = found {
+        let (checked, found) = self.through(space, (i - 1, i + 1), (&moved, c), old, moves);
+        if let Some((e1, e2)) = found {
             self.path[i] = moved;
             self.costs[i] = c;
             self.edges[i - 1] = e1;
@@ -213,9 +201,9 @@ impl<St: Clone> PathOptimiser<St> {
         let (a, b) = (&self.path[i], &self.path[i + 1]);
         let d = space.distance(a, b);
         let middle = space.interpolate(a, b, 0.5);
-        let moved = best_of(space, rng, &middle, (REACH * moves.step).min(0.5 * d));
-        let (checked, found) = self.through(space, i, i + 1, &moved, self.edges[i], moves);
-        if let Some((c, e1, e2)) = found {
+        let (c, moved) = best_of(space, rng, &middle, (REACH * moves.step).min(0.5 * d));
+        let (checked, found) = self.through(space, (i, i + 1), (&moved, c), self.edges[i], moves);
+        if let Some((e1, e2)) = found {
             self.path.insert(i + 1, moved);
             self.costs.insert(i + 1, c);
             self.edges[i] = e1;
@@ -227,26 +215,28 @@ impl<St: Clone> PathOptimiser<St> {
         }
     }
 
-    /// The cost of `q` and of the edges from waypoint `i` to `q` and from `q` to waypoint
-    /// `j`, where together they cost less than `old`; with the configurations checked.
+    /// The costs of the edges from waypoint `i` to `q` (whose cost is `c`, +∞ where invalid)
+    /// and from `q` to waypoint `j`, where together they cost less than `old`; with the
+    /// configurations checked.
     fn through<S: Space<State = St>>(
         &self,
         space: &S,
-        i: usize,
-        j: usize,
-        q: &St,
+        (i, j): (usize, usize),
+        (q, c): (&St, f64),
         old: f64,
         moves: &Moves,
-    ) -> (usize, Option<(f64, f64, f64)>) {
+    ) -> (usize, Option<(f64, f64)>) {
         let r = moves.resolution;
         let checked = edge_steps(space.distance(&self.path[i], q), r)
             + edge_steps(space.distance(q, &self.path[j]), r);
         let limit = old * (1.0 - MARGIN);
         let found = (|| {
-            let c = space.cost(q)?;
+            if !c.is_finite() {
+                return None;
+            }
             let e1 = self.edge(space, i, q, limit, moves)?;
             let e2 = edge_cost_within(space, q, c, &self.path[j], r, moves.weight, limit - e1)?;
-            (e1 + e2 < limit).then_some((c, e1, e2))
+            (e1 + e2 < limit).then_some((e1, e2))
         })();
         (checked, found)
     }
@@ -265,9 +255,9 @@ impl<St: Clone> PathOptimiser<St> {
     }
 }
 
-/// Of [`CANDIDATES`] states near `q` ([`nudge`]), the one of lowest cost (the first where
-/// none is valid).
-fn best_of<S: Space>(space: &S, rng: &mut ChaCha8Rng, q: &S::State, reach: f64) -> S::State {
+/// Of [`CANDIDATES`] states near `q` ([`nudge`]), the one of lowest cost, with its cost (the
+/// first, at +∞, where none is valid).
+fn best_of<S: Space>(space: &S, rng: &mut ChaCha8Rng, q: &S::State, reach: f64) -> (f64, S::State) {
     let first = nudge(space, rng, q, reach);
     let mut best = (space.cost(&first).unwrap_or(f64::INFINITY), first);
     for _ in 1..CANDIDATES {
@@ -277,7 +267,7 @@ fn best_of<S: Space>(space: &S, rng: &mut ChaCha8Rng, q: &S::State, reach: f64) 
             best = (c, other);
         }
     }
-    best.1
+    best
 }
 
 /// `q` moved toward a random sample by a distance log-uniform in [reach/2, 2 reach], or all

@@ -35,8 +35,8 @@ pub fn merge(args: &MergeArgs) -> Result<ExitCode> {
         folder.append(r)?;
     }
     folder.finish(&records)?;
-    let table = report::print(&bench, &records);
-    let written = report::write_figures(&args.out, &bench, &records, &table)?;
+    let printed = report::print(&bench, &records);
+    let written = report::write_figures(&args.out, &bench, &records, &printed)?;
     eprintln!(
         "merged {} runs from {} folders; wrote {} to {}",
         records.len(),

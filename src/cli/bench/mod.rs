@@ -180,9 +180,9 @@ pub fn bench(args: &BenchArgs) -> Result<ExitCode> {
     if let Some(f) = &folder {
         f.finish(&records)?;
     }
-    let table = report::print(&bench, &records);
+    let printed = report::print(&bench, &records);
     if let Some(dir) = &args.out {
-        let written = report::write_figures(dir, &bench, &records, &table)?;
+        let written = report::write_figures(dir, &bench, &records, &printed)?;
         eprintln!("wrote {} to {}", written.join(", "), dir.display());
     }
     if let Some(file) = &args.ompl_log {

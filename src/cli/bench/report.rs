@@ -24,16 +24,28 @@ pub fn tables(bench: &Bench, records: &[Record]) -> String {
     )
 }
 
-/// Prints Table I's header line, the tables and, for a suite, the per-family report;
-/// returns the tables as `table.md` holds them.
-pub fn print(bench: &Bench, records: &[Record]) -> String {
+/// What [`print`] showed: the tables as `table.md` holds them and, for a suite, the
+/// per-family report (computed once, for the screen and the files alike).
+pub struct Printed {
+    /// Table I and the anytime table.
+    pub table: String,
+    /// The per-family report, where the benchmark has families.
+    pub families: Option<families::Report>,
+}
+
+/// Prints Table I's header line, the tables and, for a suite, the per-family report.
+pub fn print(bench: &Bench, records: &[Record]) -> Printed {
     let table = tables(bench, records);
     println!("{}\n", header(bench));
     println!("{table}");
-    if let Some(report) = families::report_with_bounds(bench, records, &bounds(bench)) {
-        println!("{}", families::markdown(&report));
+    let suite = bench.scenes.iter().any(|s| s.family.is_some());
+    let families = suite
+        .then(|| families::report_with_bounds(bench, records, &bounds(bench)))
+        .flatten();
+    if let Some(report) = &families {
+        println!("{}", families::markdown(report));
     }
-    table
+    Printed { table, families }
 }
 
 /// Each scene's lower bound of mechanical work, `max(0, c(goal) − c(start))`, from its text
@@ -123,18 +135,19 @@ fn settings_by_group(bench: &Bench, summaries: &[String]) -> String {
 /// would bury the report's own files, else beside them.
 const SUITE_FIGURES: &str = "problems";
 
-/// Writes `table.md` (`table` as printed), Fig. 6's CSV and pictures, the convergence and
-/// sweep figures into `dir`; returns the names written.
+/// Writes `table.md` (the tables as printed), Fig. 6's CSV and pictures, the convergence and
+/// sweep figures and, for a suite, the per-family files into `dir`; returns the names
+/// written.
 pub fn write_figures(
     dir: &Path,
     bench: &Bench,
     records: &[Record],
-    table: &str,
+    printed: &Printed,
 ) -> Result<Vec<String>> {
     let names = bench.names();
     let entries = bench.entries();
     let write = |name: &str, bytes: &[u8]| write_whole(&dir.join(name), "--out", bytes);
-    write("table.md", table.as_bytes())?;
+    write("table.md", printed.table.as_bytes())?;
     let suite = bench.scenes.iter().any(|s| s.family.is_some());
     let sub = if suite {
         let folder = dir.join(SUITE_FIGURES);
@@ -181,7 +194,9 @@ pub fn write_figures(
         )?;
         written.push("fig6.csv".to_string());
     }
-    written.extend(write_families(dir, bench, records)?);
+    if let Some(report) = &printed.families {
+        written.extend(write_families(dir, bench, records, report)?);
+    }
     if suite {
         let inside = written.iter().filter(|w| w.starts_with(&sub)).count();
         written.retain(|w| !w.starts_with(&sub));
@@ -192,14 +207,16 @@ pub fn write_figures(
 
 /// For a suite, writes `families.md` (Table I's header line, then the report),
 /// `families.csv` and the two pictures into `dir`; returns the names written.
-fn write_families(dir: &Path, bench: &Bench, records: &[Record]) -> Result<Vec<String>> {
-    let Some(report) = families::report_with_bounds(bench, records, &bounds(bench)) else {
-        return Ok(Vec::new());
-    };
-    let md = format!("{}\n\n{}", header(bench), families::markdown(&report));
+fn write_families(
+    dir: &Path,
+    bench: &Bench,
+    records: &[Record],
+    report: &families::Report,
+) -> Result<Vec<String>> {
+    let md = format!("{}\n\n{}", header(bench), families::markdown(report));
     let files = [
         ("families.md", Ok(md.into_bytes())),
-        ("families.csv", Ok(families::csv(&report).into_bytes())),
+        ("families.csv", Ok(families::csv(report).into_bytes())),
         (
             "suite_success.png",
             bench::plot_suite::success_png(bench, records),

@@ -59,7 +59,7 @@ impl<S: Space> Planner<S> {
     /// last graft is [`GRAFT_PERIOD`] iterations old.
     pub(in crate::planner::trrt) fn optimise_path(&mut self) {
         let beta = self.params.path_optimisation;
-        if self.best.is_none() {
+        if beta <= 0.0 || !self.params.algorithm.is_anytime() || self.best.is_none() {
             return;
         }
         let Some(Solution::Goal(goal)) = self.solution else {
@@ -68,9 +68,6 @@ impl<S: Space> Planner<S> {
         let Some(best) = self.costs.first().map(|c| c.g(goal)) else {
             return;
         };
-        if beta <= 0.0 || !self.params.algorithm.is_anytime() {
-            return;
-        }
         let moves = self.moves();
         let behind = self.interleaved.optimiser.as_ref();
         if behind.is_none_or(|o| best < o.cost()) {
