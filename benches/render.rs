@@ -8,12 +8,12 @@
 //! step markers and the overlay.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use flycrane::kinds::costmap::{CostMapContent, CostMapFrameBuilder, StepMarkers};
-use flycrane::kinds::flycrane::{FrameBuilder, FrameContent};
-use flycrane::problem::TreeSegments;
 use flycrane::render::lines::TreeBuffer;
 use flycrane::render::{Headless, TreeLines, TreeSegment};
 use flycrane::spaces::{CostMap, Hill};
+use flycrane::views::TreeSegments;
+use flycrane::views::costmap::{CostMapContent, CostMapFrameBuilder, StepMarkers};
+use flycrane::views::flycrane::{FrameBuilder, FrameContent};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::hint::black_box;

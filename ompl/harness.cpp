@@ -67,7 +67,7 @@ namespace og = ompl::geometric;
 
 namespace {
 
-// flycrane's TiltTorsion::from_rotation (src/model/tilt_torsion.rs), line for line.
+// flycrane's TiltTorsion::from_rotation (crates/flycrane-core/src/model/tilt_torsion.rs), line for line.
 double wrap_angle(double a) {
   const double two_pi = 2.0 * M_PI;
   double w = std::fmod(a, two_pi);

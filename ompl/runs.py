@@ -13,7 +13,7 @@
       smoothing)
   runs.py hand-suite DIR
       a suite.json in DIR over copies of the repository's scenes (suite.json's format,
-      src/suite/manifest.rs), for trying run_suite.sh before `flycrane suite` exists
+      crates/flycrane-core/src/suite/manifest.rs), for trying run_suite.sh before `flycrane suite` exists
   runs.py table CSV [--suite DIR] [--limit S] [--skipped TEXT] [--ompl-version V]
                     [--ompl2-version V]
                     [--elapsed S] [--elapsed-note TEXT] [--machine TEXT]

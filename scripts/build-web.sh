@@ -25,13 +25,15 @@ export CARGO_TARGET_DIR="${FLYCRANE_WEB_TARGET_DIR:-$root/target/web}"
 # the whole program optimised at once: a smaller and faster page for a longer build.
 export CARGO_PROFILE_RELEASE_DEBUG=false CARGO_PROFILE_RELEASE_STRIP=debuginfo \
     CARGO_PROFILE_RELEASE_LTO=true CARGO_PROFILE_RELEASE_CODEGEN_UNITS=1
-build=(cargo rustc --locked --lib --crate-type cdylib --target "$target")
+build=(cargo rustc --locked -p flycrane --lib --crate-type cdylib --target "$target")
 [[ "$profile" == release ]] && build+=(--release)
-# Dependencies optimised for size, except those the planner spends its time in (the crate's
-# own code, and the generic code it instantiates, stays at opt-level 3): the viewer's GPU,
-# shader, font and UI crates make most of the page's code and none of its planning.
+# Dependencies optimised for size, except those the planner spends its time in (the program's
+# code and the planning core, and the generic code they instantiate, stay at opt-level 3): the
+# viewer's GPU, shader, font and UI crates (the renderer's crate among them) make most of the
+# page's code and none of its planning.
 if [[ "${FLYCRANE_WEB_SIZE:-1}" == 1 ]]; then
     build+=(--config 'profile.release.package."*".opt-level="s"')
+    build+=(--config 'profile.release.package.flycrane-render.opt-level="s"')
     for hot in parry3d nalgebra simba rand_chacha rand_core compiler_builtins; do
         build+=(--config "profile.release.package.$hot.opt-level=3")
     done

@@ -146,7 +146,7 @@ struct ViewArgs {
     #[arg(long, value_enum, default_value = "still")]
     camera: CameraArg,
     /// The planner.
-    #[arg(long, value_enum, default_value = "trrt")]
+    #[arg(long, value_parser = planner_names(), default_value = "trrt")]
     planner: Algorithm,
     /// Seed of the planner's random numbers: the same seed gives the same picture.
     #[arg(long, default_value_t = 1)]
@@ -160,7 +160,7 @@ struct ViewArgs {
     #[arg(long)]
     compare: bool,
     /// With --compare: the planner on the left.
-    #[arg(long, value_enum, default_value = "rrt", requires = "compare")]
+    #[arg(long, value_parser = planner_names(), default_value = "rrt", requires = "compare")]
     versus: Algorithm,
     /// Play back this path JSON (`plan --out`'s, or saved by the viewer) in the window; the
     /// planner waits for Run.
@@ -175,7 +175,7 @@ struct PlanArgs {
     /// Scene file (TOML); the built-in Rescue scene if omitted.
     scene: Option<PathBuf>,
     /// The planner.
-    #[arg(long, value_enum, default_value = "trrt")]
+    #[arg(long, value_parser = planner_names(), default_value = "trrt")]
     planner: Algorithm,
     /// Seed of the planner's random numbers: the same seed gives the same path.
     #[arg(long, default_value_t = 1)]
@@ -210,7 +210,7 @@ struct BenchArgs {
     #[arg(long, value_name = "DIR", conflicts_with = "scenes")]
     suite: Option<PathBuf>,
     /// Planners to compare, comma-separated.
-    #[arg(long, value_enum, value_delimiter = ',', default_value = "rrt,trrt")]
+    #[arg(long, value_parser = planner_names(), value_delimiter = ',', default_value = "rrt,trrt")]
     planners: Vec<Algorithm>,
     /// Runs per scene and planner (seeds 1..=runs, the same for every planner).
     #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u64).range(1..))]
@@ -284,6 +284,13 @@ enum CameraArg {
     Still,
     /// Once round the scene over the film.
     Orbit,
+}
+
+/// The planners' names as the command line takes them, each with its one-line doc.
+fn planner_names() -> impl clap::builder::TypedValueParser<Value = Algorithm> {
+    use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
+    let names = Algorithm::ALL.map(|a| PossibleValue::new(a.name()).help(a.doc()));
+    PossibleValuesParser::new(names).map(|name| Algorithm::from_name(&name).unwrap_or_default())
 }
 
 /// A duration in seconds: finite, above 0, at most 10 minutes.

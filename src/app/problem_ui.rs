@@ -2,14 +2,15 @@
 //! playback shows about the configuration drawn, and sections only one kind has. The
 //! FlyCrane shows its six tension ranges and three thrusts and has cost slices; a cost map
 //! shows its point. Each kind of scene implements [`ProblemUi`] in its own module under
-//! [`crate::kinds`], beside its [`crate::problem::Problem`].
+//! [`crate::views`], beside its [`View`].
 
 use super::panels::slices::SlicePanel;
 use super::state::ViewerState;
-use crate::problem::{Problem, StateOf};
+use crate::problem::StateOf;
+use crate::views::View;
 
 /// What differs in the side panel between kinds of scene.
-pub trait ProblemUi: Problem + Sized {
+pub trait ProblemUi: View {
     /// Numeric fields for a configuration (`id` keeps their widgets apart); true when one
     /// changed.
     fn state_fields(ui: &mut egui::Ui, id: &str, s: &mut StateOf<Self>) -> bool;

@@ -14,7 +14,9 @@ use crate::planner::worker::{Command, NodeEvent, Report, Status, Worker};
 use crate::planner::{
     Algorithm, Improvement, Limits, Outcome, Planner, Rewired, Space, StartError,
 };
-use crate::problem::{Problem, StateOf, TreeSegments};
+use crate::problem::{Problem, StateOf};
+use crate::views::TreeSegments;
+use crate::views::{Drawn, View};
 use std::sync::Arc;
 use std::sync::mpsc::{self, Receiver, TryRecvError};
 
@@ -50,7 +52,7 @@ pub fn algorithm_title(algorithm: Algorithm) -> &'static str {
 }
 
 /// One planner on its worker thread and what it has shown so far.
-pub struct PlannerRun<D: Problem> {
+pub struct PlannerRun<D: View> {
     algorithm: Algorithm,
     worker: Worker<SharedSpace<D>>,
     /// Drawn positions and costs of every node received, per tree (roots first).
@@ -79,11 +81,11 @@ pub struct PlannerRun<D: Problem> {
     coordinates: Vec<f64>,
 }
 
-impl<D: Problem> PlannerRun<D> {
+impl<D: View> PlannerRun<D> {
     /// A paused worker with a new `algorithm` planner from `ends[0]` to `ends[1]`, its trees'
     /// roots drawn; `id` names its tree for the renderer.
     pub(super) fn spawn(
-        domain: &D,
+        domain: &Drawn<D>,
         ends: &[StateOf<D>; 2],
         settings: &Settings,
         algorithm: Algorithm,
@@ -330,7 +332,7 @@ impl<D: Problem> PlannerRun<D> {
     /// whether the path arrived.
     pub(super) fn take_reports(
         &mut self,
-        domain: &D,
+        domain: &Drawn<D>,
         settings: &Settings,
         seed: u64,
     ) -> (usize, bool) {
@@ -414,7 +416,7 @@ impl<D: Problem> PlannerRun<D> {
     /// `place` (fraction, playing) along it.
     pub(super) fn show_path(
         &mut self,
-        domain: &D,
+        domain: &Drawn<D>,
         resolution: f64,
         smoothed: bool,
         place: (f64, bool),
@@ -423,7 +425,7 @@ impl<D: Problem> PlannerRun<D> {
         let metrics = path.map(|p| path_metrics(domain.space(), p, resolution));
         let mut playback = path
             .filter(|p| p.len() >= 2)
-            .map(|p| Playback::along(domain, p));
+            .map(|p| Playback::along(domain.problem(), p));
         if let Some(p) = &mut playback {
             (p.fraction, p.playing) = place;
         }
@@ -431,7 +433,7 @@ impl<D: Problem> PlannerRun<D> {
         self.metrics = metrics;
     }
 
-    fn add_node(&mut self, domain: &D, event: &NodeEvent<StateOf<D>>) {
+    fn add_node(&mut self, domain: &Drawn<D>, event: &NodeEvent<StateOf<D>>) {
         if self.nodes.len() <= event.tree {
             self.nodes.resize(event.tree + 1, Vec::new());
         }
@@ -469,9 +471,9 @@ impl<D: Problem> PlannerRun<D> {
     }
 
     /// The configuration a fraction of the way along the shown path, if there is one.
-    pub(super) fn shown(&self, domain: &D, smoothed: bool) -> Option<StateOf<D>> {
+    pub(super) fn shown(&self, domain: &Drawn<D>, smoothed: bool) -> Option<StateOf<D>> {
         let (path, p) = (self.path_shown(smoothed)?, self.playback.as_ref()?);
-        Some(p.configuration(domain, path))
+        Some(p.configuration(domain.problem(), path))
     }
 }
 

@@ -13,10 +13,12 @@ use crate::model::Configuration;
 use crate::planner::parameters::{ParameterError, Settings, lookup};
 use crate::planner::worker::Command;
 use crate::planner::{Algorithm, Planner, StartError};
-use crate::problem::{Problem, StateOf, share_scale};
+use crate::problem::{Problem, StateOf};
 use crate::render::Camera;
 use crate::scene::Scene;
 use crate::validity::Inspection;
+use crate::views::share_scale;
+use crate::views::{Drawn, View};
 
 pub use super::playback::{PLAYBACK_S, PROFILE_STEPS, Playback, ProfilePoint};
 pub use super::run::{PlannerRun, SharedSpace, Stats, algorithm_title};
@@ -71,8 +73,8 @@ impl End {
 }
 
 /// The viewer's state.
-pub struct ViewerState<D: Problem = FlyCraneProblem> {
-    domain: D,
+pub struct ViewerState<D: View = FlyCraneProblem> {
+    domain: Drawn<D>,
     settings: Settings,
     seed: u64,
     /// The start and goal the next planner is made with (the scene's, or edited).
@@ -98,7 +100,7 @@ impl ViewerState<FlyCraneProblem> {
     /// The viewer on the FlyCrane `scene` with `algorithm` and `seed`, the scene's `[planner]`
     /// settings, the planner paused.
     pub fn new(scene: Scene, algorithm: Algorithm, seed: u64) -> Result<Self, ViewerError> {
-        Self::with_domain(FlyCraneProblem::new(scene), algorithm, seed)
+        Self::with_domain(Drawn::new(FlyCraneProblem::new(scene))?, algorithm, seed)
     }
 
     /// The scene.
@@ -112,10 +114,14 @@ impl ViewerState<FlyCraneProblem> {
     }
 }
 
-impl<D: Problem> ViewerState<D> {
+impl<D: View> ViewerState<D> {
     /// The viewer on `domain` with `algorithm` and `seed`, the scene's `[planner]` settings,
     /// the planner paused.
-    pub fn with_domain(domain: D, algorithm: Algorithm, seed: u64) -> Result<Self, ViewerError> {
+    pub fn with_domain(
+        domain: Drawn<D>,
+        algorithm: Algorithm,
+        seed: u64,
+    ) -> Result<Self, ViewerError> {
         let settings = domain.settings();
         Self::with_settings(domain, settings, algorithm, seed)
     }
@@ -123,7 +129,7 @@ impl<D: Problem> ViewerState<D> {
     /// The viewer on `domain` with `settings` (the scene's with the caller's on top),
     /// `algorithm` and `seed`, the planner paused.
     pub fn with_settings(
-        domain: D,
+        domain: Drawn<D>,
         mut settings: Settings,
         algorithm: Algorithm,
         seed: u64,
@@ -148,8 +154,8 @@ impl<D: Problem> ViewerState<D> {
         })
     }
 
-    /// The scene, as the viewer sees it.
-    pub fn domain(&self) -> &D {
+    /// The scene, as the viewer sees and draws it.
+    pub fn domain(&self) -> &Drawn<D> {
         &self.domain
     }
 

@@ -20,7 +20,7 @@ use super::panels::view_options::ViewOptions;
 use super::shortcuts::{self, Action};
 use super::state::ViewerState;
 use super::viewer::Viewer;
-use crate::problem::Problem;
+use crate::views::View;
 use egui::Color32;
 
 /// Width of the side panel, points.
@@ -193,7 +193,7 @@ impl ViewerUi {
     /// The 3-D views side by side (one per run), each the renderer's picture, sharing the
     /// camera's mouse controls (left drag orbits, right or middle drag pans, the wheel
     /// zooms). Returns the size in points of each.
-    pub(super) fn viewport_ui<D: Problem>(
+    pub(super) fn viewport_ui<D: View>(
         &mut self,
         ui: &mut egui::Ui,
         state: &mut ViewerState<D>,

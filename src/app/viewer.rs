@@ -1,14 +1,16 @@
 //! The viewer over any kind of scene: a [`ViewerState`] of whichever [`Kind`] is open, behind
 //! one object-safe trait, [`OpenViewer`], so that the window and the side panel never ask
-//! which kind it is. Opening a scene file goes through [`crate::kinds::dispatch`], the one
+//! which kind it is. Opening a scene file goes through [`crate::views::dispatch`], the one
 //! place that does.
 
+use super::ProblemUi;
 use super::state::{ViewerError, ViewerState, algorithm_title};
 use super::ui::{Actions, ViewerUi};
-use crate::kinds::{self, Kind, SceneFile, Visit};
+use crate::kinds::SceneFile;
 use crate::planner::Algorithm;
 use crate::planner::parameters::Settings;
 use crate::render::{Camera, FrameDesc};
+use crate::views::{self, Drawn, ViewVisit};
 use std::any::Any;
 use std::path::Path;
 
@@ -78,7 +80,7 @@ pub trait OpenViewer: Any {
     ) -> egui::Vec2;
 }
 
-impl<P: Kind> OpenViewer for ViewerState<P> {
+impl<P: ProblemUi> OpenViewer for ViewerState<P> {
     fn as_any(&self) -> &dyn Any {
         self
     }
@@ -193,10 +195,10 @@ struct MakeViewer<F> {
     tune: F,
 }
 
-impl<F: FnOnce(Settings) -> Settings> Visit for MakeViewer<F> {
+impl<F: FnOnce(Settings) -> Settings> ViewVisit for MakeViewer<F> {
     type Output = Result<Viewer, ViewerError>;
 
-    fn visit<K: Kind>(self, problem: K) -> Result<Viewer, ViewerError> {
+    fn visit<K: ProblemUi>(self, problem: Drawn<K>) -> Result<Viewer, ViewerError> {
         let settings = (self.tune)(problem.settings());
         ViewerState::with_settings(problem, settings, self.algorithm, self.seed).map(Viewer::new)
     }
@@ -204,7 +206,7 @@ impl<F: FnOnce(Settings) -> Settings> Visit for MakeViewer<F> {
 
 impl Viewer {
     /// The viewer of `state`.
-    pub fn new<P: Kind>(state: ViewerState<P>) -> Self {
+    pub fn new<P: ProblemUi>(state: ViewerState<P>) -> Self {
         Self(Box::new(state))
     }
 
@@ -225,7 +227,7 @@ impl Viewer {
         seed: u64,
         tune: impl FnOnce(Settings) -> Settings,
     ) -> Result<Self, ViewerError> {
-        kinds::dispatch(
+        views::dispatch(
             scene,
             MakeViewer {
                 algorithm,
@@ -236,17 +238,17 @@ impl Viewer {
     }
 
     /// The state, when a scene of problem `P` is open.
-    pub fn state<P: Kind>(&self) -> Option<&ViewerState<P>> {
+    pub fn state<P: ProblemUi>(&self) -> Option<&ViewerState<P>> {
         self.0.as_any().downcast_ref()
     }
 
     /// The state, mutably.
-    pub fn state_mut<P: Kind>(&mut self) -> Option<&mut ViewerState<P>> {
+    pub fn state_mut<P: ProblemUi>(&mut self) -> Option<&mut ViewerState<P>> {
         self.0.as_any_mut().downcast_mut()
     }
 
     /// The state, taken out, when a scene of problem `P` is open.
-    pub fn into_state<P: Kind>(self) -> Option<ViewerState<P>> {
+    pub fn into_state<P: ProblemUi>(self) -> Option<ViewerState<P>> {
         self.0.into_any().downcast().ok().map(|b| *b)
     }
 
@@ -265,7 +267,7 @@ impl Viewer {
     /// error (unreadable or invalid file, an invalid start or goal) nothing changes and the
     /// error says why.
     pub fn open_scene(&mut self, path: &Path) -> Result<(), ViewerError> {
-        self.open_scene_file(kinds::load_any_file(path)?)
+        self.open_scene_file(crate::kinds::load_any_file(path)?)
     }
 
     /// Replaces the scene by `scene`, as [`Viewer::open_scene`] does.

@@ -9,15 +9,16 @@
 use super::view::{headless_job, shown_algorithms};
 use crate::{CameraArg, ViewArgs, load_any_scene};
 use anyhow::{Result, anyhow, bail};
-use flycrane::kinds::{self, Kind, Visit};
+use flycrane::app::ProblemUi;
 use flycrane::output::Output;
 use flycrane::planner::metrics::{arc_lengths, point_at};
 use flycrane::planner::{Algorithm, Planner, Smoothing};
 use flycrane::planning::Job;
-use flycrane::problem::{Moment, Problem, StateOf, TreeSegments, share_scale};
+use flycrane::problem::StateOf;
 use flycrane::recording::{self, Format, Schedule, ffmpeg};
 use flycrane::render::compare::render_side_by_side;
 use flycrane::render::{FrameDesc, Headless};
+use flycrane::views::{self, Drawn, Moment, TreeSegments, View, ViewVisit, share_scale};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -35,7 +36,7 @@ pub fn record(args: &ViewArgs) -> Result<ExitCode> {
         ffmpeg::available()?;
     }
     let scene = load_any_scene(args.scene.as_deref())?;
-    kinds::dispatch(scene, Film { args, path, format })?
+    views::dispatch(scene, Film { args, path, format })?
 }
 
 /// A film of one problem.
@@ -46,7 +47,7 @@ struct Film<'a> {
 }
 
 /// One planner being filmed.
-struct Filmed<D: Problem> {
+struct Filmed<D: View> {
     algorithm: Algorithm,
     planner: Planner<Arc<D::Space>>,
     tree: TreeSegments,
@@ -58,8 +59,8 @@ struct Filmed<D: Problem> {
     path: Option<Vec<StateOf<D>>>,
 }
 
-impl<D: Problem> Filmed<D> {
-    fn new(domain: &D, job: &Job, algorithm: Algorithm, id: u64) -> Result<Self> {
+impl<D: View> Filmed<D> {
+    fn new(domain: &Drawn<D>, job: &Job, algorithm: Algorithm, id: u64) -> Result<Self> {
         let mut params = job.settings.params;
         params.algorithm = algorithm;
         let [start, goal] = domain.ends();
@@ -89,7 +90,7 @@ impl<D: Problem> Filmed<D> {
     }
 
     /// Steps as [`Self::step_until`] does, then brings the drawn tree and path up to date.
-    fn advance(&mut self, target: u64, job: &Job, domain: &D) {
+    fn advance(&mut self, target: u64, job: &Job, domain: &Drawn<D>) {
         self.step_until(target);
         if self.algorithm.rewires(self.planner.is_solved()) {
             // Rewired edges moved: draw the tree afresh.
@@ -136,12 +137,12 @@ impl<D: Problem> Filmed<D> {
     }
 }
 
-impl Visit for Film<'_> {
+impl ViewVisit for Film<'_> {
     type Output = Result<ExitCode>;
 
-    fn visit<K: Kind>(self, problem: K) -> Result<ExitCode> {
+    fn visit<K: ProblemUi>(self, problem: Drawn<K>) -> Result<ExitCode> {
         let args = self.args;
-        let (job, mut headless) = headless_job(&problem, args)?;
+        let (job, mut headless) = headless_job(problem.problem(), args)?;
         let algorithms = shown_algorithms(args, &job);
         let frames = ((f64::from(args.fps) * args.duration).round() as u32).max(1);
         let mut solved_at = None;
@@ -219,8 +220,8 @@ impl Visit for Film<'_> {
 
 /// One frame: each run's tree and path, the FlyCrane at the start while growing and along
 /// the path in the playback (with its gauges); `orbit`, the camera's turn so far.
-fn draw<D: Problem>(
-    domain: &D,
+fn draw<D: View>(
+    domain: &Drawn<D>,
     runs: &[Filmed<D>],
     (job, playback, orbit): (&Job, Option<f64>, Option<f32>),
     (width, height): (u32, u32),

@@ -6,17 +6,18 @@
 
 use crate::{ViewArgs, load_any_scene};
 use anyhow::{Result, anyhow, bail};
+use flycrane::app::ProblemUi;
 use flycrane::app::window::RunReport;
 use flycrane::app::{Viewer, WindowOptions, WindowReport};
-use flycrane::kinds::{self, Kind, Visit};
 use flycrane::output::Output;
 use flycrane::planner::metrics::{arc_lengths, path_metrics, point_at};
 use flycrane::planner::parameters::Settings;
 use flycrane::planner::{Algorithm, Control, Expansion, Outcome, Planner, Smoothing};
 use flycrane::planning::Job;
-use flycrane::problem::{Moment, Problem, StateOf, TreeSegments, share_scale};
+use flycrane::problem::{Problem, StateOf};
 use flycrane::render::compare::render_side_by_side;
 use flycrane::render::{FrameDesc, Headless};
+use flycrane::views::{self, Drawn, Moment, TreeSegments, View, ViewVisit, share_scale};
 use std::process::ExitCode;
 use std::sync::Arc;
 use std::time::Instant;
@@ -137,7 +138,7 @@ pub fn view(args: &ViewArgs) -> Result<ExitCode> {
     };
     let out = Output::check(out_path, "--render")?;
     let scene = load_any_scene(args.scene.as_deref())?;
-    kinds::dispatch(scene, Render { args, out })?
+    views::dispatch(scene, Render { args, out })?
 }
 
 /// `view --render` on one problem: plan, draw the final frame, write the PNG whole.
@@ -146,12 +147,12 @@ struct Render<'a> {
     out: Output,
 }
 
-impl Visit for Render<'_> {
+impl ViewVisit for Render<'_> {
     type Output = Result<ExitCode>;
 
-    fn visit<K: Kind>(self, problem: K) -> Result<ExitCode> {
+    fn visit<K: ProblemUi>(self, problem: Drawn<K>) -> Result<ExitCode> {
         let args = self.args;
-        let (job, mut headless) = headless_job(&problem, args)?;
+        let (job, mut headless) = headless_job(problem.problem(), args)?;
         let (image, summary) = render(&problem, &job, args, &mut headless)?;
         let mut png = Vec::new();
         image
@@ -201,8 +202,8 @@ struct Pictured<St> {
 
 /// Plans with `algorithm` as `job` says on `domain` and keeps what the picture shows (with
 /// `with_costs`, the path's MW and maxC among the status lines).
-fn plan_for_picture<D: Problem>(
-    domain: &D,
+fn plan_for_picture<D: View>(
+    domain: &Drawn<D>,
     job: &Job,
     algorithm: Algorithm,
     id: u64,
@@ -290,8 +291,8 @@ fn plan_for_picture<D: Problem>(
 
 /// Plans on `domain` and draws the final frame (with `--compare`, `--versus`'s beside the planner's, the
 /// two trees on one cost scale); returns the picture and a summary line.
-fn render<D: Problem>(
-    domain: &D,
+fn render<D: View>(
+    domain: &Drawn<D>,
     job: &Job,
     args: &ViewArgs,
     headless: &mut Headless,

@@ -204,7 +204,7 @@ fn plan_solves_every_shipped_cost_map_and_writes_a_valid_path_json() {
 /// refinement control refused, for `algorithm` on `scene`.
 fn means(scene: &CostMapScene, algorithm: Algorithm) -> (f64, f64, u64) {
     let (mut mw, mut max_cost, mut refused) = (0.0, 0.0, 0);
-    let problem = CostMapProblem::new(scene.clone()).expect("the map is drawable");
+    let problem = CostMapProblem::new(scene.clone());
     for seed in 1..=20 {
         let job = Job::for_problem(&problem, algorithm, seed);
         let run = planning::run(&problem, &job, &mut Unobserved).expect("the planner starts");

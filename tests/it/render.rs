@@ -10,14 +10,14 @@
 use crate::common;
 
 use common::{flycrane, manifest_dir};
-use flycrane::kinds::flycrane::{FrameBuilder, FrameContent};
 use flycrane::model::Configuration;
-use flycrane::problem::TreeSegments;
 use flycrane::render::colormap::margin_srgb;
 use flycrane::render::lines::TreeBuffer;
 use flycrane::render::palette::{GOAL_GHOST, PATH, START_GHOST};
 use flycrane::render::{Camera, Headless, TreeLines, TreeSegment};
 use flycrane::scene::{self, Scene};
+use flycrane::views::TreeSegments;
+use flycrane::views::flycrane::{FrameBuilder, FrameContent};
 use glam::Vec3;
 use image::{Rgba, RgbaImage};
 use std::path::PathBuf;

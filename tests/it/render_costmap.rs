@@ -10,16 +10,16 @@
 use crate::common;
 
 use common::manifest_dir;
-use flycrane::kinds::costmap::draw::{
-    CostMapContent, CostMapFrameBuilder, OBSTACLE, Q_NEAR, Q_NEW, Q_RAND, StepMarkers,
-};
 use flycrane::planner::{Algorithm, Params, Planner, Space};
-use flycrane::problem::TreeSegments;
 use flycrane::render::colormap::{srgb_to_linear, viridis};
 use flycrane::render::compare::render_side_by_side;
 use flycrane::render::palette::PATH;
 use flycrane::render::{FrameDesc, Headless};
 use flycrane::spaces::{CostMap, Hill};
+use flycrane::views::TreeSegments;
+use flycrane::views::costmap::draw::{
+    CostMapContent, CostMapFrameBuilder, OBSTACLE, Q_NEAR, Q_NEW, Q_RAND, StepMarkers,
+};
 use image::{Rgba, RgbaImage};
 use std::path::PathBuf;
 

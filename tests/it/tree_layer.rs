@@ -3,10 +3,10 @@
 //! rewired edge, another colour scale or another camera redraws the layer whole. Needs a
 //! graphics adapter (Mesa's lavapipe without a GPU) with 4× MSAA, which the layer needs.
 
-use flycrane::kinds::flycrane::{FrameBuilder, FrameContent};
 use flycrane::render::tree_layer::LayerStats;
 use flycrane::render::{Camera, FrameDesc, Headless, TreeLines, TreeSegment};
 use flycrane::scene;
+use flycrane::views::flycrane::{FrameBuilder, FrameContent};
 use image::RgbaImage;
 
 const SIZE: (u32, u32) = (480, 300);

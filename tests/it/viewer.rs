@@ -15,6 +15,7 @@ use flycrane::app::{Viewer, ViewerState, ViewerUi};
 use flycrane::kinds::{CostMapProblem, FlyCraneProblem};
 use flycrane::planner::Algorithm;
 use flycrane::scene::builtin;
+use flycrane::views::Drawn;
 use std::time::{Duration, Instant};
 
 type App = (ViewerUi, Viewer);
@@ -1024,7 +1025,7 @@ fn rewired_edges_are_drawn_where_they_now_are_and_the_best_path_follows() {
         flycrane::kinds::SceneFile::CostMap(s) => s,
         _ => panic!("ridges is a cost map"),
     };
-    let problem = CostMapProblem::new(scene.clone()).expect("drawable");
+    let problem = Drawn::new(CostMapProblem::new(scene.clone())).expect("drawable");
     let mut state = ViewerState::with_domain(problem, Algorithm::TrrtStar, 1).expect("valid");
     state.step(4000);
     let start = Instant::now();
@@ -1050,11 +1051,9 @@ fn rewired_edges_are_drawn_where_they_now_are_and_the_best_path_follows() {
     let shown = run.raw_path().map(<[_]>::to_vec);
     let best = run.best_cost();
     let planner = state.into_planner().expect("the planner");
-    let problem = CostMapProblem::new(scene).expect("drawable");
-    let mut fresh = flycrane::problem::TreeSegments::new(0);
-    fresh.extend_from_placed(planner.trees(), |s| {
-        flycrane::problem::Problem::node_point(&problem, s)
-    });
+    let problem = Drawn::new(CostMapProblem::new(scene)).expect("drawable");
+    let mut fresh = flycrane::views::TreeSegments::new(0);
+    fresh.extend_from_placed(planner.trees(), |s| problem.node_point(s));
     // The window draws the two trees' edges in the order their nodes came, a fresh list
     // tree by tree: the same edges, in another order.
     let sorted = |segments: &[flycrane::render::TreeSegment]| {

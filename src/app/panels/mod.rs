@@ -16,7 +16,7 @@ pub mod view_options;
 pub mod widgets;
 
 use super::state::ViewerState;
-use crate::problem::Problem;
+use crate::views::View;
 use egui::Color32;
 
 /// Invalid, violated, out of range.
@@ -27,7 +27,7 @@ pub const GREEN: Color32 = Color32::from_rgb(90, 190, 110);
 pub const AMBER: Color32 = Color32::from_rgb(240, 190, 80);
 
 /// New planners from the start and goal; why not, as the state's notice.
-pub fn reset<D: Problem>(state: &mut ViewerState<D>) {
+pub fn reset<D: View>(state: &mut ViewerState<D>) {
     if let Err(e) = state.reset() {
         state.notice = Some(e.to_string());
     }

@@ -5,7 +5,7 @@
 use super::AMBER;
 use crate::app::state::ViewerState;
 use crate::planner::parameters::{Kind, PARAMETERS, Parameter};
-use crate::problem::Problem;
+use crate::views::View;
 use egui::RichText;
 
 /// The parameters panel.
@@ -13,7 +13,7 @@ pub struct ParametersPanel;
 
 impl ParametersPanel {
     /// The sliders, the seed and the notice.
-    pub fn ui<D: Problem>(&self, ui: &mut egui::Ui, state: &mut ViewerState<D>) {
+    pub fn ui<D: View>(&self, ui: &mut egui::Ui, state: &mut ViewerState<D>) {
         ui.label(RichText::new("Parameters").strong());
         for p in PARAMETERS.iter().filter(|p| p.slider.is_some()) {
             parameter_ui(ui, state, p);
@@ -38,7 +38,7 @@ impl ParametersPanel {
 
 /// One parameter's slider, its range and scale from the parameter table; a change goes to
 /// the state (live on the running planners, or at the next reset).
-fn parameter_ui<D: Problem>(ui: &mut egui::Ui, state: &mut ViewerState<D>, p: &Parameter) {
+fn parameter_ui<D: View>(ui: &mut egui::Ui, state: &mut ViewerState<D>, p: &Parameter) {
     let Some(mut value) = state.settings().get(p.name) else {
         return;
     };

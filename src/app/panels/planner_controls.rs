@@ -6,7 +6,7 @@ use super::reset;
 use crate::app::shortcuts::{Action, hint};
 use crate::app::state::{ViewerState, algorithm_title};
 use crate::planner::Algorithm;
-use crate::problem::Problem;
+use crate::views::View;
 use egui::RichText;
 
 /// The planner-controls panel.
@@ -14,7 +14,7 @@ pub struct PlannerControls;
 
 impl PlannerControls {
     /// The planner choice, the run buttons and step-by-step mode.
-    pub fn ui<D: Problem>(&self, ui: &mut egui::Ui, state: &mut ViewerState<D>) {
+    pub fn ui<D: View>(&self, ui: &mut egui::Ui, state: &mut ViewerState<D>) {
         ui.horizontal_wrapped(|ui| {
             ui.label(if state.is_comparing() {
                 "right"
@@ -100,7 +100,7 @@ impl PlannerControls {
 
 /// The last expansion of each run in words (step-by-step mode), and where its points are
 /// drawn.
-fn step_captions_ui<D: Problem>(ui: &mut egui::Ui, state: &ViewerState<D>) {
+fn step_captions_ui<D: View>(ui: &mut egui::Ui, state: &ViewerState<D>) {
     let runs = state.runs();
     for run in runs {
         if runs.len() > 1 {

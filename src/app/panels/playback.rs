@@ -4,7 +4,7 @@
 
 use crate::app::ProblemUi;
 use crate::app::state::{ViewerState, algorithm_title};
-use crate::problem::Problem;
+use crate::views::View;
 use egui::RichText;
 use std::path::{Path, PathBuf};
 
@@ -40,7 +40,7 @@ fn with_suffix(file: &str, name: &str) -> PathBuf {
 
 impl PlaybackPanel {
     /// The file field and one save button per run with a path.
-    fn save_ui<D: Problem>(&mut self, ui: &mut egui::Ui, state: &ViewerState<D>) {
+    fn save_ui<D: View>(&mut self, ui: &mut egui::Ui, state: &ViewerState<D>) {
         let runs = state.runs();
         ui.horizontal(|ui| {
             let label = ui.label("save as");
@@ -118,7 +118,7 @@ impl PlaybackPanel {
 
 /// Writes run `k`'s path JSON to `file` whole (in the browser, a download); what happened,
 /// in words.
-fn save<D: Problem>(state: &ViewerState<D>, k: usize, file: &Path) -> String {
+fn save<D: View>(state: &ViewerState<D>, k: usize, file: &Path) -> String {
     let Some(report) = state.path_report(k) else {
         return "no path to save yet".into();
     };

@@ -5,7 +5,7 @@
 
 use crate::app::state::{ProfilePoint, ViewerState, algorithm_title};
 use crate::planner::Improvement;
-use crate::problem::Problem;
+use crate::views::View;
 use egui::{Color32, RichText};
 
 /// The plots panel.
@@ -32,7 +32,7 @@ impl PlotsPanel {
     /// The temperature against the iterations; after a solution, the cost along the path and
     /// the tension and force ranges along it (the paper's Fig. 6 for this one path, where the
     /// domain has ranges), with the playback's place marked. In compare mode, one line per run.
-    pub fn ui<D: Problem>(&self, ui: &mut egui::Ui, state: &ViewerState<D>) {
+    pub fn ui<D: View>(&self, ui: &mut egui::Ui, state: &ViewerState<D>) {
         let runs = state.runs();
         let label = |k: usize, what: &str| {
             if runs.len() > 1 {

@@ -2,7 +2,7 @@
 //! uphill moves, time) and, once found, its path's costs; why a stopped run stopped.
 
 use crate::app::state::{ViewerState, algorithm_title};
-use crate::problem::Problem;
+use crate::views::View;
 use egui::RichText;
 
 /// The stats panel.
@@ -11,7 +11,7 @@ pub struct StatsPanel;
 impl StatsPanel {
     /// The live statistics of each run (side by side in compare mode) and, once found, its
     /// path's costs.
-    pub fn ui<D: Problem>(&self, ui: &mut egui::Ui, state: &ViewerState<D>) {
+    pub fn ui<D: View>(&self, ui: &mut egui::Ui, state: &ViewerState<D>) {
         let runs = state.runs();
         let stats: Vec<_> = runs.iter().map(|r| r.stats()).collect();
         let status: Vec<String> = runs

@@ -6,9 +6,10 @@ use super::ViewerState;
 use crate::planner::Outcome;
 use crate::planner::smoothing::Smoothing;
 use crate::planning::{self, Job, PathFileError, PathReport};
-use crate::problem::{Problem, StateOf};
+use crate::problem::StateOf;
+use crate::views::View;
 
-impl<D: Problem> ViewerState<D> {
+impl<D: View> ViewerState<D> {
     /// Run `k`'s path as the path JSON `plan --out` writes, once it has one.
     pub fn path_report(&self, k: usize) -> Option<PathReport<D::Waypoint>> {
         let run = self.runs.get(k)?;
@@ -36,7 +37,7 @@ impl<D: Problem> ViewerState<D> {
             first_smoothed: None,
             progress: run.progress().to_vec(),
         };
-        Some(PathReport::new(&self.domain, &job, &result))
+        Some(PathReport::new(self.domain.problem(), &job, &result))
     }
 
     /// Shows `path` (at least two states) as the first run's path, for its playback; the
@@ -51,7 +52,7 @@ impl<D: Problem> ViewerState<D> {
 
     /// Plays back the path in a path JSON `text` (`plan --out`'s or the viewer's own).
     pub fn load_path_json(&mut self, text: &str) -> Result<(), PathFileError> {
-        let path = planning::read_path(&self.domain, text)?;
+        let path = planning::read_path(self.domain.problem(), text)?;
         self.load_path(path);
         Ok(())
     }

@@ -7,10 +7,12 @@
 use super::{PlannerRun, Playback, Stats, ViewerState, algorithm_title};
 use crate::planner::Outcome;
 use crate::planner::worker::Status;
-use crate::problem::{Moment, Problem, StateOf, StepPoints, TreeSegments};
+use crate::problem::StateOf;
 use crate::render::FrameDesc;
+use crate::views::View;
+use crate::views::{Moment, StepPoints, TreeSegments};
 
-impl<D: Problem> ViewerState<D> {
+impl<D: View> ViewerState<D> {
     /// Run `k`'s playback of the path it shows, keeping the shared place along the paths.
     pub(super) fn refresh_playback(&mut self, k: usize) {
         let place = self

@@ -1,0 +1,111 @@
+//! The FlyCrane's side panel: a configuration's nine drag fields (position in metres, angles
+//! in degrees), the six tension ranges and three thrusts at the shown configuration, and the
+//! cost-slice section.
+
+use crate::app::panels::slices::SlicePanel;
+use crate::app::panels::widgets::range_bar;
+use crate::app::panels::{GREEN, RED};
+use crate::app::{ProblemUi, ViewerState};
+use crate::kinds::flycrane::FlyCraneProblem;
+use crate::model::Configuration;
+use egui::RichText;
+
+impl ProblemUi for FlyCraneProblem {
+    fn extra_ui(ui: &mut egui::Ui, slice: &mut SlicePanel, state: &ViewerState<Self>) {
+        egui::CollapsingHeader::new("Cost slice")
+            .default_open(false)
+            .show(ui, |ui| {
+                ui.label(
+                    RichText::new(
+                        "c(q) over two coordinates, the other seven at the shown configuration",
+                    )
+                    .small()
+                    .weak(),
+                );
+                slice.ui(ui, state.space(), &state.shown_configuration());
+            });
+    }
+
+    fn state_fields(ui: &mut egui::Ui, id: &str, q: &mut Configuration) -> bool {
+        let mut changed = false;
+        let mut row = |ui: &mut egui::Ui, name: &str, unit: &str, values: [&mut f64; 3], speed| {
+            ui.horizontal(|ui| {
+                ui.label(RichText::new(name).small().monospace());
+                for v in values {
+                    changed |= ui
+                        .add(
+                            egui::DragValue::new(v)
+                                .speed(speed)
+                                .max_decimals(3)
+                                .suffix(unit),
+                        )
+                        .changed();
+                }
+            });
+        };
+        ui.push_id(id, |ui| {
+            let mut p = [q.position.x, q.position.y, q.position.z];
+            let [x, y, z] = &mut p;
+            row(ui, "x y z  ", " m", [x, y, z], 0.01);
+            q.position = crate::model::Vec3::new(p[0], p[1], p[2]);
+            let mut tt = [
+                q.tilt_torsion.phi.to_degrees(),
+                q.tilt_torsion.theta.to_degrees(),
+                q.tilt_torsion.sigma.to_degrees(),
+            ];
+            let [a, b, c] = &mut tt;
+            row(ui, "φ θ σ  ", "°", [a, b, c], 0.2);
+            q.tilt_torsion.phi = tt[0].to_radians();
+            q.tilt_torsion.theta = tt[1].to_radians();
+            q.tilt_torsion.sigma = tt[2].to_radians();
+            let mut alpha = q.alpha.map(f64::to_degrees);
+            let [a, b, c] = &mut alpha;
+            row(ui, "α16 α23 α45", "°", [a, b, c], 0.2);
+            q.alpha = alpha.map(f64::to_radians);
+        });
+        changed
+    }
+
+    fn shown_details(ui: &mut egui::Ui, state: &ViewerState<Self>, k: usize) {
+        let q = state.shown_of(k);
+        let report = state.inspect(&q);
+        let params = state.scene().crane.params();
+        match (report.tension_min, report.tension_max) {
+            (Some(low), Some(high)) => {
+                ui.label(RichText::new("tension ranges (N) in [f_min, f_max]").small());
+                for i in 0..6 {
+                    let (f_min, f_max) = (params.tension_min[i], params.tension_max[i]);
+                    let inside = low[i] >= f_min && high[i] <= f_max;
+                    range_bar(
+                        ui,
+                        &format!("cable {}", i + 1),
+                        (f_min, f_max),
+                        (low[i], high[i]),
+                        if inside { GREEN } else { RED },
+                    );
+                }
+            }
+            _ => {
+                ui.label(RichText::new("statically infeasible here").color(RED));
+            }
+        }
+        if let Some(thrust) = report.thrust_max {
+            ui.label(RichText::new("largest thrust (N) against the robot's maximum").small());
+            for (j, t) in thrust.iter().enumerate() {
+                let h = params.max_thrust[j];
+                range_bar(
+                    ui,
+                    &format!("robot {}", j + 1),
+                    (0.0, h),
+                    (0.0, *t),
+                    if *t <= h { GREEN } else { RED },
+                );
+            }
+        }
+        if !report.valid {
+            for v in &report.violations {
+                ui.label(RichText::new(v).color(RED).small());
+            }
+        }
+    }
+}
