@@ -24,14 +24,14 @@
 mod free_flycrane;
 
 use flycrane::planner::nearest::{NearestIndex, NearestStrategy};
-use flycrane::planner::{Params, Planner, Space};
+use flycrane::planner::{Params, Space, TreePlanner};
 use rand::{RngExt, SeedableRng};
 use std::hint::black_box;
 use std::time::Instant;
 
 /// Runs `n` expansions of `planner`.
 #[inline(never)]
-fn expansions<S: Space>(planner: &mut Planner<S>, n: usize) {
+fn expansions<S: Space>(planner: &mut TreePlanner<S>, n: usize) {
     for _ in 0..n {
         black_box(planner.step());
     }

@@ -5,14 +5,14 @@
 //! transition test and refinement control, the tree. The step δ is the scenes' default 0.3 m
 //! and 0.05 m (a denser tree, so that most random samples lie far from it: the hard case for an
 //! exact nearest neighbour); `trrt_traced` is T-RRT with step tracing on
-//! (`Planner::set_tracing`), the cost of recording a [`flycrane::planner::StepTrace`];
+//! (`TreePlanner::set_tracing`), the cost of recording a [`flycrane::planner::StepTrace`];
 //! `rrtstar` and `trrtstar` add choose-parent and rewiring over the k = 31 nearest nodes
 //! (k-nearest query, edge costs at the edge resolution, subtree updates): the optimal
 //! planners' overhead beside T-RRT's.
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use flycrane::planner::nearest::{NearestIndex, NearestStrategy};
-use flycrane::planner::{Algorithm, Params};
+use flycrane::planner::{Algorithm, Params, Planner};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::hint::black_box;
@@ -111,6 +111,34 @@ fn overhead(c: &mut Criterion) {
             });
         }
     }
+    // T-RRT stepped as every tool steps it, through the `Planner` trait object (one virtual
+    // call per step): beside `trrt/Buckets`, the trait's overhead.
+    let params = Params {
+        bidirectional: false,
+        goal_bias: 0.0,
+        ..Params::default()
+    };
+    let grown = || -> Box<dyn Planner<_>> { Box::new(free_flycrane::grown(&space, params, false)) };
+    let mut planner = grown();
+    group.bench_function("trrt_as_planner/Buckets", |b| {
+        b.iter_custom(|iters| {
+            let mut total = std::time::Duration::ZERO;
+            let mut left = iters;
+            while left > 0 {
+                if planner.nodes() > 11_000 || planner.is_finished() {
+                    planner = grown();
+                }
+                let run = left.min(100);
+                let t = std::time::Instant::now();
+                for _ in 0..run {
+                    black_box(planner.step());
+                }
+                total += t.elapsed();
+                left -= run;
+            }
+            total
+        })
+    });
     group.finish();
 }
 

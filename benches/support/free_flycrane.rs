@@ -1,7 +1,7 @@
 //! What the planner benches share: FlyCrane embeddings, and a space over them whose own costs
 //! are next to nothing, so that what is measured is the planner.
 
-use flycrane::planner::{Params, Planner, Space};
+use flycrane::planner::{Params, Space, TreePlanner};
 use flycrane::spaces::FlyCraneSpace;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -86,9 +86,10 @@ pub fn grown(
     space: &Arc<FreeFlyCrane>,
     params: Params,
     tracing: bool,
-) -> Planner<Arc<FreeFlyCrane>> {
+) -> TreePlanner<Arc<FreeFlyCrane>> {
     let (start, goal) = (space.pool[0], space.pool[1].map(|x| x + 100.0));
-    let mut p = Planner::new(space.clone(), start, goal, params, 3).expect("valid start and goal");
+    let mut p =
+        TreePlanner::new(space.clone(), start, goal, params, 3).expect("valid start and goal");
     p.set_tracing(tracing);
     while p.nodes() < 10_000 {
         p.step();

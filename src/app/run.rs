@@ -94,7 +94,7 @@ impl<D: View> PlannerRun<D> {
     ) -> Result<Self, ViewerError> {
         let mut params = settings.params;
         params.algorithm = algorithm;
-        let planner = Planner::new(
+        let planner = crate::planning::make_planner(
             Arc::clone(domain.space()),
             ends[0].clone(),
             ends[1].clone(),
@@ -322,7 +322,7 @@ impl<D: View> PlannerRun<D> {
     }
 
     /// Stops the worker and hands the planner back.
-    pub(super) fn into_planner(self) -> Option<Planner<SharedSpace<D>>> {
+    pub(super) fn into_planner(self) -> Option<Box<dyn Planner<SharedSpace<D>>>> {
         self.worker.stop()
     }
 

@@ -381,7 +381,7 @@ impl<D: View> ViewerState<D> {
     }
 
     /// Stops the workers and hands the first planner back (tests look at its parameters).
-    pub fn into_planner(self) -> Option<Planner<SharedSpace<D>>> {
+    pub fn into_planner(self) -> Option<Box<dyn Planner<SharedSpace<D>>>> {
         self.runs.into_iter().next()?.into_planner()
     }
 }

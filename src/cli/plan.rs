@@ -54,7 +54,7 @@ impl Progress {
         }
     }
 
-    fn update<S: Space>(&mut self, started: Instant, planner: &Planner<S>) {
+    fn update<S: Space>(&mut self, started: Instant, planner: &dyn Planner<S>) {
         let Some(bar) = &self.bar else { return };
         if self.last.elapsed() < Duration::from_millis(100) {
             return;
@@ -121,7 +121,7 @@ impl Visit for Plan<'_> {
         let show = !args.quiet && std::io::IsTerminal::is_terminal(&std::io::stderr());
         let mut progress = Progress::new(show, job.settings.limits().max_time);
         let started = Instant::now();
-        let mut observer = |p: &Planner<_>, _: &Expansion| {
+        let mut observer = |p: &dyn Planner<_>, _: &Expansion| {
             progress.update(started, p);
             Control::Continue
         };

@@ -13,7 +13,7 @@ use flycrane::app::ProblemUi;
 use flycrane::output::Output;
 use flycrane::planner::metrics::{arc_lengths, point_at};
 use flycrane::planner::{Algorithm, Planner, Smoothing};
-use flycrane::planning::Job;
+use flycrane::planning::{self, Job};
 use flycrane::problem::StateOf;
 use flycrane::recording::{self, Format, Schedule, ffmpeg};
 use flycrane::render::compare::render_side_by_side;
@@ -49,7 +49,7 @@ struct Film<'a> {
 /// One planner being filmed.
 struct Filmed<D: View> {
     algorithm: Algorithm,
-    planner: Planner<Arc<D::Space>>,
+    planner: Box<dyn Planner<Arc<D::Space>>>,
     tree: TreeSegments,
     id: u64,
     /// Its expansion limit and time limit (a run without a path stops there).
@@ -64,8 +64,9 @@ impl<D: View> Filmed<D> {
         let mut params = job.settings.params;
         params.algorithm = algorithm;
         let [start, goal] = domain.ends();
-        let planner = Planner::new(Arc::clone(domain.space()), start, goal, params, job.seed)
-            .map_err(|e| anyhow!("{}: {e}", domain.source()))?;
+        let planner =
+            planning::make_planner(Arc::clone(domain.space()), start, goal, params, job.seed)
+                .map_err(|e| anyhow!("{}: {e}", domain.source()))?;
         let limits = job.settings.limits();
         Ok(Self {
             algorithm,

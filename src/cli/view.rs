@@ -13,7 +13,7 @@ use flycrane::output::Output;
 use flycrane::planner::metrics::{arc_lengths, path_metrics, point_at};
 use flycrane::planner::parameters::Settings;
 use flycrane::planner::{Algorithm, Control, Expansion, Outcome, Planner, Smoothing};
-use flycrane::planning::Job;
+use flycrane::planning::{self, Job};
 use flycrane::problem::{Problem, StateOf};
 use flycrane::render::compare::render_side_by_side;
 use flycrane::render::{FrameDesc, Headless};
@@ -212,7 +212,7 @@ fn plan_for_picture<D: View>(
     let mut params = job.settings.params;
     params.algorithm = algorithm;
     let [start, goal] = domain.ends();
-    let mut planner = Planner::new(
+    let mut planner = planning::make_planner(
         Arc::clone(domain.space()),
         start.clone(),
         goal,
@@ -221,7 +221,7 @@ fn plan_for_picture<D: View>(
     )
     .map_err(|e| anyhow!("{}: {e}", domain.source()))?;
     let started = Instant::now();
-    let mut observer = |_: &Planner<Arc<D::Space>>, _: &Expansion| Control::Continue;
+    let mut observer = |_: &dyn Planner<Arc<D::Space>>, _: &Expansion| Control::Continue;
     let outcome = planner.run(&job.settings.limits(), &mut observer);
     let time_s = started.elapsed().as_secs_f64();
     let mut tree = TreeSegments::new(id);

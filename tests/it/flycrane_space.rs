@@ -3,7 +3,7 @@
 //! a valid path on the built-in Rescue scene's open street.
 
 use flycrane::model::{Configuration, CraneState, TiltTorsion};
-use flycrane::planner::{Algorithm, Params, Planner, Space};
+use flycrane::planner::{Algorithm, Params, Space, TreePlanner};
 use flycrane::scene::builtin;
 use flycrane::spaces::FlyCraneSpace;
 use rand::SeedableRng;
@@ -91,7 +91,7 @@ fn rrt_crosses_the_open_street_on_valid_edges() {
             algorithm,
             ..Params::default()
         };
-        let mut p = Planner::new(space(), start, goal, params, 1).unwrap();
+        let mut p = TreePlanner::new(space(), start, goal, params, 1).unwrap();
         while !p.is_solved() && p.expansions() < 50_000 {
             p.step();
         }

@@ -6,7 +6,7 @@
 //! same run.
 
 use flycrane::planner::path_cost::path_cost;
-use flycrane::planner::{Algorithm, Limits, Outcome, Params, Planner, Space, Unobserved};
+use flycrane::planner::{Algorithm, Limits, Outcome, Params, Space, TreePlanner, Unobserved};
 use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
 
@@ -47,8 +47,8 @@ fn hills() -> flycrane::spaces::CostMap {
 }
 
 /// A planner on [`hills`] from (1, 5) to (9, 5).
-fn on_hills(params: Params, seed: u64) -> Planner<flycrane::spaces::CostMap> {
-    Planner::new(hills(), [1.0, 5.0], [9.0, 5.0], params, seed).expect("valid ends")
+fn on_hills(params: Params, seed: u64) -> TreePlanner<flycrane::spaces::CostMap> {
+    TreePlanner::new(hills(), [1.0, 5.0], [9.0, 5.0], params, seed).expect("valid ends")
 }
 
 fn params(algorithm: Algorithm, step: f64, weight: f64) -> Params {
@@ -64,7 +64,7 @@ fn params(algorithm: Algorithm, step: f64, weight: f64) -> Params {
 /// Every node's cost-to-come equals its path's cost from the root, recomputed edge by edge;
 /// in a goal tree that keeps costs to go (T-RRT* with two trees), every node's cost to go
 /// equals its path's cost to the goal. Returns how many trees keep costs.
-fn assert_costs_consistent<S: Space>(p: &Planner<S>, what: &str) -> usize {
+fn assert_costs_consistent<S: Space>(p: &TreePlanner<S>, what: &str) -> usize {
     let (res, w) = (p.params().edge_resolution, p.params().length_weight);
     let mut kept = 0;
     for (t, tree) in p.trees().iter().enumerate() {
@@ -130,7 +130,7 @@ fn costs_to_come_stay_consistent_after_every_rewire() {
 fn two_tree_t_rrt_star_rewires_its_goal_tree_by_cost_to_go_until_the_trees_meet() {
     let mut goal_tree = 0;
     for seed in 1..=3 {
-        let mut p = Planner::new(
+        let mut p = TreePlanner::new(
             Ramp { wall: true },
             [0.1, 0.2],
             [0.9, 0.2],
@@ -251,7 +251,7 @@ fn a_target_cost_stops_the_run_once_reached() {
 fn mean_best_on_ramp(algorithm: Algorithm, n: u64, weight: f64, beta: f64) -> f64 {
     let total: f64 = (1..=5)
         .map(|seed| {
-            let mut p = Planner::new(
+            let mut p = TreePlanner::new(
                 Ramp { wall: false },
                 [0.1, 0.5],
                 [0.9, 0.5],
@@ -369,7 +369,7 @@ fn two_tree_at_rrt_is_t_rrt_until_its_first_path_then_one_tree_improves_it() {
 fn the_same_seed_gives_the_same_run() {
     for algorithm in OPTIMAL {
         let run = |seed| {
-            let mut p = Planner::new(
+            let mut p = TreePlanner::new(
                 Ramp { wall: true },
                 [0.1, 0.2],
                 [0.9, 0.2],

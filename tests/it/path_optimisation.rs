@@ -7,7 +7,7 @@ use flycrane::planner::metrics::path_metrics;
 use flycrane::planner::path_cost::path_cost;
 use flycrane::planner::path_optimisation::{Moves, PathOptimiser};
 use flycrane::planner::smoothing::{Smoothing, shortcut};
-use flycrane::planner::{Algorithm, Params, Planner, Space};
+use flycrane::planner::{Algorithm, Params, Space, TreePlanner};
 use flycrane::spaces::FlyCraneSpace;
 use proptest::prelude::*;
 use rand::SeedableRng;
@@ -113,7 +113,7 @@ fn optimised_paths_join_the_tree_and_the_best_cost_is_the_paths_recomputed() {
             ..Params::default()
         };
         let mut p =
-            Planner::new(std::sync::Arc::clone(&space), a, b, params, 2).expect("valid ends");
+            TreePlanner::new(std::sync::Arc::clone(&space), a, b, params, 2).expect("valid ends");
         for _ in 0..1500 {
             p.step();
         }
@@ -145,7 +145,7 @@ fn without_path_optimisation_the_published_planner_runs_and_says_so() {
         ..Params::default()
     };
     assert_eq!(params.planner_name(), "atrrt-published");
-    let mut p = Planner::new(space, a, b, params, 2).expect("valid ends");
+    let mut p = TreePlanner::new(space, a, b, params, 2).expect("valid ends");
     for _ in 0..500 {
         p.step();
     }

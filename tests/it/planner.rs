@@ -4,7 +4,7 @@
 use flycrane::planner::metrics::{PathMetrics, path_metrics};
 use flycrane::planner::smoothing::{Smoothing, shortcut};
 use flycrane::planner::{
-    Algorithm, Control, Expansion, Limits, Outcome, Params, Planner, Space, Unobserved,
+    Algorithm, Control, Expansion, Limits, Outcome, Params, Space, TreePlanner, Unobserved,
 };
 use flycrane::spaces::{CostMap, Hill};
 use std::collections::HashSet;
@@ -54,7 +54,7 @@ fn params_with(algorithm: Algorithm, bidirectional: bool) -> Params {
 
 fn solve_with(algorithm: Algorithm, bidirectional: bool, seed: u64) -> (Vec<[f64; 2]>, u64) {
     let params = params_with(algorithm, bidirectional);
-    let mut p = Planner::new(map(), [1.0, 5.0], [9.0, 5.0], params, seed).unwrap();
+    let mut p = TreePlanner::new(map(), [1.0, 5.0], [9.0, 5.0], params, seed).unwrap();
     while !p.is_solved() {
         p.step();
         assert!(
@@ -141,7 +141,7 @@ fn trrt_paths_have_less_mechanical_work_and_integral_cost_than_rrt_paths_two_tre
 fn parameters_change_between_steps_and_refinement_control_bites() {
     let params = params_with(Algorithm::Trrt, false);
     // The goal walled off, so that the search cannot end early.
-    let mut p = Planner::new(walled_map(), [1.0, 5.0], [9.0, 5.0], params, 3).unwrap();
+    let mut p = TreePlanner::new(walled_map(), [1.0, 5.0], [9.0, 5.0], params, 3).unwrap();
     for _ in 0..300 {
         p.step();
     }
@@ -177,7 +177,7 @@ fn a_walled_off_goal_is_never_reached() {
     for algorithm in [Algorithm::Rrt, Algorithm::Trrt] {
         for trees in TREES {
             let params = params_with(algorithm, trees);
-            let mut p = Planner::new(space.clone(), [1.0, 5.0], [9.0, 5.0], params, 1).unwrap();
+            let mut p = TreePlanner::new(space.clone(), [1.0, 5.0], [9.0, 5.0], params, 1).unwrap();
             let limits = Limits {
                 max_expansions: Some(5000),
                 ..Limits::default()
@@ -193,11 +193,11 @@ fn a_walled_off_goal_is_never_reached() {
 fn the_observer_sees_every_node_once_and_can_stop_the_run() {
     for trees in TREES {
         let params = params_with(Algorithm::Trrt, trees);
-        let mut p = Planner::new(map(), [1.0, 5.0], [9.0, 5.0], params, 5).unwrap();
+        let mut p = TreePlanner::new(map(), [1.0, 5.0], [9.0, 5.0], params, 5).unwrap();
         let mut seen = HashSet::new();
         let mut calls = 0u64;
         let mut goal_pushes = 0usize;
-        let mut observer = |p: &Planner<CostMap>, e: &Expansion| {
+        let mut observer = |p: &dyn flycrane::planner::Planner<CostMap>, e: &Expansion| {
             calls += 1;
             for a in p.last_added() {
                 // T-RRT extensions carry a verdict; only the goal's own node (one tree) has none.
@@ -249,7 +249,8 @@ fn the_observer_sees_every_node_once_and_can_stop_the_run() {
 
 #[test]
 fn set_params_changes_the_live_parameters_only() {
-    let mut p = Planner::new(map(), [1.0, 5.0], [9.0, 5.0], params(Algorithm::Trrt), 1).unwrap();
+    let mut p =
+        TreePlanner::new(map(), [1.0, 5.0], [9.0, 5.0], params(Algorithm::Trrt), 1).unwrap();
     let mut changed = *p.params();
     changed.temperature_rate = 0.7;
     changed.step = 0.25;
@@ -317,7 +318,7 @@ fn smoothing_keeps_the_ends_and_validity_and_improves_its_measure() {
 fn the_worker_runs_pauses_steps_takes_parameters_and_hands_the_planner_back() {
     use flycrane::planner::worker::{Command, Report, Worker};
     use std::time::Duration;
-    let planner = Planner::new(
+    let planner = TreePlanner::new(
         walled_map(),
         [1.0, 5.0],
         [9.0, 5.0],
@@ -325,7 +326,7 @@ fn the_worker_runs_pauses_steps_takes_parameters_and_hands_the_planner_back() {
         2,
     )
     .unwrap();
-    let worker = Worker::spawn(planner, Limits::default());
+    let worker = Worker::spawn(Box::new(planner), Limits::default());
     let wait_status = |w: &Worker<CostMap>| loop {
         match w.next(Duration::from_secs(10)) {
             Some(Report::Status(s)) => return s,
@@ -380,8 +381,9 @@ fn the_worker_runs_pauses_steps_takes_parameters_and_hands_the_planner_back() {
 fn the_worker_reports_the_path_once_solved() {
     use flycrane::planner::worker::{Command, Report, Worker};
     use std::time::Duration;
-    let planner = Planner::new(map(), [1.0, 5.0], [9.0, 5.0], params(Algorithm::Trrt), 4).unwrap();
-    let worker = Worker::spawn(planner, Limits::default());
+    let planner =
+        TreePlanner::new(map(), [1.0, 5.0], [9.0, 5.0], params(Algorithm::Trrt), 4).unwrap();
+    let worker = Worker::spawn(Box::new(planner), Limits::default());
     worker.send(Command::Run);
     let mut reported = HashSet::new();
     let path = loop {

@@ -669,7 +669,7 @@ fn rewired_segments_are_rewritten_in_place_one_write_per_run() {
 
 #[test]
 fn tree_segments_grow_with_the_planner_trees() {
-    use flycrane::planner::{Planner, Unobserved};
+    use flycrane::planner::{TreePlanner, Unobserved};
     let scene = rescue();
     let job = flycrane::planning::Job::new(
         scene.planner.settings(),
@@ -678,7 +678,7 @@ fn tree_segments_grow_with_the_planner_trees() {
     );
     let space = flycrane::spaces::FlyCraneSpace::new(&scene);
     let mut planner =
-        Planner::new(space, scene.start, scene.goal, job.settings.params, 3).expect("valid");
+        TreePlanner::new(space, scene.start, scene.goal, job.settings.params, 3).expect("valid");
     let mut tree = TreeSegments::new(1);
     let mut limits = job.settings.limits();
     limits.max_expansions = Some(100);

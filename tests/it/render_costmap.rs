@@ -10,7 +10,7 @@
 use crate::common;
 
 use common::manifest_dir;
-use flycrane::planner::{Algorithm, Params, Planner, Space};
+use flycrane::planner::{Algorithm, Params, Space, TreePlanner};
 use flycrane::render::colormap::{srgb_to_linear, viridis};
 use flycrane::render::compare::render_side_by_side;
 use flycrane::render::palette::PATH;
@@ -106,7 +106,7 @@ fn plan(builder: &CostMapFrameBuilder, algorithm: Algorithm, tree_id: u64) -> Pl
         edge_resolution: 0.05,
         ..Params::default()
     };
-    let mut planner = Planner::new(map(), START, GOAL, params, 4).expect("a valid start");
+    let mut planner = TreePlanner::new(map(), START, GOAL, params, 4).expect("a valid start");
     while !planner.is_solved() {
         planner.step();
         assert!(

@@ -6,7 +6,7 @@
 use flycrane::planner::trace::{ExtendOutcome, StepTrace, Target};
 use flycrane::planner::worker::{Command, Report, Worker};
 use flycrane::planner::{
-    Algorithm, Expansion, Limits, Params, Planner, Space, Transition, TransitionMode,
+    Algorithm, Expansion, Limits, Params, Space, Transition, TransitionMode, TreePlanner,
 };
 use flycrane::spaces::costmap::{CostMap, Hill};
 use rand::{RngExt, SeedableRng};
@@ -94,8 +94,8 @@ fn params(initial_temperature: f64) -> Params {
     }
 }
 
-fn traced(space: Scripted, start: Point, goal: Point, params: Params) -> Planner<Scripted> {
-    let mut p = Planner::new(space, start, goal, params, 7).expect("valid start and goal");
+fn traced(space: Scripted, start: Point, goal: Point, params: Params) -> TreePlanner<Scripted> {
+    let mut p = TreePlanner::new(space, start, goal, params, 7).expect("valid start and goal");
     p.set_tracing(true);
     p
 }
@@ -105,7 +105,7 @@ fn close(a: &Point, b: &Point) -> bool {
 }
 
 /// Steps once and returns the expansion and its trace.
-fn step(p: &mut Planner<Scripted>) -> (Expansion, StepTrace<Point>) {
+fn step(p: &mut TreePlanner<Scripted>) -> (Expansion, StepTrace<Point>) {
     let e = p.step();
     let t = p.last_trace().expect("tracing is on").clone();
     (e, t)
@@ -474,7 +474,7 @@ fn tracing_changes_nothing_the_planner_does_and_off_records_nothing() {
             ..Params::paper(Algorithm::Trrt)
         };
         let run = |tracing: bool| {
-            let mut p = Planner::new(hilly(), [1.0, 5.0], [9.0, 5.0], params, 11).unwrap();
+            let mut p = TreePlanner::new(hilly(), [1.0, 5.0], [9.0, 5.0], params, 11).unwrap();
             p.set_tracing(tracing);
             let mut traces = 0;
             for _ in 0..400 {
@@ -500,7 +500,7 @@ fn tracing_changes_nothing_the_planner_does_and_off_records_nothing() {
 #[test]
 fn every_traced_step_agrees_with_the_planners_counters() {
     // Over a real run the traces' branches add up to the counters.
-    let mut p = Planner::new(
+    let mut p = TreePlanner::new(
         hilly(),
         [1.0, 5.0],
         [9.0, 5.0],
@@ -535,8 +535,8 @@ fn every_traced_step_agrees_with_the_planners_counters() {
 #[test]
 fn the_worker_sends_the_trace_of_a_single_step() {
     let space = Scripted::new(vec![[0.0, 1.0]], |p| 2.0 + p[1]);
-    let planner = Planner::new(space, [0.0, 0.0], FAR_GOAL, params(1e-6), 3).unwrap();
-    let worker = Worker::spawn(planner, Limits::default());
+    let planner = TreePlanner::new(space, [0.0, 0.0], FAR_GOAL, params(1e-6), 3).unwrap();
+    let worker = Worker::spawn(Box::new(planner), Limits::default());
     worker.send(Command::SetTracing(true));
     worker.send(Command::Step(1));
     // The trace comes in order with the reports: after the step's nodes, before its status.

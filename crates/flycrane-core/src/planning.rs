@@ -1,5 +1,5 @@
 //! One planning job on a problem, as `plan`, `bench` and `--render` run it: the problem's
-//! settings with the caller's overrides → [`Planner`] (RRT or T-RRT, Section IV, Algorithms
+//! settings with the caller's overrides → [`TreePlanner`] (RRT or T-RRT, Section IV, Algorithms
 //! 1–3) over its space → smoothing → metrics (avgC, maxC, MW, IC; docs/design.md §Metrics)
 //! → the path report of docs/design.md §Interface (serialisable as the path JSON). Written
 //! once over [`Problem`]; the run itself ([`run_planner`]) is generic over the [`Space`].
@@ -9,7 +9,8 @@ use crate::planner::metrics::{PathMetrics, path_metrics};
 use crate::planner::parameters::Settings;
 use crate::planner::smoothing::{self, Smoothing};
 use crate::planner::{
-    Algorithm, Counters, Improvement, Observer, Outcome, Planner, Space, StartError,
+    Algorithm, Counters, Improvement, Observer, Outcome, Params, Planner, Space, StartError,
+    TreePlanner,
 };
 use crate::problem::{Problem, StateOf};
 use serde::Serialize;
@@ -104,15 +105,32 @@ pub struct Run<T = Configuration> {
 
 /// The planner `job` describes on `problem`, from its start to its goal, not yet run (a
 /// viewer runs it step by step).
-pub fn planner<P: Problem>(problem: &P, job: &Job) -> Result<Planner<Arc<P::Space>>, StartError> {
+pub fn planner<P: Problem>(
+    problem: &P,
+    job: &Job,
+) -> Result<Box<dyn Planner<Arc<P::Space>>>, StartError> {
     let [start, goal] = problem.ends();
-    Planner::new(
+    make_planner(
         Arc::clone(problem.space()),
         start,
         goal,
         job.settings.params,
         job.seed,
     )
+}
+
+/// The planner `params` name (`params.algorithm`), in `space` from `start` to `goal`, seeded:
+/// the one place a planner is made.
+pub fn make_planner<S: Space + 'static>(
+    space: S,
+    start: S::State,
+    goal: S::State,
+    params: Params,
+    seed: u64,
+) -> Result<Box<dyn Planner<S>>, StartError> {
+    Ok(Box::new(TreePlanner::new(
+        space, start, goal, params, seed,
+    )?))
 }
 
 /// Plans on `problem`; `observer` watches every iteration (a progress bar, a viewer).
@@ -127,7 +145,7 @@ pub fn run<P: Problem>(
 /// Runs `planner` to the job's limits, smooths its path as the job says and measures it (at
 /// the job's edge resolution): the part of a job that any [`Space`] shares.
 pub fn run_planner<S: Space>(
-    mut planner: Planner<S>,
+    mut planner: Box<dyn Planner<S>>,
     job: &Job,
     observer: &mut impl Observer<S>,
 ) -> Run<S::State> {
@@ -160,7 +178,7 @@ pub fn run_planner<S: Space>(
         nodes: planner.nodes(),
         expansions: planner.expansions(),
         counters: *planner.counters(),
-        temperature: planner.temperature(),
+        temperature: planner.temperatures().first().copied().unwrap_or(f64::NAN),
         raw_path,
         path,
         metrics,

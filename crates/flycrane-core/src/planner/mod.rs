@@ -15,6 +15,7 @@ pub mod path_optimisation;
 pub mod refinement_control;
 pub mod smoothing;
 pub mod space;
+pub mod stepwise;
 pub mod trace;
 pub mod transition_test;
 pub mod tree;
@@ -24,10 +25,11 @@ pub mod worker;
 pub use observer::{Control, Limits, Observer, Outcome, Unobserved};
 pub use smoothing::Smoothing;
 pub use space::Space;
+pub use stepwise::Planner;
 pub use trace::StepTrace;
 pub use transition_test::{Transition, TransitionMode};
 pub use tree::Tree;
 pub use trrt::{
-    Added, Algorithm, Counters, Expansion, FirstSolution, Improvement, Params, Planner, Rewired,
-    StartError,
+    Added, Algorithm, Counters, Expansion, FirstSolution, Improvement, Params, Rewired, StartError,
+    TreePlanner,
 };

@@ -1,12 +1,12 @@
 //! Running a planner to its limits while something watches: the [`Observer`] sees every
 //! iteration (the nodes it added, rejections, temperatures and counters through the planner) and
 //! may stop the run; [`Limits`] bound it by expansions, nodes and wall-clock time. A run can be
-//! resumed: a paused viewer simply stops calling [`Planner::run`] or [`Planner::step`].
+//! resumed: a paused viewer simply stops calling `run` or [`Planner::step`].
 
 use super::space::Space;
-use super::trrt::{Expansion, Planner};
+use super::stepwise::Planner;
+use super::trrt::Expansion;
 use std::time::Duration;
-use web_time::Instant;
 
 /// What an observer asks for after each iteration.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -20,11 +20,11 @@ pub enum Control {
 /// Watches a planner, one iteration at a time.
 pub trait Observer<S: Space> {
     /// Called after each iteration; `planner.last_added()` lists the nodes it added.
-    fn observe(&mut self, planner: &Planner<S>, expansion: &Expansion) -> Control;
+    fn observe(&mut self, planner: &dyn Planner<S>, expansion: &Expansion) -> Control;
 }
 
-impl<S: Space, F: FnMut(&Planner<S>, &Expansion) -> Control> Observer<S> for F {
-    fn observe(&mut self, planner: &Planner<S>, expansion: &Expansion) -> Control {
+impl<S: Space, F: FnMut(&dyn Planner<S>, &Expansion) -> Control> Observer<S> for F {
+    fn observe(&mut self, planner: &dyn Planner<S>, expansion: &Expansion) -> Control {
         self(planner, expansion)
     }
 }
@@ -33,7 +33,7 @@ impl<S: Space, F: FnMut(&Planner<S>, &Expansion) -> Control> Observer<S> for F {
 pub struct Unobserved;
 
 impl<S: Space> Observer<S> for Unobserved {
-    fn observe(&mut self, _: &Planner<S>, _: &Expansion) -> Control {
+    fn observe(&mut self, _: &dyn Planner<S>, _: &Expansion) -> Control {
         Control::Continue
     }
 }
@@ -95,48 +95,6 @@ impl Outcome {
                 limits.max_time.map_or(0.0, |t| t.as_secs_f64())
             ),
             Outcome::Stopped => "a stop request".into(),
-        }
-    }
-}
-
-impl<S: Space> Planner<S> {
-    /// True when the best path costs at most `target`.
-    pub fn reached(&self, target: Option<f64>) -> bool {
-        target.is_some_and(|t| self.best_cost().is_some_and(|b| b <= t))
-    }
-
-    /// Steps until solved (an anytime planner: until its best path reaches the target
-    /// cost), a limit is hit or the observer stops the run. An anytime planner stopped by a
-    /// limit keeps its best path.
-    pub fn run(&mut self, limits: &Limits, observer: &mut impl Observer<S>) -> Outcome {
-        let started = Instant::now();
-        loop {
-            if self.is_finished() || self.reached(limits.target_cost) {
-                return Outcome::Solved;
-            }
-            if limits
-                .max_expansions
-                .is_some_and(|m| self.expansions() >= m)
-            {
-                return Outcome::ExpansionLimit;
-            }
-            if limits.max_nodes.is_some_and(|m| self.nodes() >= m) {
-                return Outcome::NodeLimit;
-            }
-            // Reading the clock costs ~20 ns; every 16th iteration keeps it out of the profile.
-            if self.expansions().is_multiple_of(16)
-                && limits.max_time.is_some_and(|t| started.elapsed() >= t)
-            {
-                return Outcome::TimeLimit;
-            }
-            let e = self.step();
-            if observer.observe(self, &e) == Control::Stop {
-                return if self.is_finished() {
-                    Outcome::Solved
-                } else {
-                    Outcome::Stopped
-                };
-            }
         }
     }
 }

@@ -9,15 +9,16 @@
 //! search ended.
 //!
 //! For teaching, [`Command::SetTracing`] switches the planner's step tracing on
-//! ([`Planner::set_tracing`]); then every batch that expanded also sends the [`StepTrace`] of its
+//! ([`TreePlanner::set_tracing`]); then every batch that expanded also sends the [`StepTrace`] of its
 //! last expansion as a [`Report::Trace`], in order with the other reports: after the batch's
 //! nodes, before its status (after a `Command::Step(1)`, the trace of that one step; its
 //! caption is its `Display`).
 
 use super::observer::{Limits, Outcome};
 use super::space::Space;
+use super::stepwise::Planner;
 use super::trace::StepTrace;
-use super::trrt::{Counters, Improvement, Params, Planner, Rewired, TreeIndex};
+use super::trrt::{Counters, Improvement, Params, Rewired, TreeIndex};
 use std::cell::RefCell;
 use std::collections::VecDeque;
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender, TryRecvError};
@@ -34,9 +35,9 @@ pub enum Command {
     Pause,
     /// Make this many more expansions, then pause.
     Step(u64),
-    /// Change the live parameters (see [`Planner::set_params`]).
+    /// Change the live parameters (see [`TreePlanner::set_params`]).
     SetParams(Params),
-    /// Switch step tracing on or off (see [`Planner::set_tracing`]).
+    /// Switch step tracing on or off (see [`TreePlanner::set_tracing`]).
     SetTracing(bool),
 }
 
@@ -106,7 +107,7 @@ enum Inner<S: Space + 'static> {
     Thread {
         commands: Sender<Command>,
         reports: Receiver<Report<S::State>>,
-        handle: Option<JoinHandle<Planner<S>>>,
+        handle: Option<JoinHandle<Box<dyn Planner<S>>>>,
     },
     Inline {
         engine: Box<RefCell<Engine<S>>>,
@@ -120,7 +121,7 @@ const BATCH_TIME: Duration = Duration::from_millis(8);
 impl<S: Space + 'static> Worker<S> {
     /// Starts a thread that owns `planner`, paused; `limits` end its search. Where there
     /// are no threads (the browser), the worker is [`Worker::inline`].
-    pub fn spawn(planner: Planner<S>, limits: Limits) -> Self {
+    pub fn spawn(planner: Box<dyn Planner<S>>, limits: Limits) -> Self {
         if cfg!(target_arch = "wasm32") {
             return Self::inline(planner, limits);
         }
@@ -141,7 +142,7 @@ impl<S: Space + 'static> Worker<S> {
 
     /// A worker without a thread, paused: each [`Worker::drain`] (or [`Worker::next`] with
     /// nothing waiting) runs one batch of expansions on the caller's thread first.
-    pub fn inline(planner: Planner<S>, limits: Limits) -> Self {
+    pub fn inline(planner: Box<dyn Planner<S>>, limits: Limits) -> Self {
         Self {
             inner: Inner::Inline {
                 engine: Box::new(RefCell::new(Engine::new(planner, limits))),
@@ -195,7 +196,7 @@ impl<S: Space + 'static> Worker<S> {
     }
 
     /// Stops the thread and hands the planner back (`None` if the thread panicked).
-    pub fn stop(mut self) -> Option<Planner<S>> {
+    pub fn stop(mut self) -> Option<Box<dyn Planner<S>>> {
         match std::mem::replace(
             &mut self.inner,
             Inner::Thread {
@@ -228,7 +229,7 @@ impl<S: Space + 'static> Drop for Worker<S> {
     }
 }
 
-fn status<S: Space>(p: &Planner<S>, running: bool, elapsed: Duration) -> Status {
+fn status<S: Space>(p: &dyn Planner<S>, running: bool, elapsed: Duration) -> Status {
     Status {
         expansions: p.expansions(),
         nodes: p.nodes(),
@@ -244,7 +245,7 @@ fn status<S: Space>(p: &Planner<S>, running: bool, elapsed: Duration) -> Status 
 
 /// The planner and what it was told: the same whether a thread or the caller drives it.
 struct Engine<S: Space> {
-    planner: Planner<S>,
+    planner: Box<dyn Planner<S>>,
     limits: Limits,
     running: bool,
     steps_left: u64,
@@ -253,7 +254,7 @@ struct Engine<S: Space> {
 }
 
 impl<S: Space> Engine<S> {
-    fn new(planner: Planner<S>, limits: Limits) -> Self {
+    fn new(planner: Box<dyn Planner<S>>, limits: Limits) -> Self {
         Self {
             planner,
             limits,
@@ -284,7 +285,7 @@ impl<S: Space> Engine<S> {
             Command::SetParams(p) => self.planner.set_params(p),
             Command::SetTracing(on) => self.planner.set_tracing(on),
         }
-        Report::Status(status(&self.planner, self.running, self.elapsed))
+        Report::Status(status(self.planner.as_ref(), self.running, self.elapsed))
     }
 
     /// The limit that ends the search now, if any (`batch`: the time spent in this batch).
@@ -356,7 +357,11 @@ impl<S: Space> Engine<S> {
             self.running = false;
             self.steps_left = 0;
         }
-        send(Report::Status(status(planner, self.running, self.elapsed)));
+        send(Report::Status(status(
+            planner.as_ref(),
+            self.running,
+            self.elapsed,
+        )));
         if let Some(o) = outcome {
             self.finished = true;
             send(Report::Finished(o, planner.path()));
@@ -366,11 +371,11 @@ impl<S: Space> Engine<S> {
 
 /// The thread's loop. Returns the planner when the command channel closes.
 fn work<S: Space>(
-    planner: Planner<S>,
+    planner: Box<dyn Planner<S>>,
     limits: Limits,
     commands: &Receiver<Command>,
     reports: &Sender<Report<S::State>>,
-) -> Planner<S> {
+) -> Box<dyn Planner<S>> {
     let mut engine = Engine::new(planner, limits);
     loop {
         let command = if engine.idle() {

@@ -2,7 +2,7 @@
 //! control (Algorithm 3), the step of at most δ to q_new, the validity of q_new and its edge,
 //! and the transition test (Algorithm 2), counted and, while tracing, recorded.
 
-use super::{Added, Expansion, Planner, TreeIndex};
+use super::{Added, Expansion, TreeIndex, TreePlanner};
 use crate::planner::refinement_control::refinement_control;
 use crate::planner::space::Space;
 use crate::planner::trace::{ExtendOutcome, ExtendTrace, RefinementTrace, TransitionTrace};
@@ -49,7 +49,7 @@ pub(super) enum Extend<St> {
     },
 }
 
-impl<S: Space> Planner<S> {
+impl<S: Space> TreePlanner<S> {
     /// The transition test for tree `t`, moving from cost `c_i` to `c_j` along the path; also
     /// kept as the last transition (for tracing).
     pub(super) fn transition(&mut self, t: TreeIndex, c_i: f64, c_j: f64) -> TransitionTrace {

@@ -2,7 +2,7 @@
 //! and the optimal planners RRT*, T-RRT* and AT-RRT (`optimal`), which improve one tree once
 //! they have a path.
 //!
-//! Each [`Planner::step`] is one iteration of the main loop (one expansion attempt, X).
+//! Each [`TreePlanner::step`] is one iteration of the main loop (one expansion attempt, X).
 //!
 //! **One tree** (`bidirectional = false`, Algorithm 1 as printed): sample (the goal with
 //! probability `goal_bias`), find the nearest node, for T-RRT apply refinement control
@@ -29,11 +29,12 @@
 //! The planner is deterministic for a seed (ChaCha8) and `Send`, so it can run on a worker
 //! thread; T_rate, ρ, δ, c_max and the goal bias may be changed between steps.
 //!
-//! This module owns the [`Planner`]'s state, its making, what it reports and the step that
+//! This module owns the [`TreePlanner`]'s state, its making, what it reports and the step that
 //! dispatches one iteration; `one_tree` and `two_trees` run an iteration, `extend` extends a
 //! tree by one step, `recording` traces an iteration, `params` holds the parameters and
 //! `outcome` the types a step reports.
 
+mod as_planner;
 mod extend;
 mod one_tree;
 mod optimal;
@@ -65,8 +66,9 @@ enum Solution {
     Joined { start: u32, goal: u32 },
 }
 
-/// A running RRT or T-RRT.
-pub struct Planner<S: Space> {
+/// A running RRT, T-RRT, RRT*, T-RRT* or AT-RRT: the built-in planners are this one type, which
+/// the tools run as a [`Planner`](crate::planner::Planner).
+pub struct TreePlanner<S: Space> {
     space: S,
     params: Params,
     trees: Vec<Tree<S::State>>,
@@ -95,7 +97,7 @@ pub struct Planner<S: Space> {
     made: Instant,
 }
 
-impl<S: Space> Planner<S> {
+impl<S: Space> TreePlanner<S> {
     /// A planner from `start` to `goal`, seeded.
     pub fn new(
         space: S,
@@ -244,7 +246,7 @@ impl<S: Space> Planner<S> {
         &self.added
     }
 
-    /// Switches step tracing on or off (off when made). While on, each [`Planner::step`]
+    /// Switches step tracing on or off (off when made). While on, each [`TreePlanner::step`]
     /// records a [`StepTrace`] of what it did; while off nothing is recorded or cloned.
     pub fn set_tracing(&mut self, on: bool) {
         self.tracing = on;

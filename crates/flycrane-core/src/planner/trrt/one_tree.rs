@@ -3,12 +3,12 @@
 //! to the goal (for T-RRT through the transition test).
 
 use super::extend::Extend;
-use super::{Added, Expansion, Planner, Solution};
+use super::{Added, Expansion, Solution, TreePlanner};
 use crate::planner::space::Space;
 use crate::planner::trace::{GoalTrace, Target};
 use rand::RngExt;
 
-impl<S: Space> Planner<S> {
+impl<S: Space> TreePlanner<S> {
     pub(super) fn step_single(&mut self) -> Expansion {
         let (target, q_rand) = if self.rng.random_range(0.0..1.0) < self.params.goal_bias {
             (Target::Goal, self.goal.clone())

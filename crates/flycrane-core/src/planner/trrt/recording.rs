@@ -1,7 +1,7 @@
 //! Step tracing: what a traced iteration records as it goes ([`Recording`]) and the
 //! [`StepTrace`] it becomes when the iteration ends.
 
-use super::{Expansion, Planner};
+use super::{Expansion, TreePlanner};
 use crate::planner::space::Space;
 use crate::planner::trace::{
     ConnectTrace, ExtendOutcome, ExtendTrace, GoalTrace, OptimalTrace, StepTrace, Target,
@@ -28,7 +28,7 @@ impl<St> Default for Recording<St> {
     }
 }
 
-impl<S: Space> Planner<S> {
+impl<S: Space> TreePlanner<S> {
     /// Starts recording an iteration toward `q_rand` (while tracing).
     pub(super) fn record_target(&mut self, target: Target, q_rand: &S::State) {
         if self.tracing {

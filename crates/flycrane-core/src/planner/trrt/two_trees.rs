@@ -4,12 +4,12 @@
 //! new node's parent and rewires around it in its own tree (the goal tree by cost to go).
 
 use super::extend::Extend;
-use super::{Expansion, Planner, Solution, TreeIndex};
+use super::{Expansion, Solution, TreeIndex, TreePlanner};
 use crate::planner::space::Space;
 use crate::planner::trace::Target;
 use rand::RngExt;
 
-impl<S: Space> Planner<S> {
+impl<S: Space> TreePlanner<S> {
     pub(super) fn step_bidirectional(&mut self) -> Expansion {
         // Odd iterations grow the start tree, even ones the goal tree.
         let a = ((self.counters.expansions + 1) % 2) as TreeIndex;

@@ -9,7 +9,7 @@
 //! on any machine: each iteration earns β × the configurations an extension of δ checks,
 //! and each move spends those its edges check.
 
-use super::super::{Planner, Rewired, Solution};
+use super::super::{Rewired, Solution, TreePlanner};
 use crate::planner::path_optimisation::{Moves, PathOptimiser};
 use crate::planner::space::{Space, edge_steps};
 use rand::SeedableRng;
@@ -43,7 +43,7 @@ impl<St> Interleaved<St> {
     }
 }
 
-impl<S: Space> Planner<S> {
+impl<S: Space> TreePlanner<S> {
     fn moves(&self) -> Moves {
         let p = &self.params;
         Moves {

@@ -17,7 +17,7 @@
 //! dimension, N the tree's size). AT-RRT runs T-RRT (`super::one_tree` or `super::two_trees`)
 //! until its first path, then these iterations without the transition test. T-RRT* with two
 //! trees (its default) grows them as the bidirectional T-RRT does until they meet, every new
-//! node choosing its parent and rewiring in its own tree (`Planner::improve`; the goal
+//! node choosing its parent and rewiring in its own tree (`TreePlanner::improve`; the goal
 //! tree by cost to go), then these iterations. Every planner here keeps each start-tree
 //! node's cost-to-come ([`CostToCome`]), so the best path's cost is the goal node's, exact
 //! after every rewire.
@@ -30,13 +30,13 @@ pub(crate) use costs::CostToCome;
 pub(crate) use interleaved::Interleaved;
 
 use super::extend::Extend;
-use super::{Expansion, Improvement, Planner, Rewired, Solution};
+use super::{Expansion, Improvement, Rewired, Solution, TreePlanner};
 use crate::planner::path_cost::{edge_cost, edge_cost_bound, edge_cost_within, path_cost};
 use crate::planner::space::Space;
 use crate::planner::trace::{OptimalTrace, Target};
 use rand::RngExt;
 
-/// How far past an edge's exact budget [`Planner::edge_within`] still costs it, relative to
+/// How far past an edge's exact budget [`TreePlanner::edge_within`] still costs it, relative to
 /// the costs compared: far above the rounding of a sum of a few hundred rises.
 const BUDGET_SLACK: f64 = 1e-9;
 
@@ -49,7 +49,7 @@ pub struct FirstSolution<St> {
     pub path: Vec<St>,
 }
 
-impl<S: Space> Planner<S> {
+impl<S: Space> TreePlanner<S> {
     /// Whether this iteration chooses parents and rewires.
     pub(super) fn rewiring(&self) -> bool {
         self.params.algorithm.rewires(self.solution.is_some())

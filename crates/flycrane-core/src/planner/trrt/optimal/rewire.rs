@@ -4,7 +4,7 @@
 //! first ([`edge_cost_bound`]), and an edge is checked only while its bound can still win,
 //! so most neighbours cost a subtraction, not an edge's configurations.
 
-use super::super::{Planner, Rewired, Solution, TreeIndex};
+use super::super::{Rewired, Solution, TreeIndex, TreePlanner};
 use crate::planner::path_cost::edge_cost_bound;
 use crate::planner::space::Space;
 use crate::planner::trace::RewireTrace;
@@ -12,7 +12,7 @@ use crate::planner::trace::RewireTrace;
 /// Relative margin a rewire must win by: rounding never moves a node (nor makes a cycle).
 const MARGIN: f64 = 1e-12;
 
-impl<S: Space> Planner<S> {
+impl<S: Space> TreePlanner<S> {
     /// How many neighbours a node of a tree of `n` nodes considers:
     /// ⌈rewire_factor · e · (1 + 1/d) · ln n⌉ (OMPL's k-nearest RRT*).
     fn neighbour_count(&self, n: usize) -> usize {
