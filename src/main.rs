@@ -174,9 +174,9 @@ struct ViewArgs {
 struct PlanArgs {
     /// Scene file (TOML); the built-in Rescue scene if omitted.
     scene: Option<PathBuf>,
-    /// The planner.
-    #[arg(long, value_parser = planner_names(), default_value = "trrt")]
-    planner: Algorithm,
+    /// The planner [default: trrt]; with --list-parameters, list only the rows it reads.
+    #[arg(long, value_parser = planner_names())]
+    planner: Option<Algorithm>,
     /// Seed of the planner's random numbers: the same seed gives the same path.
     #[arg(long, default_value_t = 1)]
     seed: u64,
@@ -189,7 +189,8 @@ struct PlanArgs {
     out: Option<PathBuf>,
     #[command(flatten)]
     tuning: TuningArgs,
-    /// Print the parameter table (name, default, range, unit, help) and exit.
+    /// Print the parameter table (name, default, range, unit, the planners that read each,
+    /// help) and exit; with --planner, only the rows that planner reads.
     #[arg(long)]
     list_parameters: bool,
     /// No progress bar and no summary (the exit code and --out still tell the result).

@@ -92,7 +92,7 @@ impl Progress {
 /// `flycrane plan`.
 pub fn plan(args: &PlanArgs) -> Result<ExitCode> {
     if args.list_parameters {
-        super::tuning::list_parameters();
+        super::tuning::list_parameters(args.planner);
         return Ok(ExitCode::SUCCESS);
     }
     crate::with_scene(args.scene.as_deref(), Plan { args })?
@@ -108,9 +108,10 @@ impl Visit for Plan<'_> {
 
     fn visit<K: Kind>(self, problem: K) -> Result<ExitCode> {
         let args = self.args;
-        let mut job = Job::for_problem(&problem, args.planner, args.seed);
+        let planner = args.planner.unwrap_or_default();
+        let mut job = Job::for_problem(&problem, planner, args.seed);
         job.settings = args.tuning.apply(job.settings)?;
-        job.smoothing = smoothing(args.smooth, args.planner);
+        job.smoothing = smoothing(args.smooth, planner);
         // Checked before planning: a bad path fails now, not after a minute.
         let out = args
             .out

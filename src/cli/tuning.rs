@@ -5,7 +5,8 @@
 
 use anyhow::{Result, anyhow, bail};
 use clap::{Arg, ArgAction, ArgMatches, Args, Command, FromArgMatches};
-use flycrane::planner::parameters::{PARAMETERS, Settings, lookup};
+use flycrane::planner::Algorithm;
+use flycrane::planner::parameters::{PARAMETERS, Parameter, Settings, lookup, read_by};
 
 /// What the tuning flags said.
 #[derive(Clone, Debug, Default)]
@@ -136,22 +137,49 @@ impl FromArgMatches for TuningArgs {
     }
 }
 
-/// Prints the parameter table (`plan --list-parameters`).
-pub fn list_parameters() {
-    println!(
-        "{:<20} {:<7} {:>9} {:<24} {:<5} help",
-        "name", "symbol", "default", "range", "unit"
-    );
-    for p in PARAMETERS {
+/// Prints the parameter table (`plan --list-parameters`): every row with the planners that
+/// read it, or, for `planner`, only the rows it reads.
+pub fn list_parameters(planner: Option<Algorithm>) {
+    if let Some(a) = planner {
+        let read = read_by(a).count();
         println!(
-            "{:<20} {:<7} {:>9} {:<24} {:<5} {}{}",
+            "the {read} of {} parameters {} reads (the others change nothing it does):",
+            PARAMETERS.len(),
+            a.name()
+        );
+    }
+    println!(
+        "{:<20} {:<7} {:>9} {:<24} {:<5} {:<28} help",
+        "name", "symbol", "default", "range", "unit", "read by"
+    );
+    for p in PARAMETERS
+        .iter()
+        .filter(|p| planner.is_none_or(|a| p.is_read_by(a)))
+    {
+        println!(
+            "{:<20} {:<7} {:>9} {:<24} {:<5} {:<28} {}{}",
             p.name,
             p.symbol,
             p.format(p.default),
             p.range_text(),
             p.unit,
+            readers(p),
             p.help,
             if p.live { "" } else { " (fixed once running)" }
         );
+    }
+}
+
+/// The planners that read `p`, by name: `all`, or a comma-separated list.
+fn readers(p: &Parameter) -> String {
+    let names: Vec<&str> = Algorithm::ALL
+        .into_iter()
+        .filter(|&a| p.is_read_by(a))
+        .map(Algorithm::name)
+        .collect();
+    if names.len() == Algorithm::ALL.len() {
+        "all".to_string()
+    } else {
+        names.join(",")
     }
 }

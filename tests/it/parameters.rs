@@ -7,7 +7,7 @@
 use crate::common::{flycrane, manifest_dir};
 use egui::accesskit::Role;
 use egui_kittest::Harness;
-use egui_kittest::kittest::Queryable;
+use egui_kittest::kittest::{NodeT, Queryable};
 use flycrane::app::{Viewer, ViewerState, ViewerUi};
 use flycrane::kinds::FlyCraneProblem;
 use flycrane::planner::Algorithm;
@@ -156,7 +156,12 @@ fn every_parameter_has_a_runs_csv_column() {
 fn every_slider_sets_its_parameter() {
     for p in PARAMETERS.iter().filter(|p| p.slider.is_some()) {
         let scene = flycrane::scene::builtin::rescue().expect("the built-in scene");
-        let state = ViewerState::new(scene, Algorithm::Trrt, 1).expect("valid ends");
+        // A planner that reads the row: the viewer shows no slider for one that does not.
+        let planner = Algorithm::ALL
+            .into_iter()
+            .find(|&a| p.is_read_by(a))
+            .expect("a planner reads every row");
+        let state = ViewerState::new(scene, planner, 1).expect("valid ends");
         let mut h = Harness::builder()
             .with_size(egui::vec2(320.0, 1400.0))
             .build_ui_state(
@@ -183,5 +188,135 @@ fn every_slider_sets_its_parameter() {
         let viewer = h.into_state().1;
         let state = viewer.state::<FlyCraneProblem>().expect("a FlyCrane scene");
         assert_eq!(state.settings().get(p.name), Some(v), "{}", p.name);
+    }
+}
+
+/// The sliders' labels the side panel shows for `state`.
+fn slider_labels(state: ViewerState<FlyCraneProblem>) -> Vec<String> {
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(320.0, 1400.0))
+        .build_ui_state(
+            |ui, (view, viewer): &mut (ViewerUi, Viewer)| {
+                view.controls_ui(ui, viewer);
+            },
+            (ViewerUi::default(), Viewer::new(state)),
+        );
+    h.run();
+    h.query_all_by_role(Role::Slider)
+        .filter_map(|n| n.accesskit_node().label())
+        .collect()
+}
+
+#[test]
+fn the_viewer_shows_only_the_sliders_its_planners_read() {
+    let scene = || flycrane::scene::builtin::rescue().expect("the built-in scene");
+    for planner in Algorithm::ALL {
+        let labels = slider_labels(ViewerState::new(scene(), planner, 1).expect("valid ends"));
+        // (An unlimited row shows its ∞ box instead of a slider.)
+        let sliders = PARAMETERS
+            .iter()
+            .filter(|p| p.slider.is_some() && p.default.is_finite());
+        for p in sliders {
+            let shown = labels.iter().any(|l| l.starts_with(p.symbol));
+            assert_eq!(
+                shown,
+                p.is_read_by(planner),
+                "{}: the {} slider (labels {labels:?})",
+                planner.name(),
+                p.name
+            );
+        }
+    }
+    // Compare mode: RRT beside T-RRT shows T-RRT's rows, those RRT does not read named so.
+    let mut state = ViewerState::new(scene(), Algorithm::Trrt, 1).expect("valid ends");
+    state.set_compare(true).expect("compare mode");
+    let labels = slider_labels(state);
+    let t_rate = labels.iter().find(|l| l.starts_with("T_rate"));
+    assert_eq!(
+        t_rate.map(String::as_str),
+        Some("T_rate (T-RRT only)"),
+        "{labels:?}"
+    );
+    assert!(labels.iter().any(|l| l == "δ"), "both read δ: {labels:?}");
+}
+
+#[test]
+fn list_parameters_for_a_planner_lists_only_the_rows_it_reads() {
+    let listed = |args: &[&str]| -> Vec<String> {
+        let out = flycrane()
+            .args(["plan", "--list-parameters"])
+            .args(args)
+            .output()
+            .expect("flycrane runs");
+        assert!(out.status.success());
+        String::from_utf8_lossy(&out.stdout)
+            .lines()
+            .filter_map(|l| l.split_whitespace().next().map(str::to_string))
+            .collect()
+    };
+    let all = listed(&[]);
+    for p in PARAMETERS {
+        assert!(
+            all.contains(&p.name.to_string()),
+            "{} in the whole table",
+            p.name
+        );
+    }
+    for planner in Algorithm::ALL {
+        let rows = listed(&["--planner", planner.name()]);
+        for p in PARAMETERS {
+            assert_eq!(
+                rows.contains(&p.name.to_string()),
+                p.is_read_by(planner),
+                "--planner {}: {}",
+                planner.name(),
+                p.name
+            );
+        }
+    }
+    let rrt = listed(&["--planner", "rrt"]);
+    assert!(
+        !rrt.iter().any(|n| n.contains("temperature")),
+        "no temperature row for RRT: {rrt:?}"
+    );
+}
+
+#[test]
+fn the_table_in_the_design_doc_is_the_code_s() {
+    let text = std::fs::read_to_string(manifest_dir().join("docs/design.md")).expect("design.md");
+    let rows: Vec<Vec<String>> = text
+        .lines()
+        .skip_while(|l| !l.starts_with("| name | symbol | default | range | unit | read by |"))
+        .skip(2)
+        .take_while(|l| l.starts_with("| `"))
+        .map(|l| l.split('|').map(|c| c.trim().to_string()).collect())
+        .collect();
+    let names: Vec<&str> = rows.iter().map(|r| r[1].trim_matches('`')).collect();
+    let table: Vec<&str> = PARAMETERS.iter().map(|p| p.name).collect();
+    assert_eq!(
+        names, table,
+        "docs/design.md §Parameters lists the rows in order"
+    );
+    for (row, p) in rows.iter().zip(PARAMETERS) {
+        let default = match row[3].trim_matches('*') {
+            "∞" => f64::INFINITY,
+            "true" => 1.0,
+            "false" => 0.0,
+            v => v
+                .parse()
+                .unwrap_or_else(|_| panic!("{}: default {v}", p.name)),
+        };
+        assert_eq!(default, p.default, "{}: the default", p.name);
+        let readers: Vec<&str> = Algorithm::ALL
+            .into_iter()
+            .filter(|&a| p.is_read_by(a))
+            .map(Algorithm::name)
+            .collect();
+        let want = if readers.len() == Algorithm::ALL.len() {
+            "all".to_string()
+        } else {
+            readers.join(", ")
+        };
+        assert_eq!(row[6], want, "{}: read by", p.name);
     }
 }

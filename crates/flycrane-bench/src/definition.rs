@@ -212,6 +212,12 @@ fn entries_difference(a: &[Entry], b: &[Entry]) -> Option<String> {
 }
 
 impl Entry {
+    /// The value of swept parameter `name` in this entry; `None` where its planner does not
+    /// read it (it then ran once for every value of it).
+    pub fn swept_value(&self, name: &str) -> Option<f64> {
+        self.swept.iter().find(|(n, _)| n == name).map(|&(_, v)| v)
+    }
+
     /// The planner with its swept values: `trrt`, `trrt temperature_rate=0.5`.
     pub fn label(&self) -> String {
         if self.swept.is_empty() {

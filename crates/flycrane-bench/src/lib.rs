@@ -237,10 +237,13 @@ pub fn row(records: &[Record], scene: usize, entry: usize) -> Row {
 /// Table I as Markdown, one row per scene and entry, a column per swept parameter (records
 /// index `scene_names`).
 pub fn table_markdown(scene_names: &[&str], entries: &[Entry], records: &[Record]) -> String {
-    let swept: Vec<&str> = entries
-        .first()
-        .map(|e| e.swept.iter().map(|(n, _)| n.as_str()).collect())
-        .unwrap_or_default();
+    // Every swept name, in sweep order: an entry lacks those its planner does not read.
+    let mut swept: Vec<&str> = Vec::new();
+    for (n, _) in entries.iter().flat_map(|e| &e.swept) {
+        if !swept.contains(&n.as_str()) {
+            swept.push(n);
+        }
+    }
     let mut out = String::from("| scene | planner |");
     for name in &swept {
         let _ = write!(out, " {name} |");
@@ -252,8 +255,13 @@ pub fn table_markdown(scene_names: &[&str], entries: &[Entry], records: &[Record
         for (e, entry) in entries.iter().enumerate() {
             let r = row(records, s, e);
             let _ = write!(out, "| {scene} | {} |", entry.name);
-            for (name, v) in &entry.swept {
-                let _ = write!(out, " {} |", sweep::shown(name, *v));
+            for name in &swept {
+                let value = entry.swept_value(name);
+                let _ = write!(
+                    out,
+                    " {} |",
+                    value.map_or("—".into(), |v| sweep::shown(name, v))
+                );
             }
             let _ = writeln!(
                 out,

@@ -23,11 +23,13 @@ pub fn sweep_png(
 }
 
 /// The lines of swept parameter `k`: per scene and planner, the medians at each value.
+/// A planner that does not read the parameter ran once, without it: its line is flat.
 fn lines(bench: &Bench, k: usize, records: &[Record]) -> Vec<Line> {
+    let name = bench.swept.get(k).map_or("", String::as_str);
     let mut values: Vec<f64> = bench
         .entries()
         .iter()
-        .filter_map(|e| e.swept.get(k).map(|s| s.1))
+        .filter_map(|e| e.swept_value(name))
         .collect();
     values.sort_by(f64::total_cmp);
     values.dedup();
@@ -45,7 +47,7 @@ fn lines(bench: &Bench, k: usize, records: &[Record]) -> Vec<Line> {
                         .filter(|r| r.scene == s && r.solved)
                         .filter(|r| {
                             let e = &scene.entries[r.entry];
-                            e.name == *planner && e.swept.get(k).map(|x| x.1) == Some(v)
+                            e.name == *planner && e.swept_value(name).is_none_or(|x| x == v)
                         })
                         .collect();
                     let time = median(runs.iter().map(|r| Some(r.time_s)));
@@ -53,11 +55,19 @@ fn lines(bench: &Bench, k: usize, records: &[Record]) -> Vec<Line> {
                     (v, time, mw)
                 })
                 .collect();
-            let label = if several {
-                format!("{planner} · {}", scene.name)
-            } else {
-                planner.to_string()
-            };
+            let unread = scene
+                .entries
+                .iter()
+                .any(|e| e.name == *planner && e.swept_value(name).is_none());
+            let label = format!(
+                "{planner}{}{}",
+                if several {
+                    format!(" · {}", scene.name)
+                } else {
+                    String::new()
+                },
+                if unread { " (does not read it)" } else { "" }
+            );
             out.push((label, points));
         }
     }

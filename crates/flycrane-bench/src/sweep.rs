@@ -106,6 +106,27 @@ pub fn combinations(sweeps: &[Sweep]) -> Vec<Combination> {
     })
 }
 
+/// `combinations` as a planner that reads only the rows `reads` accepts sees them: the values
+/// of the other rows dropped, and each combination that then repeats kept once (in order).
+/// A sweep over a row a planner does not read runs that planner once, not once per value.
+pub fn read_by(
+    combinations: &[Combination],
+    reads: impl Fn(&Parameter) -> bool,
+) -> Vec<Combination> {
+    let mut out: Vec<Combination> = Vec::new();
+    for c in combinations {
+        let kept: Combination = c
+            .iter()
+            .copied()
+            .filter(|&(name, _)| lookup(name).is_ok_and(&reads))
+            .collect();
+        if !out.contains(&kept) {
+            out.push(kept);
+        }
+    }
+    out
+}
+
 /// `settings` with `combination` applied (its values were checked when parsed).
 pub fn apply(mut settings: Settings, combination: &Combination) -> Settings {
     for &(name, v) in combination {
@@ -133,6 +154,27 @@ pub fn label(combination: &[(String, f64)]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use flycrane_core::planner::Algorithm;
+
+    #[test]
+    fn a_planner_runs_once_per_combination_of_the_rows_it_reads() {
+        let sweeps = Sweep::parse_all(&[
+            "temperature_rate=0.1,0.5,1".to_string(),
+            "goal_bias=0.05,0.2".to_string(),
+        ])
+        .unwrap();
+        let all = combinations(&sweeps);
+        let trrt = read_by(&all, |p| p.is_read_by(Algorithm::Trrt));
+        assert_eq!(trrt, all, "T-RRT reads both");
+        let rrt = read_by(&all, |p| p.is_read_by(Algorithm::Rrt));
+        assert_eq!(
+            rrt,
+            vec![vec![("goal_bias", 0.05)], vec![("goal_bias", 0.2)]],
+            "RRT reads no temperature"
+        );
+        let none = read_by(&all, |_| false);
+        assert_eq!(none, vec![Vec::new()], "once, with no swept value");
+    }
 
     #[test]
     fn product_of_values() {

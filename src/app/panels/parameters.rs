@@ -1,9 +1,11 @@
 //! The parameters panel: one slider per row of the parameter table that has a slider span
-//! (its range, scale, unit and help from the row), the seed, and the state's notice (a value
-//! that applies at the next reset, a refused value).
+//! and that a running planner reads (its range, scale, unit and help from the row; in compare
+//! mode, a row only one side reads names that side's planner), the seed, and the state's
+//! notice (a value that applies at the next reset, a refused value).
 
 use super::AMBER;
 use crate::app::state::ViewerState;
+use crate::planner::Algorithm;
 use crate::planner::parameters::{Kind, PARAMETERS, Parameter};
 use crate::views::View;
 use egui::RichText;
@@ -15,8 +17,19 @@ impl ParametersPanel {
     /// The sliders, the seed and the notice.
     pub fn ui<D: View>(&self, ui: &mut egui::Ui, state: &mut ViewerState<D>) {
         ui.label(RichText::new("Parameters").strong());
+        let planners: Vec<Algorithm> = state.runs().iter().map(|r| r.algorithm()).collect();
         for p in PARAMETERS.iter().filter(|p| p.slider.is_some()) {
-            parameter_ui(ui, state, p);
+            let readers: Vec<Algorithm> = planners
+                .iter()
+                .copied()
+                .filter(|&a| p.is_read_by(a))
+                .collect();
+            let only = match readers[..] {
+                [] => continue,
+                [a] if planners.len() > 1 => format!(" ({} only)", a.label()),
+                _ => String::new(),
+            };
+            parameter_ui(ui, state, p, &only);
         }
         ui.horizontal(|ui| {
             let mut seed = state.seed();
@@ -38,14 +51,15 @@ impl ParametersPanel {
 
 /// One parameter's slider, its range and scale from the parameter table; a change goes to
 /// the state (live on the running planners, or at the next reset).
-fn parameter_ui<D: View>(ui: &mut egui::Ui, state: &mut ViewerState<D>, p: &Parameter) {
+/// `only` follows the label: which planner alone reads it, in compare mode.
+fn parameter_ui<D: View>(ui: &mut egui::Ui, state: &mut ViewerState<D>, p: &Parameter, only: &str) {
     let Some(mut value) = state.settings().get(p.name) else {
         return;
     };
     let Some((low, high)) = p.slider else {
         return;
     };
-    let when = if p.live { "" } else { " (at reset)" };
+    let when = format!("{}{only}", if p.live { "" } else { " (at reset)" });
     let help = format!("{}: {}; allowed {}", p.name, p.help, p.range_text());
     ui.horizontal(|ui| {
         let mut unlimited = value.is_infinite();

@@ -2,6 +2,7 @@
 //! uphill moves, time) and, once found, its path's costs; why a stopped run stopped.
 
 use crate::app::state::{ViewerState, algorithm_title};
+use crate::planner::parameters::Readers;
 use crate::views::View;
 use egui::RichText;
 
@@ -70,15 +71,31 @@ impl StatsPanel {
                             };
                         row("N nodes", each(&|s| s.nodes.to_string()), false);
                         row("X expansions", each(&|s| s.expansions.to_string()), false);
-                        row(
-                            "temperature",
-                            each(&|s| {
-                                let t: Vec<String> =
-                                    s.temperatures.iter().map(|t| format!("{t:.2e}")).collect();
-                                t.join(" / ")
-                            }),
-                            false,
-                        );
+                        // A temperature and uphill moves only for the planners with a
+                        // transition test; "—" for a side without one.
+                        let tests: Vec<bool> = runs
+                            .iter()
+                            .map(|r| Readers::Transitions.include(r.algorithm()))
+                            .collect();
+                        let tested = |f: &dyn Fn(&crate::app::state::Stats) -> String| {
+                            stats
+                                .iter()
+                                .zip(&tests)
+                                .map(|(s, &t)| if t { f(s) } else { "—".into() })
+                                .collect::<Vec<String>>()
+                        };
+                        let any_test = tests.contains(&true);
+                        if any_test {
+                            row(
+                                "temperature",
+                                tested(&|s| {
+                                    let t: Vec<String> =
+                                        s.temperatures.iter().map(|t| format!("{t:.2e}")).collect();
+                                    t.join(" / ")
+                                }),
+                                false,
+                            );
+                        }
                         row(
                             "cost range",
                             each(&|s| {
@@ -87,11 +104,15 @@ impl StatsPanel {
                             }),
                             false,
                         );
-                        row(
-                            "uphill acc/rej",
-                            each(&|s| format!("{} / {}", s.uphill_accepted, s.uphill_rejected)),
-                            false,
-                        );
+                        if any_test {
+                            row(
+                                "uphill acc/rej",
+                                tested(&|s| {
+                                    format!("{} / {}", s.uphill_accepted, s.uphill_rejected)
+                                }),
+                                false,
+                            );
+                        }
                         row("elapsed", each(&|s| format!("{:.2} s", s.elapsed_s)), false);
                         row(
                             "expansions/s",

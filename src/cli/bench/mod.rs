@@ -46,7 +46,7 @@ impl Visit for Prepare<'_> {
         super::ends_valid(&problem)?;
         let mut entries = Vec::new();
         for &p in self.planners {
-            for combination in self.combinations {
+            for combination in &sweep::read_by(self.combinations, |row| row.is_read_by(p)) {
                 let mut job = Job::for_problem(&problem, p, 1);
                 job.settings = sweep::apply(self.args.tuning.apply(job.settings)?, combination);
                 job.smoothing = smoothing(self.args.smooth, p);
@@ -96,6 +96,27 @@ fn define(args: &BenchArgs) -> Result<(Bench, Vec<SceneFile>)> {
     planners.dedup();
     if planners.is_empty() {
         bail!("argument --planners: name at least one planner");
+    }
+    for s in &sweeps {
+        let unread: Vec<&str> = planners
+            .iter()
+            .filter(|&&a| !s.parameter.is_read_by(a))
+            .map(|a| a.name())
+            .collect();
+        if !unread.is_empty() {
+            eprintln!(
+                "note: --sweep {}: {} {} not read it, so {} once per combination of the other \
+                 swept values",
+                s.parameter.name,
+                unread.join(", "),
+                if unread.len() == 1 { "does" } else { "do" },
+                if unread.len() == 1 {
+                    "it runs"
+                } else {
+                    "they run"
+                },
+            );
+        }
     }
     let (mut scenes, mut files) = (Vec::new(), Vec::new());
     for from in suite::sources(args)? {

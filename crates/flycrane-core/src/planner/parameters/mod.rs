@@ -11,7 +11,7 @@ mod table;
 pub use table::PARAMETERS;
 
 use super::observer::Limits;
-use super::trrt::Params;
+use super::trrt::{Algorithm, Params};
 use std::time::Duration;
 
 /// One tunable parameter: one row of [`PARAMETERS`].
@@ -50,10 +50,58 @@ pub struct Parameter {
     pub live: bool,
     /// One line of help.
     pub help: &'static str,
+    /// Which planners read it (the others run the same whatever its value).
+    pub read_by: Readers,
     /// Reads it from settings.
     pub get: Getter,
     /// Writes a checked value into settings.
     pub put: Putter,
+}
+
+/// Which planners read a row, by what they do ([`Algorithm`]'s behaviour: the planner asks
+/// the same questions), so that no planner is named here.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Readers {
+    /// Every planner: steering, edges, the goal bias, the limits.
+    All,
+    /// The planners that may grow a tree from the goal (all but RRT*).
+    TwoTrees,
+    /// The planners with a transition test (Algorithm 2) at some time: T-RRT, T-RRT*, AT-RRT.
+    Transitions,
+    /// The planners with refinement control (Algorithm 3) at some time: T-RRT, AT-RRT.
+    Refinement,
+    /// The planners that choose parents and rewire: RRT*, T-RRT*, AT-RRT.
+    Rewiring,
+    /// The anytime planners, which improve their path after the first: RRT*, T-RRT*, AT-RRT.
+    Anytime,
+}
+
+impl Readers {
+    /// Whether `algorithm` reads a row of these readers.
+    pub fn include(self, algorithm: Algorithm) -> bool {
+        let either = |f: fn(Algorithm, bool) -> bool| f(algorithm, false) || f(algorithm, true);
+        match self {
+            Readers::All => true,
+            Readers::TwoTrees => algorithm.may_grow_two_trees(),
+            Readers::Transitions => either(Algorithm::tests_transitions),
+            Readers::Refinement => either(Algorithm::controls_refinement),
+            Readers::Rewiring => either(Algorithm::rewires),
+            Readers::Anytime => algorithm.is_anytime(),
+        }
+    }
+}
+
+impl Parameter {
+    /// Whether `algorithm` reads this row: where it does not, the row's value changes nothing
+    /// it does (the viewer shows no slider for it, a sweep over it runs that planner once).
+    pub fn is_read_by(&self, algorithm: Algorithm) -> bool {
+        self.read_by.include(algorithm)
+    }
+}
+
+/// The rows `algorithm` reads, in the table's order.
+pub fn read_by(algorithm: Algorithm) -> impl Iterator<Item = &'static Parameter> {
+    PARAMETERS.iter().filter(move |p| p.is_read_by(algorithm))
 }
 
 /// How a row reads its value from [`Settings`].

@@ -1,7 +1,7 @@
 //! The rows of the parameter table ([`PARAMETERS`]): one per parameter, each with all it
 //! needs (docs/usage.md lists them; `flycrane plan --list-parameters` prints them).
 
-use super::{Getter, Kind, Parameter, Putter};
+use super::{Getter, Kind, Parameter, Putter, Readers};
 
 /// A real parameter with a slider over its whole range; rows override what differs.
 #[allow(clippy::too_many_arguments)]
@@ -31,6 +31,7 @@ const fn real(
         flag: None,
         live: true,
         help,
+        read_by: Readers::All,
         get,
         put,
     }
@@ -81,6 +82,7 @@ pub const PARAMETERS: &[Parameter] = &[
         (|s| s.params.goal_bias, |s, v| s.params.goal_bias = v),
     ),
     Parameter {
+        read_by: Readers::Transitions,
         slider: Some((0.0, 5.0)),
         paper: Some(crate::planner::trrt::PAPER_TEMPERATURE_RATE),
         ..real(
@@ -98,6 +100,7 @@ pub const PARAMETERS: &[Parameter] = &[
         )
     },
     Parameter {
+        read_by: Readers::Transitions,
         log_scale: true,
         live: false,
         slider: Some((1e-9, 1e-1)),
@@ -115,20 +118,24 @@ pub const PARAMETERS: &[Parameter] = &[
             ),
         )
     },
-    real(
-        "refinement_ratio",
-        "ρ",
-        0.1,
-        (0.0, true),
-        1.0,
-        "",
-        "refinement control rejects short expansions once refinement nodes exceed ρ · nodes",
-        (
-            |s| s.params.refinement_ratio,
-            |s, v| s.params.refinement_ratio = v,
-        ),
-    ),
     Parameter {
+        read_by: Readers::Refinement,
+        ..real(
+            "refinement_ratio",
+            "ρ",
+            0.1,
+            (0.0, true),
+            1.0,
+            "",
+            "refinement control rejects short expansions once refinement nodes exceed ρ · nodes",
+            (
+                |s| s.params.refinement_ratio,
+                |s, v| s.params.refinement_ratio = v,
+            ),
+        )
+    },
+    Parameter {
+        read_by: Readers::Transitions,
         infinite: true,
         log_scale: true,
         slider: Some((1e-4, 1e4)),
@@ -144,6 +151,7 @@ pub const PARAMETERS: &[Parameter] = &[
         )
     },
     Parameter {
+        read_by: Readers::TwoTrees,
         kind: Kind::Switch,
         live: false,
         slider: None,
@@ -193,6 +201,7 @@ pub const PARAMETERS: &[Parameter] = &[
         )
     },
     Parameter {
+        read_by: Readers::Rewiring,
         slider: None,
         ..real(
             "rewire_factor",
@@ -209,6 +218,7 @@ pub const PARAMETERS: &[Parameter] = &[
         )
     },
     Parameter {
+        read_by: Readers::Anytime,
         slider: None,
         live: false,
         ..real(
@@ -226,6 +236,7 @@ pub const PARAMETERS: &[Parameter] = &[
         )
     },
     Parameter {
+        read_by: Readers::Anytime,
         slider: Some((0.0, 4.0)),
         paper: Some(0.0),
         ..real(
@@ -243,6 +254,7 @@ pub const PARAMETERS: &[Parameter] = &[
         )
     },
     Parameter {
+        read_by: Readers::Anytime,
         infinite: true,
         slider: None,
         ..real(
