@@ -13,6 +13,7 @@
 //!
 //! | module | owns |
 //! |---|---|
+//! | [`cli`] | the command line: `cli::main` is the program (`src/main.rs` calls it; so can a program that registers planners of its own first) |
 //! | [`views`] | what each kind of scene looks like: its frame builder, camera and frames (`View`), a problem with its drawing (`Drawn`), the tree as the renderer's segments, and the dispatch of a scene to a `ViewVisit` |
 //! | [`recording`] | films of the planner (`view --record`): the schedule of frames, GIF and MP4 encoders |
 //! | [`web`] | the viewer in the browser: the demo named in the page's address, the page's glue (wasm32) |
@@ -23,8 +24,8 @@
 //! order).
 
 pub use flycrane_core::{
-    collision, cost_slice, kinds, model, output, planner, planning, problem, ranges, scene, spaces,
-    validity,
+    collision, cost_slice, kinds, model, output, planner, planners, planning, problem, ranges,
+    scene, spaces, validity,
 };
 pub use flycrane_render as render;
 
@@ -34,6 +35,8 @@ pub use flycrane_bench as bench;
 pub use flycrane_core::suite;
 
 pub mod app;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod cli;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod recording;
 pub mod views;

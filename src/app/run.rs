@@ -11,9 +11,8 @@ use crate::planner::parameters::Settings;
 use crate::planner::smoothing::{self, Smoothing};
 use crate::planner::trace::StepTrace;
 use crate::planner::worker::{Command, NodeEvent, Report, Status, Worker};
-use crate::planner::{
-    Algorithm, Improvement, Limits, Outcome, Planner, Rewired, Space, StartError,
-};
+use crate::planner::{Improvement, Limits, Outcome, Planner, Rewired, Space, StartError};
+use crate::planners::PlannerId;
 use crate::problem::{Problem, StateOf};
 use crate::views::TreeSegments;
 use crate::views::{Drawn, View};
@@ -47,13 +46,13 @@ pub struct Stats {
 }
 
 /// The planner's name as the literature writes it: `RRT`, `T-RRT`, `RRT*`.
-pub fn algorithm_title(algorithm: Algorithm) -> &'static str {
+pub fn algorithm_title(algorithm: PlannerId) -> &'static str {
     algorithm.label()
 }
 
 /// One planner on its worker thread and what it has shown so far.
 pub struct PlannerRun<D: View> {
-    algorithm: Algorithm,
+    algorithm: PlannerId,
     worker: Worker<SharedSpace<D>>,
     /// Drawn positions and costs of every node received, per tree (roots first).
     nodes: Vec<Vec<([f32; 3], f64)>>,
@@ -88,30 +87,29 @@ impl<D: View> PlannerRun<D> {
         domain: &Drawn<D>,
         ends: &[StateOf<D>; 2],
         settings: &Settings,
-        algorithm: Algorithm,
+        algorithm: PlannerId,
         seed: u64,
         id: u64,
     ) -> Result<Self, ViewerError> {
-        let mut params = settings.params;
-        params.algorithm = algorithm;
-        let planner = crate::planning::make_planner(
-            Arc::clone(domain.space()),
-            ends[0].clone(),
-            ends[1].clone(),
-            params,
-            seed,
-        )
-        .map_err(|error| {
-            let end = match error {
-                StartError::InvalidStart => &ends[0],
-                StartError::InvalidGoal => &ends[1],
-            };
-            ViewerError::Start {
-                scene: domain.source().to_string(),
-                error,
-                reasons: domain.violations(end),
-            }
-        })?;
+        let planner = algorithm
+            .make::<D>(
+                Arc::clone(domain.space()),
+                ends[0].clone(),
+                ends[1].clone(),
+                settings.params,
+                seed,
+            )
+            .map_err(|error| {
+                let end = match error {
+                    StartError::InvalidStart => &ends[0],
+                    StartError::InvalidGoal => &ends[1],
+                };
+                ViewerError::Start {
+                    scene: domain.source().to_string(),
+                    error,
+                    reasons: domain.violations(end),
+                }
+            })?;
         let nodes: Vec<Vec<([f32; 3], f64)>> = planner
             .trees()
             .iter()
@@ -188,7 +186,7 @@ impl<D: View> PlannerRun<D> {
     }
 
     /// RRT or T-RRT.
-    pub fn algorithm(&self) -> Algorithm {
+    pub fn algorithm(&self) -> PlannerId {
         self.algorithm
     }
 
@@ -361,7 +359,7 @@ impl<D: View> PlannerRun<D> {
                         self.smoothing = Some(smooth_in_background(
                             domain.space(),
                             settings,
-                            seed,
+                            (self.algorithm.is_anytime(), seed),
                             p.clone(),
                         ));
                     }
@@ -522,7 +520,7 @@ fn nodes_roots<T>(nodes: &[Vec<T>]) -> Vec<Vec<Option<u32>>> {
 fn smooth_in_background<S: Space + 'static>(
     space: &Arc<S>,
     settings: &Settings,
-    seed: u64,
+    (anytime, seed): (bool, u64),
     path: Vec<S::State>,
 ) -> Receiver<Vec<S::State>> {
     let (tx, rx) = mpsc::channel();
@@ -530,7 +528,7 @@ fn smooth_in_background<S: Space + 'static>(
     let resolution = settings.params.edge_resolution;
     // As `plan` and `bench` smooth by default: by length after RRT and T-RRT, by cost after
     // an anytime planner.
-    let mode = Smoothing::default_for(settings.params.algorithm);
+    let mode = Smoothing::default_for(anytime);
     let smooth = move || {
         let smoothed = smoothing::shortcut(
             &space,

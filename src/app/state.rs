@@ -13,6 +13,7 @@ use crate::model::Configuration;
 use crate::planner::parameters::{ParameterError, Settings, lookup};
 use crate::planner::worker::Command;
 use crate::planner::{Algorithm, Planner, StartError};
+use crate::planners::PlannerId;
 use crate::problem::{Problem, StateOf};
 use crate::render::Camera;
 use crate::scene::Scene;
@@ -85,7 +86,9 @@ pub struct ViewerState<D: View = FlyCraneProblem> {
     runs: Vec<PlannerRun<D>>,
     compare: bool,
     /// The planner on the left in compare mode (RRT unless chosen).
-    versus: Algorithm,
+    versus: PlannerId,
+    /// The planner (the right one in compare mode).
+    planner: PlannerId,
     /// Step-by-step mode: the planners trace each expansion.
     tracing: bool,
     generation: u64,
@@ -99,7 +102,11 @@ pub struct ViewerState<D: View = FlyCraneProblem> {
 impl ViewerState<FlyCraneProblem> {
     /// The viewer on the FlyCrane `scene` with `algorithm` and `seed`, the scene's `[planner]`
     /// settings, the planner paused.
-    pub fn new(scene: Scene, algorithm: Algorithm, seed: u64) -> Result<Self, ViewerError> {
+    pub fn new(
+        scene: Scene,
+        algorithm: impl Into<PlannerId>,
+        seed: u64,
+    ) -> Result<Self, ViewerError> {
         Self::with_domain(Drawn::new(FlyCraneProblem::new(scene))?, algorithm, seed)
     }
 
@@ -119,7 +126,7 @@ impl<D: View> ViewerState<D> {
     /// the planner paused.
     pub fn with_domain(
         domain: Drawn<D>,
-        algorithm: Algorithm,
+        algorithm: impl Into<PlannerId>,
         seed: u64,
     ) -> Result<Self, ViewerError> {
         let settings = domain.settings();
@@ -130,11 +137,11 @@ impl<D: View> ViewerState<D> {
     /// `algorithm` and `seed`, the planner paused.
     pub fn with_settings(
         domain: Drawn<D>,
-        mut settings: Settings,
-        algorithm: Algorithm,
+        settings: Settings,
+        algorithm: impl Into<PlannerId>,
         seed: u64,
     ) -> Result<Self, ViewerError> {
-        settings.params.algorithm = algorithm;
+        let algorithm = algorithm.into();
         let ends = domain.ends();
         let run = PlannerRun::spawn(&domain, &ends, &settings, algorithm, seed, 1)?;
         Ok(Self {
@@ -145,7 +152,8 @@ impl<D: View> ViewerState<D> {
             ends,
             runs: vec![run],
             compare: false,
-            versus: Algorithm::Rrt,
+            versus: Algorithm::Rrt.into(),
+            planner: algorithm,
             tracing: false,
             generation: 1,
             show_smoothed: true,
@@ -170,8 +178,8 @@ impl<D: View> ViewerState<D> {
     }
 
     /// The planner chosen (used at the next reset outside compare mode).
-    pub fn algorithm(&self) -> Algorithm {
-        self.settings.params.algorithm
+    pub fn algorithm(&self) -> PlannerId {
+        self.planner
     }
 
     /// The seed of the current planners (or of the next, after [`Self::set_seed`]).
@@ -180,13 +188,13 @@ impl<D: View> ViewerState<D> {
     }
 
     /// The planner beside the chosen one in compare mode (RRT unless chosen).
-    pub fn versus(&self) -> Algorithm {
+    pub fn versus(&self) -> PlannerId {
         self.versus
     }
 
     /// Chooses the planner beside the chosen one in compare mode; when comparing, the runs
     /// start afresh, paused.
-    pub fn set_versus(&mut self, versus: Algorithm) -> Result<(), ViewerError> {
+    pub fn set_versus(&mut self, versus: PlannerId) -> Result<(), ViewerError> {
         if self.versus == versus {
             return Ok(());
         }
@@ -303,9 +311,7 @@ impl<D: View> ViewerState<D> {
         self.settings.set(name, value)?;
         if p.live {
             for run in &self.runs {
-                let mut params = self.settings.params;
-                params.algorithm = run.algorithm();
-                run.send(Command::SetParams(params));
+                run.send(Command::SetParams(self.settings.params));
             }
         } else {
             self.notice = Some(format!("{} applies at the next reset", p.symbol));
@@ -314,9 +320,9 @@ impl<D: View> ViewerState<D> {
     }
 
     /// Chooses the planner for the next reset.
-    pub fn set_algorithm(&mut self, algorithm: Algorithm) {
-        if self.settings.params.algorithm != algorithm {
-            self.settings.params.algorithm = algorithm;
+    pub fn set_algorithm(&mut self, algorithm: PlannerId) {
+        if self.planner != algorithm {
+            self.planner = algorithm;
             self.notice = Some(format!("{} from the next reset", algorithm.name()));
         }
     }

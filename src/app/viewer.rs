@@ -7,8 +7,8 @@ use super::ProblemUi;
 use super::state::{ViewerError, ViewerState, algorithm_title};
 use super::ui::{Actions, ViewerUi};
 use crate::kinds::SceneFile;
-use crate::planner::Algorithm;
 use crate::planner::parameters::Settings;
+use crate::planners::PlannerId;
 use crate::render::{Camera, FrameDesc};
 use crate::views::{self, Drawn, ViewVisit};
 use std::any::Any;
@@ -23,7 +23,7 @@ pub trait OpenViewer: Any {
     /// The state, taken out.
     fn into_any(self: Box<Self>) -> Box<dyn Any>;
     /// RRT or T-RRT (the first run's, in compare mode).
-    fn algorithm(&self) -> Algorithm;
+    fn algorithm(&self) -> PlannerId;
     /// The seed.
     fn seed(&self) -> u64;
     /// Whether RRT runs beside T-RRT.
@@ -35,7 +35,7 @@ pub trait OpenViewer: Any {
     /// Switches compare mode (see [`ViewerState::set_compare`]).
     fn set_compare(&mut self, compare: bool) -> Result<(), ViewerError>;
     /// The planner beside the chosen one in compare mode (see [`ViewerState::set_versus`]).
-    fn set_versus(&mut self, versus: Algorithm) -> Result<(), ViewerError>;
+    fn set_versus(&mut self, versus: PlannerId) -> Result<(), ViewerError>;
     /// Switches step tracing (the captions) on or off (see [`ViewerState::set_tracing`]).
     fn set_tracing(&mut self, on: bool);
     /// Takes the planners' reports (see [`ViewerState::update`]).
@@ -90,7 +90,7 @@ impl<P: ProblemUi> OpenViewer for ViewerState<P> {
     fn into_any(self: Box<Self>) -> Box<dyn Any> {
         self
     }
-    fn algorithm(&self) -> Algorithm {
+    fn algorithm(&self) -> PlannerId {
         ViewerState::algorithm(self)
     }
     fn seed(&self) -> u64 {
@@ -108,7 +108,7 @@ impl<P: ProblemUi> OpenViewer for ViewerState<P> {
     fn set_compare(&mut self, compare: bool) -> Result<(), ViewerError> {
         ViewerState::set_compare(self, compare)
     }
-    fn set_versus(&mut self, versus: Algorithm) -> Result<(), ViewerError> {
+    fn set_versus(&mut self, versus: PlannerId) -> Result<(), ViewerError> {
         ViewerState::set_versus(self, versus)
     }
     fn set_tracing(&mut self, on: bool) {
@@ -190,7 +190,7 @@ pub struct Viewer(Box<dyn OpenViewer>);
 
 /// Makes the viewer of a problem, paused, its settings tuned by `tune`.
 struct MakeViewer<F> {
-    algorithm: Algorithm,
+    algorithm: PlannerId,
     seed: u64,
     tune: F,
 }
@@ -213,7 +213,7 @@ impl Viewer {
     /// The viewer on a scene of any kind, paused.
     pub fn for_scene(
         scene: SceneFile,
-        algorithm: Algorithm,
+        algorithm: impl Into<PlannerId>,
         seed: u64,
     ) -> Result<Self, ViewerError> {
         Self::for_scene_with(scene, algorithm, seed, |s| s)
@@ -223,10 +223,11 @@ impl Viewer {
     /// them (the command line's flags).
     pub fn for_scene_with(
         scene: SceneFile,
-        algorithm: Algorithm,
+        algorithm: impl Into<PlannerId>,
         seed: u64,
         tune: impl FnOnce(Settings) -> Settings,
     ) -> Result<Self, ViewerError> {
+        let algorithm = algorithm.into();
         views::dispatch(
             scene,
             MakeViewer {
@@ -285,7 +286,8 @@ impl Viewer {
     }
 
     /// The planner beside the chosen one in compare mode (see [`ViewerState::set_versus`]).
-    pub fn set_versus(&mut self, versus: Algorithm) -> Result<(), ViewerError> {
+    pub fn set_versus(&mut self, versus: impl Into<PlannerId>) -> Result<(), ViewerError> {
+        let versus = versus.into();
         self.0.set_versus(versus)
     }
 

@@ -2,21 +2,22 @@
 //! terminal, a one-screen summary with a legend, the path JSON (docs/design.md §Interface)
 //! written whole, exit 1 when no path is found. Written once over [`Kind`].
 
-use crate::{PlanArgs, SmoothArg};
+use super::{PlanArgs, SmoothArg};
+use crate::kinds::{Kind, Visit};
+use crate::output::Output;
+use crate::planner::{Control, Expansion, Outcome, Planner, Smoothing, Space};
+use crate::planners::PlannerId;
+use crate::planning::{self, Job, PathReport, Run};
+use crate::problem::Problem;
 use anyhow::{Result, bail};
-use flycrane::kinds::{Kind, Visit};
-use flycrane::output::Output;
-use flycrane::planner::{Algorithm, Control, Expansion, Outcome, Planner, Smoothing, Space};
-use flycrane::planning::{self, Job, PathReport, Run};
-use flycrane::problem::Problem;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::process::ExitCode;
 use std::time::{Duration, Instant};
 
 /// The smoothing a `--smooth` value names for `algorithm`.
-pub fn smoothing(s: SmoothArg, algorithm: Algorithm) -> Smoothing {
+pub fn smoothing(s: SmoothArg, algorithm: PlannerId) -> Smoothing {
     match s {
-        SmoothArg::Auto => Smoothing::default_for(algorithm),
+        SmoothArg::Auto => Smoothing::default_for(algorithm.is_anytime()),
         SmoothArg::Length => Smoothing::Length,
         SmoothArg::Cost => Smoothing::Cost,
         SmoothArg::None => Smoothing::None,
@@ -95,7 +96,7 @@ pub fn plan(args: &PlanArgs) -> Result<ExitCode> {
         super::tuning::list_parameters(args.planner);
         return Ok(ExitCode::SUCCESS);
     }
-    crate::with_scene(args.scene.as_deref(), Plan { args })?
+    super::with_scene(args.scene.as_deref(), Plan { args })?
 }
 
 /// `plan` on one problem.
@@ -174,12 +175,13 @@ fn print_summary<P: Problem, W, T>(problem: &P, r: &PathReport<W>, job: &Job, ru
             (false, _) => "no path".to_string(),
         },
         r.seed,
-        job.settings.summary(problem.length_unit()),
+        job.settings
+            .summary(problem.length_unit(), |p| job.planner.reads(p)),
         problem.cost_kind()
     );
     let s = &r.stats;
     println!("  t {:.3} s   N {}   X {}", s.time_s, s.nodes, s.expansions);
-    let anytime = job.settings.params.algorithm.is_anytime();
+    let anytime = job.planner.is_anytime();
     if let (true, Some(first), Some(best)) = (anytime, &r.first_solution, s.best_cost) {
         let smoothed = first
             .smoothed_mechanical_work

@@ -7,18 +7,19 @@
 //! once. The path, the format and (for MP4) ffmpeg are checked before any planning.
 
 use super::view::{headless_job, shown_algorithms};
-use crate::{CameraArg, ViewArgs, load_any_scene};
+use super::{CameraArg, ViewArgs, load_any_scene};
+use crate::app::ProblemUi;
+use crate::output::Output;
+use crate::planner::metrics::{arc_lengths, point_at};
+use crate::planner::{Planner, Smoothing};
+use crate::planners::PlannerId;
+use crate::planning::Job;
+use crate::problem::StateOf;
+use crate::recording::{self, Format, Schedule, ffmpeg};
+use crate::render::compare::render_side_by_side;
+use crate::render::{FrameDesc, Headless};
+use crate::views::{self, Drawn, Moment, TreeSegments, View, ViewVisit, share_scale};
 use anyhow::{Result, anyhow, bail};
-use flycrane::app::ProblemUi;
-use flycrane::output::Output;
-use flycrane::planner::metrics::{arc_lengths, point_at};
-use flycrane::planner::{Algorithm, Planner, Smoothing};
-use flycrane::planning::{self, Job};
-use flycrane::problem::StateOf;
-use flycrane::recording::{self, Format, Schedule, ffmpeg};
-use flycrane::render::compare::render_side_by_side;
-use flycrane::render::{FrameDesc, Headless};
-use flycrane::views::{self, Drawn, Moment, TreeSegments, View, ViewVisit, share_scale};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -48,7 +49,7 @@ struct Film<'a> {
 
 /// One planner being filmed.
 struct Filmed<D: View> {
-    algorithm: Algorithm,
+    algorithm: PlannerId,
     planner: Box<dyn Planner<Arc<D::Space>>>,
     tree: TreeSegments,
     id: u64,
@@ -60,13 +61,17 @@ struct Filmed<D: View> {
 }
 
 impl<D: View> Filmed<D> {
-    fn new(domain: &Drawn<D>, job: &Job, algorithm: Algorithm, id: u64) -> Result<Self> {
-        let mut params = job.settings.params;
-        params.algorithm = algorithm;
+    fn new(domain: &Drawn<D>, job: &Job, algorithm: PlannerId, id: u64) -> Result<Self> {
         let [start, goal] = domain.ends();
-        let planner =
-            planning::make_planner(Arc::clone(domain.space()), start, goal, params, job.seed)
-                .map_err(|e| anyhow!("{}: {e}", domain.source()))?;
+        let planner = algorithm
+            .make::<D>(
+                Arc::clone(domain.space()),
+                start,
+                goal,
+                job.settings.params,
+                job.seed,
+            )
+            .map_err(|e| anyhow!("{}: {e}", domain.source()))?;
         let limits = job.settings.limits();
         Ok(Self {
             algorithm,
@@ -93,7 +98,7 @@ impl<D: View> Filmed<D> {
     /// Steps as [`Self::step_until`] does, then brings the drawn tree and path up to date.
     fn advance(&mut self, target: u64, job: &Job, domain: &Drawn<D>) {
         self.step_until(target);
-        if self.algorithm.rewires(self.planner.is_solved()) {
+        if self.planner.rewires() {
             // Rewired edges moved: draw the tree afresh.
             self.tree = TreeSegments::new(self.id);
         }
@@ -103,7 +108,7 @@ impl<D: View> Filmed<D> {
             && let Some(p) = self.planner.path()
         {
             let own = Job {
-                smoothing: Smoothing::default_for(self.algorithm),
+                smoothing: Smoothing::default_for(self.algorithm.is_anytime()),
                 ..*job
             };
             self.path = Some(own.smooth(self.planner.space(), &p));
@@ -120,7 +125,7 @@ impl<D: View> Filmed<D> {
     /// The overlay's lines: planner, N and X, and the path or the playback.
     fn status(&self, job: &Job, playback: Option<f64>) -> Vec<String> {
         let mut named = *job;
-        named.settings.params.algorithm = self.algorithm;
+        named.planner = self.algorithm;
         let mut lines = vec![
             format!("planner {}, seed {}", named.planner_name(), job.seed),
             format!(
@@ -260,7 +265,7 @@ fn draw<D: View>(
         .collect();
     Ok(match frames.as_slice() {
         [one] => {
-            if runs[0].algorithm.rewires(runs[0].planner.is_solved()) {
+            if runs[0].planner.rewires() {
                 headless.renderer.forget_tree();
             }
             headless.render(one, width, height)?

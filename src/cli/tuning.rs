@@ -3,10 +3,10 @@
 //! help, range and default from the row). They apply over the scene's `[planner]` table in
 //! that order: the paper's values, then `--set`, then the per-row flags, then `--trees`.
 
+use crate::planner::parameters::{PARAMETERS, Parameter, Settings, lookup};
+use crate::planners::PlannerId;
 use anyhow::{Result, anyhow, bail};
 use clap::{Arg, ArgAction, ArgMatches, Args, Command, FromArgMatches};
-use flycrane::planner::Algorithm;
-use flycrane::planner::parameters::{PARAMETERS, Parameter, Settings, lookup, read_by};
 
 /// What the tuning flags said.
 #[derive(Clone, Debug, Default)]
@@ -139,9 +139,9 @@ impl FromArgMatches for TuningArgs {
 
 /// Prints the parameter table (`plan --list-parameters`): every row with the planners that
 /// read it, or, for `planner`, only the rows it reads.
-pub fn list_parameters(planner: Option<Algorithm>) {
+pub fn list_parameters(planner: Option<PlannerId>) {
     if let Some(a) = planner {
-        let read = read_by(a).count();
+        let read = PARAMETERS.iter().filter(|p| a.reads(p)).count();
         println!(
             "the {read} of {} parameters {} reads (the others change nothing it does):",
             PARAMETERS.len(),
@@ -154,7 +154,7 @@ pub fn list_parameters(planner: Option<Algorithm>) {
     );
     for p in PARAMETERS
         .iter()
-        .filter(|p| planner.is_none_or(|a| p.is_read_by(a)))
+        .filter(|p| planner.is_none_or(|a| a.reads(p)))
     {
         println!(
             "{:<20} {:<7} {:>9} {:<24} {:<5} {:<28} {}{}",
@@ -172,12 +172,12 @@ pub fn list_parameters(planner: Option<Algorithm>) {
 
 /// The planners that read `p`, by name: `all`, or a comma-separated list.
 fn readers(p: &Parameter) -> String {
-    let names: Vec<&str> = Algorithm::ALL
+    let names: Vec<&str> = crate::planners::all()
         .into_iter()
-        .filter(|&a| p.is_read_by(a))
-        .map(Algorithm::name)
+        .filter(|&a| a.reads(p))
+        .map(PlannerId::name)
         .collect();
-    if names.len() == Algorithm::ALL.len() {
+    if names.len() == crate::planners::all().len() {
         "all".to_string()
     } else {
         names.join(",")

@@ -4,20 +4,21 @@
 //! with no adapter fails at once with exit 2. Without `--render`, the desktop window
 //! ([`window`]): refused with exit 2 where there is no display.
 
-use crate::{ViewArgs, load_any_scene};
+use super::{ViewArgs, load_any_scene};
+use crate::app::ProblemUi;
+use crate::app::window::RunReport;
+use crate::app::{Viewer, WindowOptions, WindowReport};
+use crate::output::Output;
+use crate::planner::metrics::{arc_lengths, path_metrics, point_at};
+use crate::planner::parameters::Settings;
+use crate::planner::{Control, Expansion, Outcome, Planner, Smoothing};
+use crate::planners::PlannerId;
+use crate::planning::Job;
+use crate::problem::{Problem, StateOf};
+use crate::render::compare::render_side_by_side;
+use crate::render::{FrameDesc, Headless};
+use crate::views::{self, Drawn, Moment, TreeSegments, View, ViewVisit, share_scale};
 use anyhow::{Result, anyhow, bail};
-use flycrane::app::ProblemUi;
-use flycrane::app::window::RunReport;
-use flycrane::app::{Viewer, WindowOptions, WindowReport};
-use flycrane::output::Output;
-use flycrane::planner::metrics::{arc_lengths, path_metrics, point_at};
-use flycrane::planner::parameters::Settings;
-use flycrane::planner::{Algorithm, Control, Expansion, Outcome, Planner, Smoothing};
-use flycrane::planning::{self, Job};
-use flycrane::problem::{Problem, StateOf};
-use flycrane::render::compare::render_side_by_side;
-use flycrane::render::{FrameDesc, Headless};
-use flycrane::views::{self, Drawn, Moment, TreeSegments, View, ViewVisit, share_scale};
 use std::process::ExitCode;
 use std::sync::Arc;
 use std::time::Instant;
@@ -71,9 +72,9 @@ set); render a picture instead with --render OUT.png, or run under a virtual dis
         run: args.path.is_none(),
         frames: args.frames,
         screenshot: args.screenshot.clone(),
-        orbit: args.camera == crate::CameraArg::Orbit,
+        orbit: args.camera == super::CameraArg::Orbit,
     };
-    let report = flycrane::app::window::run(viewer, options)?;
+    let report = crate::app::window::run(viewer, options)?;
     eprintln!("{}", exit_line(&report));
     if let Some(path) = &args.screenshot {
         eprintln!("wrote {}", path.display());
@@ -182,17 +183,17 @@ pub(super) fn headless_job<P: Problem>(problem: &P, args: &ViewArgs) -> Result<(
 
 /// The planners a picture or film shows: `--versus` then `--planner` with `--compare`,
 /// else the job's.
-pub(super) fn shown_algorithms(args: &ViewArgs, job: &Job) -> Vec<Algorithm> {
+pub(super) fn shown_algorithms(args: &ViewArgs, job: &Job) -> Vec<PlannerId> {
     if args.compare {
-        vec![args.versus, job.settings.params.algorithm]
+        vec![args.versus, job.planner]
     } else {
-        vec![job.settings.params.algorithm]
+        vec![job.planner]
     }
 }
 
 /// One planner's run for a picture: its tree, its smoothed path and the summary line.
 struct Pictured<St> {
-    algorithm: Algorithm,
+    algorithm: PlannerId,
     tree: TreeSegments,
     path: Option<Vec<St>>,
     shown: St,
@@ -205,21 +206,20 @@ struct Pictured<St> {
 fn plan_for_picture<D: View>(
     domain: &Drawn<D>,
     job: &Job,
-    algorithm: Algorithm,
+    algorithm: PlannerId,
     id: u64,
     with_costs: bool,
 ) -> Result<Pictured<StateOf<D>>> {
-    let mut params = job.settings.params;
-    params.algorithm = algorithm;
     let [start, goal] = domain.ends();
-    let mut planner = planning::make_planner(
-        Arc::clone(domain.space()),
-        start.clone(),
-        goal,
-        params,
-        job.seed,
-    )
-    .map_err(|e| anyhow!("{}: {e}", domain.source()))?;
+    let mut planner = algorithm
+        .make::<D>(
+            Arc::clone(domain.space()),
+            start.clone(),
+            goal,
+            job.settings.params,
+            job.seed,
+        )
+        .map_err(|e| anyhow!("{}: {e}", domain.source()))?;
     let started = Instant::now();
     let mut observer = |_: &dyn Planner<Arc<D::Space>>, _: &Expansion| Control::Continue;
     let outcome = planner.run(&job.settings.limits(), &mut observer);
@@ -227,7 +227,8 @@ fn plan_for_picture<D: View>(
     let mut tree = TreeSegments::new(id);
     tree.extend_from_placed(planner.trees(), |s| domain.node_point(s));
     let own = Job {
-        smoothing: Smoothing::default_for(algorithm),
+        planner: algorithm,
+        smoothing: Smoothing::default_for(algorithm.is_anytime()),
         ..*job
     };
     let path = planner.path().map(|p| own.smooth(planner.space(), &p));
@@ -256,7 +257,7 @@ fn plan_for_picture<D: View>(
         ),
     };
     let mut named = *job;
-    named.settings.params.algorithm = algorithm;
+    named.planner = algorithm;
     let mut status = vec![
         format!("planner {}, seed {}", named.planner_name(), job.seed),
         format!(

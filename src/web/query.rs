@@ -10,6 +10,7 @@
 
 use crate::planner::Algorithm;
 use crate::planner::parameters::{PARAMETERS, Parameter};
+use crate::planners::{self, PlannerId};
 use crate::scene::builtin::SCENES;
 
 /// What the address asks for.
@@ -18,11 +19,11 @@ pub struct Demo {
     /// A built-in scene's name ([`SCENES`]).
     pub scene: String,
     /// The planner.
-    pub planner: Algorithm,
+    pub planner: PlannerId,
     /// The planner's seed.
     pub seed: u64,
     /// The planner beside it in compare mode, if any.
-    pub versus: Option<Algorithm>,
+    pub versus: Option<PlannerId>,
     /// Start expanding at once.
     pub run: bool,
     /// Step tracing (the captions) on.
@@ -40,7 +41,7 @@ impl Default for Demo {
     fn default() -> Self {
         Self {
             scene: "ridges".into(),
-            planner: Algorithm::Trrt,
+            planner: PlannerId::default(),
             seed: 1,
             versus: None,
             run: true,
@@ -101,7 +102,7 @@ pub fn parse(query: &str) -> Result<Demo, QueryError> {
         }
     }
     if compare && demo.versus.is_none() {
-        demo.versus = Some(Algorithm::Rrt);
+        demo.versus = Some(Algorithm::Rrt.into());
     }
     Ok(demo)
 }
@@ -144,9 +145,9 @@ fn scene(name: &str) -> Result<String, String> {
     Err(crate::scene::builtin::no_such_scene())
 }
 
-fn planner(name: &str) -> Result<Algorithm, String> {
-    Algorithm::from_name(name).ok_or_else(|| {
-        let known: Vec<&str> = Algorithm::ALL.iter().map(|a| a.name()).collect();
+fn planner(name: &str) -> Result<PlannerId, String> {
+    planners::find(name).ok_or_else(|| {
+        let known: Vec<&str> = planners::all().iter().map(|a| a.name()).collect();
         format!("no planner of that name: one of {}", known.join(", "))
     })
 }
@@ -215,9 +216,12 @@ mod tests {
 
     #[test]
     fn compare_puts_rrt_beside_unless_versus_names_another() {
-        assert_eq!(parse("compare=1").unwrap().versus, Some(Algorithm::Rrt));
+        assert_eq!(
+            parse("compare=1").unwrap().versus,
+            Some(Algorithm::Rrt.into())
+        );
         let d = parse("compare=1&versus=rrtstar&run=0&planner_first=0&webgpu=0").unwrap();
-        assert_eq!(d.versus, Some(Algorithm::RrtStar));
+        assert_eq!(d.versus, Some(Algorithm::RrtStar.into()));
         assert!(!d.run && !d.planner_first && !d.webgpu);
     }
 

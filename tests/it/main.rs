@@ -10,6 +10,7 @@ mod cli;
 mod collision;
 mod cost_slice;
 mod costmap;
+mod example_planner;
 mod first_hour;
 mod flycrane_space;
 mod model_properties;

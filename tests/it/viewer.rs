@@ -327,8 +327,8 @@ fn compare_mode_runs_rrt_beside_t_rrt_on_the_same_seed() {
     {
         let state = fc(&h.state().1);
         assert!(state.is_comparing());
-        let algorithms: Vec<Algorithm> = state.runs().iter().map(|r| r.algorithm()).collect();
-        assert_eq!(algorithms, [Algorithm::Rrt, Algorithm::Trrt]);
+        let algorithms: Vec<&str> = state.runs().iter().map(|r| r.algorithm().name()).collect();
+        assert_eq!(algorithms, ["rrt", "trrt"]);
         assert_ne!(
             state.runs()[0].tree().lines(1.0).id,
             state.runs()[1].tree().lines(1.0).id,

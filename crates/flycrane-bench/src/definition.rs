@@ -6,9 +6,9 @@
 
 use super::RangeLimits;
 use super::runs::{RunId, Shard, run_list};
-use flycrane_core::planner::Algorithm;
 use flycrane_core::planner::parameters::{PARAMETERS, Settings};
 use flycrane_core::planner::smoothing::Smoothing;
+use flycrane_core::planners;
 use flycrane_core::planning::Job;
 
 /// One planner's settings in a benchmark, with the name the reports give it.
@@ -244,7 +244,7 @@ impl From<Entry> for EntryFile {
     fn from(e: Entry) -> Self {
         Self {
             name: e.name,
-            planner: e.job.settings.params.algorithm.name().to_string(),
+            planner: e.job.planner.name().to_string(),
             swept: e.swept,
             smoothing: e.job.smoothing.name().to_string(),
             smoothing_attempts: e.job.smoothing_attempts,
@@ -257,16 +257,20 @@ impl TryFrom<EntryFile> for Entry {
     type Error = String;
 
     fn try_from(f: EntryFile) -> Result<Self, String> {
-        let algorithm = Algorithm::ALL
-            .into_iter()
-            .find(|a| a.name() == f.planner)
-            .ok_or_else(|| format!("unknown planner `{}`", f.planner))?;
+        let planner = planners::find(&f.planner).ok_or_else(|| {
+            let names: Vec<&str> = planners::all().into_iter().map(|p| p.name()).collect();
+            format!(
+                "unknown planner `{}` (the planners here: {})",
+                f.planner,
+                names.join(", ")
+            )
+        })?;
         let smoothing = [Smoothing::None, Smoothing::Length, Smoothing::Cost]
             .into_iter()
             .find(|s| s.name() == f.smoothing)
             .ok_or_else(|| format!("unknown smoothing `{}`", f.smoothing))?;
         let settings = Settings::from_json(&f.parameters).map_err(|e| e.to_string())?;
-        let mut job = Job::new(settings, algorithm, 1);
+        let mut job = Job::new(settings, planner, 1);
         job.smoothing = smoothing;
         job.smoothing_attempts = f.smoothing_attempts;
         Ok(Self {

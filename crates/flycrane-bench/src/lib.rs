@@ -7,10 +7,10 @@
 //! cost map) has Table I's cost, time and tree columns, and its records carry no Fig. 6
 //! profile.
 
+use flycrane_core::kinds::Kind;
 use flycrane_core::planner::metrics::PathMetrics;
 use flycrane_core::planner::parameters::{PARAMETERS, Settings};
 use flycrane_core::planning::{self, Job};
-use flycrane_core::problem::Problem;
 use rayon::prelude::*;
 
 pub mod anytime;
@@ -111,7 +111,7 @@ pub struct Control<'a> {
 /// Runs `ids` (all of one scene, `problem`, whose entries are `entries`) in parallel, each
 /// single-threaded and seeded by its id. Runs not started when `control.stop` is set are
 /// skipped. The finished runs come back in `ids` order, whatever the threads did.
-pub fn run<P: Problem>(
+pub fn run<P: Kind>(
     problem: &P,
     entries: &[Entry],
     ids: &[RunId],

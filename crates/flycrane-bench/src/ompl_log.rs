@@ -158,7 +158,7 @@ fn planner(out: &mut String, entry: &super::Entry, runs: &[&Record]) {
         }
         out.push('\n');
     }
-    if entry.job.settings.params.algorithm.is_anytime() {
+    if entry.job.planner.is_anytime() {
         let _ = writeln!(
             out,
             "2 progress properties for each run\ntime REAL\nbest cost REAL"

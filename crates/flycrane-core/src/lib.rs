@@ -51,6 +51,7 @@
 //! | [`ranges`] | the Fig. 6 tension and force ranges along a path, and their limits |
 //! | [`problem`] | one trait for every kind of scene: space, ends, settings, the state from text, `inspect`'s report, waypoints, verdicts |
 //! | [`kinds`] | each kind of scene in its own module, one `Kind` impl each, and the registry listing them: [`kinds::SceneFile`], [`kinds::load_any_file`], [`kinds::dispatch`] |
+//! | [`planners`] | the planners by name, built-in and registered ([`planners::register`]): what the tools name a planner by |
 //! | [`planning`] | one planning job on a problem (settings → planner → smoothing → metrics) and the path JSON, written and read back |
 //! | [`suite`](mod@suite) | the problem suite: seeded generators of problem families written out as scene files, and the manifest |
 //! | [`output`] | output files checked first and written whole (a temporary file renamed into place) |
@@ -66,6 +67,7 @@ pub mod kinds;
 pub mod model;
 pub mod output;
 pub mod planner;
+pub mod planners;
 pub mod planning;
 pub mod problem;
 pub mod ranges;

@@ -1,17 +1,16 @@
 //! One planning job on a problem, as `plan`, `bench` and `--render` run it: the problem's
-//! settings with the caller's overrides → [`TreePlanner`] (RRT or T-RRT, Section IV, Algorithms
+//! settings with the caller's overrides → the job's planner ([`PlannerId`]: RRT, T-RRT, …, Section IV, Algorithms
 //! 1–3) over its space → smoothing → metrics (avgC, maxC, MW, IC; docs/design.md §Metrics)
 //! → the path report of docs/design.md §Interface (serialisable as the path JSON). Written
 //! once over [`Problem`]; the run itself ([`run_planner`]) is generic over the [`Space`].
 
+use crate::kinds::{Kind, PlannerMade};
 use crate::model::Configuration;
 use crate::planner::metrics::{PathMetrics, path_metrics};
 use crate::planner::parameters::Settings;
 use crate::planner::smoothing::{self, Smoothing};
-use crate::planner::{
-    Algorithm, Counters, Improvement, Observer, Outcome, Params, Planner, Space, StartError,
-    TreePlanner,
-};
+use crate::planner::{Counters, Improvement, Observer, Outcome, Planner, Space, StartError};
+use crate::planners::PlannerId;
 use crate::problem::{Problem, StateOf};
 use serde::Serialize;
 use std::sync::Arc;
@@ -20,6 +19,8 @@ use web_time::Instant;
 /// What to run.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Job {
+    /// The planner.
+    pub planner: PlannerId,
     /// Parameters and limits.
     pub settings: Settings,
     /// The seed of the planner's random numbers (and of the smoothing's).
@@ -31,21 +32,25 @@ pub struct Job {
 }
 
 impl Job {
-    /// `settings` for `algorithm`, seeded, smoothed as the planner's default
+    /// `settings` for `planner`, seeded, smoothed as the planner's default
     /// ([`Smoothing::default_for`]).
-    pub fn new(mut settings: Settings, algorithm: Algorithm, seed: u64) -> Self {
-        settings.params.algorithm = algorithm;
+    pub fn new(mut settings: Settings, planner: impl Into<PlannerId>, seed: u64) -> Self {
+        let planner = planner.into();
+        if let Some(a) = planner.built_in() {
+            settings.params.algorithm = a;
+        }
         Self {
+            planner,
             settings,
             seed,
-            smoothing: Smoothing::default_for(algorithm),
+            smoothing: Smoothing::default_for(planner.is_anytime()),
             smoothing_attempts: smoothing::DEFAULT_ATTEMPTS,
         }
     }
 
-    /// The problem's settings for `algorithm`, seeded, smoothed by length.
-    pub fn for_problem<P: Problem>(problem: &P, algorithm: Algorithm, seed: u64) -> Self {
-        Self::new(problem.settings(), algorithm, seed)
+    /// The problem's settings for `planner`, seeded, smoothed as the planner's default.
+    pub fn for_problem<P: Problem>(problem: &P, planner: impl Into<PlannerId>, seed: u64) -> Self {
+        Self::new(problem.settings(), planner, seed)
     }
 
     /// `path` smoothed as this job says (seeded by its seed, edges checked at its resolution).
@@ -63,7 +68,7 @@ impl Job {
     /// The planner's name as reports give it: `trrt`, `rrt`, `rrtstar`, …, with `-1tree`
     /// for the paper's single tree.
     pub fn planner_name(&self) -> String {
-        self.settings.params.effective().planner_name()
+        self.planner.report_name(&self.settings.params)
     }
 }
 
@@ -105,12 +110,9 @@ pub struct Run<T = Configuration> {
 
 /// The planner `job` describes on `problem`, from its start to its goal, not yet run (a
 /// viewer runs it step by step).
-pub fn planner<P: Problem>(
-    problem: &P,
-    job: &Job,
-) -> Result<Box<dyn Planner<Arc<P::Space>>>, StartError> {
+pub fn planner<P: Kind>(problem: &P, job: &Job) -> PlannerMade<P> {
     let [start, goal] = problem.ends();
-    make_planner(
+    job.planner.make::<P>(
         Arc::clone(problem.space()),
         start,
         goal,
@@ -119,22 +121,8 @@ pub fn planner<P: Problem>(
     )
 }
 
-/// The planner `params` name (`params.algorithm`), in `space` from `start` to `goal`, seeded:
-/// the one place a planner is made.
-pub fn make_planner<S: Space + 'static>(
-    space: S,
-    start: S::State,
-    goal: S::State,
-    params: Params,
-    seed: u64,
-) -> Result<Box<dyn Planner<S>>, StartError> {
-    Ok(Box::new(TreePlanner::new(
-        space, start, goal, params, seed,
-    )?))
-}
-
 /// Plans on `problem`; `observer` watches every iteration (a progress bar, a viewer).
-pub fn run<P: Problem>(
+pub fn run<P: Kind>(
     problem: &P,
     job: &Job,
     observer: &mut impl Observer<Arc<P::Space>>,
@@ -162,14 +150,20 @@ pub fn run_planner<S: Space>(
         .map(|p| path_metrics(planner.space(), p, resolution));
     let measure = |p: &[S::State]| path_metrics(planner.space(), p, resolution);
     let first_smoothed = match planner.first_solution() {
-        _ if !planner.params().algorithm.is_anytime() => metrics,
+        _ if !job.planner.is_anytime() => metrics,
         Some(first) => Some(measure(&job.smooth(planner.space(), &first.path))),
         None => None,
     };
     Run {
         first_smoothed,
         best_cost: planner.best_cost(),
-        first_solution: planner.first_solution().map(|f| (f.at, measure(&f.path))),
+        // A planner that keeps no first path of its own: its path, found at its first
+        // improvement.
+        first_solution: match (planner.first_solution(), planner.progress().first()) {
+            (Some(f), _) => Some((f.at, measure(&f.path))),
+            (None, Some(&at)) => raw_path.as_deref().map(|p| (at, measure(p))),
+            (None, None) => None,
+        },
         raw_metrics: raw_path.as_deref().map(measure),
         progress: planner.progress().to_vec(),
         outcome,

@@ -5,8 +5,8 @@
 
 use super::AMBER;
 use crate::app::state::ViewerState;
-use crate::planner::Algorithm;
 use crate::planner::parameters::{Kind, PARAMETERS, Parameter};
+use crate::planners::PlannerId;
 use crate::views::View;
 use egui::RichText;
 
@@ -17,13 +17,10 @@ impl ParametersPanel {
     /// The sliders, the seed and the notice.
     pub fn ui<D: View>(&self, ui: &mut egui::Ui, state: &mut ViewerState<D>) {
         ui.label(RichText::new("Parameters").strong());
-        let planners: Vec<Algorithm> = state.runs().iter().map(|r| r.algorithm()).collect();
+        let planners: Vec<PlannerId> = state.runs().iter().map(|r| r.algorithm()).collect();
         for p in PARAMETERS.iter().filter(|p| p.slider.is_some()) {
-            let readers: Vec<Algorithm> = planners
-                .iter()
-                .copied()
-                .filter(|&a| p.is_read_by(a))
-                .collect();
+            let readers: Vec<PlannerId> =
+                planners.iter().copied().filter(|&a| a.reads(p)).collect();
             let only = match readers[..] {
                 [] => continue,
                 [a] if planners.len() > 1 => format!(" ({} only)", a.label()),

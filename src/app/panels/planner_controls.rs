@@ -5,7 +5,6 @@
 use super::reset;
 use crate::app::shortcuts::{Action, hint};
 use crate::app::state::{ViewerState, algorithm_title};
-use crate::planner::Algorithm;
 use crate::views::View;
 use egui::RichText;
 
@@ -22,7 +21,7 @@ impl PlannerControls {
                 "planner"
             });
             let mut algorithm = state.algorithm();
-            for a in Algorithm::ALL {
+            for a in crate::planners::all() {
                 ui.selectable_value(&mut algorithm, a, a.label());
             }
             if algorithm != state.algorithm() {
@@ -35,7 +34,7 @@ impl PlannerControls {
             ui.horizontal_wrapped(|ui| {
                 ui.label("left");
                 let mut versus = state.versus();
-                for a in Algorithm::ALL {
+                for a in crate::planners::all() {
                     ui.push_id("versus", |ui| {
                         ui.selectable_value(&mut versus, a, a.label())
                     });

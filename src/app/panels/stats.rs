@@ -2,7 +2,7 @@
 //! uphill moves, time) and, once found, its path's costs; why a stopped run stopped.
 
 use crate::app::state::{ViewerState, algorithm_title};
-use crate::planner::parameters::Readers;
+use crate::planner::parameters::lookup;
 use crate::views::View;
 use egui::RichText;
 
@@ -75,7 +75,9 @@ impl StatsPanel {
                         // transition test; "—" for a side without one.
                         let tests: Vec<bool> = runs
                             .iter()
-                            .map(|r| Readers::Transitions.include(r.algorithm()))
+                            .map(|r| {
+                                lookup("temperature_rate").is_ok_and(|row| r.algorithm().reads(row))
+                            })
                             .collect();
                         let tested = |f: &dyn Fn(&crate::app::state::Stats) -> String| {
                             stats

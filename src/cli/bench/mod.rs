@@ -1,6 +1,6 @@
 //! `flycrane bench`: scenes × planners × (swept combinations) × runs in parallel, with a
 //! progress bar over the whole benchmark; prints Table I; with `--out DIR`, keeps every
-//! finished run at once ([`flycrane::bench::store`]), resumes (`--resume`), runs a shard
+//! finished run at once ([`crate::bench::store`]), resumes (`--resume`), runs a shard
 //! (`--shard K/N`) and writes the tables and figures ([`report`]); `bench merge` joins
 //! shards ([`merge`]). Ctrl-C stops after the runs in flight ([`signals`]). Written once
 //! over [`Kind`].
@@ -11,15 +11,15 @@ mod signals;
 mod suite;
 
 use super::plan::smoothing;
-use crate::{BenchArgs, BenchCommand, load_any_scene};
+use crate::bench::store::Folder;
+use crate::bench::sweep::{self, Sweep};
+use crate::bench::{self, Bench, BenchScene, Control, Entry, Record, RunId};
+use crate::cli::{BenchArgs, BenchCommand, load_any_scene};
+use crate::kinds::{self, Kind, SceneFile, Visit};
+use crate::output::Output;
+use crate::planners::PlannerId;
+use crate::planning::Job;
 use anyhow::{Context, Result, anyhow, bail};
-use flycrane::bench::store::Folder;
-use flycrane::bench::sweep::{self, Sweep};
-use flycrane::bench::{self, Bench, BenchScene, Control, Entry, Record, RunId};
-use flycrane::kinds::{self, Kind, SceneFile, Visit};
-use flycrane::output::Output;
-use flycrane::planner::Algorithm;
-use flycrane::planning::Job;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::collections::HashSet;
 use std::process::ExitCode;
@@ -30,7 +30,7 @@ use std::sync::{Arc, Mutex};
 /// combination of swept values.
 struct Prepare<'a> {
     args: &'a BenchArgs,
-    planners: &'a [Algorithm],
+    planners: &'a [PlannerId],
     combinations: &'a [sweep::Combination],
     source: String,
     contents: String,
@@ -46,7 +46,7 @@ impl Visit for Prepare<'_> {
         super::ends_valid(&problem)?;
         let mut entries = Vec::new();
         for &p in self.planners {
-            for combination in &sweep::read_by(self.combinations, |row| row.is_read_by(p)) {
+            for combination in &sweep::read_by(self.combinations, |row| p.reads(row)) {
                 let mut job = Job::for_problem(&problem, p, 1);
                 job.settings = sweep::apply(self.args.tuning.apply(job.settings)?, combination);
                 job.smoothing = smoothing(self.args.smooth, p);
@@ -100,7 +100,7 @@ fn define(args: &BenchArgs) -> Result<(Bench, Vec<SceneFile>)> {
     for s in &sweeps {
         let unread: Vec<&str> = planners
             .iter()
-            .filter(|&&a| !s.parameter.is_read_by(a))
+            .filter(|&&a| !a.reads(s.parameter))
             .map(|a| a.name())
             .collect();
         if !unread.is_empty() {
@@ -129,7 +129,7 @@ fn define(args: &BenchArgs) -> Result<(Bench, Vec<SceneFile>)> {
             ),
             None => (
                 "built-in".to_string(),
-                flycrane::scene::builtin::RESCUE_TOML.to_string(),
+                crate::scene::builtin::RESCUE_TOML.to_string(),
             ),
         };
         let prepare = Prepare {

@@ -5,12 +5,13 @@
 //! the per-family report (printed, `families.md`, `families.csv`) and its two pictures; and
 //! OMPL's benchmark log with `--ompl-log`. Every file is written whole.
 
+use crate::bench::{self, Bench, Record, families, ompl_log};
+use crate::kinds::{self, Kind, Visit};
+use crate::output::write_whole;
+use crate::planner::Space;
+use crate::planner::parameters::Parameter;
+use crate::scene::assets::DiskAssets;
 use anyhow::{Result, anyhow};
-use flycrane::bench::{self, Bench, Record, families, ompl_log};
-use flycrane::kinds::{self, Kind, Visit};
-use flycrane::output::write_whole;
-use flycrane::planner::Space;
-use flycrane::scene::assets::DiskAssets;
 use std::path::{Path, PathBuf};
 
 /// Table I and the anytime table, as printed and as `table.md` holds them.
@@ -78,9 +79,11 @@ pub fn header(bench: &Bench) -> String {
         .scenes
         .iter()
         .map(|s| {
-            s.entries
-                .first()
-                .map_or_else(String::new, |e| e.job.settings.summary(&s.length_unit))
+            // The rows any of the scene's planners reads.
+            let reads = |p: &Parameter| s.entries.iter().any(|e| e.job.planner.reads(p));
+            s.entries.first().map_or_else(String::new, |e| {
+                e.job.settings.summary(&s.length_unit, reads)
+            })
         })
         .collect();
     let settings = if summaries.iter().all(|s| *s == summaries[0]) {

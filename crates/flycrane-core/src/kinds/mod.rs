@@ -23,11 +23,15 @@ mod registry;
 pub use costmap::CostMapProblem;
 pub use flycrane::FlyCraneProblem;
 
-use crate::problem::Problem;
+use crate::planner::parameters::Parameter;
+use crate::planner::registration::{PlannerDef, PlannerInfo};
+use crate::planner::{Params, Planner, StartError};
+use crate::problem::{Problem, StateOf};
 use crate::scene::load::AssetSource;
 use crate::scene::{SceneError, builtin};
 use registry::registry;
 use std::path::Path;
+use std::sync::Arc;
 
 /// The one list of kinds of scene: calls the macro named `$callback` with one line
 /// `Variant => Type` per kind, the first being the kind of a file without `kind`. Each `Type`
@@ -46,9 +50,27 @@ macro_rules! for_each_kind {
 
 crate::for_each_kind!(registry);
 
+/// A planner made in the space of problem `P`, or why it cannot start.
+pub type PlannerMade<P> = Result<Box<dyn Planner<Arc<<P as Problem>::Space>>>, StartError>;
+
+/// How a kind of scene makes a planner picked at run time (an [`AnyPlanner`]) in its space:
+/// implemented for every kind by the registry, from the list of kinds.
+pub trait MakePlanner: Problem + Sized {
+    /// `planner` in `space` from `start` to `goal`, with `params`, seeded.
+    fn make_planner(
+        planner: &dyn AnyPlanner,
+        space: Arc<Self::Space>,
+        start: StateOf<Self>,
+        goal: StateOf<Self>,
+        params: Params,
+        seed: u64,
+    ) -> PlannerMade<Self>;
+}
+
 /// A kind of scene: a [`Problem`] and what the loader needs of it. Implemented once per kind,
-/// in its module; listed once in [`for_each_kind!`](crate::for_each_kind).
-pub trait Kind: Problem + Sized {
+/// in its module; listed once in [`for_each_kind!`](crate::for_each_kind), which also makes
+/// its [`MakePlanner`].
+pub trait Kind: Problem + MakePlanner + Sized {
     /// The value of `kind` in its scene files (`kind = "costmap"`).
     const KEYWORD: &'static str;
 

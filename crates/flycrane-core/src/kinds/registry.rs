@@ -1,8 +1,9 @@
 //! The registry's machinery: [`registry!`] turns the list of kinds in [`super`] into the
 //! [`SceneFile`](super::SceneFile) enum and its accessors, the loader that picks a file's kind
 //! by its `kind` key ([`load_any_str`](super::load_any_str)), the list of keywords
-//! ([`KEYWORDS`](super::KEYWORDS)) and [`dispatch`](super::dispatch). Nothing here names a
-//! kind.
+//! ([`KEYWORDS`](super::KEYWORDS)), [`dispatch`](super::dispatch), and
+//! [`AnyPlanner`](super::AnyPlanner), a planner made for each kind's space. Nothing here
+//! names a kind.
 
 /// The registry of kinds of scene, from [`for_each_kind!`](crate::for_each_kind)'s list.
 macro_rules! registry {
@@ -82,6 +83,71 @@ macro_rules! registry {
                 ),
             ))
         }
+
+        /// A [`PlannerDef`](crate::planner::registration::PlannerDef) as the list of
+        /// planners holds it: its `make` for the space of each kind of scene (one method per
+        /// kind, named after it), so that a planner picked by name is made for whichever kind
+        /// is open. Every `PlannerDef` is one; nothing else needs to implement it.
+        #[allow(non_snake_case)]
+        pub trait AnyPlanner: Sync {
+            /// Its name, label, doc and whether it is anytime.
+            fn planner_info(&self) -> PlannerInfo;
+            /// Whether it reads parameter `row`.
+            fn reads_row(&self, row: &Parameter) -> bool;
+            /// The name a run with `params` is reported under.
+            fn name_for(&self, params: &Params) -> String;
+            $(
+                #[doc = concat!("The planner in the space of [`", stringify!($problem), "`].")]
+                fn $variant(
+                    &self,
+                    space: Arc<<$problem as Problem>::Space>,
+                    start: StateOf<$problem>,
+                    goal: StateOf<$problem>,
+                    params: Params,
+                    seed: u64,
+                ) -> PlannerMade<$problem>;
+            )+
+        }
+
+        #[allow(non_snake_case)]
+        impl<T: PlannerDef> AnyPlanner for T {
+            fn planner_info(&self) -> PlannerInfo {
+                PlannerDef::info(self)
+            }
+            fn reads_row(&self, row: &Parameter) -> bool {
+                PlannerDef::reads(self, row)
+            }
+            fn name_for(&self, params: &Params) -> String {
+                PlannerDef::report_name(self, params)
+            }
+            $(
+                fn $variant(
+                    &self,
+                    space: Arc<<$problem as Problem>::Space>,
+                    start: StateOf<$problem>,
+                    goal: StateOf<$problem>,
+                    params: Params,
+                    seed: u64,
+                ) -> PlannerMade<$problem> {
+                    PlannerDef::make(self, space, start, goal, params, seed)
+                }
+            )+
+        }
+
+        $(
+            impl MakePlanner for $problem {
+                fn make_planner(
+                    planner: &dyn AnyPlanner,
+                    space: Arc<Self::Space>,
+                    start: StateOf<Self>,
+                    goal: StateOf<Self>,
+                    params: Params,
+                    seed: u64,
+                ) -> PlannerMade<Self> {
+                    planner.$variant(space, start, goal, params, seed)
+                }
+            }
+        )+
 
         /// Hands `scene`'s problem, made by its kind's [`Kind::from_scene`], to `visit`: the
         /// one match on the kind of scene.

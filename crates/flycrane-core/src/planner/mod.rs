@@ -13,6 +13,7 @@ pub mod parameters;
 pub mod path_cost;
 pub mod path_optimisation;
 pub mod refinement_control;
+pub mod registration;
 pub mod smoothing;
 pub mod space;
 pub mod stepwise;

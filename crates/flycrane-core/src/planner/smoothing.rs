@@ -25,8 +25,8 @@ impl Smoothing {
     /// and T-RRT, as the paper smooths; by cost after an anytime planner, whose path is
     /// optimised for its cost, which a shortcut by length could undo and one by cost never
     /// raises.
-    pub fn default_for(algorithm: crate::planner::Algorithm) -> Self {
-        if algorithm.is_anytime() {
+    pub fn default_for(anytime: bool) -> Self {
+        if anytime {
             Smoothing::Cost
         } else {
             Smoothing::Length

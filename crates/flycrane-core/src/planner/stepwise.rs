@@ -95,6 +95,12 @@ pub trait Planner<S: Space>: Send {
         &[]
     }
 
+    /// Whether its steps now move nodes to new parents (RRT*'s rewiring), so that a drawing of
+    /// its trees must be redrawn rather than extended (not by default).
+    fn rewires(&self) -> bool {
+        false
+    }
+
     /// The nodes the last step moved to a new parent (none by default).
     fn last_rewired(&self) -> &[Rewired] {
         &[]

@@ -342,11 +342,12 @@ impl Settings {
 
     /// The tuned parameters (the rows with a slider span) as summaries write them: symbol,
     /// value and unit, e.g. `δ 0.3 m, bias 0.05, T_rate 1, T_init 1e-6, ρ 0.1, c_max inf`;
-    /// `length_unit` is the space's unit of distance (the rows in `m`).
-    pub fn summary(&self, length_unit: &str) -> String {
+    /// `length_unit` is the space's unit of distance (the rows in `m`); only the rows `reads`
+    /// accepts (those the planners summarised read).
+    pub fn summary(&self, length_unit: &str, reads: impl Fn(&Parameter) -> bool) -> String {
         PARAMETERS
             .iter()
-            .filter(|p| p.slider.is_some())
+            .filter(|p| p.slider.is_some() && reads(p))
             .map(|p| {
                 let v = (p.get)(self);
                 let unit = match p.unit {

@@ -69,6 +69,10 @@ impl<S: Space> Planner<S> for TreePlanner<S> {
         TreePlanner::last_added(self)
     }
 
+    fn rewires(&self) -> bool {
+        self.params().algorithm.rewires(self.is_solved())
+    }
+
     fn last_rewired(&self) -> &[Rewired] {
         TreePlanner::last_rewired(self)
     }

@@ -1,0 +1,111 @@
+//! A planner as the tools know it: its name, label and one-line doc, the parameter rows it
+//! reads, and how it is made in any space ([`PlannerDef`]). The built-in planners (RRT, T-RRT,
+//! RRT*, T-RRT*, AT-RRT) are each a [`BuiltIn`]; a program adds its own by implementing
+//! [`PlannerDef`] and registering it (`flycrane_core::planners::register`), after which
+//! `--planner`, `--planners`, `--versus`, the viewer's picker, the path JSON and the bench's
+//! files all know it by its name. Nothing here knows a kind of scene: `make` is generic over
+//! the space.
+
+use super::parameters::{Parameter, Readers};
+use super::space::Space;
+use super::stepwise::Planner;
+use super::trrt::{Algorithm, Params, StartError, TreePlanner};
+
+/// What the tools show of a planner.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PlannerInfo {
+    /// Its name on the command line, in the path JSON and in the bench's files: lower case,
+    /// no spaces (`rrtconnect`).
+    pub name: &'static str,
+    /// Its name as the literature writes it (the viewer's labels): `RRT-Connect`.
+    pub label: &'static str,
+    /// What it does, in one line (the command line's help).
+    pub doc: &'static str,
+    /// Whether it goes on improving its path after the first one, until a limit (the bench's
+    /// anytime columns, the default smoothing by cost).
+    pub anytime: bool,
+}
+
+/// A planner the tools can make and run, in any space.
+pub trait PlannerDef: Sync + 'static {
+    /// Its name, label, doc and whether it is anytime.
+    fn info(&self) -> PlannerInfo;
+
+    /// Whether it reads parameter `row`: where it does not, the viewer shows no slider for it,
+    /// `--list-parameters --planner NAME` leaves it out and a sweep over it runs this planner
+    /// once. By default the rows every planner reads (steering, edges, goal bias, limits).
+    fn reads(&self, row: &Parameter) -> bool {
+        row.read_by == Readers::All
+    }
+
+    /// The name a run is reported under, given the parameters it ran with (the built-ins add
+    /// `-1tree` or `-published`); by default its name.
+    fn report_name(&self, _params: &Params) -> String {
+        self.info().name.to_string()
+    }
+
+    /// The planner in `space` from `start` to `goal`, with `params`, seeded; an error where
+    /// the start or the goal is invalid.
+    fn make<S: Space + 'static>(
+        &self,
+        space: S,
+        start: S::State,
+        goal: S::State,
+        params: Params,
+        seed: u64,
+    ) -> Result<Box<dyn Planner<S>>, StartError>;
+}
+
+/// A built-in planner: [`TreePlanner`] running `Algorithm`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct BuiltIn(pub Algorithm);
+
+/// The built-in planners, in the order pickers list them.
+pub static BUILT_IN: [BuiltIn; 5] = [
+    BuiltIn(Algorithm::Rrt),
+    BuiltIn(Algorithm::Trrt),
+    BuiltIn(Algorithm::RrtStar),
+    BuiltIn(Algorithm::TrrtStar),
+    BuiltIn(Algorithm::AtRrt),
+];
+
+impl PlannerDef for BuiltIn {
+    fn info(&self) -> PlannerInfo {
+        PlannerInfo {
+            name: self.0.name(),
+            label: self.0.label(),
+            doc: self.0.doc(),
+            anytime: self.0.is_anytime(),
+        }
+    }
+
+    fn reads(&self, row: &Parameter) -> bool {
+        row.is_read_by(self.0)
+    }
+
+    fn report_name(&self, params: &Params) -> String {
+        Params {
+            algorithm: self.0,
+            ..*params
+        }
+        .effective()
+        .planner_name()
+    }
+
+    fn make<S: Space + 'static>(
+        &self,
+        space: S,
+        start: S::State,
+        goal: S::State,
+        params: Params,
+        seed: u64,
+    ) -> Result<Box<dyn Planner<S>>, StartError> {
+        let params = Params {
+            algorithm: self.0,
+            ..params
+        };
+        Ok(Box::new(TreePlanner::new(
+            space, start, goal, params, seed,
+        )?))
+    }
+}
