@@ -4,9 +4,20 @@
 
 use std::path::Path;
 
+/// Why a file could not be delivered.
+#[derive(Debug, thiserror::Error)]
+pub enum DeliverError {
+    /// The file could not be written (desktop).
+    #[error(transparent)]
+    Write(#[from] crate::output::OutputError),
+    /// The browser refused the download; in words.
+    #[error("{0}")]
+    Browser(String),
+}
+
 /// Writes `bytes` to `file` (desktop) or offers them as a download named as `file` is
 /// (browser, of `mime` type); the note on what happened, or why it could not.
-pub fn deliver(file: &Path, bytes: &[u8], mime: &str) -> Result<String, String> {
+pub fn deliver(file: &Path, bytes: &[u8], mime: &str) -> Result<String, DeliverError> {
     #[cfg(target_arch = "wasm32")]
     {
         download(file, bytes, mime)
@@ -14,20 +25,21 @@ pub fn deliver(file: &Path, bytes: &[u8], mime: &str) -> Result<String, String> 
     #[cfg(not(target_arch = "wasm32"))]
     {
         let _ = mime;
-        crate::output::write_whole(file, "save", bytes).map_err(|e| e.to_string())?;
+        crate::output::write_whole(file, "save", bytes)?;
         Ok(format!("wrote {}", file.display()))
     }
 }
 
 /// The page's download of `bytes`: a blob behind a link clicked at once.
 #[cfg(target_arch = "wasm32")]
-fn download(file: &Path, bytes: &[u8], mime: &str) -> Result<String, String> {
+fn download(file: &Path, bytes: &[u8], mime: &str) -> Result<String, DeliverError> {
     use wasm_bindgen::JsCast;
     let name = file
         .file_name()
         .map_or_else(|| "flycrane".into(), |n| n.to_string_lossy().into_owned());
-    let js =
-        |e: wasm_bindgen::JsValue| format!("the browser refused the download of {name}: {e:?}");
+    let js = |e: wasm_bindgen::JsValue| {
+        DeliverError::Browser(format!("the browser refused the download of {name}: {e:?}"))
+    };
     let parts = js_sys::Array::of1(&js_sys::Uint8Array::from(bytes));
     let options = web_sys::BlobPropertyBag::new();
     options.set_type(mime);
@@ -36,12 +48,12 @@ fn download(file: &Path, bytes: &[u8], mime: &str) -> Result<String, String> {
     let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(js)?;
     let document = web_sys::window()
         .and_then(|w| w.document())
-        .ok_or_else(|| format!("no page to download {name} from"))?;
+        .ok_or_else(|| DeliverError::Browser(format!("no page to download {name} from")))?;
     let link = document
         .create_element("a")
         .map_err(js)?
         .dyn_into::<web_sys::HtmlAnchorElement>()
-        .map_err(|_| format!("no link to download {name} by"))?;
+        .map_err(|_| DeliverError::Browser(format!("no link to download {name} by")))?;
     link.set_href(&url);
     link.set_download(&name);
     link.click();

@@ -330,12 +330,23 @@ fn planner_names() -> impl clap::builder::TypedValueParser<Value = PlannerId> {
 }
 
 /// A duration in seconds: finite, above 0, at most 10 minutes.
-fn positive_seconds(text: &str) -> Result<f64, String> {
+fn positive_seconds(text: &str) -> Result<f64, NumberError> {
     match text.trim().parse::<f64>() {
         Ok(v) if v > 0.0 && v <= 600.0 => Ok(v),
-        Ok(v) => Err(format!("must be within (0, 600] s, got {v}")),
-        Err(_) => Err(format!("\"{text}\" is not a number of seconds")),
+        Ok(v) => Err(NumberError::Outside("(0, 600] s", v)),
+        Err(_) => Err(NumberError::NotANumber(text.to_string(), " of seconds")),
     }
+}
+
+/// A number on the command line that is none, or outside its range.
+#[derive(Debug, thiserror::Error)]
+enum NumberError {
+    /// Not a number (of what).
+    #[error("\"{0}\" is not a number{1}")]
+    NotANumber(String, &'static str),
+    /// Outside the range.
+    #[error("must be within {0}, got {1}")]
+    Outside(&'static str, f64),
 }
 
 impl ViewArgs {

@@ -42,13 +42,12 @@ pub struct SuiteArgs {
 }
 
 /// A size: a number in [0, 1].
-fn unit_size(text: &str) -> Result<f64, String> {
+fn unit_size(text: &str) -> Result<f64, super::NumberError> {
+    use super::NumberError;
     match text.trim().parse::<f64>() {
         Ok(v) if (0.0..=1.0).contains(&v) => Ok(v),
-        Ok(v) => Err(format!(
-            "must be within [0, 1] (0 loosest, 1 tightest), got {v}"
-        )),
-        Err(_) => Err(format!("\"{text}\" is not a number")),
+        Ok(v) => Err(NumberError::Outside("[0, 1] (0 loosest, 1 tightest)", v)),
+        Err(_) => Err(NumberError::NotANumber(text.to_string(), "")),
     }
 }
 

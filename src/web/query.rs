@@ -65,6 +65,20 @@ pub struct QueryError {
     pub why: String,
 }
 
+/// Why one value of the address is refused (a [`QueryError`]'s `why`).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+enum ValueError {
+    /// No built-in scene of that name; the message lists them.
+    #[error("{0}")]
+    NoScene(String),
+    /// No planner of that name.
+    #[error("no planner of that name: one of {0}")]
+    NoPlanner(String),
+    /// Not a switch.
+    #[error("expected 1 or 0")]
+    NotSwitch,
+}
+
 /// The demo `query` names (with or without its leading `?`); the defaults where it is silent.
 pub fn parse(query: &str) -> Result<Demo, QueryError> {
     let mut demo = Demo::default();
@@ -80,20 +94,21 @@ pub fn parse(query: &str) -> Result<Demo, QueryError> {
             value: value.clone(),
             why,
         };
+        let refused = |why: ValueError| error(why.to_string());
         match key.as_str() {
-            "scene" => demo.scene = scene(&value).map_err(error)?,
-            "planner" => demo.planner = planner(&value).map_err(error)?,
-            "versus" => demo.versus = Some(planner(&value).map_err(error)?),
+            "scene" => demo.scene = scene(&value).map_err(refused)?,
+            "planner" => demo.planner = planner(&value).map_err(refused)?,
+            "versus" => demo.versus = Some(planner(&value).map_err(refused)?),
             "seed" => {
                 demo.seed = value
                     .parse()
                     .map_err(|_| error("expected a whole number from 0".into()))?
             }
-            "compare" => compare = switch(&value).map_err(error)?,
-            "run" => demo.run = switch(&value).map_err(error)?,
-            "trace" => demo.trace = switch(&value).map_err(error)?,
-            "planner_first" => demo.planner_first = switch(&value).map_err(error)?,
-            "webgpu" => demo.webgpu = switch(&value).map_err(error)?,
+            "compare" => compare = switch(&value).map_err(refused)?,
+            "run" => demo.run = switch(&value).map_err(refused)?,
+            "trace" => demo.trace = switch(&value).map_err(refused)?,
+            "planner_first" => demo.planner_first = switch(&value).map_err(refused)?,
+            "webgpu" => demo.webgpu = switch(&value).map_err(refused)?,
             _ => {
                 let p = parameter(&key).ok_or_else(|| error(unknown_key(&key)))?;
                 let v = p.parse(&value).map_err(|e| error(e.to_string()))?;
@@ -137,26 +152,26 @@ fn decode(text: &str) -> String {
     String::from_utf8_lossy(&out).into_owned()
 }
 
-fn scene(name: &str) -> Result<String, String> {
+fn scene(name: &str) -> Result<String, ValueError> {
     let name = name.trim_end_matches(".toml");
     if SCENES.iter().any(|(n, _)| *n == name) {
         return Ok(name.to_string());
     }
-    Err(crate::scene::builtin::no_such_scene())
+    Err(ValueError::NoScene(crate::scene::builtin::no_such_scene()))
 }
 
-fn planner(name: &str) -> Result<PlannerId, String> {
+fn planner(name: &str) -> Result<PlannerId, ValueError> {
     planners::find(name).ok_or_else(|| {
         let known: Vec<&str> = planners::all().iter().map(|a| a.name()).collect();
-        format!("no planner of that name: one of {}", known.join(", "))
+        ValueError::NoPlanner(known.join(", "))
     })
 }
 
-fn switch(value: &str) -> Result<bool, String> {
+fn switch(value: &str) -> Result<bool, ValueError> {
     match value {
         "" | "1" | "true" | "yes" | "on" => Ok(true),
         "0" | "false" | "no" | "off" => Ok(false),
-        _ => Err("expected 1 or 0".into()),
+        _ => Err(ValueError::NotSwitch),
     }
 }
 

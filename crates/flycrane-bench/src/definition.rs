@@ -6,7 +6,7 @@
 
 use super::RangeLimits;
 use super::runs::{RunId, Shard, run_list};
-use flycrane_core::planner::parameters::{PARAMETERS, Settings};
+use flycrane_core::planner::parameters::{PARAMETERS, ParameterError, Settings};
 use flycrane_core::planner::smoothing::Smoothing;
 use flycrane_core::planners;
 use flycrane_core::planning::Job;
@@ -253,23 +253,41 @@ impl From<Entry> for EntryFile {
     }
 }
 
-impl TryFrom<EntryFile> for Entry {
-    type Error = String;
+/// Why an entry of `bench.json` cannot be read back.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum EntryError {
+    /// No planner of that name here (a planner another program registered).
+    #[error("unknown planner `{name}` (the planners here: {known})")]
+    Planner {
+        /// The name in the file.
+        name: String,
+        /// The planners this program knows.
+        known: String,
+    },
+    /// No smoothing of that name.
+    #[error("unknown smoothing `{0}`")]
+    Smoothing(String),
+    /// A parameter that is unknown or out of range.
+    #[error(transparent)]
+    Parameter(#[from] ParameterError),
+}
 
-    fn try_from(f: EntryFile) -> Result<Self, String> {
+impl TryFrom<EntryFile> for Entry {
+    type Error = EntryError;
+
+    fn try_from(f: EntryFile) -> Result<Self, EntryError> {
         let planner = planners::find(&f.planner).ok_or_else(|| {
             let names: Vec<&str> = planners::all().into_iter().map(|p| p.name()).collect();
-            format!(
-                "unknown planner `{}` (the planners here: {})",
-                f.planner,
-                names.join(", ")
-            )
+            EntryError::Planner {
+                name: f.planner.clone(),
+                known: names.join(", "),
+            }
         })?;
         let smoothing = [Smoothing::None, Smoothing::Length, Smoothing::Cost]
             .into_iter()
             .find(|s| s.name() == f.smoothing)
-            .ok_or_else(|| format!("unknown smoothing `{}`", f.smoothing))?;
-        let settings = Settings::from_json(&f.parameters).map_err(|e| e.to_string())?;
+            .ok_or_else(|| EntryError::Smoothing(f.smoothing.clone()))?;
+        let settings = Settings::from_json(&f.parameters)?;
         let mut job = Job::new(settings, planner, 1);
         job.smoothing = smoothing;
         job.smoothing_attempts = f.smoothing_attempts;

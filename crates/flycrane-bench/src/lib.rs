@@ -138,7 +138,11 @@ pub fn run<P: Kind>(
         let profile = r
             .path
             .as_ref()
-            .map(|p| profile(problem, p, PROFILE_STEPS))
+            .map(|p| {
+                profile(problem.space().as_ref(), p, PROFILE_STEPS, |q| {
+                    problem.ranges(q)
+                })
+            })
             .unwrap_or_default();
         let record = record(*id, &job, &r, profile);
         (control.finished)(&record);

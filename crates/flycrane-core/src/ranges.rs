@@ -3,8 +3,8 @@
 //! (lowest and highest required thrust `m_ij` over the three robots, Eq. 7), and the limits
 //! the figure draws them against. `bench` keeps them per run; the viewer plots them.
 
+use crate::planner::Space;
 use crate::planner::metrics::{arc_lengths, point_at};
-use crate::problem::{Problem, StateOf};
 use crate::validity::Inspection;
 
 /// The tension and force ranges at one step of a path (stored as four numbers in
@@ -51,10 +51,15 @@ pub struct RangeLimits {
     pub thrust_max: f64,
 }
 
-/// The ranges at `steps` states evenly spaced (by distance) along `path` (none where the
-/// problem has no ranges).
-pub fn profile<P: Problem>(problem: &P, path: &[StateOf<P>], steps: usize) -> Vec<Ranges> {
-    let space = problem.space();
+/// The ranges at `steps` states evenly spaced (by distance in `space`) along `path`, as
+/// `ranges_at` gives them (none where it gives none: a problem without ranges); a problem's
+/// `Problem::ranges` is the usual `ranges_at`.
+pub fn profile<S: Space>(
+    space: &S,
+    path: &[S::State],
+    steps: usize,
+    ranges_at: impl Fn(&S::State) -> Option<Ranges>,
+) -> Vec<Ranges> {
     let arc = arc_lengths(space, path);
     let total = arc.last().copied().unwrap_or(0.0);
     (0..steps)
@@ -65,7 +70,7 @@ pub fn profile<P: Problem>(problem: &P, path: &[StateOf<P>], steps: usize) -> Ve
                 [only] => only.clone(),
                 _ => point_at(space, path, &arc, s).1,
             };
-            problem.ranges(&q)
+            ranges_at(&q)
         })
         .collect()
 }

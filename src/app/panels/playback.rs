@@ -127,6 +127,7 @@ fn save<D: View>(state: &ViewerState<D>, k: usize, file: &Path) -> String {
         .and_then(|json| {
             let bytes = format!("{json}\n").into_bytes();
             crate::app::deliver::deliver(file, &bytes, "application/json")
+                .map_err(|e| e.to_string())
         })
         .unwrap_or_else(|e| e)
 }

@@ -11,12 +11,26 @@ use std::sync::mpsc::{self, Receiver, TryRecvError};
 use std::time::Duration;
 use web_time::Instant;
 
+/// Why a slice job has no slice.
+#[derive(Debug, thiserror::Error)]
+pub(super) enum JobError {
+    /// The request was refused, or a cell failed.
+    #[error(transparent)]
+    Slice(#[from] SliceError),
+    /// Its thread ended without an answer.
+    #[error("the slice computation failed")]
+    Failed,
+    /// Its result was taken before.
+    #[error("the slice was already taken")]
+    Taken,
+}
+
 /// How a computation stands.
 pub(super) enum Progress {
     /// Not finished yet.
     Running,
     /// Finished: the slice, or why there is none.
-    Done(Result<CostSlice, String>),
+    Done(Result<CostSlice, JobError>),
 }
 
 /// A slice being computed.
@@ -82,11 +96,9 @@ impl SliceJob {
     pub(super) fn poll(&mut self, budget: Duration) -> Progress {
         match self {
             Self::Thread(results) => match results.try_recv() {
-                Ok(result) => Progress::Done(result.map_err(|e| e.to_string())),
+                Ok(result) => Progress::Done(result.map_err(JobError::from)),
                 Err(TryRecvError::Empty) => Progress::Running,
-                Err(TryRecvError::Disconnected) => {
-                    Progress::Done(Err("the slice computation failed".into()))
-                }
+                Err(TryRecvError::Disconnected) => Progress::Done(Err(JobError::Failed)),
             },
             Self::Rows { space, slice, next } => {
                 let rows = slice.resolution()[1];
@@ -107,8 +119,8 @@ impl SliceJob {
                 }
             }
             Self::Refused(why) => match why.take() {
-                Some(e) => Progress::Done(Err(e.to_string())),
-                None => Progress::Done(Err("the slice was already taken".into())),
+                Some(e) => Progress::Done(Err(e.into())),
+                None => Progress::Done(Err(JobError::Taken)),
             },
         }
     }

@@ -213,7 +213,7 @@ impl SlicePanel {
                     Progress::Running => self.job = Some(job),
                     Progress::Done(_) if job.key != latest => self.dropped += 1,
                     Progress::Done(Ok(slice)) => self.show(ctx, job.key, slice, job.started),
-                    Progress::Done(Err(e)) => self.error = Some((job.key, e)),
+                    Progress::Done(Err(e)) => self.error = Some((job.key, e.to_string())),
                 }
             }
         }

@@ -83,6 +83,7 @@ impl Pending {
                 .write_to(&mut png, image::ImageFormat::Png)
                 .map_err(|e| e.to_string())?;
             crate::app::deliver::deliver(&self.path, png.get_ref(), "image/png")
+                .map_err(|e| e.to_string())
         });
         Some(written.or_else(|message| {
             let e = WindowError::Screenshot {

@@ -106,7 +106,7 @@ pub fn generate_problem(
                     attempts: attempt,
                 });
             }
-            Err(e) => why = e,
+            Err(e) => why = e.to_string(),
         }
     }
     Err(SuiteError::NoValidProblem {

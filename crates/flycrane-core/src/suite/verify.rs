@@ -6,6 +6,7 @@
 use super::SuiteError;
 use super::generate::GeneratedProblem;
 use crate::kinds::{self, Kind, Visit};
+use crate::planner::StartError;
 use crate::planner::observer::Unobserved;
 use crate::planner::{Algorithm, Smoothing};
 use crate::planning::{self, Job};
@@ -105,7 +106,7 @@ fn verify_one(p: &GeneratedProblem, seconds: f64) -> Result<VerifyEntry, SuiteEr
         kinds::load_any_str(&p.text, &file, None, &assets).map_err(|e| failed(e.to_string()))?;
     let (solved, time_s, nodes) = kinds::dispatch(scene, Plan { seconds })
         .map_err(|e| failed(e.to_string()))?
-        .map_err(failed)?;
+        .map_err(|e| failed(e.to_string()))?;
     Ok(VerifyEntry {
         file: p.entry.file.clone(),
         family: p.entry.family.clone(),
@@ -122,13 +123,13 @@ struct Plan {
 }
 
 impl Visit for Plan {
-    type Output = Result<(bool, f64, usize), String>;
+    type Output = Result<(bool, f64, usize), StartError>;
 
     fn visit<K: Kind>(self, problem: K) -> Self::Output {
         let mut job = Job::for_problem(&problem, Algorithm::Trrt, VERIFY_SEED);
         job.settings.max_time_s = self.seconds;
         job.smoothing = Smoothing::None;
-        let run = planning::run(&problem, &job, &mut Unobserved).map_err(|e| e.to_string())?;
+        let run = planning::run(&problem, &job, &mut Unobserved)?;
         Ok((run.path.is_some(), run.time_s, run.nodes))
     }
 }
