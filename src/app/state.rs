@@ -8,16 +8,12 @@
 //! ([`super::window`]) draws it; tests drive it directly. It never waits on a planner:
 //! [`ViewerState::update`] takes what has arrived.
 
-use crate::kinds::FlyCraneProblem;
-use crate::model::Configuration;
 use crate::planner::parameters::{ParameterError, Settings, lookup};
 use crate::planner::worker::Command;
 use crate::planner::{Algorithm, Planner, StartError};
 use crate::planners::PlannerId;
-use crate::problem::{Problem, StateOf};
+use crate::problem::StateOf;
 use crate::render::Camera;
-use crate::scene::Scene;
-use crate::validity::Inspection;
 use crate::views::share_scale;
 use crate::views::{Drawn, View};
 
@@ -26,9 +22,6 @@ pub use super::run::{PlannerRun, SharedSpace, Stats, algorithm_title};
 
 mod path_file;
 mod shown;
-
-/// The FlyCrane viewer's space.
-pub type ViewerSpace = SharedSpace<FlyCraneProblem>;
 
 /// Why the viewer cannot plan on a scene.
 #[derive(Debug, thiserror::Error)]
@@ -74,7 +67,7 @@ impl End {
 }
 
 /// The viewer's state.
-pub struct ViewerState<D: View = FlyCraneProblem> {
+pub struct ViewerState<D: View> {
     domain: Drawn<D>,
     settings: Settings,
     seed: u64,
@@ -97,28 +90,6 @@ pub struct ViewerState<D: View = FlyCraneProblem> {
     pub camera: Camera,
     /// A note for the user (a parameter that applies on reset, a refused value), shown once.
     pub notice: Option<String>,
-}
-
-impl ViewerState<FlyCraneProblem> {
-    /// The viewer on the FlyCrane `scene` with `algorithm` and `seed`, the scene's `[planner]`
-    /// settings, the planner paused.
-    pub fn new(
-        scene: Scene,
-        algorithm: impl Into<PlannerId>,
-        seed: u64,
-    ) -> Result<Self, ViewerError> {
-        Self::with_domain(Drawn::new(FlyCraneProblem::new(scene))?, algorithm, seed)
-    }
-
-    /// The scene.
-    pub fn scene(&self) -> &Scene {
-        self.domain.scene()
-    }
-
-    /// Statics, tension and thrust ranges, cost and violations at `q` (what `inspect` prints).
-    pub fn inspect(&self, q: &Configuration) -> Inspection {
-        self.domain.inspect(q)
-    }
 }
 
 impl<D: View> ViewerState<D> {

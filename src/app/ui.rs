@@ -14,7 +14,6 @@ use super::panels::playback::PlaybackPanel;
 use super::panels::plots::PlotsPanel;
 use super::panels::reset;
 use super::panels::scene_picker::ScenePicker;
-use super::panels::slices::SlicePanel;
 use super::panels::stats::StatsPanel;
 use super::panels::view_options::ViewOptions;
 use super::shortcuts::{self, Action};
@@ -22,6 +21,7 @@ use super::state::ViewerState;
 use super::viewer::Viewer;
 use crate::views::View;
 use egui::Color32;
+use std::any::Any;
 
 /// Width of the side panel, points.
 pub const PANEL_WIDTH: f32 = 300.0;
@@ -47,8 +47,9 @@ impl Actions {
 pub struct ViewerUi {
     /// The scene picker.
     pub scene: ScenePicker,
-    /// The FlyCrane's cost-slice panel.
-    pub slice: SlicePanel,
+    /// The sections of the open kind's own (`ProblemUi::Extra`: the FlyCrane's cost-slice
+    /// panel), made afresh when a scene of another kind opens.
+    extra: Option<Box<dyn Any>>,
     /// The view options (legend, pacing, the last screenshot, the frame rate).
     pub view: ViewOptions,
     /// The playback (and where paths are saved).
@@ -68,6 +69,12 @@ impl Default for Aspect {
 }
 
 impl ViewerUi {
+    /// The open kind's own sections' state, where it is an `E` (the FlyCrane's
+    /// [`SlicePanel`](super::SlicePanel)).
+    pub fn extra<E: 'static>(&self) -> Option<&E> {
+        self.extra.as_ref()?.downcast_ref()
+    }
+
     /// The whole window: the side panel on the left, scrolled, the 3-D views (`viewports`,
     /// the egui textures of the renderer's pictures, once there are) side by side in the
     /// rest. Returns the actions and the size in points of each 3-D view.
@@ -176,7 +183,16 @@ impl ViewerUi {
             self.playback.ui(ui, state);
             ui.separator();
         }
-        D::extra_ui(ui, &mut self.slice, state);
+        if !self.extra.as_ref().is_some_and(|e| e.is::<D::Extra>()) {
+            self.extra = Some(Box::new(D::Extra::default()));
+        }
+        if let Some(extra) = self
+            .extra
+            .as_mut()
+            .and_then(|e| e.downcast_mut::<D::Extra>())
+        {
+            D::extra_ui(ui, extra, state);
+        }
         egui::CollapsingHeader::new("Plots")
             .default_open(true)
             .show(ui, |ui| PlotsPanel.ui(ui, state));

@@ -1,16 +1,17 @@
 //! The viewer over any kind of scene: a [`ViewerState`] of whichever [`Kind`] is open, behind
 //! one object-safe trait, [`OpenViewer`], so that the window and the side panel never ask
-//! which kind it is. Opening a scene file goes through [`crate::views::dispatch`], the one
-//! place that does.
+//! which kind it is. Opening a scene file goes through `open`, made from the core's list of
+//! kinds, the one place that does.
 
 use super::ProblemUi;
 use super::state::{ViewerError, ViewerState, algorithm_title};
 use super::ui::{Actions, ViewerUi};
+use crate::kinds::Kind;
 use crate::kinds::SceneFile;
 use crate::planner::parameters::Settings;
 use crate::planners::PlannerId;
 use crate::render::{Camera, FrameDesc};
-use crate::views::{self, Drawn, ViewVisit};
+use crate::views::Drawn;
 use std::any::Any;
 use std::path::Path;
 
@@ -195,14 +196,35 @@ struct MakeViewer<F> {
     tune: F,
 }
 
-impl<F: FnOnce(Settings) -> Settings> ViewVisit for MakeViewer<F> {
-    type Output = Result<Viewer, ViewerError>;
-
-    fn visit<K: ProblemUi>(self, problem: Drawn<K>) -> Result<Viewer, ViewerError> {
+impl<F: FnOnce(Settings) -> Settings> MakeViewer<F> {
+    fn make<K: ProblemUi>(self, problem: Drawn<K>) -> Result<Viewer, ViewerError> {
         let settings = (self.tune)(problem.settings());
         ViewerState::with_settings(problem, settings, self.algorithm, self.seed).map(Viewer::new)
     }
 }
+
+/// [`open`] from the core's list of kinds: the viewer's match on the kind of scene, which
+/// does not compile until every kind has its [`ProblemUi`].
+macro_rules! viewer_dispatch {
+    ($( $variant:ident => $problem:ty ),+ $(,)?) => {
+        /// The viewer of `scene`'s problem, drawn (its kind's `View`) and with its side
+        /// panel (its `ProblemUi`).
+        fn open<F: FnOnce(Settings) -> Settings>(
+            scene: SceneFile,
+            make: MakeViewer<F>,
+        ) -> Result<Viewer, ViewerError> {
+            match scene {
+                $(
+                    SceneFile::$variant(s) => {
+                        make.make(Drawn::new(<$problem as Kind>::from_scene(s)?)?)
+                    }
+                )+
+            }
+        }
+    };
+}
+
+flycrane_core::for_each_kind!(viewer_dispatch);
 
 impl Viewer {
     /// The viewer of `state`.
@@ -228,14 +250,14 @@ impl Viewer {
         tune: impl FnOnce(Settings) -> Settings,
     ) -> Result<Self, ViewerError> {
         let algorithm = algorithm.into();
-        views::dispatch(
+        open(
             scene,
             MakeViewer {
                 algorithm,
                 seed,
                 tune,
             },
-        )?
+        )
     }
 
     /// The state, when a scene of problem `P` is open.

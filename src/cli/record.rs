@@ -8,7 +8,6 @@
 
 use super::view::{headless_job, shown_algorithms};
 use super::{CameraArg, ViewArgs, load_any_scene};
-use crate::app::ProblemUi;
 use crate::output::Output;
 use crate::planner::metrics::{arc_lengths, point_at};
 use crate::planner::{Planner, Smoothing};
@@ -146,7 +145,7 @@ impl<D: View> Filmed<D> {
 impl ViewVisit for Film<'_> {
     type Output = Result<ExitCode>;
 
-    fn visit<K: ProblemUi>(self, problem: Drawn<K>) -> Result<ExitCode> {
+    fn visit<K: View>(self, problem: Drawn<K>) -> Result<ExitCode> {
         let args = self.args;
         let (job, mut headless) = headless_job(problem.problem(), args)?;
         let algorithms = shown_algorithms(args, &job);

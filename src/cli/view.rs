@@ -5,7 +5,6 @@
 //! ([`window`]): refused with exit 2 where there is no display.
 
 use super::{ViewArgs, load_any_scene};
-use crate::app::ProblemUi;
 use crate::app::window::RunReport;
 use crate::app::{Viewer, WindowOptions, WindowReport};
 use crate::output::Output;
@@ -151,7 +150,7 @@ struct Render<'a> {
 impl ViewVisit for Render<'_> {
     type Output = Result<ExitCode>;
 
-    fn visit<K: ProblemUi>(self, problem: Drawn<K>) -> Result<ExitCode> {
+    fn visit<K: View>(self, problem: Drawn<K>) -> Result<ExitCode> {
         let args = self.args;
         let (job, mut headless) = headless_job(problem.problem(), args)?;
         let (image, summary) = render(&problem, &job, args, &mut headless)?;

@@ -18,7 +18,6 @@ pub mod tree;
 
 pub use tree::{TreeSegments, share_scale};
 
-use crate::app::ProblemUi;
 use crate::kinds::{Kind, KindError, SceneFile};
 use crate::problem::StateOf;
 use crate::render::{Camera, FrameDesc};
@@ -62,7 +61,7 @@ pub struct StepPoints<St> {
 }
 
 /// A kind of scene as it is drawn: its frame builder, its camera and its frames. Implemented
-/// once per kind, in its module here, with its side panel's [`ProblemUi`].
+/// once per kind, in its module here.
 pub trait View: Kind {
     /// What is made once to draw the problem (meshes, a landscape).
     type Drawing: Send + Sync + 'static;
@@ -146,7 +145,7 @@ pub trait ViewVisit {
     type Output;
 
     /// Does it on `problem`.
-    fn visit<K: ProblemUi>(self, problem: Drawn<K>) -> Self::Output;
+    fn visit<K: View>(self, problem: Drawn<K>) -> Self::Output;
 }
 
 /// [`dispatch`] from the core's list of kinds.

@@ -13,6 +13,7 @@ mod costmap;
 mod example_planner;
 mod first_hour;
 mod flycrane_space;
+mod layers;
 mod model_properties;
 mod model_reference;
 mod ompl_log;

@@ -11,7 +11,7 @@ use common::flycrane;
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
-use flycrane::app::{Viewer, ViewerState, ViewerUi};
+use flycrane::app::{SlicePanel, Viewer, ViewerState, ViewerUi};
 use flycrane::kinds::{CostMapProblem, FlyCraneProblem};
 use flycrane::planner::Algorithm;
 use flycrane::scene::builtin;
@@ -27,17 +27,17 @@ fn app() -> App {
 }
 
 /// The FlyCrane state of the viewer (every test here opens FlyCrane scenes).
-fn fc(viewer: &Viewer) -> &ViewerState {
+fn fc(viewer: &Viewer) -> &ViewerState<FlyCraneProblem> {
     viewer.state::<FlyCraneProblem>().expect("a FlyCrane scene")
 }
 
-fn fc_mut(viewer: &mut Viewer) -> &mut ViewerState {
+fn fc_mut(viewer: &mut Viewer) -> &mut ViewerState<FlyCraneProblem> {
     viewer
         .state_mut::<FlyCraneProblem>()
         .expect("a FlyCrane scene")
 }
 
-fn into_fc(app: App) -> ViewerState {
+fn into_fc(app: App) -> ViewerState<FlyCraneProblem> {
     app.1
         .into_state::<FlyCraneProblem>()
         .expect("a FlyCrane scene")
@@ -57,7 +57,11 @@ fn harness(app: App) -> Harness<'static, App> {
 }
 
 /// Takes the worker's reports until `done` holds (20 s at most).
-fn wait_for(state: &mut ViewerState, what: &str, done: impl Fn(&ViewerState) -> bool) {
+fn wait_for(
+    state: &mut ViewerState<FlyCraneProblem>,
+    what: &str,
+    done: impl Fn(&ViewerState<FlyCraneProblem>) -> bool,
+) {
     let start = Instant::now();
     loop {
         state.update();
@@ -72,11 +76,11 @@ fn wait_for(state: &mut ViewerState, what: &str, done: impl Fn(&ViewerState) -> 
     }
 }
 
-fn expansions(state: &ViewerState) -> u64 {
+fn expansions(state: &ViewerState<FlyCraneProblem>) -> u64 {
     state.status().map_or(0, |s| s.expansions)
 }
 
-fn nodes(state: &ViewerState) -> usize {
+fn nodes(state: &ViewerState<FlyCraneProblem>) -> usize {
     state.status().map_or(0, |s| s.nodes)
 }
 
@@ -816,13 +820,22 @@ fn the_cost_slice_panel_shows_the_shown_configuration() {
     loop {
         h.run();
         let ui = &h.state().0;
-        if ui.slice.slice().is_some() {
+        if ui
+            .extra::<SlicePanel>()
+            .and_then(SlicePanel::slice)
+            .is_some()
+        {
             break;
         }
         assert!(start.elapsed() < Duration::from_secs(20), "no slice");
         std::thread::sleep(Duration::from_millis(10));
     }
-    let slice = h.state().0.slice.slice().expect("a slice");
+    let slice = h
+        .state()
+        .0
+        .extra::<SlicePanel>()
+        .and_then(SlicePanel::slice)
+        .expect("a slice");
     assert!(slice.feasible_fraction() > 0.0);
     let centre = slice.centre_cell().expect("q inside the slice's ranges");
     assert_eq!(slice.configuration(centre.0, centre.1).position, q.position);

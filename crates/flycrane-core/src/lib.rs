@@ -45,7 +45,8 @@
 //! | [`scene`] | scene files (TOML) → a validated [`scene::Scene`] or, for `kind = "costmap"`, a [`scene::CostMapScene`], errors with file:line:column and key; OBJ meshes; built-in scenes |
 //! | [`collision`] | the static obstacle world (a BVH, built once) and allocation-free per-configuration queries (parry3d) |
 //! | [`planner`] | the `Space` trait, the tree, RRT and T-RRT (Algorithms 1–3) and the anytime planners, stepwise and seeded, with an optional trace of each step naming the algorithms' lines; knows nothing of FlyCranes |
-//! | [`spaces`] | planning spaces: the FlyCrane (model + collision + bounds) and the 2-D cost map (tests and teaching) |
+//! | [`map2d`] | the 2-D cost map, a planning space of its own (the planner's tests, the teaching scenes) |
+//! | [`spaces`] | planning spaces: the FlyCrane (model + collision + bounds), and the 2-D cost map re-exported |
 //! | [`cost_slice`] | c(q) over a grid of two of the nine coordinates, the other seven fixed, in parallel |
 //! | [`validity`] | the full verdict on one configuration: statics + bounds + collision, every violation named; what `inspect` prints |
 //! | [`ranges`] | the Fig. 6 tension and force ranges along a path, and their limits |
@@ -64,6 +65,7 @@
 pub mod collision;
 pub mod cost_slice;
 pub mod kinds;
+pub mod map2d;
 pub mod model;
 pub mod output;
 pub mod planner;

@@ -2,7 +2,6 @@
 //! its [`View`].
 
 pub mod draw;
-mod ui;
 
 pub use draw::{CostMapContent, CostMapFrameBuilder, CostMapFrameError, StepMarkers};
 

@@ -2,7 +2,6 @@
 //! path), `ui` its side panel; here its [`View`].
 
 pub mod draw;
-mod ui;
 
 pub use draw::{FrameBuilder, FrameContent};
 

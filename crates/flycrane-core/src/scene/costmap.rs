@@ -40,7 +40,7 @@
 //! ```
 //!
 //! The picture is stretched over the bounds and sampled bilinearly (see
-//! [`crate::spaces::HeightField`]). Where `[planner]` sets no `step` (δ) or `edge_resolution`,
+//! [`crate::map2d::HeightField`]). Where `[planner]` sets no `step` (δ) or `edge_resolution`,
 //! they follow the map's size rather than the table's FlyCrane defaults (metres of the
 //! configuration distance): δ = diagonal / 40 and the resolution δ / 8, each rounded to three
 //! significant digits (0.354 and 0.0442 on a 10 × 10 map).
@@ -50,8 +50,8 @@ use super::error::SceneError;
 use super::load::{AssetSource, Ctx, planner, toml_error};
 use super::locate::Locator;
 use super::raw::{RawCostMapScene, RawHeightField, RawMapObstacle, RawMapPoint};
+use crate::map2d::{CostMap, HeightField, Hill, Polygon};
 use crate::planner::parameters::{Settings, parameter};
-use crate::spaces::{CostMap, HeightField, Hill, Polygon};
 
 /// Default δ of a cost map, as a fraction of its diagonal.
 pub const STEP_PER_DIAGONAL: f64 = 1.0 / 40.0;

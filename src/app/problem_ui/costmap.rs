@@ -8,6 +8,8 @@ use crate::problem::Problem;
 use egui::RichText;
 
 impl ProblemUi for CostMapProblem {
+    type Extra = ();
+
     fn state_fields(ui: &mut egui::Ui, id: &str, p: &mut [f64; 2]) -> bool {
         let mut changed = false;
         ui.push_id(id, |ui| {

@@ -5,12 +5,41 @@
 use crate::app::panels::slices::SlicePanel;
 use crate::app::panels::widgets::range_bar;
 use crate::app::panels::{GREEN, RED};
+use crate::app::state::ViewerError;
 use crate::app::{ProblemUi, ViewerState};
 use crate::kinds::flycrane::FlyCraneProblem;
 use crate::model::Configuration;
+use crate::planners::PlannerId;
+use crate::scene::Scene;
+use crate::validity::Inspection;
+use crate::views::Drawn;
 use egui::RichText;
 
+impl ViewerState<FlyCraneProblem> {
+    /// The viewer on the FlyCrane `scene` with `algorithm` and `seed`, the scene's `[planner]`
+    /// settings, the planner paused.
+    pub fn new(
+        scene: Scene,
+        algorithm: impl Into<PlannerId>,
+        seed: u64,
+    ) -> Result<Self, ViewerError> {
+        Self::with_domain(Drawn::new(FlyCraneProblem::new(scene))?, algorithm, seed)
+    }
+
+    /// The scene.
+    pub fn scene(&self) -> &Scene {
+        self.domain().scene()
+    }
+
+    /// Statics, tension and thrust ranges, cost and violations at `q` (what `inspect` prints).
+    pub fn inspect(&self, q: &Configuration) -> Inspection {
+        self.domain().inspection(q)
+    }
+}
+
 impl ProblemUi for FlyCraneProblem {
+    type Extra = SlicePanel;
+
     fn extra_ui(ui: &mut egui::Ui, slice: &mut SlicePanel, state: &ViewerState<Self>) {
         egui::CollapsingHeader::new("Cost slice")
             .default_open(false)

@@ -1,0 +1,145 @@
+//! The layers hold: within each crate, no two top-level modules import each other, directly
+//! or round a loop (docs/architecture.md §2: data flows one way), and the planning core's
+//! manifest names no GPU, window, GUI, plotting or image crate (`.ci/run` also checks its
+//! whole dependency tree with `cargo tree`).
+
+use crate::common::manifest_dir;
+use std::collections::{BTreeMap, BTreeSet};
+use std::path::Path;
+
+/// The `.rs` files under `path` (a file, or a folder walked whole).
+fn sources(path: &Path) -> Vec<String> {
+    if path.is_file() {
+        return std::fs::read_to_string(path).into_iter().collect();
+    }
+    let mut out = Vec::new();
+    for entry in std::fs::read_dir(path).into_iter().flatten().flatten() {
+        out.extend(sources(&entry.path()));
+    }
+    out
+}
+
+/// Each top-level module of the crate in `src` → the top-level modules it names as
+/// `crate::NAME`, comments aside.
+fn imports(src: &Path) -> BTreeMap<String, BTreeSet<String>> {
+    let modules: Vec<String> = std::fs::read_dir(src)
+        .expect("the crate's src folder")
+        .flatten()
+        .map(|e| {
+            e.file_name()
+                .to_string_lossy()
+                .trim_end_matches(".rs")
+                .to_string()
+        })
+        .filter(|m| !["lib", "main"].contains(&m.as_str()))
+        .collect();
+    let mut graph = BTreeMap::new();
+    for m in &modules {
+        let mut uses = BTreeSet::new();
+        let dir = src.join(m);
+        let path = if dir.is_dir() {
+            dir
+        } else {
+            src.join(format!("{m}.rs"))
+        };
+        for text in sources(&path) {
+            for line in text.lines() {
+                let code = line.split("//").next().unwrap_or("");
+                for (k, _) in code.match_indices("crate::") {
+                    let rest = &code[k + "crate::".len()..];
+                    let name: String = rest
+                        .chars()
+                        .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
+                        .collect();
+                    if name != *m && modules.contains(&name) {
+                        uses.insert(name);
+                    }
+                }
+            }
+        }
+        graph.insert(m.clone(), uses);
+    }
+    graph
+}
+
+/// A loop of imports in `graph`, if there is one.
+fn a_cycle(graph: &BTreeMap<String, BTreeSet<String>>) -> Option<Vec<String>> {
+    fn visit(
+        m: &str,
+        graph: &BTreeMap<String, BTreeSet<String>>,
+        path: &mut Vec<String>,
+        done: &mut BTreeSet<String>,
+    ) -> Option<Vec<String>> {
+        if let Some(k) = path.iter().position(|p| p == m) {
+            let mut cycle = path[k..].to_vec();
+            cycle.push(m.to_string());
+            return Some(cycle);
+        }
+        if done.contains(m) {
+            return None;
+        }
+        path.push(m.to_string());
+        for next in graph.get(m).into_iter().flatten() {
+            if let Some(c) = visit(next, graph, path, done) {
+                return Some(c);
+            }
+        }
+        path.pop();
+        done.insert(m.to_string());
+        None
+    }
+    let mut done = BTreeSet::new();
+    graph
+        .keys()
+        .find_map(|m| visit(m, graph, &mut Vec::new(), &mut done))
+}
+
+#[test]
+fn no_module_imports_round_a_loop() {
+    for src in [
+        "src",
+        "crates/flycrane-core/src",
+        "crates/flycrane-render/src",
+        "crates/flycrane-bench/src",
+    ] {
+        let graph = imports(&manifest_dir().join(src));
+        assert!(graph.len() > 3, "{src}: modules found {graph:?}");
+        if let Some(cycle) = a_cycle(&graph) {
+            panic!(
+                "{src}: the modules {} import each other",
+                cycle.join(" -> ")
+            );
+        }
+    }
+}
+
+#[test]
+fn the_planning_core_names_no_gpu_window_gui_plotting_or_image_crate() {
+    let manifest = std::fs::read_to_string(manifest_dir().join("crates/flycrane-core/Cargo.toml"))
+        .expect("the core's manifest");
+    let deps: Vec<&str> = manifest
+        .lines()
+        .skip_while(|l| l.trim() != "[dependencies]")
+        .skip(1)
+        .take_while(|l| !l.starts_with('['))
+        .filter_map(|l| l.split('=').next().map(str::trim))
+        .filter(|n| !n.is_empty() && !n.starts_with('#'))
+        .collect();
+    assert!(
+        deps.contains(&"parry3d"),
+        "the core's dependencies: {deps:?}"
+    );
+    for banned in [
+        "wgpu",
+        "winit",
+        "egui",
+        "plotters",
+        "image",
+        "flycrane-render",
+    ] {
+        assert!(
+            !deps.iter().any(|d| d.starts_with(banned)),
+            "flycrane-core depends on {banned}: {deps:?}"
+        );
+    }
+}
