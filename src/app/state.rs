@@ -70,6 +70,8 @@ impl End {
 pub struct ViewerState<D: View> {
     domain: Drawn<D>,
     settings: Settings,
+    /// The left planner's settings in compare mode (each side has its own).
+    versus_settings: Settings,
     seed: u64,
     /// The start and goal the next planner is made with (the scene's, or edited).
     ends: [StateOf<D>; 2],
@@ -117,6 +119,7 @@ impl<D: View> ViewerState<D> {
         let run = PlannerRun::spawn(&domain, &ends, &settings, algorithm, seed, 1)?;
         Ok(Self {
             camera: domain.camera(16.0 / 10.0),
+            versus_settings: settings,
             settings,
             seed,
             end_violations: [Vec::new(), Vec::new()],
@@ -143,9 +146,19 @@ impl<D: View> ViewerState<D> {
         self.domain.space()
     }
 
-    /// The settings the next planner is made with (the live ones also hold now).
+    /// The settings the next planner is made with (the live ones also hold now); in compare
+    /// mode, the right (chosen) planner's.
     pub fn settings(&self) -> &Settings {
         &self.settings
+    }
+
+    /// The settings of run `k`: in compare mode the left planner (0) has its own.
+    pub fn side_settings(&self, k: usize) -> &Settings {
+        if self.compare && k == 0 {
+            &self.versus_settings
+        } else {
+            &self.settings
+        }
     }
 
     /// The planner chosen (used at the next reset outside compare mode).
@@ -191,6 +204,9 @@ impl<D: View> ViewerState<D> {
             return Ok(());
         }
         self.compare = compare;
+        if compare {
+            self.versus_settings = self.settings;
+        }
         self.reset()
     }
 
@@ -257,12 +273,12 @@ impl<D: View> ViewerState<D> {
             vec![self.algorithm()]
         };
         let mut runs = Vec::with_capacity(algorithms.len());
-        for algorithm in algorithms {
+        for (k, algorithm) in algorithms.into_iter().enumerate() {
             self.generation += 1;
             runs.push(PlannerRun::spawn(
                 &self.domain,
                 &self.ends,
-                &self.settings,
+                self.side_settings(k),
                 algorithm,
                 self.seed,
                 self.generation,
@@ -275,14 +291,37 @@ impl<D: View> ViewerState<D> {
         Ok(())
     }
 
-    /// Sets parameter `name` (checked against the parameter table). A live parameter goes to
-    /// the running planners at once; the others apply at the next reset (a notice says so).
+    /// Sets parameter `name` (checked against the parameter table) on every side. A live
+    /// parameter goes to the running planners at once; the others apply at the next reset (a
+    /// notice says so).
     pub fn set_parameter(&mut self, name: &str, value: f64) -> Result<(), ParameterError> {
-        let p = lookup(name)?;
         self.settings.set(name, value)?;
+        self.versus_settings.set(name, value)?;
+        self.applied(name, 0..self.runs.len())
+    }
+
+    /// Sets parameter `name` on run `k`'s side only (compare mode: each planner has its own
+    /// controls), live or at the next reset as [`Self::set_parameter`].
+    pub fn set_side_parameter(
+        &mut self,
+        k: usize,
+        name: &str,
+        value: f64,
+    ) -> Result<(), ParameterError> {
+        if self.compare && k == 0 {
+            self.versus_settings.set(name, value)?;
+        } else {
+            self.settings.set(name, value)?;
+        }
+        self.applied(name, k..k + 1)
+    }
+
+    /// Hands a changed live parameter to runs `runs`, or says when it applies.
+    fn applied(&mut self, name: &str, runs: std::ops::Range<usize>) -> Result<(), ParameterError> {
+        let p = lookup(name)?;
         if p.live {
-            for run in &self.runs {
-                run.send(Command::SetParams(self.settings.params));
+            for k in runs.filter(|&k| k < self.runs.len()) {
+                self.runs[k].send(Command::SetParams(self.side_settings(k).params));
             }
         } else {
             self.notice = Some(format!("{} applies at the next reset", p.symbol));
@@ -346,8 +385,9 @@ impl<D: View> ViewerState<D> {
     }
 
     fn update_run(&mut self, k: usize) -> usize {
+        let settings = *self.side_settings(k);
         let run = &mut self.runs[k];
-        let (added, path_arrived) = run.take_reports(&self.domain, &self.settings, self.seed);
+        let (added, path_arrived) = run.take_reports(&self.domain, &settings, self.seed);
         if path_arrived {
             self.refresh_playback(k);
         }

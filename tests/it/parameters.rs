@@ -227,17 +227,50 @@ fn the_viewer_shows_only_the_sliders_its_planners_read() {
             );
         }
     }
-    // Compare mode: RRT beside T-RRT shows T-RRT's rows, those RRT does not read named so.
+    // Compare mode: each side has its own controls, labelled with its planner: RRT's δ and
+    // T-RRT's δ and T_rate, no T_rate for RRT.
     let mut state = ViewerState::new(scene(), Algorithm::Trrt, 1).expect("valid ends");
     state.set_compare(true).expect("compare mode");
     let labels = slider_labels(state);
-    let t_rate = labels.iter().find(|l| l.starts_with("T_rate"));
-    assert_eq!(
-        t_rate.map(String::as_str),
-        Some("T_rate (T-RRT only)"),
+    for want in ["δ (RRT)", "δ (T-RRT)", "T_rate (T-RRT)"] {
+        assert!(labels.iter().any(|l| l == want), "{want} in {labels:?}");
+    }
+    assert!(
+        !labels.iter().any(|l| l.starts_with("T_rate (RRT")),
         "{labels:?}"
     );
-    assert!(labels.iter().any(|l| l == "δ"), "both read δ: {labels:?}");
+}
+
+#[test]
+fn in_compare_mode_a_side_s_slider_sets_that_side_only() {
+    let scene = flycrane::scene::builtin::rescue().expect("the built-in scene");
+    let mut state = ViewerState::new(scene, Algorithm::Trrt, 1).expect("valid ends");
+    state.set_compare(true).expect("compare mode");
+    let before = state.side_settings(1).get("step");
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(320.0, 1600.0))
+        .build_ui_state(
+            |ui, (view, viewer): &mut (ViewerUi, Viewer)| {
+                view.controls_ui(ui, viewer);
+            },
+            (ViewerUi::default(), Viewer::new(state)),
+        );
+    h.run();
+    h.get_by_role_and_label(Role::Slider, "δ (RRT)")
+        .set_value_accesskit(0.5);
+    h.run();
+    let viewer = h.into_state().1;
+    let state = viewer.state::<FlyCraneProblem>().expect("a FlyCrane scene");
+    assert_eq!(
+        state.side_settings(0).get("step"),
+        Some(0.5),
+        "the left side's δ"
+    );
+    assert_eq!(
+        state.side_settings(1).get("step"),
+        before,
+        "the right side's δ unchanged"
+    );
 }
 
 #[test]

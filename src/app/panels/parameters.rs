@@ -1,7 +1,7 @@
 //! The parameters panel: one slider per row of the parameter table that has a slider span
-//! and that a running planner reads (its range, scale, unit and help from the row; in compare
-//! mode, a row only one side reads names that side's planner), the seed, and the state's
-//! notice (a value that applies at the next reset, a refused value).
+//! and that the running planner reads (its range, scale, unit and help from the row; in
+//! compare mode, each side's own, under its planner's name and labelled with it), the seed,
+//! and the state's notice (a value that applies at the next reset, a refused value).
 
 use super::AMBER;
 use crate::app::state::ViewerState;
@@ -18,15 +18,20 @@ impl ParametersPanel {
     pub fn ui<D: View>(&self, ui: &mut egui::Ui, state: &mut ViewerState<D>) {
         ui.label(RichText::new("Parameters").strong());
         let planners: Vec<PlannerId> = state.runs().iter().map(|r| r.algorithm()).collect();
-        for p in PARAMETERS.iter().filter(|p| p.slider.is_some()) {
-            let readers: Vec<PlannerId> =
-                planners.iter().copied().filter(|&a| a.reads(p)).collect();
-            let only = match readers[..] {
-                [] => continue,
-                [a] if planners.len() > 1 => format!(" ({} only)", a.label()),
-                _ => String::new(),
-            };
-            parameter_ui(ui, state, p, &only);
+        let comparing = planners.len() > 1;
+        for (k, planner) in planners.into_iter().enumerate() {
+            // In compare mode each side has its own controls, under its planner's name.
+            let side = comparing.then(|| {
+                let place = if k == 0 { "left" } else { "right" };
+                ui.label(RichText::new(format!("{} ({place})", planner.label())).small());
+                (k, planner)
+            });
+            for p in PARAMETERS
+                .iter()
+                .filter(|p| p.slider.is_some() && planner.reads(p))
+            {
+                parameter_ui(ui, state, p, side);
+            }
         }
         ui.horizontal(|ui| {
             let mut seed = state.seed();
@@ -48,15 +53,25 @@ impl ParametersPanel {
 
 /// One parameter's slider, its range and scale from the parameter table; a change goes to
 /// the state (live on the running planners, or at the next reset).
-/// `only` follows the label: which planner alone reads it, in compare mode.
-fn parameter_ui<D: View>(ui: &mut egui::Ui, state: &mut ViewerState<D>, p: &Parameter, only: &str) {
-    let Some(mut value) = state.settings().get(p.name) else {
+/// `side`: in compare mode, which run's (and planner's) it is; the label names the planner.
+fn parameter_ui<D: View>(
+    ui: &mut egui::Ui,
+    state: &mut ViewerState<D>,
+    p: &Parameter,
+    side: Option<(usize, PlannerId)>,
+) {
+    let Some(mut value) = state.side_settings(side.map_or(1, |s| s.0)).get(p.name) else {
         return;
     };
+    let only = side.map_or(String::new(), |(_, a)| format!(" ({})", a.label()));
     let Some((low, high)) = p.slider else {
         return;
     };
     let when = format!("{}{only}", if p.live { "" } else { " (at reset)" });
+    let set = |state: &mut ViewerState<D>, v: f64| match side {
+        Some((k, _)) => state.set_side_parameter(k, p.name, v),
+        None => state.set_parameter(p.name, v),
+    };
     let help = format!("{}: {}; allowed {}", p.name, p.help, p.range_text());
     ui.horizontal(|ui| {
         let mut unlimited = value.is_infinite();
@@ -67,7 +82,7 @@ fn parameter_ui<D: View>(ui: &mut egui::Ui, state: &mut ViewerState<D>, p: &Para
                 .changed()
             {
                 let v = if unlimited { f64::INFINITY } else { high };
-                if let Err(e) = state.set_parameter(p.name, v) {
+                if let Err(e) = set(state, v) {
                     state.notice = Some(format!("{}: {e}", p.symbol));
                 }
                 return;
@@ -95,7 +110,7 @@ fn parameter_ui<D: View>(ui: &mut egui::Ui, state: &mut ViewerState<D>, p: &Para
             slider = slider.custom_formatter(|v, _| format!("{v:.2e}"));
         }
         if ui.add(slider).on_hover_text(&help).changed()
-            && let Err(e) = state.set_parameter(p.name, value)
+            && let Err(e) = set(state, value)
         {
             state.notice = Some(format!("{}: {e}", p.symbol));
         }

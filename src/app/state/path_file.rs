@@ -15,7 +15,7 @@ impl<D: View> ViewerState<D> {
         let run = self.runs.get(k)?;
         let raw = run.raw_path()?.to_vec();
         let shown = run.path_shown(self.show_smoothed)?.to_vec();
-        let mut job = Job::new(self.settings, run.algorithm(), self.seed);
+        let mut job = Job::new(*self.side_settings(k), run.algorithm(), self.seed);
         if run.smoothed_path().is_none() || !self.show_smoothed {
             job.smoothing = Smoothing::None;
         }

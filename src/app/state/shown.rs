@@ -20,7 +20,7 @@ impl<D: View> ViewerState<D> {
             .iter()
             .find_map(PlannerRun::playback)
             .map_or((0.5, false), |p| (p.fraction, p.playing));
-        let resolution = self.settings.params.edge_resolution;
+        let resolution = self.side_settings(k).params.edge_resolution;
         self.runs[k].show_path(&self.domain, resolution, self.show_smoothed, place);
     }
 
