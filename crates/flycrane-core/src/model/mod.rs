@@ -1,26 +1,26 @@
 //! The FlyCrane model: pure mathematics, no I/O, no allocation per evaluation.
 //!
-//! It owns the configuration `q = (p, τ, α)` ([`config`]), the tilt-and-torsion
+//! It owns the configuration `q = (p, τ, α)` (`config`), the tilt-and-torsion
 //! parametrisation of the platform's orientation (Eq. 1, [`tilt_torsion`]), the crane's
-//! parameters and derived constants ([`crane`]), the robot positions (Eq. 2, [`kinematics`]),
-//! the wrench ellipsoid ([`wrench_ellipsoid`]), the screw Jacobian and nominal tensions (Eq. 3,
-//! [`statics`]), the tension ranges (Eq. 4–6, [`tension_range`]), the thrust maxima (Eq. 7,
-//! [`thrust`]), the cost (Eq. 8 with its sign corrected, [`cost`]) and a report naming every
+//! parameters and derived constants (`crane`), the robot positions (Eq. 2, `kinematics`),
+//! the wrench ellipsoid (`wrench_ellipsoid`), the screw Jacobian and nominal tensions (Eq. 3,
+//! [`statics`]), the tension ranges (Eq. 4–6, `tension_range`), the thrust maxima (Eq. 7,
+//! [`thrust`]), the cost (Eq. 8 with its sign corrected, `cost`) and a report naming every
 //! violated constraint ([`feasibility`]).
 //!
 //! It must not know about files, collisions or planning: those live in `scene`, `collision`
 //! and the planner, which call into this module.
 
-pub mod config;
-pub mod cost;
-pub mod crane;
+pub(crate) mod config;
+pub(crate) mod cost;
+pub(crate) mod crane;
 pub mod feasibility;
-pub mod kinematics;
+pub(crate) mod kinematics;
 pub mod statics;
-pub mod tension_range;
+pub(crate) mod tension_range;
 pub mod thrust;
 pub mod tilt_torsion;
-pub mod wrench_ellipsoid;
+pub(crate) mod wrench_ellipsoid;
 
 pub use config::Configuration;
 pub use cost::CostKind;

@@ -1,26 +1,26 @@
 //! Sampling-based planning over any [`Space`]: RRT and T-RRT (Section IV-B, Algorithms 1–3).
 //!
-//! It owns the tree ([`tree`]), the transition test and its temperature ([`transition_test`]),
-//! refinement control ([`refinement_control`]) and the stepwise planner ([`trrt`]), which runs
+//! It owns the tree (`tree`), the transition test and its temperature (`transition_test`),
+//! refinement control (`refinement_control`) and the stepwise planner (`trrt`), which runs
 //! RRT or T-RRT one expansion at a time so that a caller can watch, pause and steer it. It knows
 //! nothing of FlyCranes: a space supplies sampling, distance, interpolation, cost and validity.
 
-pub mod bucket_kd;
+pub(crate) mod bucket_kd;
 pub mod metrics;
 pub mod nearest;
-pub mod observer;
+pub(crate) mod observer;
 pub mod parameters;
 pub mod path_cost;
 pub mod path_optimisation;
-pub mod refinement_control;
+pub(crate) mod refinement_control;
 pub mod registration;
 pub mod smoothing;
-pub mod space;
-pub mod stepwise;
+pub(crate) mod space;
+pub(crate) mod stepwise;
 pub mod trace;
-pub mod transition_test;
-pub mod tree;
-pub mod trrt;
+pub(crate) mod transition_test;
+pub(crate) mod tree;
+pub(crate) mod trrt;
 pub mod worker;
 
 pub use observer::{Control, Limits, Observer, Outcome, Unobserved};

@@ -1,6 +1,6 @@
 //! Nearest-neighbour search on a space's Euclidean embedding: a linear scan over a contiguous
 //! array, `kiddo`'s k-d tree on the whole embedding (R², R¹⁸, R²⁷), or our own bucketed k-d
-//! tree ([`super::bucket_kd`]) that splits on the widest coordinate. The planner's benchmark
+//! tree (`super::bucket_kd`) that splits on the widest coordinate. The planner's benchmark
 //! (`cargo bench --bench planner`) and the scenes decide the default; all give the exact
 //! nearest node, and a test checks them against brute force.
 
@@ -24,7 +24,7 @@ pub enum NearestStrategy {
     /// A k-d tree on the whole embedding once the tree has [`KD_THRESHOLD`] nodes, a scan
     /// before that.
     KdTree,
-    /// [`BucketKd`]: leaf buckets split at the median of their widest coordinate, exact
+    /// `BucketKd`: leaf buckets split at the median of their widest coordinate, exact
     /// search with incremental distance bounds; a scan below [`KD_THRESHOLD`] nodes.
     #[default]
     Buckets,

@@ -16,9 +16,9 @@
 //! l. 6 extend, l. 7 `q_new ≠ null`, l. 8 transitionTest, l. 9 addNewNodeAndEdge. Algorithm 2 —
 //! l. 1 `c_j > c_max` → false, l. 2 `c_j ≤ c_i` → true, l. 3 `exp(−Δc/T) > 0.5`, l. 4 cooling,
 //! l. 5 true, l. 7 heating, l. 8 false. Algorithm 3 — l. 1–2 the test, l. 3 false, l. 4 true.
-//! The values are the ones [`super::transition_test`] used: its deterministic threshold 0.5 or
+//! The values are the ones `super::transition_test` used: its deterministic threshold 0.5 or
 //! its draw u, its cooling `T/2^(Δc/(0.1·costRange))` (none when costRange is 0), its heating
-//! `T·2^T_rate`, and its tolerance for level moves ([`LEVEL_TOLERANCE`]), which a caption names
+//! `T·2^T_rate`, and its tolerance for level moves (`LEVEL_TOLERANCE`), which a caption names
 //! when a move judged downhill is a rounding above its start. Captions are written with the
 //! glyphs egui's built-in fonts have (`->`, not an arrow that would draw as a box).
 

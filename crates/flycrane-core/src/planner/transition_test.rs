@@ -23,7 +23,7 @@ pub enum TransitionMode {
 pub enum Transition {
     /// `c_j > c_max`.
     AboveMaxCost,
-    /// `c_j ≤ c_i` (to [`LEVEL_TOLERANCE`]): always accepted.
+    /// `c_j ≤ c_i` (to `LEVEL_TOLERANCE`): always accepted.
     Downhill,
     /// Uphill and accepted with probability `exp(−Δc/T)`; the temperature was lowered.
     UphillAccepted {
@@ -63,7 +63,9 @@ pub struct Temperature {
 }
 
 impl Temperature {
-    /// Algorithm 2 for a move from cost `c_i` to `c_j`, given `c_max` and the tree's cost range.
+    /// Algorithm 2 for a move from cost `c_i` to `c_j`, given `c_max` and the tree's cost range
+    /// (the planner asks [`Self::test_with_threshold`], which also says the threshold).
+    #[cfg(test)]
     pub fn test(
         &mut self,
         c_i: f64,

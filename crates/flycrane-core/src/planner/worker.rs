@@ -9,7 +9,7 @@
 //! search ended.
 //!
 //! For teaching, [`Command::SetTracing`] switches the planner's step tracing on
-//! ([`TreePlanner::set_tracing`]); then every batch that expanded also sends the [`StepTrace`] of its
+//! ([`crate::planner::Planner::set_tracing`]); then every batch that expanded also sends the [`StepTrace`] of its
 //! last expansion as a [`Report::Trace`], in order with the other reports: after the batch's
 //! nodes, before its status (after a `Command::Step(1)`, the trace of that one step; its
 //! caption is its `Display`).
@@ -35,9 +35,9 @@ pub enum Command {
     Pause,
     /// Make this many more expansions, then pause.
     Step(u64),
-    /// Change the live parameters (see [`TreePlanner::set_params`]).
+    /// Change the live parameters (see [`crate::planner::Planner::set_params`]).
     SetParams(Params),
-    /// Switch step tracing on or off (see [`TreePlanner::set_tracing`]).
+    /// Switch step tracing on or off (see [`crate::planner::Planner::set_tracing`]).
     SetTracing(bool),
 }
 

@@ -3,8 +3,8 @@
 //! kind of scene what picking the kind needs: a scene file's text ([`read_scene_file`]), its
 //! `kind` key ([`kind_keyword`]) and an error there ([`kind_error`]); the registry of kinds
 //! (`kinds`, above this module) reads a file's `kind` with them and hands the text to that
-//! kind's loader. The tables' checks are [`super::tables`]; where errors point,
-//! [`super::context`]; where mesh and picture files come from, [`super::assets`].
+//! kind's loader. The tables' checks are `super::tables`; where errors point,
+//! `super::context`; where mesh and picture files come from, [`super::assets`].
 
 pub use super::assets::{AssetError, AssetSource, DiskAssets};
 pub(super) use super::context::{Ctx, toml_error};
@@ -79,7 +79,7 @@ pub fn kind_error(text: &str, file: &str, message: impl Into<String>) -> SceneEr
 
 /// Loads a scene from its text; `file` names it in errors, `default_name` is used when the
 /// scene has no `name`. Values that look like radians in keys in degrees
-/// ([`super::units`]) are the scene's warnings, or, where it does not load, notes under the
+/// (`super::units`) are the scene's warnings, or, where it does not load, notes under the
 /// error (they are often why).
 pub fn load_str(
     text: &str,

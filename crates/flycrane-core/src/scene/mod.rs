@@ -2,25 +2,25 @@
 //! [`CostMapScene`].
 //!
 //! It owns parsing (`raw`), validation with errors naming file, line, column and key
-//! ([`load`], [`error`], [`locate`]), the configuration bounds ([`bounds`]), OBJ meshes
-//! ([`mesh`]), the 2-D cost-map scenes (`kind = "costmap"`, [`costmap`]) and the scenes built
+//! ([`load`], `error`, `locate`), the configuration bounds (`bounds`), OBJ meshes
+//! (`mesh`), the 2-D cost-map scenes (`kind = "costmap"`, `costmap`) and the scenes built
 //! into the binary ([`builtin`]). Which loader a file goes to, by its `kind`, is decided
 //! above this module, in the registry of kinds (`kinds`: `load_any_file`, `SceneFile`);
 //! [`load`] gives it the file's text and its `kind` key. Files are read only here;
 //! everything downstream receives plain data. This module imports neither `kinds` nor `app`.
 
 pub mod assets;
-pub mod bounds;
+pub(crate) mod bounds;
 pub mod builtin;
-pub mod context;
-pub mod costmap;
-pub mod error;
+pub(crate) mod context;
+pub(crate) mod costmap;
+pub(crate) mod error;
 pub mod load;
-pub mod locate;
-pub mod mesh;
+pub(crate) mod locate;
+pub(crate) mod mesh;
 pub(crate) mod raw;
-pub mod tables;
-pub mod units;
+pub(crate) mod tables;
+pub(crate) mod units;
 
 pub use bounds::Bounds;
 pub use costmap::CostMapScene;

@@ -18,7 +18,8 @@ pub fn uniform(rng: &mut ChaCha8Rng, [lo, hi]: [f64; 2]) -> f64 {
 }
 
 /// A uniform whole number in `0..n` (`n` ≥ 1).
-pub fn index(rng: &mut ChaCha8Rng, n: usize) -> usize {
+#[cfg(test)]
+fn index(rng: &mut ChaCha8Rng, n: usize) -> usize {
     ((unit(rng) * n as f64) as usize).min(n.saturating_sub(1))
 }
 

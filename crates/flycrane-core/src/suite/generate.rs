@@ -1,7 +1,7 @@
 //! One problem, and a suite of them, as text: each problem's seed derived from the suite's
 //! seed, the family and the index ([`problem_seed`]); the family's draw from a
-//! [`ChaCha8Rng`] of that seed, written out ([`super::emit`]), checked
-//! ([`super::check`]) and, where invalid, drawn again from the same generator (at most
+//! [`ChaCha8Rng`] of that seed, written out (`super::emit`), checked
+//! (`super::check`) and, where invalid, drawn again from the same generator (at most
 //! [`MAX_ATTEMPTS`] times; then an error, never an invalid file). The ends are then put in
 //! the order the family asked for (the costlier first, or last). No I/O.
 

@@ -14,7 +14,7 @@ pub const MANIFEST_VERSION: u32 = 1;
 /// A suite: its problems, in the order they were generated.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Manifest {
-    /// [`MANIFEST_VERSION`].
+    /// `MANIFEST_VERSION`.
     pub version: u32,
     /// The suite's seed: every problem's seed is derived from it.
     pub seed: u64,

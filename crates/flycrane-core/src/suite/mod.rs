@@ -6,23 +6,23 @@
 //! |---|---|
 //! | [`families`] | the [`Family`] trait and one module per family, each with its table of numbers |
 //! | [`spec`] | what a family draws: a scene as plain data, rounded as its file holds it |
-//! | [`draw`] | the shared random draws (uniform numbers from ChaCha8's raw output, spread points) |
-//! | [`emit`] | a drawn scene → its scene file's text |
-//! | [`check`] | whether a scene file's start and goal are valid, judged as `flycrane check` does |
+//! | `draw` | the shared random draws (uniform numbers from ChaCha8's raw output, spread points) |
+//! | `emit` | a drawn scene → its scene file's text |
+//! | `check` | whether a scene file's start and goal are valid, judged as `flycrane check` does |
 //! | [`generate`] | a problem's seed, its draw, check and redraw; a whole suite, as texts |
-//! | [`write`](mod@write) | the suite's folder: problem files, `suite.json`, `verify.json` (the only I/O) |
+//! | `write` | the suite's folder: problem files, `suite.json`, `verify.json` (the only I/O) |
 //! | [`verify`](mod@verify) | T-RRT on every problem with a time limit, reporting the unsolved |
-//! | [`manifest`] | `suite.json`'s format |
+//! | `manifest` | `suite.json`'s format |
 
-pub mod check;
-pub mod draw;
-pub mod emit;
+pub(crate) mod check;
+pub(crate) mod draw;
+pub(crate) mod emit;
 pub mod families;
 pub mod generate;
-pub mod manifest;
+pub(crate) mod manifest;
 pub mod spec;
 pub mod verify;
-pub mod write;
+pub(crate) mod write;
 
 pub use families::{FAMILIES, Family};
 pub use generate::{GeneratedProblem, families_named, generate_problem, generate_suite};

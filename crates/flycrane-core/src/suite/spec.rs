@@ -1,6 +1,6 @@
 //! What a generator draws: a scene as plain data ([`FlyCraneSpec`] or [`CostMapSpec`]),
 //! every number already rounded to what its file will hold, so that the file written from it
-//! ([`super::emit`]) loads back to exactly these values. Nothing here draws or writes.
+//! (`super::emit`) loads back to exactly these values. Nothing here draws or writes.
 
 /// A drawn scene of either kind, with what the generator says of it.
 #[derive(Clone, Debug, PartialEq)]

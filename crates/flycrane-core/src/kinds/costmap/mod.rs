@@ -1,7 +1,7 @@
 //! The 2-D cost-map kind of scene (`kind = "costmap"`, the teaching demos):
 //! [`CostMapProblem`] as a [`Problem`] — the map is the planning space, a state is a point
 //! `x,y` in the map's own units; it has no tensions or forces, so no Fig. 6 — and as a
-//! [`Kind`], loading through [`crate::scene::costmap`]. Its landscape, drawn as a coloured
+//! [`Kind`], loading through `crate::scene::costmap`. Its landscape, drawn as a coloured
 //! height field, and its side-panel fields are the program's `views::costmap`.
 
 use super::{Kind, KindError};

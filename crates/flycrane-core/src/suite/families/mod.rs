@@ -6,27 +6,27 @@
 //!
 //! | module | the problems |
 //! |---|---|
-//! | [`open_octahedral`] | open space, the shipped octahedral crane, ends across a box |
-//! | [`open_generic`] | open space, a generic crane drawn anew, the start often costlier |
-//! | [`window`] | a window in a wall |
-//! | [`slot`] | a vertical slot in a tall wall |
-//! | [`forest`] | a forest of columns |
-//! | [`rubble`] | rubble under a bridge's deck |
-//! | [`plate_hole`] | a bar threaded through a hole in a plate |
-//! | [`low_ceiling`] | a room with a low ceiling |
-//! | [`costmap_valley`] | 2-D cost maps: hills with a known low valley |
+//! | `open_octahedral` | open space, the shipped octahedral crane, ends across a box |
+//! | `open_generic` | open space, a generic crane drawn anew, the start often costlier |
+//! | `window` | a window in a wall |
+//! | `slot` | a vertical slot in a tall wall |
+//! | `forest` | a forest of columns |
+//! | `rubble` | rubble under a bridge's deck |
+//! | `plate_hole` | a bar threaded through a hole in a plate |
+//! | `low_ceiling` | a room with a low ceiling |
+//! | `costmap_valley` | 2-D cost maps: hills with a known low valley |
 
-pub mod common;
-pub mod costmap_valley;
-pub mod forest;
-pub mod low_ceiling;
-pub mod open_generic;
-pub mod open_octahedral;
-pub mod plate_hole;
-pub mod route;
-pub mod rubble;
-pub mod slot;
-pub mod window;
+pub(crate) mod common;
+pub(crate) mod costmap_valley;
+pub(crate) mod forest;
+pub(crate) mod low_ceiling;
+pub(crate) mod open_generic;
+pub(crate) mod open_octahedral;
+pub(crate) mod plate_hole;
+pub(crate) mod route;
+pub(crate) mod rubble;
+pub(crate) mod slot;
+pub(crate) mod window;
 
 use super::spec::GeneratedScene;
 use rand_chacha::ChaCha8Rng;
