@@ -320,13 +320,58 @@ enum CameraArg {
     Orbit,
 }
 
-/// The planners' names as the command line takes them, each with its one-line doc.
-fn planner_names() -> impl clap::builder::TypedValueParser<Value = PlannerId> {
-    use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
-    let names = crate::planners::all()
-        .into_iter()
-        .map(|a| PossibleValue::new(a.name()).help(a.doc()));
-    PossibleValuesParser::new(names).map(|name| crate::planners::find(&name).unwrap_or_default())
+/// The planners' names as the command line takes them, each with its one-line doc: a
+/// planner's name, or its label in any case (`RRT`, `T-RRT`, `rrt*`); anything else is
+/// refused naming the nearest planner and all of them.
+fn planner_names() -> PlannerNames {
+    PlannerNames
+}
+
+/// The value parser of `--planner`, `--planners` and `--versus`.
+#[derive(Clone, Copy)]
+struct PlannerNames;
+
+impl clap::builder::TypedValueParser for PlannerNames {
+    type Value = PlannerId;
+
+    fn parse_ref(
+        &self,
+        cmd: &clap::Command,
+        arg: Option<&clap::Arg>,
+        value: &std::ffi::OsStr,
+    ) -> std::result::Result<PlannerId, clap::Error> {
+        let text = value.to_string_lossy();
+        let all = crate::planners::all();
+        let same = |p: &PlannerId| {
+            p.name().eq_ignore_ascii_case(&text) || p.label().eq_ignore_ascii_case(&text)
+        };
+        if let Some(p) = all.iter().find(|p| same(p)) {
+            return Ok(*p);
+        }
+        let lower = text.to_lowercase();
+        let nearest = all
+            .iter()
+            .min_by_key(|p| strsim::damerau_levenshtein(&lower, p.name()))
+            .filter(|p| strsim::damerau_levenshtein(&lower, p.name()) <= (lower.len() / 3).max(1));
+        let hint = nearest.map_or(String::new(), |p| {
+            format!(" (did you mean `{}`?)", p.name())
+        });
+        let names: Vec<&str> = all.iter().map(|p| p.name()).collect();
+        let arg = arg.map_or_else(|| "--planner".to_string(), ToString::to_string);
+        let message = format!(
+            "invalid value '{text}' for '{arg}': no planner of that name{hint}; the planners: {}\n",
+            names.join(", ")
+        );
+        Err(clap::Error::raw(clap::error::ErrorKind::InvalidValue, message).with_cmd(cmd))
+    }
+
+    fn possible_values(
+        &self,
+    ) -> Option<Box<dyn Iterator<Item = clap::builder::PossibleValue> + '_>> {
+        Some(Box::new(crate::planners::all().into_iter().map(|a| {
+            clap::builder::PossibleValue::new(a.name()).help(a.doc())
+        })))
+    }
 }
 
 /// A duration in seconds: finite, above 0, at most 10 minutes.

@@ -647,6 +647,8 @@ fn plan_exits_1_when_the_goal_is_walled_off() {
 fn plan_refuses_bad_arguments_with_exit_2() {
     let cases: &[(&[&str], &str)] = &[
         (&["plan", "--planner", "prm"], "--planner"),
+        (&["plan", "--planner", "trtt"], "did you mean `trrt`?"),
+        (&["bench", "--planners", "rrt,trtt"], "did you mean `trrt`?"),
         (&["plan", "--smooth", "spline"], "--smooth"),
         (&["plan", "--set", "step"], "--set"),
         (&["plan", "--set", "nope=1"], "unknown planner parameter"),
@@ -659,6 +661,14 @@ fn plan_refuses_bad_arguments_with_exit_2() {
         (&["plan", "no/such/scene.toml"], "no/such/scene.toml"),
     ];
     assert_refused(cases);
+}
+
+#[test]
+fn a_planner_is_named_by_its_name_or_its_label_in_any_case() {
+    for name in ["RRT", "T-RRT", "TRRT", "rrt*"] {
+        let out = run(&["plan", "scenes/ridges.toml", "--planner", name, "--quiet"]);
+        assert_code(&out, 0);
+    }
 }
 
 /// Each command exits 2 with its needle in the message.
