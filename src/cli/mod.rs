@@ -19,20 +19,31 @@ mod view;
 use crate::problem::Problem;
 use anyhow::bail;
 
-/// An error naming what makes the problem's start or goal invalid, if either is.
+/// An error naming what makes the problem's start or goal invalid, if either is, and the
+/// command that says more (`flycrane check`, docs/usage.md).
 pub fn ends_valid<P: Problem>(problem: &P) -> Result<()> {
     let [start, goal] = problem.ends();
     for (label, state) in [("start", start), ("goal", goal)] {
         let v = problem.verdict(&state);
         if !v.valid {
             bail!(
-                "{}: the {label} configuration is invalid: {}",
+                "{}: the {label} configuration is invalid: {} ({})",
                 problem.source(),
-                v.violations.join("; ")
+                v.violations.join("; "),
+                check_hint(problem.source())
             );
         }
     }
     Ok(())
+}
+
+/// The command that checks the scene from `source` whole, in words.
+fn check_hint(source: &str) -> String {
+    if source.starts_with('<') {
+        "`flycrane check` says more".to_string()
+    } else {
+        format!("`flycrane check {source}` says more")
+    }
 }
 
 use crate::kinds::{self, SceneFile, Visit};

@@ -32,10 +32,8 @@ impl GifFilm {
             Some(p) if !p.as_os_str().is_empty() => p,
             _ => Path::new("."),
         };
-        let tmp = tempfile::Builder::new()
-            .prefix(".flycrane-")
-            .tempfile_in(dir)
-            .map_err(|e| fail(&e))?;
+        // As readable as the PNG and JSON files (0644), not a temporary file's 0600.
+        let tmp = crate::output::temporary(dir).map_err(|e| fail(&e))?;
         let file = tmp.reopen().map_err(|e| fail(&e))?;
         let mut encoder = GifEncoder::new_with_speed(BufWriter::new(file), SPEED);
         encoder.set_repeat(Repeat::Infinite).map_err(|e| fail(&e))?;

@@ -85,7 +85,9 @@ fn plan_says_where_its_json_went_and_a_failed_run_leaves_no_debris() {
             assert_eq!(out.status.code(), Some(2), "{a:?}");
             let err = text(&out.stderr);
             assert!(
-                err.contains("start configuration is invalid") && err.contains("obstacle 1"),
+                err.contains("start configuration is invalid")
+                    && err.contains("obstacle 1")
+                    && err.contains(&format!("`flycrane check {bad}` says more")),
                 "{a:?} does not say why: {err}"
             );
         }

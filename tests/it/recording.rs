@@ -69,6 +69,13 @@ fn a_film_grows_the_tree_then_plays_the_path_and_is_the_same_for_the_same_seed()
         std::fs::read(&b).unwrap(),
         "the same seed made another film"
     );
+    // As readable as the PNG and JSON files the program writes.
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        let mode = std::fs::metadata(&a).unwrap().permissions().mode();
+        assert_eq!(mode & 0o777, 0o644, "the GIF's mode");
+    }
 }
 
 #[test]

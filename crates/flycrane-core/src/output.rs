@@ -17,6 +17,16 @@ pub enum OutputError {
         /// The path.
         path: PathBuf,
     },
+    /// The folder it would go into does not exist.
+    #[error("argument {flag}: cannot write {}: the folder {} does not exist", path.display(), folder.display())]
+    NoFolder {
+        /// The argument that named it.
+        flag: &'static str,
+        /// The path.
+        path: PathBuf,
+        /// The missing folder.
+        folder: PathBuf,
+    },
     /// The folder does not take the file, or writing failed.
     #[error("argument {flag}: cannot write {}: {error}", path.display())]
     Write {
@@ -58,8 +68,22 @@ impl Output {
                 path: out.path,
             });
         }
+        out.folder_exists()?;
         temporary(folder(path)).map_err(|e| out.error(e))?;
         Ok(out)
+    }
+
+    /// An error where the path's folder does not exist.
+    fn folder_exists(&self) -> Result<(), OutputError> {
+        let dir = folder(&self.path);
+        if dir.is_dir() {
+            return Ok(());
+        }
+        Err(OutputError::NoFolder {
+            flag: self.flag,
+            path: self.path.clone(),
+            folder: dir.to_path_buf(),
+        })
     }
 
     fn error(&self, error: std::io::Error) -> OutputError {
@@ -77,22 +101,31 @@ impl Output {
 
     /// Writes `bytes` whole: to a temporary file beside the path, then renamed into place.
     pub fn write(&self, bytes: &[u8]) -> Result<(), OutputError> {
+        self.folder_exists()?;
         let mut tmp = temporary(folder(&self.path)).map_err(|e| self.error(e))?;
         tmp.write_all(bytes).map_err(|e| self.error(e))?;
         tmp.as_file().sync_all().map_err(|e| self.error(e))?;
-        tmp.persist(&self.path).map_err(|e| self.error(e.error))?;
+        tmp.persist(&self.path)
+            .map_err(|e| self.error(plain(e.error)))?;
         Ok(())
     }
 }
 
 /// A temporary file in `dir` that becomes a file as readable as one made by `File::create`
-/// (a temporary file is private to its owner until then).
-fn temporary(dir: &Path) -> std::io::Result<tempfile::NamedTempFile> {
+/// (a temporary file is private to its owner until then): what a file written whole is
+/// written to before it is renamed into place (`persist`). Its errors do not name the
+/// temporary file, which the user never asked for.
+pub fn temporary(dir: &Path) -> std::io::Result<tempfile::NamedTempFile> {
     let mut builder = tempfile::Builder::new();
     builder.prefix(".flycrane-");
     #[cfg(unix)]
     builder.permissions(std::os::unix::fs::PermissionsExt::from_mode(0o644));
-    builder.tempfile_in(dir)
+    builder.tempfile_in(dir).map_err(plain)
+}
+
+/// `e` without the temporary file's path that `tempfile` adds to its errors.
+fn plain(e: std::io::Error) -> std::io::Error {
+    std::io::Error::from(e.kind())
 }
 
 /// Writes `bytes` to `path` whole (see [`Output::write`]).
@@ -102,4 +135,38 @@ pub fn write_whole(path: &Path, flag: &'static str, bytes: &[u8]) -> Result<(), 
         flag,
     }
     .write(bytes)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_missing_folder_is_named_and_the_temporary_file_is_not() {
+        let dir = tempfile::tempdir().expect("a temporary folder");
+        let path = dir.path().join("nodir").join("p.json");
+        let e = Output::check(&path, "--out").expect_err("no such folder");
+        let text = e.to_string();
+        assert!(
+            text.contains("the folder") && text.contains("does not exist"),
+            "{text}"
+        );
+        assert!(!text.contains(".flycrane-"), "{text}");
+        let e = write_whole(&path, "--out", b"{}").expect_err("no such folder");
+        assert!(matches!(e, OutputError::NoFolder { .. }), "{e}");
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_file_written_whole_is_readable_by_all() {
+        use std::os::unix::fs::PermissionsExt;
+        let dir = tempfile::tempdir().expect("a temporary folder");
+        let path = dir.path().join("p.json");
+        write_whole(&path, "--out", b"{}").expect("written");
+        let mode = std::fs::metadata(&path)
+            .expect("the file")
+            .permissions()
+            .mode();
+        assert_eq!(mode & 0o777, 0o644);
+    }
 }
