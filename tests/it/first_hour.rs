@@ -144,6 +144,12 @@ fn values_that_look_like_radians_in_degree_keys_are_warned_about() {
         err.contains("bounds.tilt_max_deg") && err.contains("looks like radians"),
         "{err}"
     );
+    // A bound in radians is radian-like and narrow: one note says both.
+    let radians = open_scene().replacen("tilt_max_deg = 30.0", "tilt_max_deg = 0.5236", 1);
+    let path = write_scene(dir.path(), "radians.toml", &radians);
+    let err = text(&run(&["check", &path]).stderr);
+    assert_eq!(err.matches("bounds.tilt_max_deg").count(), 1, "{err}");
+    assert!(err.contains("allows less than 2° of tilt"), "{err}");
     let clean = text(&run(&["check", "scenes/open.toml"]).stderr);
     assert!(!clean.contains("warning"), "{clean}");
 }

@@ -36,7 +36,17 @@ pub(super) fn warnings(ctx: &Ctx, table: &toml::Table) -> Vec<SceneError> {
     if let Some(bounds) = table.get("bounds").and_then(toml::Value::as_table) {
         narrow_bounds(ctx, bounds, &mut out);
     }
-    out
+    once_per_key(out)
+}
+
+/// One note per key: where a key drew two (a bound in radians is both radian-like and
+/// narrow), the later, which says what the value allows.
+fn once_per_key(mut notes: Vec<SceneError>) -> Vec<SceneError> {
+    let mut seen = std::collections::HashSet::new();
+    notes.reverse();
+    notes.retain(|n| n.key.as_ref().is_none_or(|k| seen.insert(k.clone())));
+    notes.reverse();
+    notes
 }
 
 /// Every number under a key of `t` ending in `_deg`, at any depth.
@@ -116,7 +126,34 @@ fn narrow_bounds(ctx: &Ctx, bounds: &toml::Table, out: &mut Vec<SceneError>) {
 
 #[cfg(test)]
 mod tests {
-    use super::radian_like;
+    use super::{once_per_key, radian_like};
+    use crate::scene::SceneError;
+
+    #[test]
+    fn a_key_gets_one_note_the_more_telling() {
+        let note = |key: &str, message: &str| SceneError {
+            file: "s.toml".into(),
+            location: None,
+            key: Some(key.into()),
+            message: message.into(),
+        };
+        let notes = once_per_key(vec![
+            note("bounds.tilt_max_deg", "looks like radians"),
+            note("start.alpha_deg[0]", "looks like radians"),
+            note(
+                "bounds.tilt_max_deg",
+                "allows less than 2°: looks like radians",
+            ),
+        ]);
+        let kept: Vec<&str> = notes.iter().map(|n| n.message.as_str()).collect();
+        assert_eq!(
+            kept,
+            [
+                "looks like radians",
+                "allows less than 2°: looks like radians"
+            ]
+        );
+    }
 
     #[test]
     // Rounded values of π/4, π/2, π… as a user types them are the point of the test.
