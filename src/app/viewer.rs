@@ -63,8 +63,12 @@ pub trait OpenViewer: Any {
     fn views(&self) -> usize;
     /// Run `k`'s frame (see [`ViewerState::frame_of`]).
     fn frame_of(&self, k: usize, height_px: u32, legend: bool) -> FrameDesc<'_>;
-    /// Plays back the path in a path JSON (see [`ViewerState::load_path_json`]).
-    fn load_path_json(&mut self, text: &str) -> Result<(), crate::planning::PathFileError>;
+    /// Plays back the path in a path JSON; its first invalid waypoint, named, where it has one
+    /// (see [`ViewerState::load_path_json`]).
+    fn load_path_json(
+        &mut self,
+        text: &str,
+    ) -> Result<Option<String>, crate::planning::PathFileError>;
     /// The side panel's contents and the shortcuts; a scene file asked for lands in `open`.
     fn controls_ui(
         &mut self,
@@ -163,7 +167,10 @@ impl<P: ProblemUi> OpenViewer for ViewerState<P> {
     fn frame_of(&self, k: usize, height_px: u32, legend: bool) -> FrameDesc<'_> {
         ViewerState::frame_of(self, k, height_px, legend)
     }
-    fn load_path_json(&mut self, text: &str) -> Result<(), crate::planning::PathFileError> {
+    fn load_path_json(
+        &mut self,
+        text: &str,
+    ) -> Result<Option<String>, crate::planning::PathFileError> {
         ViewerState::load_path_json(self, text)
     }
     fn controls_ui(

@@ -57,10 +57,13 @@ set); render a picture instead with --render OUT.png, or run under a virtual dis
     if let Some(path) = &args.path {
         let text = std::fs::read_to_string(path)
             .map_err(|e| anyhow!("argument --path: cannot read {}: {e}", path.display()))?;
-        viewer
+        let invalid = viewer
             .open_mut()
             .load_path_json(&text)
             .map_err(|e| anyhow!("argument --path: {}: {e}", path.display()))?;
+        if let Some(why) = invalid {
+            eprintln!("note: argument --path: {}: {why}", path.display());
+        }
     }
     let options = WindowOptions {
         size: {

@@ -987,7 +987,8 @@ fn the_viewer_saves_its_path_as_plans_json_and_plays_a_saved_one_back() {
 
     let mut fresh = into_fc(app());
     assert!(fresh.playback().is_none());
-    fresh.load_path_json(&text).expect("a path JSON");
+    let invalid = fresh.load_path_json(&text).expect("a path JSON");
+    assert_eq!(invalid, None, "the planner's own path is valid");
     let loaded = fresh.path().expect("the loaded path").to_vec();
     assert_eq!(loaded.len(), shown.len());
     for (a, b) in loaded.iter().zip(&shown) {
@@ -999,6 +1000,16 @@ fn the_viewer_saves_its_path_as_plans_json_and_plays_a_saved_one_back() {
     assert!(fresh.playback().is_some(), "the loaded path plays back");
     assert!(fresh.load_path_json("{\"waypoints\": []}").is_err());
     assert!(fresh.load_path_json("not json").is_err());
+    // A waypoint moved below the ground: still played back, and named with why.
+    let mut edited = json.clone();
+    edited["waypoints"][1]["position"][2] = serde_json::json!(-5.0);
+    let why = fresh
+        .load_path_json(&edited.to_string())
+        .expect("a path JSON")
+        .expect("an invalid waypoint named");
+    assert!(why.starts_with("waypoint 2 of "), "{why}");
+    assert_eq!(fresh.notice.as_deref(), Some(why.as_str()));
+    assert!(fresh.playback().is_some(), "played back all the same");
 }
 
 #[test]

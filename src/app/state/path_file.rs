@@ -50,10 +50,26 @@ impl<D: View> ViewerState<D> {
         self.refresh_playback(0);
     }
 
-    /// Plays back the path in a path JSON `text` (`plan --out`'s or the viewer's own).
-    pub fn load_path_json(&mut self, text: &str) -> Result<(), PathFileError> {
+    /// Plays back the path in a path JSON `text` (`plan --out`'s or the viewer's own). A path
+    /// with an invalid waypoint (edited, or for another scene) is still played back, and the
+    /// first such waypoint is named, with why, in the notice and the answer.
+    pub fn load_path_json(&mut self, text: &str) -> Result<Option<String>, PathFileError> {
         let path = planning::read_path(self.domain.problem(), text)?;
+        let invalid = path.iter().enumerate().find_map(|(k, s)| {
+            let v = self.domain.verdict(s);
+            (!v.valid).then(|| {
+                format!(
+                    "waypoint {} of {} is invalid for this scene: {}",
+                    k + 1,
+                    path.len(),
+                    v.violations.join("; ")
+                )
+            })
+        });
         self.load_path(path);
-        Ok(())
+        if let Some(why) = &invalid {
+            self.notice = Some(why.clone());
+        }
+        Ok(invalid)
     }
 }
