@@ -856,3 +856,37 @@ fn plan_works_for_a_generic_crane_with_six_distinct_attachments() {
         );
     }
 }
+
+#[test]
+fn table_one_shows_a_dash_for_no_solved_run_and_no_swept_value_in_its_header() {
+    let dir = tempfile::tempdir().expect("a folder");
+    let out_dir = dir.path().join("b");
+    let out = run(&[
+        "bench",
+        "tests/fixtures/walled_off.toml",
+        "--planners",
+        "trrt",
+        "--runs",
+        "1",
+        "--max-expansions",
+        "200",
+        "--sweep",
+        "temperature_rate=0.1,1",
+        "--out",
+        &out_dir.to_string_lossy(),
+    ]);
+    assert_code(&out, 0);
+    let table = std::fs::read_to_string(out_dir.join("table.md")).expect("table.md");
+    assert!(!table.contains("NaN"), "{table}");
+    assert!(table.contains("| 0/1 | — |"), "{table}");
+    let stdout = text(&out.stdout);
+    let header = stdout
+        .lines()
+        .find(|l| l.starts_with("Table I"))
+        .unwrap_or_default();
+    assert!(header.contains("swept: temperature_rate"), "{stdout}");
+    assert!(
+        !header.contains("T_rate"),
+        "the swept T_rate in the header: {header}"
+    );
+}

@@ -267,19 +267,25 @@ pub fn table_markdown(scene_names: &[&str], entries: &[Entry], records: &[Record
                     value.map_or("—".into(), |v| sweep::shown(name, v))
                 );
             }
+            // Over no solved run there is no mean: a dash, not NaN.
+            let cell = |v: f64, digits: usize, sci: bool| match (v.is_nan(), sci) {
+                (true, _) => "—".to_string(),
+                (false, true) => format!("{v:.digits$e}"),
+                (false, false) => format!("{v:.digits$}"),
+            };
             let _ = writeln!(
                 out,
-                " {}/{} | {:.3e} | {:.3e} | {:.3e} | {:.3e} | {:.3} | {:.3} | {:.0} | {:.0} |",
+                " {}/{} | {} | {} | {} | {} | {} | {} | {} | {} |",
                 r.solved,
                 r.runs,
-                r.avg_cost,
-                r.max_cost,
-                r.mechanical_work,
-                r.integral_cost,
-                r.time_s,
-                r.median_time_s,
-                r.nodes,
-                r.expansions
+                cell(r.avg_cost, 3, true),
+                cell(r.max_cost, 3, true),
+                cell(r.mechanical_work, 3, true),
+                cell(r.integral_cost, 3, true),
+                cell(r.time_s, 3, false),
+                cell(r.median_time_s, 3, false),
+                cell(r.nodes, 0, false),
+                cell(r.expansions, 0, false)
             );
         }
     }

@@ -79,8 +79,12 @@ pub fn header(bench: &Bench) -> String {
         .scenes
         .iter()
         .map(|s| {
-            // The rows any of the scene's planners reads.
-            let reads = |p: &Parameter| s.entries.iter().any(|e| e.job.planner.reads(p));
+            // The rows any of the scene's planners reads, but the swept ones (each entry has
+            // its own value of those: the table's columns say them).
+            let reads = |p: &Parameter| {
+                !bench.swept.iter().any(|n| n == p.name)
+                    && s.entries.iter().any(|e| e.job.planner.reads(p))
+            };
             s.entries.first().map_or_else(String::new, |e| {
                 e.job.settings.summary(&s.length_unit, reads)
             })
