@@ -12,7 +12,7 @@
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use flycrane::planner::nearest::{NearestIndex, NearestStrategy};
-use flycrane::planner::{Algorithm, Params, Planner};
+use flycrane::planner::{Algorithm, Params, Planner, TreePlanner};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::hint::black_box;
@@ -88,25 +88,13 @@ fn overhead(c: &mut Criterion) {
             };
             let grown = || free_flycrane::grown(&space, params, tracing);
             let mut planner = grown();
-            // Time runs of up to 100 steps (so that reading the clock costs next to nothing) in
-            // a tree of 10,000–11,100 nodes: regrow (untimed) when it passes 11,000.
+            // Time steps in a tree of 10,000–11,100 nodes: regrown when it passes 11,000.
             group.bench_function(format!("{label}/{strategy:?}"), |b| {
                 b.iter_custom(|iters| {
-                    let mut total = std::time::Duration::ZERO;
-                    let mut left = iters;
-                    while left > 0 {
-                        if planner.nodes() > 11_000 || planner.is_finished() {
-                            planner = grown();
-                        }
-                        let run = left.min(100);
-                        let t = std::time::Instant::now();
-                        for _ in 0..run {
-                            black_box(planner.step());
-                        }
-                        total += t.elapsed();
-                        left -= run;
-                    }
-                    total
+                    let full = |p: &TreePlanner<_>| p.nodes() > 11_000 || p.is_finished();
+                    timed_steps(iters, &mut planner, &grown, full, |p| {
+                        black_box(p.step());
+                    })
                 })
             });
         }
@@ -122,24 +110,45 @@ fn overhead(c: &mut Criterion) {
     let mut planner = grown();
     group.bench_function("trrt_as_planner/Buckets", |b| {
         b.iter_custom(|iters| {
-            let mut total = std::time::Duration::ZERO;
-            let mut left = iters;
-            while left > 0 {
-                if planner.nodes() > 11_000 || planner.is_finished() {
-                    planner = grown();
-                }
-                let run = left.min(100);
-                let t = std::time::Instant::now();
-                for _ in 0..run {
-                    black_box(planner.step());
-                }
-                total += t.elapsed();
-                left -= run;
-            }
-            total
+            let full = |p: &dyn Planner<_>| p.nodes() > 11_000 || p.is_finished();
+            timed_steps(
+                iters,
+                &mut planner,
+                &grown,
+                |p| full(p.as_ref()),
+                |p| {
+                    black_box(p.step());
+                },
+            )
         })
     });
     group.finish();
+}
+
+/// The time of `iters` steps of `planner`, in runs of up to 100 (so that reading the clock
+/// costs next to nothing), the planner regrown (untimed) by `grown` whenever it is `full`.
+fn timed_steps<P>(
+    iters: u64,
+    planner: &mut P,
+    grown: &impl Fn() -> P,
+    full: impl Fn(&P) -> bool,
+    step: impl Fn(&mut P),
+) -> std::time::Duration {
+    let mut total = std::time::Duration::ZERO;
+    let mut left = iters;
+    while left > 0 {
+        if full(planner) {
+            *planner = grown();
+        }
+        let run = left.min(100);
+        let t = std::time::Instant::now();
+        for _ in 0..run {
+            step(planner);
+        }
+        total += t.elapsed();
+        left -= run;
+    }
+    total
 }
 
 criterion_group!(benches, nearest, overhead);
