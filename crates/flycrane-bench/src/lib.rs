@@ -10,6 +10,7 @@
 use flycrane_core::kinds::Kind;
 use flycrane_core::planner::metrics::PathMetrics;
 use flycrane_core::planner::parameters::{PARAMETERS, Settings};
+use flycrane_core::planner::{Control as PlannerControl, Expansion, Planner};
 use flycrane_core::planning::{self, Job};
 use rayon::prelude::*;
 
@@ -106,6 +107,10 @@ pub struct Control<'a> {
     pub stop: &'a AtomicBool,
     /// Called with each finished run, from the thread that ran it (to store it at once).
     pub finished: &'a (dyn Fn(&Record) + Sync),
+    /// Once set, the runs in flight stop at their next iteration and are dropped (neither
+    /// passed to `finished` nor returned: a later `--resume` runs them again); `None`: runs
+    /// in flight always finish.
+    pub abort: Option<&'a AtomicBool>,
 }
 
 /// Runs `ids` (all of one scene, `problem`, whose entries are `entries`) in parallel, each
@@ -129,12 +134,27 @@ pub fn run<P: Kind>(
             seed: id.seed,
             ..entries[id.entry].job
         };
-        let r = planning::run(problem, &job, &mut flycrane_core::planner::Unobserved).map_err(
-            |error| BenchError::Start {
-                scene: problem.source().to_string(),
-                error,
-            },
-        )?;
+        let start_error = |error| BenchError::Start {
+            scene: problem.source().to_string(),
+            error,
+        };
+        let r = match control.abort {
+            None => planning::run(problem, &job, &mut flycrane_core::planner::Unobserved),
+            Some(abort) => {
+                let mut watch = |_: &dyn Planner<_>, _: &Expansion| {
+                    if abort.load(Ordering::Relaxed) {
+                        PlannerControl::Stop
+                    } else {
+                        PlannerControl::Continue
+                    }
+                };
+                planning::run(problem, &job, &mut watch)
+            }
+        }
+        .map_err(start_error)?;
+        if control.abort.is_some_and(|a| a.load(Ordering::SeqCst)) {
+            return Ok(None);
+        }
         let profile = r
             .path
             .as_ref()

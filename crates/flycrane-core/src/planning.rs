@@ -140,6 +140,19 @@ pub fn run_planner<S: Space>(
     let started = Instant::now();
     let outcome = planner.run(&job.settings.limits(), observer);
     let time_s = started.elapsed().as_secs_f64();
+    finish(planner.as_ref(), job, outcome, time_s)
+}
+
+/// The rest of a job once `planner` has run (stopped by `outcome` after `time_s` seconds):
+/// its path smoothed as the job says and measured, with its counters. A caller that runs
+/// the planner itself (to keep its trees, or to stop it on a signal before smoothing) ends
+/// with this, as [`run_planner`] does.
+pub fn finish<S: Space>(
+    planner: &dyn Planner<S>,
+    job: &Job,
+    outcome: Outcome,
+    time_s: f64,
+) -> Run<S::State> {
     let raw_path = planner.path();
     let resolution = job.settings.params.edge_resolution;
     let started = Instant::now();

@@ -33,6 +33,54 @@ pub struct Verdict {
     pub violations: Vec<String>,
     /// What the cost is made of, a line each (the FlyCrane's tightest margins).
     pub factors: Vec<String>,
+    /// The same as numbers: the tightest margin of each kind of limit.
+    pub margins: Vec<Margin>,
+}
+
+/// How close one state is to one limit: the tightest of a kind (the FlyCrane's tightest
+/// cable or robot), a factor of its cost.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Margin {
+    /// What is limited (`cable`, `robot`).
+    pub what: &'static str,
+    /// Which one, from 1.
+    pub index: usize,
+    /// The quantity that comes near its limit (`lowest tension`, `thrust`).
+    pub quantity: &'static str,
+    /// Its value.
+    pub value: f64,
+    /// The limit's scene key (`tension_min`).
+    pub limit_key: &'static str,
+    /// The limit's value.
+    pub limit: f64,
+    /// How far the value is from the limit, on the safe side (positive where it holds).
+    pub margin: f64,
+    /// The unit of value, limit and margin.
+    pub unit: &'static str,
+}
+
+/// What [`Problem::evaluate`] says of one state, besides its named quantities.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Evaluation {
+    /// Valid: the planner may stand there (as `inspect`'s `valid`).
+    pub valid: bool,
+    /// The cost as `inspect` reports it, where it has one.
+    pub cost: Option<f64>,
+    /// Something touches (a FlyCrane's contact, a cost map's obstacle).
+    pub collides: bool,
+}
+
+/// One named quantity [`Problem::evaluate`] writes per state (the FlyCrane's six tensions).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Quantity {
+    /// Its name (`tensions`).
+    pub name: &'static str,
+    /// How many numbers it has per state.
+    pub width: usize,
+    /// Its unit (`N`).
+    pub unit: &'static str,
+    /// What it is, in words.
+    pub doc: &'static str,
 }
 
 /// Command-line text that is no state of the problem.
@@ -56,6 +104,25 @@ pub enum StateError {
         /// As typed.
         text: String,
     },
+}
+
+/// `v` as `N` finite numbers named `syntax`.
+pub fn exact_numbers<const N: usize>(
+    v: &[f64],
+    syntax: &'static str,
+) -> Result<[f64; N], StateError> {
+    let array: [f64; N] = v.try_into().map_err(|_| StateError::Count {
+        expected: N,
+        syntax,
+        got: v.len(),
+    })?;
+    match array.iter().position(|x| !x.is_finite()) {
+        Some(k) => Err(StateError::NotFinite {
+            item: k + 1,
+            text: array[k].to_string(),
+        }),
+        None => Ok(array),
+    }
 }
 
 /// `text` as `N` comma-separated finite numbers named `syntax`.
@@ -128,6 +195,26 @@ pub trait Problem: Send + Sync + 'static {
 
     /// A state from command-line text (`inspect --config`).
     fn parse_state(&self, text: &str) -> Result<StateOf<Self>, StateError>;
+
+    /// `s` as the command line's numbers (`--config`'s order and units: degrees for angles),
+    /// as many as [`Problem::state_syntax`] names.
+    fn state_numbers(&self, s: &StateOf<Self>) -> Vec<f64>;
+
+    /// The state whose command-line numbers are `v` (the inverse of
+    /// [`Problem::state_numbers`]); an error where `v` has the wrong length or an item that is
+    /// not finite.
+    fn state_from_numbers(&self, v: &[f64]) -> Result<StateOf<Self>, StateError>;
+
+    /// The quantities [`Problem::evaluate`] writes, in order (none by default).
+    fn quantities(&self) -> &'static [Quantity] {
+        &[]
+    }
+
+    /// Whether `s` is valid, its cost and whether it collides, with each of
+    /// [`Problem::quantities`] written into `values` one after the other (NaN where it is not
+    /// defined): the numbers of `inspect`'s report, without its words, and no allocation.
+    /// `values` holds the quantities' widths summed.
+    fn evaluate(&self, s: &StateOf<Self>, values: &mut [f64]) -> Evaluation;
 
     /// `inspect`'s report on `s`.
     fn inspect(&self, s: &StateOf<Self>) -> Self::Report;

@@ -270,6 +270,7 @@ fn run_all(
         threads,
         stop,
         finished: &sink,
+        abort: None,
     };
     let mut records = Vec::new();
     for (s, (scene, file)) in bench.scenes.iter().zip(files).enumerate() {

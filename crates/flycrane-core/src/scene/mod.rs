@@ -3,7 +3,8 @@
 //!
 //! It owns parsing (`raw`), validation with errors naming file, line, column and key
 //! ([`load`], `error`, `locate`), the configuration bounds (`bounds`), OBJ meshes
-//! (`mesh`), the 2-D cost-map scenes (`kind = "costmap"`, `costmap`) and the scenes built
+//! (`mesh`), the 2-D cost-map scenes (`kind = "costmap"`, `costmap`; from a grid in
+//! memory, [`costmap_grid`]) and the scenes built
 //! into the binary ([`builtin`]). Which loader a file goes to, by its `kind`, is decided
 //! above this module, in the registry of kinds (`kinds`: `load_any_file`, `SceneFile`);
 //! [`load`] gives it the file's text and its `kind` key. Files are read only here;
@@ -14,6 +15,7 @@ pub(crate) mod bounds;
 pub mod builtin;
 pub(crate) mod context;
 pub(crate) mod costmap;
+pub mod costmap_grid;
 pub(crate) mod error;
 pub mod load;
 pub(crate) mod locate;

@@ -7,7 +7,7 @@
 use super::{Kind, KindError};
 use crate::planner::Space;
 use crate::planner::parameters::Settings;
-use crate::problem::{Problem, StateError, Verdict, parse_numbers};
+use crate::problem::{Evaluation, Problem, StateError, Verdict, exact_numbers, parse_numbers};
 use crate::ranges::{RangeLimits, Ranges};
 use crate::scene::SceneError;
 use crate::scene::costmap::{CostMapScene, load_costmap_str};
@@ -116,6 +116,25 @@ impl Problem for CostMapProblem {
         parse_numbers::<2>(text, SYNTAX)
     }
 
+    fn state_numbers(&self, p: &[f64; 2]) -> Vec<f64> {
+        p.to_vec()
+    }
+
+    fn state_from_numbers(&self, v: &[f64]) -> Result<[f64; 2], StateError> {
+        exact_numbers::<2>(v, SYNTAX)
+    }
+
+    fn evaluate(&self, p: &[f64; 2], _: &mut [f64]) -> Evaluation {
+        let m = &self.space;
+        let collides = m.blocked(p);
+        let valid = m.in_bounds(p) && !collides;
+        Evaluation {
+            valid,
+            cost: valid.then(|| m.height(p)),
+            collides,
+        }
+    }
+
     fn inspect(&self, p: &[f64; 2]) -> CostMapInspection {
         self.space.inspect(p)
     }
@@ -127,6 +146,7 @@ impl Problem for CostMapProblem {
             cost: r.cost,
             violations: r.violations,
             factors: Vec::new(),
+            margins: Vec::new(),
         }
     }
 

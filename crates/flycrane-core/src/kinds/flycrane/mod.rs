@@ -8,7 +8,9 @@
 use super::{Kind, KindError};
 use crate::model::Configuration;
 use crate::planner::parameters::Settings;
-use crate::problem::{Problem, StateError, Verdict, parse_numbers};
+use crate::problem::{
+    Evaluation, Margin, Problem, Quantity, StateError, Verdict, exact_numbers, parse_numbers,
+};
 use crate::ranges::{RangeLimits, Ranges, ranges};
 use crate::scene::load::AssetSource;
 use crate::scene::{Scene, SceneError};
@@ -19,6 +21,22 @@ use std::sync::Arc;
 
 /// The command line's names of a configuration's nine numbers (angles in degrees).
 const SYNTAX: &str = "x,y,z,phi,theta,sigma,a16,a23,a45";
+
+/// What [`Problem::evaluate`] writes for a FlyCrane configuration.
+const QUANTITIES: &[Quantity] = &[
+    Quantity {
+        name: "tensions",
+        width: 6,
+        unit: "N",
+        doc: "cable tensions f0 under the static load (Eq. 3), cables 1 to 6; NaN where J is singular",
+    },
+    Quantity {
+        name: "thrusts",
+        width: 3,
+        unit: "N",
+        doc: "each robot's highest required thrust m_ij over the wrench ellipsoid (Eq. 7); NaN where J is singular",
+    },
+];
 
 /// A FlyCrane scene: the scene and its space.
 pub struct FlyCraneProblem {
@@ -63,7 +81,7 @@ impl FlyCraneProblem {
     }
 
     /// The cost's factors at `r`: the tightest cable's and the tightest robot's margins.
-    fn factors(&self, r: &Inspection) -> Vec<String> {
+    fn margins(&self, r: &Inspection) -> Vec<Margin> {
         let p = self.scene.crane.params();
         let (Some(low), Some(high), Some(thrust)) = (r.tension_min, r.tension_max, r.thrust_max)
         else {
@@ -71,36 +89,58 @@ impl FlyCraneProblem {
         };
         let cable = (0..6)
             .map(|k| {
-                let below = low[k] - p.tension_min[k];
-                let above = p.tension_max[k] - high[k];
-                (k, below.min(above), below <= above)
+                let below = Margin {
+                    what: "cable",
+                    index: k + 1,
+                    quantity: "lowest tension",
+                    value: low[k],
+                    limit_key: "tension_min",
+                    limit: p.tension_min[k],
+                    margin: low[k] - p.tension_min[k],
+                    unit: "N",
+                };
+                let above = Margin {
+                    quantity: "highest tension",
+                    value: high[k],
+                    limit_key: "tension_max",
+                    limit: p.tension_max[k],
+                    margin: p.tension_max[k] - high[k],
+                    ..below.clone()
+                };
+                if below.margin <= above.margin {
+                    below
+                } else {
+                    above
+                }
             })
-            .min_by(|a, b| a.1.total_cmp(&b.1));
+            .min_by(|a, b| a.margin.total_cmp(&b.margin));
         let robot = (0..3)
-            .map(|j| (j, p.max_thrust[j] - thrust[j]))
-            .min_by(|a, b| a.1.total_cmp(&b.1));
-        let mut lines = Vec::new();
-        if let Some((k, margin, low_side)) = cable {
-            let (what, value, limit, name) = if low_side {
-                ("lowest tension", low[k], p.tension_min[k], "tension_min")
-            } else {
-                ("highest tension", high[k], p.tension_max[k], "tension_max")
-            };
-            lines.push(format!(
-                "tightest cable: cable {}, {what} {value:.3} N, {margin:.3} N from {name} {limit:.3} N",
-                k + 1
-            ));
-        }
-        if let Some((j, margin)) = robot {
-            lines.push(format!(
-                "tightest robot: robot {}, thrust {:.3} N, {margin:.3} N below max_thrust {:.3} N",
-                j + 1,
-                thrust[j],
-                p.max_thrust[j]
-            ));
-        }
-        lines
+            .map(|j| Margin {
+                what: "robot",
+                index: j + 1,
+                quantity: "thrust",
+                value: thrust[j],
+                limit_key: "max_thrust",
+                limit: p.max_thrust[j],
+                margin: p.max_thrust[j] - thrust[j],
+                unit: "N",
+            })
+            .min_by(|a, b| a.margin.total_cmp(&b.margin));
+        cable.into_iter().chain(robot).collect()
     }
+}
+
+/// `check`'s line for margin `m`.
+fn factor(m: &Margin) -> String {
+    let side = if m.limit_key == "max_thrust" {
+        "below"
+    } else {
+        "from"
+    };
+    format!(
+        "tightest {}: {} {}, {} {:.3} N, {:.3} N {side} {} {:.3} N",
+        m.what, m.what, m.index, m.quantity, m.value, m.margin, m.limit_key, m.limit
+    )
 }
 
 impl Problem for FlyCraneProblem {
@@ -154,16 +194,62 @@ impl Problem for FlyCraneProblem {
         Ok(Configuration::from_degrees_slice(&v))
     }
 
+    fn state_numbers(&self, q: &Configuration) -> Vec<f64> {
+        let t = &q.tilt_torsion;
+        [q.position.x, q.position.y, q.position.z]
+            .into_iter()
+            .chain([t.phi, t.theta, t.sigma].map(f64::to_degrees))
+            .chain(q.alpha_deg())
+            .collect()
+    }
+
+    fn state_from_numbers(&self, v: &[f64]) -> Result<Configuration, StateError> {
+        Ok(Configuration::from_degrees_slice(&exact_numbers::<9>(
+            v, SYNTAX,
+        )?))
+    }
+
+    fn quantities(&self) -> &'static [Quantity] {
+        QUANTITIES
+    }
+
+    fn evaluate(&self, q: &Configuration, values: &mut [f64]) -> Evaluation {
+        let v = self.space.validator();
+        let eval = v.crane.evaluate(q);
+        let cost = eval.cost(&v.crane);
+        let collides = !v.world.is_free(&eval.state);
+        let (tensions, thrusts) = values.split_at_mut(6);
+        match &eval.statics {
+            Ok(s) => {
+                for (k, t) in tensions.iter_mut().enumerate() {
+                    *t = s.f0[k];
+                }
+                thrusts[..3].copy_from_slice(&s.thrust_max);
+            }
+            Err(_) => values.fill(f64::NAN),
+        }
+        // As `inspect`: feasible (a finite cost: every margin of Eq. 8 positive), inside the
+        // bounds and touching nothing.
+        let in_bounds = q.is_finite() && v.bounds.contains(q);
+        Evaluation {
+            valid: cost.is_finite() && in_bounds && !collides,
+            cost: cost.is_finite().then_some(cost),
+            collides,
+        }
+    }
+
     fn inspect(&self, q: &Configuration) -> Inspection {
         self.inspection(q)
     }
 
     fn verdict(&self, q: &Configuration) -> Verdict {
         let r = self.inspection(q);
+        let margins = self.margins(&r);
         Verdict {
             valid: r.valid,
             cost: r.cost,
-            factors: self.factors(&r),
+            factors: margins.iter().map(factor).collect(),
+            margins,
             violations: r.violations,
         }
     }
