@@ -5,9 +5,15 @@
 //! - `collision/*`: one configuration of the Rescue scene against its obstacles, whose rubble
 //!   heap is a 1,152-triangle mesh, with the crane right over the heap (so the mesh's own BVH is
 //!   traversed) and in open street — target ≤ 10 µs median.
+//! - `evaluate/10k_configurations`: `Problem::evaluate` (what the Python `Scene.evaluate` runs
+//!   per row) over the 10,000 configurations of [`sample`] around the Rescue start, on one
+//!   thread, from the numbers; `benches/python_bindings.py` times the same rows through
+//!   Python (docs/performance.md §Python).
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use flycrane::kinds::FlyCraneProblem;
 use flycrane::model::{Configuration, CraneState};
+use flycrane::problem::Problem;
 use flycrane::scene;
 use flycrane::validity::Validator;
 use std::hint::black_box;
@@ -43,6 +49,39 @@ fn benches(c: &mut Criterion) {
     c.bench_function("full_validity_check", |b| {
         b.iter(|| black_box(validator.cost_if_valid(black_box(&over_rubble))))
     });
+
+    let problem = FlyCraneProblem::new(scene.clone());
+    let rows = sample(&problem.state_numbers(&scene.start), 10_000);
+    let mut group = c.benchmark_group("evaluate");
+    group.throughput(Throughput::Elements(10_000));
+    group.bench_function("10k_configurations", |b| {
+        let mut values = [0.0; 9];
+        b.iter(|| {
+            let mut valid = 0;
+            for row in rows.chunks(9) {
+                let q = problem.state_from_numbers(row).expect("finite numbers");
+                valid += usize::from(problem.evaluate(&q, &mut values).valid);
+            }
+            black_box(valid)
+        })
+    });
+    group.finish();
+}
+
+/// `n` configurations around `centre` (nine numbers), flattened: row `k`, item `j` is
+/// `centre[j] + (frac(k * sqrt(p_j)) - 0.5) * span[j]`, `p_j` the `j`-th prime (a
+/// low-discrepancy spread numpy reproduces exactly: `benches/python_bindings.py`).
+fn sample(centre: &[f64], n: usize) -> Vec<f64> {
+    const PRIMES: [f64; 9] = [2.0, 3.0, 5.0, 7.0, 11.0, 13.0, 17.0, 19.0, 23.0];
+    const SPAN: [f64; 9] = [1.0, 1.0, 1.0, 20.0, 20.0, 20.0, 20.0, 20.0, 20.0];
+    (0..n)
+        .flat_map(|k| {
+            (0..9).map(move |j| {
+                let x = k as f64 * PRIMES[j].sqrt();
+                centre[j] + (x - x.floor() - 0.5) * SPAN[j]
+            })
+        })
+        .collect()
 }
 
 criterion_group!(model, benches);

@@ -101,6 +101,7 @@ fn no_module_imports_round_a_loop() {
         "crates/flycrane-core/src",
         "crates/flycrane-render/src",
         "crates/flycrane-bench/src",
+        "crates/flycrane-py/src",
     ] {
         let graph = imports(&manifest_dir().join(src));
         assert!(graph.len() > 3, "{src}: modules found {graph:?}");
@@ -113,18 +114,44 @@ fn no_module_imports_round_a_loop() {
     }
 }
 
-#[test]
-fn the_planning_core_names_no_gpu_window_gui_plotting_or_image_crate() {
-    let manifest = std::fs::read_to_string(manifest_dir().join("crates/flycrane-core/Cargo.toml"))
-        .expect("the core's manifest");
-    let deps: Vec<&str> = manifest
+/// The names under `[dependencies]` in the manifest of `krate` (a folder under `crates/`).
+fn dependencies(krate: &str) -> Vec<String> {
+    let path = manifest_dir().join("crates").join(krate).join("Cargo.toml");
+    let manifest = std::fs::read_to_string(&path).expect("a crate's manifest");
+    manifest
         .lines()
         .skip_while(|l| l.trim() != "[dependencies]")
         .skip(1)
         .take_while(|l| !l.starts_with('['))
         .filter_map(|l| l.split('=').next().map(str::trim))
         .filter(|n| !n.is_empty() && !n.starts_with('#'))
-        .collect();
+        .map(str::to_string)
+        .collect()
+}
+
+#[test]
+fn the_python_bindings_name_the_core_and_no_gpu_or_program_crate() {
+    let deps = dependencies("flycrane-py");
+    assert!(
+        deps.iter().any(|d| d == "flycrane-core"),
+        "the bindings' dependencies: {deps:?}"
+    );
+    for banned in ["wgpu", "winit", "egui", "flycrane-render"] {
+        assert!(
+            !deps.iter().any(|d| d.starts_with(banned)),
+            "flycrane-py depends on {banned}: {deps:?}"
+        );
+    }
+    assert!(
+        !deps.iter().any(|d| d == "flycrane"),
+        "flycrane-py depends on the program: {deps:?}"
+    );
+}
+
+#[test]
+fn the_planning_core_names_no_gpu_window_gui_plotting_or_image_crate() {
+    let deps = dependencies("flycrane-core");
+    let deps: Vec<&str> = deps.iter().map(String::as_str).collect();
     assert!(
         deps.contains(&"parry3d"),
         "the core's dependencies: {deps:?}"
