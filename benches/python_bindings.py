@@ -10,6 +10,7 @@ and the CLI on the same machine. Run with a release wheel installed and a releas
 - plan: T-RRT on Puzzle, each seed through `flycrane.plan` and through the CLI, planning time
   as each reports it (the path JSON's `stats.time_s`);
 - import: `import flycrane` in a fresh interpreter;
+- Ctrl-C: from SIGINT to KeyboardInterrupt, in a long `plan` and a long `bench`;
 - the wheel's size, where `--wheel` names it.
 """
 
@@ -78,6 +79,25 @@ def plan_times(seeds, cli):
     return rows
 
 
+def interrupt_latency(call, after=1.0):
+    """Seconds from a SIGINT sent `after` seconds into `call()` to its KeyboardInterrupt."""
+    import signal
+    import threading
+
+    sent = []
+
+    def fire():
+        sent.append(time.perf_counter())
+        signal.pthread_kill(threading.main_thread().ident, signal.SIGINT)
+
+    threading.Timer(after, fire).start()
+    try:
+        call()
+    except KeyboardInterrupt:
+        return time.perf_counter() - sent[0]
+    raise AssertionError("the call ended before the signal")
+
+
 def import_time(repeat=10):
     code = "import time; t = time.perf_counter(); import flycrane; print(time.perf_counter() - t)"
     times = [float(subprocess.run([sys.executable, "-c", code], check=True, capture_output=True,
@@ -103,6 +123,17 @@ def main():
     print(f"import flycrane: median {median * 1000:.1f} ms, best {best * 1000:.1f} ms")
     if args.wheel:
         print(f"wheel {Path(args.wheel).name}: {Path(args.wheel).stat().st_size / 1e6:.2f} MB")
+    import flycrane
+
+    scene = flycrane.Scene.builtin("rescue")
+    latencies = [interrupt_latency(lambda: flycrane.plan(scene, planner="atrrt", max_time=60))
+                 for _ in range(5)]
+    print(f"Ctrl-C in plan(): KeyboardInterrupt after {max(latencies) * 1000:.0f} ms at most "
+          f"(5 tries, median {statistics.median(latencies) * 1000:.0f} ms)")
+    with tempfile.TemporaryDirectory() as tmp:
+        latency = interrupt_latency(lambda: flycrane.bench(
+            scene, planners=["atrrt"], runs=4, max_time=60, out=Path(tmp) / "b"))
+    print(f"Ctrl-C in bench(): KeyboardInterrupt after {latency * 1000:.0f} ms")
     rows = plan_times(args.seeds, args.cli)
     print("seed  plan() t (s)  CLI t (s)  ratio  same waypoints")
     for seed, mine, theirs, same in rows:

@@ -1,11 +1,12 @@
 """Type stubs of the native module (crates/flycrane-py); the package re-exports them."""
 
 import os
-from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, List, Optional, Sequence, Tuple, Union, final
 
 import numpy as np
 import numpy.typing as npt
 
+__all__ = ["Plan", "Scene", "SceneError", "__version__", "_bench", "parameters", "plan", "planners"]
 __version__: str
 
 _PathLike = Union[str, "os.PathLike[str]"]
@@ -19,6 +20,7 @@ class SceneError(ValueError):
     column: Optional[int]
     key: Optional[str]
 
+@final
 class Scene:
     """A FlyCrane scene (9 numbers per configuration: x, y, z in m; phi, theta, sigma, a16,
     a23, a45 in degrees) or a 2-D cost map (x, y)."""
@@ -43,8 +45,8 @@ class Scene:
         goal: Sequence[float],
         *,
         name: str = "costmap",
-        discs: Sequence[Sequence[float]] = (),
-        polygons: Sequence[Sequence[Sequence[float]]] = (),
+        discs: Optional[Sequence[Sequence[float]]] = None,
+        polygons: Optional[Sequence[Sequence[Sequence[float]]]] = None,
         floor: Optional[float] = None,
     ) -> "Scene":
         """A 2-D cost map: ``grid[j, i]`` is the cost at x_i, y_j (row 0 at the lowest y)
@@ -78,6 +80,7 @@ class Scene:
         ``collides`` and each quantity (a FlyCrane's ``tensions`` (M, 6), ``thrusts``
         (M, 3))."""
 
+@final
 class Plan:
     """The result of :func:`plan`."""
 

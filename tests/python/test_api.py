@@ -5,6 +5,7 @@ import json
 import math
 import os
 import signal
+import sys
 import subprocess
 import threading
 import time
@@ -286,3 +287,22 @@ def test_plans_from_several_threads_agree_with_one(rescue):
         t.join()
     for a, b in zip(one, results):
         assert a.tobytes() == b.tobytes()
+
+
+# --- type stubs -----------------------------------------------------------------------------
+
+
+def test_the_stubs_match_the_module_and_catch_a_wrong_call(tmp_path):
+    pytest.importorskip("mypy")
+    r = subprocess.run([sys.executable, "-m", "mypy.stubtest", "flycrane._flycrane"],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+    wrong = tmp_path / "wrong.py"
+    wrong.write_text("import flycrane\n"
+                     "s = flycrane.Scene.builtin('rescue')\n"
+                     "p = flycrane.plan(s, seed='one')\n"
+                     "s.evaluatee([])\n")
+    r = subprocess.run([sys.executable, "-m", "mypy", "--no-incremental", str(wrong)],
+                       capture_output=True, text=True, cwd=tmp_path)
+    assert 'Argument "seed" to "plan" has incompatible type "str"' in r.stdout, r.stdout
+    assert '"Scene" has no attribute "evaluatee"' in r.stdout, r.stdout

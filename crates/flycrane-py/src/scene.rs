@@ -119,7 +119,7 @@ impl Scene {
     /// `extent = (x_min, x_max, y_min, y_max)`; `discs` are `(x, y, radius)` obstacles,
     /// `polygons` lists of `(x, y)` outlines; costs below `floor` count as it.
     #[staticmethod]
-    #[pyo3(signature = (grid, extent, start, goal, *, name="costmap", discs=Vec::new(), polygons=Vec::new(), floor=None))]
+    #[pyo3(signature = (grid, extent, start, goal, *, name="costmap", discs=None, polygons=None, floor=None))]
     #[allow(clippy::too_many_arguments)]
     fn costmap(
         py: Python<'_>,
@@ -128,8 +128,8 @@ impl Scene {
         start: [f64; 2],
         goal: [f64; 2],
         name: &str,
-        discs: Vec<[f64; 3]>,
-        polygons: Vec<Vec<[f64; 2]>>,
+        discs: Option<Vec<[f64; 3]>>,
+        polygons: Option<Vec<Vec<[f64; 2]>>>,
         floor: Option<f64>,
     ) -> PyResult<Self> {
         let shape = grid.shape();
@@ -140,8 +140,12 @@ impl Scene {
             extent,
             start,
             goal,
-            discs: discs.iter().map(|d| ([d[0], d[1]], d[2])).collect(),
-            polygons,
+            discs: discs
+                .unwrap_or_default()
+                .iter()
+                .map(|d| ([d[0], d[1]], d[2]))
+                .collect(),
+            polygons: polygons.unwrap_or_default(),
             floor,
         };
         let g = Grid {
