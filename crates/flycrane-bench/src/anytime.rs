@@ -108,7 +108,7 @@ pub fn csv_fields(r: &Record, times: &[f64]) -> String {
 
 /// table.md's anytime table: per scene and planner, the medians over the runs of the first
 /// path's time and MW, the final MW (unsmoothed) and the best cost at each checkpoint
-/// (∞: fewer than half the runs had a path by then), at the checkpoints `times`
+/// (a dash where fewer than half the runs had a path by then), at the checkpoints `times`
 /// ([`super::Bench::checkpoints`]).
 pub fn table_markdown(
     scene_names: &[&str],
@@ -117,7 +117,8 @@ pub fn table_markdown(
     times: &[f64],
 ) -> String {
     let mut out = String::from(
-        "Anytime (medians over the runs, unsmoothed; best cost = MW + w x length):\n\n\
+        "Anytime (medians over the runs, unsmoothed; best cost = MW + w x length; \
+         —: fewer than half the runs had a path by then):\n\n\
          | scene | planner | t first (s) | MW first | MW end |",
     );
     for t in times {
@@ -132,19 +133,29 @@ pub fn table_markdown(
             let first = |f: fn(&First) -> f64| median(mine.iter().map(|r| r.first.as_ref().map(f)));
             let _ = write!(
                 out,
-                "| {scene} | {} | {:.3} | {:.3e} | {:.3e} |",
+                "| {scene} | {} | {} | {} | {} |",
                 entry.label(),
-                first(|f| f.time_s),
-                first(|f| f.mechanical_work),
-                median(mine.iter().map(|r| r.raw_mechanical_work))
+                cell(first(|f| f.time_s), false),
+                cell(first(|f| f.mechanical_work), true),
+                cell(median(mine.iter().map(|r| r.raw_mechanical_work)), true)
             );
             for cost in convergence(records, s, e, times) {
-                let _ = write!(out, " {cost:.3e} |");
+                let _ = write!(out, " {} |", cell(cost, true));
             }
             out.push('\n');
         }
     }
     out
+}
+
+/// A table cell: `v` to 3 decimals (in scientific notation where `sci`), a dash where there
+/// is no value (no path: an infinite or NaN median).
+fn cell(v: f64, sci: bool) -> String {
+    match (v.is_finite(), sci) {
+        (false, _) => "—".to_string(),
+        (true, true) => format!("{v:.3e}"),
+        (true, false) => format!("{v:.3}"),
+    }
 }
 
 #[cfg(test)]

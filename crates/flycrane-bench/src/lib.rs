@@ -15,6 +15,7 @@ use flycrane_core::planning::{self, Job};
 use rayon::prelude::*;
 
 pub mod anytime;
+pub mod axes;
 pub mod definition;
 pub mod families;
 pub mod merge;

@@ -3,6 +3,7 @@
 //! dashed; and the convergence figure of the anytime planners. Drawn by `plotters` into memory with a font embedded in the binary (so text renders
 //! on a machine with no system fonts), encoded as PNG. No file I/O here.
 
+use super::axes::{Axis, draw_legend_beside, legend_width, number};
 use super::{Entry, PROFILE_STEPS, RangeLimits, Record, envelope};
 use plotters::prelude::*;
 use plotters::style::FontStyle;
@@ -96,60 +97,70 @@ fn draw_convergence(
     let end = mine()
         .map(|r| r.time_s.max(r.progress.last().map_or(0.0, |i| i.time_s)))
         .fold(1e-2, f64::max);
-    let start = 1e-3f64.min(end / 10.0);
-    let times: Vec<f64> = (0..CONVERGENCE_POINTS)
-        .map(|k| start * (end / start).powf(k as f64 / (CONVERGENCE_POINTS - 1) as f64))
-        .collect();
-    let lines: Vec<Vec<f64>> = (0..entries.len())
-        .map(|e| super::anytime::convergence(records, s, e, &times))
-        .collect();
-    let finite = lines
+    let over = |start: f64| -> (Vec<f64>, Vec<Vec<f64>>) {
+        let times: Vec<f64> = (0..CONVERGENCE_POINTS)
+            .map(|k| start * (end / start).powf(k as f64 / (CONVERGENCE_POINTS - 1) as f64))
+            .collect();
+        let lines = (0..entries.len())
+            .map(|e| super::anytime::convergence(records, s, e, &times))
+            .collect();
+        (times, lines)
+    };
+    // The time axis starts where the first line does, not at an arbitrary millisecond.
+    let (times, lines) = over(1e-3f64.min(end / 10.0));
+    let first = (0..times.len())
+        .find(|&k| lines.iter().any(|l: &Vec<f64>| l[k].is_finite()))
+        .map_or(times[0], |k| times[k.saturating_sub(1)]);
+    let (times, lines) = over(first.min(end / 1.5));
+    let costs = lines
         .iter()
         .flatten()
         .copied()
         .filter(|c| c.is_finite() && *c > 0.0);
-    let (lo, hi) = finite.fold((f64::INFINITY, 0.0f64), |(l, h), c| (l.min(c), h.max(c)));
+    let (lo, hi) = costs.fold((f64::INFINITY, 0.0f64), |(l, h), c| (l.min(c), h.max(c)));
     let (lo, hi) = if lo.is_finite() {
-        (lo / 1.2, hi * 1.2)
+        (lo, hi)
     } else {
         (1e-3, 1.0)
     };
+    let xs = Axis::logarithmic(times[0], end, 0.01);
+    let ys = Axis::logarithmic(lo, hi, 0.08);
     let root = BitMapBackend::with_buffer(rgb, size).into_drawing_area();
     root.fill(&WHITE)?;
     let title = format!("{name}: median best path cost against time");
     let root = root.titled(&title, (family, 22))?;
-    let mut chart = ChartBuilder::on(&root)
+    let legend: Vec<(String, RGBColor)> = entries
+        .iter()
+        .enumerate()
+        .map(|(e, entry)| (entry.label(), COLOURS[e % COLOURS.len()]))
+        .collect();
+    let beside = legend_width(legend.iter().map(|l| l.0.as_str()), 14);
+    let (plot, key) = root.split_horizontally(size.0.saturating_sub(beside));
+    let mut chart = ChartBuilder::on(&plot)
         .margin(14)
         .x_label_area_size(40)
-        .y_label_area_size(70)
-        .build_cartesian_2d((start..end).log_scale(), (lo..hi).log_scale())?;
+        .y_label_area_size(64)
+        .build_cartesian_2d(xs.coord(), ys.coord())?;
     chart
         .configure_mesh()
         .x_desc("time (s)")
-        .y_desc("best cost: MW + w x length")
-        .x_label_formatter(&|t| format!("{t}"))
-        .y_label_formatter(&|c| format!("{c:.1e}"))
+        .y_desc("median best cost: MW + w x length")
+        .x_label_formatter(&|v| xs.label(*v))
+        .y_label_formatter(&|v| ys.label(*v))
         .label_style((family, 14))
         .axis_desc_style((family, 15))
         .light_line_style(RGBColor(235, 235, 235))
         .draw()?;
-    for (e, line) in lines.iter().enumerate() {
-        let colour = COLOURS[e % COLOURS.len()];
+    for (line, (_, colour)) in lines.iter().zip(&legend) {
         let points: Vec<(f64, f64)> = times
             .iter()
             .zip(line)
-            .filter(|(_, c)| c.is_finite())
-            .map(|(&t, &c)| (t, c))
+            .filter(|(_, c)| c.is_finite() && **c > 0.0)
+            .map(|(&t, &c)| (xs.at(t), ys.at(c)))
             .collect();
-        if points.is_empty() {
-            continue;
-        }
-        chart
-            .draw_series(LineSeries::new(points, colour.stroke_width(2)))?
-            .label(entries[e].label())
-            .legend(swatch(colour));
+        chart.draw_series(LineSeries::new(points, colour.stroke_width(2)))?;
     }
-    draw_legend(&mut chart, family)?;
+    draw_legend_beside(&key, &legend, family, 40)?;
     root.present()?;
     Ok(())
 }
@@ -157,17 +168,6 @@ fn draw_convergence(
 /// A planner's line in the legend.
 pub(super) fn swatch(colour: RGBColor) -> impl Fn((i32, i32)) -> PathElement<(i32, i32)> {
     move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], colour.stroke_width(2))
-}
-
-/// The legend of `chart`'s labelled series, top right.
-pub(super) fn draw_legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(
-    chart: &mut ChartContext<'a, DB, CT>,
-    family: &str,
-) -> Result<(), Box<dyn std::error::Error>>
-where
-    DB::ErrorType: 'static,
-{
-    draw_legend_at(chart, family, SeriesLabelPosition::UpperRight)
 }
 
 /// The legend of `chart`'s labelled series, at `position`.
@@ -207,55 +207,66 @@ fn draw(
     root.fill(&WHITE)?;
     let title = format!("{name}: tension and force ranges along the paths (Fig. 6)");
     let root = root.titled(&title, (family, 22))?;
-    let panels = root.split_evenly((2, 1));
+    let legend: Vec<(String, RGBColor)> = entries
+        .iter()
+        .enumerate()
+        .map(|(e, entry)| (entry.label(), COLOURS[e % COLOURS.len()]))
+        .collect();
+    let beside = legend_width(legend.iter().map(|l| l.0.as_str()), 14);
+    let (plots, key) = root.split_horizontally(size.0.saturating_sub(beside));
+    let panels = plots.split_evenly((2, 1));
     let (f_min, f_max, h) = (limits.tension_min, limits.tension_max, limits.thrust_max);
     let envelopes: Vec<_> = (0..entries.len())
         .map(|e| envelope(records, s, e))
         .collect();
-    for (panel, (label, series, limits)) in panels.iter().zip([
-        ("cable tension (N)", [0usize, 1], vec![f_min, f_max]),
-        ("robot force (N)", [2, 3], vec![h]),
-    ]) {
-        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-        for env in &envelopes {
-            for step in env {
-                lo = lo.min(step[series[0]].0);
-                hi = hi.max(step[series[1]].1);
-            }
-        }
-        for &l in &limits {
-            lo = lo.min(l);
-            hi = hi.max(l);
-        }
-        if !lo.is_finite() || !hi.is_finite() {
-            (lo, hi) = (0.0, 1.0);
-        }
-        let pad = 0.05 * (hi - lo).max(1e-9);
+    let panel_specs = [
+        (
+            "cable tension (N)",
+            [0usize, 1],
+            vec![(f_min, "tension_min"), (f_max, "tension_max")],
+            ["lowest t_min", "highest t_max"],
+        ),
+        (
+            "robot force (N)",
+            [2, 3],
+            vec![(h, "max_thrust")],
+            ["lowest m_ij", "highest m_ij"],
+        ),
+    ];
+    for (panel, (label, series, limits, ends)) in panels.iter().zip(panel_specs) {
+        let values = envelopes
+            .iter()
+            .flatten()
+            .flat_map(|step| [step[series[0]].0, step[series[1]].1]);
+        let ys = Axis::fitted(values.chain(limits.iter().map(|l| l.0)), false);
+        let xs = Axis::linear(0.0, (PROFILE_STEPS - 1) as f64);
         let mut chart = ChartBuilder::on(panel)
             .margin(12)
             .x_label_area_size(36)
             .y_label_area_size(56)
-            .build_cartesian_2d(0f64..(PROFILE_STEPS - 1) as f64, (lo - pad)..(hi + pad))?;
+            .build_cartesian_2d(xs.coord(), ys.coord())?;
         chart
             .configure_mesh()
-            .x_desc("path step")
+            .x_desc("step along the path (of 100)")
             .y_desc(label)
+            .x_label_formatter(&|v| xs.label(*v))
+            .y_label_formatter(&|v| ys.label(*v))
             .label_style((family, 14))
             .axis_desc_style((family, 15))
             .light_line_style(RGBColor(235, 235, 235))
             .draw()?;
-        for &l in &limits {
+        for &(l, key) in &limits {
             let dashes = (0..PROFILE_STEPS / 2).map(|k| {
                 let x = (2 * k) as f64;
                 PathElement::new(vec![(x, l), (x + 1.0, l)], BLACK.stroke_width(1))
             });
             chart.draw_series(dashes)?;
+            let text = format!("{key} {} N", number(l));
+            chart.draw_series([EmptyElement::at((1.0, l))
+                + Text::new(text, (2, -16), (family, 12).into_font().color(&BLACK))])?;
         }
-        for (e, env) in envelopes.iter().enumerate() {
-            if env.is_empty() {
-                continue;
-            }
-            let colour = COLOURS[e % COLOURS.len()];
+        for (e, (env, (_, colour))) in envelopes.iter().zip(&legend).enumerate() {
+            let Some(last) = env.last() else { continue };
             let low = env
                 .iter()
                 .enumerate()
@@ -264,14 +275,22 @@ fn draw(
                 .iter()
                 .enumerate()
                 .map(|(k, v)| (k as f64, v[series[1]].1));
-            chart
-                .draw_series(LineSeries::new(low, colour.stroke_width(2)))?
-                .label(entries[e].label())
-                .legend(swatch(colour));
+            chart.draw_series(LineSeries::new(low, colour.stroke_width(2)))?;
             chart.draw_series(LineSeries::new(high, colour.stroke_width(2)))?;
+            // Which line is which, once, at the right end of the first planner's.
+            if e > 0 {
+                continue;
+            }
+            let x = (env.len() - 1) as f64;
+            let style = (family, 12).into_font().color(&RGBColor(90, 90, 90));
+            chart.draw_series([
+                EmptyElement::at((x, last[series[0]].0))
+                    + Text::new(ends[0], (-80, 4), style.clone()),
+                EmptyElement::at((x, last[series[1]].1)) + Text::new(ends[1], (-84, -16), style),
+            ])?;
         }
-        draw_legend(&mut chart, family)?;
     }
+    draw_legend_beside(&key, &legend, family, 40)?;
     root.present()?;
     Ok(())
 }

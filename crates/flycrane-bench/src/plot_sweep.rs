@@ -2,15 +2,32 @@
 //! time (left) and the median mechanical work of the solved runs (right) against the
 //! parameter's value, one line per planner (and scene, with several), over the runs of every
 //! combination that has that value. An axis is logarithmic where its values are positive
-//! and span a decade or more. Drawn into memory; no file I/O here.
+//! and span a decade or more ([`Axis`]); a value no run solved is a cross at the foot of the
+//! right panel with "0/4 solved", not a gap; the legend stands beside the panels. Drawn into
+//! memory; no file I/O here.
 
 use super::anytime::median;
-use super::plot::{COLOURS, PlotError, draw_legend, font, png, swatch};
+use super::axes::{Axis, draw_legend_beside, legend_width};
+use super::plot::{COLOURS, PlotError, font, png};
 use super::{Bench, Record};
 use plotters::prelude::*;
 
-/// One line: its label and its (value, median time, median MW) points.
-type Line = (String, Vec<(f64, f64, f64)>);
+/// One point of a line: the value, the median time and MW of the solved runs, and how many
+/// runs solved of how many.
+#[derive(Clone, Copy, Debug)]
+struct Point {
+    value: f64,
+    time: f64,
+    mw: f64,
+    solved: usize,
+    runs: usize,
+}
+
+/// What a panel plots of a point.
+type Pick = fn(&Point) -> f64;
+
+/// One line: its label and its points.
+type Line = (String, Vec<Point>);
 
 /// The figure of swept parameter `k` of `bench` as PNG bytes.
 pub fn sweep_png(
@@ -42,17 +59,22 @@ fn lines(bench: &Bench, k: usize, records: &[Record]) -> Vec<Line> {
             let points = values
                 .iter()
                 .map(|&v| {
-                    let runs: Vec<&Record> = records
+                    let all: Vec<&Record> = records
                         .iter()
-                        .filter(|r| r.scene == s && r.solved)
+                        .filter(|r| r.scene == s)
                         .filter(|r| {
                             let e = &scene.entries[r.entry];
                             e.name == *planner && e.swept_value(name).is_none_or(|x| x == v)
                         })
                         .collect();
-                    let time = median(runs.iter().map(|r| Some(r.time_s)));
-                    let mw = median(runs.iter().map(|r| r.metrics.map(|m| m.mechanical_work)));
-                    (v, time, mw)
+                    let solved: Vec<&&Record> = all.iter().filter(|r| r.solved).collect();
+                    Point {
+                        value: v,
+                        time: median(solved.iter().map(|r| Some(r.time_s))),
+                        mw: median(solved.iter().map(|r| r.metrics.map(|m| m.mechanical_work))),
+                        solved: solved.len(),
+                        runs: all.len(),
+                    }
                 })
                 .collect();
             let unread = scene
@@ -74,29 +96,6 @@ fn lines(bench: &Bench, k: usize, records: &[Record]) -> Vec<Line> {
     out
 }
 
-/// An axis over `values`: its span, and whether it is logarithmic (then the span and the
-/// points are log10 of the values).
-fn axis(values: impl Iterator<Item = f64>) -> (f64, f64, bool) {
-    let v: Vec<f64> = values.filter(|x| x.is_finite()).collect();
-    let lo = v.iter().copied().fold(f64::INFINITY, f64::min);
-    let hi = v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    if !lo.is_finite() {
-        return (0.0, 1.0, false);
-    }
-    if lo > 0.0 && hi / lo >= 10.0 {
-        let (a, b) = (lo.log10(), hi.log10());
-        let pad = 0.05 * (b - a);
-        return (a - pad, b + pad, true);
-    }
-    let pad = 0.05 * (hi - lo).max(hi.abs() * 0.1).max(1e-12);
-    (lo - pad, hi + pad, false)
-}
-
-/// `v` on an axis (log10 where the axis is logarithmic).
-fn at(v: f64, log: bool) -> f64 {
-    if log { v.log10() } else { v }
-}
-
 fn draw(
     bench: &Bench,
     k: usize,
@@ -110,58 +109,64 @@ fn draw(
     let root = BitMapBackend::with_buffer(rgb, size).into_drawing_area();
     root.fill(&WHITE)?;
     let root = root.titled(
-        &format!("sweep of {name}: medians over the runs"),
+        &format!("sweep of {name}: medians over the solved runs"),
         (family, 22),
     )?;
-    let panels = root.split_evenly((1, 2));
-    let xs = axis(lines.iter().flat_map(|l| l.1.iter().map(|p| p.0)));
-    for (panel, (label, pick)) in panels.iter().zip([
-        (
-            "median planning time (s)",
-            (|p: &(f64, f64, f64)| p.1) as fn(&_) -> f64,
-        ),
-        ("median MW of the solved runs", |p| p.2),
-    ]) {
-        let ys = axis(lines.iter().flat_map(|l| l.1.iter().map(pick)));
+    let legend: Vec<(String, RGBColor)> = lines
+        .iter()
+        .enumerate()
+        .map(|(e, l)| (l.0.clone(), COLOURS[e % COLOURS.len()]))
+        .collect();
+    let beside = legend_width(legend.iter().map(|l| l.0.as_str()), 14);
+    let (plots, key) = root.split_horizontally(size.0.saturating_sub(beside));
+    let panels = plots.split_evenly((1, 2));
+    let xs = Axis::fitted(lines.iter().flat_map(|l| l.1.iter().map(|p| p.value)), true);
+    let panel_specs: [(&str, Pick); 2] = [
+        ("median planning time, solved runs (s)", |p| p.time),
+        ("median MW, solved runs", |p| p.mw),
+    ];
+    for (panel, (label, pick)) in panels.iter().zip(panel_specs) {
+        let ys = Axis::fitted(lines.iter().flat_map(|l| l.1.iter().map(pick)), true);
+        // Room below the data for the unsolved values' crosses.
+        let ys = Axis {
+            lo: ys.lo - 0.08 * (ys.hi - ys.lo),
+            ..ys
+        };
         let mut chart = ChartBuilder::on(panel)
             .margin(12)
             .x_label_area_size(40)
-            .y_label_area_size(72)
-            .build_cartesian_2d(xs.0..xs.1, ys.0..ys.1)?;
-        let shown = |log: bool| {
-            move |v: &f64| {
-                let x = if log { 10f64.powf(*v) } else { *v };
-                format!("{x:.3}")
-            }
-        };
+            .y_label_area_size(64)
+            .build_cartesian_2d(xs.coord(), ys.coord())?;
         chart
             .configure_mesh()
             .x_desc(name)
             .y_desc(label)
-            .x_label_formatter(&shown(xs.2))
-            .y_label_formatter(&shown(ys.2))
+            .x_label_formatter(&|v| xs.label(*v))
+            .y_label_formatter(&|v| ys.label(*v))
             .label_style((family, 13))
             .axis_desc_style((family, 15))
             .light_line_style(RGBColor(235, 235, 235))
             .draw()?;
-        for (e, (line_label, points)) in lines.iter().enumerate() {
+        let foot = ys.lo + 0.03 * (ys.hi - ys.lo);
+        for (e, (_, points)) in lines.iter().enumerate() {
             let colour = COLOURS[e % COLOURS.len()];
             let pts: Vec<(f64, f64)> = points
                 .iter()
                 .filter(|p| pick(p).is_finite())
-                .map(|p| (at(p.0, xs.2), at(pick(p), ys.2)))
+                .map(|p| (xs.at(p.value), ys.at(pick(p))))
                 .collect();
-            if pts.is_empty() {
-                continue;
-            }
             chart.draw_series(pts.iter().map(|&p| Circle::new(p, 3, colour.filled())))?;
-            chart
-                .draw_series(LineSeries::new(pts, colour.stroke_width(2)))?
-                .label(line_label.clone())
-                .legend(swatch(colour));
+            chart.draw_series(LineSeries::new(pts, colour.stroke_width(2)))?;
+            for p in points.iter().filter(|p| p.solved == 0) {
+                let text = format!("{}/{} solved", p.solved, p.runs);
+                let style = (family, 12).into_font().color(&colour);
+                chart.draw_series([EmptyElement::at((xs.at(p.value), foot))
+                    + Cross::new((0, 0), 5, colour.stroke_width(2))
+                    + Text::new(text, (-8, -22), style)])?;
+            }
         }
-        draw_legend(&mut chart, family)?;
     }
+    draw_legend_beside(&key, &legend, family, 40)?;
     root.present()?;
     Ok(())
 }
