@@ -80,6 +80,7 @@ fn frame(c: &mut Criterion) {
             rewritten: &[],
             value_range: (0.0, 5.0),
             width_px: 1.5,
+            alpha: 1.0,
         };
         f
     };
@@ -130,6 +131,7 @@ fn big_trees(
             rewritten: &[],
             value_range: (0.0, 5.0),
             width_px: 1.5,
+            alpha: 1.0,
         };
         group.bench_function(format!("frame_1280x720_{label}_edges_still"), |b| {
             b.iter(|| black_box(headless.render(&f, w, h).expect("a picture")))

@@ -8,7 +8,7 @@ struct Globals {
     // x, y: the target's size in pixels; z, w: the tree's value range (low, high).
     viewport_and_tree_range: vec4<f32>,
     // x: the tree's width in pixels; y: a depth bias for lines (clip-space z, times w);
-    // z: the width of the band under the tree in pixels (0: none).
+    // z: the width of the band under the tree in pixels (0: none); w: the tree's opacity.
     tree_width_and_bias: vec4<f32>,
     // The colour of the band under the tree (linear).
     tree_outline_color: vec4<f32>,
@@ -143,7 +143,7 @@ fn vs_tree(@builtin(vertex_index) vid: u32, s: TreeIn) -> VertexOut {
     }
     var out: VertexOut;
     out.clip = k.clip;
-    out.color = vec4<f32>(viridis(t), 1.0);
+    out.color = vec4<f32>(viridis(t), globals.tree_width_and_bias.w);
     return out;
 }
 

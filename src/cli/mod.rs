@@ -9,6 +9,7 @@
 
 mod bench;
 mod inspect;
+mod picture;
 mod plan;
 mod record;
 mod suite;
@@ -157,7 +158,9 @@ enum Command {
 struct ViewArgs {
     /// Scene file (TOML); the built-in Rescue scene if omitted.
     scene: Option<PathBuf>,
-    /// Draw the final frame into this PNG instead of opening a window.
+    /// Draw the final frame into this PNG instead of opening a window (an anytime planner
+    /// stops at twice its first path's time, at least a second after it, unless a limit is
+    /// given: --max-time, --max-expansions, --target-cost or --iterations).
     #[arg(long, value_name = "OUT.png")]
     render: Option<PathBuf>,
     /// Run the window for this many frames with the planner going, then close it (smoke
@@ -189,6 +192,22 @@ struct ViewArgs {
     /// the window: to time frames with the camera moving).
     #[arg(long, value_enum, default_value = "still")]
     camera: CameraArg,
+    /// With --render or --record: the direction of view [default: the scene's own], framed
+    /// on the start, the goal and the path, with obstacles that would hide them see-through.
+    #[arg(long, value_enum)]
+    view: Option<ViewArg>,
+    /// With --render or --record: the eye, X,Y,Z in m (alone: looking at the framed view's
+    /// centre).
+    #[arg(long, value_name = "X,Y,Z", value_parser = point3, allow_hyphen_values = true)]
+    look_from: Option<[f32; 3]>,
+    /// With --render or --record: the point looked at, X,Y,Z in m (alone: from the framed
+    /// view's eye).
+    #[arg(long, value_name = "X,Y,Z", value_parser = point3, allow_hyphen_values = true)]
+    look_at: Option<[f32; 3]>,
+    /// With --render or --record: the tree (auto: faint and thin beneath the path once there
+    /// is one, full before).
+    #[arg(long, value_enum, default_value = "auto")]
+    tree: TreeArg,
     /// The planner.
     #[arg(long, value_parser = planner_names(), default_value = "trrt")]
     planner: PlannerId,
@@ -321,6 +340,47 @@ enum PlannerArg {
     Trrt,
     /// RRT over valid configurations.
     Rrt,
+}
+
+/// A named direction of view for a picture.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum ViewArg {
+    /// From above a corner, 35 degrees up.
+    Iso,
+    /// From -y, slightly above.
+    Front,
+    /// From +x, slightly above.
+    Side,
+    /// From straight above.
+    Top,
+}
+
+/// How a picture draws the tree.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum TreeArg {
+    /// Full before a path exists, faint and thin beneath it after.
+    Auto,
+    /// Always full.
+    Full,
+    /// Always faint and thin.
+    Faint,
+    /// Not drawn.
+    Hidden,
+}
+
+/// `X,Y,Z`: three finite numbers (m).
+fn point3(text: &str) -> Result<[f32; 3], String> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    let numbers: Vec<f32> = parts
+        .iter()
+        .filter_map(|p| p.parse::<f32>().ok().filter(|v| v.is_finite()))
+        .collect();
+    match numbers.as_slice() {
+        [x, y, z] if parts.len() == 3 => Ok([*x, *y, *z]),
+        _ => Err(format!(
+            "expected three comma-separated finite numbers X,Y,Z (m), got \"{text}\""
+        )),
+    }
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]

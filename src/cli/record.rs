@@ -7,7 +7,7 @@
 //! once. The path, the format and (for MP4) ffmpeg are checked before any planning.
 
 use super::view::{headless_job, shown_algorithms};
-use super::{CameraArg, ViewArgs, load_any_scene};
+use super::{CameraArg, ViewArgs, load_any_scene, picture};
 use crate::output::Output;
 use crate::planner::metrics::{arc_lengths, point_at};
 use crate::planner::{Planner, Smoothing};
@@ -17,7 +17,7 @@ use crate::problem::StateOf;
 use crate::recording::{self, Format, Schedule, ffmpeg};
 use crate::render::compare::render_side_by_side;
 use crate::render::{FrameDesc, Headless};
-use crate::views::{self, Drawn, Moment, TreeSegments, View, ViewVisit, share_scale};
+use crate::views::{self, Drawn, Moment, TreeSegments, View, ViewVisit};
 use anyhow::{Result, anyhow, bail};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::PathBuf;
@@ -175,14 +175,14 @@ impl ViewVisit for Film<'_> {
             for r in &mut runs {
                 r.advance(schedule.expansions_at(k), &job, &problem);
             }
-            if runs.len() > 1 {
+            {
                 let mut trees: Vec<_> = runs.iter_mut().map(|r| &mut r.tree).collect();
-                share_scale(&mut trees);
+                picture::robust_colours(&mut trees);
             }
             let orbit = (args.camera == CameraArg::Orbit)
                 .then(|| std::f32::consts::TAU * k as f32 / frames as f32);
             let image = draw(
-                &problem,
+                (&problem, args),
                 &runs,
                 (&job, playback, orbit),
                 size,
@@ -226,14 +226,16 @@ impl ViewVisit for Film<'_> {
 /// One frame: each run's tree and path, the FlyCrane at the start while growing and along
 /// the path in the playback (with its gauges); `orbit`, the camera's turn so far.
 fn draw<D: View>(
-    domain: &Drawn<D>,
+    (domain, args): (&Drawn<D>, &ViewArgs),
     runs: &[Filmed<D>],
     (job, playback, orbit): (&Job, Option<f64>, Option<f32>),
     (width, height): (u32, u32),
     headless: &mut Headless,
 ) -> Result<image::RgbaImage> {
     let per_view = if runs.len() > 1 { width / 2 } else { width };
-    let mut camera = domain.camera(per_view as f32 / height as f32);
+    // Framed on the start and the goal: the camera holds still while the paths appear.
+    let focus = picture::focus(domain, std::iter::empty());
+    let mut camera = picture::camera(args, domain, (per_view, height), &focus);
     if let Some(turn) = orbit {
         camera.orbit(turn, 0.0);
     }
@@ -249,7 +251,7 @@ fn draw<D: View>(
                 }
                 _ => start.clone(),
             };
-            domain.frame(&Moment {
+            let mut frame = domain.frame(&Moment {
                 camera,
                 shown: Some(shown),
                 ends: [(&start, true), (&goal, true)],
@@ -259,7 +261,10 @@ fn draw<D: View>(
                 height_px: height,
                 step: None,
                 gauges: playback.is_some(),
-            })
+            });
+            let seen = picture::focus(domain, r.path.as_deref());
+            picture::finish(args, domain, &mut frame, r.path.is_some(), &seen);
+            frame
         })
         .collect();
     Ok(match frames.as_slice() {

@@ -4,7 +4,7 @@
 //! with no adapter fails at once with exit 2. Without `--render`, the desktop window
 //! ([`window`]): refused with exit 2 where there is no display.
 
-use super::{ViewArgs, load_any_scene};
+use super::{ViewArgs, load_any_scene, picture};
 use crate::app::window::RunReport;
 use crate::app::{Viewer, WindowOptions, WindowReport};
 use crate::output::Output;
@@ -16,7 +16,7 @@ use crate::planning::Job;
 use crate::problem::{Problem, StateOf};
 use crate::render::compare::render_side_by_side;
 use crate::render::{FrameDesc, Headless};
-use crate::views::{self, Drawn, Moment, TreeSegments, View, ViewVisit, share_scale};
+use crate::views::{self, Drawn, Moment, TreeSegments, View, ViewVisit};
 use anyhow::{Result, anyhow, bail};
 use std::process::ExitCode;
 use std::sync::Arc;
@@ -24,7 +24,7 @@ use std::time::Instant;
 
 /// The usage line the window's refusal prints.
 const RENDER_USAGE: &str = "Usage: flycrane view [SCENE] --render OUT.png [--width W] [--height H] \
-[--planner trrt|rrt] [--seed N] [--iterations N]";
+[--planner P] [--seed N] [--iterations N] [--view iso|front|side|top]";
 
 /// Whether the environment names a display winit can open a window on.
 fn has_display() -> bool {
@@ -203,15 +203,21 @@ struct Pictured<St> {
     summary: String,
 }
 
+/// When a picture's anytime planner stops by default, `t_first` seconds having passed for
+/// its first path: at twice that, and at least a second after it.
+pub(super) fn first_stop(t_first: f64) -> f64 {
+    (2.0 * t_first).max(t_first + 1.0)
+}
+
 /// Plans with `algorithm` as `job` says on `domain` and keeps what the picture shows (with
-/// `with_costs`, the path's MW and maxC among the status lines).
+/// `--compare`, the path's MW and maxC among the status lines).
 fn plan_for_picture<D: View>(
     domain: &Drawn<D>,
-    job: &Job,
+    (job, args): (&Job, &ViewArgs),
     algorithm: PlannerId,
     id: u64,
-    with_costs: bool,
 ) -> Result<Pictured<StateOf<D>>> {
+    let with_costs = args.compare;
     let [start, goal] = domain.ends();
     let mut planner = algorithm
         .make::<D>(
@@ -223,8 +229,21 @@ fn plan_for_picture<D: View>(
         )
         .map_err(|e| anyhow!("{}: {e}", domain.source()))?;
     let started = Instant::now();
-    let mut observer = |_: &dyn Planner<Arc<D::Space>>, _: &Expansion| Control::Continue;
+    let mut progress = picture::Progress::new(algorithm.name());
+    let stop_early = algorithm.is_anytime() && !picture::limits_given(args);
+    let mut observer = |p: &dyn Planner<Arc<D::Space>>, _: &Expansion| {
+        progress.update(p);
+        match p.progress().first() {
+            Some(first)
+                if stop_early && started.elapsed().as_secs_f64() >= first_stop(first.time_s) =>
+            {
+                Control::Stop
+            }
+            _ => Control::Continue,
+        }
+    };
     let outcome = planner.run(&job.settings.limits(), &mut observer);
+    progress.finish();
     let time_s = started.elapsed().as_secs_f64();
     let mut tree = TreeSegments::new(id);
     tree.extend_from_placed(planner.trees(), |s| domain.node_point(s));
@@ -247,6 +266,11 @@ fn plan_for_picture<D: View>(
         (Outcome::Solved, _, _) => format!(
             "solved in {time_s:.2} s, path of {} waypoints",
             path.as_ref().map_or(0, Vec::len)
+        ),
+        (Outcome::Stopped, Some(p), Some(cost)) if stop_early => format!(
+            "best path ({} waypoints, cost {cost:.3e}) after {time_s:.1} s, stopped soon after \
+             its first path (--max-time to go on)",
+            p.len()
         ),
         (other, Some(p), Some(cost)) => format!(
             "best path ({} waypoints, cost {cost:.3e}) at {}",
@@ -303,25 +327,21 @@ fn render<D: View>(
     let algorithms = shown_algorithms(args, job);
     let mut runs = Vec::new();
     for (k, a) in algorithms.into_iter().enumerate() {
-        runs.push(plan_for_picture(
-            domain,
-            job,
-            a,
-            k as u64 + 1,
-            args.compare,
-        )?);
+        runs.push(plan_for_picture(domain, (job, args), a, k as u64 + 1)?);
     }
-    if runs.len() > 1 {
+    {
         let mut trees: Vec<_> = runs.iter_mut().map(|r| &mut r.tree).collect();
-        share_scale(&mut trees);
+        picture::robust_colours(&mut trees);
     }
     let (width, height) = args.size();
-    let camera = domain.camera(width as f32 / height as f32);
+    // With --compare each view is `width` wide: the picture is twice as wide.
+    let focus = picture::focus(domain, runs.iter().filter_map(|r| r.path.as_deref()));
+    let camera = picture::camera(args, domain, (width, height), &focus);
     let [start, goal] = domain.ends();
     let frames: Vec<FrameDesc<'_>> = runs
         .iter()
         .map(|r| {
-            domain.frame(&Moment {
+            let mut frame = domain.frame(&Moment {
                 camera,
                 shown: Some(r.shown.clone()),
                 ends: [(&start, true), (&goal, true)],
@@ -331,7 +351,9 @@ fn render<D: View>(
                 height_px: height,
                 step: None,
                 gauges: false,
-            })
+            });
+            picture::finish(args, domain, &mut frame, r.path.is_some(), &focus);
+            frame
         })
         .collect();
     let image = match frames.as_slice() {

@@ -11,11 +11,14 @@
 //! | [`flycrane`] | the crane, its cables and robots, the obstacles, the tree and path in 3-D |
 //! | [`costmap`] | a 2-D cost map's landscape as a coloured height field |
 //! | [`tree`] | the planner's trees as the renderer's segments, for every kind |
+//! | [`framing`] | where a picture looks from: framed on the start, goal and paths, named views, an eye and a target |
 
 pub mod costmap;
 pub mod flycrane;
+pub mod framing;
 pub mod tree;
 
+pub use framing::{Framing, NamedView};
 pub use tree::{TreeSegments, share_scale};
 
 use crate::kinds::{Kind, KindError, SceneFile};
@@ -78,6 +81,16 @@ pub trait View: Kind {
     /// The default camera for a picture of `aspect` (width / height).
     fn camera(drawing: &Self::Drawing, aspect: f32) -> Camera;
 
+    /// The box a picture frames when `focus` (where the start, the goal and the paths are
+    /// drawn) is what matters: by default the whole [`View::view_box`].
+    fn focus_box(drawing: &Self::Drawing, _focus: &[[f32; 3]]) -> (Vec3, Vec3) {
+        Self::view_box(drawing)
+    }
+
+    /// Makes see-through what in `frame` would hide `focus` from its camera (nothing by
+    /// default).
+    fn reveal(_drawing: &Self::Drawing, _frame: &mut FrameDesc<'_>, _focus: &[[f32; 3]]) {}
+
     /// The frame of `moment`.
     fn frame<'a>(
         &'a self,
@@ -128,6 +141,11 @@ impl<K: View> Drawn<K> {
     /// The frame of `moment`.
     pub fn frame<'a>(&'a self, moment: &Moment<'a, StateOf<K>>) -> FrameDesc<'a> {
         self.problem.frame(&self.drawing, moment)
+    }
+
+    /// Makes see-through what in `frame` would hide `focus` ([`View::reveal`]).
+    pub fn reveal(&self, frame: &mut FrameDesc<'_>, focus: &[[f32; 3]]) {
+        K::reveal(&self.drawing, frame, focus);
     }
 }
 

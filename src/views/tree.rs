@@ -111,6 +111,29 @@ impl TreeSegments {
         self.scale
     }
 
+    /// The log scale spanning the `(low, high)` quantiles (0..=1) of the node costs drawn
+    /// (`None` before any finite cost): one outlier, a node costing 1e16 among nodes of
+    /// 1e8, then no longer squeezes every other colour to one end.
+    pub fn quantile_scale(&self, (low, high): (f64, f64)) -> Option<LogScale> {
+        let roots = self.segments.first().map(|s| s.a_value);
+        let mut v: Vec<f32> = self
+            .segments
+            .iter()
+            .map(|s| s.b_value)
+            .chain(roots)
+            .filter(|x| x.is_finite() && *x < f32::MAX)
+            .collect();
+        if v.is_empty() {
+            return None;
+        }
+        v.sort_by(f32::total_cmp);
+        let at = |q: f64| f64::from(v[((v.len() - 1) as f64 * q.clamp(0.0, 1.0)).round() as usize]);
+        Some(LogScale {
+            ln_low: at(low),
+            ln_high: at(high),
+        })
+    }
+
     /// The log scale the tree is coloured with: its own, or the one [`Self::show_with_scale`]
     /// set.
     pub fn scale(&self) -> Option<LogScale> {
@@ -123,8 +146,13 @@ impl TreeSegments {
         self.shown_scale = scale;
     }
 
-    /// The renderer's view of them.
+    /// The renderer's view of them, opaque.
     pub fn lines(&self, width_px: f32) -> TreeLines<'_> {
+        self.lines_with(width_px, 1.0)
+    }
+
+    /// The renderer's view of them at opacity `alpha` (below 1: faint, beneath the path).
+    pub fn lines_with(&self, width_px: f32, alpha: f32) -> TreeLines<'_> {
         let (low, high) = self
             .scale()
             .map_or((0.0, 1.0), |s| (s.ln_low as f32, s.ln_high as f32));
@@ -134,6 +162,7 @@ impl TreeSegments {
             rewritten: &self.rewritten,
             value_range: (low, high),
             width_px,
+            alpha,
         }
     }
 }
@@ -156,5 +185,30 @@ fn ln_cost(cost: f64) -> f32 {
         cost.ln() as f32
     } else {
         f32::MAX
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_quantile_scale_leaves_an_outlier_out() {
+        let mut t = TreeSegments::new(1);
+        for k in 1..=100 {
+            t.push_edge(
+                ([0.0; 3], 1e8),
+                ([k as f32, 0.0, 0.0], 1e8 * (1.0 + k as f64 / 100.0)),
+            );
+        }
+        t.push_edge(([0.0; 3], 1e8), ([0.0, 1.0, 0.0], 1e16));
+        let own = t.own_scale().expect("a scale");
+        let robust = t.quantile_scale((0.02, 0.98)).expect("a scale");
+        assert!(own.ln_high > 1e15f64.ln(), "its own reaches the outlier");
+        assert!(
+            robust.ln_high < 3e8f64.ln(),
+            "the robust one does not: {robust:?}"
+        );
+        assert!(robust.ln_low >= 1e8f64.ln() * 0.999);
     }
 }

@@ -20,6 +20,7 @@ mod ompl_log;
 mod optimal;
 mod parameters;
 mod path_optimisation;
+mod picture;
 mod pinned_paths;
 mod planner;
 mod recording;

@@ -603,6 +603,7 @@ fn tree_frame<'a>(
         rewritten,
         value_range: (0.0, 30.0),
         width_px,
+        alpha: 1.0,
     };
     frame
 }

@@ -61,6 +61,7 @@ fn frame<'a>(
         rewritten,
         value_range: (0.0, 3.0),
         width_px: 1.5,
+        alpha: 1.0,
     };
     f
 }

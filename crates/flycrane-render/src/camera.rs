@@ -86,6 +86,28 @@ impl Camera {
         self.distance = hi;
     }
 
+    /// An eye at `from` looking at `at` with vertical field of view `fov_y` (the elevation
+    /// kept short of the poles; an eye on the target stands 1 m back).
+    pub fn looking(from: Vec3, at: Vec3, fov_y: f32) -> Self {
+        let back = from - at;
+        let distance = back.length();
+        if distance < 1e-6 {
+            return Self {
+                target: at,
+                distance: 1.0,
+                fov_y,
+                ..Self::default()
+            };
+        }
+        Self {
+            target: at,
+            distance,
+            yaw: back.y.atan2(back.x),
+            pitch: (back.z / distance).asin().clamp(-PITCH_LIMIT, PITCH_LIMIT),
+            fov_y,
+        }
+    }
+
     /// The smaller of the half fields of view (vertical, horizontal), radians.
     fn half_fov_min(&self, aspect: f32) -> f32 {
         let half_v = self.fov_y * 0.5;
@@ -167,6 +189,17 @@ impl Camera {
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn looking_puts_the_eye_where_asked() {
+        let (from, at) = (Vec3::new(3.0, -8.0, 5.0), Vec3::new(1.0, 2.0, 0.5));
+        let c = Camera::looking(from, at, 0.7);
+        assert!((c.eye() - from).length() < 1e-4, "{:?}", c.eye());
+        assert_eq!(c.target, at);
+        let on = Camera::looking(at, at, 0.7);
+        assert!((on.distance - 1.0).abs() < 1e-6);
+    }
+
     use super::*;
 
     fn corners(min: Vec3, max: Vec3) -> Vec<Vec3> {

@@ -138,6 +138,9 @@ pub struct TreeLines<'a> {
     pub value_range: (f32, f32),
     /// Line width, pixels.
     pub width_px: f32,
+    /// Opacity, 0..=1: below 1 the tree is drawn faint and writes no depth, so that what is
+    /// drawn after it (the path) stays whole on top.
+    pub alpha: f32,
 }
 
 impl TreeLines<'_> {
@@ -148,6 +151,7 @@ impl TreeLines<'_> {
         rewritten: &[],
         value_range: (0.0, 1.0),
         width_px: 1.0,
+        alpha: 1.0,
     };
 }
 

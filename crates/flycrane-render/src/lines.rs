@@ -211,12 +211,16 @@ pub struct Lines {
     colored: wgpu::RenderPipeline,
     colored_no_depth_write: wgpu::RenderPipeline,
     tree_pipeline: wgpu::RenderPipeline,
+    /// The tree drawn faint (alpha below 1): it writes no depth.
+    faint_tree_pipeline: wgpu::RenderPipeline,
     tree_outline_pipeline: wgpu::RenderPipeline,
     frame_buffer: Option<(wgpu::Buffer, u64)>,
     /// The tree's buffer.
     pub tree: TreeBuffer,
     /// Ranges of the frame buffer to draw, in order, and whether each writes depth.
     ranges: Vec<(std::ops::Range<u32>, bool)>,
+    /// This frame's tree is faint (drawn with `faint_tree_pipeline`).
+    tree_faint: bool,
 }
 
 fn instance_layout(
@@ -309,6 +313,12 @@ impl Lines {
         let colored_no_depth_write =
             make("lines (no depth write)", "vs_lines", line_layout(), false);
         let tree_pipeline = make("tree", "vs_tree", tree_layout(&tree_attributes), true);
+        let faint_tree_pipeline = make(
+            "faint tree",
+            "vs_tree",
+            tree_layout(&tree_attributes),
+            false,
+        );
         let tree_outline_pipeline = make(
             "tree outline",
             "vs_tree_outline",
@@ -319,10 +329,12 @@ impl Lines {
             colored,
             colored_no_depth_write,
             tree_pipeline,
+            faint_tree_pipeline,
             tree_outline_pipeline,
             frame_buffer: None,
             tree: TreeBuffer::new(device, TREE_INITIAL_CAPACITY),
             ranges: Vec::new(),
+            tree_faint: false,
         }
     }
 
@@ -337,6 +349,7 @@ impl Lines {
         tree: &TreeLines<'_>,
     ) {
         self.tree.sync(device, queue, tree);
+        self.tree_faint = tree.alpha < 1.0;
         self.ranges.clear();
         let total: usize = batches.iter().map(|(b, _)| b.len()).sum();
         if total == 0 {
@@ -387,7 +400,11 @@ impl Lines {
             pass.set_pipeline(&self.tree_outline_pipeline);
             pass.draw(vertices.clone(), instances.clone());
         }
-        pass.set_pipeline(&self.tree_pipeline);
+        pass.set_pipeline(if self.tree_faint {
+            &self.faint_tree_pipeline
+        } else {
+            &self.tree_pipeline
+        });
         pass.draw(vertices, instances);
     }
 

@@ -14,10 +14,11 @@ pub struct OverlayRenderer {
 
 /// egui pixels per point for a target of `size` pixels: text scales with the picture's
 /// height, and shrinks in a narrow one (a compare view, half a window wide) so that the panel
-/// (about 280 points wide) keeps to about two fifths of the width.
+/// (about 280 points wide) keeps to about two fifths of the width, up to the largest
+/// picture (8192 pixels: 11.7 pixels per point).
 pub fn pixels_per_point(size: [u32; 2]) -> f32 {
     let [w, h] = size.map(|v| v as f32);
-    (h / 600.0).min(w / 700.0).clamp(0.5, 2.5)
+    (h / 600.0).min(w / 700.0).clamp(0.5, 14.0)
 }
 
 /// Records the painting of egui's `primitives` (their buffers already updated) by `renderer`
@@ -243,6 +244,7 @@ mod tests {
         assert!(half < pixels_per_point([1100, 800]));
         assert!(280.0 * half <= 0.41 * 550.0, "{half}");
         assert_eq!(pixels_per_point([100, 100]), 0.5);
-        assert_eq!(pixels_per_point([8000, 8000]), 2.5);
+        // At 8000 pixels the panel keeps its share of the picture, not a corner's.
+        assert_eq!(pixels_per_point([8000, 8000]), 8000.0 / 700.0);
     }
 }

@@ -254,7 +254,7 @@ impl Renderer {
                 frame.tree.width_px,
                 LINE_DEPTH_BIAS,
                 frame.tree_outline.map_or(0.0, |o| o.width_px),
-                0.0,
+                frame.tree.alpha.clamp(0.0, 1.0),
             ],
             tree_outline_color: frame.tree_outline.map_or([0.0; 4], |o| o.color),
         };

@@ -38,7 +38,10 @@ impl LayerKey {
         floats(&mut h, &frame.light_towards.to_array());
         let t = &frame.tree;
         t.id.hash(&mut h);
-        floats(&mut h, &[t.value_range.0, t.value_range.1, t.width_px]);
+        floats(
+            &mut h,
+            &[t.value_range.0, t.value_range.1, t.width_px, t.alpha],
+        );
         match frame.tree_outline {
             Some(o) => {
                 1u8.hash(&mut h);

@@ -125,6 +125,10 @@ pub struct FrameBuilder {
     /// Where the world axes start (the grid's first corner).
     axes_at: Vec3,
     view_box: (Vec3, Vec3),
+    /// How far the robots reach above the platform (the longest cable and a robot), m.
+    reach: f32,
+    /// Each obstacle's box (world), in `obstacles`' order.
+    obstacle_boxes: Vec<(Vec3, Vec3)>,
 }
 
 impl FrameBuilder {
@@ -173,6 +177,18 @@ impl FrameBuilder {
             GRID_WIDTH_PX,
         );
         let axes_at = Vec3::new(gmin[0].ceil(), gmin[1].ceil(), 0.0);
+        let obstacle_boxes = obstacles
+            .iter()
+            .map(|(g, m)| {
+                let world = g
+                    .positions
+                    .iter()
+                    .map(|p| m.transform_point3(Vec3::from(*p)));
+                world.fold((Vec3::INFINITY, Vec3::NEG_INFINITY), |(lo, hi), w| {
+                    (lo.min(w), hi.max(w))
+                })
+            })
+            .collect();
         grid.extend(world_axes(axes_at));
         Self {
             name: scene.name.clone(),
@@ -188,6 +204,45 @@ impl FrameBuilder {
             grid,
             axes_at,
             view_box: (view_min, view_max),
+            reach: reach + scene.robot_radius as f32,
+            obstacle_boxes,
+        }
+    }
+
+    /// The box a picture of the platform at `points` frames: the points, the robots above
+    /// them and the ground below, with a margin of half the robots' reach around.
+    pub fn focus_box(&self, points: &[[f32; 3]]) -> (Vec3, Vec3) {
+        let Some((lo, hi)) = crate::views::framing::bounds(points) else {
+            return self.view_box;
+        };
+        let side = Vec3::new(self.reach * 0.5, self.reach * 0.5, 0.0);
+        (
+            (lo - side).with_z(0.0f32.min(lo.z)),
+            hi + side + Vec3::Z * self.reach,
+        )
+    }
+
+    /// Makes see-through each obstacle that stands between `frame`'s eye and one of the
+    /// platform positions `points` (or the robots above them), unless the point lies inside
+    /// it: a test on the obstacle's box, so a concave one may be see-through where it would
+    /// only nearly hide them. The obstacles are the meshes after the ground, as
+    /// [`Self::frame`] lays them out.
+    pub fn reveal(&self, frame: &mut FrameDesc<'_>, points: &[[f32; 3]]) {
+        let eye = frame.camera.eye();
+        let targets: Vec<Vec3> = points
+            .iter()
+            .flat_map(|p| {
+                let p = Vec3::from(*p);
+                [p, p + Vec3::Z * self.reach * 0.8]
+            })
+            .collect();
+        for (k, &(lo, hi)) in self.obstacle_boxes.iter().enumerate() {
+            let hides = targets
+                .iter()
+                .any(|&t| !inside(t, lo, hi) && segment_meets_box(eye, t, lo, hi));
+            if let (true, Some(mesh)) = (hides, frame.meshes.get_mut(k + 1)) {
+                mesh.color[3] = SEE_THROUGH_ALPHA;
+            }
         }
     }
 
@@ -311,7 +366,8 @@ impl FrameBuilder {
 
     /// The frame.
     pub fn frame<'a>(&self, content: &FrameContent<'a>) -> FrameDesc<'a> {
-        let scale = (content.height_px as f32 / 720.0).clamp(0.6, 3.0);
+        // Line widths follow the picture's height, up to the largest (8192 pixels).
+        let scale = (content.height_px as f32 / 720.0).clamp(0.6, 12.0);
         let mut meshes = vec![MeshInstance {
             geometry: Arc::clone(&self.ground.0),
             world_from_model: self.ground.1,
@@ -459,6 +515,38 @@ impl FrameBuilder {
 
 /// The world axes from `at` (the grid's first corner, where the scene does not hide them),
 /// [`GRID_SPACING_M`] long, a hair above the ground.
+/// The opacity of an obstacle that would hide the start, the goal or the path in a picture.
+const SEE_THROUGH_ALPHA: f32 = 0.3;
+
+/// Whether `p` lies in the box `lo`..`hi`.
+fn inside(p: Vec3, lo: Vec3, hi: Vec3) -> bool {
+    p.cmpge(lo).all() && p.cmple(hi).all()
+}
+
+/// Whether the segment from `a` to `b` meets the box `lo`..`hi` (the slab test).
+fn segment_meets_box(a: Vec3, b: Vec3, lo: Vec3, hi: Vec3) -> bool {
+    let d = b - a;
+    let (mut t0, mut t1) = (0.0f32, 1.0f32);
+    for k in 0..3 {
+        if d[k].abs() < 1e-9 {
+            if a[k] < lo[k] || a[k] > hi[k] {
+                return false;
+            }
+            continue;
+        }
+        let (mut near, mut far) = ((lo[k] - a[k]) / d[k], (hi[k] - a[k]) / d[k]);
+        if near > far {
+            std::mem::swap(&mut near, &mut far);
+        }
+        t0 = t0.max(near);
+        t1 = t1.min(far);
+        if t0 > t1 {
+            return false;
+        }
+    }
+    true
+}
+
 fn world_axes(at: Vec3) -> impl Iterator<Item = LineSegment> {
     let origin = at + Vec3::Z * 0.005;
     [Vec3::X, Vec3::Y, Vec3::Z]

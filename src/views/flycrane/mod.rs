@@ -35,6 +35,14 @@ impl View for FlyCraneProblem {
         builder.camera(aspect)
     }
 
+    fn focus_box(builder: &FrameBuilder, focus: &[[f32; 3]]) -> (Vec3, Vec3) {
+        builder.focus_box(focus)
+    }
+
+    fn reveal(builder: &FrameBuilder, frame: &mut FrameDesc<'_>, focus: &[[f32; 3]]) {
+        builder.reveal(frame, focus);
+    }
+
     fn frame<'a>(
         &'a self,
         builder: &'a FrameBuilder,

@@ -22,7 +22,7 @@ impl CostMapFrameBuilder {
 
     /// The frame.
     pub fn frame<'a>(&self, content: &CostMapContent<'a>) -> FrameDesc<'a> {
-        let px = (content.height_px as f32 / 720.0).clamp(0.6, 3.0);
+        let px = (content.height_px as f32 / 720.0).clamp(0.6, 12.0);
         let mut meshes = vec![
             MeshInstance {
                 geometry: Arc::clone(&self.surface),
