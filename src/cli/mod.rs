@@ -92,8 +92,10 @@ enum Command {
     View(ViewArgs),
     /// Print the statics, validity and cost of one configuration as JSON.
     ///
-    /// Keys: robots (3x3, m), tensions (f0, 6, N), tension_min and tension_max (6 each, N),
-    /// thrust_max (3, N), feasible (statics only), collision_free, valid (feasible, in bounds
+    /// Keys: robots (3x3, m), tensions (f0, 6, N), tension_lowest and tension_highest (each
+    /// cable's over the wrench ellipsoid, 6 each, N: to hold against the scene's tension_min
+    /// and tension_max), thrust_highest (each robot's required, 3, N: against max_thrust),
+    /// feasible (statics only), collision_free, valid (feasible, in bounds
     /// and collision-free), cost (null where infeasible) and violations (each failed
     /// constraint, named).
     ///

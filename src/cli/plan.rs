@@ -239,4 +239,8 @@ rises), IC the integral of c over the path's length{}; cost: MW + w x length, un
             format!(" ({})", unit.trim())
         }
     );
+    let meaning = problem.cost_meaning();
+    if !meaning.is_empty() {
+        println!("  {} cost: {meaning}", problem.cost_kind());
+    }
 }

@@ -49,9 +49,9 @@ fn listed_subcommands(help: &str) -> Vec<String> {
 const REPORT_KEYS: [&str; 10] = [
     "robots",
     "tensions",
-    "tension_min",
-    "tension_max",
-    "thrust_max",
+    "tension_lowest",
+    "tension_highest",
+    "thrust_highest",
     "feasible",
     "collision_free",
     "valid",
@@ -138,9 +138,9 @@ fn inspect_builtin_prints_exactly_the_documented_keys() {
     }
     for (key, n) in [
         ("tensions", 6),
-        ("tension_min", 6),
-        ("tension_max", 6),
-        ("thrust_max", 3),
+        ("tension_lowest", 6),
+        ("tension_highest", 6),
+        ("thrust_highest", 3),
     ] {
         let list = map[key]
             .as_array()

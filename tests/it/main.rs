@@ -10,6 +10,7 @@ mod cli;
 mod collision;
 mod cost_slice;
 mod costmap;
+mod doc_outputs;
 mod example_planner;
 mod first_hour;
 mod flycrane_space;

@@ -136,7 +136,7 @@ def test_evaluate_shapes_dtypes_and_inspect_values(rescue):
         assert (math.isnan(r["cost"][k]) and i["cost"] is None) or r["cost"][k] == i["cost"]
         if i["tensions"] is not None:
             assert list(r["tensions"][k]) == i["tensions"]
-            assert list(r["thrusts"][k]) == i["thrust_max"]
+            assert list(r["thrusts"][k]) == i["thrust_highest"]
     # Not C-contiguous, and integers: converted.
     np.testing.assert_array_equal(rescue.evaluate(np.asfortranarray(q))["cost"], r["cost"])
     assert rescue.evaluate([[0, -5, 1, 0, 0, 0, 55, 55, 55]])["valid"][0]

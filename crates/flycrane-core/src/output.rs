@@ -112,14 +112,15 @@ impl Output {
 }
 
 /// A temporary file in `dir` that becomes a file as readable as one made by `File::create`
-/// (a temporary file is private to its owner until then): what a file written whole is
+/// (0666 less the user's umask; a temporary file is private to its owner until then): what a file written whole is
 /// written to before it is renamed into place (`persist`). Its errors do not name the
 /// temporary file, which the user never asked for.
 pub fn temporary(dir: &Path) -> std::io::Result<tempfile::NamedTempFile> {
     let mut builder = tempfile::Builder::new();
     builder.prefix(".flycrane-");
     #[cfg(unix)]
-    builder.permissions(std::os::unix::fs::PermissionsExt::from_mode(0o644));
+    // 0666 less the umask, as `open(2)` applies it: what `File::create` would give.
+    builder.permissions(std::os::unix::fs::PermissionsExt::from_mode(0o666));
     builder.tempfile_in(dir).map_err(plain)
 }
 
@@ -158,15 +159,14 @@ mod tests {
 
     #[cfg(unix)]
     #[test]
-    fn a_file_written_whole_is_readable_by_all() {
+    fn a_file_written_whole_has_the_mode_the_umask_gives() {
         use std::os::unix::fs::PermissionsExt;
         let dir = tempfile::tempdir().expect("a temporary folder");
         let path = dir.path().join("p.json");
         write_whole(&path, "--out", b"{}").expect("written");
-        let mode = std::fs::metadata(&path)
-            .expect("the file")
-            .permissions()
-            .mode();
-        assert_eq!(mode & 0o777, 0o644);
+        let mode = |p: &Path| std::fs::metadata(p).expect("the file").permissions().mode() & 0o777;
+        let plain = dir.path().join("plain");
+        std::fs::File::create(&plain).expect("a plain file");
+        assert_eq!(mode(&path), mode(&plain), "as File::create makes it");
     }
 }

@@ -181,6 +181,11 @@ pub trait Problem: Send + Sync + 'static {
     /// The cost's name in summaries (`normalized`, `paper`, the map's).
     fn cost_kind(&self) -> &'static str;
 
+    /// What the cost's numbers mean, in one line, for summaries' legends (none by default).
+    fn cost_meaning(&self) -> &'static str {
+        ""
+    }
+
     /// The planning space.
     fn space(&self) -> &Arc<Self::Space>;
 

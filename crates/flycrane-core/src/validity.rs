@@ -28,11 +28,16 @@ pub struct Inspection {
     pub robots: [[f64; 3]; 3],
     /// `f0`, N.
     pub tensions: Option<[f64; 6]>,
-    /// `t_min`, N.
+    /// `t_min`, N: each cable's lowest tension over the wrench ellipsoid (JSON
+    /// `tension_lowest`: computed, not the scene's limit `tension_min`).
+    #[serde(rename = "tension_lowest")]
     pub tension_min: Option<[f64; 6]>,
-    /// `t_max`, N.
+    /// `t_max`, N: each cable's highest tension (JSON `tension_highest`).
+    #[serde(rename = "tension_highest")]
     pub tension_max: Option<[f64; 6]>,
-    /// `m_ij`, N.
+    /// `m_ij`, N: each robot's highest required thrust (JSON `thrust_highest`: computed,
+    /// not the scene's limit `max_thrust`).
+    #[serde(rename = "thrust_highest")]
     pub thrust_max: Option<[f64; 3]>,
     /// Statically feasible (Eq. 5–7 and a regular `J`).
     pub feasible: bool,

@@ -27,6 +27,20 @@ impl CostKind {
         }
     }
 
+    /// What its numbers mean, in one line (why a normalized cost runs from about 1e7 to 1e10).
+    pub fn meaning(self) -> &'static str {
+        match self {
+            CostKind::Paper => {
+                "c(q) = 1 / the product of the 15 margins of Eq. 8 (6 cables' low and high\n          \
+                 tension margins, 3 robots' thrust margins), in N^-15"
+            }
+            CostKind::Normalized => {
+                "c(q) = 1 / the product of the 15 margins of Eq. 8, each a fraction of its \
+                 range\n          (all at a third makes 3^15 = 1.4e7; tighter ones 1e8 to 1e10)"
+            }
+        }
+    }
+
     /// Parses the scene-file spelling.
     pub fn from_name(name: &str) -> Option<Self> {
         match name {

@@ -173,6 +173,10 @@ impl Problem for FlyCraneProblem {
         self.scene.crane.params().cost_kind.name()
     }
 
+    fn cost_meaning(&self) -> &'static str {
+        self.scene.crane.params().cost_kind.meaning()
+    }
+
     fn space(&self) -> &Arc<FlyCraneSpace> {
         &self.space
     }
