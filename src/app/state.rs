@@ -92,6 +92,8 @@ pub struct ViewerState<D: View> {
     pub camera: Camera,
     /// A note for the user (a parameter that applies on reset, a refused value), shown once.
     pub notice: Option<String>,
+    /// The file the played-back path came from, while it is the one shown (`view --path`).
+    path_file: Option<String>,
 }
 
 impl<D: View> ViewerState<D> {
@@ -132,6 +134,7 @@ impl<D: View> ViewerState<D> {
             generation: 1,
             show_smoothed: true,
             notice: None,
+            path_file: None,
             domain,
         })
     }
@@ -236,7 +239,19 @@ impl<D: View> ViewerState<D> {
 
     /// Expand continuously.
     pub fn run(&mut self) {
+        // A path the planner finds replaces the one played back from a file.
+        self.path_file = None;
         self.send(Command::Run);
+    }
+
+    /// The file the played-back path came from (`view --path`), while it is shown.
+    pub fn path_file(&self) -> Option<&str> {
+        self.path_file.as_deref()
+    }
+
+    /// Names the file the path just loaded ([`Self::load_path_json`]) came from.
+    pub fn set_path_file(&mut self, name: impl Into<String>) {
+        self.path_file = Some(name.into());
     }
 
     /// Stop expanding.
@@ -267,6 +282,7 @@ impl<D: View> ViewerState<D> {
     /// trees are cleared (the renderer's buffer starts over for each new tree's id). With an
     /// invalid start or goal nothing changes and the error says which.
     pub fn reset(&mut self) -> Result<(), ViewerError> {
+        self.path_file = None;
         let algorithms = if self.compare {
             vec![self.versus, self.algorithm()]
         } else {

@@ -69,6 +69,8 @@ pub trait OpenViewer: Any {
         &mut self,
         text: &str,
     ) -> Result<Option<String>, crate::planning::PathFileError>;
+    /// Names the file the loaded path came from (the playback panel shows it).
+    fn set_path_file(&mut self, name: String);
     /// The side panel's contents and the shortcuts; a scene file asked for lands in `open`.
     fn controls_ui(
         &mut self,
@@ -172,6 +174,9 @@ impl<P: ProblemUi> OpenViewer for ViewerState<P> {
         text: &str,
     ) -> Result<Option<String>, crate::planning::PathFileError> {
         ViewerState::load_path_json(self, text)
+    }
+    fn set_path_file(&mut self, name: String) {
+        ViewerState::set_path_file(self, name);
     }
     fn controls_ui(
         &mut self,

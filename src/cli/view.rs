@@ -61,6 +61,7 @@ set); render a picture instead with --render OUT.png, or run under a virtual dis
             .open_mut()
             .load_path_json(&text)
             .map_err(|e| anyhow!("argument --path: {}: {e}", path.display()))?;
+        viewer.open_mut().set_path_file(path.display().to_string());
         if let Some(why) = invalid {
             eprintln!("note: argument --path: {}: {why}", path.display());
         }

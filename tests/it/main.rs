@@ -19,6 +19,7 @@ mod model_properties;
 mod model_reference;
 mod ompl_log;
 mod optimal;
+mod panel_fit;
 mod parameters;
 mod path_optimisation;
 mod picture;

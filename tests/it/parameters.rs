@@ -177,11 +177,13 @@ fn every_slider_sets_its_parameter() {
             h.run();
         }
         let v = other_value(p);
-        let label = if p.live {
-            p.symbol.to_string()
-        } else {
-            format!("{} (at reset)", p.symbol)
-        };
+        // The symbol and the name in words (docs/usage.md §The viewer).
+        let label = format!(
+            "{} {}{}",
+            p.symbol,
+            p.name.replace('_', " "),
+            if p.live { "" } else { " (at reset)" }
+        );
         h.get_by_role_and_label(Role::Slider, &label)
             .set_value_accesskit(v);
         h.run();
@@ -232,11 +234,17 @@ fn the_viewer_shows_only_the_sliders_its_planners_read() {
     let mut state = ViewerState::new(scene(), Algorithm::Trrt, 1).expect("valid ends");
     state.set_compare(true).expect("compare mode");
     let labels = slider_labels(state);
-    for want in ["δ (RRT)", "δ (T-RRT)", "T_rate (T-RRT)"] {
+    for want in [
+        "δ step (RRT)",
+        "δ step (T-RRT)",
+        "T_rate temperature rate (T-RRT)",
+    ] {
         assert!(labels.iter().any(|l| l == want), "{want} in {labels:?}");
     }
     assert!(
-        !labels.iter().any(|l| l.starts_with("T_rate (RRT")),
+        !labels
+            .iter()
+            .any(|l| l.starts_with("T_rate temperature rate (RRT")),
         "{labels:?}"
     );
 }
@@ -256,7 +264,7 @@ fn in_compare_mode_a_side_s_slider_sets_that_side_only() {
             (ViewerUi::default(), Viewer::new(state)),
         );
     h.run();
-    h.get_by_role_and_label(Role::Slider, "δ (RRT)")
+    h.get_by_role_and_label(Role::Slider, "δ step (RRT)")
         .set_value_accesskit(0.5);
     h.run();
     let viewer = h.into_state().1;

@@ -96,10 +96,10 @@ fn moving_the_t_rate_slider_changes_the_running_planners_parameter() {
     wait_for(fc_mut(&mut h.state_mut().1), "the planner to run", |s| {
         expansions(s) > 0 && s.is_running()
     });
-    h.get_by_role_and_label(Role::Slider, "T_rate")
+    h.get_by_role_and_label(Role::Slider, "T_rate temperature rate")
         .set_value_accesskit(3.5);
     h.run();
-    h.get_by_role_and_label(Role::Slider, "ρ")
+    h.get_by_role_and_label(Role::Slider, "ρ refinement ratio")
         .set_value_accesskit(0.4);
     h.run();
     let mut state = into_fc(h.into_state());
@@ -271,7 +271,7 @@ fn a_solution_is_drawn_and_played_back() {
 #[test]
 fn a_parameter_fixed_at_creation_waits_for_the_reset() {
     let mut h = harness(app());
-    h.get_by_role_and_label(Role::Slider, "T_init (at reset)")
+    h.get_by_role_and_label(Role::Slider, "T_init initial temperature (at reset)")
         .set_value_accesskit(1e-3);
     h.run();
     let mut state = into_fc(h.into_state());
@@ -354,13 +354,13 @@ fn compare_mode_runs_rrt_beside_t_rrt_on_the_same_seed() {
         |s| s.runs().iter().all(|r| r.metrics().is_some()),
     );
     h.run();
-    // The stats side by side, with the paths' costs.
+    // The stats, a table per run under its planner, with the paths' costs.
     assert!(
         h.get_all_by_label("RRT").count() >= 2,
-        "a column and the planner choice"
+        "a table's heading and the planner choice"
     );
     assert!(h.get_all_by_label("T-RRT").count() >= 2);
-    h.get_by_label("MW");
+    assert_eq!(h.get_all_by_label("MW").count(), 2, "each run's MW");
     let state = fc(&h.state().1);
     let work: Vec<f64> = state
         .runs()

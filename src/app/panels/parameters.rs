@@ -67,12 +67,20 @@ fn parameter_ui<D: View>(
     let Some((low, high)) = p.slider else {
         return;
     };
-    let when = format!("{}{only}", if p.live { "" } else { " (at reset)" });
+    // The symbol and its name in words on a line of their own, above the slider, so that
+    // neither is cut off at the panel's width.
+    let name = format!(
+        "{} {}{only}{}",
+        p.symbol,
+        p.name.replace('_', " "),
+        if p.live { "" } else { " (at reset)" }
+    );
     let set = |state: &mut ViewerState<D>, v: f64| match side {
         Some((k, _)) => state.set_side_parameter(k, p.name, v),
         None => state.set_parameter(p.name, v),
     };
     let help = format!("{}: {}; allowed {}", p.name, p.help, p.range_text());
+    let label = ui.label(RichText::new(&name).small()).on_hover_text(&help);
     ui.horizontal(|ui| {
         let mut unlimited = value.is_infinite();
         if p.infinite {
@@ -88,13 +96,11 @@ fn parameter_ui<D: View>(
                 return;
             }
             if unlimited {
-                ui.label(format!("{}{when}", p.symbol)).on_hover_text(&help);
+                ui.label("no limit").on_hover_text(&help);
                 return;
             }
         }
-        let mut slider = egui::Slider::new(&mut value, low..=high)
-            .logarithmic(p.log_scale)
-            .text(format!("{}{when}", p.symbol));
+        let mut slider = egui::Slider::new(&mut value, low..=high).logarithmic(p.log_scale);
         let unit = if p.unit == "m" {
             state.domain().length_unit()
         } else {
@@ -109,7 +115,11 @@ fn parameter_ui<D: View>(
         if p.log_scale {
             slider = slider.custom_formatter(|v, _| format!("{v:.2e}"));
         }
-        if ui.add(slider).on_hover_text(&help).changed()
+        if ui
+            .add(slider)
+            .labelled_by(label.id)
+            .on_hover_text(&help)
+            .changed()
             && let Err(e) = set(state, value)
         {
             state.notice = Some(format!("{}: {e}", p.symbol));

@@ -14,7 +14,25 @@ pub struct PlannerControls;
 impl PlannerControls {
     /// The planner choice, the run buttons and step-by-step mode.
     pub fn ui<D: View>(&self, ui: &mut egui::Ui, state: &mut ViewerState<D>) {
+        // Left before right, as the views stand; a planner's name is never broken inside
+        // its button: a button that does not fit goes to the next line whole.
+        if state.is_comparing() {
+            ui.horizontal_wrapped(|ui| {
+                ui.style_mut().wrap_mode = Some(egui::TextWrapMode::Extend);
+                ui.label("left");
+                let mut versus = state.versus();
+                for a in crate::planners::all() {
+                    ui.push_id("versus", |ui| {
+                        ui.selectable_value(&mut versus, a, a.label())
+                    });
+                }
+                if let Err(e) = state.set_versus(versus) {
+                    state.notice = Some(e.to_string());
+                }
+            });
+        }
         ui.horizontal_wrapped(|ui| {
+            ui.style_mut().wrap_mode = Some(egui::TextWrapMode::Extend);
             ui.label(if state.is_comparing() {
                 "right"
             } else {
@@ -30,20 +48,6 @@ impl PlannerControls {
                 state.notice = None;
             }
         });
-        if state.is_comparing() {
-            ui.horizontal_wrapped(|ui| {
-                ui.label("left");
-                let mut versus = state.versus();
-                for a in crate::planners::all() {
-                    ui.push_id("versus", |ui| {
-                        ui.selectable_value(&mut versus, a, a.label())
-                    });
-                }
-                if let Err(e) = state.set_versus(versus) {
-                    state.notice = Some(e.to_string());
-                }
-            });
-        }
         let mut compare = state.is_comparing();
         if ui
             .checkbox(&mut compare, "compare")

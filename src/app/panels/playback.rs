@@ -79,12 +79,18 @@ impl PlaybackPanel {
         };
         let (mut fraction, playing) = (playback.fraction, playback.playing);
         ui.label(RichText::new("Path playback").strong());
+        if let Some(file) = state.path_file() {
+            ui.label(RichText::new(format!("from {file}")).small());
+        }
+        // The slider's name on its own line, so that it fits the panel's width.
+        let label = ui.label(RichText::new("along the path").small());
         ui.horizontal(|ui| {
             if ui.button(if playing { "Stop" } else { "Play" }).clicked() {
                 state.toggle_playback();
             }
             if ui
-                .add(egui::Slider::new(&mut fraction, 0.0..=1.0).text("along the path"))
+                .add(egui::Slider::new(&mut fraction, 0.0..=1.0))
+                .labelled_by(label.id)
                 .changed()
             {
                 state.set_playback(fraction);

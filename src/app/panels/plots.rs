@@ -54,7 +54,9 @@ impl PlotsPanel {
             }
         });
         if runs.iter().any(|r| !r.progress().is_empty()) {
-            ui.label(RichText::new("best path cost (MW + w x length) against log10 time since the planner started (s)").small());
+            ui.label(
+                RichText::new("best path cost (MW + w x length) against time (s, log10)").small(),
+            );
             small_plot("best cost", "log10 cost").show(ui, |plot| {
                 for (k, run) in runs.iter().enumerate() {
                     plot.line(egui_plot::Line::new(

@@ -13,7 +13,25 @@ impl StatsPanel {
     /// The live statistics of each run (side by side in compare mode) and, once found, its
     /// path's costs.
     pub fn ui<D: View>(&self, ui: &mut egui::Ui, state: &ViewerState<D>) {
-        let runs = state.runs();
+        // In compare mode one table per run, one under the other: two columns of numbers
+        // side by side do not fit the panel's width.
+        let count = state.runs().len();
+        for k in 0..count {
+            table(ui, state, if count > 1 { Some(k) } else { None });
+        }
+    }
+}
+
+/// The statistics table of run `only` (headed by its planner), or of the one run.
+fn table<D: View>(ui: &mut egui::Ui, state: &ViewerState<D>, only: Option<usize>) {
+    {
+        let runs: Vec<_> = state
+            .runs()
+            .iter()
+            .enumerate()
+            .filter(|(k, _)| only.is_none_or(|o| o == *k))
+            .map(|(_, r)| r)
+            .collect();
         let stats: Vec<_> = runs.iter().map(|r| r.stats()).collect();
         let status: Vec<String> = runs
             .iter()
@@ -32,7 +50,7 @@ impl StatsPanel {
             .filter(|r| !matches!(r.finished(), None | Some(crate::planner::Outcome::Solved)))
             .filter_map(|r| {
                 let why = r.outcome_text()?;
-                Some(if runs.len() > 1 {
+                Some(if only.is_some() {
                     format!("{}: {why}", algorithm_title(r.algorithm()))
                 } else {
                     why
@@ -42,9 +60,9 @@ impl StatsPanel {
         // Full-size text in compare mode too: where two columns are wider than the panel,
         // the table scrolls sideways instead of shrinking.
         egui::ScrollArea::horizontal()
-            .id_salt("stats")
+            .id_salt(("stats", only))
             .show(ui, |ui| {
-                egui::Grid::new("stats")
+                egui::Grid::new(("stats", only))
                     .num_columns(runs.len() + 1)
                     .show(ui, |ui| {
                         let mut row = |name: &str, values: Vec<String>, strong: bool| {
@@ -55,7 +73,7 @@ impl StatsPanel {
                             }
                             ui.end_row();
                         };
-                        if runs.len() > 1 {
+                        if only.is_some() {
                             row(
                                 "",
                                 runs.iter()
@@ -102,7 +120,7 @@ impl StatsPanel {
                             "cost range",
                             each(&|s| {
                                 s.cost_bounds
-                                    .map_or("-".into(), |(lo, hi)| format!("{lo:.2e} .. {hi:.2e}"))
+                                    .map_or("-".into(), |(lo, hi)| format!("{lo:.1e}..{hi:.1e}"))
                             }),
                             false,
                         );
@@ -150,7 +168,18 @@ impl StatsPanel {
                             row("maxC", metric(&|m| m.max_cost), false);
                             row("MW", metric(&|m| m.mechanical_work), false);
                             row("IC", metric(&|m| m.integral_cost), false);
-                            row("length", metric(&|m| m.length), false);
+                            let unit = state.domain().length_unit();
+                            row(
+                                "length",
+                                runs.iter()
+                                    .map(|r| {
+                                        r.metrics().map_or("-".into(), |m| {
+                                            format!("{:.2} {unit}", m.length).trim().to_string()
+                                        })
+                                    })
+                                    .collect(),
+                                false,
+                            );
                         }
                     });
             });

@@ -1,0 +1,76 @@
+//! The side panel fits its width at the window sizes people use (1400x860, 1280x720), in
+//! each mode: one planner with its path played back, and compare mode with both paths.
+//! Measured on the laid-out widgets (`egui_kittest`): no label of the panel runs past its
+//! right edge, where it would be cut off.
+
+use egui::accesskit::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::{By, NodeT, Queryable};
+use flycrane::app::ui::PANEL_WIDTH;
+use flycrane::app::{Viewer, ViewerState, ViewerUi};
+use flycrane::planner::Algorithm;
+use flycrane::scene::builtin;
+use std::time::{Duration, Instant};
+
+/// The viewer on Rescue, its runs finished and smoothed (both, with `compare`).
+fn solved(compare: bool) -> Viewer {
+    let scene = builtin::rescue().expect("the built-in scene loads");
+    let mut state = ViewerState::new(scene, Algorithm::Trrt, 1).expect("valid ends");
+    if compare {
+        state.set_compare(true).expect("compare mode");
+    }
+    state.run();
+    let started = Instant::now();
+    while !state.runs().iter().all(|r| r.smoothed_path().is_some()) || state.playback().is_none() {
+        state.update();
+        assert!(
+            started.elapsed() < Duration::from_secs(30),
+            "no paths in 30 s"
+        );
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    Viewer::new(state)
+}
+
+/// The labels of the panel that run past its right edge, with their text and right edge.
+fn cut_off(viewer: Viewer, (width, height): (f32, f32)) -> Vec<(String, f32)> {
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(width, height))
+        .build_ui_state(
+            |ui, (view, viewer): &mut (ViewerUi, Viewer)| {
+                view.show(ui, viewer, &[]);
+            },
+            (ViewerUi::default(), viewer),
+        );
+    h.run();
+    h.run();
+    let labels: Vec<_> = h.query_all(By::new().role(Role::Label)).collect();
+    assert!(
+        labels.len() > 30,
+        "the panel has its labels: {}",
+        labels.len()
+    );
+    labels
+        .into_iter()
+        .filter(|n| n.rect().left() < PANEL_WIDTH)
+        .filter(|n| n.rect().right() > PANEL_WIDTH + 0.5)
+        .map(|n| {
+            let a = n.accesskit_node();
+            let text = a.label().or(a.value()).unwrap_or_default();
+            (format!("{text} at {:?}", n.rect()), n.rect().right())
+        })
+        .collect()
+}
+
+#[test]
+fn the_panel_fits_at_1400_by_860_and_1280_by_720_in_every_mode() {
+    for compare in [false, true] {
+        for size in [(1400.0, 860.0), (1280.0, 720.0)] {
+            let over = cut_off(solved(compare), size);
+            assert!(
+                over.is_empty(),
+                "at {size:?} (compare {compare}), past the panel's {PANEL_WIDTH} points: {over:?}"
+            );
+        }
+    }
+}
