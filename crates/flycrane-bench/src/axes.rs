@@ -199,6 +199,20 @@ pub fn legend_width<'a>(labels: impl IntoIterator<Item = &'a str>, size: u32) ->
     40 + (widest as f64 * size as f64 * 0.55) as u32
 }
 
+/// `root` (`width` pixels wide) split into the plotting area and, on its right, the room a
+/// legend of `legend` needs.
+pub fn split_for_legend<DB: DrawingBackend>(
+    root: &DrawingArea<DB, plotters::coord::Shift>,
+    legend: &[(String, RGBColor)],
+    width: u32,
+) -> (
+    DrawingArea<DB, plotters::coord::Shift>,
+    DrawingArea<DB, plotters::coord::Shift>,
+) {
+    let beside = legend_width(legend.iter().map(|l| l.0.as_str()), 14);
+    root.split_horizontally(width.saturating_sub(beside))
+}
+
 /// A legend, one line per `(label, colour)`, drawn in `area` (beside the plot) from its top.
 pub fn draw_legend_beside<DB: DrawingBackend>(
     area: &DrawingArea<DB, plotters::coord::Shift>,

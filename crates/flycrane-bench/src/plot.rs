@@ -3,7 +3,7 @@
 //! dashed; and the convergence figure of the anytime planners. Drawn by `plotters` into memory with a font embedded in the binary (so text renders
 //! on a machine with no system fonts), encoded as PNG. No file I/O here.
 
-use super::axes::{Axis, draw_legend_beside, legend_width, number};
+use super::axes::{Axis, draw_legend_beside, number, split_for_legend};
 use super::{Entry, PROFILE_STEPS, RangeLimits, Record, envelope};
 use plotters::prelude::*;
 use plotters::style::FontStyle;
@@ -129,13 +129,8 @@ fn draw_convergence(
     root.fill(&WHITE)?;
     let title = format!("{name}: median best path cost against time");
     let root = root.titled(&title, (family, 22))?;
-    let legend: Vec<(String, RGBColor)> = entries
-        .iter()
-        .enumerate()
-        .map(|(e, entry)| (entry.label(), COLOURS[e % COLOURS.len()]))
-        .collect();
-    let beside = legend_width(legend.iter().map(|l| l.0.as_str()), 14);
-    let (plot, key) = root.split_horizontally(size.0.saturating_sub(beside));
+    let legend = entry_legend(entries);
+    let (plot, key) = split_for_legend(&root, &legend, size.0);
     let mut chart = ChartBuilder::on(&plot)
         .margin(14)
         .x_label_area_size(40)
@@ -163,6 +158,15 @@ fn draw_convergence(
     draw_legend_beside(&key, &legend, family, 40)?;
     root.present()?;
     Ok(())
+}
+
+/// Each entry's label and colour, as the legend beside a figure lists them.
+fn entry_legend(entries: &[Entry]) -> Vec<(String, RGBColor)> {
+    entries
+        .iter()
+        .enumerate()
+        .map(|(e, entry)| (entry.label(), COLOURS[e % COLOURS.len()]))
+        .collect()
 }
 
 /// A planner's line in the legend.
@@ -207,13 +211,8 @@ fn draw(
     root.fill(&WHITE)?;
     let title = format!("{name}: tension and force ranges along the paths (Fig. 6)");
     let root = root.titled(&title, (family, 22))?;
-    let legend: Vec<(String, RGBColor)> = entries
-        .iter()
-        .enumerate()
-        .map(|(e, entry)| (entry.label(), COLOURS[e % COLOURS.len()]))
-        .collect();
-    let beside = legend_width(legend.iter().map(|l| l.0.as_str()), 14);
-    let (plots, key) = root.split_horizontally(size.0.saturating_sub(beside));
+    let legend = entry_legend(entries);
+    let (plots, key) = split_for_legend(&root, &legend, size.0);
     let panels = plots.split_evenly((2, 1));
     let (f_min, f_max, h) = (limits.tension_min, limits.tension_max, limits.thrust_max);
     let envelopes: Vec<_> = (0..entries.len())

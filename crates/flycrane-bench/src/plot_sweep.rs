@@ -7,7 +7,7 @@
 //! memory; no file I/O here.
 
 use super::anytime::median;
-use super::axes::{Axis, draw_legend_beside, legend_width};
+use super::axes::{Axis, draw_legend_beside, split_for_legend};
 use super::plot::{COLOURS, PlotError, font, png};
 use super::{Bench, Record};
 use plotters::prelude::*;
@@ -117,8 +117,7 @@ fn draw(
         .enumerate()
         .map(|(e, l)| (l.0.clone(), COLOURS[e % COLOURS.len()]))
         .collect();
-    let beside = legend_width(legend.iter().map(|l| l.0.as_str()), 14);
-    let (plots, key) = root.split_horizontally(size.0.saturating_sub(beside));
+    let (plots, key) = split_for_legend(&root, &legend, size.0);
     let panels = plots.split_evenly((1, 2));
     let xs = Axis::fitted(lines.iter().flat_map(|l| l.1.iter().map(|p| p.value)), true);
     let panel_specs: [(&str, Pick); 2] = [

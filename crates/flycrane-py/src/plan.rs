@@ -82,6 +82,13 @@ pub struct Plan {
     names: Vec<&'static str>,
 }
 
+impl Plan {
+    /// The path JSON's item `key`, as Python objects.
+    fn report_item<'py>(&self, py: Python<'py>, key: &str) -> PyResult<Bound<'py, PyAny>> {
+        json_loads(py, &self.data.json)?.get_item(key)
+    }
+}
+
 /// `v` (rows of `dim` numbers, flattened) as an (n, dim) array.
 fn rows<'py>(py: Python<'py>, v: &[f64], dim: usize) -> PyResult<Bound<'py, PyArray2<f64>>> {
     PyArray1::from_slice(py, v).reshape([v.len() / dim.max(1), dim])
@@ -112,25 +119,25 @@ impl Plan {
     /// mechanical_work, integral_cost, length, smoothing, ...
     #[getter]
     fn metrics<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        json_loads(py, &self.data.json)?.get_item("stats")
+        self.report_item(py, "stats")
     }
 
     /// The first path found (when, its cost and metrics), or None.
     #[getter]
     fn first_solution<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        json_loads(py, &self.data.json)?.get_item("first_solution")
+        self.report_item(py, "first_solution")
     }
 
     /// The parameters it ran with, by table name.
     #[getter]
     fn parameters<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        json_loads(py, &self.data.json)?.get_item("parameters")
+        self.report_item(py, "parameters")
     }
 
     /// Why it stopped (`solved`, `time limit`, ...).
     #[getter]
     fn outcome<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        json_loads(py, &self.data.json)?.get_item("outcome")
+        self.report_item(py, "outcome")
     }
 
     /// Each fall of the best path's cost: a (k, 4) array of time (s), expansions, nodes and
