@@ -1,0 +1,110 @@
+#!/usr/bin/env bash
+# Remakes the pictures the README and docs/ show, each with the command the docs give for it,
+# so that none goes stale: CI runs it (into a scratch folder) on every change, and a change to
+# what a picture shows runs it into the repository.
+#
+#   scripts/pictures.sh [--out DIR] [--all]
+#
+# --out DIR: write the pictures under DIR (assets/ and docs/images/ inside it) instead of the
+#            repository itself.
+# --all:     also the slow ones (minutes on 2 cores: 30 s anytime runs, Table I's 100 runs per
+#            scene); without it, those are listed and left as they are.
+#
+# FLYCRANE names the binary (default: target/release/flycrane, else target/debug/flycrane).
+# Needs a graphics adapter or Mesa's lavapipe; the window screenshots need xvfb-run (skipped,
+# and said so, where it is missing).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$PWD
+out=$root
+all=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --out) out=$2; shift 2 ;;
+    --all) all=1; shift ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
+    *) echo "scripts/pictures.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
+  esac
+done
+bin=${FLYCRANE:-}
+if [ -z "$bin" ]; then
+  for b in target/release/flycrane target/debug/flycrane; do
+    if [ -x "$b" ]; then bin=$root/$b; break; fi
+  done
+fi
+if [ -z "$bin" ] || [ ! -x "$bin" ]; then
+  echo "scripts/pictures.sh: no flycrane binary: cargo build --release first, or set FLYCRANE" >&2
+  exit 2
+fi
+mkdir -p "$out/assets" "$out/docs/images"
+export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d)}
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+made=()
+fly() { "$bin" "$@" 2>&1 | grep -v '^adapter: ' || return "${PIPESTATUS[0]}"; }
+pic() { local name=$1; shift; fly "$@"; made+=("$name"); }
+
+# The scenes (README, docs/usage.md §Pictures).
+for s in rescue open slot puzzle; do
+  pic "assets/scene_$s.png" view "scenes/$s.toml" --render "$out/assets/scene_$s.png" \
+    --width 960 --height 540 --seed 1
+done
+# Teaching (docs/teaching.md).
+pic assets/teach_ridges.png view scenes/ridges.toml --render "$out/assets/teach_ridges.png" \
+  --compare --width 800 --height 540
+pic assets/teach_narrow_valley.png view scenes/narrow_valley.toml \
+  --render "$out/assets/teach_narrow_valley.png" --compare --width 800 --height 540 --seed 4
+# Renders after the framing (docs/usage.md §Pictures).
+pic docs/images/render_puzzle_atrrt_after.png view scenes/puzzle.toml --planner atrrt \
+  --render "$out/docs/images/render_puzzle_atrrt_after.png" --width 960 --height 540
+pic docs/images/render_slot_after.png view scenes/slot.toml \
+  --render "$out/docs/images/render_slot_after.png" --width 960 --height 540
+pic docs/images/render_slot_compare_after.png view scenes/slot.toml --compare \
+  --render "$out/docs/images/render_slot_compare_after.png" --width 640 --height 400
+# A film (README).
+pic assets/ridges_rrt_vs_trrt.gif view scenes/ridges.toml --compare \
+  --record "$out/assets/ridges_rrt_vs_trrt.gif" --fps 8 --duration 6 --width 640 --height 270
+# The benchmark's figures (docs/usage.md §bench).
+fly bench scenes/slot.toml --sweep temperature_rate=0.1,0.5,1 --runs 4 --max-time 10 \
+  --out "$scratch/sw" --quiet > /dev/null
+cp "$scratch/sw/sweep_temperature_rate.png" "$out/docs/images/sweep_temperature_rate_after.png"
+made+=(docs/images/sweep_temperature_rate_after.png)
+fly bench scenes/slot.toml --planners trrt,atrrt --runs 4 --max-time 5 --out "$scratch/cv" \
+  --quiet > /dev/null
+cp "$scratch/cv/convergence_slot.png" "$out/docs/images/convergence_slot_after.png"
+cp "$scratch/cv/fig6_slot.png" "$out/docs/images/fig6_slot_after.png"
+made+=(docs/images/convergence_slot_after.png docs/images/fig6_slot_after.png)
+# The window (docs/usage.md, docs/teaching.md), under a virtual display.
+if command -v xvfb-run > /dev/null; then
+  xvfb-run -a -s "-screen 0 1280x800x24" "$bin" view scenes/slot.toml --frames 80 \
+    --screenshot "$out/assets/viewer_slot.png" > /dev/null 2>&1
+  xvfb-run -a -s "-screen 0 1400x900x24" "$bin" view scenes/ridges.toml --compare --frames 40 \
+    --screenshot "$out/assets/viewer_compare_ridges.png" --width 1400 --height 800 \
+    > /dev/null 2>&1
+  made+=(assets/viewer_slot.png assets/viewer_compare_ridges.png)
+else
+  echo "skipped the window screenshots: xvfb-run is not installed (apt-get install xvfb xauth)"
+fi
+
+slow=(assets/anytime_ridges_1s.png assets/anytime_ridges_30s.png
+  assets/anytime_narrow_valley_1s.png assets/anytime_narrow_valley_30s.png
+  assets/fig6_rescue.png assets/fig6_puzzle.png)
+if [ "$all" = 1 ]; then
+  for s in ridges narrow_valley; do
+    for t in 1 30; do
+      pic "assets/anytime_${s}_${t}s.png" view "scenes/$s.toml" \
+        --render "$out/assets/anytime_${s}_${t}s.png" --planner trrtstar --max-time "$t" \
+        --width 640 --height 430
+    done
+  done
+  fly bench scenes/rescue.toml scenes/puzzle.toml --runs 100 --out "$scratch/t1" --quiet \
+    > /dev/null
+  cp "$scratch/t1/fig6_rescue.png" "$scratch/t1/fig6_puzzle.png" "$out/assets/"
+  made+=(assets/fig6_rescue.png assets/fig6_puzzle.png)
+else
+  echo "left as they are (--all remakes them): ${slow[*]}"
+fi
+# Not remade here: assets/suite_mw.png (a benchmark of 90 generated problems, about an hour:
+# docs/evaluation.md gives the commands) and assets/web_ridges.png (the browser build in
+# headless Chromium: tests/it/web.rs and docs/web.md).
+echo "remade ${#made[@]} pictures under $out: ${made[*]}"
