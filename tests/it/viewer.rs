@@ -1010,6 +1010,13 @@ fn the_viewer_saves_its_path_as_plans_json_and_plays_a_saved_one_back() {
     assert!(why.starts_with("waypoint 2 of "), "{why}");
     assert_eq!(fresh.notice.as_deref(), Some(why.as_str()));
     assert!(fresh.playback().is_some(), "played back all the same");
+    // The playback panel names the file the path came from, until a run replaces it.
+    fresh.set_path_file("slot-path.json");
+    let mut h = harness((ViewerUi::default(), Viewer::new(fresh)));
+    h.get_by_label("from slot-path.json");
+    fc_mut(&mut h.state_mut().1).run();
+    h.run();
+    assert!(h.query_by_label("from slot-path.json").is_none());
 }
 
 #[test]
