@@ -114,9 +114,22 @@ impl<D: View> Filmed<D> {
         }
     }
 
-    /// When its first path comes (expansions), or where it ends without one.
+    /// When its first path comes (expansions), or where it ends without one; on a terminal,
+    /// a progress line once it takes longer than a second.
     fn first_path(mut self) -> (Option<u64>, u64) {
-        self.step_until(u64::MAX);
+        let mut progress =
+            picture::Progress::new(format!("{} (to time the film)", self.algorithm.name()));
+        // In slices, so that the line moves while the planner searches.
+        let mut target = 0u64;
+        loop {
+            target = target.saturating_add(2048);
+            self.step_until(target);
+            progress.update(self.planner.as_ref());
+            if self.planner.expansions() < target {
+                break;
+            }
+        }
+        progress.finish();
         let x = self.planner.expansions();
         (self.planner.is_solved().then_some(x), x)
     }
