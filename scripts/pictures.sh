@@ -82,6 +82,16 @@ if command -v xvfb-run > /dev/null; then
     --screenshot "$out/assets/viewer_compare_ridges.png" --width 1400 --height 800 \
     > /dev/null 2>&1
   made+=(assets/viewer_slot.png assets/viewer_compare_ridges.png)
+  # The panel at the window sizes it is laid out for (tests/it/panel_fit.rs measures them).
+  for size in 1400x860 1280x720; do
+    for mode in one compare; do
+      flag=(); [ "$mode" = compare ] && flag=(--compare)
+      xvfb-run -a -s "-screen 0 ${size}x24" "$bin" view scenes/rescue.toml "${flag[@]}" \
+        --frames 60 --width "${size%x*}" --height "${size#*x}" \
+        --screenshot "$out/docs/images/panel_${size}_$mode.png" > /dev/null 2>&1
+      made+=("docs/images/panel_${size}_$mode.png")
+    done
+  done
 else
   echo "skipped the window screenshots: xvfb-run is not installed (apt-get install xvfb xauth)"
 fi

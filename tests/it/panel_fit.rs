@@ -44,21 +44,28 @@ fn cut_off(viewer: Viewer, (width, height): (f32, f32)) -> Vec<(String, f32)> {
         );
     h.run();
     h.run();
-    let labels: Vec<_> = h.query_all(By::new().role(Role::Label)).collect();
-    assert!(
-        labels.len() > 30,
-        "the panel has its labels: {}",
-        labels.len()
-    );
-    labels
-        .into_iter()
-        .filter(|n| n.rect().left() < PANEL_WIDTH)
-        .filter(|n| n.rect().right() > PANEL_WIDTH + 0.5)
-        .map(|n| {
+    // Every widget with a place: labels, buttons, sliders, checkboxes (not the window's
+    // own node nor the panels, which span it).
+    let placed: Vec<(String, f64, f64)> = h
+        .query_all(By::new().predicate(|n| !matches!(n.role(), Role::Window | Role::ScrollBar)))
+        .filter_map(|n| {
             let a = n.accesskit_node();
+            let b = a.bounding_box()?;
             let text = a.label().or(a.value()).unwrap_or_default();
-            (format!("{text} at {:?}", n.rect()), n.rect().right())
+            Some((format!("{:?} {text} at {b:?}", a.role()), b.x0, b.x1))
         })
+        .filter(|(_, x0, x1)| x1 - x0 < 0.9 * f64::from(width))
+        .collect();
+    assert!(
+        placed.len() > 30,
+        "the panel has its widgets: {}",
+        placed.len()
+    );
+    let edge = f64::from(PANEL_WIDTH);
+    placed
+        .into_iter()
+        .filter(|(_, x0, x1)| *x0 < edge && *x1 > edge + 0.5)
+        .map(|(what, _, x1)| (what, x1 as f32))
         .collect()
 }
 

@@ -17,18 +17,20 @@ impl PlannerControls {
         // Left before right, as the views stand; a planner's name is never broken inside
         // its button: a button that does not fit goes to the next line whole.
         if state.is_comparing() {
-            ui.horizontal_wrapped(|ui| {
-                ui.style_mut().wrap_mode = Some(egui::TextWrapMode::Extend);
-                ui.label("left");
-                let mut versus = state.versus();
-                for a in crate::planners::all() {
-                    ui.push_id("versus", |ui| {
-                        ui.selectable_value(&mut versus, a, a.label())
-                    });
-                }
-                if let Err(e) = state.set_versus(versus) {
-                    state.notice = Some(e.to_string());
-                }
+            // One id scope for the whole row (not one per button, which would keep each
+            // button in a scope of its own and stop the row from wrapping).
+            ui.push_id("versus", |ui| {
+                ui.horizontal_wrapped(|ui| {
+                    ui.style_mut().wrap_mode = Some(egui::TextWrapMode::Extend);
+                    ui.label("left");
+                    let mut versus = state.versus();
+                    for a in crate::planners::all() {
+                        ui.selectable_value(&mut versus, a, a.label());
+                    }
+                    if let Err(e) = state.set_versus(versus) {
+                        state.notice = Some(e.to_string());
+                    }
+                });
             });
         }
         ui.horizontal_wrapped(|ui| {

@@ -42,7 +42,8 @@ impl PlaybackPanel {
     /// The file field and one save button per run with a path.
     fn save_ui<D: View>(&mut self, ui: &mut egui::Ui, state: &ViewerState<D>) {
         let runs = state.runs();
-        ui.horizontal(|ui| {
+        // Wrapped: in compare mode two save buttons do not fit beside the field.
+        ui.horizontal_wrapped(|ui| {
             let label = ui.label("save as");
             ui.add(egui::TextEdit::singleline(&mut self.file).desired_width(120.0))
                 .labelled_by(label.id);
