@@ -32,8 +32,10 @@ fn solved(compare: bool) -> Viewer {
     Viewer::new(state)
 }
 
-/// The labels of the panel that run past its right edge, with their text and right edge.
-fn cut_off(viewer: Viewer, (width, height): (f32, f32)) -> Vec<(String, f32)> {
+/// The widgets of the panel that run past its right edge, with what they are and their right
+/// edge; where a graphics adapter is, the window is pictured into `target/panel-fit/NAME.png`
+/// to look at.
+fn cut_off(viewer: Viewer, (width, height): (f32, f32), name: &str) -> Vec<(String, f32)> {
     let mut h = Harness::builder()
         .with_size(egui::vec2(width, height))
         .build_ui_state(
@@ -44,6 +46,14 @@ fn cut_off(viewer: Viewer, (width, height): (f32, f32)) -> Vec<(String, f32)> {
         );
     h.run();
     h.run();
+    if crate::common::gpu_or_skip().is_some() {
+        let dir = crate::common::manifest_dir().join("target/panel-fit");
+        std::fs::create_dir_all(&dir).expect("target/panel-fit can be made");
+        let picture = h.render().expect("the window pictured");
+        picture
+            .save(dir.join(format!("{name}.png")))
+            .expect("the picture written");
+    }
     // Every widget with a place: labels, buttons, sliders, checkboxes (not the window's
     // own node nor the panels, which span it).
     let placed: Vec<(String, f64, f64)> = h
@@ -73,7 +83,13 @@ fn cut_off(viewer: Viewer, (width, height): (f32, f32)) -> Vec<(String, f32)> {
 fn the_panel_fits_at_1400_by_860_and_1280_by_720_in_every_mode() {
     for compare in [false, true] {
         for size in [(1400.0, 860.0), (1280.0, 720.0)] {
-            let over = cut_off(solved(compare), size);
+            let name = format!(
+                "{}x{}_{}",
+                size.0,
+                size.1,
+                if compare { "compare" } else { "one" }
+            );
+            let over = cut_off(solved(compare), size, &name);
             assert!(
                 over.is_empty(),
                 "at {size:?} (compare {compare}), past the panel's {PANEL_WIDTH} points: {over:?}"
