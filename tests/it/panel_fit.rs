@@ -1,5 +1,6 @@
 //! The side panel fits its width at the window sizes people use (1400x860, 1280x720), in
-//! each mode: one planner with its path played back, and compare mode with both paths.
+//! each mode: one planner with its path played back, compare mode with both paths, and
+//! step-by-step mode on a cost map with its explanation shown.
 //! Measured on the laid-out widgets (`egui_kittest`): no label of the panel runs past its
 //! right edge, where it would be cut off.
 
@@ -30,6 +31,28 @@ fn solved(compare: bool) -> Viewer {
         std::thread::sleep(Duration::from_millis(5));
     }
     Viewer::new(state)
+}
+
+/// The viewer on the ridges cost map in step-by-step mode, two steps taken and explained.
+fn stepping() -> Viewer {
+    let path = crate::common::manifest_dir().join("scenes/ridges.toml");
+    let scene = flycrane::kinds::load_any_file(&path).expect("scenes/ridges.toml loads");
+    let mut viewer = Viewer::for_scene(scene, Algorithm::Trrt, 1).expect("valid ends");
+    let state = viewer
+        .state_mut::<flycrane::kinds::CostMapProblem>()
+        .expect("a cost map");
+    state.set_tracing(true);
+    state.step(2);
+    let started = Instant::now();
+    while state.runs()[0].trace().is_none_or(|t| t.iteration != 2) {
+        state.update();
+        assert!(
+            started.elapsed() < Duration::from_secs(30),
+            "no trace in 30 s"
+        );
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    viewer
 }
 
 /// The widgets of the panel that run past its right edge, with what they are and their right
@@ -79,20 +102,23 @@ fn cut_off(viewer: Viewer, (width, height): (f32, f32), name: &str) -> Vec<(Stri
         .collect()
 }
 
+/// How a mode's viewer is made.
+type Setup = fn() -> Viewer;
+
 #[test]
 fn the_panel_fits_at_1400_by_860_and_1280_by_720_in_every_mode() {
-    for compare in [false, true] {
+    let modes: [(&str, Setup); 3] = [
+        ("one", || solved(false)),
+        ("compare", || solved(true)),
+        ("step", stepping),
+    ];
+    for (mode, viewer) in modes {
         for size in [(1400.0, 860.0), (1280.0, 720.0)] {
-            let name = format!(
-                "{}x{}_{}",
-                size.0,
-                size.1,
-                if compare { "compare" } else { "one" }
-            );
-            let over = cut_off(solved(compare), size, &name);
+            let name = format!("{}x{}_{mode}", size.0, size.1);
+            let over = cut_off(viewer(), size, &name);
             assert!(
                 over.is_empty(),
-                "at {size:?} (compare {compare}), past the panel's {PANEL_WIDTH} points: {over:?}"
+                "at {size:?} ({mode}), past the panel's {PANEL_WIDTH} points: {over:?}"
             );
         }
     }
