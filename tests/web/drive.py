@@ -247,15 +247,18 @@ class Harness:
             time.sleep(0.1)
         return out
 
-    def find(self, name, wait=15.0):
-        """Widget whose label is, starts with or contains `name` (case-insensitive), waiting
-        up to `wait` s for it to appear (a slow page shows a click's effect frames later)."""
+    def find(self, name, wait=15.0, role=None):
+        """Widget whose label is, starts with or contains `name` (case-insensitive), of
+        AccessKit role `role` where given (a slider's name is also a label of its own),
+        waiting up to `wait` s for it to appear (a slow page shows a click's effect frames
+        later)."""
         n = name.lower()
         deadline = time.monotonic() + wait
         while True:
             for test in (lambda l: l == n, lambda l: l.startswith(n), lambda l: n in l):
                 for w in self.widgets:
-                    if isinstance(w, dict) and test(str(w.get("label", "")).strip().lower()):
+                    if (isinstance(w, dict) and (role is None or w.get("role") == role)
+                            and test(str(w.get("label", "")).strip().lower())):
                         return w
             if time.monotonic() >= deadline:
                 break
@@ -305,7 +308,7 @@ class Harness:
         return True
 
     def drag_slider(self, name, fraction=0.3):
-        w = self.find(name)
+        w = self.find(name, role="Slider")
         if not w:
             return False
         x, y, ww, h = w["rect"]
