@@ -91,6 +91,42 @@ impl Validator {
         self.cost_if_valid(q).is_some()
     }
 
+    /// [`Self::inspect`]'s numbers at `q`, without its sentences and with no allocation:
+    /// `f0` and `m_ij` written into `tensions` (6) and `thrusts` (3), NaN where `J` is
+    /// singular; returns whether `q` is valid, c(q) where finite, and whether something
+    /// touches.
+    pub fn numbers(
+        &self,
+        q: &Configuration,
+        tensions: &mut [f64],
+        thrusts: &mut [f64],
+    ) -> (bool, Option<f64>, bool) {
+        let eval = self.crane.evaluate(q);
+        let cost = eval.cost(&self.crane);
+        let collides = !self.world.is_free(&eval.state);
+        match &eval.statics {
+            Ok(s) => {
+                for (t, f) in tensions.iter_mut().zip(s.f0.iter()) {
+                    *t = *f;
+                }
+                thrusts.copy_from_slice(&s.thrust_max);
+            }
+            Err(_) => {
+                tensions.fill(f64::NAN);
+                thrusts.fill(f64::NAN);
+            }
+        }
+        // Feasible (a finite cost: every margin of Eq. 8 positive), inside the bounds and
+        // touching nothing, as `inspect`'s `valid`.
+        let in_bounds = q.is_finite() && self.bounds.contains(q);
+        let feasible = cost.is_finite();
+        (
+            feasible && in_bounds && !collides,
+            feasible.then_some(cost),
+            collides,
+        )
+    }
+
     /// The full report on `q`.
     pub fn inspect(&self, q: &Configuration) -> Inspection {
         let eval = self.crane.evaluate(q);

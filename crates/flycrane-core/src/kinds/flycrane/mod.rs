@@ -218,26 +218,14 @@ impl Problem for FlyCraneProblem {
     }
 
     fn evaluate(&self, q: &Configuration, values: &mut [f64]) -> Evaluation {
-        let v = self.space.validator();
-        let eval = v.crane.evaluate(q);
-        let cost = eval.cost(&v.crane);
-        let collides = !v.world.is_free(&eval.state);
         let (tensions, thrusts) = values.split_at_mut(6);
-        match &eval.statics {
-            Ok(s) => {
-                for (k, t) in tensions.iter_mut().enumerate() {
-                    *t = s.f0[k];
-                }
-                thrusts[..3].copy_from_slice(&s.thrust_max);
-            }
-            Err(_) => values.fill(f64::NAN),
-        }
-        // As `inspect`: feasible (a finite cost: every margin of Eq. 8 positive), inside the
-        // bounds and touching nothing.
-        let in_bounds = q.is_finite() && v.bounds.contains(q);
+        let (valid, cost, collides) =
+            self.space
+                .validator()
+                .numbers(q, tensions, &mut thrusts[..3]);
         Evaluation {
-            valid: cost.is_finite() && in_bounds && !collides,
-            cost: cost.is_finite().then_some(cost),
+            valid,
+            cost,
             collides,
         }
     }
