@@ -3,29 +3,42 @@
 # so that none goes stale: CI runs it (into a scratch folder) on every change, and a change to
 # what a picture shows runs it into the repository.
 #
-#   scripts/pictures.sh [--out DIR] [--all]
+#   scripts/pictures.sh [--out DIR] [--all | --quick]
 #
 # --out DIR: write the pictures under DIR (assets/ and docs/images/ inside it) instead of the
 #            repository itself.
-# --all:     also the slow ones (minutes on 2 cores: 30 s anytime runs, Table I's 100 runs per
-#            scene); without it, those are listed and left as they are.
+# --all:     also the slow ones (on 2 cores: 30 s anytime runs, Table I's 100 runs per scene,
+#            minutes; the suite's 90 problems, about 30 minutes); without it, those are listed
+#            and left as they are.
+# --quick:   the slow ones too, each by its own command on a small budget (1 s anytime runs,
+#            4 runs per scene for Table I, one problem per family at 1 s for the suite): every
+#            picture's command is run and checked to make its picture (CI). Needs --out: the
+#            repository's pictures are never replaced by quick ones.
 #
 # FLYCRANE names the binary (default: target/release/flycrane, else target/debug/flycrane).
-# Needs a graphics adapter or Mesa's lavapipe; the window screenshots need xvfb-run (skipped,
+# Needs a graphics adapter or Mesa's lavapipe; the window screenshots need xvfb-run, the
+# browser's picture web/dist/ (scripts/build-web.sh), chromium and chromedriver (each skipped,
 # and said so, where it is missing).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
 out=$root
 all=0
+quick=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) out=$2; shift 2 ;;
     --all) all=1; shift ;;
-    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
+    --quick) quick=1; shift ;;
+    -h|--help) sed -n '2,23p' "$0"; exit 0 ;;
     *) echo "scripts/pictures.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
+if [ "$quick" = 1 ] && { [ "$all" = 1 ] || [ "$out" = "$root" ]; }; then
+  echo "scripts/pictures.sh: --quick needs --out DIR and not --all (quick pictures never \
+replace the repository's)" >&2
+  exit 2
+fi
 bin=${FLYCRANE:-}
 if [ -z "$bin" ]; then
   for b in target/release/flycrane target/debug/flycrane; do
@@ -74,6 +87,12 @@ fly bench scenes/slot.toml --planners trrt,atrrt --runs 4 --max-time 5 --out "$s
 cp "$scratch/cv/convergence_slot.png" "$out/docs/images/convergence_slot_after.png"
 cp "$scratch/cv/fig6_slot.png" "$out/docs/images/fig6_slot_after.png"
 made+=(docs/images/convergence_slot_after.png docs/images/fig6_slot_after.png)
+fly suite --out "$scratch/sq" --problems 1 --seed 1 > /dev/null
+fly bench --suite "$scratch/sq" --planners trrt,atrrt,trrtstar,rrtstar --runs 2 --max-time 1 \
+  --threads 2 --out "$scratch/sb1" --quiet > /dev/null
+cp "$scratch/sb1/suite_mw.png" "$out/docs/images/suite_mw_after.png"
+cp "$scratch/sb1/suite_success.png" "$out/docs/images/suite_success_after.png"
+made+=(docs/images/suite_mw_after.png docs/images/suite_success_after.png)
 # The window (docs/usage.md, docs/teaching.md), under a virtual display.
 if command -v xvfb-run > /dev/null; then
   xvfb-run -a -s "-screen 0 1280x800x24" "$bin" view scenes/slot.toml --frames 80 \
@@ -95,26 +114,51 @@ if command -v xvfb-run > /dev/null; then
 else
   echo "skipped the window screenshots: xvfb-run is not installed (apt-get install xvfb xauth)"
 fi
+# The browser viewer (docs/web.md): T-RRT on the ridges cost map in headless Chromium, the
+# address carrying a mistyped key that the scene picker names.
+if [ -f web/dist/flycrane_bg.wasm ] && command -v chromedriver > /dev/null; then
+  python3 tests/web/drive.py --dist web/dist --out "$scratch/web" --mode determinism \
+    --query '?scene=ridges&planner=trrt&seed=1&T_rat=3' > /dev/null
+  grep -q '"all_finished": true' "$scratch/web/result.json" \
+    || { echo "scripts/pictures.sh: the page's planner did not finish" >&2; exit 1; }
+  cp "$scratch/web/screenshot.png" "$out/assets/web_ridges.png"
+  made+=(assets/web_ridges.png)
+elif [ "${FLYCRANE_REQUIRE_WEB:-0}" = 1 ]; then
+  echo "scripts/pictures.sh: FLYCRANE_REQUIRE_WEB=1 but no web/dist/ or no chromedriver" >&2
+  exit 1
+else
+  echo "skipped assets/web_ridges.png: no web/dist/ (scripts/build-web.sh) or no chromedriver"
+fi
 
 slow=(assets/anytime_ridges_1s.png assets/anytime_ridges_30s.png
   assets/anytime_narrow_valley_1s.png assets/anytime_narrow_valley_30s.png
-  assets/fig6_rescue.png assets/fig6_puzzle.png)
-if [ "$all" = 1 ]; then
+  assets/fig6_rescue.png assets/fig6_puzzle.png assets/suite_mw.png)
+if [ "$all" = 1 ] || [ "$quick" = 1 ]; then
+  # Quick: each command as it stands, on a budget of seconds.
+  long=30 runs=100 problems=10 suite_s=10
+  [ "$quick" = 1 ] && long=1 runs=4 problems=1 suite_s=1
   for s in ridges narrow_valley; do
     for t in 1 30; do
       pic "assets/anytime_${s}_${t}s.png" view "scenes/$s.toml" \
-        --render "$out/assets/anytime_${s}_${t}s.png" --planner trrtstar --max-time "$t" \
-        --width 640 --height 430
+        --render "$out/assets/anytime_${s}_${t}s.png" --planner trrtstar \
+        --max-time "$((t < long ? t : long))" --width 640 --height 430
     done
   done
-  fly bench scenes/rescue.toml scenes/puzzle.toml --runs 100 --out "$scratch/t1" --quiet \
-    > /dev/null
+  limit=(); [ "$quick" = 1 ] && limit=(--max-time 5)
+  fly bench scenes/rescue.toml scenes/puzzle.toml --runs "$runs" "${limit[@]}" \
+    --out "$scratch/t1" --quiet > /dev/null
   cp "$scratch/t1/fig6_rescue.png" "$scratch/t1/fig6_puzzle.png" "$out/assets/"
   made+=(assets/fig6_rescue.png assets/fig6_puzzle.png)
+  # The suite (docs/evaluation.md, docs/performance.md): ten problems per family, size 0.5.
+  fly suite --out "$scratch/suite" --problems "$problems" --seed 1 > /dev/null
+  fly bench --suite "$scratch/suite" --planners trrt,atrrt,trrtstar,rrtstar --runs 1 \
+    --max-time "$suite_s" --threads 2 --out "$scratch/sb" --quiet > /dev/null
+  cp "$scratch/sb/suite_mw.png" "$out/assets/suite_mw.png"
+  made+=(assets/suite_mw.png)
 else
   echo "left as they are (--all remakes them): ${slow[*]}"
 fi
-# Not remade here: assets/suite_mw.png (a benchmark of 90 generated problems, about an hour:
-# docs/evaluation.md gives the commands) and assets/web_ridges.png (the browser build in
-# headless Chromium: tests/it/web.rs and docs/web.md).
+for name in "${made[@]}"; do
+  [ -s "$out/$name" ] || { echo "scripts/pictures.sh: $name was not made" >&2; exit 1; }
+done
 echo "remade ${#made[@]} pictures under $out: ${made[*]}"

@@ -15,7 +15,7 @@ use crate::planners::PlannerId;
 use crate::problem::StateOf;
 use crate::render::Camera;
 use crate::views::share_scale;
-use crate::views::{Drawn, View};
+use crate::views::{Drawn, TreeStyle, View};
 
 pub use super::playback::{PLAYBACK_S, PROFILE_STEPS, Playback, ProfilePoint};
 pub use super::run::{PlannerRun, SharedSpace, Stats, algorithm_title};
@@ -94,6 +94,8 @@ pub struct ViewerState<D: View> {
     pub notice: Option<String>,
     /// The file the played-back path came from, while it is the one shown (`view --path`).
     path_file: Option<String>,
+    /// How the 3-D views draw the trees (faint beneath a path, by default).
+    pub tree_style: TreeStyle,
 }
 
 impl<D: View> ViewerState<D> {
@@ -135,6 +137,7 @@ impl<D: View> ViewerState<D> {
             show_smoothed: true,
             notice: None,
             path_file: None,
+            tree_style: TreeStyle::Auto,
             domain,
         })
     }

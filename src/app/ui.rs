@@ -196,7 +196,7 @@ impl ViewerUi {
         egui::CollapsingHeader::new("Plots")
             .default_open(true)
             .show(ui, |ui| PlotsPanel.ui(ui, state));
-        let asked = self.view.ui(ui);
+        let asked = self.view.ui(ui, &mut state.tree_style);
         if asked.fit {
             state.fit_camera(self.aspect.0);
         }

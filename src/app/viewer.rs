@@ -11,7 +11,7 @@ use crate::kinds::SceneFile;
 use crate::planner::parameters::Settings;
 use crate::planners::PlannerId;
 use crate::render::{Camera, FrameDesc};
-use crate::views::Drawn;
+use crate::views::{Drawn, TreeStyle};
 use std::any::Any;
 use std::path::Path;
 
@@ -63,6 +63,10 @@ pub trait OpenViewer: Any {
     fn views(&self) -> usize;
     /// Run `k`'s frame (see [`ViewerState::frame_of`]).
     fn frame_of(&self, k: usize, height_px: u32, legend: bool) -> FrameDesc<'_>;
+    /// How the 3-D views draw the trees.
+    fn tree_style(&self) -> TreeStyle;
+    /// Draws the trees as `style` says.
+    fn set_tree_style(&mut self, style: TreeStyle);
     /// Plays back the path in a path JSON; its first invalid waypoint, named, where it has one
     /// (see [`ViewerState::load_path_json`]).
     fn load_path_json(
@@ -168,6 +172,12 @@ impl<P: ProblemUi> OpenViewer for ViewerState<P> {
     }
     fn frame_of(&self, k: usize, height_px: u32, legend: bool) -> FrameDesc<'_> {
         ViewerState::frame_of(self, k, height_px, legend)
+    }
+    fn tree_style(&self) -> TreeStyle {
+        self.tree_style
+    }
+    fn set_tree_style(&mut self, style: TreeStyle) {
+        self.tree_style = style;
     }
     fn load_path_json(
         &mut self,
@@ -298,7 +308,7 @@ impl Viewer {
     }
 
     /// Replaces the scene by the one in `path`, with new planners (the algorithm, seed,
-    /// compare mode and camera kept, the new scene's `[planner]` settings), paused. On any
+    /// compare mode, camera and tree style kept, the new scene's `[planner]` settings), paused. On any
     /// error (unreadable or invalid file, an invalid start or goal) nothing changes and the
     /// error says why.
     pub fn open_scene(&mut self, path: &Path) -> Result<(), ViewerError> {
@@ -310,6 +320,7 @@ impl Viewer {
         let mut next = Viewer::for_scene(scene, self.0.algorithm(), self.0.seed())?;
         next.0.set_compare(self.0.is_comparing())?;
         next.0.set_camera(self.0.camera());
+        next.0.set_tree_style(self.0.tree_style());
         *self = next;
         Ok(())
     }

@@ -206,8 +206,8 @@ struct ViewArgs {
     /// view's eye).
     #[arg(long, value_name = "X,Y,Z", value_parser = point3, allow_hyphen_values = true)]
     look_at: Option<[f32; 3]>,
-    /// With --render or --record: the tree (auto: faint and thin beneath the path once there
-    /// is one, full before).
+    /// The tree, in the window and with --render or --record (auto: faint and thin beneath
+    /// the path once there is one, full before).
     #[arg(long, value_enum, default_value = "auto")]
     tree: TreeArg,
     /// The planner.
@@ -368,6 +368,17 @@ enum TreeArg {
     Faint,
     /// Not drawn.
     Hidden,
+}
+
+impl From<TreeArg> for crate::views::TreeStyle {
+    fn from(arg: TreeArg) -> Self {
+        match arg {
+            TreeArg::Auto => Self::Auto,
+            TreeArg::Full => Self::Full,
+            TreeArg::Faint => Self::Faint,
+            TreeArg::Hidden => Self::Hidden,
+        }
+    }
 }
 
 /// `X,Y,Z`: three finite numbers (m).

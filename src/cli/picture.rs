@@ -4,16 +4,13 @@
 //! matters, the tree's colours over the 2nd to 98th percentile of its costs, and a progress
 //! line on a terminal while a planner runs longer than a second.
 
-use super::{TreeArg, ViewArg, ViewArgs};
+use super::{ViewArg, ViewArgs};
 use crate::planner::Planner;
 use crate::render::FrameDesc;
-use crate::views::{Drawn, Framing, NamedView, TreeSegments, View};
+use crate::views::{Drawn, Framing, NamedView, TreeSegments, TreeStyle, View};
 use glam::Vec3;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::time::{Duration, Instant};
-
-/// The tree's opacity and the share of its width once a path is drawn over it.
-const FAINT: (f32, f32) = (0.3, 0.6);
 
 /// The percentiles of the node costs the tree's colours span.
 pub const COST_QUANTILES: (f64, f64) = (0.02, 0.98);
@@ -123,14 +120,7 @@ pub fn finish<D: View>(
     has_path: bool,
     focus: &[[f32; 3]],
 ) {
-    match (args.tree, has_path) {
-        (TreeArg::Faint, _) | (TreeArg::Auto, true) => {
-            frame.tree.alpha = FAINT.0;
-            frame.tree.width_px *= FAINT.1;
-        }
-        (TreeArg::Hidden, _) => frame.tree.segments = &[],
-        _ => {}
-    }
+    TreeStyle::from(args.tree).apply(frame, has_path);
     domain.reveal(frame, focus);
     if let Some(overlay) = &mut frame.overlay {
         for bar in overlay

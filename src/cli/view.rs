@@ -54,6 +54,7 @@ set); render a picture instead with --render OUT.png, or run under a virtual dis
     })?;
     viewer.set_versus(args.versus)?;
     viewer.set_compare(args.compare)?;
+    viewer.open_mut().set_tree_style(args.tree.into());
     if let Some(path) = &args.path {
         let text = std::fs::read_to_string(path)
             .map_err(|e| anyhow!("argument --path: cannot read {}: {e}", path.display()))?;

@@ -19,7 +19,7 @@ pub mod framing;
 pub mod tree;
 
 pub use framing::{Framing, NamedView};
-pub use tree::{TreeSegments, share_scale};
+pub use tree::{TreeSegments, TreeStyle, share_scale};
 
 use crate::kinds::{Kind, KindError, SceneFile};
 use crate::problem::StateOf;

@@ -1,12 +1,66 @@
 //! The planner's trees as the renderer's segments, for every kind of scene: [`TreeSegments`]
 //! grows node by node from the planner's trees (or the viewer's node events), each end
 //! carrying ln of its node's cost, and [`share_scale`] colours trees side by side on one
-//! scale. A problem's [`super::Moment`] carries one to its frame.
+//! scale. A problem's [`super::Moment`] carries one to its frame; [`TreeStyle`] says how a
+//! picture or the window draws it once a path lies over it.
 
 use crate::model::Configuration;
 use crate::planner::Tree;
 use crate::render::colormap::LogScale;
-use crate::render::{TreeLines, TreeSegment};
+use crate::render::{FrameDesc, TreeLines, TreeSegment};
+
+/// How the tree is drawn: in full, or faint and thin so that a path drawn over it stays
+/// whole on top (`view --tree`, the window's "tree" row).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum TreeStyle {
+    /// Full before a path exists, faint and thin beneath it after.
+    #[default]
+    Auto,
+    /// Always full.
+    Full,
+    /// Always faint and thin.
+    Faint,
+    /// Not drawn.
+    Hidden,
+}
+
+impl TreeStyle {
+    /// Every style, in the order the window lists them.
+    pub const ALL: [Self; 4] = [Self::Auto, Self::Full, Self::Faint, Self::Hidden];
+    /// A faint tree's opacity and the share of its width it keeps.
+    const FAINT: (f32, f32) = (0.3, 0.6);
+
+    /// The style's name as `--tree` takes it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Auto => "auto",
+            Self::Full => "full",
+            Self::Faint => "faint",
+            Self::Hidden => "hidden",
+        }
+    }
+
+    /// `frame`'s tree as this style draws it, `has_path` saying whether a path lies over it
+    /// (the dark outline the cost maps draw under it turns thin and half opaque with it, so
+    /// that a tree over a landscape of its own colours still shows).
+    pub fn apply(self, frame: &mut FrameDesc<'_>, has_path: bool) {
+        match (self, has_path) {
+            (Self::Faint, _) | (Self::Auto, true) => {
+                frame.tree.alpha = Self::FAINT.0;
+                frame.tree.width_px *= Self::FAINT.1;
+                if let Some(outline) = &mut frame.tree_outline {
+                    outline.color[3] *= 2.0 * Self::FAINT.0;
+                    outline.width_px *= Self::FAINT.1;
+                }
+            }
+            (Self::Hidden, _) => {
+                frame.tree.segments = &[];
+                frame.tree_outline = None;
+            }
+            _ => {}
+        }
+    }
+}
 
 /// The tree's segments, appended as the planner's trees grow (parent → child between the
 /// platform positions of nodes, each end carrying ln of its node's cost).

@@ -266,6 +266,34 @@ fn a_solution_is_drawn_and_played_back() {
     for name in ["cable 1", "cable 6", "robot 3"] {
         h.get_by_label(name);
     }
+    // Beneath the path the tree is faint and thin; the panel's "tree" row changes that.
+    let full = |h: &Harness<'static, App>| {
+        let frame = fc(&h.state().1).frame(600, true);
+        (
+            frame.tree.alpha,
+            frame.tree.width_px,
+            frame.tree.segments.len(),
+        )
+    };
+    let (alpha, faint_width, segments) = full(&h);
+    assert!(alpha < 1.0 && segments > 0, "faint beneath the path");
+    h.get_by_label("full").click_accesskit();
+    h.run();
+    let (alpha, width, _) = full(&h);
+    assert!(alpha == 1.0 && width > faint_width, "full when asked");
+    h.get_by_label("hidden").click_accesskit();
+    h.run();
+    assert_eq!(full(&h).2, 0, "hidden when asked");
+}
+
+#[test]
+fn the_tree_is_drawn_full_until_a_path_exists() {
+    let mut state = into_fc(app());
+    state.step(20);
+    wait_for(&mut state, "a few nodes", |s| nodes(s) > 1);
+    let frame = state.frame(600, true);
+    assert_eq!(frame.tree.alpha, 1.0, "no path yet: the tree in full");
+    assert!(!frame.tree.segments.is_empty());
 }
 
 #[test]

@@ -161,36 +161,12 @@ fn draw_convergence(
 }
 
 /// Each entry's label and colour, as the legend beside a figure lists them.
-fn entry_legend(entries: &[Entry]) -> Vec<(String, RGBColor)> {
+pub(super) fn entry_legend(entries: &[Entry]) -> Vec<(String, RGBColor)> {
     entries
         .iter()
         .enumerate()
         .map(|(e, entry)| (entry.label(), COLOURS[e % COLOURS.len()]))
         .collect()
-}
-
-/// A planner's line in the legend.
-pub(super) fn swatch(colour: RGBColor) -> impl Fn((i32, i32)) -> PathElement<(i32, i32)> {
-    move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], colour.stroke_width(2))
-}
-
-/// The legend of `chart`'s labelled series, at `position`.
-pub(super) fn draw_legend_at<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(
-    chart: &mut ChartContext<'a, DB, CT>,
-    family: &str,
-    position: SeriesLabelPosition,
-) -> Result<(), Box<dyn std::error::Error>>
-where
-    DB::ErrorType: 'static,
-{
-    chart
-        .configure_series_labels()
-        .position(position)
-        .label_font((family, 14))
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .draw()?;
-    Ok(())
 }
 
 /// Why Fig. 6 cannot be drawn (plotters' or the PNG encoder's message).

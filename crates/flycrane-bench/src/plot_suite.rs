@@ -3,10 +3,13 @@
 //! over all of them, one line per planner; and `suite_mw.png`, the mechanical work of the
 //! final path (after smoothing) per family and planner, log scale, each planner's runs as a
 //! box (quartiles, median) with whiskers to the extremes over its points. Families as
-//! [`super::families::groups`] makes them. Drawn into memory; no file I/O here.
+//! [`super::families::groups`] makes them. Axes and legends as [`super::axes`] draws them
+//! (decade ticks, short labels, the legend beside the data). Drawn into memory; no file I/O
+//! here.
 
+use super::axes::{Axis, Ticked, draw_legend_beside, split_for_legend};
 use super::families::{ALL, final_mw, groups, solved_by};
-use super::plot::{COLOURS, PlotError, draw_legend_at, font, png, swatch};
+use super::plot::{PlotError, entry_legend, font, png};
 use super::{Bench, Record};
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
@@ -98,44 +101,43 @@ fn draw_success(
     rgb: &mut [u8],
 ) -> Result<(), Box<dyn std::error::Error>> {
     let family = font();
-    let entries = bench.entries();
+    let legend = entry_legend(bench.entries());
     let axis = time_axis(bench, records);
+    let xs = Axis::logarithmic(axis.0, axis.1, 0.0);
+    let ys = Axis::linear(0.0, 1.05);
     let root = BitMapBackend::with_buffer(rgb, size).into_drawing_area();
     root.fill(&WHITE)?;
     let root = root.titled(
         "solved fraction against time, per family (first path by t)",
         (family, 22),
     )?;
-    let areas = root.split_evenly((grid.0 as usize, grid.1 as usize));
-    for (k, ((name, scenes), area)) in panels(bench).into_iter().zip(&areas).enumerate() {
+    let (plots, key) = split_for_legend(&root, &legend, size.0);
+    let areas = plots.split_evenly((grid.0 as usize, grid.1 as usize));
+    for ((name, scenes), area) in panels(bench).into_iter().zip(&areas) {
         let mut chart = ChartBuilder::on(area)
             .caption(format!("{name} ({})", problems(scenes.len())), (family, 16))
             .margin(10)
             .x_label_area_size(34)
             .y_label_area_size(48)
-            .build_cartesian_2d((axis.0..axis.1).log_scale(), 0f64..1.05)?;
+            .build_cartesian_2d(xs.coord(), ys.coord())?;
         chart
             .configure_mesh()
             .x_desc("time (s)")
             .y_desc("solved fraction")
-            .x_label_formatter(&|t| format!("{t}"))
-            .y_label_formatter(&|f| format!("{f:.1}"))
+            .x_label_formatter(&|v| xs.label(*v))
+            .y_label_formatter(&|v| ys.label(*v))
             .label_style((family, 12))
             .axis_desc_style((family, 13))
             .light_line_style(RGBColor(235, 235, 235))
             .draw()?;
-        for e in 0..entries.len() {
-            let colour = COLOURS[e % COLOURS.len()];
-            let line = LineSeries::new(steps(records, &scenes, e, axis), colour.stroke_width(2));
-            chart
-                .draw_series(line)?
-                .label(entries[e].label())
-                .legend(swatch(colour));
-        }
-        if k == 0 {
-            draw_legend_at(&mut chart, family, SeriesLabelPosition::LowerRight)?;
+        for (e, (_, colour)) in legend.iter().enumerate() {
+            let line = steps(records, &scenes, e, axis)
+                .into_iter()
+                .map(|(t, f)| (xs.at(t), f));
+            chart.draw_series(LineSeries::new(line, colour.stroke_width(2)))?;
         }
     }
+    draw_legend_beside(&key, &legend, family, 40)?;
     root.present()?;
     Ok(())
 }
@@ -180,7 +182,8 @@ fn cells(bench: &Bench, records: &[Record]) -> Vec<Vec<Cell>> {
         .collect()
 }
 
-/// The MW axis over the cells' positive values, with room above for the legend.
+/// The MW axis over the cells' positive values: the floor (where MW 0 is drawn) half the
+/// lowest, the top twice the highest.
 fn mw_axis(cells: &[Vec<Cell>]) -> (f64, f64) {
     let positive = cells
         .iter()
@@ -189,7 +192,7 @@ fn mw_axis(cells: &[Vec<Cell>]) -> (f64, f64) {
         .filter(|&&v| v > 0.0);
     let (lo, hi) = positive.fold((f64::INFINITY, 0.0f64), |(l, h), &v| (l.min(v), h.max(v)));
     if lo.is_finite() {
-        (lo / 2.0, hi * 2.0 * (hi / lo).powf(0.3).max(4.0))
+        (lo / 2.0, hi * 2.0)
     } else {
         (1e-3, 1.0)
     }
@@ -207,11 +210,11 @@ pub fn mw_png(bench: &Bench, records: &[Record]) -> Result<Vec<u8>, PlotError> {
     png(size, |rgb| draw_mw(bench, records, size, rgb))
 }
 
-/// The MW figure's chart.
+/// The MW figure's chart (its MW axis an [`Axis`]'s ticks).
 type MwChart<'a, 'b> = ChartContext<
     'a,
     BitMapBackend<'b>,
-    Cartesian2d<plotters::coord::types::RangedCoordf64, LogCoord<f64>>,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, Ticked>,
 >;
 
 fn draw_mw(
@@ -221,9 +224,10 @@ fn draw_mw(
     rgb: &mut [u8],
 ) -> Result<(), Box<dyn std::error::Error>> {
     let family = font();
-    let entries = bench.entries();
+    let legend = entry_legend(bench.entries());
     let cells = cells(bench, records);
     let (lo, hi) = mw_axis(&cells);
+    let ys = Axis::logarithmic(lo, hi, 0.0);
     let full = BitMapBackend::with_buffer(rgb, size).into_drawing_area();
     full.fill(&WHITE)?;
     let limit = bench.time_limit();
@@ -234,26 +238,26 @@ fn draw_mw(
     };
     let title = format!("MW of the final path (after smoothing) per family and planner, {runs}");
     let root = full.titled(&title, (family, 22))?;
+    let (plot, key) = split_for_legend(&root, &legend, size.0);
     let n = cells.len().max(1) as f64;
-    let mut chart = ChartBuilder::on(&root)
+    let mut chart = ChartBuilder::on(&plot)
         .margin(14)
         .x_label_area_size(60)
-        .y_label_area_size(80)
-        .build_cartesian_2d(-0.5..n - 0.5, (lo..hi).log_scale())?;
+        .y_label_area_size(64)
+        .build_cartesian_2d(-0.5..n - 0.5, ys.coord())?;
     chart
         .configure_mesh()
         .disable_x_mesh()
         .x_labels(0)
         .x_desc("family (above each box: runs with a path / runs; MW 0, a path downhill all the way, at the floor)")
         .y_desc("mechanical work of the final path (solved runs)")
-        .y_label_formatter(&|c| format!("{c:.1e}"))
+        .y_label_formatter(&|v| ys.label(*v))
         .label_style((family, 14))
         .axis_desc_style((family, 15))
         .light_line_style(RGBColor(235, 235, 235))
         .draw()?;
-    let width = 0.8 / entries.len().max(1) as f64;
-    for (e, entry) in entries.iter().enumerate() {
-        let colour = COLOURS[e % COLOURS.len()];
+    let width = 0.8 / legend.len().max(1) as f64;
+    for (e, (_, colour)) in legend.iter().enumerate() {
         let boxes: Vec<(f64, Vec<f64>)> = cells
             .iter()
             .enumerate()
@@ -265,25 +269,30 @@ fn draw_mw(
             })
             .filter(|(_, v): &(f64, Vec<f64>)| !v.is_empty())
             .collect();
-        draw_boxes(&mut chart, &boxes, width * 0.35, (colour, entry.label()))?;
+        draw_boxes(&mut chart, &ys, &boxes, width * 0.35, *colour)?;
     }
-    draw_legend_at(&mut chart, family, SeriesLabelPosition::UpperRight)?;
-    label_boxes(&full, &chart, bench, &cells, (lo, width))?;
+    draw_legend_beside(&key, &legend, family, 40)?;
+    label_boxes(&full, &chart, bench, &cells, (ys.at(lo), width))?;
     full.present()?;
     Ok(())
 }
 
-/// Draws one entry's boxes (each at its x, over its sorted values): the quartile box,
-/// labelled `label` in the legend, the median thick, whiskers to the extremes, the runs as
+/// Draws one entry's boxes in `colour` (each at its x, over its sorted values, plotted where
+/// `ys` puts them): the quartile box, the median thick, whiskers to the extremes, the runs as
 /// points.
 fn draw_boxes(
     chart: &mut MwChart<'_, '_>,
+    ys: &Axis,
     boxes: &[(f64, Vec<f64>)],
     half: f64,
-    (colour, label): (RGBColor, String),
+    colour: RGBColor,
 ) -> Result<(), Box<dyn std::error::Error>> {
-    let line =
-        |a: (f64, f64), b: (f64, f64), w: u32| PathElement::new(vec![a, b], colour.stroke_width(w));
+    let line = |a: (f64, f64), b: (f64, f64), w: u32| {
+        PathElement::new(
+            vec![(a.0, ys.at(a.1)), (b.0, ys.at(b.1))],
+            colour.stroke_width(w),
+        )
+    };
     chart.draw_series(boxes.iter().flat_map(|(x, v)| {
         let (q1, m, q3) = quartiles(v);
         let (min, max, x) = (v[0], v[v.len() - 1], *x);
@@ -302,28 +311,27 @@ fn draw_boxes(
     chart.draw_series(boxes.iter().flat_map(|(x, v)| {
         v.iter().enumerate().map(move |(k, &mw)| {
             let jitter = half * 0.8 * (((k * 7919) % 13) as f64 / 6.0 - 1.0);
-            Circle::new((x + jitter, mw), 2, colour.mix(0.6).filled())
+            Circle::new((x + jitter, ys.at(mw)), 2, colour.mix(0.6).filled())
         })
     }))?;
-    chart
-        .draw_series(boxes.iter().map(|(x, v)| {
-            let (q1, _, q3) = quartiles(v);
-            Rectangle::new([(x - half, q1), (x + half, q3)], colour.mix(0.3).filled())
-        }))?
-        .label(label)
-        .legend(move |(x, y)| {
-            Rectangle::new([(x, y - 5), (x + 18, y + 5)], colour.mix(0.5).filled())
-        });
+    chart.draw_series(boxes.iter().map(|(x, v)| {
+        let (q1, _, q3) = quartiles(v);
+        Rectangle::new(
+            [(x - half, ys.at(q1)), (x + half, ys.at(q3))],
+            colour.mix(0.3).filled(),
+        )
+    }))?;
     Ok(())
 }
 
-/// The family names under their groups, and each box's solved runs over its runs above it.
+/// The family names under their groups, and each box's solved runs over its runs above it
+/// (`floor`: the plotted bottom of the MW axis, where MW 0 is drawn).
 fn label_boxes(
     full: &DrawingArea<BitMapBackend<'_>, plotters::coord::Shift>,
     chart: &MwChart<'_, '_>,
     bench: &Bench,
     cells: &[Vec<Cell>],
-    (lo, width): (f64, f64),
+    (floor, width): (f64, f64),
 ) -> Result<(), Box<dyn std::error::Error>> {
     let family = font();
     let centre = |h: HPos, v: VPos, size: u32| {
@@ -334,7 +342,7 @@ fn label_boxes(
         centre(HPos::Center, VPos::Top, 12),
     );
     for (k, (name, scenes)) in groups(bench).iter().enumerate() {
-        let (x, y) = chart.backend_coord(&(k as f64, lo));
+        let (x, y) = chart.backend_coord(&(k as f64, floor));
         full.draw(&Text::new(name.to_string(), (x, y + 6), name_style.clone()))?;
         let count = problems(scenes.len());
         full.draw(&Text::new(count, (x, y + 24), count_style.clone()))?;
@@ -342,7 +350,7 @@ fn label_boxes(
     let above = centre(HPos::Center, VPos::Bottom, 11);
     for (k, per_entry) in cells.iter().enumerate() {
         for (e, c) in per_entry.iter().enumerate() {
-            let top = c.mw.last().map_or(lo, |&m| m.max(lo));
+            let top = c.mw.last().map_or(floor, |&m| m.log10().max(floor));
             let (x, y) = chart.backend_coord(&(box_x(k, e, width), top));
             let text = format!("{}/{}", c.mw.len(), c.runs);
             full.draw(&Text::new(text, (x, y - 4), above.clone()))?;

@@ -1,7 +1,9 @@
 //! The view-options panel: the screenshot button, the legend, planner-first pacing, fitting
-//! the camera, the frame rate and the help line of the mouse and the shortcuts.
+//! the camera, how the trees are drawn, the frame rate and the help line of the mouse and the
+//! shortcuts.
 
 use crate::app::shortcuts::{Action, help_text, hint};
+use crate::views::TreeStyle;
 use egui::RichText;
 
 /// What the window shows and how it paces itself: the panel's own state.
@@ -39,8 +41,8 @@ pub struct Asked {
 }
 
 impl ViewOptions {
-    /// The buttons, checkboxes, frame rate and help.
-    pub fn ui(&mut self, ui: &mut egui::Ui) -> Asked {
+    /// The buttons, checkboxes, the trees' style (`tree`), frame rate and help.
+    pub fn ui(&mut self, ui: &mut egui::Ui, tree: &mut TreeStyle) -> Asked {
         let mut asked = Asked::default();
         ui.horizontal(|ui| {
             if ui
@@ -57,6 +59,13 @@ impl ViewOptions {
                      (matters on software rendering)",
                 );
             asked.fit = ui.button("Fit").on_hover_text(hint(Action::Fit)).clicked();
+        });
+        ui.horizontal(|ui| {
+            ui.label("tree")
+                .on_hover_text("auto: faint and thin beneath the path once there is one");
+            for style in TreeStyle::ALL {
+                ui.selectable_value(tree, style, style.name());
+            }
         });
         if let Some(note) = &self.screenshot_note {
             ui.label(RichText::new(note).small());

@@ -158,9 +158,10 @@ impl<D: View> ViewerState<D> {
         self.frame_of(0, height_px, legend)
     }
 
-    /// Run `k`'s frame at `height_px` pixels tall: the scene, its tree, its path and the
-    /// crane at its shown configuration, the start and goal being planned between (red where
-    /// invalid), with the overlay's legends when `legend`.
+    /// Run `k`'s frame at `height_px` pixels tall: the scene, its tree (as
+    /// [`Self::tree_style`] says), its path and the crane at its shown configuration, the start
+    /// and goal being planned between (red where invalid), with the overlay's legends when
+    /// `legend`.
     pub fn frame_of(&self, k: usize, height_px: u32, legend: bool) -> FrameDesc<'_> {
         let k = k.min(self.runs.len() - 1);
         let run = &self.runs[k];
@@ -175,7 +176,8 @@ impl<D: View> ViewerState<D> {
                 Vec::new()
             }
         });
-        self.domain.frame(&Moment {
+        let path = run.path_shown(self.show_smoothed);
+        let mut frame = self.domain.frame(&Moment {
             camera: self.camera,
             shown: Some(self.shown_of(k)),
             ends: [
@@ -183,7 +185,7 @@ impl<D: View> ViewerState<D> {
                 (&self.ends[1], self.end_violations[1].is_empty()),
             ],
             tree: Some(run.tree()),
-            path: run.path_shown(self.show_smoothed),
+            path,
             status,
             height_px,
             step: run.trace().map(|t| StepPoints {
@@ -192,6 +194,9 @@ impl<D: View> ViewerState<D> {
                 q_new: t.extension.q_new.clone(),
             }),
             gauges: false,
-        })
+        });
+        let has_path = path.is_some_and(|p| !p.is_empty());
+        self.tree_style.apply(&mut frame, has_path);
+        frame
     }
 }
