@@ -24,8 +24,8 @@
 //! order).
 
 pub use flycrane_core::{
-    collision, cost_slice, kinds, model, output, planner, planners, planning, problem, ranges,
-    scene, spaces, validity,
+    collision, cost_slice, flight, kinds, model, output, planner, planners, planning, problem,
+    ranges, scene, spaces, validity,
 };
 pub use flycrane_render as render;
 

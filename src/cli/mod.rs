@@ -8,6 +8,7 @@
 //! `suite`, which writes generated problems.
 
 mod bench;
+mod fly;
 mod inspect;
 mod picture;
 mod plan;
@@ -127,6 +128,17 @@ enum Command {
     /// FlyCrane and cost-map scenes (kind = "costmap"; δ and the edge resolution then default
     /// to the map's size).
     Plan(PlanArgs),
+    /// Schedule a planned path time-optimally and write the flight (docs/usage.md §fly).
+    ///
+    /// The path (a path JSON of SCENE) is followed along a smooth spline through its
+    /// waypoints as fast as the limits allow: the platform and load's inertial wrench inside
+    /// kappa times the wrench ellipsoid (the rest left for disturbances, so every tension
+    /// stays in its range), each robot's thrust within max_thrust, its speed and acceleration
+    /// within the scene's [dynamics] limits. Prints the duration (and a constant-speed
+    /// schedule's under the same limits), the margins and which constraint binds where; with
+    /// --out, writes the timed trajectory, each robot's, and each robot's piecewise
+    /// polynomials in the CSV format Crazyflie's high-level commander uploads.
+    Fly(fly::FlyArgs),
     /// Run planners many times over scenes in parallel and report Table I and Fig. 6.
     ///
     /// Prints Table I (avgC, maxC, MW, IC, t, N, X averaged over the solved runs, success rate,
@@ -519,10 +531,21 @@ fn with_scene<V: Visit>(path: Option<&Path>, visit: V) -> Result<V::Output> {
     Ok(kinds::dispatch(load_any_scene(path)?, visit)?)
 }
 
+/// A reader that stops early (`flycrane plan … | head`) ends the program quietly, as it does
+/// any Unix tool, instead of a panic on the next line printed: Rust starts programs with
+/// SIGPIPE ignored, and this restores its default.
+fn quiet_on_broken_pipe() {
+    // SAFETY: setting a signal's disposition to its default, once, before any thread starts.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
+}
+
 /// The `flycrane` program: parses the command line and runs the subcommand; the exit code
 /// says how it went (0 success, 1 no path within the limits, 2 bad input). A program that
 /// adds planners of its own registers them first (`planners::register`), then calls this.
 pub fn main() -> ExitCode {
+    quiet_on_broken_pipe();
     let _runtime_dir = typos::ensure_runtime_dir();
     let args: Vec<std::ffi::OsString> = std::env::args_os().collect();
     let command = <Cli as clap::CommandFactory>::command();
@@ -552,6 +575,7 @@ pub fn main() -> ExitCode {
         .and_then(|r| r),
         Some(Command::Check { scene }) => with_scene(scene.as_deref(), inspect::Check),
         Some(Command::Plan(args)) => plan::plan(args),
+        Some(Command::Fly(args)) => fly::fly(args),
         Some(Command::Bench(args)) => bench::bench(args),
         Some(Command::Suite(args)) => suite::suite(args),
     };

@@ -13,6 +13,7 @@ mod costmap;
 mod doc_outputs;
 mod example_planner;
 mod first_hour;
+mod flight;
 mod flycrane_space;
 mod layers;
 mod model_properties;

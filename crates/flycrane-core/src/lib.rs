@@ -64,6 +64,7 @@
 
 pub mod collision;
 pub mod cost_slice;
+pub mod flight;
 pub mod kinds;
 pub mod map2d;
 pub mod model;

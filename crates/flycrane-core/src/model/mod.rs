@@ -6,7 +6,8 @@
 //! the wrench ellipsoid (`wrench_ellipsoid`), the screw Jacobian and nominal tensions (Eq. 3,
 //! [`statics`]), the tension ranges (Eq. 4–6, `tension_range`), the thrust maxima (Eq. 7,
 //! [`thrust`]), the cost (Eq. 8 with its sign corrected, `cost`) and a report naming every
-//! violated constraint ([`feasibility`]).
+//! violated constraint ([`feasibility`]), and what flying a path adds: inertia, robot limits,
+//! κ and the inertial wrench ([`dynamics`]).
 //!
 //! It must not know about files, collisions or planning: those live in `scene`, `collision`
 //! and the planner, which call into this module.
@@ -14,6 +15,7 @@
 pub(crate) mod config;
 pub(crate) mod cost;
 pub(crate) mod crane;
+pub mod dynamics;
 pub mod feasibility;
 pub(crate) mod kinematics;
 pub mod statics;
@@ -25,6 +27,7 @@ pub(crate) mod wrench_ellipsoid;
 pub use config::Configuration;
 pub use cost::CostKind;
 pub use crane::{Crane, CraneError, CraneParams, ROBOT_CABLES};
+pub use dynamics::Dynamics;
 pub use feasibility::Violation;
 pub use kinematics::CraneState;
 pub use statics::{Evaluation, Statics};

@@ -165,6 +165,8 @@ fn load_flycrane(
         .enumerate()
         .map(|(i, s)| body(ctx, &format!("obstacles[{i}]"), s, assets))
         .collect::<Result<Vec<_>, _>>()?;
+    let dynamics =
+        super::dynamics::dynamics(ctx, raw.dynamics.as_ref(), crane.params(), load.as_ref())?;
     Ok(Scene {
         name: raw
             .name
@@ -183,6 +185,7 @@ fn load_flycrane(
         planner,
         load,
         obstacles,
+        dynamics,
         warnings: Vec::new(),
     })
 }

@@ -16,6 +16,7 @@ pub mod builtin;
 pub(crate) mod context;
 pub(crate) mod costmap;
 pub mod costmap_grid;
+pub mod dynamics;
 pub(crate) mod error;
 pub mod load;
 pub(crate) mod locate;
@@ -30,7 +31,7 @@ pub use error::SceneError;
 pub use load::{load_file, load_str};
 pub use mesh::TriangleMesh;
 
-use crate::model::{Configuration, Crane, Mat3, Vec3};
+use crate::model::{Configuration, Crane, Dynamics, Mat3, Vec3};
 use crate::planner::parameters::Settings;
 use std::sync::Arc;
 
@@ -63,6 +64,8 @@ pub struct Scene {
     pub load: Option<Body>,
     /// `[[obstacles]]`, in the world frame, in file order.
     pub obstacles: Vec<Body>,
+    /// `[dynamics]`: inertia, robot limits and κ, for flying a path.
+    pub dynamics: Dynamics,
     /// What loaded but looks wrong (a value in radians in a key in degrees), to print.
     pub warnings: Vec<SceneError>,
 }

@@ -60,6 +60,28 @@ pub struct RawScene {
     pub planner: Option<RawPlanner>,
     pub load: Option<RawShape>,
     pub obstacles: Option<Vec<RawShape>>,
+    pub dynamics: Option<RawDynamics>,
+}
+
+/// `[dynamics]`: what flying a path needs (`flycrane fly`).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawDynamics {
+    pub inertia: Option<RawInertia>,
+    pub inertia_box: Option<Vec<f64>>,
+    pub robot_max_speed: Option<f64>,
+    pub robot_max_acceleration: Option<f64>,
+    pub kappa: Option<f64>,
+}
+
+/// `inertia`: three principal moments, or a 3x3 matrix.
+#[derive(Debug, Deserialize)]
+#[serde(untagged)]
+pub enum RawInertia {
+    /// `[Ixx, Iyy, Izz]`.
+    Moments(Vec<f64>),
+    /// Three rows of three.
+    Matrix(Vec<Vec<f64>>),
 }
 
 /// `[flycrane]`.

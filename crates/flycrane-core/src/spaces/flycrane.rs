@@ -108,6 +108,23 @@ fn uniform(rng: &mut ChaCha8Rng, [lo, hi]: [f64; 2]) -> f64 {
     }
 }
 
+/// The straight segment's point at `t ∈ [0, 1]` from `a` to `b`, as the planner checks its
+/// edges: the position and `α` linearly, the orientation along the shortest rotation (slerp).
+pub fn interpolate(a: &Configuration, b: &Configuration, t: f64) -> Configuration {
+    let qa = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(a.rotation()));
+    let qb = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(b.rotation()));
+    // Rotations at 180° have no unique slerp; nlerp's choice is as good as any there.
+    let q = qa
+        .try_slerp(&qb, t, 1e-12)
+        .unwrap_or_else(|| qa.nlerp(&qb, t));
+    let r = q.to_rotation_matrix().into_inner();
+    Configuration {
+        position: a.position + (b.position - a.position) * t,
+        tilt_torsion: TiltTorsion::from_rotation(&r),
+        alpha: [0, 1, 2].map(|k| a.alpha[k] + (b.alpha[k] - a.alpha[k]) * t),
+    }
+}
+
 impl Space for FlyCraneSpace {
     type State = Configuration;
 
@@ -142,20 +159,7 @@ impl Space for FlyCraneSpace {
     }
 
     fn interpolate(&self, a: &Configuration, b: &Configuration, t: f64) -> Configuration {
-        let qa =
-            UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(a.rotation()));
-        let qb =
-            UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(b.rotation()));
-        // Rotations at 180° have no unique slerp; nlerp's choice is as good as any there.
-        let q = qa
-            .try_slerp(&qb, t, 1e-12)
-            .unwrap_or_else(|| qa.nlerp(&qb, t));
-        let r = q.to_rotation_matrix().into_inner();
-        Configuration {
-            position: a.position + (b.position - a.position) * t,
-            tilt_torsion: TiltTorsion::from_rotation(&r),
-            alpha: [0, 1, 2].map(|k| a.alpha[k] + (b.alpha[k] - a.alpha[k]) * t),
-        }
+        interpolate(a, b, t)
     }
 
     fn cost(&self, q: &Configuration) -> Option<f64> {

@@ -1,0 +1,229 @@
+//! A path → its time-optimal schedule (docs/design.md §Flight): the spline through the
+//! waypoints, pulled back towards the planner's straight segments wherever it would leave
+//! the valid space, a grid on it, the FlyCrane's constraints at every grid point
+//! ([`super::constraints`]) and TOPP-RA over them ([`super::topp`]); beside it, the
+//! constant-speed schedule under the same constraints, for comparison.
+
+use super::constraints::{PointLimits, PointModel, TIGHTEN};
+use super::path_spline::{PathSpline, Point, configuration_of, point_of};
+use super::topp::{Profile, ToppError, cruise_cap, parameterise};
+use crate::model::Configuration;
+use crate::scene::Scene;
+use crate::spaces::flycrane::interpolate;
+use crate::validity::Validator;
+
+/// The grid's spacing in `s`, m (at most; at least [`MIN_GRID`] intervals).
+pub const GRID_STEP: f64 = 0.01;
+/// The fewest grid intervals.
+pub const MIN_GRID: usize = 200;
+/// The most grid intervals.
+pub const MAX_GRID: usize = 4000;
+/// How many times the spline may be pulled towards the waypoints' segments.
+const PULLS: usize = 16;
+
+/// A path's schedule.
+#[derive(Clone, Debug)]
+pub struct Schedule {
+    /// The geometric path.
+    pub spline: PathSpline,
+    /// The crane at each grid point.
+    pub points: Vec<PointModel>,
+    /// The constraints at each grid point.
+    pub limits: Vec<PointLimits>,
+    /// The time-optimal profile.
+    pub profile: Profile,
+    /// The constant-speed profile under the same constraints (the same ramps at the ends).
+    pub constant_speed: Profile,
+    /// κ.
+    pub kappa: f64,
+    /// Knots added to keep the spline valid.
+    pub knots_added: usize,
+    /// Where the planned path itself is invalid (the schedule follows it there).
+    pub contacts: Vec<Contact>,
+}
+
+/// Why a path cannot be scheduled.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum FlightError {
+    /// Fewer than two distinct waypoints.
+    #[error("the path needs at least two distinct waypoints")]
+    TooShort,
+    /// The spline leaves the valid space even close to the waypoints' segments.
+    #[error(
+        "the smooth path through the waypoints is invalid near waypoint {waypoint} \
+         (s = {s:.3}) even pulled {PULLS} times towards the straight segments: {why}"
+    )]
+    Invalid {
+        /// 1-based waypoint before the place.
+        waypoint: usize,
+        /// Where.
+        s: f64,
+        /// What `flycrane check` would say.
+        why: String,
+    },
+    /// The screw Jacobian is singular somewhere on the spline.
+    #[error("the crane is singular at s = {s:.3}: no statics")]
+    Singular {
+        /// Where.
+        s: f64,
+    },
+    /// No schedule (the crane cannot even hover somewhere).
+    #[error(
+        "no schedule: {0} (the thrust a robot needs at rest there, with the disturbance \
+         budget (1 - kappa) E, exceeds its max_thrust; a larger kappa leaves less for motion)"
+    )]
+    Topp(#[from] ToppError),
+}
+
+/// The grid over `[0, length]`.
+fn grid(length: f64) -> Vec<f64> {
+    let n = ((length / GRID_STEP).ceil() as usize).clamp(MIN_GRID, MAX_GRID);
+    (0..=n).map(|k| length * k as f64 / n as f64).collect()
+}
+
+/// Grid points in each knot interval, at least: where knots crowd (a spline pulled to a
+/// corner), the constraints change over the knots' spacing, not the grid's.
+const PER_KNOT: usize = 4;
+
+/// The schedule's grid on `spline`: [`grid`] with every knot, and [`PER_KNOT`] points in each
+/// knot interval.
+fn knot_grid(spline: &PathSpline) -> Vec<f64> {
+    let mut out = grid(spline.length());
+    for k in 0..spline.points().len() - 1 {
+        let (a, b) = (spline.knot(k), spline.knot(k + 1));
+        out.extend((0..PER_KNOT).map(|j| a + (b - a) * j as f64 / PER_KNOT as f64));
+    }
+    out.sort_by(f64::total_cmp);
+    out.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
+    out
+}
+
+/// Where the planned path itself touches something or leaves the valid space: the planner
+/// checks its edges every `edge_resolution` (in its metric), and a robot may move farther
+/// than that between two checks. The schedule follows the path there as planned, and says so.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Contact {
+    /// The 1-based waypoint the segment starts at.
+    pub waypoint: usize,
+    /// From and to, in `s`.
+    pub s: (f64, f64),
+    /// What `flycrane check` would say there.
+    pub why: String,
+}
+
+/// The spline through `path`, pulled towards its straight segments wherever it is invalid
+/// and they are not; the stretches where the segments themselves are invalid.
+fn valid_spline(
+    scene: &Scene,
+    validator: &Validator,
+    path: &[Configuration],
+) -> Result<(PathSpline, usize, Vec<Contact>), FlightError> {
+    let arm = scene.crane.params().cable_lengths.iter().sum::<f64>() / 6.0;
+    let points: Vec<_> = path.iter().map(point_of).collect();
+    let original = PathSpline::through(&points, arm).ok_or(FlightError::TooShort)?;
+    let mut spline = original.clone();
+    let midpoint = |a: &Point, b: &Point| {
+        let (qa, qb) = (configuration_of(a), configuration_of(b));
+        point_of(&interpolate(&qa, &qb, 0.5))
+    };
+    for _ in 0..=PULLS {
+        let mut contacts: Vec<Contact> = Vec::new();
+        let mut pulls: Vec<f64> = Vec::new();
+        for s in grid(spline.length()) {
+            let q = configuration_of(&spline.eval(s)[0]);
+            if validator.is_valid(&q) {
+                continue;
+            }
+            // The straight segment between the knots around `s`, at the same place.
+            let k = spline.interval(s);
+            let (a, b) = (&spline.points()[k], &spline.points()[k + 1]);
+            let (ka, kb) = (spline.knot(k), spline.knot(k + 1));
+            let t = ((s - ka) / (kb - ka)).clamp(0.0, 1.0);
+            let straight = interpolate(&configuration_of(a), &configuration_of(b), t);
+            if validator.is_valid(&straight) {
+                if pulls.last().is_none_or(|&p| spline.interval(p) != k) {
+                    pulls.push(s);
+                }
+                continue;
+            }
+            match contacts.last_mut() {
+                Some(c) if s - c.s.1 <= 2.0 * GRID_STEP => c.s.1 = s,
+                _ => contacts.push(Contact {
+                    waypoint: original.interval(s) + 1,
+                    s: (s, s),
+                    why: validator.inspect(&straight).violations.join("; "),
+                }),
+            }
+        }
+        if pulls.is_empty() {
+            let added = spline.points().len() - original.points().len();
+            return Ok((spline, added, contacts));
+        }
+        // The knots' `s` stay about where they were (a midpoint about halves its segment),
+        // so the places found still name their segments after each insertion.
+        for s in pulls {
+            spline = spline
+                .pulled_towards_segment(s, arm, midpoint)
+                .ok_or(FlightError::TooShort)?;
+        }
+    }
+    let s = grid(spline.length())
+        .into_iter()
+        .find(|&s| !validator.is_valid(&configuration_of(&spline.eval(s)[0])))
+        .unwrap_or(0.0);
+    let why = validator
+        .inspect(&configuration_of(&spline.eval(s)[0]))
+        .violations
+        .join("; ");
+    Err(FlightError::Invalid {
+        waypoint: original.interval(s) + 1,
+        s,
+        why,
+    })
+}
+
+impl Schedule {
+    /// The time-optimal schedule of `path` (the waypoints of a plan) in `scene`, the inertial
+    /// wrench in `kappa` times the wrench ellipsoid.
+    pub fn new(
+        scene: &Scene,
+        validator: &Validator,
+        path: &[Configuration],
+        kappa: f64,
+    ) -> Result<Self, FlightError> {
+        let (spline, knots_added, contacts) = valid_spline(scene, validator, path)?;
+        let grid = knot_grid(&spline);
+        let points = grid
+            .iter()
+            .map(|&s| {
+                PointModel::at(&scene.crane, &scene.dynamics, &spline, s)
+                    .map_err(|_| FlightError::Singular { s })
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let limits: Vec<PointLimits> = points
+            .iter()
+            .map(|p| p.limits(&scene.crane, &scene.dynamics, kappa, TIGHTEN))
+            .collect();
+        let profile = parameterise(&grid, &limits, f64::INFINITY)?;
+        let cruise = limits
+            .iter()
+            .map(|l| cruise_cap(l, f64::INFINITY))
+            .fold(f64::INFINITY, f64::min);
+        let constant_speed = parameterise(&grid, &limits, cruise)?;
+        Ok(Self {
+            spline,
+            points,
+            limits,
+            profile,
+            constant_speed,
+            kappa,
+            knots_added,
+            contacts,
+        })
+    }
+
+    /// The schedule's duration, s.
+    pub fn duration(&self) -> f64 {
+        self.profile.duration()
+    }
+}

@@ -1,0 +1,393 @@
+//! `flycrane fly SCENE PATH.json`: the time-optimal schedule of a planned path (docs/usage.md
+//! §fly): its duration against a constant-speed schedule's, which constraint binds where, the
+//! margins left, and with `--out DIR` the timed trajectory (JSON and CSV), each robot's
+//! time-stamped trajectory and its piecewise polynomials for Crazyflie's high-level commander.
+
+use crate::flight::polynomial::{self, Piece};
+use crate::flight::{Sample, Schedule, Stretch};
+use crate::kinds::SceneFile;
+use crate::kinds::flycrane::FlyCraneProblem;
+use crate::output::write_whole;
+use crate::scene::Scene;
+use crate::validity::Validator;
+use anyhow::{Context, Result, anyhow, bail};
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::time::Instant;
+
+/// `fly`'s arguments.
+#[derive(clap::Args)]
+pub struct FlyArgs {
+    /// The scene the path was planned in (TOML; a FlyCrane scene).
+    scene: PathBuf,
+    /// The path JSON (`flycrane plan --out`, or the viewer's "save path").
+    path: PathBuf,
+    /// κ: the share of the wrench ellipsoid the motion may use, in (0, 1) (default: the
+    /// scene's [dynamics] kappa, else 0.5); the rest stays for disturbances.
+    #[arg(long, value_name = "K", value_parser = kappa)]
+    kappa: Option<f64>,
+    /// Samples per second in the trajectory files.
+    #[arg(long, value_name = "HZ", default_value_t = 100.0, value_parser = rate)]
+    rate: f64,
+    /// Write the flight here: schedule.json, trajectory.csv, robot1.csv … robot3.csv and
+    /// robot1_poly.csv … robot3_poly.csv (created if missing).
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// How far the polynomials may stray from the trajectory, m.
+    #[arg(long, value_name = "M", default_value_t = 0.005, value_parser = tolerance)]
+    tolerance: f64,
+}
+
+fn kappa(text: &str) -> Result<f64, String> {
+    let v: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| format!("expected a number in (0, 1), got \"{text}\""))?;
+    crate::scene::dynamics::kappa(v)
+}
+
+/// A number in (0, `max`].
+fn within(text: &str, max: f64, unit: &str) -> Result<f64, String> {
+    match text.trim().parse::<f64>() {
+        Ok(v) if v > 0.0 && v <= max => Ok(v),
+        _ => Err(format!(
+            "expected a number in (0, {max}] {unit}, got \"{text}\""
+        )),
+    }
+}
+
+fn rate(text: &str) -> Result<f64, String> {
+    within(text, 10_000.0, "Hz")
+}
+
+fn tolerance(text: &str) -> Result<f64, String> {
+    within(text, 1.0, "m")
+}
+
+/// Gaps in a binding stretch shorter than this are bridged in the report, s.
+const BINDING_GAP: f64 = 0.25;
+
+/// The rate at which the polynomials are checked against the trajectory, Hz.
+const CHECK_RATE: f64 = 1000.0;
+
+/// Runs `fly`.
+pub fn fly(args: &FlyArgs) -> Result<ExitCode> {
+    let SceneFile::FlyCrane(scene) = super::load_any_scene(Some(&args.scene))? else {
+        bail!(
+            "{}: fly takes a FlyCrane scene (a cost map has no dynamics)",
+            args.scene.display()
+        );
+    };
+    let text = std::fs::read_to_string(&args.path)
+        .map_err(|e| anyhow!("cannot read {}: {e}", args.path.display()))?;
+    let problem = FlyCraneProblem::new(scene.clone());
+    let path = crate::planning::read_path(&problem, &text)
+        .map_err(|e| anyhow!("{}: {e}", args.path.display()))?;
+    let kappa = args.kappa.unwrap_or(scene.dynamics.kappa);
+    let started = Instant::now();
+    let validator = Validator::new(&scene);
+    let schedule = Schedule::new(&scene, &validator, &path, kappa)
+        .map_err(|e| anyhow!("{}: {e}", args.path.display()))?;
+    let took = started.elapsed().as_secs_f64();
+    for c in &schedule.contacts {
+        eprintln!(
+            "warning: {}: the planned path itself is invalid after waypoint {} (s {:.3}..{:.3}: \
+             {}); the planner checks its edges every edge_resolution, and the schedule follows \
+             the path there as planned (plan with a smaller --edge-resolution for a clear one)",
+            args.path.display(),
+            c.waypoint,
+            c.s.0,
+            c.s.1,
+            c.why
+        );
+    }
+    let samples = schedule.samples(&scene, args.rate.max(CHECK_RATE));
+    let binding = Schedule::binding(&samples, BINDING_GAP);
+    print!("{}", summary(&scene, &schedule, &samples, &binding, took));
+    if let Some(dir) = &args.out {
+        write(dir, &scene, &schedule, &samples, &binding, args)?;
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The summary `fly` prints.
+fn summary(
+    scene: &Scene,
+    schedule: &Schedule,
+    samples: &[Sample],
+    binding: &[Stretch],
+    took: f64,
+) -> String {
+    let mut out = String::new();
+    let (d, c) = (schedule.duration(), schedule.constant_speed.duration());
+    let _ = writeln!(
+        out,
+        "flight of {:.2} s over {} waypoints (kappa {}, scheduled in {:.3} s); constant speed \
+         under the same limits {:.2} s ({:.2}x)",
+        d,
+        schedule.spline.points().len() - schedule.knots_added,
+        schedule.kappa,
+        took,
+        c,
+        c / d
+    );
+    let m = Margins::of(scene, samples);
+    let _ = writeln!(
+        out,
+        "inertial wrench at most {:.0}% of kappa E; tension {:.2}..{:.2} N with the rest of E \
+         (limits {:.2}..{:.2}); thrust at most {:.2} N (max {:.2}); robot speed {:.2} m/s, \
+         acceleration {:.2} m/s²",
+        100.0 * m.wrench_share,
+        m.tension.0,
+        m.tension.1,
+        m.tension_limits.0,
+        m.tension_limits.1,
+        m.thrust,
+        m.thrust_limit,
+        m.speed,
+        m.acceleration
+    );
+    let mut shares: Vec<(String, f64)> = Vec::new();
+    for s in binding {
+        let name = s.bound.name();
+        match shares.iter_mut().find(|(n, _)| *n == name) {
+            Some(entry) => entry.1 += s.t.1 - s.t.0,
+            None => shares.push((name, s.t.1 - s.t.0)),
+        }
+    }
+    let shares: Vec<String> = shares
+        .iter()
+        .map(|(n, t)| format!("{n} {:.0}%", 100.0 * t / d))
+        .collect();
+    let _ = writeln!(
+        out,
+        "binding (at {:.0}% of a limit or more) over the flight: {}",
+        100.0 * crate::flight::trajectory::BINDING,
+        shares.join(", ")
+    );
+    for s in binding.iter().take(SHOWN_STRETCHES) {
+        let _ = writeln!(
+            out,
+            "  {:>6.2}..{:<6.2} s  {}",
+            s.t.0,
+            s.t.1,
+            s.bound.name()
+        );
+    }
+    if binding.len() > SHOWN_STRETCHES {
+        let _ = writeln!(
+            out,
+            "  … {} more stretches (schedule.json lists them all)",
+            binding.len() - SHOWN_STRETCHES
+        );
+    }
+    out
+}
+
+/// The binding stretches the summary lists.
+const SHOWN_STRETCHES: usize = 12;
+
+/// The margins over a flight's samples.
+struct Margins {
+    wrench_share: f64,
+    tension: (f64, f64),
+    tension_limits: (f64, f64),
+    thrust: f64,
+    thrust_limit: f64,
+    speed: f64,
+    acceleration: f64,
+}
+
+impl Margins {
+    fn of(scene: &Scene, samples: &[Sample]) -> Self {
+        let p = scene.crane.params();
+        let fold = |f: &dyn Fn(&Sample) -> f64, lo: bool| {
+            samples.iter().map(f).fold(
+                if lo { f64::INFINITY } else { f64::NEG_INFINITY },
+                |a, b| if lo { a.min(b) } else { a.max(b) },
+            )
+        };
+        let low = |s: &Sample| (s.tensions - s.tension_spread).min();
+        let high = |s: &Sample| (s.tensions + s.tension_spread).max();
+        Self {
+            wrench_share: fold(&|s| s.wrench_share, false),
+            tension: (fold(&low, true), fold(&high, false)),
+            tension_limits: (
+                p.tension_min.iter().copied().fold(f64::INFINITY, f64::min),
+                p.tension_max
+                    .iter()
+                    .copied()
+                    .fold(f64::NEG_INFINITY, f64::max),
+            ),
+            thrust: fold(&|s| s.thrusts.iter().copied().fold(0.0, f64::max), false),
+            thrust_limit: p.max_thrust.iter().copied().fold(0.0, f64::max),
+            speed: fold(
+                &|s| s.robots.iter().map(|r| r[1].norm()).fold(0.0, f64::max),
+                false,
+            ),
+            acceleration: fold(
+                &|s| s.robots.iter().map(|r| r[2].norm()).fold(0.0, f64::max),
+                false,
+            ),
+        }
+    }
+}
+
+/// Writes the flight's files into `dir`.
+fn write(
+    dir: &Path,
+    scene: &Scene,
+    schedule: &Schedule,
+    dense: &[Sample],
+    binding: &[Stretch],
+    args: &FlyArgs,
+) -> Result<()> {
+    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    let at_rate = schedule.samples(scene, args.rate);
+    let file = |name: &str| dir.join(name);
+    let json = schedule_json(scene, schedule, &at_rate, binding, args);
+    write_whole(
+        &file("schedule.json"),
+        "--out",
+        serde_json::to_string_pretty(&json)?.as_bytes(),
+    )?;
+    write_whole(
+        &file("trajectory.csv"),
+        "--out",
+        trajectory_csv(&at_rate).as_bytes(),
+    )?;
+    let mut worst = Vec::new();
+    for k in 0..3 {
+        write_whole(
+            &file(&format!("robot{}.csv", k + 1)),
+            "--out",
+            robot_csv(&at_rate, k).as_bytes(),
+        )?;
+        let states: Vec<polynomial::State> = dense
+            .iter()
+            .map(|s| (s.t, s.robots[k][0], s.robots[k][1], s.robots[k][2]))
+            .collect();
+        let pieces = polynomial::fit(&states, args.tolerance);
+        worst.push((pieces.len(), polynomial::max_error(&pieces, &states)));
+        write_whole(
+            &file(&format!("robot{}_poly.csv", k + 1)),
+            "--out",
+            poly_csv(&pieces).as_bytes(),
+        )?;
+    }
+    let pieces: Vec<String> = worst.iter().map(|(n, _)| n.to_string()).collect();
+    let error = worst.iter().map(|w| w.1).fold(0.0, f64::max);
+    println!(
+        "wrote schedule.json, trajectory.csv, robot1..3.csv and robot1..3_poly.csv ({} pieces; \
+         within {:.1} mm of the trajectory at 1 kHz) to {}",
+        pieces.join(", "),
+        1000.0 * error,
+        dir.display()
+    );
+    Ok(())
+}
+
+/// `schedule.json`.
+fn schedule_json(
+    scene: &Scene,
+    schedule: &Schedule,
+    samples: &[Sample],
+    binding: &[Stretch],
+    args: &FlyArgs,
+) -> serde_json::Value {
+    let d = &scene.dynamics;
+    serde_json::json!({
+        "scene": scene.name,
+        "path": args.path.display().to_string(),
+        "kappa": schedule.kappa,
+        "frame": "the scene's world frame: x, y, z in m, z up; angles in degrees",
+        "duration_s": schedule.duration(),
+        "constant_speed_duration_s": schedule.constant_speed.duration(),
+        "dynamics": {
+            "inertia": d.inertia.row_iter().map(|r| [r[0], r[1], r[2]]).collect::<Vec<_>>(),
+            "robot_max_speed": d.robot_max_speed,
+            "robot_max_acceleration": d.robot_max_acceleration,
+        },
+        "binding": binding.iter().map(|s| serde_json::json!({
+            "constraint": s.bound.name(), "t": [s.t.0, s.t.1], "s": [s.s.0, s.s.1],
+        })).collect::<Vec<_>>(),
+        "rate_hz": args.rate,
+        "samples": samples.iter().map(sample_json).collect::<Vec<_>>(),
+    })
+}
+
+fn sample_json(s: &Sample) -> serde_json::Value {
+    let v3 = |v: &crate::model::Vec3| [v.x, v.y, v.z];
+    serde_json::json!({
+        "t": s.t,
+        "s": s.s,
+        "position": v3(&s.q.position),
+        "tilt_torsion_deg": s.q.tilt_torsion.to_degrees(),
+        "alpha_deg": s.q.alpha_deg(),
+        "robots": s.robots.iter().map(|r| v3(&r[0])).collect::<Vec<_>>(),
+        "robot_velocities": s.robots.iter().map(|r| v3(&r[1])).collect::<Vec<_>>(),
+        "tensions": s.tensions.as_slice(),
+        "thrusts": s.thrusts,
+        "binding": s.binding.0.name(),
+        "binding_share": s.binding.1,
+    })
+}
+
+/// `trajectory.csv`: the platform's pose, the robots, tensions and thrusts.
+fn trajectory_csv(samples: &[Sample]) -> String {
+    let mut out = String::from("t,s,x,y,z,phi_deg,theta_deg,sigma_deg,a16_deg,a23_deg,a45_deg");
+    for k in 1..=3 {
+        let _ = write!(out, ",robot{k}_x,robot{k}_y,robot{k}_z");
+    }
+    for i in 1..=6 {
+        let _ = write!(out, ",tension{i}");
+    }
+    out.push_str(",thrust1,thrust2,thrust3,binding,binding_share\n");
+    for s in samples {
+        let mut row: Vec<f64> = vec![s.t, s.s];
+        row.extend(s.q.position.iter());
+        row.extend(s.q.tilt_torsion.to_degrees());
+        row.extend(s.q.alpha_deg());
+        for r in &s.robots {
+            row.extend(r[0].iter());
+        }
+        row.extend(s.tensions.iter());
+        row.extend(s.thrusts);
+        // Every digit: a reader differentiating the positions twice needs them.
+        let cols: Vec<String> = row.iter().map(|v| format!("{v}")).collect();
+        let _ = writeln!(
+            out,
+            "{},{},{:.4}",
+            cols.join(","),
+            s.binding.0.name(),
+            s.binding.1
+        );
+    }
+    out
+}
+
+/// `robotK.csv`: time, position, velocity, acceleration.
+fn robot_csv(samples: &[Sample], k: usize) -> String {
+    let mut out = String::from("t,x,y,z,vx,vy,vz,ax,ay,az\n");
+    for s in samples {
+        let r = &s.robots[k];
+        let cols: Vec<String> = std::iter::once(s.t)
+            .chain(r.iter().flat_map(|v| v.iter().copied()))
+            .map(|v| format!("{v}"))
+            .collect();
+        let _ = writeln!(out, "{}", cols.join(","));
+    }
+    out
+}
+
+/// `robotK_poly.csv`, in `uav_trajectories`' format.
+fn poly_csv(pieces: &[Piece]) -> String {
+    let mut out = polynomial::csv_header();
+    out.push('\n');
+    for p in pieces {
+        out.push_str(&polynomial::csv_row(p));
+        out.push('\n');
+    }
+    out
+}
