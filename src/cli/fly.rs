@@ -34,6 +34,12 @@ pub struct FlyArgs {
     /// robot1_poly.csv … robot3_poly.csv (created if missing).
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
+    /// Then fly the schedule in simulation (a rigid platform, six slack-capable cables, three
+    /// robots under position control with thrust saturation) and report the
+    /// platform's tracking error, the lowest tension and the highest thrust; with --out, also
+    /// simulation.csv.
+    #[arg(long)]
+    simulate: bool,
     /// How far the polynomials may stray from the trajectory, m.
     #[arg(long, value_name = "M", default_value_t = 0.005, value_parser = tolerance)]
     tolerance: f64,
@@ -107,6 +113,18 @@ pub fn fly(args: &FlyArgs) -> Result<ExitCode> {
     print!("{}", summary(&scene, &schedule, &samples, &binding, took));
     if let Some(dir) = &args.out {
         write(dir, &scene, &schedule, &samples, &binding, args)?;
+    }
+    if args.simulate {
+        let flight = flycrane_sim::fly(&scene, &schedule, args.rate);
+        println!("{}", simulated(&flight));
+        if let Some(dir) = &args.out {
+            write_whole(
+                &dir.join("simulation.csv"),
+                "--out",
+                simulation_csv(&flight).as_bytes(),
+            )?;
+            println!("wrote simulation.csv to {}", dir.display());
+        }
     }
     Ok(ExitCode::SUCCESS)
 }
@@ -388,6 +406,49 @@ fn poly_csv(pieces: &[Piece]) -> String {
     for p in pieces {
         out.push_str(&polynomial::csv_row(p));
         out.push('\n');
+    }
+    out
+}
+
+/// The simulation's line.
+fn simulated(f: &flycrane_sim::Flight) -> String {
+    let slack = if f.slack_s > 0.0 {
+        format!("slack for {:.3} s", f.slack_s)
+    } else {
+        "never slack".to_string()
+    };
+    format!(
+        "simulated ({} ms steps, {:.0}x real time): platform tracking RMS {:.1} mm, \
+         max {:.1} mm; lowest tension {:.2} N ({slack}); highest thrust {:.2} N (saturated \
+         {:.2} s)",
+        flycrane_sim::STEP * 1000.0,
+        f.real_time_factor,
+        1000.0 * f.tracking.0,
+        1000.0 * f.tracking.1,
+        f.lowest_tension,
+        f.highest_thrust.0,
+        f.highest_thrust.1
+    )
+}
+
+/// `simulation.csv`: the simulated platform point beside the scheduled one, the tensions
+/// and the thrusts.
+fn simulation_csv(f: &flycrane_sim::Flight) -> String {
+    let mut out = String::from("t,x,y,z,x_ref,y_ref,z_ref,error");
+    for i in 1..=6 {
+        let _ = write!(out, ",tension{i}");
+    }
+    out.push_str(",thrust1,thrust2,thrust3\n");
+    for s in &f.samples {
+        let [sim, reference] = &s.platform;
+        let mut row: Vec<f64> = vec![s.t];
+        row.extend(sim.iter());
+        row.extend(reference.iter());
+        row.push((sim - reference).norm());
+        row.extend(s.tensions);
+        row.extend(s.thrusts);
+        let cols: Vec<String> = row.iter().map(|v| format!("{v}")).collect();
+        let _ = writeln!(out, "{}", cols.join(","));
     }
     out
 }

@@ -361,3 +361,56 @@ fn the_dynamics_table_is_read_and_checked() {
     let plain = scene("open");
     assert!(plain.dynamics.inertia[(2, 2)] > 0.0 && plain.dynamics.kappa == 0.5);
 }
+
+#[test]
+fn a_simulated_flight_tracks_its_schedule_with_every_cable_taut() {
+    for (name, fixture) in [("rescue", "rescue_trrt_1"), ("puzzle", "puzzle_trrt_2")] {
+        let scene = scene(name);
+        let path = fixture_path(&scene, fixture);
+        let validator = Validator::new(&scene);
+        let schedule =
+            Schedule::new(&scene, &validator, &path, scene.dynamics.kappa).expect("a schedule");
+        let flight = flycrane_sim::fly(&scene, &schedule, 100.0);
+        let (rms, max) = flight.tracking;
+        assert!(
+            rms <= 0.05 && max <= 0.15,
+            "{fixture}: tracking RMS {rms} m, max {max} m"
+        );
+        assert_eq!(flight.slack_s, 0.0, "{fixture}: a cable went slack");
+        assert!(flight.lowest_tension > 0.0);
+        let max_thrust = scene.crane.params().max_thrust[0];
+        assert!(flight.highest_thrust.0 <= max_thrust && flight.highest_thrust.1 == 0.0);
+        let last = flight.samples.last().expect("samples");
+        assert!((last.t - schedule.duration()).abs() < 1e-9);
+        // Where the schedule ends, the platform is where the path does.
+        let goal = path[path.len() - 1].position;
+        assert!(
+            (last.platform[0] - goal).norm() < 0.05,
+            "{fixture}: ended {:?}",
+            last.platform[0]
+        );
+    }
+}
+
+#[test]
+fn fly_simulate_reports_and_writes_the_simulation() {
+    let out = tempfile::tempdir().unwrap();
+    let dir = out.path().to_str().unwrap();
+    let r = run(&[
+        "fly",
+        "scenes/puzzle.toml",
+        "tests/fixtures/paths/puzzle_trrt_1.json",
+        "--simulate",
+        "--out",
+        dir,
+    ]);
+    assert!(r.status.success(), "{}", describe(&r));
+    let said = text(&r.stdout);
+    assert!(
+        said.contains("simulated (") && said.contains("never slack"),
+        "{said}"
+    );
+    let csv = std::fs::read_to_string(out.path().join("simulation.csv")).unwrap();
+    assert!(csv.starts_with("t,x,y,z,x_ref,y_ref,z_ref,error,tension1"));
+    assert!(csv.lines().count() > 100);
+}

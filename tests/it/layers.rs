@@ -149,6 +149,17 @@ fn the_python_bindings_name_the_core_and_no_gpu_or_program_crate() {
 }
 
 #[test]
+fn the_simulation_names_the_core_alone() {
+    let deps = dependencies("flycrane-sim");
+    let ours: Vec<&String> = deps.iter().filter(|d| d.starts_with("flycrane")).collect();
+    assert_eq!(
+        ours,
+        ["flycrane-core"],
+        "the simulation's dependencies: {deps:?}"
+    );
+}
+
+#[test]
 fn the_planning_core_names_no_gpu_window_gui_plotting_or_image_crate() {
     let deps = dependencies("flycrane-core");
     let deps: Vec<&str> = deps.iter().map(String::as_str).collect();

@@ -87,6 +87,12 @@ impl Schedule {
         }
     }
 
+    /// The configuration at time `t` alone (no statics: cheaper than [`Self::sample`]).
+    pub fn configuration_at(&self, t: f64) -> Configuration {
+        let (s, _, _) = self.profile.at(t);
+        super::path_spline::configuration_of(&self.spline.eval(s)[0])
+    }
+
     /// The grid point nearest `s` (where the spline's Jacobian is singular between them).
     fn nearest_point(&self, s: f64) -> &PointModel {
         let k = self.profile.s.partition_point(|&g| g < s);

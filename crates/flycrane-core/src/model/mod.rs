@@ -26,7 +26,7 @@ pub(crate) mod wrench_ellipsoid;
 
 pub use config::Configuration;
 pub use cost::CostKind;
-pub use crane::{Crane, CraneError, CraneParams, ROBOT_CABLES};
+pub use crane::{Crane, CraneError, CraneParams, ROBOT_CABLES, ROBOT_OF_CABLE};
 pub use dynamics::Dynamics;
 pub use feasibility::Violation;
 pub use kinematics::CraneState;
