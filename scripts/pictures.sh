@@ -93,6 +93,14 @@ fly bench --suite "$scratch/sq" --planners trrt,atrrt,trrtstar,rrtstar --runs 2 
 cp "$scratch/sb1/suite_mw.png" "$out/docs/images/suite_mw_after.png"
 cp "$scratch/sb1/suite_success.png" "$out/docs/images/suite_success_after.png"
 made+=(docs/images/suite_mw_after.png docs/images/suite_success_after.png)
+# A flight (docs/usage.md §fly): Rescue's tensions and thrusts, Puzzle filmed at 4x.
+fly plan scenes/rescue.toml --seed 1 --out "$scratch/rescue.json" > /dev/null
+fly fly scenes/rescue.toml "$scratch/rescue.json" --out "$scratch/flight" > /dev/null
+cp "$scratch/flight/flight.png" "$out/docs/images/flight_rescue.png"
+fly plan scenes/puzzle.toml --seed 2 --out "$scratch/puzzle.json" > /dev/null
+fly fly scenes/puzzle.toml "$scratch/puzzle.json" --record "$out/docs/images/flight_puzzle.gif" \
+  --speed 4 --fps 10 --size 480x270 > /dev/null
+made+=(docs/images/flight_rescue.png docs/images/flight_puzzle.gif)
 # The window (docs/usage.md, docs/teaching.md), under a virtual display.
 if command -v xvfb-run > /dev/null; then
   xvfb-run -a -s "-screen 0 1280x800x24" "$bin" view scenes/slot.toml --frames 80 \

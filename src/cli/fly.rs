@@ -30,8 +30,9 @@ pub struct FlyArgs {
     /// Samples per second in the trajectory files.
     #[arg(long, value_name = "HZ", default_value_t = 100.0, value_parser = rate)]
     rate: f64,
-    /// Write the flight here: schedule.json, trajectory.csv, robot1.csv … robot3.csv and
-    /// robot1_poly.csv … robot3_poly.csv (created if missing).
+    /// Write the flight here: schedule.json, trajectory.csv, flight.png (tensions and thrusts
+    /// against time), robot1.csv … robot3.csv and robot1_poly.csv … robot3_poly.csv (created
+    /// if missing).
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
     /// Then fly the schedule in simulation (a rigid platform, six slack-capable cables, three
@@ -40,6 +41,19 @@ pub struct FlyArgs {
     /// simulation.csv.
     #[arg(long)]
     simulate: bool,
+    /// Film the flight into OUT.gif or OUT.mp4 (headless; MP4 through ffmpeg): the crane
+    /// moving along the flown path, a time cursor, the binding constraint, the tensions.
+    #[arg(long, value_name = "OUT")]
+    record: Option<PathBuf>,
+    /// With --record: flight seconds per film second.
+    #[arg(long, value_name = "X", default_value_t = 1.0, requires = "record", value_parser = speed)]
+    speed: f64,
+    /// With --record: frames per second.
+    #[arg(long, default_value_t = 15, requires = "record", value_parser = clap::value_parser!(u32).range(1..=60))]
+    fps: u32,
+    /// With --record: the film's width and height, pixels.
+    #[arg(long, value_name = "WxH", default_value = "960x540", requires = "record", value_parser = film_size)]
+    size: (u32, u32),
     /// How far the polynomials may stray from the trajectory, m.
     #[arg(long, value_name = "M", default_value_t = 0.005, value_parser = tolerance)]
     tolerance: f64,
@@ -61,6 +75,18 @@ fn within(text: &str, max: f64, unit: &str) -> Result<f64, String> {
             "expected a number in (0, {max}] {unit}, got \"{text}\""
         )),
     }
+}
+
+fn speed(text: &str) -> Result<f64, String> {
+    within(text, 1000.0, "x")
+}
+
+fn film_size(text: &str) -> Result<(u32, u32), String> {
+    let parsed = text.split_once('x').and_then(|(w, h)| {
+        let (w, h) = (w.trim().parse::<u32>().ok()?, h.trim().parse::<u32>().ok()?);
+        ((16..=4096).contains(&w) && (16..=4096).contains(&h)).then_some((w / 2 * 2, h / 2 * 2))
+    });
+    parsed.ok_or_else(|| format!("expected WIDTHxHEIGHT, each 16 to 4096 pixels, got \"{text}\""))
 }
 
 fn rate(text: &str) -> Result<f64, String> {
@@ -85,6 +111,14 @@ pub fn fly(args: &FlyArgs) -> Result<ExitCode> {
             args.scene.display()
         );
     };
+    if let Some(film) = &args.record {
+        // Fail before the schedule; nothing is created.
+        crate::recording::Format::of(film)?;
+        crate::output::Output::check(film, "--record")?;
+        if crate::recording::Format::of(film)? == crate::recording::Format::Mp4 {
+            crate::recording::ffmpeg::available()?;
+        }
+    }
     let text = std::fs::read_to_string(&args.path)
         .map_err(|e| anyhow!("cannot read {}: {e}", args.path.display()))?;
     let problem = FlyCraneProblem::new(scene.clone());
@@ -113,6 +147,14 @@ pub fn fly(args: &FlyArgs) -> Result<ExitCode> {
     print!("{}", summary(&scene, &schedule, &samples, &binding, took));
     if let Some(dir) = &args.out {
         write(dir, &scene, &schedule, &samples, &binding, args)?;
+    }
+    if let Some(film) = &args.record {
+        let options = super::fly_film::FilmOptions {
+            fps: args.fps,
+            speed: args.speed,
+            size: args.size,
+        };
+        super::fly_film::film(&scene, &schedule, film, &options)?;
     }
     if args.simulate {
         let flight = flycrane_sim::fly(&scene, &schedule, args.rate);
@@ -275,6 +317,9 @@ fn write(
         "--out",
         trajectory_csv(&at_rate).as_bytes(),
     )?;
+    let plot = crate::bench::plot_flight::flight_png(scene, &at_rate, binding)
+        .map_err(|e| anyhow!("flight.png: {e}"))?;
+    write_whole(&file("flight.png"), "--out", &plot)?;
     let mut worst = Vec::new();
     for k in 0..3 {
         write_whole(
@@ -297,7 +342,7 @@ fn write(
     let pieces: Vec<String> = worst.iter().map(|(n, _)| n.to_string()).collect();
     let error = worst.iter().map(|w| w.1).fold(0.0, f64::max);
     println!(
-        "wrote schedule.json, trajectory.csv, robot1..3.csv and robot1..3_poly.csv ({} pieces; \
+        "wrote schedule.json, trajectory.csv, flight.png, robot1..3.csv and robot1..3_poly.csv ({} pieces; \
          within {:.1} mm of the trajectory at 1 kHz) to {}",
         pieces.join(", "),
         1000.0 * error,

@@ -9,6 +9,7 @@
 
 mod bench;
 mod fly;
+mod fly_film;
 mod inspect;
 mod picture;
 mod plan;

@@ -414,3 +414,51 @@ fn fly_simulate_reports_and_writes_the_simulation() {
     assert!(csv.starts_with("t,x,y,z,x_ref,y_ref,z_ref,error,tension1"));
     assert!(csv.lines().count() > 100);
 }
+
+#[test]
+fn fly_plots_the_flight_and_films_it() {
+    let out = tempfile::tempdir().unwrap();
+    let dir = out.path().to_str().unwrap();
+    let film = out.path().join("flight.gif");
+    let mut args = vec![
+        "fly",
+        "scenes/puzzle.toml",
+        "tests/fixtures/paths/puzzle_trrt_1.json",
+        "--out",
+        dir,
+    ];
+    let drawing = crate::common::gpu_or_skip().is_some();
+    let film_arg = film.to_str().unwrap().to_string();
+    if drawing {
+        args.extend([
+            "--record", &film_arg, "--speed", "20", "--fps", "4", "--size", "160x90",
+        ]);
+    }
+    let r = run(&args);
+    assert!(r.status.success(), "{}", describe(&r));
+    let plot = image::open(out.path().join("flight.png")).expect("flight.png");
+    assert_eq!((plot.width(), plot.height()), (1100, 760));
+    if drawing {
+        let bytes = std::fs::read(&film).expect("the film");
+        assert!(bytes.starts_with(b"GIF89a"), "not a GIF");
+        assert!(
+            text(&r.stderr).contains("the 20.0 s flight at 20x"),
+            "{}",
+            text(&r.stderr)
+        );
+    }
+    // A film it cannot make is refused before the schedule, naming the argument.
+    let bad = run(&[
+        "fly",
+        "scenes/puzzle.toml",
+        "tests/fixtures/paths/puzzle_trrt_1.json",
+        "--record",
+        "flight.txt",
+    ]);
+    assert_eq!(bad.status.code(), Some(2), "{}", describe(&bad));
+    assert!(
+        text(&bad.stderr).contains("flight.txt"),
+        "{}",
+        text(&bad.stderr)
+    );
+}

@@ -21,6 +21,7 @@ pub mod families;
 pub mod merge;
 pub mod ompl_log;
 pub mod plot;
+pub mod plot_flight;
 pub mod plot_suite;
 pub mod plot_sweep;
 pub mod runs;
