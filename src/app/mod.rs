@@ -11,7 +11,7 @@
 //! | [`playback`] | where along the path the crane is shown, and the path's cost and range profile |
 //! | [`deliver`] | where saved paths and screenshots go: a file on the desktop, a download in the browser |
 //! | [`panels`] | the side panel's panels, one struct and file each: scene picker, planner controls, parameters, start and goal, stats, playback, plots, cost slices ([`panels::slices`]), view options |
-//! | [`problem_ui`] | the [`ProblemUi`] trait: what the side panel shows differently per kind of scene, and each kind's implementation (`problem_ui::flycrane`, `problem_ui::costmap`) |
+//! | [`problem_ui`] | the [`ProblemUi`] trait: what the side panel shows differently per kind of scene, and each kind's implementation (`problem_ui::flycrane` with its flight section `problem_ui::flight`, `problem_ui::costmap`) |
 //! | [`shortcuts`] | the one table of keyboard shortcuts: the key handler and the help text |
 //! | [`ui`] | the side panel's layout of the panels, the 3-D viewport's mouse controls |
 //! | [`viewer`] | the state for whichever kind of scene is open; opening a scene file of any kind |
@@ -29,7 +29,7 @@ pub mod viewer;
 pub mod window;
 
 pub use panels::slices::SlicePanel;
-pub use problem_ui::ProblemUi;
+pub use problem_ui::{FlightPanel, FlyCranePanels, ProblemUi};
 pub use state::{End, ViewerError, ViewerState};
 pub use ui::ViewerUi;
 pub use viewer::Viewer;

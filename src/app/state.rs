@@ -96,6 +96,9 @@ pub struct ViewerState<D: View> {
     path_file: Option<String>,
     /// How the 3-D views draw the trees (faint beneath a path, by default).
     pub tree_style: TreeStyle,
+    /// The configuration the first run's crane is drawn at instead of its playback's (the
+    /// flight section's place in time).
+    shown_override: Option<StateOf<D>>,
 }
 
 impl<D: View> ViewerState<D> {
@@ -138,6 +141,7 @@ impl<D: View> ViewerState<D> {
             notice: None,
             path_file: None,
             tree_style: TreeStyle::Auto,
+            shown_override: None,
             domain,
         })
     }

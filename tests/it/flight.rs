@@ -123,7 +123,15 @@ fn csv_configurations(file: &Path) -> (Vec<f64>, Vec<Configuration>) {
 
 #[test]
 fn a_flight_keeps_every_limit_recomputed_from_its_own_samples() {
-    for (name, fixture) in [("rescue", "rescue_trrt_1"), ("puzzle", "puzzle_trrt_2")] {
+    // Both planners' pinned paths of Rescue and Puzzle, and Slot's (a scene of our own).
+    let paths = [
+        ("rescue", "rescue_trrt_1"),
+        ("rescue", "rescue_rrt_2"),
+        ("puzzle", "puzzle_trrt_2"),
+        ("puzzle", "puzzle_rrt_1"),
+        ("slot", "slot_trrt_1"),
+    ];
+    for (name, fixture) in paths {
         let out = tempfile::tempdir().unwrap();
         let path = format!("tests/fixtures/paths/{fixture}.json");
         let dir = out.path().to_str().unwrap();

@@ -58,7 +58,12 @@ fn stepping() -> Viewer {
 /// The widgets of the panel that run past its right edge, with what they are and their right
 /// edge; where a graphics adapter is, the window is pictured into `target/panel-fit/NAME.png`
 /// to look at.
-fn cut_off(viewer: Viewer, (width, height): (f32, f32), name: &str) -> Vec<(String, f32)> {
+fn cut_off(
+    viewer: Viewer,
+    (width, height): (f32, f32),
+    name: &str,
+    open: &[&str],
+) -> Vec<(String, f32)> {
     let mut h = Harness::builder()
         .with_size(egui::vec2(width, height))
         .build_ui_state(
@@ -69,6 +74,19 @@ fn cut_off(viewer: Viewer, (width, height): (f32, f32), name: &str) -> Vec<(Stri
         );
     h.run();
     h.run();
+    // Each label clicked in turn (one starting `~` only scrolled to, so that what opened
+    // above it comes into view).
+    for label in open {
+        let (name, click) = label
+            .strip_prefix('~')
+            .map_or((*label, true), |name| (name, false));
+        h.get_by_label(name).scroll_to_me();
+        h.run();
+        if click {
+            h.get_by_label(name).click_accesskit();
+            h.run();
+        }
+    }
     if crate::common::gpu_or_skip().is_some() {
         let dir = crate::common::manifest_dir().join("target/panel-fit");
         std::fs::create_dir_all(&dir).expect("target/panel-fit can be made");
@@ -107,15 +125,26 @@ type Setup = fn() -> Viewer;
 
 #[test]
 fn the_panel_fits_at_1400_by_860_and_1280_by_720_in_every_mode() {
-    let modes: [(&str, Setup); 3] = [
-        ("one", || solved(false)),
-        ("compare", || solved(true)),
-        ("step", stepping),
+    let modes: [(&str, Setup, &[&str]); 4] = [
+        ("one", || solved(false), &[]),
+        ("compare", || solved(true), &[]),
+        ("step", stepping, &[]),
+        // The flight section open on a scheduled flight.
+        (
+            "flight",
+            || solved(false),
+            &[
+                "Flight",
+                "~Cost slice",
+                "Schedule the flight",
+                "~Cost slice",
+            ],
+        ),
     ];
-    for (mode, viewer) in modes {
+    for (mode, viewer, open) in modes {
         for size in [(1400.0, 860.0), (1280.0, 720.0)] {
             let name = format!("{}x{}_{mode}", size.0, size.1);
-            let over = cut_off(viewer(), size, &name);
+            let over = cut_off(viewer(), size, &name, open);
             assert!(
                 over.is_empty(),
                 "at {size:?} ({mode}), past the panel's {PANEL_WIDTH} points: {over:?}"

@@ -11,7 +11,7 @@ use common::flycrane;
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
-use flycrane::app::{SlicePanel, Viewer, ViewerState, ViewerUi};
+use flycrane::app::{FlyCranePanels, Viewer, ViewerState, ViewerUi};
 use flycrane::kinds::{CostMapProblem, FlyCraneProblem};
 use flycrane::planner::Algorithm;
 use flycrane::scene::builtin;
@@ -284,6 +284,54 @@ fn a_solution_is_drawn_and_played_back() {
     h.get_by_label("hidden").click_accesskit();
     h.run();
     assert_eq!(full(&h).2, 0, "hidden when asked");
+}
+
+#[test]
+fn the_flight_section_schedules_the_path_and_plays_it_in_time() {
+    let mut state = into_fc(app());
+    state.run();
+    wait_for(&mut state, "the smoothed path", |s| {
+        s.smoothed_path().is_some()
+    });
+    let mut h = harness((ViewerUi::default(), Viewer::new(state)));
+    h.get_by_label("Flight").click_accesskit();
+    h.run();
+    h.get_by_label("Schedule the flight").click_accesskit();
+    h.run();
+    let panel = |h: &Harness<'static, App>| {
+        let p = h
+            .state()
+            .0
+            .extra::<FlyCranePanels>()
+            .expect("the FlyCrane's sections");
+        (p.flight.t, p.flight.playing)
+    };
+    assert_eq!(panel(&h), (0.0, false));
+    let start = fc(&h.state().1).scene().start;
+    let shown = fc(&h.state().1).shown_configuration();
+    assert!(
+        (shown.position - start.position).norm() < 1e-9,
+        "at the flight's start"
+    );
+    h.get_by_label("Fly").click_accesskit();
+    for _ in 0..5 {
+        h.step();
+    }
+    let (t, playing) = panel(&h);
+    assert!(playing && t > 0.0, "the flight plays: t {t}");
+    // The crane is drawn where the flight has it, off the start.
+    let moved = fc(&h.state().1).shown_configuration();
+    assert!((moved.position - start.position).norm() > 0.0);
+    h.get_by_role_and_label(Role::Slider, "t flight time (s)")
+        .set_value_accesskit(1e6);
+    h.run();
+    h.get_by_label_contains("binding: ");
+    let goal = fc(&h.state().1).scene().goal;
+    let end = fc(&h.state().1).shown_configuration();
+    assert!(
+        (end.position - goal.position).norm() < 1e-6,
+        "at the flight's end"
+    );
 }
 
 #[test]
@@ -849,8 +897,8 @@ fn the_cost_slice_panel_shows_the_shown_configuration() {
         h.run();
         let ui = &h.state().0;
         if ui
-            .extra::<SlicePanel>()
-            .and_then(SlicePanel::slice)
+            .extra::<FlyCranePanels>()
+            .and_then(|p| p.slice.slice())
             .is_some()
         {
             break;
@@ -861,8 +909,8 @@ fn the_cost_slice_panel_shows_the_shown_configuration() {
     let slice = h
         .state()
         .0
-        .extra::<SlicePanel>()
-        .and_then(SlicePanel::slice)
+        .extra::<FlyCranePanels>()
+        .and_then(|p| p.slice.slice())
         .expect("a slice");
     assert!(slice.feasible_fraction() > 0.0);
     let centre = slice.centre_cell().expect("q inside the slice's ranges");

@@ -137,7 +137,7 @@ impl PlotsPanel {
 }
 
 /// A small plot in the side panel: no dragging or zooming (the panel scrolls).
-fn small_plot(id: &str, y_label: &str) -> egui_plot::Plot<'static> {
+pub(crate) fn small_plot(id: &str, y_label: &str) -> egui_plot::Plot<'static> {
     egui_plot::Plot::new(id.to_string())
         .height(110.0)
         .allow_drag(false)

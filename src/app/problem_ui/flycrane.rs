@@ -1,6 +1,6 @@
 //! The FlyCrane's side panel: a configuration's nine drag fields (position in metres, angles
-//! in degrees), the six tension ranges and three thrusts at the shown configuration, and the
-//! cost-slice section.
+//! in degrees), the six tension ranges and three thrusts at the shown configuration, the
+//! cost-slice section and the flight section ([`super::flight`]).
 
 use crate::app::panels::slices::SlicePanel;
 use crate::app::panels::widgets::range_bar;
@@ -37,10 +37,23 @@ impl ViewerState<FlyCraneProblem> {
     }
 }
 
-impl ProblemUi for FlyCraneProblem {
-    type Extra = SlicePanel;
+/// The sections only a FlyCrane scene has, kept between frames.
+#[derive(Default)]
+pub struct FlyCranePanels {
+    /// The cost slice.
+    pub slice: SlicePanel,
+    /// The flight.
+    pub flight: super::flight::FlightPanel,
+}
 
-    fn extra_ui(ui: &mut egui::Ui, slice: &mut SlicePanel, state: &ViewerState<Self>) {
+impl ProblemUi for FlyCraneProblem {
+    type Extra = FlyCranePanels;
+
+    fn extra_ui(ui: &mut egui::Ui, panels: &mut FlyCranePanels, state: &mut ViewerState<Self>) {
+        egui::CollapsingHeader::new("Flight")
+            .default_open(false)
+            .show(ui, |ui| panels.flight.ui(ui, state));
+        let slice = &mut panels.slice;
         egui::CollapsingHeader::new("Cost slice")
             .default_open(false)
             .show(ui, |ui| {

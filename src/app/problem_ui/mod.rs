@@ -6,7 +6,11 @@
 //! the viewer).
 
 mod costmap;
+mod flight;
 mod flycrane;
+
+pub use flight::FlightPanel;
+pub use flycrane::FlyCranePanels;
 
 use super::state::ViewerState;
 use crate::problem::StateOf;
@@ -26,6 +30,7 @@ pub trait ProblemUi: View {
     /// this kind is open (the FlyCrane's cost-slice panel; `()` for none).
     type Extra: Default + 'static;
 
-    /// Sections only this kind of scene has (the FlyCrane's cost slices), after the playback.
-    fn extra_ui(_ui: &mut egui::Ui, _extra: &mut Self::Extra, _state: &ViewerState<Self>) {}
+    /// Sections only this kind of scene has (the FlyCrane's cost slices and flight), after
+    /// the playback.
+    fn extra_ui(_ui: &mut egui::Ui, _extra: &mut Self::Extra, _state: &mut ViewerState<Self>) {}
 }

@@ -129,8 +129,17 @@ impl<D: View> ViewerState<D> {
         self.shown_of(0)
     }
 
-    /// Run `k`'s shown configuration.
+    /// Draws the first run's crane at `q` instead of its playback's place (`None`: the
+    /// playback's again).
+    pub fn set_shown_override(&mut self, q: Option<StateOf<D>>) {
+        self.shown_override = q;
+    }
+
+    /// Run `k`'s shown configuration (the first run's override, where one is set).
     pub fn shown_of(&self, k: usize) -> StateOf<D> {
+        if let (0, Some(q)) = (k, &self.shown_override) {
+            return q.clone();
+        }
         self.runs
             .get(k)
             .and_then(|r| r.shown(&self.domain, self.show_smoothed))

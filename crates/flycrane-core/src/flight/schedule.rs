@@ -182,6 +182,57 @@ fn valid_spline(
     })
 }
 
+/// Rounds of refining the grid where the profile passes a limit between grid points.
+const REFINEMENTS: usize = 4;
+/// Where between two grid points the limits are checked (shares of the interval).
+const BETWEEN: [f64; 3] = [0.25, 0.5, 0.75];
+/// A limit used this much at an interval's end has its interval checked between.
+const NEAR: f64 = 0.9;
+
+/// The crane at `s` on `spline`.
+fn model(scene: &Scene, spline: &PathSpline, s: f64) -> Result<PointModel, FlightError> {
+    PointModel::at(&scene.crane, &scene.dynamics, spline, s)
+        .map_err(|_| FlightError::Singular { s })
+}
+
+/// The midpoints of the intervals of `grid` where `profile` passes a limit between the grid
+/// points (where the constraints change faster than the grid: knots crowded at a corner).
+fn passed_between(
+    scene: &Scene,
+    spline: &PathSpline,
+    kappa: f64,
+    (grid, limits): (&[f64], &[PointLimits]),
+    profile: &Profile,
+) -> Result<Vec<f64>, FlightError> {
+    let near = |k: usize, u: f64| {
+        limits[k]
+            .utilisation(u, profile.x[k])
+            .iter()
+            .any(|b| b.1 > NEAR)
+    };
+    let mut out = Vec::new();
+    for i in 0..grid.len() - 1 {
+        let u = profile.u[i];
+        if !(near(i, u) || near(i + 1, u)) {
+            continue;
+        }
+        for f in BETWEEN {
+            let s = grid[i] + f * (grid[i + 1] - grid[i]);
+            let x = profile.x[i] + f * (profile.x[i + 1] - profile.x[i]);
+            let here = model(scene, spline, s)?.limits(&scene.crane, &scene.dynamics, kappa, 0.0);
+            if here
+                .utilisation(u, x)
+                .iter()
+                .any(|b| b.1 > 1.0 - 0.5 * TIGHTEN)
+            {
+                out.push(0.5 * (grid[i] + grid[i + 1]));
+                break;
+            }
+        }
+    }
+    Ok(out)
+}
+
 impl Schedule {
     /// The time-optimal schedule of `path` (the waypoints of a plan) in `scene`, the inertial
     /// wrench in `kappa` times the wrench ellipsoid.
@@ -192,19 +243,29 @@ impl Schedule {
         kappa: f64,
     ) -> Result<Self, FlightError> {
         let (spline, knots_added, contacts) = valid_spline(scene, validator, path)?;
-        let grid = knot_grid(&spline);
-        let points = grid
-            .iter()
-            .map(|&s| {
-                PointModel::at(&scene.crane, &scene.dynamics, &spline, s)
-                    .map_err(|_| FlightError::Singular { s })
-            })
+        let mut points = knot_grid(&spline)
+            .into_iter()
+            .map(|s| model(scene, &spline, s))
             .collect::<Result<Vec<_>, _>>()?;
-        let limits: Vec<PointLimits> = points
-            .iter()
-            .map(|p| p.limits(&scene.crane, &scene.dynamics, kappa, TIGHTEN))
-            .collect();
-        let profile = parameterise(&grid, &limits, f64::INFINITY)?;
+        let (mut grid, mut limits, mut profile);
+        let mut round = 0;
+        loop {
+            grid = points.iter().map(|p| p.s).collect::<Vec<f64>>();
+            limits = points
+                .iter()
+                .map(|p| p.limits(&scene.crane, &scene.dynamics, kappa, TIGHTEN))
+                .collect::<Vec<PointLimits>>();
+            profile = parameterise(&grid, &limits, f64::INFINITY)?;
+            let passed = passed_between(scene, &spline, kappa, (&grid, &limits), &profile)?;
+            round += 1;
+            if passed.is_empty() || round > REFINEMENTS {
+                break;
+            }
+            for s in passed {
+                points.push(model(scene, &spline, s)?);
+            }
+            points.sort_by(|a, b| a.s.total_cmp(&b.s));
+        }
         let cruise = limits
             .iter()
             .map(|l| cruise_cap(l, f64::INFINITY))
