@@ -252,20 +252,22 @@ fn poly_position(rows: &[Vec<f64>], t: f64) -> Vec3 {
     Vec3::zeros()
 }
 
+/// `flycrane fly` on Puzzle's pinned T-RRT path (seed 1) with `extra`, writing into a new
+/// folder: the folder and what the run printed (it must succeed).
+fn fly_puzzle(extra: &[&str]) -> (tempfile::TempDir, std::process::Output) {
+    let out = tempfile::tempdir().unwrap();
+    let dir = out.path().to_str().unwrap().to_string();
+    let path = "tests/fixtures/paths/puzzle_trrt_1.json";
+    let mut args = vec!["fly", "scenes/puzzle.toml", path, "--out", &dir];
+    args.extend(extra);
+    let r = run(&args);
+    assert!(r.status.success(), "{}", describe(&r));
+    (out, r)
+}
+
 #[test]
 fn each_robots_polynomials_reproduce_its_trajectory() {
-    let out = tempfile::tempdir().unwrap();
-    let dir = out.path().to_str().unwrap();
-    let r = run(&[
-        "fly",
-        "scenes/puzzle.toml",
-        "tests/fixtures/paths/puzzle_trrt_1.json",
-        "--rate",
-        "1000",
-        "--out",
-        dir,
-    ]);
-    assert!(r.status.success(), "{}", describe(&r));
+    let (out, _) = fly_puzzle(&["--rate", "1000"]);
     for k in 1..=3 {
         let poly = std::fs::read_to_string(out.path().join(format!("robot{k}_poly.csv"))).unwrap();
         let mut lines = poly.lines();
@@ -402,17 +404,7 @@ fn a_simulated_flight_tracks_its_schedule_with_every_cable_taut() {
 
 #[test]
 fn fly_simulate_reports_and_writes_the_simulation() {
-    let out = tempfile::tempdir().unwrap();
-    let dir = out.path().to_str().unwrap();
-    let r = run(&[
-        "fly",
-        "scenes/puzzle.toml",
-        "tests/fixtures/paths/puzzle_trrt_1.json",
-        "--simulate",
-        "--out",
-        dir,
-    ]);
-    assert!(r.status.success(), "{}", describe(&r));
+    let (out, r) = fly_puzzle(&["--simulate"]);
     let said = text(&r.stdout);
     assert!(
         said.contains("simulated (") && said.contains("never slack"),
@@ -425,25 +417,18 @@ fn fly_simulate_reports_and_writes_the_simulation() {
 
 #[test]
 fn fly_plots_the_flight_and_films_it() {
-    let out = tempfile::tempdir().unwrap();
-    let dir = out.path().to_str().unwrap();
-    let film = out.path().join("flight.gif");
-    let mut args = vec![
-        "fly",
-        "scenes/puzzle.toml",
-        "tests/fixtures/paths/puzzle_trrt_1.json",
-        "--out",
-        dir,
-    ];
-    let drawing = crate::common::gpu_or_skip().is_some();
+    let dir = tempfile::tempdir().unwrap();
+    let film = dir.path().join("flight.gif");
     let film_arg = film.to_str().unwrap().to_string();
-    if drawing {
-        args.extend([
+    let drawing = crate::common::gpu_or_skip().is_some();
+    let record: Vec<&str> = if drawing {
+        vec![
             "--record", &film_arg, "--speed", "20", "--fps", "4", "--size", "160x90",
-        ]);
-    }
-    let r = run(&args);
-    assert!(r.status.success(), "{}", describe(&r));
+        ]
+    } else {
+        Vec::new()
+    };
+    let (out, r) = fly_puzzle(&record);
     let plot = image::open(out.path().join("flight.png")).expect("flight.png");
     assert_eq!((plot.width(), plot.height()), (1100, 760));
     if drawing {

@@ -232,6 +232,49 @@ pub fn draw_legend_beside<DB: DrawingBackend>(
     Ok(())
 }
 
+/// A chart whose both coordinates are [`Axis`]es.
+pub type AxesChart<'a, DB> = ChartContext<'a, DB, Cartesian2d<Ticked, Ticked>>;
+
+/// `chart`'s mesh: `xs`' and `ys`' ticks with their short labels, each axis titled, a light
+/// grid; tick labels and titles at `sizes` (pixels).
+pub fn draw_mesh<DB: DrawingBackend>(
+    chart: &mut AxesChart<'_, DB>,
+    (xs, x_desc): (&Axis, &str),
+    (ys, y_desc): (&Axis, &str),
+    family: &str,
+    sizes: (u32, u32),
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    chart
+        .configure_mesh()
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .x_label_formatter(&|v| xs.label(*v))
+        .y_label_formatter(&|v| ys.label(*v))
+        .label_style((family, sizes.0))
+        .axis_desc_style((family, sizes.1))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()
+}
+
+/// A limit across `chart`: a dashed line at `y` over `x` (fifty dashes), named by `text`
+/// just above its left end.
+pub fn draw_limit<DB: DrawingBackend>(
+    chart: &mut AxesChart<'_, DB>,
+    x: (f64, f64),
+    y: f64,
+    text: String,
+    family: &str,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let dash = (x.1 - x.0) / 100.0;
+    chart.draw_series((0..50).map(|k| {
+        let a = x.0 + 2.0 * k as f64 * dash;
+        PathElement::new(vec![(a, y), (a + dash, y)], BLACK.stroke_width(1))
+    }))?;
+    chart.draw_series([EmptyElement::at((x.0 + dash, y))
+        + Text::new(text, (2, -16), (family, 12).into_font().color(&BLACK))])?;
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

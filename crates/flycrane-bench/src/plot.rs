@@ -3,7 +3,7 @@
 //! dashed; and the convergence figure of the anytime planners. Drawn by `plotters` into memory with a font embedded in the binary (so text renders
 //! on a machine with no system fonts), encoded as PNG. No file I/O here.
 
-use super::axes::{Axis, draw_legend_beside, number, split_for_legend};
+use super::axes::{Axis, draw_legend_beside, draw_limit, draw_mesh, number, split_for_legend};
 use super::{Entry, PROFILE_STEPS, RangeLimits, Record, envelope};
 use plotters::prelude::*;
 use plotters::style::FontStyle;
@@ -136,16 +136,13 @@ fn draw_convergence(
         .x_label_area_size(40)
         .y_label_area_size(64)
         .build_cartesian_2d(xs.coord(), ys.coord())?;
-    chart
-        .configure_mesh()
-        .x_desc("time (s)")
-        .y_desc("median best cost: MW + w x length")
-        .x_label_formatter(&|v| xs.label(*v))
-        .y_label_formatter(&|v| ys.label(*v))
-        .label_style((family, 14))
-        .axis_desc_style((family, 15))
-        .light_line_style(RGBColor(235, 235, 235))
-        .draw()?;
+    draw_mesh(
+        &mut chart,
+        (&xs, "time (s)"),
+        (&ys, "median best cost: MW + w x length"),
+        family,
+        (14, 15),
+    )?;
     for (line, (_, colour)) in lines.iter().zip(&legend) {
         let points: Vec<(f64, f64)> = times
             .iter()
@@ -220,25 +217,16 @@ fn draw(
             .x_label_area_size(36)
             .y_label_area_size(56)
             .build_cartesian_2d(xs.coord(), ys.coord())?;
-        chart
-            .configure_mesh()
-            .x_desc("step along the path (of 100)")
-            .y_desc(label)
-            .x_label_formatter(&|v| xs.label(*v))
-            .y_label_formatter(&|v| ys.label(*v))
-            .label_style((family, 14))
-            .axis_desc_style((family, 15))
-            .light_line_style(RGBColor(235, 235, 235))
-            .draw()?;
+        draw_mesh(
+            &mut chart,
+            (&xs, "step along the path (of 100)"),
+            (&ys, label),
+            family,
+            (14, 15),
+        )?;
         for &(l, key) in &limits {
-            let dashes = (0..PROFILE_STEPS / 2).map(|k| {
-                let x = (2 * k) as f64;
-                PathElement::new(vec![(x, l), (x + 1.0, l)], BLACK.stroke_width(1))
-            });
-            chart.draw_series(dashes)?;
             let text = format!("{key} {} N", number(l));
-            chart.draw_series([EmptyElement::at((1.0, l))
-                + Text::new(text, (2, -16), (family, 12).into_font().color(&BLACK))])?;
+            draw_limit(&mut chart, (0.0, PROFILE_STEPS as f64), l, text, family)?;
         }
         for (e, (env, (_, colour))) in envelopes.iter().zip(&legend).enumerate() {
             let Some(last) = env.last() else { continue };

@@ -3,7 +3,9 @@
 //! rest of the wrench ellipsoid, and the stretches where a constraint binds shaded and named.
 //! Drawn into memory; no file I/O here.
 
-use super::axes::{Axis, draw_legend_beside, split_for_legend};
+use super::axes::{
+    AxesChart, Axis, draw_legend_beside, draw_limit, draw_mesh, number, split_for_legend,
+};
 use super::plot::{COLOURS, PlotError, font, png};
 use flycrane_core::flight::{Bound, Sample, Stretch};
 use flycrane_core::scene::Scene;
@@ -91,27 +93,7 @@ fn draw(
         .flat_map(|s| (0..6).map(move |i| band(s, i).1));
     let limits = p.tension_min.iter().chain(p.tension_max.iter()).copied();
     let ys = Axis::fitted(lows.chain(highs).chain(limits), false);
-    let mut chart = ChartBuilder::on(&upper)
-        .margin(12)
-        .x_label_area_size(36)
-        .y_label_area_size(60)
-        .build_cartesian_2d(xs.coord(), ys.coord())?;
-    chart
-        .configure_mesh()
-        .x_desc("time (s)")
-        .y_desc("tension (N)")
-        .x_label_formatter(&|v| xs.label(*v))
-        .y_label_formatter(&|v| ys.label(*v))
-        .label_style((family, 14))
-        .axis_desc_style((family, 15))
-        .light_line_style(RGBColor(235, 235, 235))
-        .draw()?;
-    for s in binding {
-        chart.draw_series(std::iter::once(Rectangle::new(
-            [(s.t.0, ys.lo), (s.t.1, ys.hi)],
-            shade(s.bound).filled(),
-        )))?;
-    }
+    let mut chart = panel(&upper, (&xs, &ys), "tension (N)", binding, family)?;
     for i in 0..6 {
         let colour = COLOURS[i % COLOURS.len()];
         let upper_edge: Vec<(f64, f64)> = samples.iter().map(|s| (s.t, band(s, i).1)).collect();
@@ -132,12 +114,13 @@ fn draw(
         (p.tension_max[0], "tension_max"),
     ] {
         if limit >= ys.lo && limit <= ys.hi {
-            dashed(&mut chart, (0.0, end), limit)?;
-            chart.draw_series(std::iter::once(Text::new(
-                name.to_string(),
-                (end * 0.01, limit),
-                (family, 13),
-            )))?;
+            draw_limit(
+                &mut chart,
+                (0.0, end),
+                limit,
+                limit_text(name, limit),
+                family,
+            )?;
         }
     }
     let ts = Axis::fitted(
@@ -147,58 +130,53 @@ fn draw(
             .chain(p.max_thrust.iter().copied()),
         false,
     );
-    let mut chart = ChartBuilder::on(&lower)
-        .margin(12)
-        .x_label_area_size(36)
-        .y_label_area_size(60)
-        .build_cartesian_2d(xs.coord(), ts.coord())?;
-    chart
-        .configure_mesh()
-        .x_desc("time (s)")
-        .y_desc("thrust (N)")
-        .x_label_formatter(&|v| xs.label(*v))
-        .y_label_formatter(&|v| ts.label(*v))
-        .label_style((family, 14))
-        .axis_desc_style((family, 15))
-        .light_line_style(RGBColor(235, 235, 235))
-        .draw()?;
-    for s in binding {
-        chart.draw_series(std::iter::once(Rectangle::new(
-            [(s.t.0, ts.lo), (s.t.1, ts.hi)],
-            shade(s.bound).filled(),
-        )))?;
-    }
+    let mut chart = panel(&lower, (&xs, &ts), "thrust (N)", binding, family)?;
     for k in 0..3 {
         chart.draw_series(LineSeries::new(
             samples.iter().map(|s| (s.t, s.thrusts[k])),
             grey(k).stroke_width(2),
         ))?;
     }
-    dashed(&mut chart, (0.0, end), p.max_thrust[0])?;
-    chart.draw_series(std::iter::once(Text::new(
-        "max_thrust".to_string(),
-        (end * 0.01, p.max_thrust[0]),
-        (family, 13),
-    )))?;
+    let h = p.max_thrust[0];
+    draw_limit(
+        &mut chart,
+        (0.0, end),
+        h,
+        limit_text("max_thrust", h),
+        family,
+    )?;
     draw_legend_beside(&key, &legend, family, 40)?;
     root.present()?;
     Ok(())
 }
 
-/// A dashed horizontal line at `y` from `x.0` to `x.1`.
-fn dashed<DB: DrawingBackend>(
-    chart: &mut ChartContext<'_, DB, Cartesian2d<super::axes::Ticked, super::axes::Ticked>>,
-    x: (f64, f64),
-    y: f64,
-) -> Result<(), Box<dyn std::error::Error>>
+/// A limit's name and value, as Fig. 6 names its limits.
+fn limit_text(name: &str, value: f64) -> String {
+    format!("{name} {} N", number(value))
+}
+
+/// One panel in `area` over `xs` and `ys`, its y axis titled `y_desc`, the stretches where a
+/// constraint binds shaded behind the data.
+fn panel<'a, DB: DrawingBackend + 'a>(
+    area: &'a DrawingArea<DB, plotters::coord::Shift>,
+    (xs, ys): (&Axis, &Axis),
+    y_desc: &str,
+    binding: &[Stretch],
+    family: &str,
+) -> Result<AxesChart<'a, DB>, Box<dyn std::error::Error>>
 where
     DB::ErrorType: 'static,
 {
-    let dash = (x.1 - x.0) / 120.0;
-    let segments = (0..60).map(|k| {
-        let a = x.0 + 2.0 * k as f64 * dash;
-        PathElement::new(vec![(a, y), (a + dash, y)], BLACK.stroke_width(1))
-    });
-    chart.draw_series(segments)?;
-    Ok(())
+    let mut chart = ChartBuilder::on(area)
+        .margin(12)
+        .x_label_area_size(36)
+        .y_label_area_size(60)
+        .build_cartesian_2d(xs.coord(), ys.coord())?;
+    draw_mesh(&mut chart, (xs, "time (s)"), (ys, y_desc), family, (14, 15))?;
+    chart.draw_series(
+        binding
+            .iter()
+            .map(|s| Rectangle::new([(s.t.0, ys.lo), (s.t.1, ys.hi)], shade(s.bound).filled())),
+    )?;
+    Ok(chart)
 }

@@ -7,7 +7,7 @@
 //! (decade ticks, short labels, the legend beside the data). Drawn into memory; no file I/O
 //! here.
 
-use super::axes::{Axis, Ticked, draw_legend_beside, split_for_legend};
+use super::axes::{Axis, Ticked, draw_legend_beside, draw_mesh, split_for_legend};
 use super::families::{ALL, final_mw, groups, solved_by};
 use super::plot::{PlotError, entry_legend, font, png};
 use super::{Bench, Record};
@@ -120,16 +120,13 @@ fn draw_success(
             .x_label_area_size(34)
             .y_label_area_size(48)
             .build_cartesian_2d(xs.coord(), ys.coord())?;
-        chart
-            .configure_mesh()
-            .x_desc("time (s)")
-            .y_desc("solved fraction")
-            .x_label_formatter(&|v| xs.label(*v))
-            .y_label_formatter(&|v| ys.label(*v))
-            .label_style((family, 12))
-            .axis_desc_style((family, 13))
-            .light_line_style(RGBColor(235, 235, 235))
-            .draw()?;
+        draw_mesh(
+            &mut chart,
+            (&xs, "time (s)"),
+            (&ys, "solved fraction"),
+            family,
+            (12, 13),
+        )?;
         for (e, (_, colour)) in legend.iter().enumerate() {
             let line = steps(records, &scenes, e, axis)
                 .into_iter()

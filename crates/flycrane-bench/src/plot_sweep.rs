@@ -7,7 +7,7 @@
 //! memory; no file I/O here.
 
 use super::anytime::median;
-use super::axes::{Axis, draw_legend_beside, split_for_legend};
+use super::axes::{Axis, draw_legend_beside, draw_mesh, split_for_legend};
 use super::plot::{COLOURS, PlotError, font, png};
 use super::{Bench, Record};
 use plotters::prelude::*;
@@ -136,16 +136,7 @@ fn draw(
             .x_label_area_size(40)
             .y_label_area_size(64)
             .build_cartesian_2d(xs.coord(), ys.coord())?;
-        chart
-            .configure_mesh()
-            .x_desc(name)
-            .y_desc(label)
-            .x_label_formatter(&|v| xs.label(*v))
-            .y_label_formatter(&|v| ys.label(*v))
-            .label_style((family, 13))
-            .axis_desc_style((family, 15))
-            .light_line_style(RGBColor(235, 235, 235))
-            .draw()?;
+        draw_mesh(&mut chart, (&xs, name), (&ys, label), family, (13, 15))?;
         let foot = ys.lo + 0.03 * (ys.hi - ys.lo);
         for (e, (_, points)) in lines.iter().enumerate() {
             let colour = COLOURS[e % COLOURS.len()];

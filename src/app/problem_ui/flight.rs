@@ -45,14 +45,15 @@ impl FlightPanel {
         if self.speed == 0.0 {
             self.speed = 1.0;
         }
-        let path = state.path().map(<[Configuration]>::to_vec);
-        if self.flown.as_ref().map(|f| &f.path) != path.as_ref() && self.flown.is_some() {
+        if let Some(flown) = &self.flown
+            && state.path() != Some(flown.path.as_slice())
+        {
             // The path changed (a new run, the raw path shown): the flight no longer applies.
             self.flown = None;
             self.playing = false;
             state.set_shown_override(None);
         }
-        let Some(path) = path else {
+        let Some(path) = state.path() else {
             ui.label(RichText::new("plan a path first").small().weak());
             return;
         };
@@ -64,6 +65,7 @@ impl FlightPanel {
                 )
                 .clicked()
             {
+                let path = path.to_vec();
                 self.schedule(state, path);
             }
             if let Some(why) = &self.error {

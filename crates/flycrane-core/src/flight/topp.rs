@@ -140,7 +140,6 @@ pub fn parameterise<C: PointConstraints>(
             // Only rounding can leave x_i outside K_i; rest is then still admissible.
             .or_else(|| into_next(pair, 0.0, delta, next))
             .unwrap_or((0.0, 0.0));
-        u[i] = best;
         x[i + 1] = (x[i] + 2.0 * delta * best).clamp(0.0, top[i + 1]);
         u[i] = (x[i + 1] - x[i]) / (2.0 * delta);
     }
