@@ -718,8 +718,15 @@ fn a_scene_planner_table_sets_the_defaults_and_set_overrides_them() {
         "{scene}\n[planner]\nstep = 0.25\ngoal_bias = 0.2\nbidirectional = false\n"
     ));
     let path = f.path().to_string_lossy().into_owned();
-    let (out, json) = plan_json(&[&path, "--set", "goal_bias=0.1"]);
-    assert_code(&out, 0);
+    // One tree on the open scene may take long to connect: what is checked is which
+    // parameters ran, so a run without a path (exit 1, its JSON still written) will do.
+    let (out, json) = plan_json(&[&path, "--set", "goal_bias=0.1", "--max-time", "2"]);
+    assert_no_panic(&out);
+    assert!(
+        matches!(out.status.code(), Some(0 | 1)),
+        "{}",
+        describe(&out)
+    );
     assert_eq!(json["parameters"]["step"], 0.25);
     assert_eq!(json["parameters"]["goal_bias"], 0.1);
     assert_eq!(json["parameters"]["bidirectional"], false);

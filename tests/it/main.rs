@@ -18,6 +18,7 @@ mod flycrane_space;
 mod layers;
 mod model_properties;
 mod model_reference;
+mod narrow_passages;
 mod ompl_log;
 mod optimal;
 mod panel_fit;

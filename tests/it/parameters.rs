@@ -28,7 +28,7 @@ fn other_value(p: &Parameter) -> f64 {
         (_, Some((lo, hi))) if p.log_scale => nice((lo * hi).sqrt()),
         (_, Some((lo, hi))) => nice(lo + 0.3 * (hi - lo)),
         (Kind::Count, None) if p.default.is_infinite() => 500.0,
-        (_, None) if p.default == 0.0 => 0.5,
+        (_, None) if p.default == 0.0 => 0.5f64.min(p.max / 2.0),
         (_, None) => nice(p.default * 0.8),
     };
     let v = if p.kind == Kind::Count { v.round() } else { v };

@@ -108,10 +108,13 @@ fn optimised_paths_join_the_tree_and_the_best_cost_is_the_paths_recomputed() {
     let (space, [a, b]) = downhill();
     let space = std::sync::Arc::new(space);
     for algorithm in [Algorithm::RrtStar, Algorithm::TrrtStar, Algorithm::AtRrt] {
-        let params = Params {
+        let mut params = Params {
             algorithm,
             ..Params::default()
         };
+        // Uniform targets before the first path too: what is counted is what the path
+        // optimisation does after it, from the first path these runs were written for.
+        params.sampling.guided = 0.0;
         let mut p =
             TreePlanner::new(std::sync::Arc::clone(&space), a, b, params, 2).expect("valid ends");
         for _ in 0..1500 {

@@ -27,6 +27,14 @@ fn without_times(mut v: Value) -> Value {
         stats.remove("time_s");
         stats.remove("smoothing_time_s");
     }
+    if let Some(first) = v.get_mut("first_solution").and_then(Value::as_object_mut) {
+        first.remove("time_s");
+    }
+    if let Some(progress) = v.get_mut("progress").and_then(Value::as_array_mut) {
+        for p in progress.iter_mut().filter_map(Value::as_object_mut) {
+            p.remove("time_s");
+        }
+    }
     v
 }
 

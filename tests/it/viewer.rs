@@ -256,7 +256,12 @@ fn a_solution_is_drawn_and_played_back() {
     let state = fc_mut(&mut h.state_mut().1);
     state.advance_playback(1.0);
     let p = state.playback().expect("a playback");
-    assert!((p.fraction - 1.0 / flycrane::app::state::PLAYBACK_S).abs() < 1e-9 && p.playing);
+    assert!(
+        (p.fraction - 1.0 / flycrane::app::state::PLAYBACK_S).abs() < 1e-9 && p.playing,
+        "after 1 s of playing: fraction {}, playing {}",
+        p.fraction,
+        p.playing
+    );
     state.advance_playback(100.0);
     let p = state.playback().expect("a playback");
     assert!(p.fraction == 1.0 && !p.playing, "stops at the end");
@@ -338,7 +343,7 @@ fn the_flight_section_schedules_the_path_and_plays_it_in_time() {
 fn the_tree_is_drawn_full_until_a_path_exists() {
     let mut state = into_fc(app());
     state.step(20);
-    wait_for(&mut state, "a few nodes", |s| nodes(s) > 1);
+    wait_for(&mut state, "a few nodes", |s| nodes(s) > 2);
     let frame = state.frame(600, true);
     assert_eq!(frame.tree.alpha, 1.0, "no path yet: the tree in full");
     assert!(!frame.tree.segments.is_empty());

@@ -296,6 +296,16 @@ impl Space for CostMap {
         (self.in_bounds(p) && !self.blocked(p)).then(|| self.height(p))
     }
 
+    /// Each coordinate moved by `N(0, sigma²)`.
+    fn sample_near(&self, s: &[f64; 2], sigma: f64, rng: &mut ChaCha8Rng) -> [f64; 2] {
+        s.map(|x| x + sigma * crate::planner::gaussian(rng))
+    }
+
+    /// Inside a disc or polygon (outside the bounds is no obstacle).
+    fn obstructed(&self, p: &[f64; 2]) -> bool {
+        self.blocked(p)
+    }
+
     fn embedding_dim(&self) -> usize {
         2
     }

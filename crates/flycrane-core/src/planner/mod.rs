@@ -7,6 +7,7 @@
 
 pub(crate) mod bucket_kd;
 pub mod metrics;
+pub mod narrow_passage;
 pub mod nearest;
 pub(crate) mod observer;
 pub mod parameters;
@@ -25,7 +26,7 @@ pub mod worker;
 
 pub use observer::{Control, Limits, Observer, Outcome, Unobserved};
 pub use smoothing::Smoothing;
-pub use space::Space;
+pub use space::{Space, gaussian};
 pub use stepwise::Planner;
 pub use trace::StepTrace;
 pub use transition_test::{Transition, TransitionMode};

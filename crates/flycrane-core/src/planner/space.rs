@@ -10,6 +10,14 @@ pub fn edge_steps(distance: f64, resolution: f64) -> usize {
     (distance / resolution).ceil().max(1.0) as usize
 }
 
+/// A standard normal draw (Box–Muller).
+pub fn gaussian(rng: &mut ChaCha8Rng) -> f64 {
+    use rand::RngExt;
+    let u: f64 = rng.random_range(f64::EPSILON..1.0);
+    let v: f64 = rng.random_range(0.0..1.0);
+    (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
+}
+
 /// A configuration space with a cost. Distances must be a metric; the embedding must be
 /// Euclidean for that metric (`distance(a, b) = |embed(a) − embed(b)|`), so that nearest
 /// neighbours can be searched on it.
@@ -41,6 +49,45 @@ pub trait Space: Send + Sync {
     /// The checks [`Space::cost_deferring`] leaves out (none unless the space says so).
     fn passes_deferred(&self, _s: &Self::State) -> bool {
         true
+    }
+
+    /// A configuration near `s`, its distance from `s` about `|N(0, sigma²)|` (Gaussian
+    /// sampling, Boor et al. 1999; the bridge test's second end, Hsu et al. 2003). Need not be
+    /// valid nor in bounds. By default: `s` moved toward a uniform sample by that distance.
+    fn sample_near(&self, s: &Self::State, sigma: f64, rng: &mut ChaCha8Rng) -> Self::State {
+        let toward = self.sample(rng);
+        let d = self.distance(s, &toward);
+        let r = (gaussian(rng) * sigma).abs();
+        if d <= r || d <= 0.0 {
+            toward
+        } else {
+            self.interpolate(s, &toward, r / d)
+        }
+    }
+
+    /// True where `s` touches an obstacle: the part of invalidity that narrow passages are
+    /// made of (the bridge test's ends). By default every invalid configuration.
+    fn obstructed(&self, s: &Self::State) -> bool {
+        self.cost(s).is_none()
+    }
+
+    /// Whether the space has a guide to its narrow passages ([`Space::sample_guided`]); where
+    /// it has none, the planner spends no random number on choosing it. False by default.
+    fn guides(&self) -> bool {
+        false
+    }
+
+    /// A sample from the space's own proposal of where its narrow passages are (the
+    /// FlyCrane's workspace guide: [`crate::spaces::workspace_guide`]), or `None` where the space has
+    /// none. Need not be valid. The planner mixes it with uniform samples.
+    fn sample_guided(&self, _rng: &mut ChaCha8Rng) -> Option<Self::State> {
+        None
+    }
+
+    /// A guided sample near `s`, a sample [`Space::sample_guided`] returned before: the same
+    /// passage, a little further along it or into its approach. `None` by default.
+    fn sample_guided_near(&self, _s: &Self::State, _rng: &mut ChaCha8Rng) -> Option<Self::State> {
+        None
     }
 
     /// Length of [`Space::embed`]'s output.
@@ -110,5 +157,25 @@ impl<S: Space> Space for std::sync::Arc<S> {
 
     fn edge_valid(&self, a: &Self::State, b: &Self::State, resolution: f64) -> bool {
         (**self).edge_valid(a, b, resolution)
+    }
+
+    fn sample_near(&self, s: &Self::State, sigma: f64, rng: &mut ChaCha8Rng) -> Self::State {
+        (**self).sample_near(s, sigma, rng)
+    }
+
+    fn obstructed(&self, s: &Self::State) -> bool {
+        (**self).obstructed(s)
+    }
+
+    fn guides(&self) -> bool {
+        (**self).guides()
+    }
+
+    fn sample_guided(&self, rng: &mut ChaCha8Rng) -> Option<Self::State> {
+        (**self).sample_guided(rng)
+    }
+
+    fn sample_guided_near(&self, s: &Self::State, rng: &mut ChaCha8Rng) -> Option<Self::State> {
+        (**self).sample_guided_near(s, rng)
     }
 }

@@ -36,6 +36,11 @@ pub enum Target {
     /// The other tree's root, aimed at on the first iteration and with probability
     /// `goal_bias` after (two trees).
     OtherRoot,
+    /// The midpoint of a bridge between two obstructed configurations
+    /// ([`super::narrow_passage`]).
+    Bridge,
+    /// The space's guide to its narrow passages ([`super::narrow_passage`]).
+    Guided,
 }
 
 /// Algorithm 2 on one move, with every value it used.
@@ -349,6 +354,8 @@ impl<St> fmt::Display for StepTrace<St> {
             Target::Sample => "a random sample",
             Target::Goal => "the goal (goal bias)",
             Target::OtherRoot => "the other tree's root",
+            Target::Bridge => "a bridge-test sample (between two obstacles)",
+            Target::Guided => "a sample from the workspace guide",
         };
         writeln!(
             f,

@@ -12,6 +12,7 @@
 //! - Sampling: `p` uniform in the bounds box, the tilt direction uniform on the spherical cap
 //!   `θ ≤ θ_max` (cos θ uniform), φ, σ and α uniform in their ranges.
 
+use super::workspace_guide::WorkspaceGuide;
 use crate::model::{Configuration, CraneState, TiltTorsion, Vec3};
 use crate::planner::Space;
 use crate::scene::Scene;
@@ -34,15 +35,20 @@ pub struct FlyCraneSpace {
     /// The principal axes of the stacked points over the space's samples, one per row,
     /// largest variance first (`dim × dim`, orthonormal).
     axes: DMatrix<f64>,
+    /// Where a crane in a canonical posture fits ([`Space::sample_guided`]).
+    guide: WorkspaceGuide,
 }
 
 impl FlyCraneSpace {
     /// The space of `scene` (builds its collision world once).
     pub fn new(scene: &Scene) -> Self {
+        let validator = Validator::new(scene);
+        let guide = WorkspaceGuide::new(&validator, reach(&validator));
         let mut space = Self {
-            validator: Validator::new(scene),
+            validator,
             distinct: scene.crane.distinct_attachments(),
             axes: DMatrix::zeros(0, 0),
+            guide,
         };
         space.axes = space.principal_axes();
         space
@@ -97,6 +103,25 @@ impl FlyCraneSpace {
     /// Number of points the distance averages over.
     fn points(&self) -> usize {
         self.distinct.len() + 3
+    }
+}
+
+/// How far the robots reach from P, m: the farthest robot of the level crane at the middle
+/// of its α range (the workspace guide's σ).
+fn reach(validator: &Validator) -> f64 {
+    let b = &validator.bounds;
+    let mid = 0.5 * (b.alpha[0] + b.alpha[1]);
+    let q = Configuration {
+        position: Vec3::zeros(),
+        tilt_torsion: TiltTorsion::new(0.0, 0.0, 0.0),
+        alpha: [mid; 3],
+    };
+    let state = CraneState::new(&validator.crane, &q);
+    let far = state.robots.iter().map(|r| r.norm()).fold(0.0, f64::max);
+    if far.is_finite() && far > 0.0 {
+        far
+    } else {
+        1.0
     }
 }
 
@@ -173,6 +198,27 @@ impl Space for FlyCraneSpace {
 
     fn passes_deferred(&self, q: &Configuration) -> bool {
         self.validator.collision_free(q)
+    }
+
+    /// Touching an obstacle, itself or its load (statics and bounds aside).
+    fn obstructed(&self, q: &Configuration) -> bool {
+        !self.validator.collision_free(q)
+    }
+
+    fn guides(&self) -> bool {
+        true
+    }
+
+    /// The workspace guide's bridge test ([`WorkspaceGuide`]): a crane drawn in (or leaning
+    /// out) where it fits between two places where it does not.
+    fn sample_guided(&self, rng: &mut ChaCha8Rng) -> Option<Configuration> {
+        self.guide.sample(&self.validator, rng)
+    }
+
+    /// A guided sample within about the crane's reach of `q`'s position where a canonical
+    /// posture fits.
+    fn sample_guided_near(&self, q: &Configuration, rng: &mut ChaCha8Rng) -> Option<Configuration> {
+        self.guide.sample_near(&self.validator, q.position, rng)
     }
 
     fn embedding_dim(&self) -> usize {

@@ -5,6 +5,7 @@
 //! [`costmap`].
 
 pub(crate) mod flycrane;
+pub mod workspace_guide;
 
 pub use crate::map2d as costmap;
 pub use crate::map2d::{CostMap, CostMapInspection, HeightField, Hill, Polygon};

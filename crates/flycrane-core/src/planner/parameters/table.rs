@@ -40,6 +40,22 @@ const fn real(
 /// The default share of path optimisation (docs/decisions/0009-path-optimisation.md).
 pub const PATH_OPTIMISATION: f64 = 4.0;
 
+/// The largest share of one narrow-passage sampler: two together leave at least
+/// [`crate::planner::narrow_passage::UNIFORM_SHARE_MIN`] of the samples uniform.
+pub const SHARE_MAX: f64 = 0.45;
+
+/// The bridge test's default share (docs/decisions/0011-narrow-passages.md).
+pub const BRIDGE_SHARE: f64 = 0.0;
+
+/// The bridge test's default σ, m.
+pub const BRIDGE_SIGMA: f64 = 1.0;
+
+/// The workspace guide's default share.
+pub const GUIDE_SHARE: f64 = 0.3;
+
+/// Dynamic domain's default radius R, m (0: off).
+pub const DOMAIN_RADIUS: f64 = 0.0;
+
 /// Every parameter, in the order reports list them.
 pub const PARAMETERS: &[Parameter] = &[
     Parameter {
@@ -81,6 +97,73 @@ pub const PARAMETERS: &[Parameter] = &[
         "probability of aiming at the goal (with two trees: at the other tree's root)",
         (|s| s.params.goal_bias, |s, v| s.params.goal_bias = v),
     ),
+    Parameter {
+        paper: Some(0.0),
+        slider: None,
+        ..real(
+            "bridge_share",
+            "p_bridge",
+            BRIDGE_SHARE,
+            (0.0, true),
+            SHARE_MAX,
+            "",
+            "share of random targets from the bridge test: the valid midpoint of two obstructed configurations (0: uniform only, the paper's)",
+            (
+                |s| s.params.sampling.bridge,
+                |s, v| s.params.sampling.bridge = v,
+            ),
+        )
+    },
+    Parameter {
+        slider: None,
+        ..real(
+            "bridge_sigma",
+            "σ_bridge",
+            BRIDGE_SIGMA,
+            (0.0, false),
+            f64::MAX,
+            "m",
+            "the bridge test's spread: its second end about |N(0, σ²)| from its first",
+            (
+                |s| s.params.sampling.sigma,
+                |s, v| s.params.sampling.sigma = v,
+            ),
+        )
+    },
+    Parameter {
+        paper: Some(0.0),
+        slider: None,
+        ..real(
+            "guide_share",
+            "p_guide",
+            GUIDE_SHARE,
+            (0.0, true),
+            SHARE_MAX,
+            "",
+            "share of random targets from the scene's workspace guide to its narrow passages (0: uniform only, the paper's)",
+            (
+                |s| s.params.sampling.guided,
+                |s, v| s.params.sampling.guided = v,
+            ),
+        )
+    },
+    Parameter {
+        paper: Some(0.0),
+        slider: None,
+        ..real(
+            "domain_radius",
+            "R",
+            DOMAIN_RADIUS,
+            (0.0, true),
+            f64::MAX,
+            "m",
+            "dynamic domain: a target farther than R from its nearest node, where that node's extension hit an obstacle, is drawn again (0: off, the paper's)",
+            (
+                |s| s.params.domain_radius,
+                |s, v| s.params.domain_radius = v,
+            ),
+        )
+    },
     Parameter {
         read_by: Readers::Transitions,
         slider: Some((0.0, 5.0)),

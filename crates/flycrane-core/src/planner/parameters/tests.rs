@@ -15,7 +15,10 @@ fn defaults_round_trip_through_the_table() {
 #[test]
 fn every_row_reads_back_what_it_writes_and_touches_nothing_else() {
     for p in PARAMETERS {
-        let (lo, hi) = p.slider.unwrap_or((p.min.max(1.0), p.min.max(1.0) + 1.0));
+        let (lo, hi) = p.slider.unwrap_or_else(|| {
+            let lo = p.min.max(1.0).min(p.max / 2.0);
+            (lo, (lo + 1.0).min(p.max))
+        });
         let v = if p.kind == Kind::Switch {
             0.0
         } else {

@@ -266,7 +266,21 @@ impl<S: Space> TreePlanner<S> {
     }
 
     pub(super) fn nearest(&mut self, t: TreeIndex, q: &S::State) -> u32 {
+        self.nearest_with_distance(t, q).0
+    }
+
+    /// The nearest node of tree `t` to `q` and its squared distance.
+    pub(super) fn nearest_with_distance(&mut self, t: TreeIndex, q: &S::State) -> (u32, f64) {
         self.space.embed(q, &mut self.scratch);
-        self.trees[t].nearest(&self.scratch).0
+        self.trees[t].nearest(&self.scratch)
+    }
+
+    /// An extension of tree `t` from `near` that added nothing: a node whose extension hit
+    /// an obstacle becomes a boundary node (dynamic domain).
+    pub(super) fn failed(&mut self, t: TreeIndex, near: u32, why: Failure) -> Expansion {
+        if matches!(why, Failure::InvalidState | Failure::InvalidEdge) {
+            self.mark_boundary(t, near);
+        }
+        why.expansion()
     }
 }

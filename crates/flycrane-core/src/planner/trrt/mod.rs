@@ -35,6 +35,7 @@
 //! `outcome` the types a step reports.
 
 mod as_planner;
+mod dynamic_domain;
 mod extend;
 mod one_tree;
 mod optimal;
@@ -48,7 +49,7 @@ pub use outcome::{Added, Counters, Expansion, Improvement, Rewired, StartError, 
 pub use params::{Algorithm, PAPER_TEMPERATURE_RATE, Params};
 
 use super::space::Space;
-use super::trace::{StepTrace, TransitionTrace};
+use super::trace::{StepTrace, Target, TransitionTrace};
 use super::transition_test::Temperature;
 use super::tree::Tree;
 use optimal::{CostToCome, Interleaved};
@@ -94,6 +95,10 @@ pub struct TreePlanner<S: Space> {
     first: Option<FirstSolution<S::State>>,
     /// The anytime planners' path optimisation, once they have a path.
     interleaved: Interleaved<S::State>,
+    /// The passages the space's guide found ([`crate::planner::narrow_passage`]).
+    passages: Vec<S::State>,
+    /// Per tree, the domain radius of each boundary node (∞ beyond the end: dynamic domain).
+    domains: Vec<Vec<f64>>,
     made: Instant,
 }
 
@@ -153,6 +158,8 @@ impl<S: Space> TreePlanner<S> {
             progress: Vec::new(),
             first: None,
             interleaved: Interleaved::new(seed),
+            passages: Vec::new(),
+            domains: vec![Vec::new(); 2],
             made: Instant::now(),
         })
     }
@@ -288,6 +295,17 @@ impl<S: Space> TreePlanner<S> {
                 path
             }
         })
+    }
+
+    /// A random target (Algorithm 1, line 3): from the narrow-passage mixture until the first
+    /// path, uniform after it (improving a path is no search for a passage).
+    pub(super) fn random_target(&mut self) -> (Target, S::State) {
+        if self.solution.is_none() {
+            let sampling = self.params.sampling.on(&self.space);
+            sampling.draw(&self.space, &mut self.passages, &mut self.rng)
+        } else {
+            (Target::Sample, self.space.sample(&mut self.rng))
+        }
     }
 
     /// One iteration of the main loop.

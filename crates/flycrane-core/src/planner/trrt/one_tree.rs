@@ -10,16 +10,17 @@ use rand::RngExt;
 
 impl<S: Space> TreePlanner<S> {
     pub(super) fn step_single(&mut self) -> Expansion {
-        let (target, q_rand) = if self.rng.random_range(0.0..1.0) < self.params.goal_bias {
-            (Target::Goal, self.goal.clone())
+        let (target, q_rand, near) = if self.rng.random_range(0.0..1.0) < self.params.goal_bias {
+            let goal = self.goal.clone();
+            let near = self.nearest(0, &goal);
+            (Target::Goal, goal, near)
         } else {
-            (Target::Sample, self.space.sample(&mut self.rng))
+            self.target_in_domain(0)
         };
         self.record_target(target, &q_rand);
-        let near = self.nearest(0, &q_rand);
         let (node, transition) = match self.extend(0, near, &q_rand, None, true) {
             Extend::Added { node, .. } => (node, self.added.last().and_then(|a| a.transition)),
-            Extend::Failed { why, .. } => return why.expansion(),
+            Extend::Failed { why, .. } => return self.failed(0, near, why),
             Extend::Reaches => return Expansion::Invalid,
         };
         let q_new = self.trees[0].node(node).state.clone();

@@ -3,6 +3,7 @@
 //! nearest-neighbour strategy (the table of names, ranges and units is
 //! [`crate::planner::parameters`]).
 
+use crate::planner::narrow_passage::Mixture;
 use crate::planner::nearest::NearestStrategy;
 use crate::planner::transition_test::TransitionMode;
 
@@ -157,6 +158,12 @@ pub struct Params {
     /// The anytime planners' path optimisation: configurations checked on the best path
     /// per configuration an extension checks (0: the published algorithms).
     pub path_optimisation: f64,
+    /// Where random targets come from: the narrow-passage samplers' shares and σ
+    /// ([`crate::planner::narrow_passage`]).
+    pub sampling: Mixture,
+    /// Dynamic-domain RRT's radius R, in the space's distance (0: off, the published
+    /// algorithms).
+    pub domain_radius: f64,
 }
 
 impl Default for Params {
@@ -185,6 +192,12 @@ impl Params {
             rewire_factor: 0.0,
             length_weight: 0.0,
             path_optimisation: 0.0,
+            sampling: Mixture {
+                bridge: 0.0,
+                guided: 0.0,
+                sigma: 0.0,
+            },
+            domain_radius: 0.0,
         }
     }
 

@@ -17,16 +17,17 @@ impl<S: Space> TreePlanner<S> {
         // The first iteration, and then a `goal_bias` share, aim at the other tree's root.
         let aim_at_root = self.counters.expansions == 1
             || self.rng.random_range(0.0..1.0) < self.params.goal_bias;
-        let (target, q_rand) = if aim_at_root {
-            (Target::OtherRoot, self.trees[b].node(0).state.clone())
+        let (target, q_rand, near) = if aim_at_root {
+            let root = self.trees[b].node(0).state.clone();
+            let near = self.nearest(a, &root);
+            (Target::OtherRoot, root, near)
         } else {
-            (Target::Sample, self.space.sample(&mut self.rng))
+            self.target_in_domain(a)
         };
         self.record_target(target, &q_rand);
-        let near = self.nearest(a, &q_rand);
         let node = match self.extend(a, near, &q_rand, None, true) {
             Extend::Added { node, .. } => node,
-            Extend::Failed { why, .. } => return why.expansion(),
+            Extend::Failed { why, .. } => return self.failed(a, near, why),
             Extend::Reaches => return Expansion::Invalid,
         };
         let transition = self.added.last().and_then(|x| x.transition);

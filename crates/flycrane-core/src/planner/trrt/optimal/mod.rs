@@ -140,16 +140,17 @@ impl<S: Space> TreePlanner<S> {
     /// One optimal iteration (RRT*'s, T-RRT*'s, AT-RRT's once it has a path).
     pub(super) fn step_optimal(&mut self) -> Expansion {
         let aim_at_goal = self.rng.random_range(0.0..1.0) < self.params.goal_bias;
-        let (target, q_rand) = if aim_at_goal && self.solution.is_none() {
-            (Target::Goal, self.goal.clone())
+        let (target, q_rand, near) = if aim_at_goal && self.solution.is_none() {
+            let goal = self.goal.clone();
+            let near = self.nearest(0, &goal);
+            (Target::Goal, goal, near)
         } else {
-            (Target::Sample, self.space.sample(&mut self.rng))
+            self.target_in_domain(0)
         };
         self.record_target(target, &q_rand);
-        let near = self.nearest(0, &q_rand);
         let node = match self.extend(0, near, &q_rand, None, true) {
             Extend::Added { node } => node,
-            Extend::Failed { why, .. } => return why.expansion(),
+            Extend::Failed { why, .. } => return self.failed(0, near, why),
             Extend::Reaches => return Expansion::Invalid,
         };
         let transition = self.added.last().and_then(|a| a.transition);
