@@ -444,8 +444,14 @@ fn fly_plots_the_flight_and_films_it() {
     if drawing {
         let bytes = std::fs::read(&film).expect("the film");
         assert!(bytes.starts_with(b"GIF89a"), "not a GIF");
+        // The film's line names the flight's duration, schedule.json's.
+        let schedule: serde_json::Value = serde_json::from_str(
+            &std::fs::read_to_string(out.path().join("schedule.json")).expect("schedule.json"),
+        )
+        .expect("JSON");
+        let duration = schedule["duration_s"].as_f64().expect("duration_s");
         assert!(
-            text(&r.stderr).contains("the 20.0 s flight at 20x"),
+            text(&r.stderr).contains(&format!("the {duration:.1} s flight at 20x")),
             "{}",
             text(&r.stderr)
         );
