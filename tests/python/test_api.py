@@ -244,6 +244,9 @@ def test_bench_rows_have_the_columns_of_runs_csv(tmp_path):
 
 
 def interrupt_after(seconds):
+    # A shell without job control starts background jobs with SIGINT ignored, and Python
+    # then installs no handler for it: put Python's own back, as in a terminal.
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     main = threading.main_thread().ident
     timer = threading.Timer(seconds, lambda: signal.pthread_kill(main, signal.SIGINT))
     timer.start()
