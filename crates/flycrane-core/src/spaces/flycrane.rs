@@ -125,7 +125,8 @@ fn reach(validator: &Validator) -> f64 {
     }
 }
 
-fn uniform(rng: &mut ChaCha8Rng, [lo, hi]: [f64; 2]) -> f64 {
+/// A uniform draw in `[lo, hi]` (`lo` where the range is empty).
+pub(super) fn uniform(rng: &mut ChaCha8Rng, [lo, hi]: [f64; 2]) -> f64 {
     if hi > lo {
         rng.random_range(lo..=hi)
     } else {

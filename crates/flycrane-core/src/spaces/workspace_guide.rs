@@ -21,10 +21,10 @@
 //! Nothing here is tuned to a scene: the probes are the crane's own extremes, the grid is the
 //! bounds' and σ is the crane's reach.
 
+use super::flycrane::uniform;
 use crate::model::{Configuration, TiltTorsion, Vec3};
 use crate::planner::gaussian;
 use crate::validity::Validator;
-use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
 use std::sync::atomic::{AtomicU8, Ordering};
 
@@ -285,12 +285,4 @@ fn torsion_step([lo, hi]: [f64; 2]) -> f64 {
 /// The `k`-th probed torsion: the centres of [`TORSIONS`] equal parts of `[lo, hi]`.
 fn torsion_at(range: [f64; 2], k: usize) -> f64 {
     range[0] + (k as f64 + 0.5) * torsion_step(range)
-}
-
-fn uniform(rng: &mut ChaCha8Rng, [lo, hi]: [f64; 2]) -> f64 {
-    if hi > lo {
-        rng.random_range(lo..=hi)
-    } else {
-        lo
-    }
 }
