@@ -258,6 +258,11 @@ struct PlanArgs {
     /// Seed of the planner's random numbers: the same seed gives the same path.
     #[arg(long, default_value_t = 1)]
     seed: u64,
+    /// Race N planners, one per thread, each with its own seed (thread 0: --seed), to the
+    /// first path: the one found in the fewest expansions wins, so the same seed and N give
+    /// the same path; the path JSON's `race` names the winner's seed.
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..=64))]
+    threads: u64,
     /// Smoothing by random shortcut after planning (auto: by length after RRT and T-RRT, by
     /// cost after an anytime planner, which never raises its mechanical work).
     #[arg(long, value_enum, default_value = "auto")]
@@ -294,9 +299,13 @@ struct BenchArgs {
     /// Runs per scene and planner (seeds 1..=runs, the same for every planner).
     #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u64).range(1..))]
     runs: u64,
-    /// Worker threads (default: one per core); each run is single-threaded.
+    /// Worker threads (default: one per core); each run is single-threaded unless --race.
     #[arg(long, value_parser = clap::value_parser!(u64).range(1..=1024))]
     threads: Option<u64>,
+    /// Each run races N planners on N threads, as `plan --threads N` (reported as
+    /// PLANNER-raceN); give --threads the cores divided by N.
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..=64))]
+    race: u64,
     /// Smoothing of every path before its metrics (the paper smooths by random shortcut; auto:
     /// by length after RRT and T-RRT, by cost after an anytime planner).
     #[arg(long, value_enum, default_value = "auto")]

@@ -113,6 +113,7 @@ impl Visit for Plan<'_> {
         let mut job = Job::for_problem(&problem, planner, args.seed);
         job.settings = args.tuning.apply(job.settings)?;
         job.smoothing = smoothing(args.smooth, planner);
+        job.threads = args.threads as usize;
         // Checked before planning: a bad path fails now, not after a minute.
         let out = args
             .out
@@ -181,6 +182,12 @@ fn print_summary<P: Problem, W, T>(problem: &P, r: &PathReport<W>, job: &Job, ru
     );
     let s = &r.stats;
     println!("  t {:.3} s   N {}   X {}", s.time_s, s.nodes, s.expansions);
+    if let Some(race) = &r.race {
+        println!(
+            "  raced {} planners (X {} in all): thread {}'s path won, seed {} (--threads 1 --seed {} repeats it)",
+            race.threads, race.expansions, race.winner, race.winner_seed, race.winner_seed
+        );
+    }
     let anytime = job.planner.is_anytime();
     if let (true, Some(first), Some(best)) = (anytime, &r.first_solution, s.best_cost) {
         let smoothed = first

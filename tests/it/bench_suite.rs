@@ -3,7 +3,8 @@
 //! problem; the Slurm job scripts' shards merging to the same report; a resume after SIGINT or `kill -9` giving
 //! the uninterrupted result; a changed family refused on resume; a bad suite refused (exit
 //! 2) naming the file. The suites are written here from cost-map scenes, so each bench
-//! takes a moment.
+//! takes a moment; one small size-1 suite of narrow passages, made by `flycrane suite`, is
+//! benched in full (the narrow-passage regression guard of issue 39).
 
 use crate::bench_store::{finished_rows, interrupt_then_resume, rows};
 use crate::common::{describe, flycrane, manifest_dir, text};
@@ -114,6 +115,67 @@ fn a_suite_bench_reports_per_family_with_pictures() {
     for problem in ["valley_000", "valley_001", "walled_000", "walled_001"] {
         let experiment = tmp.path().join(format!("bench_{problem}.log"));
         assert!(experiment.exists(), "{}", experiment.display());
+    }
+}
+
+/// The small size-1 suite bench CI runs (issue 39): the tightest problem of each narrow
+/// passage family the guide solves within a few seconds here, T-RRT racing two planners
+/// (`--race 2`), every run bounded by expansions (not the clock), so the verdict is the same
+/// on any machine. A planner change that loses a passage fails here.
+#[test]
+fn a_small_size_1_suite_of_narrow_passages_is_solved_racing_two_planners() {
+    let tmp = tempfile::tempdir().unwrap();
+    let suite = tmp.path().join("suite");
+    let families = "window,slot,low_ceiling,forest,rubble";
+    let made = flycrane()
+        .args(["suite", "--size", "1", "--problems", "1", "--seed", "1"])
+        .args(["--families", families, "--out"])
+        .arg(&suite)
+        .output()
+        .expect("flycrane runs");
+    assert!(made.status.success(), "{}", describe(&made));
+    let out = tmp.path().join("out");
+    let done = flycrane()
+        .args(["bench", "--suite"])
+        .arg(&suite)
+        .args([
+            "--planners",
+            "trrt",
+            "--runs",
+            "1",
+            "--race",
+            "2",
+            "--threads",
+            "1",
+        ])
+        .args([
+            "--max-expansions",
+            "300000",
+            "--max-time",
+            "120",
+            "-q",
+            "--out",
+        ])
+        .arg(&out)
+        .output()
+        .expect("flycrane runs");
+    assert!(done.status.success(), "{}", describe(&done));
+    let csv = std::fs::read_to_string(out.join("families.csv")).expect("families.csv");
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().expect("a header").split(',').collect();
+    let column = |name: &str| header.iter().position(|h| *h == name).expect(name);
+    let (family, planner, solved) = (column("family"), column("planner"), column("solved"));
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    for f in families.split(',') {
+        let row = rows
+            .iter()
+            .find(|r| r[family] == f)
+            .unwrap_or_else(|| panic!("no row for {f} in {csv}"));
+        assert_eq!(row[planner], "trrt-race2", "{csv}");
+        assert_eq!(
+            row[solved], "1",
+            "{f} not solved in 300,000 expansions: {csv}"
+        );
     }
 }
 

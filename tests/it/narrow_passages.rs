@@ -133,3 +133,43 @@ fn the_paper_samples_uniformly() {
     let s = job.settings.params.sampling;
     assert_eq!((s.bridge, s.guided, s.uniform_share()), (0.0, 0.0, 1.0));
 }
+
+#[test]
+fn a_race_is_won_by_the_fewest_expansions_and_repeats() {
+    let problem = FlyCraneProblem::new(flycrane::scene::builtin::rescue().expect("Rescue"));
+    let mut job = job(&problem, Algorithm::Trrt, 5, 200_000);
+    job.threads = 3;
+    let raced = planning::run(&problem, &job, &mut Unobserved).expect("it starts");
+    let race = raced.race.expect("a race report");
+    assert_eq!(race.threads, 3);
+    // Each thread's run alone: the winner is the one whose first path took the fewest
+    // expansions (ties to the lower thread).
+    let alone: Vec<_> = (0..3)
+        .map(|k| {
+            let own = Job {
+                seed: planning::race::thread_seed(5, k),
+                threads: 1,
+                ..job
+            };
+            planning::run(&problem, &own, &mut Unobserved).expect("it starts")
+        })
+        .collect();
+    let fewest = (0..3)
+        .filter(|&k| alone[k].raw_path.is_some())
+        .min_by_key(|&k| alone[k].expansions)
+        .expect("Rescue is solved");
+    assert_eq!(race.winner, fewest);
+    assert_eq!(race.winner_seed, planning::race::thread_seed(5, fewest));
+    // The winner's path and its smoothing are those of its run alone.
+    assert_eq!(raced.raw_path, alone[fewest].raw_path);
+    assert_eq!(raced.path, alone[fewest].path);
+    assert_eq!(raced.expansions, alone[fewest].expansions);
+    // And the race repeats.
+    let again = planning::run(&problem, &job, &mut Unobserved).expect("it starts");
+    let again_race = again.race.expect("a race report");
+    assert_eq!(
+        (again_race.winner, again_race.winner_seed),
+        (race.winner, race.winner_seed)
+    );
+    assert_eq!(again.path, raced.path);
+}

@@ -36,6 +36,7 @@ impl<D: View> ViewerState<D> {
             raw_metrics: None,
             first_smoothed: None,
             progress: run.progress().to_vec(),
+            race: None,
         };
         Some(PathReport::new(self.domain.problem(), &job, &result))
     }

@@ -50,8 +50,13 @@ impl Visit for Prepare<'_> {
                 let mut job = Job::for_problem(&problem, p, 1);
                 job.settings = sweep::apply(self.args.tuning.apply(job.settings)?, combination);
                 job.smoothing = smoothing(self.args.smooth, p);
+                job.threads = self.args.race as usize;
+                let race = match job.threads {
+                    1 => String::new(),
+                    n => format!("-race{n}"),
+                };
                 entries.push(Entry {
-                    name: job.planner_name(),
+                    name: format!("{}{race}", job.planner_name()),
                     job,
                     swept: combination
                         .iter()

@@ -26,7 +26,7 @@ pub mod worker;
 
 pub use observer::{Control, Limits, Observer, Outcome, Unobserved};
 pub use smoothing::Smoothing;
-pub use space::{Space, gaussian};
+pub use space::{Space, bisection_order, gaussian};
 pub use stepwise::Planner;
 pub use trace::StepTrace;
 pub use transition_test::{Transition, TransitionMode};

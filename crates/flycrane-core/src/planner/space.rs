@@ -103,15 +103,35 @@ pub trait Space: Send + Sync {
     fn embed(&self, s: &Self::State, out: &mut [f64]);
 
     /// True when every configuration from `a` to `b`, at most `resolution` apart, is valid
-    /// (`a` itself is assumed checked).
+    /// (`a` itself is assumed checked). Checked in [`bisection_order`], so that an edge
+    /// through an obstacle fails at its first checks (the same verdict as in order).
     fn edge_valid(&self, a: &Self::State, b: &Self::State, resolution: f64) -> bool {
         let d = self.distance(a, b);
         let n = edge_steps(d, resolution);
-        (1..=n).all(|k| {
+        bisection_order(n).all(|k| {
             self.cost(&self.interpolate(a, b, k as f64 / n as f64))
                 .is_some()
         })
     }
+}
+
+/// The steps `1..=n` of an edge cut into `n`, spread out first (as VAMP checks an edge, Thomason
+/// et al. 2024): the interior's steps `1..n` by the largest power of two dividing them, from
+/// the largest down (for `n` = 6: 4, 2, 1, 3, 5), then the end `n`, usually known valid.
+/// Each step comes once.
+pub fn bisection_order(n: usize) -> impl Iterator<Item = usize> {
+    let interior = n.saturating_sub(1);
+    let top = match interior {
+        0 => 0,
+        m => usize::BITS - 1 - m.leading_zeros(),
+    };
+    (0..=top)
+        .rev()
+        .flat_map(move |level| {
+            let stride = 1usize << level;
+            (stride..=interior).step_by(2 * stride)
+        })
+        .chain((n >= 1).then_some(n))
 }
 
 /// A shared space is a space: planners (two in compare mode, or one rebuilt on reset) can
@@ -177,5 +197,23 @@ impl<S: Space> Space for std::sync::Arc<S> {
 
     fn sample_guided_near(&self, s: &Self::State, rng: &mut ChaCha8Rng) -> Option<Self::State> {
         (**self).sample_guided_near(s, rng)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::bisection_order;
+
+    #[test]
+    fn bisection_order_visits_every_step_once_spread_out_and_the_end_last() {
+        assert_eq!(bisection_order(6).collect::<Vec<_>>(), [4, 2, 1, 3, 5, 6]);
+        assert_eq!(bisection_order(1).collect::<Vec<_>>(), [1]);
+        assert_eq!(bisection_order(0).count(), 0);
+        for n in 1..300 {
+            let mut seen: Vec<usize> = bisection_order(n).collect();
+            assert_eq!(seen.last(), Some(&n));
+            seen.sort_unstable();
+            assert_eq!(seen, (1..=n).collect::<Vec<_>>(), "n = {n}");
+        }
     }
 }

@@ -16,6 +16,9 @@ use serde::Serialize;
 use std::sync::Arc;
 use web_time::Instant;
 
+pub mod race;
+pub use race::RaceReport;
+
 /// What to run.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Job {
@@ -29,6 +32,8 @@ pub struct Job {
     pub smoothing: Smoothing,
     /// Shortcut attempts.
     pub smoothing_attempts: usize,
+    /// Planners raced on the problem, one per thread (1: a single run; [`race`]).
+    pub threads: usize,
 }
 
 impl Job {
@@ -45,6 +50,7 @@ impl Job {
             seed,
             smoothing: Smoothing::default_for(planner.is_anytime()),
             smoothing_attempts: smoothing::DEFAULT_ATTEMPTS,
+            threads: 1,
         }
     }
 
@@ -106,6 +112,8 @@ pub struct Run<T = Configuration> {
     pub first_smoothed: Option<PathMetrics>,
     /// Each fall of the best path's cost.
     pub progress: Vec<Improvement>,
+    /// The race, where the job raced several planners ([`race`]).
+    pub race: Option<RaceReport>,
 }
 
 /// The planner `job` describes on `problem`, from its start to its goal, not yet run (a
@@ -121,13 +129,26 @@ pub fn planner<P: Kind>(problem: &P, job: &Job) -> PlannerMade<P> {
     )
 }
 
-/// Plans on `problem`; `observer` watches every iteration (a progress bar, a viewer).
+/// Plans on `problem`; `observer` watches every iteration (a progress bar, a viewer): with
+/// `job.threads` > 1, thread 0's planner of the [`race`].
 pub fn run<P: Kind>(
     problem: &P,
     job: &Job,
     observer: &mut impl Observer<Arc<P::Space>>,
 ) -> Result<Run<StateOf<P>>, StartError> {
-    Ok(run_planner(planner(problem, job)?, job, observer))
+    if job.threads <= 1 {
+        return Ok(run_planner(planner(problem, job)?, job, observer));
+    }
+    let planners = (0..job.threads.min(race::MAX_THREADS))
+        .map(|k| {
+            let own = Job {
+                seed: race::thread_seed(job.seed, k),
+                ..*job
+            };
+            planner(problem, &own)
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(race::race(planners, job, observer))
 }
 
 /// Runs `planner` to the job's limits, smooths its path as the job says and measures it (at
@@ -189,6 +210,7 @@ pub fn finish<S: Space>(
         raw_path,
         path,
         metrics,
+        race: None,
     }
 }
 
@@ -275,6 +297,9 @@ pub struct PathReport<W> {
     pub first_solution: Option<FirstSolutionReport>,
     /// Each fall of the best path's cost: time, expansions, nodes and cost.
     pub progress: Vec<Improvement>,
+    /// The race of `--threads N` (absent for one thread): which thread's path this is.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub race: Option<RaceReport>,
     /// The path, start to goal (empty when not solved).
     pub waypoints: Vec<W>,
 }
@@ -338,6 +363,7 @@ impl<W> PathReport<W> {
                 smoothed_mechanical_work: run.first_smoothed.map(|m| m.mechanical_work),
             }),
             progress: run.progress.clone(),
+            race: run.race,
             waypoints,
         }
     }
