@@ -64,7 +64,7 @@ fn kappa(text: &str) -> Result<f64, String> {
         .trim()
         .parse()
         .map_err(|_| format!("expected a number in (0, 1), got \"{text}\""))?;
-    crate::scene::dynamics::kappa(v)
+    crate::scene::dynamics::kappa(v).map_err(|e| e.to_string())
 }
 
 /// A number in (0, `max`].

@@ -11,6 +11,7 @@ mod collision;
 mod cost_slice;
 mod costmap;
 mod doc_outputs;
+mod doc_paths;
 mod example_planner;
 mod first_hour;
 mod flight;

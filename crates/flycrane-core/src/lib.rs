@@ -1,6 +1,6 @@
 //! # flycrane-core
 //!
-//! The planning core of [flycrane](https://example.invalid/flycrane): planning 6-D quasi-static
+//! The planning core of flycrane (the workspace's `README.md`): planning 6-D quasi-static
 //! manipulation with an aerial towed-cable system (the FlyCrane: a platform hung from three
 //! flying robots by six fixed-length cables), after Manubens, Devaurs, Ros and Cortés, *Motion
 //! planning for 6-D manipulation with aerial towed-cable systems*, RSS 2013. Equation numbers

@@ -126,7 +126,14 @@ impl PlannerId {
 
 impl From<Algorithm> for PlannerId {
     fn from(a: Algorithm) -> Self {
-        let k = Algorithm::ALL.iter().position(|&b| b == a).unwrap_or(1);
+        // BUILT_IN's order; a test checks each index names its algorithm.
+        let k = match a {
+            Algorithm::Rrt => 0,
+            Algorithm::Trrt => 1,
+            Algorithm::RrtStar => 2,
+            Algorithm::TrrtStar => 3,
+            Algorithm::AtRrt => 4,
+        };
         PlannerId(&BUILT_IN[k])
     }
 }
@@ -167,5 +174,18 @@ impl std::fmt::Debug for PlannerId {
 impl std::fmt::Display for PlannerId {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(self.name())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn each_algorithm_is_its_own_built_in_planner() {
+        for a in Algorithm::ALL {
+            assert_eq!(PlannerId::from(a).built_in(), Some(a));
+            assert_eq!(PlannerId::from(a).name(), a.name());
+        }
     }
 }

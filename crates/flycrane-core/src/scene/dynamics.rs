@@ -48,21 +48,26 @@ pub(super) fn dynamics(
         out.robot_max_acceleration = ctx.positive("dynamics.robot_max_acceleration", v)?;
     }
     if let Some(v) = raw.kappa {
-        out.kappa = kappa(v).map_err(|m| ctx.err("dynamics.kappa", m))?;
+        out.kappa = kappa(v).map_err(|e| ctx.err("dynamics.kappa", e.to_string()))?;
     }
     Ok(out)
 }
 
 /// κ checked: in (0, 1).
-pub fn kappa(v: f64) -> Result<f64, String> {
+pub fn kappa(v: f64) -> Result<f64, KappaOutOfRange> {
     if v.is_finite() && v > 0.0 && v < 1.0 {
         Ok(v)
     } else {
-        Err(format!(
-            "must lie strictly between 0 and 1 (the share of the wrench ellipsoid motion may use), got {v}"
-        ))
+        Err(KappaOutOfRange(v))
     }
 }
+
+/// A κ outside (0, 1).
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
+#[error(
+    "must lie strictly between 0 and 1 (the share of the wrench ellipsoid motion may use), got {0}"
+)]
+pub struct KappaOutOfRange(pub f64);
 
 /// `inertia` → a symmetric positive-definite matrix.
 fn inertia(ctx: &Ctx, raw: &RawInertia) -> Result<Mat3, SceneError> {
