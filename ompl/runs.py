@@ -147,10 +147,12 @@ def hand_suite(a):
 # planners that stop at their first path and have no counterpart run.
 COUNTERPART = {"trrt": "trrt", "bitrrt": "trrt", "rrt": "rrt", "rrtconnect": "rrt", "rrtstar": "rrtstar",
                "trrtstar": "trrtstar", "atrrt": "atrrt"}
-ORDER = ["flycrane-trrt", "flycrane-rrt", "flycrane-atrrt", "flycrane-trrtstar", "flycrane-rrtstar",
-         "ompl-trrt", "ompl-bitrrt", "ompl-rrt", "ompl-rrtconnect", "ompl-rrtstar",
-         "ompl2-trrt", "ompl2-bitrrt", "ompl2-rrt", "ompl2-rrtconnect", "ompl2-rrtstar", "ompl2-trrtstar",
-         "ompl2-atrrt"]
+# OMPL's planners that look at validity only and stop at their first path (the harness's
+# feasibility planners): the "First paths" table puts them beside ours.
+FEASIBILITY = ["rrt", "rrtconnect", "biest", "stride", "kpiece1", "bkpiece1"]
+ORDER = (["flycrane-trrt", "flycrane-rrt", "flycrane-atrrt", "flycrane-trrtstar", "flycrane-rrtstar"] +
+         [f"{v}-{p}" for v in ("ompl", "ompl2") for p in ["trrt", "bitrrt"] + FEASIBILITY + ["rrtstar"]] +
+         ["ompl2-trrtstar", "ompl2-atrrt"])
 
 
 def fnum(row, key):
@@ -179,6 +181,45 @@ def fmt_t(s, limit):
     if math.isinf(s):
         return f"> {limit:g} s" if limit else "∞"
     return f"{s * 1000:.1f} ms" if s < 1 else f"{s:.2f} s"
+
+
+def first_paths(runs):
+    """How many of the runs solved, and the median time to their first path over all of them,
+    an unsolved run counting as never (inf); nan where a solved run's first time is unknown."""
+    first_t = [fnum(r, "first_time_s") if r["solved"] == "1" else math.inf for r in runs]
+    solved = sum(r["solved"] == "1" for r in runs)
+    return solved, (math.nan if any(math.isnan(t) for t in first_t) else med(first_t))
+
+
+def first_paths_table(rows, families, planners, limit):
+    """Per family (rows) and planner (columns): solved/runs and the median time to the first
+    path; the shortest median of a family in bold."""
+    print("## First paths: OMPL's feasibility planners beside ours\n")
+    print("Per family: solved/runs, and the median time to the first path over all the runs (an unsolved run "
+          "counting as never, so `>` the limit where half the runs or more found none); the shortest in bold. "
+          "Ours are T-RRT (it stops at its first path, like OMPL's) and the anytime planners, whose first path "
+          "comes before they go on improving it. OMPL's feasibility planners look at validity only; their "
+          "paths' work is in the family tables below.\n")
+    print("| family | " + " | ".join(planners) + " |")
+    print("|---|" + "---|" * len(planners))
+    for family in families + (["all"] if len(families) > 1 else []):
+        cells = {}
+        for p in planners:
+            runs = [r for r in rows if r["planner"] == p and (family == "all" or r["family"] == family)]
+            if runs:
+                cells[p] = (*first_paths(runs), len(runs))
+        finite = [t for _, t, _ in cells.values() if math.isfinite(t)]
+        best = min(finite) if finite else None
+        out = []
+        for p in planners:
+            if p not in cells:
+                out.append("")
+                continue
+            solved, t, n = cells[p]
+            text = fmt_t(t, limit)
+            out.append(f"{solved}/{n}, " + (f"**{text}**" if t == best else text))
+        print(f"| {family} | " + " | ".join(out) + " |")
+    print()
 
 
 def reference_of(planner, present):
@@ -242,6 +283,8 @@ def table(a):
           "its first path (OMPL 2.0.1's AT-RRT).")
     print("- MW first, MW final: median and mean mechanical work of the first and final paths as planned, "
           "unsmoothed, over the solved runs. For the planners that stop at their first path, first = final.")
+    print("- First paths: the feasibility planners (OMPL's RRT, RRTConnect, BiEST, STRIDE, KPIECE1, BKPIECE1: "
+          "validity only, they stop at their first path) beside all of ours, solved and t first only.")
     print("- smoothed: ours only, after the default smoothing (`--smooth auto`: by length after T-RRT, by cost "
           "after the anytime planners), as `flycrane bench` reports them; OMPL's paths are scored as planned "
           "(no `simplifySolution`).")
@@ -268,6 +311,9 @@ def table(a):
             cells.append(f"{fmt(med(mw), 2)} ({len(mw)}/{len(runs)})" if runs else "")
         print(f"| {family} | " + " | ".join(cells) + " |")
     print()
+    feasibility = [p for p in planners if p.split("-", 1)[1] in FEASIBILITY and not p.startswith("flycrane-")]
+    if feasibility:
+        first_paths_table(rows, families, [p for p in planners if p.startswith("flycrane-")] + feasibility, a.limit)
     groups = [(f, [r for r in rows if r["family"] == f]) for f in families]
     if len(families) > 1:
         groups.append(("all families", rows))
@@ -283,8 +329,7 @@ def table(a):
             if not runs:
                 continue
             ok = [r for r in runs if r["solved"] == "1"]
-            first_t = [fnum(r, "first_time_s") if r["solved"] == "1" else math.inf for r in runs]
-            t_first = math.nan if any(math.isnan(t) for t in first_t) else med(first_t)
+            _, t_first = first_paths(runs)
             col = lambda k: [v for v in (fnum(r, k) for r in ok) if not math.isnan(v)]
             mean = lambda v: sum(v) / len(v) if v else math.nan
             final = col("mechanical_work")
