@@ -6,7 +6,8 @@ import math
 
 from runs import fmt, med  # the suite's table's helpers (ompl/runs.py)
 
-ORDER = ["flycrane-trrt", "flycrane-rrt", "ompl-trrt", "ompl-bitrrt", "ompl-rrt", "ompl-rrtconnect"]
+ORDER = ["flycrane-trrt", "flycrane-rrt", "ompl-trrt", "ompl-bitrrt", "ompl-rrt", "ompl-rrtconnect", "ompl-biest",
+         "ompl-stride", "ompl-kpiece1", "ompl-bkpiece1"]
 
 
 def fmt_t(s):
