@@ -112,6 +112,7 @@ impl Visit for Plan<'_> {
         let planner = args.planner.unwrap_or_default();
         let mut job = Job::for_problem(&problem, planner, args.seed);
         job.settings = args.tuning.apply(job.settings)?;
+        args.tuning.note_unread(&[planner]);
         job.smoothing = smoothing(args.smooth, planner);
         job.threads = args.threads as usize;
         // Checked before planning: a bad path fails now, not after a minute.

@@ -51,6 +51,54 @@ impl TuningArgs {
         }
         Ok(s)
     }
+
+    /// Each row these flags set (`--set`, `--NAME`, `--trees` as `bidirectional`) with the
+    /// flag as typed, in the order given.
+    fn rows_given(&self) -> Vec<(&'static Parameter, String)> {
+        let set = self.set.iter().filter_map(|item| {
+            let name = item
+                .split_once('=')
+                .map_or(item.as_str(), |(n, _)| n)
+                .trim();
+            lookup(name).ok().map(|p| (p, format!("--set {item}")))
+        });
+        let flags = self.flags.iter().filter_map(|(name, text)| {
+            lookup(name)
+                .ok()
+                .map(|p| (p, format!("--{} {text}", p.flag())))
+        });
+        let trees = self.trees.and_then(|t| {
+            lookup("bidirectional")
+                .ok()
+                .map(|p| (p, format!("--trees {t}")))
+        });
+        set.chain(flags).chain(trees).collect()
+    }
+
+    /// One line for each flag that sets a row none of `planners` reads (it changes nothing;
+    /// `--paper` aside, which sets whatever rows the paper has values for).
+    pub fn unread_notes(&self, planners: &[PlannerId]) -> Vec<String> {
+        self.rows_given()
+            .into_iter()
+            .filter(|(row, _)| !planners.iter().any(|p| p.reads(row)))
+            .map(|(row, flag)| {
+                let names: Vec<&str> = planners.iter().map(|p| p.name()).collect();
+                let verb = if names.len() == 1 { "does" } else { "do" };
+                format!(
+                    "note: {flag}: {} {verb} not read `{}`, so it changes nothing (`--list-parameters --planner P` lists what P reads)",
+                    names.join(", "),
+                    row.name
+                )
+            })
+            .collect()
+    }
+
+    /// Prints [`Self::unread_notes`] to stderr.
+    pub fn note_unread(&self, planners: &[PlannerId]) {
+        for note in self.unread_notes(planners) {
+            eprintln!("{note}");
+        }
+    }
 }
 
 /// A string that lives as long as the program (clap's names are `&'static str`; the flags

@@ -135,6 +135,12 @@ fn tune(args: &ViewArgs, settings: Settings) -> Result<Settings> {
 
 /// `flycrane view`.
 pub fn view(args: &ViewArgs) -> Result<ExitCode> {
+    let planners: &[PlannerId] = if args.compare {
+        &[args.versus, args.planner]
+    } else {
+        &[args.planner]
+    };
+    args.tuning.note_unread(planners);
     if args.record.is_some() {
         return super::record::record(args);
     }

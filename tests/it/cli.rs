@@ -897,3 +897,52 @@ fn table_one_shows_a_dash_for_no_solved_run_and_no_swept_value_in_its_header() {
         "the swept T_rate in the header: {header}"
     );
 }
+
+#[test]
+fn a_flag_the_planner_does_not_read_gets_a_note_in_plan_and_bench() {
+    let note = |planner: &str, sub: &[&str]| {
+        let out = flycrane()
+            .args(sub)
+            .args([
+                "--planner",
+                planner,
+                "--set",
+                "temperature_rate=0.5",
+                "--trees",
+                "1",
+            ])
+            .args(["--max-expansions", "200", "-q"])
+            .output()
+            .expect("flycrane runs");
+        assert_no_panic(&out);
+        text(&out.stderr)
+    };
+    let rrt = note("rrt", &["plan"]);
+    assert!(
+        rrt.contains("note: --set temperature_rate=0.5: rrt does not read `temperature_rate`"),
+        "{rrt}"
+    );
+    assert!(
+        !rrt.contains("--trees 1: rrt"),
+        "RRT reads the trees: {rrt}"
+    );
+    let rrtstar = note("rrtstar", &["plan"]);
+    assert!(
+        rrtstar.contains("note: --trees 1: rrtstar does not read `bidirectional`"),
+        "{rrtstar}"
+    );
+    let trrt = note("trrt", &["plan"]);
+    assert!(!trrt.contains("note:"), "T-RRT reads both: {trrt}");
+    // bench: a note only where none of its planners reads the flag.
+    let out = flycrane()
+        .args(["bench", "--planners", "rrt,rrtstar", "--runs", "1", "--set"])
+        .args(["temperature_rate=0.5", "--max-expansions", "200", "-q"])
+        .output()
+        .expect("flycrane runs");
+    let stderr = text(&out.stderr);
+    assert!(
+        stderr.contains("rrt, rrtstar do not read `temperature_rate`"),
+        "{}",
+        describe(&out)
+    );
+}

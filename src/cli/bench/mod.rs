@@ -102,6 +102,7 @@ fn define(args: &BenchArgs) -> Result<(Bench, Vec<SceneFile>)> {
     if planners.is_empty() {
         bail!("argument --planners: name at least one planner");
     }
+    args.tuning.note_unread(&planners);
     for s in &sweeps {
         let unread: Vec<&str> = planners
             .iter()
