@@ -105,3 +105,15 @@ fn rrt_crosses_the_open_street_on_valid_edges() {
         }
     }
 }
+
+#[test]
+fn a_uniform_draw_near_a_configuration_stays_within_the_radius() {
+    let s = space();
+    let mut rng = ChaCha8Rng::seed_from_u64(9);
+    for _ in 0..200 {
+        let q = s.sample(&mut rng);
+        let near = s.sample_uniform_near(&q, 0.5, &mut rng);
+        let d = s.distance(&q, &near);
+        assert!(d <= 0.5 * (1.0 + 1e-6), "{d}");
+    }
+}

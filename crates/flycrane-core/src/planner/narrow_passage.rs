@@ -224,4 +224,23 @@ mod tests {
             "{in_gap} of {bridges} bridges in the gap"
         );
     }
+
+    #[test]
+    fn a_uniform_draw_near_a_state_stays_within_its_radius_and_fills_the_disc() {
+        // Space::sample_uniform_near's default, on a plane: in the disc, and spread as a
+        // uniform draw in a disc is (mean distance 2/3 of the radius; a quarter within half).
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let centre = [5.0, 5.0];
+        let d: Vec<f64> = (0..4000)
+            .map(|_| Gap.distance(&centre, &Gap.sample_uniform_near(&centre, 2.0, &mut rng)))
+            .collect();
+        assert!(d.iter().all(|&x| x <= 2.0 + 1e-12));
+        let mean = d.iter().sum::<f64>() / d.len() as f64;
+        assert!((mean - 4.0 / 3.0).abs() < 0.05, "mean distance {mean}");
+        let inner = d.iter().filter(|&&x| x < 1.0).count() as f64 / d.len() as f64;
+        assert!(
+            (inner - 0.25).abs() < 0.03,
+            "share within half the radius {inner}"
+        );
+    }
 }

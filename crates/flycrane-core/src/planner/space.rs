@@ -18,9 +18,16 @@ pub fn gaussian(rng: &mut ChaCha8Rng) -> f64 {
     (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
 }
 
-/// A configuration space with a cost. Distances must be a metric; the embedding must be
-/// Euclidean for that metric (`distance(a, b) = |embed(a) − embed(b)|`), so that nearest
-/// neighbours can be searched on it.
+/// A configuration space with a cost.
+///
+/// **The distance contract.** [`Space::distance`] must be a metric, and [`Space::embed`] an
+/// isometry into Euclidean space for it: `distance(a, b) = |embed(a) − embed(b)|` (up to
+/// rounding). The trees search nearest neighbours in the embedding: [`super::Tree::nearest`]
+/// returns the *squared* Euclidean distance between embeddings, which by this contract is
+/// `distance(q, node)²`, and the optimal planners' radii and `k` compare with `distance`.
+/// A space whose natural metric has no such embedding (a geodesic on a sphere, say) must
+/// either embed a metric equivalent to it (the FlyCrane embeds its cable points,
+/// `spaces/flycrane.rs`) or accept that "nearest" means nearest in the embedding.
 pub trait Space: Send + Sync {
     /// One configuration.
     type State: Clone + Send + Sync + std::fmt::Debug;
@@ -63,6 +70,40 @@ pub trait Space: Send + Sync {
         } else {
             self.interpolate(s, &toward, r / d)
         }
+    }
+
+    /// A configuration within `radius` of `s` (OMPL's `sampleUniformNear`; an EST's or a
+    /// PRM's step): by default `s` moved toward a uniform sample until its distance from `s`
+    /// is `radius · u^(1/d)`, `u` uniform in [0, 1) and `d` the space's [`Space::dimension`]
+    /// (the radial law of a uniform draw in a d-ball), or the sample itself where it is
+    /// nearer. The direction is the uniform sample's, so the draw is uniform in the ball only
+    /// where the space is Euclidean (the cost map); where the edge is no straight line of
+    /// the metric (the FlyCrane's), the move is shortened until it is within the distance.
+    /// Never farther than `radius`; need not be valid nor in bounds.
+    fn sample_uniform_near(
+        &self,
+        s: &Self::State,
+        radius: f64,
+        rng: &mut ChaCha8Rng,
+    ) -> Self::State {
+        use rand::RngExt;
+        let toward = self.sample(rng);
+        let d = self.distance(s, &toward);
+        let u: f64 = rng.random_range(0.0..1.0);
+        let r = radius.max(0.0) * u.powf(1.0 / self.dimension().max(1) as f64);
+        if d <= r {
+            return toward;
+        }
+        let mut t = r / d;
+        for _ in 0..8 {
+            let q = self.interpolate(s, &toward, t);
+            let e = self.distance(s, &q);
+            if e <= r {
+                return q;
+            }
+            t *= 0.999 * r / e;
+        }
+        s.clone()
     }
 
     /// True where `s` touches an obstacle: the part of invalidity that narrow passages are
@@ -181,6 +222,15 @@ impl<S: Space> Space for std::sync::Arc<S> {
 
     fn sample_near(&self, s: &Self::State, sigma: f64, rng: &mut ChaCha8Rng) -> Self::State {
         (**self).sample_near(s, sigma, rng)
+    }
+
+    fn sample_uniform_near(
+        &self,
+        s: &Self::State,
+        radius: f64,
+        rng: &mut ChaCha8Rng,
+    ) -> Self::State {
+        (**self).sample_uniform_near(s, radius, rng)
     }
 
     fn obstructed(&self, s: &Self::State) -> bool {
