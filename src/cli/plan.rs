@@ -9,9 +9,12 @@ use crate::planner::{Control, Expansion, Outcome, Planner, Smoothing, Space};
 use crate::planners::PlannerId;
 use crate::planning::{self, Job, PathReport, Run};
 use crate::problem::Problem;
-use anyhow::{Result, bail};
+use anyhow::{Context, Result, bail};
 use indicatif::{ProgressBar, ProgressStyle};
+use signal_hook::consts::{SIGINT, SIGTERM};
 use std::process::ExitCode;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 /// The smoothing a `--smooth` value names for `algorithm`.
@@ -90,6 +93,26 @@ impl Progress {
     }
 }
 
+/// The exit code of a run stopped by Ctrl-C or SIGTERM (128 + SIGINT, as shells report it).
+const INTERRUPTED: u8 = 130;
+
+/// A flag the first Ctrl-C (or SIGTERM) sets: the planner stops at its next iteration and
+/// the best path so far is smoothed, reported and written. A second one ends the program at
+/// once (exit 130), as `bench` does.
+fn interrupt() -> Result<Arc<AtomicBool>> {
+    let flag = Arc::new(AtomicBool::new(false));
+    for signal in [SIGINT, SIGTERM] {
+        signal_hook::flag::register_conditional_shutdown(
+            signal,
+            i32::from(INTERRUPTED),
+            Arc::clone(&flag),
+        )
+        .and_then(|_| signal_hook::flag::register(signal, Arc::clone(&flag)))
+        .context("cannot watch for Ctrl-C and SIGTERM")?;
+    }
+    Ok(flag)
+}
+
 /// `flycrane plan`.
 pub fn plan(args: &PlanArgs) -> Result<ExitCode> {
     if args.list_parameters {
@@ -124,10 +147,15 @@ impl Visit for Plan<'_> {
         super::ends_valid(&problem)?;
         let show = !args.quiet && std::io::IsTerminal::is_terminal(&std::io::stderr());
         let mut progress = Progress::new(show, job.settings.limits().max_time);
+        let interrupted = interrupt()?;
         let started = Instant::now();
         let mut observer = |p: &dyn Planner<_>, _: &Expansion| {
             progress.update(started, p);
-            Control::Continue
+            if interrupted.load(Ordering::Relaxed) {
+                Control::Stop
+            } else {
+                Control::Continue
+            }
         };
         let run = planning::run(&problem, &job, &mut observer);
         progress.finish();
@@ -146,6 +174,20 @@ impl Visit for Plan<'_> {
         if let Some(out) = &out {
             let _ = std::io::Write::flush(&mut std::io::stdout());
             eprintln!("wrote {}", out.path().display());
+        }
+        if interrupted.load(Ordering::Relaxed) {
+            eprintln!(
+                "interrupted after {:.1} s ({} expansions): {}",
+                run.time_s,
+                run.expansions,
+                match (&run.path, &out) {
+                    (Some(_), Some(out)) =>
+                        format!("the best path so far is in {}", out.path().display()),
+                    (Some(_), None) => "the best path so far is above (--out keeps it)".to_string(),
+                    (None, _) => "no path yet".to_string(),
+                }
+            );
+            return Ok(ExitCode::from(INTERRUPTED));
         }
         if run.path.is_none() {
             eprintln!(

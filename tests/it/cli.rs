@@ -946,3 +946,42 @@ fn a_flag_the_planner_does_not_read_gets_a_note_in_plan_and_bench() {
         describe(&out)
     );
 }
+
+#[test]
+fn ctrl_c_during_an_anytime_plan_writes_the_best_path_so_far() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("best.json");
+    let child = std::process::Command::new(assert_cmd::cargo::cargo_bin("flycrane"))
+        .current_dir(manifest_dir())
+        .args([
+            "plan",
+            "--planner",
+            "rrtstar",
+            "--max-time",
+            "300",
+            "-q",
+            "--out",
+        ])
+        .arg(&out)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("flycrane starts");
+    // Rescue's first RRT* path comes in well under a second; then the run only improves it.
+    std::thread::sleep(std::time::Duration::from_secs(3));
+    let sent = std::process::Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .expect("kill runs");
+    assert!(sent.success());
+    let done = child.wait_with_output().expect("flycrane ends");
+    let stderr = text(&done.stderr);
+    assert_eq!(done.status.code(), Some(130), "{stderr}");
+    assert!(stderr.contains("interrupted after"), "{stderr}");
+    assert!(stderr.contains("the best path so far is in"), "{stderr}");
+    let json: Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).expect("the path JSON")).unwrap();
+    assert_eq!(json["solved"], true, "{json}");
+    assert_eq!(json["outcome"], "a stop request");
+    assert!(json["waypoints"].as_array().is_some_and(|w| w.len() >= 2));
+}
