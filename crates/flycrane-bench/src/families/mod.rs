@@ -151,6 +151,8 @@ pub struct Report {
     pub rows: Vec<FamilyRow>,
     /// The problems no planner solved.
     pub unsolved: Vec<Unsolved>,
+    /// The problems with no run at all (a benchmark interrupted before them), by file.
+    pub not_run: Vec<Unsolved>,
 }
 
 /// The report of `bench`'s `records`; `None` when the benchmark has no families.
@@ -186,6 +188,7 @@ pub fn report_with_bounds(
         checkpoints,
         rows,
         unsolved: unsolved(bench, records),
+        not_run: not_run(bench, records),
     })
 }
 
@@ -300,6 +303,21 @@ fn unsolved(bench: &Bench, records: &[Record]) -> Vec<Unsolved> {
         }
     }
     out
+}
+
+/// The problems with no run (`runs` 0): an interrupted benchmark's rest.
+fn not_run(bench: &Bench, records: &[Record]) -> Vec<Unsolved> {
+    bench
+        .scenes
+        .iter()
+        .enumerate()
+        .filter(|&(s, _)| !records.iter().any(|r| r.scene == s))
+        .map(|(_, scene)| Unsolved {
+            family: scene.family.clone().unwrap_or_default(),
+            file: scene.source.clone(),
+            runs: 0,
+        })
+        .collect()
 }
 
 #[cfg(test)]

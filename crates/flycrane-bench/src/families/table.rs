@@ -62,7 +62,7 @@ pub fn markdown(report: &Report) -> String {
     out.push('\n');
     out.push_str(&legend(&reference));
     out.push('\n');
-    out.push_str(&unsolved_markdown(&report.unsolved));
+    out.push_str(&unsolved_markdown(&report.unsolved, &report.not_run));
     out
 }
 
@@ -125,13 +125,29 @@ fn legend(reference: &str) -> String {
     )
 }
 
-fn unsolved_markdown(unsolved: &[Unsolved]) -> String {
-    if unsolved.is_empty() {
-        return "Every problem was solved by at least one planner.\n".to_string();
-    }
-    let mut out = format!("Problems no planner solved ({}):\n\n", unsolved.len());
-    for u in unsolved {
-        let _ = writeln!(out, "- {} ({}, {} runs)", u.file, u.family, u.runs);
+fn unsolved_markdown(unsolved: &[Unsolved], not_run: &[Unsolved]) -> String {
+    let mut out = match (unsolved.is_empty(), not_run.is_empty()) {
+        (true, true) => return "Every problem was solved by at least one planner.\n".to_string(),
+        (true, false) => "Every problem that ran was solved by at least one planner.\n".to_string(),
+        (false, _) => {
+            let mut out = format!("Problems no planner solved ({}):\n\n", unsolved.len());
+            for u in unsolved {
+                let _ = writeln!(out, "- {} ({}, {} runs)", u.file, u.family, u.runs);
+            }
+            out
+        }
+    };
+    if !not_run.is_empty() {
+        let mut families: Vec<&str> = not_run.iter().map(|u| u.family.as_str()).collect();
+        families.dedup();
+        let _ = writeln!(
+            out,
+            "\nNot run ({} problem{}, the benchmark was stopped before them; `--resume` runs \
+             them): families {}.",
+            not_run.len(),
+            if not_run.len() == 1 { "" } else { "s" },
+            families.join(", ")
+        );
     }
     out
 }

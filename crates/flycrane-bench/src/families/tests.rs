@@ -236,3 +236,19 @@ fn runs_at_the_lower_bound_and_the_work_above_it_are_reported() {
         Some(None)
     );
 }
+
+#[test]
+fn an_interrupted_benchmark_does_not_claim_the_problems_it_did_not_run() {
+    let b = bench(&["a", "a", "b"], &["trrt", "atrrt"]);
+    // Only the two problems of family a ran, and both were solved.
+    let ran: Vec<Record> = records().into_iter().filter(|r| r.scene < 2).collect();
+    let report = report(&b, &ran).expect("families");
+    assert!(report.unsolved.is_empty());
+    assert_eq!(report.not_run.len(), 1);
+    assert_eq!(report.not_run[0].family, "b");
+    let md = markdown(&report);
+    assert!(!md.contains("Every problem was solved"), "{md}");
+    assert!(md.contains("Every problem that ran was solved"), "{md}");
+    assert!(md.contains("Not run (1 problem,"), "{md}");
+    assert!(md.contains("families b."), "{md}");
+}
