@@ -79,6 +79,12 @@ def test_unknown_names_suggest_the_nearest(rescue):
         flycrane.plan(rescue, goal_bias=2.0)
     with pytest.raises(ValueError, match="smoothing"):
         flycrane.plan(rescue, smooth="lenght")
+    # The start is the scene's, not a near miss of `step`.
+    with pytest.raises(ValueError, match="the start is the scene's") as e:
+        flycrane.plan(rescue, start=[0.0] * 9)
+    assert "did you mean" not in str(e.value)
+    with pytest.raises(ValueError, match="did you mean `temperature_rate`"):
+        flycrane.plan(rescue, temperature=0.5)
     # Labels in any case name planners, as in the viewer.
     p = flycrane.plan(rescue, planner="AT-RRT", max_expansions=300)
     assert json.loads(p.to_json())["planner"].startswith("atrrt")

@@ -40,12 +40,19 @@ pub fn value_error(what: impl Into<String>) -> PyErr {
 /// `name`, unknown among `known` (`what` says of what): a `ValueError` naming the nearest
 /// known name and listing them all.
 pub fn unknown(what: &str, name: &str, known: &[&str]) -> PyErr {
+    let lower = name.to_lowercase();
+    // A near name is a typo of it (a third of its letters at most) or one it begins: `start`
+    // is no typo of `step`, `temperature` begins `temperature_rate`.
     let nearest = known
         .iter()
-        .map(|k| (strsim::damerau_levenshtein(&name.to_lowercase(), k), *k))
+        .map(|k| (strsim::damerau_levenshtein(&lower, k), *k))
+        .filter(|&(d, k)| d <= lower.len() / 3 + 1 || (lower.len() >= 4 && k.starts_with(&lower)))
         .min();
-    let hint = match nearest {
-        Some((d, k)) if d <= name.len().max(3) / 2 + 1 => format!(": did you mean `{k}`?"),
+    let hint = match (lower.as_str(), nearest) {
+        ("start" | "goal", _) => format!(
+            ": the {lower} is the scene's (its [{lower}] table; Scene.from_toml takes an edited text)"
+        ),
+        (_, Some((_, k))) => format!(": did you mean `{k}`?"),
         _ => String::new(),
     };
     value_error(format!(
