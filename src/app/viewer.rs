@@ -73,6 +73,15 @@ pub trait OpenViewer: Any {
         &mut self,
         text: &str,
     ) -> Result<Option<String>, crate::planning::PathFileError>;
+    /// How the scene a path JSON records compares with this one's (see
+    /// [`ViewerState::check_path_scene`]).
+    fn check_path_scene(
+        &self,
+        text: &str,
+        force: bool,
+    ) -> Result<crate::planning::SceneCheck, crate::planning::PathFileError>;
+    /// This scene's name and file.
+    fn scene_name(&self) -> crate::planning::SceneName;
     /// Names the file the loaded path came from (the playback panel shows it).
     fn set_path_file(&mut self, name: String);
     /// The side panel's contents and the shortcuts; a scene file asked for lands in `open`.
@@ -184,6 +193,16 @@ impl<P: ProblemUi> OpenViewer for ViewerState<P> {
         text: &str,
     ) -> Result<Option<String>, crate::planning::PathFileError> {
         ViewerState::load_path_json(self, text)
+    }
+    fn check_path_scene(
+        &self,
+        text: &str,
+        force: bool,
+    ) -> Result<crate::planning::SceneCheck, crate::planning::PathFileError> {
+        ViewerState::check_path_scene(self, text, force)
+    }
+    fn scene_name(&self) -> crate::planning::SceneName {
+        ViewerState::scene_name(self)
     }
     fn set_path_file(&mut self, name: String) {
         ViewerState::set_path_file(self, name);

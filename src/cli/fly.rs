@@ -8,6 +8,7 @@ use crate::flight::{Sample, Schedule, Stretch};
 use crate::kinds::SceneFile;
 use crate::kinds::flycrane::FlyCraneProblem;
 use crate::output::write_whole;
+use crate::planning::{RecordedScene, SceneName, check_scene};
 use crate::scene::Scene;
 use crate::validity::Validator;
 use anyhow::{Context, Result, anyhow, bail};
@@ -19,10 +20,14 @@ use std::time::Instant;
 /// `fly`'s arguments.
 #[derive(clap::Args)]
 pub struct FlyArgs {
-    /// The scene the path was planned in (TOML; a FlyCrane scene).
-    scene: PathBuf,
+    /// The scene the path was planned in (TOML; a FlyCrane scene) [default: the scene the
+    /// path JSON names: its scene_file, or the built-in Rescue scene where it names none].
+    scene: Option<PathBuf>,
     /// The path JSON (`flycrane plan --out`, or the viewer's "save path").
     path: PathBuf,
+    /// Fly a path planned on another scene (its scene_hash differs from SCENE's).
+    #[arg(long)]
+    force: bool,
     /// κ: the share of the wrench ellipsoid the motion may use, in (0, 1) (default: the
     /// scene's [dynamics] kappa, else 0.5); the rest stays for disturbances.
     #[arg(long, value_name = "K", value_parser = kappa)]
@@ -105,12 +110,40 @@ const CHECK_RATE: f64 = 1000.0;
 
 /// Runs `fly`.
 pub fn fly(args: &FlyArgs) -> Result<ExitCode> {
-    let SceneFile::FlyCrane(scene) = super::load_any_scene(Some(&args.scene))? else {
+    let text = std::fs::read_to_string(&args.path)
+        .map_err(|e| anyhow!("cannot read {}: {e}", args.path.display()))?;
+    let recorded = RecordedScene::of(&text).map_err(|e| anyhow!("{}: {e}", args.path.display()))?;
+    let file = match &args.scene {
+        Some(scene) => Some(scene.clone()),
+        None => named_scene(&recorded, &args.path)?,
+    };
+    let SceneFile::FlyCrane(scene) = super::load_any_scene(file.as_deref())? else {
         bail!(
             "{}: fly takes a FlyCrane scene (a cost map has no dynamics)",
-            args.scene.display()
+            file.as_deref()
+                .map_or("the built-in scene".into(), |f| f.display().to_string())
         );
     };
+    let problem = FlyCraneProblem::new(scene.clone());
+    if args.scene.is_none() && !recorded.is_recorded() {
+        // A path JSON from before scene_file: the built-in scene, if that is the one it names.
+        if let Some(name) = recorded.scene.as_ref().filter(|n| **n != scene.name) {
+            bail!(
+                "{}: the path JSON names no scene file (it was written before scene_file), and \
+                 its scene \"{name}\" is not the built-in \"{}\"; name the scene: flycrane fly \
+                 SCENE {}",
+                args.path.display(),
+                scene.name,
+                args.path.display()
+            );
+        }
+    }
+    super::scenes::path_scene_checked(
+        check_scene(&problem, &text, args.force),
+        &SceneName::of(&problem),
+        &args.path,
+        "",
+    )?;
     if let Some(film) = &args.record {
         // Fail before the schedule; nothing is created.
         crate::recording::Format::of(film)?;
@@ -119,9 +152,6 @@ pub fn fly(args: &FlyArgs) -> Result<ExitCode> {
             crate::recording::ffmpeg::available()?;
         }
     }
-    let text = std::fs::read_to_string(&args.path)
-        .map_err(|e| anyhow!("cannot read {}: {e}", args.path.display()))?;
-    let problem = FlyCraneProblem::new(scene.clone());
     let path = crate::planning::read_path(&problem, &text)
         .map_err(|e| anyhow!("{}: {e}", args.path.display()))?;
     let kappa = args.kappa.unwrap_or(scene.dynamics.kappa);
@@ -169,6 +199,24 @@ pub fn fly(args: &FlyArgs) -> Result<ExitCode> {
         }
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// The scene file the path JSON `path` names (`None`: the built-in Rescue scene): an error
+/// naming it where it cannot be read.
+fn named_scene(recorded: &RecordedScene, path: &Path) -> Result<Option<PathBuf>> {
+    let Some(file) = recorded.name().and_then(|s| s.file) else {
+        return Ok(None);
+    };
+    if let Err(e) = std::fs::metadata(&file) {
+        bail!(
+            "{}: the path was planned on scene \"{}\" from {file}, which cannot be read ({e}); \
+             name the scene: flycrane fly SCENE {}",
+            path.display(),
+            recorded.scene.as_deref().unwrap_or_default(),
+            path.display()
+        );
+    }
+    Ok(Some(PathBuf::from(file)))
 }
 
 /// The summary `fly` prints.

@@ -14,48 +14,20 @@ mod inspect;
 mod picture;
 mod plan;
 mod record;
+mod scenes;
 mod suite;
 mod tuning;
 mod typos;
 mod view;
 
-use crate::problem::Problem;
-use anyhow::bail;
-
-/// An error naming what makes the problem's start or goal invalid, if either is, and the
-/// command that says more (`flycrane check`, docs/usage.md).
-pub fn ends_valid<P: Problem>(problem: &P) -> Result<()> {
-    let [start, goal] = problem.ends();
-    for (label, state) in [("start", start), ("goal", goal)] {
-        let v = problem.verdict(&state);
-        if !v.valid {
-            bail!(
-                "{}: the {label} configuration is invalid: {} ({})",
-                problem.source(),
-                v.violations.join("; "),
-                check_hint(problem.source())
-            );
-        }
-    }
-    Ok(())
-}
-
-/// The command that checks the scene from `source` whole, in words.
-fn check_hint(source: &str) -> String {
-    if source.starts_with('<') {
-        "`flycrane check` says more".to_string()
-    } else {
-        format!("`flycrane check {source}` says more")
-    }
-}
-
-use crate::kinds::{self, SceneFile, Visit};
 use crate::planners::PlannerId;
-use anyhow::{Context, Result};
+use anyhow::Result;
 use clap::{Parser, Subcommand};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::ExitCode;
 
+pub use scenes::ends_valid;
+use scenes::{load_any_scene, with_scene};
 use tuning::TuningArgs;
 
 #[derive(Parser)]
@@ -131,7 +103,8 @@ enum Command {
     Plan(PlanArgs),
     /// Schedule a planned path time-optimally and write the flight (docs/usage.md §fly).
     ///
-    /// The path (a path JSON of SCENE) is followed along a smooth spline through its
+    /// The path (a path JSON; SCENE defaults to the scene it names, and a path planned on
+    /// another scene is refused unless --force) is followed along a smooth spline through its
     /// waypoints as fast as the limits allow: the platform and load's inertial wrench inside
     /// kappa times the wrench ellipsoid (the rest left for disturbances, so every tension
     /// stays in its range), each robot's thrust within max_thrust, its speed and acceleration
@@ -139,6 +112,7 @@ enum Command {
     /// schedule's under the same limits), the margins and which constraint binds where; with
     /// --out, writes the timed trajectory, each robot's, and each robot's piecewise
     /// polynomials in the CSV format Crazyflie's high-level commander uploads.
+    #[command(allow_missing_positional = true)]
     Fly(fly::FlyArgs),
     /// Run planners many times over scenes in parallel and report Table I and Fig. 6.
     ///
@@ -244,6 +218,9 @@ struct ViewArgs {
     /// planner waits for Run.
     #[arg(long, value_name = "PATH.json", conflicts_with = "render")]
     path: Option<PathBuf>,
+    /// With --path: play back a path planned on another scene (its scene_hash differs).
+    #[arg(long, requires = "path")]
+    force: bool,
     #[command(flatten)]
     tuning: TuningArgs,
 }
@@ -522,23 +499,6 @@ enum SmoothArg {
     Cost,
     /// No smoothing.
     None,
-}
-
-/// The scene at `path`, of either kind (the built-in Rescue scene without one).
-fn load_any_scene(path: Option<&Path>) -> Result<SceneFile> {
-    let scene = match path {
-        Some(p) => kinds::load_any_file(p)?,
-        None => kinds::default_scene().context("the built-in Rescue scene does not load")?,
-    };
-    for w in scene.warnings() {
-        eprintln!("warning: {w}");
-    }
-    Ok(scene)
-}
-
-/// Hands the scene at `path` (the built-in one without) to `visit`, whatever its kind.
-fn with_scene<V: Visit>(path: Option<&Path>, visit: V) -> Result<V::Output> {
-    Ok(kinds::dispatch(load_any_scene(path)?, visit)?)
 }
 
 /// A reader that stops early (`flycrane plan … | head`) ends the program quietly, as it does

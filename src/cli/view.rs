@@ -58,6 +58,13 @@ set); render a picture instead with --render OUT.png, or run under a virtual dis
     if let Some(path) = &args.path {
         let text = std::fs::read_to_string(path)
             .map_err(|e| anyhow!("argument --path: cannot read {}: {e}", path.display()))?;
+        let open = viewer.open_mut();
+        super::scenes::path_scene_checked(
+            open.check_path_scene(&text, args.force),
+            &open.scene_name(),
+            path,
+            "argument --path: ",
+        )?;
         let invalid = viewer
             .open_mut()
             .load_path_json(&text)

@@ -15,6 +15,7 @@ mod doc_paths;
 mod example_planner;
 mod first_hour;
 mod flight;
+mod fly_scene;
 mod flycrane_space;
 mod layers;
 mod model_properties;

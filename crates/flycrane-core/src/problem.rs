@@ -167,6 +167,17 @@ pub trait Problem: Send + Sync + 'static {
     /// Where the scene came from (file or built-in name).
     fn source(&self) -> &str;
 
+    /// The scene's file as the user named it; `None` for a scene read from no file (its
+    /// source in angle brackets: `<built-in NAME>`, Python's `<string>` and `<numpy>`).
+    fn file(&self) -> Option<&str> {
+        let s = self.source();
+        (!(s.starts_with('<') && s.ends_with('>'))).then_some(s)
+    }
+
+    /// The fingerprint of what a path's validity depends on (the path JSON's `scene_hash`,
+    /// `crate::scene::fingerprint`).
+    fn fingerprint(&self) -> &str;
+
     /// The scene's one-line description (may be empty).
     fn description(&self) -> &str;
 

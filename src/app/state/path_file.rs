@@ -5,7 +5,7 @@
 use super::ViewerState;
 use crate::planner::Outcome;
 use crate::planner::smoothing::Smoothing;
-use crate::planning::{self, Job, PathFileError, PathReport};
+use crate::planning::{self, Job, PathFileError, PathReport, SceneCheck, SceneName};
 use crate::problem::StateOf;
 use crate::views::View;
 
@@ -49,6 +49,17 @@ impl<D: View> ViewerState<D> {
         }
         self.runs[0].load_path(path);
         self.refresh_playback(0);
+    }
+
+    /// How the scene the path JSON `text` records compares with this one's: an error where
+    /// it was planned on another scene, unless `force` (`planning::check_scene`).
+    pub fn check_path_scene(&self, text: &str, force: bool) -> Result<SceneCheck, PathFileError> {
+        planning::check_scene(self.domain.problem(), text, force)
+    }
+
+    /// This scene's name and file, as a path JSON records them.
+    pub fn scene_name(&self) -> SceneName {
+        SceneName::of(self.domain.problem())
     }
 
     /// Plays back the path in a path JSON `text` (`plan --out`'s or the viewer's own). A path

@@ -16,7 +16,11 @@ use serde::Serialize;
 use std::sync::Arc;
 use web_time::Instant;
 
+pub mod path_file;
 pub mod race;
+pub use path_file::{
+    OtherScene, PathFileError, RecordedScene, SceneCheck, SceneName, check_scene, read_path,
+};
 pub use race::RaceReport;
 
 /// What to run.
@@ -281,6 +285,11 @@ pub struct FirstSolutionReport {
 pub struct PathReport<W> {
     /// Scene name.
     pub scene: String,
+    /// The scene's file as given (`null` for a scene built into the binary).
+    pub scene_file: Option<String>,
+    /// The scene's fingerprint: what the path's validity depends on, hashed
+    /// (`crate::scene::fingerprint`).
+    pub scene_hash: String,
     /// `rrt` or `trrt` (with `-1tree` for the paper's single tree).
     pub planner: String,
     /// The seed.
@@ -313,21 +322,35 @@ impl<W: Serialize> PathReport<W> {
             .flatten()
             .map(|s| problem.waypoint(s))
             .collect();
-        PathReport::assemble(problem.name(), job, run, waypoints)
+        PathReport::assemble(
+            &SceneName::of(problem),
+            problem.fingerprint(),
+            job,
+            run,
+            waypoints,
+        )
     }
 }
 
 impl<W> PathReport<W> {
-    /// The report of `run` on the scene called `scene`, with its path already turned into
-    /// `waypoints`.
-    pub fn assemble<T>(scene: &str, job: &Job, run: &Run<T>, waypoints: Vec<W>) -> Self {
+    /// The report of `run` on `scene` (of fingerprint `hash`), with its path already turned
+    /// into `waypoints`.
+    pub fn assemble<T>(
+        scene: &SceneName,
+        hash: &str,
+        job: &Job,
+        run: &Run<T>,
+        waypoints: Vec<W>,
+    ) -> Self {
         let m = run.metrics;
         // As the planner ran them (RRT* grows one tree whatever was asked).
         let mut settings = job.settings;
         settings.params = settings.params.effective();
         let parameters = settings.to_json();
         Self {
-            scene: scene.to_string(),
+            scene: scene.name.clone(),
+            scene_file: scene.file.clone(),
+            scene_hash: hash.to_string(),
             planner: job.planner_name(),
             seed: job.seed,
             solved: run.path.is_some(),
@@ -367,30 +390,4 @@ impl<W> PathReport<W> {
             waypoints,
         }
     }
-}
-
-/// A path JSON that cannot be played back.
-#[derive(Debug, thiserror::Error)]
-pub enum PathFileError {
-    /// Not JSON, or not the path JSON of this kind of scene.
-    #[error("not a path JSON of this kind of scene: {0}")]
-    Json(#[from] serde_json::Error),
-    /// Fewer than two waypoints.
-    #[error("it holds {0} waypoint(s); a path needs at least 2")]
-    TooShort(usize),
-}
-
-/// The waypoints of a path JSON, as written by `plan --out` or the viewer.
-#[derive(Debug, serde::Deserialize)]
-struct PathFile<W> {
-    waypoints: Vec<W>,
-}
-
-/// The path a path JSON `text` holds, as states of `problem`.
-pub fn read_path<P: Problem>(problem: &P, text: &str) -> Result<Vec<StateOf<P>>, PathFileError> {
-    let file: PathFile<P::Waypoint> = serde_json::from_str(text)?;
-    if file.waypoints.len() < 2 {
-        return Err(PathFileError::TooShort(file.waypoints.len()));
-    }
-    Ok(file.waypoints.iter().map(|w| problem.state_of(w)).collect())
 }

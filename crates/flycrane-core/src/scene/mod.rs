@@ -18,6 +18,7 @@ pub(crate) mod costmap;
 pub mod costmap_grid;
 pub mod dynamics;
 pub(crate) mod error;
+pub mod fingerprint;
 pub mod load;
 pub(crate) mod locate;
 pub(crate) mod mesh;

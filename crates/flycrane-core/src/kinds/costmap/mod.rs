@@ -24,6 +24,7 @@ const SYNTAX: &str = "x,y";
 pub struct CostMapProblem {
     scene: CostMapScene,
     space: Arc<CostMap>,
+    fingerprint: String,
 }
 
 /// One waypoint of a cost-map path JSON.
@@ -41,6 +42,7 @@ impl CostMapProblem {
     pub fn new(scene: CostMapScene) -> Self {
         Self {
             space: Arc::new(scene.map.clone()),
+            fingerprint: crate::scene::fingerprint::cost_map(&scene.map),
             scene,
         }
     }
@@ -62,6 +64,10 @@ impl Problem for CostMapProblem {
 
     fn source(&self) -> &str {
         &self.scene.source
+    }
+
+    fn fingerprint(&self) -> &str {
+        &self.fingerprint
     }
 
     fn description(&self) -> &str {

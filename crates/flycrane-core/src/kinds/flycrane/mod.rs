@@ -42,6 +42,7 @@ const QUANTITIES: &[Quantity] = &[
 pub struct FlyCraneProblem {
     scene: Scene,
     space: Arc<FlyCraneSpace>,
+    fingerprint: String,
 }
 
 /// One waypoint of a FlyCrane path JSON (docs/design.md §Interface).
@@ -66,6 +67,7 @@ impl FlyCraneProblem {
     pub fn new(scene: Scene) -> Self {
         Self {
             space: Arc::new(FlyCraneSpace::new(&scene)),
+            fingerprint: crate::scene::fingerprint::scene(&scene),
             scene,
         }
     }
@@ -154,6 +156,10 @@ impl Problem for FlyCraneProblem {
 
     fn source(&self) -> &str {
         &self.scene.source
+    }
+
+    fn fingerprint(&self) -> &str {
+        &self.fingerprint
     }
 
     fn description(&self) -> &str {

@@ -1,0 +1,84 @@
+//! The scene a subcommand runs on: a file, or the built-in Rescue scene without one; its start
+//! and goal checked; and the scene a path JSON records (`scene`, `scene_file`, `scene_hash`,
+//! docs/design.md §Interface) checked against it, for `fly` and `view --path`.
+
+use crate::kinds::{self, SceneFile, Visit};
+use crate::planning::{PathFileError, SceneCheck, SceneName};
+use crate::problem::Problem;
+use anyhow::{Context, Result, anyhow, bail};
+use std::path::Path;
+
+/// An error naming what makes the problem's start or goal invalid, if either is, and the
+/// command that says more (`flycrane check`, docs/usage.md).
+pub fn ends_valid<P: Problem>(problem: &P) -> Result<()> {
+    let [start, goal] = problem.ends();
+    for (label, state) in [("start", start), ("goal", goal)] {
+        let v = problem.verdict(&state);
+        if !v.valid {
+            bail!(
+                "{}: the {label} configuration is invalid: {} ({})",
+                problem.source(),
+                v.violations.join("; "),
+                check_hint(problem.source())
+            );
+        }
+    }
+    Ok(())
+}
+
+/// The command that checks the scene from `source` whole, in words.
+fn check_hint(source: &str) -> String {
+    if source.starts_with('<') {
+        "`flycrane check` says more".to_string()
+    } else {
+        format!("`flycrane check {source}` says more")
+    }
+}
+
+/// The scene at `path`, of either kind (the built-in Rescue scene without one).
+pub fn load_any_scene(path: Option<&Path>) -> Result<SceneFile> {
+    let scene = match path {
+        Some(p) => kinds::load_any_file(p)?,
+        None => kinds::default_scene().context("the built-in Rescue scene does not load")?,
+    };
+    for w in scene.warnings() {
+        eprintln!("warning: {w}");
+    }
+    Ok(scene)
+}
+
+/// Hands the scene at `path` (the built-in one without) to `visit`, whatever its kind.
+pub fn with_scene<V: Visit>(path: Option<&Path>, visit: V) -> Result<V::Output> {
+    Ok(kinds::dispatch(load_any_scene(path)?, visit)?)
+}
+
+/// What `check` (`planning::check_scene` of the path JSON `file` against scene `here`) comes
+/// to: a one-line note where the path records no scene, a warning where `--force` takes
+/// another scene's path, and the refusal, naming both scenes and `--force`. `what` comes
+/// before the file's name (`argument --path: `, or nothing).
+pub fn path_scene_checked(
+    check: Result<SceneCheck, PathFileError>,
+    here: &SceneName,
+    file: &Path,
+    what: &str,
+) -> Result<()> {
+    let file = file.display();
+    match check {
+        Ok(SceneCheck::Same) => Ok(()),
+        Ok(SceneCheck::Unrecorded) => {
+            eprintln!(
+                "note: {what}{file}: the path JSON records no scene_hash (it was written \
+                 before it), so it cannot be checked against scene {here}"
+            );
+            Ok(())
+        }
+        Ok(SceneCheck::Forced(other)) => {
+            eprintln!("warning: {what}{file}: {other}; used anyway (--force)");
+            Ok(())
+        }
+        Err(PathFileError::OtherScene(other)) => Err(anyhow!(
+            "{what}{file}: {other}; pass --force to use it on this scene anyway"
+        )),
+        Err(e) => Err(anyhow!("{what}{file}: {e}")),
+    }
+}
