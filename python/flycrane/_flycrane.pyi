@@ -120,9 +120,11 @@ def plan(
     seed: int = 1,
     max_time: Optional[float] = None,
     smooth: str = "auto",
+    threads: int = 1,
     **params: float,
 ) -> Plan:
-    """Plans on ``scene`` as ``flycrane plan`` does; ``params`` by their table names."""
+    """Plans on ``scene`` as ``flycrane plan`` does; ``params`` by their table names;
+    ``threads=N`` races N seeded planners to the first path (``plan --threads N``)."""
 
 def planners() -> List[Tuple[str, str, bool, str]]:
     """(name, label, anytime, what it does) of each planner."""

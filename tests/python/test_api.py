@@ -315,3 +315,16 @@ def test_the_stubs_match_the_module_and_catch_a_wrong_call(tmp_path):
                        capture_output=True, text=True, cwd=tmp_path)
     assert 'Argument "seed" to "plan" has incompatible type "str"' in r.stdout, r.stdout
     assert '"Scene" has no attribute "evaluatee"' in r.stdout, r.stdout
+
+
+def test_threads_race_seeds_and_the_winner_repeats_alone(rescue):
+    raced = json.loads(flycrane.plan(rescue, seed=3, threads=2, max_expansions=100000).to_json())
+    race = raced["race"]
+    assert race["threads"] == 2 and race["winner"] in (0, 1)
+    alone = json.loads(
+        flycrane.plan(rescue, seed=race["winner_seed"], max_expansions=100000).to_json()
+    )
+    assert "race" not in alone
+    assert alone["waypoints"] == raced["waypoints"]
+    with pytest.raises(ValueError, match="threads"):
+        flycrane.plan(rescue, threads=0)

@@ -235,19 +235,33 @@ impl<K: Kind> Held for Holder<K> {
         job: &Job,
         interrupted: &mut dyn FnMut() -> bool,
     ) -> Result<Option<PlanData>, StartError> {
-        let mut planner = planning::planner(&self.problem, job)?;
         let mut stopped = false;
         let mut observer = |_: &dyn Planner<_>, _: &Expansion| {
             stopped = stopped || interrupted();
             if stopped { Step::Stop } else { Step::Continue }
         };
-        let started = Instant::now();
-        let outcome = planner.run(&job.settings.limits(), &mut observer);
-        let time_s = started.elapsed().as_secs_f64();
+        // One planner, or a race of `job.threads` (`threads=N`) whose winner's trees are kept.
+        let (planner, run) = if job.threads > 1 {
+            let planners = planning::planners(&self.problem, job)?;
+            let won = planning::race::race_to_first_path(planners, job, &mut observer);
+            let own = Job {
+                seed: won.report.winner_seed,
+                ..*job
+            };
+            let mut run = planning::finish(won.planner.as_ref(), &own, won.outcome, won.time_s);
+            run.race = Some(won.report);
+            (won.planner, run)
+        } else {
+            let mut planner = planning::planner(&self.problem, job)?;
+            let started = Instant::now();
+            let outcome = planner.run(&job.settings.limits(), &mut observer);
+            let time_s = started.elapsed().as_secs_f64();
+            let run = planning::finish(planner.as_ref(), job, outcome, time_s);
+            (planner, run)
+        };
         if stopped {
             return Ok(None);
         }
-        let run = planning::finish(planner.as_ref(), job, outcome, time_s);
         let report = PathReport::new(&self.problem, job, &run);
         let mut json = serde_json::to_string_pretty(&report).unwrap_or_default();
         json.push('\n');

@@ -10,7 +10,7 @@ use crate::scene::{Scene, json_loads};
 use flycrane_core::planner::Smoothing;
 use flycrane_core::planner::parameters::{PARAMETERS, Settings};
 use flycrane_core::planners::{self, PlannerId};
-use flycrane_core::planning::Job;
+use flycrane_core::planning::{self, Job};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -195,10 +195,12 @@ impl Plan {
 /// most `max_time` seconds (None: the scene's `max_time_s`, 60 s by default), smoothing the
 /// path as `smooth` says (`auto`: by length for a planner that stops at its first path, none
 /// for an anytime one), with any planner parameter by its table name
-/// (`temperature_rate=0.5`, `max_expansions=5000`). Releases the GIL; Ctrl-C raises
-/// KeyboardInterrupt within 0.2 s.
+/// (`temperature_rate=0.5`, `max_expansions=5000`); `threads=N` races N seeded planners to
+/// the first path as `plan --threads N` does (the path JSON's `race` names the winner's
+/// seed). Releases the GIL; Ctrl-C raises KeyboardInterrupt within 0.2 s.
 #[pyfunction]
-#[pyo3(signature = (scene, planner="trrt", seed=1, max_time=None, smooth="auto", **params))]
+#[pyo3(signature = (scene, planner="trrt", seed=1, max_time=None, smooth="auto", threads=1, **params))]
+#[allow(clippy::too_many_arguments)]
 pub fn plan(
     py: Python<'_>,
     scene: &Scene,
@@ -206,13 +208,21 @@ pub fn plan(
     seed: u64,
     max_time: Option<f64>,
     smooth: &str,
+    threads: usize,
     params: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<Plan> {
     let id = self::planner(planner)?;
+    if !(1..=planning::race::MAX_THREADS).contains(&threads) {
+        return Err(value_error(format!(
+            "threads: expected 1 to {}, got {threads}",
+            planning::race::MAX_THREADS
+        )));
+    }
     let held: &dyn Held = scene.held.as_ref();
     let mut job = Job::new(held.settings(), id, seed);
     job.settings = apply(job.settings, max_time, params)?;
     job.smoothing = smoothing(smooth, id)?;
+    job.threads = threads;
     let mut watch = Watch::default();
     let result = py.detach(|| held.plan(&job, &mut || watch.interrupted()));
     watch.result()?;

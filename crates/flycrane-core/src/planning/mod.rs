@@ -143,7 +143,16 @@ pub fn run<P: Kind>(
     if job.threads <= 1 {
         return Ok(run_planner(planner(problem, job)?, job, observer));
     }
-    let planners = (0..job.threads.min(race::MAX_THREADS))
+    Ok(race::race(planners(problem, job)?, job, observer))
+}
+
+/// A race's planners on problem `P`, thread 0's first.
+pub type Racers<P> = Vec<Box<dyn Planner<Arc<<P as Problem>::Space>>>>;
+
+/// The planners of a race of `job.threads` (at least one, at most [`race::MAX_THREADS`]):
+/// thread k's seeded with [`race::thread_seed`]`(job.seed, k)`.
+pub fn planners<P: Kind>(problem: &P, job: &Job) -> Result<Racers<P>, StartError> {
+    (0..job.threads.clamp(1, race::MAX_THREADS))
         .map(|k| {
             let own = Job {
                 seed: race::thread_seed(job.seed, k),
@@ -151,8 +160,7 @@ pub fn run<P: Kind>(
             };
             planner(problem, &own)
         })
-        .collect::<Result<Vec<_>, _>>()?;
-    Ok(race::race(planners, job, observer))
+        .collect()
 }
 
 /// Runs `planner` to the job's limits, smooths its path as the job says and measures it (at

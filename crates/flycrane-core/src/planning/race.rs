@@ -89,6 +89,19 @@ struct Finished<S: Space> {
     found: Option<u64>,
 }
 
+/// The race's winner: its planner (trees and all), how its run ended, the race's wall time
+/// and its report.
+pub struct Won<S: Space> {
+    /// The winning thread's planner.
+    pub planner: Box<dyn Planner<S>>,
+    /// How its run ended.
+    pub outcome: Outcome,
+    /// The race's wall time, s.
+    pub time_s: f64,
+    /// Which thread won, with its seed.
+    pub report: RaceReport,
+}
+
 /// Runs `planners` (thread k's with [`thread_seed`]`(job.seed, k)`, thread 0's watched by
 /// `observer` on the calling thread) in a race to the first path, then finishes the winner's
 /// run as [`finish`] does (smoothed with its seed).
@@ -97,6 +110,22 @@ pub fn race<S: Space>(
     job: &Job,
     observer: &mut impl Observer<S>,
 ) -> Run<S::State> {
+    let won = race_to_first_path(planners, job, observer);
+    let own = Job {
+        seed: won.report.winner_seed,
+        ..*job
+    };
+    let mut run = finish(won.planner.as_ref(), &own, won.outcome, won.time_s);
+    run.race = Some(won.report);
+    run
+}
+
+/// [`race`] without the finish: the winner's planner, for a caller that keeps its trees.
+pub fn race_to_first_path<S: Space>(
+    planners: Vec<Box<dyn Planner<S>>>,
+    job: &Job,
+    observer: &mut impl Observer<S>,
+) -> Won<S> {
     let started = Instant::now();
     let shared = Shared {
         best: AtomicU64::new(u64::MAX),
@@ -162,20 +191,19 @@ pub fn race<S: Space>(
         .unwrap_or(0);
     let thread = finished[winner].found.map_or(0, |k| (k & 0xFF) as usize);
     let w = finished.swap_remove(winner);
-    let own = Job {
-        seed: thread_seed(job.seed, thread),
-        ..*job
-    };
     // The winner is never stopped by the race (no key is below its own): its outcome is
     // that of a single run, or `Stopped` where the caller's observer stopped it.
-    let mut run = finish(w.planner.as_ref(), &own, w.outcome, time_s);
-    run.race = Some(RaceReport {
-        threads,
-        winner: thread,
-        winner_seed: own.seed,
-        expansions,
-    });
-    run
+    Won {
+        planner: w.planner,
+        outcome: w.outcome,
+        time_s,
+        report: RaceReport {
+            threads,
+            winner: thread,
+            winner_seed: thread_seed(job.seed, thread),
+            expansions,
+        },
+    }
 }
 
 #[cfg(test)]
