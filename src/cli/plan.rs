@@ -269,8 +269,15 @@ fn print_summary<P: Problem, W, T>(problem: &P, r: &PathReport<W>, job: &Job, ru
             ("length", Some(raw)) => format!(", MW {raw:.4e} before"),
             _ => String::new(),
         };
+        // A shortcut puts its two cut points on the path in place of the waypoints between
+        // them: cutting one corner (a single waypoint) adds one.
+        let why = if r.waypoints.len() > s.raw_waypoints {
+            "; a shortcut's two ends become waypoints, so cutting a corner adds one"
+        } else {
+            ""
+        };
         println!(
-            "  path ({} smoothing, {:.3} s{before}): {} waypoints ({} before), length {:.2}{unit}",
+            "  path ({} smoothing, {:.3} s{before}): {} waypoints ({} before{why}), length {:.2}{unit}",
             s.smoothing,
             s.smoothing_time_s,
             r.waypoints.len(),
