@@ -328,3 +328,13 @@ def test_threads_race_seeds_and_the_winner_repeats_alone(rescue):
     assert alone["waypoints"] == raced["waypoints"]
     with pytest.raises(ValueError, match="threads"):
         flycrane.plan(rescue, threads=0)
+
+
+def test_a_parameter_the_planner_does_not_read_warns(rescue):
+    with pytest.warns(UserWarning, match="temperature_rate: rrt does not read it"):
+        flycrane.plan(rescue, planner="rrt", temperature_rate=0.5, max_expansions=200)
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        flycrane.plan(rescue, planner="trrt", temperature_rate=0.5, max_expansions=200)

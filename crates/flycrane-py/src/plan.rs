@@ -191,6 +191,31 @@ impl Plan {
     }
 }
 
+/// A `UserWarning` for each keyword parameter `planner` does not read (it changes nothing),
+/// as the command line's one-line note.
+fn warn_unread(
+    py: Python<'_>,
+    planner: PlannerId,
+    params: Option<&Bound<'_, PyDict>>,
+) -> PyResult<()> {
+    let warnings = py.import("warnings")?;
+    for key in params.into_iter().flat_map(|d| d.keys()) {
+        let name: String = key.extract()?;
+        if let Some(row) = PARAMETERS.iter().find(|p| p.name == name)
+            && !planner.reads(row)
+        {
+            warnings.call_method1(
+                "warn",
+                (format!(
+                    "{name}: {} does not read it, so it changes nothing (flycrane.parameters() lists the rows)",
+                    planner.name()
+                ),),
+            )?;
+        }
+    }
+    Ok(())
+}
+
 /// Plans on `scene` with `planner` (a name or label: `trrt`, `AT-RRT`, ...), seeded, for at
 /// most `max_time` seconds (None: the scene's `max_time_s`, 60 s by default), smoothing the
 /// path as `smooth` says (`auto`: by length for a planner that stops at its first path, none
@@ -221,6 +246,7 @@ pub fn plan(
     let held: &dyn Held = scene.held.as_ref();
     let mut job = Job::new(held.settings(), id, seed);
     job.settings = apply(job.settings, max_time, params)?;
+    warn_unread(py, id, params)?;
     job.smoothing = smoothing(smooth, id)?;
     job.threads = threads;
     let mut watch = Watch::default();
