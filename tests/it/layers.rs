@@ -1,5 +1,6 @@
 //! The layers hold: within each crate, no two top-level modules import each other, directly
-//! or round a loop (docs/architecture.md §2: data flows one way), and the planning core's
+//! or round a loop, whether through `crate::` or through `super::` climbing out of a module
+//! (docs/architecture.md §2: data flows one way), and the planning core's
 //! manifest names no GPU, window, GUI, plotting or image crate (`.ci/run` also checks its
 //! whole dependency tree with `cargo tree`).
 
@@ -7,20 +8,64 @@ use crate::common::manifest_dir;
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
 
-/// The `.rs` files under `path` (a file, or a folder walked whole).
-fn sources(path: &Path) -> Vec<String> {
+/// The `.rs` files under `path` (a file, or a folder walked whole), each with its module's
+/// path below the crate (`src/app/state/mod.rs` → `app::state`: `["app", "state"]`) and
+/// its text.
+fn sources(path: &Path, module: &[String]) -> Vec<(Vec<String>, String)> {
     if path.is_file() {
-        return std::fs::read_to_string(path).into_iter().collect();
+        return std::fs::read_to_string(path)
+            .into_iter()
+            .map(|text| (module.to_vec(), text))
+            .collect();
     }
     let mut out = Vec::new();
     for entry in std::fs::read_dir(path).into_iter().flatten().flatten() {
-        out.extend(sources(&entry.path()));
+        let name = entry.file_name().to_string_lossy().to_string();
+        let mut inner = module.to_vec();
+        if entry.path().is_dir() {
+            inner.push(name);
+        } else if name != "mod.rs" {
+            inner.push(name.trim_end_matches(".rs").to_string());
+        }
+        out.extend(sources(&entry.path(), &inner));
     }
     out
 }
 
-/// Each top-level module of the crate in `src` → the top-level modules it names as
-/// `crate::NAME`, comments aside.
+/// The top-level modules a line of code in module `module` names: as `crate::NAME`, or
+/// through enough `super::` to climb out of its own top-level module (`super::NAME` in
+/// `app`, `super::super::NAME` in `app::state`), comments aside.
+fn named_modules(code: &str, module: &[String]) -> Vec<String> {
+    let ident = |rest: &str| -> String {
+        rest.chars()
+            .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
+            .collect()
+    };
+    let mut out = Vec::new();
+    for (k, _) in code.match_indices("crate::") {
+        out.push(ident(&code[k + "crate::".len()..]));
+    }
+    let mut at = 0;
+    while let Some(k) = code[at..].find("super::") {
+        let start = at + k;
+        // The whole chain `super::super::…` from its first link.
+        let preceded = code[..start].ends_with("super::");
+        let mut rest = &code[start..];
+        let mut ups = 0;
+        while let Some(r) = rest.strip_prefix("super::") {
+            ups += 1;
+            rest = r;
+        }
+        if !preceded && ups >= module.len() {
+            out.push(ident(rest));
+        }
+        at = start + "super::".len() * ups.max(1);
+    }
+    out
+}
+
+/// Each top-level module of the crate in `src` → the top-level modules it names (see
+/// [`named_modules`]).
 fn imports(src: &Path) -> BTreeMap<String, BTreeSet<String>> {
     let modules: Vec<String> = std::fs::read_dir(src)
         .expect("the crate's src folder")
@@ -42,15 +87,10 @@ fn imports(src: &Path) -> BTreeMap<String, BTreeSet<String>> {
         } else {
             src.join(format!("{m}.rs"))
         };
-        for text in sources(&path) {
+        for (module, text) in sources(&path, std::slice::from_ref(m)) {
             for line in text.lines() {
                 let code = line.split("//").next().unwrap_or("");
-                for (k, _) in code.match_indices("crate::") {
-                    let rest = &code[k + "crate::".len()..];
-                    let name: String = rest
-                        .chars()
-                        .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
-                        .collect();
+                for name in named_modules(code, &module) {
                     if name != *m && modules.contains(&name) {
                         uses.insert(name);
                     }
@@ -60,6 +100,23 @@ fn imports(src: &Path) -> BTreeMap<String, BTreeSet<String>> {
         graph.insert(m.clone(), uses);
     }
     graph
+}
+
+#[test]
+fn imports_through_super_that_leave_the_module_are_seen() {
+    let app = ["app".to_string()];
+    let state = ["app".to_string(), "state".to_string()];
+    assert_eq!(named_modules("use super::views::Draw;", &app), ["views"]);
+    assert_eq!(
+        named_modules("use super::panels::X;", &state),
+        Vec::<String>::new()
+    );
+    assert_eq!(named_modules("use super::super::cli::Y;", &state), ["cli"]);
+    assert_eq!(named_modules("use crate::planner::Z;", &state), ["planner"]);
+    assert_eq!(
+        named_modules("use self::inner::W;", &app),
+        Vec::<String>::new()
+    );
 }
 
 /// A loop of imports in `graph`, if there is one.

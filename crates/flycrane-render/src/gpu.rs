@@ -5,6 +5,9 @@
 
 use std::sync::{Arc, Mutex};
 
+/// The depth buffer's format (the renderer's and every pipeline's that draws into it).
+pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+
 /// What to install where no adapter can be had (Debian and Ubuntu package names).
 pub const SOFTWARE_RENDERER_HINT: &str = "install Mesa's software Vulkan renderer (lavapipe): \
 `apt-get install mesa-vulkan-drivers libvulkan1` on Debian or Ubuntu";

@@ -283,7 +283,7 @@ impl Lines {
                         ..Default::default()
                     },
                     depth_stencil: Some(wgpu::DepthStencilState {
-                        format: super::renderer::DEPTH_FORMAT,
+                        format: super::gpu::DEPTH_FORMAT,
                         depth_write_enabled: Some(writes_depth),
                         depth_compare: Some(wgpu::CompareFunction::LessEqual),
                         stencil: Default::default(),

@@ -118,7 +118,7 @@ impl Meshes {
                     ..Default::default()
                 },
                 depth_stencil: Some(wgpu::DepthStencilState {
-                    format: super::renderer::DEPTH_FORMAT,
+                    format: super::gpu::DEPTH_FORMAT,
                     depth_write_enabled: Some(!translucent),
                     depth_compare: Some(wgpu::CompareFunction::Less),
                     stencil: Default::default(),

@@ -16,8 +16,7 @@ use super::overlay::OverlayRenderer;
 use super::tree_layer::{LayerKey, LayerStats, LayerWork, TreeLayer};
 use bytemuck::{Pod, Zeroable};
 
-/// The depth buffer's format.
-pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+pub use super::gpu::DEPTH_FORMAT;
 /// MSAA samples, where the adapter supports them (else 1).
 pub const MSAA_SAMPLES: u32 = 4;
 /// Lines are pulled towards the eye by this much clip-space depth (times w), so a line on a
