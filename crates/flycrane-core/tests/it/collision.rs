@@ -1,10 +1,10 @@
 //! The collision world on small hand-made scenes: each kind of contact is found where it must
 //! be and nowhere else.
 
-use flycrane::collision::Contact;
-use flycrane::model::{Configuration, CraneState};
-use flycrane::scene::{Scene, load::DiskAssets, load_str};
-use flycrane::validity::Validator;
+use flycrane_core::collision::Contact;
+use flycrane_core::model::{Configuration, CraneState};
+use flycrane_core::scene::{Scene, load::DiskAssets, load_str};
+use flycrane_core::validity::Validator;
 
 const BASE: &str = r#"
 name = "collision test"
@@ -35,7 +35,7 @@ alpha_deg = [60.0, 60.0, 60.0]
 fn scene(extra: &str) -> Scene {
     let text = format!("{BASE}\n{extra}");
     let assets = DiskAssets {
-        dir: std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("scenes"),
+        dir: std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../scenes"),
     };
     load_str(&text, "test.toml", None, &assets).expect("test scene loads")
 }

@@ -5,13 +5,13 @@
 //! `flycrane check` does next: building its validator (the collision world) and inspecting
 //! its start and goal.
 
-use flycrane::scene::SceneError;
-use flycrane::scene::load::DiskAssets;
-use flycrane::validity::Validator;
+use flycrane_core::scene::SceneError;
+use flycrane_core::scene::load::DiskAssets;
+use flycrane_core::validity::Validator;
 use proptest::prelude::*;
 use std::path::PathBuf;
 
-const RESCUE: &str = include_str!("../../scenes/rescue.toml");
+const RESCUE: &str = include_str!("../../../../scenes/rescue.toml");
 const FILE: &str = "fuzz.toml";
 
 /// Bytes that TOML gives meaning to, plus a few it does not (and a non-ASCII one).
@@ -63,7 +63,7 @@ const TOKENS: &[&str] = &[
 
 fn assets() -> DiskAssets {
     DiskAssets {
-        dir: PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("scenes"),
+        dir: PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../scenes"),
     }
 }
 
@@ -170,7 +170,7 @@ fn apply(text: &mut Vec<u8>, m: &Mutation) {
 /// that loads survives its validator on start and goal (a valid configuration has a positive
 /// cost); an error starts with the file name and points inside the text.
 fn check_load(text: &str) -> Result<(), String> {
-    let e = match flycrane::scene::load_str(text, FILE, None, &assets()) {
+    let e = match flycrane_core::scene::load_str(text, FILE, None, &assets()) {
         Ok(scene) => {
             let validator = Validator::new(&scene);
             for q in [&scene.start, &scene.goal] {
@@ -211,7 +211,8 @@ fn check_load(text: &str) -> Result<(), String> {
 
 #[test]
 fn the_unmutated_scene_loads() {
-    let scene = flycrane::scene::load_str(RESCUE, FILE, None, &assets()).expect("rescue loads");
+    let scene =
+        flycrane_core::scene::load_str(RESCUE, FILE, None, &assets()).expect("rescue loads");
     assert_eq!(scene.source, FILE);
     assert_eq!(
         scene.obstacles.len(),

@@ -5,8 +5,8 @@
 //! trees rewires the goal tree by cost to go until they meet, and the same seed gives the
 //! same run.
 
-use flycrane::planner::path_cost::path_cost;
-use flycrane::planner::{Algorithm, Limits, Outcome, Params, Space, TreePlanner, Unobserved};
+use flycrane_core::planner::path_cost::path_cost;
+use flycrane_core::planner::{Algorithm, Limits, Outcome, Params, Space, TreePlanner, Unobserved};
 use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
 
@@ -42,12 +42,12 @@ impl Space for Ramp {
 }
 
 /// tests/it/planner.rs's landscape: a hill, a valley and two pillars.
-fn hills() -> flycrane::spaces::CostMap {
+fn hills() -> flycrane_core::spaces::CostMap {
     crate::planner::map()
 }
 
 /// A planner on [`hills`] from (1, 5) to (9, 5).
-fn on_hills(params: Params, seed: u64) -> TreePlanner<flycrane::spaces::CostMap> {
+fn on_hills(params: Params, seed: u64) -> TreePlanner<flycrane_core::spaces::CostMap> {
     TreePlanner::new(hills(), [1.0, 5.0], [9.0, 5.0], params, seed).expect("valid ends")
 }
 

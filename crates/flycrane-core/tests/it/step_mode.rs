@@ -3,12 +3,12 @@
 //! constructed: a plane whose samples are scripted, whose cost is a chosen function and whose
 //! walls are chosen, so which branch is taken follows from the geometry, not from a seed.
 
-use flycrane::planner::trace::{ExtendOutcome, StepTrace, Target};
-use flycrane::planner::worker::{Command, Report, Worker};
-use flycrane::planner::{
+use flycrane_core::planner::trace::{ExtendOutcome, StepTrace, Target};
+use flycrane_core::planner::worker::{Command, Report, Worker};
+use flycrane_core::planner::{
     Algorithm, Expansion, Limits, Params, Space, Transition, TransitionMode, TreePlanner,
 };
-use flycrane::spaces::costmap::{CostMap, Hill};
+use flycrane_core::spaces::costmap::{CostMap, Hill};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::sync::atomic::{AtomicUsize, Ordering};

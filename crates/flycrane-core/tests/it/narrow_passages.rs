@@ -3,16 +3,16 @@
 //! planner's own check), on random suite problems; runs repeat per seed with the guide on;
 //! the guide finds the window that uniform sampling misses; `--paper` samples uniformly.
 
-use flycrane::kinds::FlyCraneProblem;
-use flycrane::kinds::{self, SceneFile};
-use flycrane::model::Configuration;
-use flycrane::planner::{Algorithm, Space, Unobserved};
-use flycrane::planning::{self, Job};
-use flycrane::suite::{FAMILIES, generate_problem};
+use flycrane_core::kinds::FlyCraneProblem;
+use flycrane_core::kinds::{self, SceneFile};
+use flycrane_core::model::Configuration;
+use flycrane_core::planner::{Algorithm, Space, Unobserved};
+use flycrane_core::planning::{self, Job};
+use flycrane_core::suite::{FAMILIES, generate_problem};
 use proptest::prelude::*;
 
-use flycrane::problem::Problem;
-use flycrane::scene::load::DiskAssets;
+use flycrane_core::problem::Problem;
+use flycrane_core::scene::load::DiskAssets;
 
 /// Problems of the suite need no assets.
 fn no_assets() -> DiskAssets {
@@ -127,7 +127,7 @@ fn the_guide_finds_the_window_and_runs_repeat() {
 
 #[test]
 fn the_paper_samples_uniformly() {
-    let problem = FlyCraneProblem::new(flycrane::scene::builtin::rescue().expect("Rescue"));
+    let problem = FlyCraneProblem::new(flycrane_core::scene::builtin::rescue().expect("Rescue"));
     let mut job = Job::for_problem(&problem, Algorithm::Trrt, 1);
     job.settings.apply_paper();
     let s = job.settings.params.sampling;
@@ -136,7 +136,7 @@ fn the_paper_samples_uniformly() {
 
 #[test]
 fn a_race_is_won_by_the_fewest_expansions_and_repeats() {
-    let problem = FlyCraneProblem::new(flycrane::scene::builtin::rescue().expect("Rescue"));
+    let problem = FlyCraneProblem::new(flycrane_core::scene::builtin::rescue().expect("Rescue"));
     let mut job = job(&problem, Algorithm::Trrt, 5, 200_000);
     job.threads = 3;
     let raced = planning::run(&problem, &job, &mut Unobserved).expect("it starts");

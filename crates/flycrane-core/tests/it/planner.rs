@@ -1,12 +1,12 @@
 //! RRT and T-RRT on a 2-D cost map, with one tree (the paper's) and two: determinism, valid
 //! paths, T-RRT's better paths, refinement control, limits and the observer, smoothing.
 
-use flycrane::planner::metrics::{PathMetrics, path_metrics};
-use flycrane::planner::smoothing::{Smoothing, shortcut};
-use flycrane::planner::{
+use flycrane_core::planner::metrics::{PathMetrics, path_metrics};
+use flycrane_core::planner::smoothing::{Smoothing, shortcut};
+use flycrane_core::planner::{
     Algorithm, Control, Expansion, Limits, Outcome, Params, Space, TreePlanner, Unobserved,
 };
-use flycrane::spaces::{CostMap, Hill};
+use flycrane_core::spaces::{CostMap, Hill};
 use std::collections::HashSet;
 
 /// A 10 × 10 plain with a high hill between start and goal, a pillar on its top and a valley
@@ -197,7 +197,7 @@ fn the_observer_sees_every_node_once_and_can_stop_the_run() {
         let mut seen = HashSet::new();
         let mut calls = 0u64;
         let mut goal_pushes = 0usize;
-        let mut observer = |p: &dyn flycrane::planner::Planner<CostMap>, e: &Expansion| {
+        let mut observer = |p: &dyn flycrane_core::planner::Planner<CostMap>, e: &Expansion| {
             calls += 1;
             for a in p.last_added() {
                 // T-RRT extensions carry a verdict; only the goal's own node (one tree) has none.
@@ -316,7 +316,7 @@ fn smoothing_keeps_the_ends_and_validity_and_improves_its_measure() {
 
 #[test]
 fn the_worker_runs_pauses_steps_takes_parameters_and_hands_the_planner_back() {
-    use flycrane::planner::worker::{Command, Report, Worker};
+    use flycrane_core::planner::worker::{Command, Report, Worker};
     use std::time::Duration;
     let planner = TreePlanner::new(
         walled_map(),
@@ -379,7 +379,7 @@ fn the_worker_runs_pauses_steps_takes_parameters_and_hands_the_planner_back() {
 
 #[test]
 fn the_worker_reports_the_path_once_solved() {
-    use flycrane::planner::worker::{Command, Report, Worker};
+    use flycrane_core::planner::worker::{Command, Report, Worker};
     use std::time::Duration;
     let planner =
         TreePlanner::new(map(), [1.0, 5.0], [9.0, 5.0], params(Algorithm::Trrt), 4).unwrap();

@@ -5,10 +5,10 @@
 use crate::common;
 
 use common::*;
-use flycrane::model::statics::{invert_jacobian, screw_jacobian};
-use flycrane::model::thrust::robot_force;
-use flycrane::model::tilt_torsion::rot_z;
-use flycrane::model::{Configuration, Crane, Mat6, ROBOT_CABLES, TiltTorsion, Vec3, Vec6};
+use flycrane_core::model::statics::{invert_jacobian, screw_jacobian};
+use flycrane_core::model::thrust::robot_force;
+use flycrane_core::model::tilt_torsion::rot_z;
+use flycrane_core::model::{Configuration, Crane, Mat6, ROBOT_CABLES, TiltTorsion, Vec3, Vec6};
 use proptest::prelude::*;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;

@@ -5,10 +5,10 @@
 use crate::common;
 
 use common::manifest_dir;
-use flycrane::collision::CollisionWorld;
-use flycrane::kinds::{self, Kind, Visit, load_any_file};
-use flycrane::model::{Configuration, CraneState, TiltTorsion, Vec3};
-use flycrane::scene::{Scene, load_file};
+use flycrane_core::collision::CollisionWorld;
+use flycrane_core::kinds::{self, Kind, Visit, load_any_file};
+use flycrane_core::model::{Configuration, CraneState, TiltTorsion, Vec3};
+use flycrane_core::scene::{Scene, load_file};
 use std::path::Path;
 
 fn scene(file: &str) -> Scene {

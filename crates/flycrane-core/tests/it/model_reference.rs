@@ -5,8 +5,10 @@
 use crate::common;
 
 use common::*;
-use flycrane::model::statics::screw_jacobian;
-use flycrane::model::{Configuration, CostKind, Crane, CraneState, Mat6, ROBOT_CABLES, Vec3, Vec6};
+use flycrane_core::model::statics::screw_jacobian;
+use flycrane_core::model::{
+    Configuration, CostKind, Crane, CraneState, Mat6, ROBOT_CABLES, Vec3, Vec6,
+};
 use nalgebra::{Matrix5x6, Rotation3, Unit};
 
 fn random_configs(n: usize, seed: u64) -> Vec<Configuration> {

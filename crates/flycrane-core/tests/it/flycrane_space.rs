@@ -2,10 +2,10 @@
 //! its embedding, interpolation ends where it should, samples respect the bounds, and RRT finds
 //! a valid path on the built-in Rescue scene's open street.
 
-use flycrane::model::{Configuration, CraneState, TiltTorsion};
-use flycrane::planner::{Algorithm, Params, Space, TreePlanner};
-use flycrane::scene::builtin;
-use flycrane::spaces::FlyCraneSpace;
+use flycrane_core::model::{Configuration, CraneState, TiltTorsion};
+use flycrane_core::planner::{Algorithm, Params, Space, TreePlanner};
+use flycrane_core::scene::builtin;
+use flycrane_core::spaces::FlyCraneSpace;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 

@@ -3,20 +3,20 @@
 //! problem (property tests); an anytime planner's best cost, after its optimised paths have
 //! joined its tree, is its path's cost recomputed from scratch.
 
-use flycrane::planner::metrics::path_metrics;
-use flycrane::planner::path_cost::path_cost;
-use flycrane::planner::path_optimisation::{Moves, PathOptimiser};
-use flycrane::planner::smoothing::{Smoothing, shortcut};
-use flycrane::planner::{Algorithm, Params, Space, TreePlanner};
-use flycrane::spaces::FlyCraneSpace;
+use flycrane_core::planner::metrics::path_metrics;
+use flycrane_core::planner::path_cost::path_cost;
+use flycrane_core::planner::path_optimisation::{Moves, PathOptimiser};
+use flycrane_core::planner::smoothing::{Smoothing, shortcut};
+use flycrane_core::planner::{Algorithm, Params, Space, TreePlanner};
+use flycrane_core::spaces::FlyCraneSpace;
 use proptest::prelude::*;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
 /// The open FlyCrane problem whose start costs more than its goal.
-fn downhill() -> (FlyCraneSpace, [flycrane::model::Configuration; 2]) {
+fn downhill() -> (FlyCraneSpace, [flycrane_core::model::Configuration; 2]) {
     let path = crate::common::manifest_dir().join("tests/fixtures/open_generic_downhill.toml");
-    let scene = flycrane::scene::load_file(&path).expect("the fixture loads");
+    let scene = flycrane_core::scene::load_file(&path).expect("the fixture loads");
     (FlyCraneSpace::new(&scene), [scene.start, scene.goal])
 }
 

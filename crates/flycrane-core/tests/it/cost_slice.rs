@@ -4,10 +4,12 @@
 //! definition, not from the slice's own helpers); the configuration's own cell is its cost;
 //! collisions are a separate, opt-in class.
 
-use flycrane::cost_slice::{Cell, Coordinate, CostSlice, Infeasible, SliceError, SliceRequest};
-use flycrane::model::{Configuration, Violation, feasibility};
-use flycrane::scene::{Scene, builtin};
-use flycrane::validity::Validator;
+use flycrane_core::cost_slice::{
+    Cell, Coordinate, CostSlice, Infeasible, SliceError, SliceRequest,
+};
+use flycrane_core::model::{Configuration, Violation, feasibility};
+use flycrane_core::scene::{Scene, builtin};
+use flycrane_core::validity::Validator;
 
 fn rescue() -> (Scene, Validator) {
     let scene = builtin::rescue().expect("the built-in scene loads");
