@@ -159,6 +159,28 @@ pub fn view(args: &ViewArgs) -> Result<ExitCode> {
     views::dispatch(scene, Render { args, out })?
 }
 
+/// `--render` writes PNG: another extension is refused (after the scene's own checks, before
+/// planning), naming it.
+fn png_only(path: &std::path::Path) -> Result<()> {
+    let ext = path
+        .extension()
+        .map(|e| e.to_string_lossy().to_lowercase())
+        .unwrap_or_default();
+    if ext == "png" {
+        return Ok(());
+    }
+    let named = if ext.is_empty() {
+        "no extension".to_string()
+    } else {
+        format!("the extension .{ext}")
+    };
+    anyhow::bail!(
+        "argument --render: {} has {named}; --render writes PNG pictures (OUT.png); \
+         --record writes GIF or MP4 films",
+        path.display()
+    )
+}
+
 /// `view --render` on one problem: plan, draw the final frame, write the PNG whole.
 struct Render<'a> {
     args: &'a ViewArgs,
@@ -171,6 +193,7 @@ impl ViewVisit for Render<'_> {
     fn visit<K: View>(self, problem: Drawn<K>) -> Result<ExitCode> {
         let args = self.args;
         let (job, mut headless) = headless_job(problem.problem(), args)?;
+        png_only(self.out.path())?;
         let (image, summary) = render(&problem, &job, args, &mut headless)?;
         let mut png = Vec::new();
         image

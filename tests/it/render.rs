@@ -204,6 +204,39 @@ fn view_is_the_default_subcommand_and_a_scene_may_come_first() {
 }
 
 #[test]
+fn a_render_to_another_format_than_png_is_refused_naming_it() {
+    if common::gpu_or_skip().is_none() {
+        return;
+    }
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    for name in ["x.jpg", "x"] {
+        let path = dir.path().join(name);
+        let out = run(&[
+            "view",
+            "--render",
+            &path.to_string_lossy(),
+            "--iterations",
+            "10",
+        ]);
+        assert_eq!(out.status.code(), Some(2), "{}", describe(&out));
+        let stderr = text(&out.stderr);
+        assert!(stderr.contains("writes PNG pictures"), "{stderr}");
+        assert!(!path.exists(), "{name} was written");
+    }
+    assert!(
+        text(
+            &run(&[
+                "view",
+                "--render",
+                &dir.path().join("y.jpg").to_string_lossy()
+            ])
+            .stderr
+        )
+        .contains("the extension .jpg")
+    );
+}
+
+#[test]
 fn view_refuses_an_unknown_planner_with_exit_2() {
     let out = run(&["view", "--render", "x.png", "--planner", "astar"]);
     assert_eq!(out.status.code(), Some(2), "{}", describe(&out));
