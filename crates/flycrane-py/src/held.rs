@@ -244,12 +244,7 @@ impl<K: Kind> Held for Holder<K> {
         let (planner, run) = if job.threads > 1 {
             let planners = planning::planners(&self.problem, job)?;
             let won = planning::race::race_to_first_path(planners, job, &mut observer);
-            let own = Job {
-                seed: won.report.winner_seed,
-                ..*job
-            };
-            let mut run = planning::finish(won.planner.as_ref(), &own, won.outcome, won.time_s);
-            run.race = Some(won.report);
+            let run = won.finish(job);
             (won.planner, run)
         } else {
             let mut planner = planning::planner(&self.problem, job)?;

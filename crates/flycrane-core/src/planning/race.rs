@@ -110,14 +110,21 @@ pub fn race<S: Space>(
     job: &Job,
     observer: &mut impl Observer<S>,
 ) -> Run<S::State> {
-    let won = race_to_first_path(planners, job, observer);
-    let own = Job {
-        seed: won.report.winner_seed,
-        ..*job
-    };
-    let mut run = finish(won.planner.as_ref(), &own, won.outcome, won.time_s);
-    run.race = Some(won.report);
-    run
+    race_to_first_path(planners, job, observer).finish(job)
+}
+
+impl<S: Space> Won<S> {
+    /// The winner's run finished as [`finish`] does, smoothed with its own seed, with the
+    /// race's report; the planner stays (its trees, for a caller that draws them).
+    pub fn finish(&self, job: &Job) -> Run<S::State> {
+        let own = Job {
+            seed: self.report.winner_seed,
+            ..*job
+        };
+        let mut run = finish(self.planner.as_ref(), &own, self.outcome, self.time_s);
+        run.race = Some(self.report);
+        run
+    }
 }
 
 /// [`race`] without the finish: the winner's planner, for a caller that keeps its trees.
