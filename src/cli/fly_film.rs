@@ -11,18 +11,9 @@ use crate::render::Headless;
 use crate::scene::Scene;
 use crate::views::{Drawn, Framing, Moment};
 use anyhow::{Result, anyhow};
+use flycrane_cli::FilmOptions;
 use std::path::Path;
 use std::time::Instant;
-
-/// How the flight is filmed.
-pub struct FilmOptions {
-    /// Frames a second.
-    pub fps: u32,
-    /// Flight seconds per film second.
-    pub speed: f64,
-    /// Width and height, pixels.
-    pub size: (u32, u32),
-}
 
 /// Points of the flown spline drawn as the path.
 const PATH_POINTS: usize = 400;

@@ -4,10 +4,10 @@
 //! matters, the tree's colours over the 2nd to 98th percentile of its costs, and a progress
 //! line on a terminal while a planner runs longer than a second.
 
-use super::{ViewArg, ViewArgs};
 use crate::planner::Planner;
 use crate::render::FrameDesc;
-use crate::views::{Drawn, Framing, NamedView, TreeSegments, TreeStyle, View};
+use crate::views::{Drawn, Framing, NamedView, TreeSegments, View};
+use flycrane_cli::{ViewArg, ViewArgs};
 use glam::Vec3;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::time::{Duration, Instant};
@@ -120,7 +120,7 @@ pub fn finish<D: View>(
     has_path: bool,
     focus: &[[f32; 3]],
 ) {
-    TreeStyle::from(args.tree).apply(frame, has_path);
+    super::tree_style(args.tree).apply(frame, has_path);
     domain.reveal(frame, focus);
     if let Some(overlay) = &mut frame.overlay {
         for bar in overlay

@@ -6,8 +6,8 @@
 //! films two planners side by side at the same pace; `--camera orbit` circles the scene
 //! once. The path, the format and (for MP4) ffmpeg are checked before any planning.
 
+use super::picture;
 use super::view::{headless_job, shown_algorithms};
-use super::{CameraArg, ViewArgs, load_any_scene, picture};
 use crate::output::Output;
 use crate::planner::metrics::{arc_lengths, point_at};
 use crate::planner::{Planner, Smoothing};
@@ -19,6 +19,7 @@ use crate::render::compare::render_side_by_side;
 use crate::render::{FrameDesc, Headless};
 use crate::views::{self, Drawn, Moment, TreeSegments, View, ViewVisit};
 use anyhow::{Result, anyhow, bail};
+use flycrane_cli::{CameraArg, ViewArgs, load_any_scene};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::PathBuf;
 use std::process::ExitCode;

@@ -4,7 +4,7 @@
 //! with no adapter fails at once with exit 2. Without `--render`, the desktop window
 //! ([`window`]): refused with exit 2 where there is no display.
 
-use super::{ViewArgs, load_any_scene, picture};
+use super::picture;
 use crate::app::window::RunReport;
 use crate::app::{Viewer, WindowOptions, WindowReport};
 use crate::output::Output;
@@ -18,6 +18,7 @@ use crate::render::compare::render_side_by_side;
 use crate::render::{FrameDesc, Headless};
 use crate::views::{self, Drawn, Moment, TreeSegments, View, ViewVisit};
 use anyhow::{Result, anyhow, bail};
+use flycrane_cli::{ViewArgs, load_any_scene};
 use std::process::ExitCode;
 use std::sync::Arc;
 use std::time::Instant;
@@ -54,12 +55,14 @@ set); render a picture instead with --render OUT.png, or run under a virtual dis
     })?;
     viewer.set_versus(args.versus)?;
     viewer.set_compare(args.compare)?;
-    viewer.open_mut().set_tree_style(args.tree.into());
+    viewer
+        .open_mut()
+        .set_tree_style(super::tree_style(args.tree));
     if let Some(path) = &args.path {
         let text = std::fs::read_to_string(path)
             .map_err(|e| anyhow!("argument --path: cannot read {}: {e}", path.display()))?;
         let open = viewer.open_mut();
-        super::scenes::path_scene_checked(
+        flycrane_cli::path_scene_checked(
             open.check_path_scene(&text, args.force),
             &open.scene_name(),
             path,
@@ -83,7 +86,7 @@ set); render a picture instead with --render OUT.png, or run under a virtual dis
         run: args.path.is_none(),
         frames: args.frames,
         screenshot: args.screenshot.clone(),
-        orbit: args.camera == super::CameraArg::Orbit,
+        orbit: args.camera == flycrane_cli::CameraArg::Orbit,
     };
     let report = crate::app::window::run(viewer, options)?;
     eprintln!("{}", exit_line(&report));
@@ -215,7 +218,7 @@ impl ViewVisit for Render<'_> {
 pub(super) fn headless_job<P: Problem>(problem: &P, args: &ViewArgs) -> Result<(Job, Headless)> {
     let mut job = Job::for_problem(problem, args.planner, args.seed);
     job.settings = tune(args, job.settings)?;
-    super::ends_valid(problem)?;
+    flycrane_cli::ends_valid(problem)?;
     let headless = Headless::new()?;
     eprintln!("adapter: {}", headless.gpu.describe());
     Ok((job, headless))

@@ -158,6 +158,7 @@ fn no_module_imports_round_a_loop() {
         "crates/flycrane-core/src",
         "crates/flycrane-render/src",
         "crates/flycrane-bench/src",
+        "crates/flycrane-cli/src",
         "crates/flycrane-py/src",
     ] {
         let graph = imports(&manifest_dir().join(src));
@@ -202,6 +203,25 @@ fn the_python_bindings_name_the_core_and_no_gpu_or_program_crate() {
     assert!(
         !deps.iter().any(|d| d == "flycrane"),
         "flycrane-py depends on the program: {deps:?}"
+    );
+}
+
+#[test]
+fn the_headless_program_names_no_gpu_window_gui_or_program_crate() {
+    let deps = dependencies("flycrane-cli");
+    assert!(
+        deps.iter().any(|d| d == "flycrane-core"),
+        "the headless program's dependencies: {deps:?}"
+    );
+    for banned in ["wgpu", "winit", "egui", "flycrane-render", "pollster"] {
+        assert!(
+            !deps.iter().any(|d| d.starts_with(banned)),
+            "flycrane-cli depends on {banned}: {deps:?}"
+        );
+    }
+    assert!(
+        !deps.iter().any(|d| d == "flycrane"),
+        "flycrane-cli depends on the program: {deps:?}"
     );
 }
 

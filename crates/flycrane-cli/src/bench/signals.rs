@@ -2,8 +2,8 @@
 //! rest are skipped; what finished is reported and kept); the second ends the program at
 //! once, exit code 130, after taking the folder's lock so that no line is cut.
 
-use crate::bench::store::Folder;
 use anyhow::{Context, Result};
+use flycrane_bench::store::Folder;
 use indicatif::ProgressBar;
 use signal_hook::consts::{SIGINT, SIGTERM};
 use signal_hook::iterator::Signals;

@@ -1,11 +1,11 @@
 //! `flycrane bench merge DIR... --out DIR`: the shards' folders checked to be one
-//! benchmark, whole, each run once ([`crate::bench::merge`]), then written as the one
+//! benchmark, whole, each run once ([`flycrane_bench::merge`]), then written as the one
 //! folder, tables and figures a single machine would have made.
 
 use super::report;
-use crate::bench::store::{self, Folder};
-use crate::cli::MergeArgs;
+use crate::MergeArgs;
 use anyhow::{Context, Result, bail};
+use flycrane_bench::store::{self, Folder};
 use std::process::ExitCode;
 
 /// `flycrane bench merge`.
@@ -24,11 +24,11 @@ pub fn merge(args: &MergeArgs) -> Result<ExitCode> {
             .with_context(|| format!("cannot read the shard in {}", dir.display()))?;
         parts.push((dir.clone(), bench, records));
     }
-    let (bench, records) = crate::bench::merge::merge(parts)?;
+    let (bench, records) = flycrane_bench::merge::merge(parts)?;
     let (folder, _) = Folder::open(&args.out, &bench, false)?;
     if let Some(file) = &args.ompl_log {
         for p in report::ompl_log_paths(file, &bench) {
-            crate::output::Output::check(&p, "--ompl-log")?;
+            flycrane_core::output::Output::check(&p, "--ompl-log")?;
         }
     }
     for r in &records {

@@ -1,10 +1,10 @@
 //! `flycrane inspect` and `flycrane check`: one state's report as JSON, and whether a scene's
 //! start and goal are valid (with the cost's factors, or every violation). Written once over
-//! [`Problem`]; the kind of scene is picked at [`crate::kinds::dispatch`].
+//! [`Problem`]; the kind of scene is picked at [`flycrane_core::kinds::dispatch`].
 
-use crate::kinds::{Kind, Visit};
-use crate::problem::Verdict;
 use anyhow::{Result, anyhow};
+use flycrane_core::kinds::{Kind, Visit};
+use flycrane_core::problem::Verdict;
 use std::process::ExitCode;
 
 /// `inspect`'s arguments.

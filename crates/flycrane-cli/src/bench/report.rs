@@ -5,13 +5,13 @@
 //! the per-family report (printed, `families.md`, `families.csv`) and its two pictures; and
 //! OMPL's benchmark log with `--ompl-log`. Every file is written whole.
 
-use crate::bench::{self, Bench, Record, families, ompl_log};
-use crate::kinds::{self, Kind, Visit};
-use crate::output::write_whole;
-use crate::planner::Space;
-use crate::planner::parameters::Parameter;
-use crate::scene::assets::DiskAssets;
 use anyhow::{Result, anyhow};
+use flycrane_bench::{self as bench, Bench, Record, families, ompl_log};
+use flycrane_core::kinds::{self, Kind, Visit};
+use flycrane_core::output::write_whole;
+use flycrane_core::planner::Space;
+use flycrane_core::planner::parameters::Parameter;
+use flycrane_core::scene::assets::DiskAssets;
 use std::path::{Path, PathBuf};
 
 /// Table I and the anytime table, as printed and as `table.md` holds them.

@@ -1,6 +1,6 @@
 //! `flycrane bench`: scenes × planners × (swept combinations) × runs in parallel, with a
 //! progress bar over the whole benchmark; prints Table I; with `--out DIR`, keeps every
-//! finished run at once ([`crate::bench::store`]), resumes (`--resume`), runs a shard
+//! finished run at once ([`flycrane_bench::store`]), resumes (`--resume`), runs a shard
 //! (`--shard K/N`) and writes the tables and figures ([`report`]); `bench merge` joins
 //! shards ([`merge`]). Ctrl-C stops after the runs in flight ([`signals`]). Written once
 //! over [`Kind`].
@@ -11,15 +11,15 @@ mod signals;
 mod suite;
 
 use super::plan::smoothing;
-use crate::bench::store::Folder;
-use crate::bench::sweep::{self, Sweep};
-use crate::bench::{self, Bench, BenchScene, Control, Entry, Record, RunId};
-use crate::cli::{BenchArgs, BenchCommand, load_any_scene};
-use crate::kinds::{self, Kind, SceneFile, Visit};
-use crate::output::Output;
-use crate::planners::PlannerId;
-use crate::planning::Job;
+use crate::{BenchArgs, BenchCommand, load_any_scene};
 use anyhow::{Context, Result, anyhow, bail};
+use flycrane_bench::store::Folder;
+use flycrane_bench::sweep::{self, Sweep};
+use flycrane_bench::{self as bench, Bench, BenchScene, Control, Entry, Record, RunId};
+use flycrane_core::kinds::{self, Kind, SceneFile, Visit};
+use flycrane_core::output::Output;
+use flycrane_core::planners::PlannerId;
+use flycrane_core::planning::Job;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::collections::HashSet;
 use std::process::ExitCode;
@@ -135,7 +135,7 @@ fn define(args: &BenchArgs) -> Result<(Bench, Vec<SceneFile>)> {
             ),
             None => (
                 "built-in".to_string(),
-                crate::scene::builtin::RESCUE_TOML.to_string(),
+                flycrane_core::scene::builtin::RESCUE_TOML.to_string(),
             ),
         };
         let prepare = Prepare {

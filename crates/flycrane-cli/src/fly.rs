@@ -3,15 +3,16 @@
 //! margins left, and with `--out DIR` the timed trajectory (JSON and CSV), each robot's
 //! time-stamped trajectory and its piecewise polynomials for Crazyflie's high-level commander.
 
-use crate::flight::polynomial::{self, Piece};
-use crate::flight::{Sample, Schedule, Stretch};
-use crate::kinds::SceneFile;
-use crate::kinds::flycrane::FlyCraneProblem;
-use crate::output::write_whole;
-use crate::planning::{RecordedScene, SceneName, check_scene};
-use crate::scene::Scene;
-use crate::validity::Validator;
+use crate::Frontend;
 use anyhow::{Context, Result, anyhow, bail};
+use flycrane_core::flight::polynomial::{self, Piece};
+use flycrane_core::flight::{Sample, Schedule, Stretch};
+use flycrane_core::kinds::SceneFile;
+use flycrane_core::kinds::flycrane::FlyCraneProblem;
+use flycrane_core::output::write_whole;
+use flycrane_core::planning::{RecordedScene, SceneName, check_scene};
+use flycrane_core::scene::Scene;
+use flycrane_core::validity::Validator;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -69,7 +70,7 @@ fn kappa(text: &str) -> Result<f64, String> {
         .trim()
         .parse()
         .map_err(|_| format!("expected a number in (0, 1), got \"{text}\""))?;
-    crate::scene::dynamics::kappa(v).map_err(|e| e.to_string())
+    flycrane_core::scene::dynamics::kappa(v).map_err(|e| e.to_string())
 }
 
 /// A number in (0, `max`].
@@ -102,6 +103,17 @@ fn tolerance(text: &str) -> Result<f64, String> {
     within(text, 1.0, "m")
 }
 
+/// How `fly --record` films the flight.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FilmOptions {
+    /// Frames a second.
+    pub fps: u32,
+    /// Flight seconds per film second.
+    pub speed: f64,
+    /// Width and height, pixels.
+    pub size: (u32, u32),
+}
+
 /// Gaps in a binding stretch shorter than this are bridged in the report, s.
 const BINDING_GAP: f64 = 0.25;
 
@@ -109,7 +121,7 @@ const BINDING_GAP: f64 = 0.25;
 const CHECK_RATE: f64 = 1000.0;
 
 /// Runs `fly`.
-pub fn fly(args: &FlyArgs) -> Result<ExitCode> {
+pub fn fly(args: &FlyArgs, frontend: &dyn Frontend) -> Result<ExitCode> {
     let text = std::fs::read_to_string(&args.path)
         .map_err(|e| anyhow!("cannot read {}: {e}", args.path.display()))?;
     let recorded = RecordedScene::of(&text).map_err(|e| anyhow!("{}: {e}", args.path.display()))?;
@@ -146,13 +158,9 @@ pub fn fly(args: &FlyArgs) -> Result<ExitCode> {
     )?;
     if let Some(film) = &args.record {
         // Fail before the schedule; nothing is created.
-        crate::recording::Format::of(film)?;
-        crate::output::Output::check(film, "--record")?;
-        if crate::recording::Format::of(film)? == crate::recording::Format::Mp4 {
-            crate::recording::ffmpeg::available()?;
-        }
+        frontend.check_film(film)?;
     }
-    let path = crate::planning::read_path(&problem, &text)
+    let path = flycrane_core::planning::read_path(&problem, &text)
         .map_err(|e| anyhow!("{}: {e}", args.path.display()))?;
     let kappa = args.kappa.unwrap_or(scene.dynamics.kappa);
     let started = Instant::now();
@@ -179,12 +187,12 @@ pub fn fly(args: &FlyArgs) -> Result<ExitCode> {
         write(dir, &scene, &schedule, &samples, &binding, args)?;
     }
     if let Some(film) = &args.record {
-        let options = super::fly_film::FilmOptions {
+        let options = FilmOptions {
             fps: args.fps,
             speed: args.speed,
             size: args.size,
         };
-        super::fly_film::film(&scene, &schedule, film, &options)?;
+        frontend.film_flight(&scene, &schedule, film, &options)?;
     }
     if args.simulate {
         let flight = flycrane_sim::fly(&scene, &schedule, args.rate);
@@ -271,7 +279,7 @@ fn summary(
     let _ = writeln!(
         out,
         "binding (at {:.0}% of a limit or more) over the flight: {}",
-        100.0 * crate::flight::trajectory::BINDING,
+        100.0 * flycrane_core::flight::trajectory::BINDING,
         shares.join(", ")
     );
     for s in binding.iter().take(SHOWN_STRETCHES) {
@@ -365,7 +373,7 @@ fn write(
         "--out",
         trajectory_csv(&at_rate).as_bytes(),
     )?;
-    let plot = crate::bench::plot_flight::flight_png(scene, &at_rate, binding)
+    let plot = flycrane_bench::plot_flight::flight_png(scene, &at_rate, binding)
         .map_err(|e| anyhow!("flight.png: {e}"))?;
     write_whole(&file("flight.png"), "--out", &plot)?;
     let mut worst = Vec::new();
@@ -429,7 +437,7 @@ fn schedule_json(
 }
 
 fn sample_json(s: &Sample) -> serde_json::Value {
-    let v3 = |v: &crate::model::Vec3| [v.x, v.y, v.z];
+    let v3 = |v: &flycrane_core::model::Vec3| [v.x, v.y, v.z];
     serde_json::json!({
         "t": s.t,
         "s": s.s,

@@ -3,10 +3,10 @@
 //! help, range and default from the row). They apply over the scene's `[planner]` table in
 //! that order: the paper's values, then `--set`, then the per-row flags, then `--trees`.
 
-use crate::planner::parameters::{PARAMETERS, Parameter, Settings, lookup};
-use crate::planners::PlannerId;
 use anyhow::{Result, anyhow, bail};
 use clap::{Arg, ArgAction, ArgMatches, Args, Command, FromArgMatches};
+use flycrane_core::planner::parameters::{PARAMETERS, Parameter, Settings, lookup};
+use flycrane_core::planners::PlannerId;
 
 /// What the tuning flags said.
 #[derive(Clone, Debug, Default)]
@@ -220,12 +220,12 @@ pub fn list_parameters(planner: Option<PlannerId>) {
 
 /// The planners that read `p`, by name: `all`, or a comma-separated list.
 fn readers(p: &Parameter) -> String {
-    let names: Vec<&str> = crate::planners::all()
+    let names: Vec<&str> = flycrane_core::planners::all()
         .into_iter()
         .filter(|&a| a.reads(p))
         .map(PlannerId::name)
         .collect();
-    if names.len() == crate::planners::all().len() {
+    if names.len() == flycrane_core::planners::all().len() {
         "all".to_string()
     } else {
         names.join(",")

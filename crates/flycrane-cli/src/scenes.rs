@@ -2,10 +2,10 @@
 //! and goal checked; and the scene a path JSON records (`scene`, `scene_file`, `scene_hash`,
 //! docs/design.md §Interface) checked against it, for `fly` and `view --path`.
 
-use crate::kinds::{self, SceneFile, Visit};
-use crate::planning::{PathFileError, SceneCheck, SceneName};
-use crate::problem::Problem;
 use anyhow::{Context, Result, anyhow, bail};
+use flycrane_core::kinds::{self, SceneFile, Visit};
+use flycrane_core::planning::{PathFileError, SceneCheck, SceneName};
+use flycrane_core::problem::Problem;
 use std::path::Path;
 
 /// An error naming what makes the problem's start or goal invalid, if either is, and the

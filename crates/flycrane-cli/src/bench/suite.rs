@@ -3,9 +3,9 @@
 //! its family and named by its file (`window-003`), so that its rows, figures and OMPL
 //! experiment are told apart from its family's other problems.
 
-use crate::cli::BenchArgs;
-use crate::suite::{MANIFEST_FILE, Manifest};
+use crate::BenchArgs;
 use anyhow::{Result, bail};
+use flycrane_core::suite::{MANIFEST_FILE, Manifest};
 use std::path::{Path, PathBuf};
 
 /// One scene of a benchmark, before it is read.

@@ -2,8 +2,8 @@
 //! family; `--list` names the families; `--verify SECONDS` plans every problem with T-RRT
 //! and reports (and writes into `verify.json`) the ones not solved in time.
 
-use crate::suite::{self, Family, GeneratedProblem, VerifyEntry, VerifyReport};
 use anyhow::{Context, Result, anyhow};
+use flycrane_core::suite::{self, Family, GeneratedProblem, VerifyEntry, VerifyReport};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
@@ -31,7 +31,7 @@ pub struct SuiteArgs {
     force: bool,
     /// Then plan every problem with T-RRT for at most SECONDS, and report (and write into
     /// DIR/verify.json) the problems it did not solve in time.
-    #[arg(long, value_name = "SECONDS", value_parser = crate::cli::positive_seconds)]
+    #[arg(long, value_name = "SECONDS", value_parser = crate::positive_seconds)]
     verify: Option<f64>,
     /// Worker threads for --verify (default: one per core).
     #[arg(long, value_parser = clap::value_parser!(u64).range(1..=1024), requires = "verify")]

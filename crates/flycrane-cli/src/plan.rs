@@ -3,13 +3,13 @@
 //! written whole, exit 1 when no path is found. Written once over [`Kind`].
 
 use super::{PlanArgs, SmoothArg};
-use crate::kinds::{Kind, Visit};
-use crate::output::Output;
-use crate::planner::{Control, Expansion, Outcome, Planner, Smoothing, Space};
-use crate::planners::PlannerId;
-use crate::planning::{self, Job, PathReport, Run};
-use crate::problem::Problem;
 use anyhow::{Context, Result, bail};
+use flycrane_core::kinds::{Kind, Visit};
+use flycrane_core::output::Output;
+use flycrane_core::planner::{Control, Expansion, Outcome, Planner, Smoothing, Space};
+use flycrane_core::planners::PlannerId;
+use flycrane_core::planning::{self, Job, PathReport, Run};
+use flycrane_core::problem::Problem;
 use indicatif::{ProgressBar, ProgressStyle};
 use signal_hook::consts::{SIGINT, SIGTERM};
 use std::process::ExitCode;
