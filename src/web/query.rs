@@ -9,7 +9,7 @@
 //! (`temperature_rate` or `T_rate`, `max_expansions` or `X_max`). Every error names its key.
 
 use crate::planner::Algorithm;
-use crate::planner::parameters::{PARAMETERS, Parameter};
+use crate::planner::parameters::{Parameter, all};
 use crate::planners::{self, PlannerId};
 use crate::scene::builtin::SCENES;
 
@@ -177,7 +177,7 @@ fn switch(value: &str) -> Result<bool, ValueError> {
 
 /// The parameter whose table name or symbol is `key`.
 fn parameter(key: &str) -> Option<&'static Parameter> {
-    PARAMETERS.iter().find(|p| p.name == key || p.symbol == key)
+    all().into_iter().find(|p| p.name == key || p.symbol == key)
 }
 
 /// An unknown key's message, with the nearest known one.
@@ -196,7 +196,7 @@ fn unknown_key(key: &str) -> String {
     let nearest = keys
         .iter()
         .copied()
-        .chain(PARAMETERS.iter().flat_map(|p| [p.name, p.symbol]))
+        .chain(all().into_iter().flat_map(|p| [p.name, p.symbol]))
         .map(|k| (strsim::jaro_winkler(k, key), k))
         .max_by(|a, b| a.0.total_cmp(&b.0))
         .filter(|(score, _)| *score > 0.8);

@@ -6,7 +6,7 @@
 
 use super::RangeLimits;
 use super::runs::{RunId, Shard, run_list};
-use flycrane_core::planner::parameters::{PARAMETERS, ParameterError, Settings};
+use flycrane_core::planner::parameters::{ParameterError, Settings, all};
 use flycrane_core::planner::smoothing::Smoothing;
 use flycrane_core::planners;
 use flycrane_core::planning::Job;
@@ -185,8 +185,8 @@ fn entries_difference(a: &[Entry], b: &[Entry]) -> Option<String> {
         ));
     }
     for (x, y) in a.iter().zip(b) {
-        for p in PARAMETERS {
-            let (u, v) = ((p.get)(&x.job.settings), (p.get)(&y.job.settings));
+        for p in all() {
+            let (u, v) = (p.get(&x.job.settings), p.get(&y.job.settings));
             if u.to_bits() != v.to_bits() {
                 return Some(format!(
                     "{}: parameter {} is {} there, {} here",

@@ -9,7 +9,7 @@
 
 use flycrane_core::kinds::Kind;
 use flycrane_core::planner::metrics::PathMetrics;
-use flycrane_core::planner::parameters::{PARAMETERS, Settings};
+use flycrane_core::planner::parameters::{Settings, all};
 use flycrane_core::planner::{Control as PlannerControl, Expansion, Planner};
 use flycrane_core::planning::{self, Job};
 use rayon::prelude::*;
@@ -321,7 +321,7 @@ pub fn csv_header(checkpoints: &[f64]) -> String {
         "scene,planner,seed,solved,time_s,nodes,expansions,avg_cost,max_cost,mechanical_work,integral_cost,length",
     );
     out.push_str(&anytime::csv_header(checkpoints));
-    for p in PARAMETERS {
+    for p in all() {
         let _ = write!(out, ",{}", p.csv_column());
     }
     out.push('\n');
@@ -356,8 +356,8 @@ pub fn csv_row(bench: &Bench, r: &Record, checkpoints: &[f64]) -> String {
         v(m.length)
     );
     out.push_str(&anytime::csv_fields(r, checkpoints));
-    for p in PARAMETERS {
-        let _ = write!(out, ",{}", p.format((p.get)(&r.settings)));
+    for p in all() {
+        let _ = write!(out, ",{}", p.format(p.get(&r.settings)));
     }
     out.push('\n');
     out

@@ -7,7 +7,7 @@
 //! several scenes writes one file per scene ([`log_paths`]).
 
 use super::{Bench, Record};
-use flycrane_core::planner::parameters::{Kind, PARAMETERS};
+use flycrane_core::planner::parameters::{Kind, all};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -97,11 +97,11 @@ pub fn experiment(bench: &Bench, scene: usize, records: &[Record], host: &Host) 
 /// One planner's block: name, common properties, runs, progress, `.`.
 fn planner(out: &mut String, entry: &super::Entry, runs: &[&Record]) {
     let _ = writeln!(out, "flycrane_{}", entry.label());
-    let _ = writeln!(out, "{} common properties", PARAMETERS.len() + 1);
-    let mut common: Vec<String> = PARAMETERS
+    let _ = writeln!(out, "{} common properties", all().len() + 1);
+    let mut common: Vec<String> = all()
         .iter()
         .map(|p| {
-            let v = (p.get)(&entry.job.settings);
+            let v = p.get(&entry.job.settings);
             let (ty, shown) = match p.kind {
                 Kind::Switch => ("BOOLEAN", u8::from(v != 0.0).to_string()),
                 Kind::Count if v.is_finite() => ("INTEGER", format!("{v}")),

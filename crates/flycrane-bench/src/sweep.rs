@@ -131,7 +131,7 @@ pub fn read_by(
 pub fn apply(mut settings: Settings, combination: &Combination) -> Settings {
     for &(name, v) in combination {
         if let Ok(p) = lookup(name) {
-            (p.put)(&mut settings, v);
+            p.put(&mut settings, v);
         }
     }
     settings

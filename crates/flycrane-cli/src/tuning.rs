@@ -5,7 +5,7 @@
 
 use anyhow::{Result, anyhow, bail};
 use clap::{Arg, ArgAction, ArgMatches, Args, Command, FromArgMatches};
-use flycrane_core::planner::parameters::{PARAMETERS, Parameter, Settings, lookup};
+use flycrane_core::planner::parameters::{Parameter, Settings, all, lookup};
 use flycrane_core::planners::PlannerId;
 
 /// What the tuning flags said.
@@ -36,14 +36,14 @@ impl TuningArgs {
             let v = p
                 .parse(value)
                 .map_err(|e| anyhow!("argument --set {name}: {e}"))?;
-            (p.put)(&mut s, v);
+            p.put(&mut s, v);
         }
         for (name, text) in &self.flags {
             let p = lookup(name)?;
             let v = p
                 .parse(text)
                 .map_err(|e| anyhow!("argument --{}: {e}", p.flag()))?;
-            (p.put)(&mut s, v);
+            p.put(&mut s, v);
         }
         if let Some(t) = self.trees {
             s.set("bidirectional", f64::from(t == 2))
@@ -133,7 +133,7 @@ impl Args for TuningArgs {
                     .action(ArgAction::Append)
                     .help("Set a planner parameter by its table name, e.g. --set temperature_rate=0.5 (repeatable)"),
             );
-        for p in PARAMETERS {
+        for p in all() {
             let flag = p.flag();
             let mut arg = Arg::new(p.name)
                 .long(leak(flag.clone()))
@@ -177,7 +177,7 @@ impl FromArgMatches for TuningArgs {
             .get_many::<String>("set")
             .map(|v| v.cloned().collect())
             .unwrap_or_default();
-        self.flags = PARAMETERS
+        self.flags = all()
             .iter()
             .filter_map(|p| m.get_one::<String>(p.name).map(|v| (p.name, v.clone())))
             .collect();
@@ -189,10 +189,10 @@ impl FromArgMatches for TuningArgs {
 /// read it, or, for `planner`, only the rows it reads.
 pub fn list_parameters(planner: Option<PlannerId>) {
     if let Some(a) = planner {
-        let read = PARAMETERS.iter().filter(|p| a.reads(p)).count();
+        let read = all().into_iter().filter(|p| a.reads(p)).count();
         println!(
             "the {read} of {} parameters {} reads (the others change nothing it does):",
-            PARAMETERS.len(),
+            all().len(),
             a.name()
         );
     }
@@ -200,10 +200,7 @@ pub fn list_parameters(planner: Option<PlannerId>) {
         "{:<20} {:<7} {:>9} {:<24} {:<5} {:<28} help",
         "name", "symbol", "default", "range", "unit", "read by"
     );
-    for p in PARAMETERS
-        .iter()
-        .filter(|p| planner.is_none_or(|a| a.reads(p)))
-    {
+    for p in all().iter().filter(|p| planner.is_none_or(|a| a.reads(p))) {
         println!(
             "{:<20} {:<7} {:>9} {:<24} {:<5} {:<28} {}{}",
             p.name,

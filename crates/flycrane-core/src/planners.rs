@@ -8,7 +8,7 @@
 //! [`PlannerDef`]; `planners::register(&MY_PLANNER)` adds it, and every tool then offers it.
 
 use crate::kinds::{AnyPlanner, Kind, MakePlanner, PlannerMade};
-use crate::planner::parameters::Parameter;
+use crate::planner::parameters::{DeclareError, Parameter, declare};
 use crate::planner::registration::{BUILT_IN, PlannerInfo};
 use crate::planner::{Algorithm, Params};
 use crate::problem::StateOf;
@@ -32,6 +32,9 @@ pub enum RegisterError {
     /// Its name is empty or holds characters other than lower-case letters, digits, `_` and `-`.
     #[error("\"{0}\" is no planner name: use lower-case letters, digits, _ and -")]
     Name(&'static str),
+    /// A parameter it declares is refused.
+    #[error("planner \"{0}\": {1}")]
+    Parameter(&'static str, DeclareError),
 }
 
 /// Adds `planner` to the list, after the built-in ones and those added before.
@@ -45,6 +48,7 @@ pub fn register(planner: &'static dyn AnyPlanner) -> Result<PlannerId, RegisterE
     if find(name).is_some() {
         return Err(RegisterError::Taken(name));
     }
+    declare(planner.declared_rows()).map_err(|e| RegisterError::Parameter(name, e))?;
     REGISTERED
         .write()
         .unwrap_or_else(std::sync::PoisonError::into_inner)
@@ -99,6 +103,11 @@ impl PlannerId {
     /// Whether it reads parameter `row`.
     pub fn reads(self, row: &Parameter) -> bool {
         self.0.reads_row(row)
+    }
+
+    /// The parameters it declares of its own (the built-ins: the built-in table).
+    pub fn parameters(self) -> &'static [Parameter] {
+        self.0.declared_rows()
     }
 
     /// The name a run with `params` is reported under (`trrt-1tree`, `atrrt-published`).

@@ -32,7 +32,7 @@ fn planners() -> Vec<(&'static str, &'static str, bool, &'static str)> {
 /// The planner parameter table: (name, symbol, default, unit, help) per row.
 #[pyfunction]
 fn parameters() -> Vec<(&'static str, &'static str, f64, &'static str, &'static str)> {
-    flycrane_core::planner::parameters::PARAMETERS
+    flycrane_core::planner::parameters::all()
         .iter()
         .map(|p| (p.name, p.symbol, p.default, p.unit, p.help))
         .collect()

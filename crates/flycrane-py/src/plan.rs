@@ -8,7 +8,7 @@ use crate::held::{Held, PlanData};
 use crate::interrupt::Watch;
 use crate::scene::{Scene, json_loads};
 use flycrane_core::planner::Smoothing;
-use flycrane_core::planner::parameters::{PARAMETERS, Settings};
+use flycrane_core::planner::parameters::{Settings, all};
 use flycrane_core::planners::{self, PlannerId};
 use flycrane_core::planning::{self, Job};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
@@ -59,8 +59,8 @@ pub fn apply(
     }
     for (key, value) in params.into_iter().flat_map(|d| d.iter()) {
         let name: String = key.extract()?;
-        let Some(row) = PARAMETERS.iter().find(|p| p.name == name) else {
-            let names: Vec<&str> = PARAMETERS.iter().map(|p| p.name).collect();
+        let Some(row) = all().into_iter().find(|p| p.name == name) else {
+            let names: Vec<&str> = all().into_iter().map(|p| p.name).collect();
             return Err(unknown("planner parameter", &name, &names));
         };
         let v: f64 = value
@@ -69,7 +69,7 @@ pub fn apply(
         let v = row
             .check(v)
             .map_err(|e| value_error(format!("{name}: {e}")))?;
-        (row.put)(&mut settings, v);
+        row.put(&mut settings, v);
     }
     Ok(settings)
 }
@@ -201,7 +201,7 @@ fn warn_unread(
     let warnings = py.import("warnings")?;
     for key in params.into_iter().flat_map(|d| d.keys()) {
         let name: String = key.extract()?;
-        if let Some(row) = PARAMETERS.iter().find(|p| p.name == name)
+        if let Some(row) = all().into_iter().find(|p| p.name == name)
             && !planner.reads(row)
         {
             warnings.call_method1(

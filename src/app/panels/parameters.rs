@@ -5,7 +5,7 @@
 
 use super::AMBER;
 use crate::app::state::ViewerState;
-use crate::planner::parameters::{Kind, PARAMETERS, Parameter};
+use crate::planner::parameters::{Kind, Parameter, all};
 use crate::planners::PlannerId;
 use crate::views::View;
 use egui::RichText;
@@ -26,7 +26,7 @@ impl ParametersPanel {
                 ui.label(RichText::new(format!("{} ({place})", planner.label())).small());
                 (k, planner)
             });
-            for p in PARAMETERS
+            for p in all()
                 .iter()
                 .filter(|p| p.slider.is_some() && planner.reads(p))
             {

@@ -94,6 +94,8 @@ macro_rules! registry {
             fn planner_info(&self) -> PlannerInfo;
             /// Whether it reads parameter `row`.
             fn reads_row(&self, row: &Parameter) -> bool;
+            /// The parameters it declares of its own.
+            fn declared_rows(&self) -> &'static [Parameter];
             /// The name a run with `params` is reported under.
             fn name_for(&self, params: &Params) -> String;
             $(
@@ -116,6 +118,9 @@ macro_rules! registry {
             }
             fn reads_row(&self, row: &Parameter) -> bool {
                 PlannerDef::reads(self, row)
+            }
+            fn declared_rows(&self) -> &'static [Parameter] {
+                PlannerDef::parameters(self)
             }
             fn name_for(&self, params: &Params) -> String {
                 PlannerDef::report_name(self, params)

@@ -1,12 +1,13 @@
-//! A planner as the tools know it: its name, label and one-line doc, the parameter rows it
-//! reads, and how it is made in any space ([`PlannerDef`]). The built-in planners (RRT, T-RRT,
+//! A planner as the tools know it: its name, label and one-line doc, the parameters it
+//! declares of its own and the rows it reads, and how it is made in any space
+//! ([`PlannerDef`]). The built-in planners (RRT, T-RRT,
 //! RRT*, T-RRT*, AT-RRT) are each a [`BuiltIn`]; a program adds its own by implementing
 //! [`PlannerDef`] and registering it (`flycrane_core::planners::register`), after which
 //! `--planner`, `--planners`, `--versus`, the viewer's picker, the path JSON and the bench's
 //! files all know it by its name. Nothing here knows a kind of scene: `make` is generic over
 //! the space.
 
-use super::parameters::{Parameter, Readers};
+use super::parameters::{PARAMETERS, Parameter, Readers};
 use super::space::Space;
 use super::stepwise::Planner;
 use super::trrt::{Algorithm, Params, StartError, TreePlanner};
@@ -31,11 +32,23 @@ pub trait PlannerDef: Sync + 'static {
     /// Its name, label, doc and whether it is anytime.
     fn info(&self) -> PlannerInfo;
 
+    /// The parameters it declares of its own (OMPL's `declareParam`): rows of the table
+    /// like the built-in ones, which registering it adds to every tool (`--set`, `--NAME`,
+    /// `--sweep`, `--list-parameters`, the scene's `[planner]` table, the path JSON, runs.csv,
+    /// the viewer's sliders, Python's keywords). Make each with
+    /// [`declared`](crate::planner::parameters::declared) (stored among
+    /// [`Params::declared`]'s values; `read_by: Readers::Declarer`) and read it in `make` with
+    /// `params.declared(&ROW)`. By default none.
+    fn parameters(&self) -> &'static [Parameter] {
+        &[]
+    }
+
     /// Whether it reads parameter `row`: where it does not, the viewer shows no slider for it,
-    /// `--list-parameters --planner NAME` leaves it out and a sweep over it runs this planner
-    /// once. By default the rows every planner reads (steering, edges, goal bias, limits).
+    /// `--list-parameters --planner NAME` leaves it out, a sweep over it runs this planner
+    /// once and a value given for it gets a note. By default the rows every planner reads
+    /// (steering, edges, goal bias, limits) and its own ([`PlannerDef::parameters`]).
     fn reads(&self, row: &Parameter) -> bool {
-        row.read_by == Readers::All
+        row.read_by == Readers::All || self.parameters().iter().any(|p| p.name == row.name)
     }
 
     /// The name a run is reported under, given the parameters it ran with (the built-ins add
@@ -77,6 +90,12 @@ impl PlannerDef for BuiltIn {
             doc: self.0.doc(),
             anytime: self.0.is_anytime(),
         }
+    }
+
+    /// The built-in table: the rows every planner reads and the built-in planners' own,
+    /// of which each reads those its behaviour asks ([`Readers`]).
+    fn parameters(&self) -> &'static [Parameter] {
+        PARAMETERS
     }
 
     fn reads(&self, row: &Parameter) -> bool {

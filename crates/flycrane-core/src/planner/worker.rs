@@ -28,6 +28,11 @@ use web_time::Instant;
 
 /// What the worker is told to do.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[allow(
+    clippy::large_enum_variant,
+    reason = "one command at a time through a channel, a handful a second; boxing the \
+              parameters would cost the commands Copy for no memory worth saving"
+)]
 pub enum Command {
     /// Expand continuously until solved, a limit, or a pause.
     Run,

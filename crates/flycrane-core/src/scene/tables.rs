@@ -13,7 +13,7 @@ use super::{Body, PlannerSettings, Shape, euler_xyz_deg};
 use crate::model::{
     Configuration, CostKind, Crane, CraneError, CraneParams, Mat6, Vec3, WrenchEllipsoid,
 };
-use crate::planner::parameters::{Kind, PARAMETERS, known_names, parameter};
+use crate::planner::parameters::{Kind, all, known_names, parameter};
 use std::sync::Arc;
 
 /// `[flycrane]` → the crane, the platform's side and the robots' and cables' radii.
@@ -261,7 +261,7 @@ pub(super) fn planner(ctx: &Ctx, p: Option<&RawPlanner>) -> Result<PlannerSettin
         ));
     }
     let mut values = Vec::new();
-    for spec in PARAMETERS {
+    for spec in all() {
         let Some(value) = p.get(spec.name) else {
             continue;
         };

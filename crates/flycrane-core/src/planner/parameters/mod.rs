@@ -1,13 +1,18 @@
 //! The one table of planner parameters. Each row holds everything about one parameter: its
 //! name, symbol, unit, help, default, range, the paper's value where ours differs, how it is
 //! read from and written to [`Settings`], and where it appears. Everything that lists
-//! parameters walks this table: the scene's `[planner]` keys, the command line's
+//! parameters walks this table ([`all`]): the scene's `[planner]` keys, the command line's
 //! `--set NAME=VALUE` and `--NAME` flags of `plan`, `bench` and `view`, the viewer's sliders,
-//! `--list-parameters`, the bench CSV's columns and the path JSON's `parameters`. Adding a
-//! parameter is adding one row (and the field it sets).
+//! `--list-parameters`, the bench CSV's columns and the path JSON's `parameters`. The table
+//! is the built-in rows ([`PARAMETERS`]: those every planner reads, and the built-in
+//! planners' own) and the rows each registered planner declares ([`declare`], from
+//! `PlannerDef::parameters`, inside or outside the library). Adding a parameter is adding one
+//! row (and, for a built-in row, the field it sets).
 
+mod declared;
 mod table;
 
+pub use declared::{DECLARED_MAX, DeclareError, Declared, all, declare, declared};
 pub use table::PARAMETERS;
 
 use super::observer::Limits;
@@ -52,18 +57,33 @@ pub struct Parameter {
     pub help: &'static str,
     /// Which planners read it (the others run the same whatever its value).
     pub read_by: Readers,
-    /// Reads it from settings.
-    pub get: Getter,
-    /// Writes a checked value into settings.
-    pub put: Putter,
+    /// Where its value lives in [`Settings`].
+    pub field: Field,
 }
 
-/// Which planners read a row, by what they do ([`Algorithm`]'s behaviour: the planner asks
+/// Where a row's value lives.
+#[derive(Clone, Copy, Debug)]
+pub enum Field {
+    /// A field of [`Settings`] (the built-in rows): how it is read, and how a checked value
+    /// is written.
+    Of(Getter, Putter),
+    /// Among the declared values of [`Params`] ([`Declared`]), by the row's name: a row a
+    /// planner declares of its own, which it reads with [`Params::declared`].
+    Declared,
+}
+
+/// Which planners read a row: every one, the planners that declare it, or, for the
+/// built-in planners' own rows, by what they do ([`Algorithm`]'s behaviour: the planner asks
 /// the same questions), so that no planner is named here.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Readers {
     /// Every planner: steering, edges, the goal bias, the limits.
     All,
+    /// The planners that declare it (`PlannerDef::parameters`) and no other.
+    Declarer,
+    /// Every built-in planner (the sampler's mixture and dynamic domain of
+    /// [`TreePlanner`](crate::planner::TreePlanner)).
+    BuiltIn,
     /// The planners that may grow a tree from the goal (all but RRT*).
     TwoTrees,
     /// The planners with a transition test (Algorithm 2) at some time: T-RRT, T-RRT*, AT-RRT.
@@ -81,7 +101,8 @@ impl Readers {
     pub fn include(self, algorithm: Algorithm) -> bool {
         let either = |f: fn(Algorithm, bool) -> bool| f(algorithm, false) || f(algorithm, true);
         match self {
-            Readers::All => true,
+            Readers::All | Readers::BuiltIn => true,
+            Readers::Declarer => false,
             Readers::TwoTrees => algorithm.may_grow_two_trees(),
             Readers::Transitions => either(Algorithm::tests_transitions),
             Readers::Refinement => either(Algorithm::controls_refinement),
@@ -151,16 +172,12 @@ pub enum ParameterError {
 
 /// The table's names, comma-separated.
 pub fn known_names() -> String {
-    PARAMETERS
-        .iter()
-        .map(|p| p.name)
-        .collect::<Vec<_>>()
-        .join(", ")
+    all().iter().map(|p| p.name).collect::<Vec<_>>().join(", ")
 }
 
 /// The parameter called `name`.
 pub fn parameter(name: &str) -> Option<&'static Parameter> {
-    PARAMETERS.iter().find(|p| p.name == name)
+    all().into_iter().find(|p| p.name == name)
 }
 
 /// The parameter called `name`, or an error listing the known names.
@@ -171,6 +188,31 @@ pub fn lookup(name: &str) -> Result<&'static Parameter, ParameterError> {
 }
 
 impl Parameter {
+    /// Its value in `settings` (a declared row not set: its default).
+    pub fn get(&self, settings: &Settings) -> f64 {
+        match self.field {
+            Field::Of(get, _) => get(settings),
+            Field::Declared => settings.params.declared(self),
+        }
+    }
+
+    /// Writes `v`, already checked ([`Parameter::check`]), into `settings`.
+    pub fn put(&self, settings: &mut Settings, v: f64) {
+        match self.field {
+            Field::Of(_, put) => put(settings, v),
+            Field::Declared if v.to_bits() == self.default.to_bits() => {
+                settings.params.declared.unset(self.name);
+            }
+            Field::Declared => {
+                let stored = settings.params.declared.set(self.name, v);
+                debug_assert!(
+                    stored,
+                    "declare() keeps the declared rows within DECLARED_MAX"
+                );
+            }
+        }
+    }
+
     /// `v` if it is in range, or why not.
     pub fn check(&self, v: f64) -> Result<f64, ParameterError> {
         if v.is_nan() {
@@ -285,7 +327,7 @@ impl Default for Settings {
             target_cost: 0.0,
         };
         for p in PARAMETERS {
-            (p.put)(&mut s, p.default);
+            p.put(&mut s, p.default);
         }
         s
     }
@@ -294,30 +336,30 @@ impl Default for Settings {
 impl Settings {
     /// The value of parameter `name`.
     pub fn get(&self, name: &str) -> Option<f64> {
-        parameter(name).map(|p| (p.get)(self))
+        parameter(name).map(|p| p.get(self))
     }
 
     /// Sets parameter `name` to `v`, checked against the table; the error says why not.
     pub fn set(&mut self, name: &str, v: f64) -> Result<(), ParameterError> {
         let p = lookup(name)?;
-        (p.put)(self, p.check(v)?);
+        p.put(self, p.check(v)?);
         Ok(())
     }
 
     /// The paper's values, where ours differ (one tree, T_rate = 0.1).
     pub fn apply_paper(&mut self) {
-        for p in PARAMETERS {
+        for p in all() {
             if let Some(v) = p.paper {
-                (p.put)(self, v);
+                p.put(self, v);
             }
         }
     }
 
     /// Every parameter by name with its value as the path JSON holds it.
     pub fn to_json(&self) -> serde_json::Map<String, serde_json::Value> {
-        PARAMETERS
+        all()
             .iter()
-            .map(|p| (p.name.to_string(), p.json((p.get)(self))))
+            .map(|p| (p.name.to_string(), p.json(p.get(self))))
             .collect()
     }
 
@@ -335,7 +377,7 @@ impl Settings {
                 serde_json::Value::Number(n) => n.as_f64().unwrap_or(f64::NAN),
                 other => return Err(ParameterError::NotNumeric(other.to_string())),
             };
-            (p.put)(&mut s, p.check(v)?);
+            p.put(&mut s, p.check(v)?);
         }
         Ok(s)
     }
@@ -345,11 +387,11 @@ impl Settings {
     /// `length_unit` is the space's unit of distance (the rows in `m`); only the rows `reads`
     /// accepts (those the planners summarised read).
     pub fn summary(&self, length_unit: &str, reads: impl Fn(&Parameter) -> bool) -> String {
-        PARAMETERS
-            .iter()
+        all()
+            .into_iter()
             .filter(|p| p.slider.is_some() && reads(p))
             .map(|p| {
-                let v = (p.get)(self);
+                let v = p.get(self);
                 let unit = match p.unit {
                     "m" => length_unit,
                     "cost" => "",

@@ -1,7 +1,7 @@
 //! The rows of the parameter table ([`PARAMETERS`]): one per parameter, each with all it
 //! needs (docs/usage.md lists them; `flycrane plan --list-parameters` prints them).
 
-use super::{Getter, Kind, Parameter, Putter, Readers};
+use super::{Field, Getter, Kind, Parameter, Putter, Readers};
 
 /// A real parameter with a slider over its whole range; rows override what differs.
 #[allow(clippy::too_many_arguments)]
@@ -32,8 +32,7 @@ const fn real(
         live: true,
         help,
         read_by: Readers::All,
-        get,
-        put,
+        field: Field::Of(get, put),
     }
 }
 
@@ -100,6 +99,7 @@ pub const PARAMETERS: &[Parameter] = &[
     Parameter {
         paper: Some(0.0),
         slider: None,
+        read_by: Readers::BuiltIn,
         ..real(
             "bridge_share",
             "p_bridge",
@@ -116,6 +116,7 @@ pub const PARAMETERS: &[Parameter] = &[
     },
     Parameter {
         slider: None,
+        read_by: Readers::BuiltIn,
         ..real(
             "bridge_sigma",
             "σ_bridge",
@@ -132,7 +133,8 @@ pub const PARAMETERS: &[Parameter] = &[
     },
     Parameter {
         paper: Some(0.0),
-        slider: None,
+        slider: Some((0.0, SHARE_MAX)),
+        read_by: Readers::BuiltIn,
         ..real(
             "guide_share",
             "p_guide",
@@ -150,6 +152,7 @@ pub const PARAMETERS: &[Parameter] = &[
     Parameter {
         paper: Some(0.0),
         slider: None,
+        read_by: Readers::BuiltIn,
         ..real(
             "domain_radius",
             "R",

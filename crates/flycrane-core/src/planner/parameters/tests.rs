@@ -130,3 +130,112 @@ fn settings_round_trip_through_json_and_refuse_what_is_wrong() {
         Err(ParameterError::OutOfRange { .. })
     ));
 }
+
+/// Two rows a planner of the tests declares of its own.
+static OWN_ROWS: [Parameter; 2] = [
+    declared(
+        "test_join_radius",
+        "r_join",
+        2.0,
+        (0.0, false),
+        f64::MAX,
+        "m",
+        Some((0.1, 10.0)),
+        "a test row",
+    ),
+    Parameter {
+        kind: Kind::Count,
+        live: true,
+        ..declared(
+            "test_neighbours",
+            "k",
+            10.0,
+            (1.0, true),
+            1000.0,
+            "",
+            None,
+            "a test count",
+        )
+    },
+];
+
+#[test]
+fn declared_rows_join_the_table_and_live_in_the_params() {
+    declare(&OWN_ROWS).expect("fresh names");
+    declare(&OWN_ROWS).expect("the same rows again: skipped");
+    let row = lookup("test_join_radius").expect("declared rows are looked up");
+    assert_eq!(row.symbol, "r_join");
+    assert!(all().iter().any(|p| p.name == "test_neighbours"));
+    assert!(known_names().contains("test_neighbours"));
+
+    let mut s = Settings::default();
+    assert_eq!(s.params.declared(&OWN_ROWS[0]), 2.0, "not set: the default");
+    assert_eq!(s.get("test_join_radius"), Some(2.0));
+    s.set("test_join_radius", 3.5).expect("in range");
+    s.set("test_neighbours", 12.0).expect("in range");
+    assert_eq!(s.params.declared(&OWN_ROWS[0]), 3.5);
+    assert_eq!(s.params.declared(&OWN_ROWS[1]), 12.0);
+    assert!(matches!(
+        s.set("test_neighbours", 2.5),
+        Err(ParameterError::OutOfRange { .. })
+    ));
+    assert!(matches!(
+        s.set("test_join_radius", 0.0),
+        Err(ParameterError::OutOfRange { .. })
+    ));
+
+    let json = s.to_json();
+    assert_eq!(json["test_join_radius"], serde_json::json!(3.5));
+    assert_eq!(
+        Settings::from_json(&json),
+        Ok(s),
+        "the path JSON round-trips them"
+    );
+
+    // Set in another order, the same values compare equal.
+    let mut t = Settings::default();
+    t.set("test_neighbours", 12.0).expect("in range");
+    t.set("test_join_radius", 3.5).expect("in range");
+    assert_eq!(s, t);
+}
+
+#[test]
+fn a_declared_row_is_refused_for_a_taken_name_a_bad_name_or_default() {
+    static TAKEN: [Parameter; 1] = [declared(
+        "step",
+        "δ",
+        0.3,
+        (0.0, false),
+        f64::MAX,
+        "m",
+        None,
+        "another step",
+    )];
+    assert_eq!(declare(&TAKEN), Err(DeclareError::Taken("step")));
+    static NAME: [Parameter; 1] = [declared(
+        "Join-Radius",
+        "r",
+        1.0,
+        (0.0, false),
+        2.0,
+        "",
+        None,
+        "",
+    )];
+    assert_eq!(declare(&NAME), Err(DeclareError::Name("Join-Radius")));
+    static DEFAULT: [Parameter; 1] = [declared(
+        "test_out_of_range",
+        "r",
+        5.0,
+        (0.0, false),
+        2.0,
+        "",
+        None,
+        "",
+    )];
+    assert!(matches!(
+        declare(&DEFAULT),
+        Err(DeclareError::Default { .. })
+    ));
+    assert!(parameter("test_out_of_range").is_none(), "nothing added");
+}

@@ -5,6 +5,7 @@
 
 use crate::planner::narrow_passage::Mixture;
 use crate::planner::nearest::NearestStrategy;
+use crate::planner::parameters::{Declared, Parameter};
 use crate::planner::transition_test::TransitionMode;
 
 /// Which planner. Each is described once here, by what it does in an iteration; the planner
@@ -164,6 +165,9 @@ pub struct Params {
     /// Dynamic-domain RRT's radius R, in the space's distance (0: off, the published
     /// algorithms).
     pub domain_radius: f64,
+    /// The values set of the parameters planners declare of their own (a row not set is at
+    /// its default): read with [`Params::declared`].
+    pub declared: Declared,
 }
 
 impl Default for Params {
@@ -198,7 +202,14 @@ impl Params {
                 sigma: 0.0,
             },
             domain_radius: 0.0,
+            declared: Declared::default(),
         }
+    }
+
+    /// The value of `row`, a parameter a planner declares of its own
+    /// (`PlannerDef::parameters`): as set, or its default.
+    pub fn declared(&self, row: &Parameter) -> f64 {
+        self.declared.get(row.name).unwrap_or(row.default)
     }
 
     /// These parameters as the planner runs them: RRT* grows one tree.
