@@ -11,7 +11,7 @@ use crate::planner::parameters::Settings;
 use crate::planner::smoothing::{self, Smoothing};
 use crate::planner::trace::StepTrace;
 use crate::planner::worker::{Command, NodeEvent, Report, Status, Worker};
-use crate::planner::{Improvement, Limits, Outcome, Planner, Rewired, Space, StartError};
+use crate::planner::{Improvement, Limits, Link, Outcome, Planner, Rewired, Space, StartError};
 use crate::planners::PlannerId;
 use crate::problem::{Problem, StateOf};
 use crate::views::TreeSegments;
@@ -372,6 +372,11 @@ impl<D: View> PlannerRun<D> {
                         self.rewire(r);
                     }
                 }
+                Report::Linked(batch) => {
+                    for link in &batch {
+                        self.link(link);
+                    }
+                }
                 Report::Improved(at, path) => {
                     self.progress.push(at);
                     self.smoothed = None;
@@ -450,6 +455,16 @@ impl<D: View> PlannerRun<D> {
         domain.space().embed(&event.state, &mut self.coordinates);
         self.fingerprint
             .node(event.tree, Some(event.parent), &self.coordinates);
+    }
+
+    /// Draws an edge of the planner's graph beyond the parent links (a roadmap's).
+    fn link(&mut self, link: &Link) {
+        let nodes = self.nodes.get(link.tree);
+        let a = nodes.and_then(|n| n.get(link.a as usize));
+        let b = nodes.and_then(|n| n.get(link.b as usize));
+        if let (Some(&a), Some(&b)) = (a, b) {
+            self.tree.push_edge(a, b);
+        }
     }
 
     /// Redraws a rewired node's edge from its new parent, in place.

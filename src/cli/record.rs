@@ -104,6 +104,10 @@ impl<D: View> Filmed<D> {
         }
         self.tree
             .extend_from_placed(self.planner.trees(), |s| domain.node_point(s));
+        self.tree
+            .extend_links_placed(self.planner.trees(), self.planner.links(), |s| {
+                domain.node_point(s)
+            });
         if self.path.is_none()
             && let Some(p) = self.planner.path()
         {

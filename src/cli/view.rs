@@ -288,6 +288,7 @@ fn plan_for_picture<D: View>(
     let time_s = started.elapsed().as_secs_f64();
     let mut tree = TreeSegments::new(id);
     tree.extend_from_placed(planner.trees(), |s| domain.node_point(s));
+    tree.extend_links_placed(planner.trees(), planner.links(), |s| domain.node_point(s));
     let own = Job {
         planner: algorithm,
         smoothing: Smoothing::default_for(algorithm.is_anytime()),

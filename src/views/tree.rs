@@ -70,6 +70,7 @@ pub struct TreeSegments {
     segments: Vec<TreeSegment>,
     rewritten: Vec<u32>,
     seen: Vec<usize>,
+    links_seen: usize,
     scale: Option<LogScale>,
     /// The scale drawn with, where it is not this tree's own (compare mode: both trees').
     shown_scale: Option<LogScale>,
@@ -114,6 +115,28 @@ impl TreeSegments {
             }
             self.seen[t] = nodes.len();
         }
+    }
+
+    /// Appends the links of a planner's graph (a roadmap's edges, [`crate::planner::Link`])
+    /// not seen before, between nodes of `trees` drawn at `place(state)`; after
+    /// [`Self::extend_from_placed`], so that both ends are known.
+    pub fn extend_links_placed<S>(
+        &mut self,
+        trees: &[Tree<S>],
+        links: &[crate::planner::Link],
+        place: impl Fn(&S) -> [f32; 3],
+    ) {
+        for link in links.get(self.links_seen..).unwrap_or_default() {
+            let Some(tree) = trees.get(link.tree) else {
+                continue;
+            };
+            if link.a as usize >= tree.len() || link.b as usize >= tree.len() {
+                continue;
+            }
+            let (a, b) = (tree.node(link.a), tree.node(link.b));
+            self.push_edge((place(&a.state), a.cost), (place(&b.state), b.cost));
+        }
+        self.links_seen = self.links_seen.max(links.len());
     }
 
     /// Appends one edge, parent → child (platform positions, world, m), with the nodes'

@@ -30,7 +30,7 @@ pub use space::{Space, bisection_order, gaussian};
 pub use stepwise::Planner;
 pub use trace::StepTrace;
 pub use transition_test::{Transition, TransitionMode};
-pub use tree::Tree;
+pub use tree::{Link, Tree};
 pub use trrt::{
     Added, Algorithm, Counters, Expansion, FirstSolution, Improvement, Params, Rewired, StartError,
     TreePlanner,

@@ -12,7 +12,7 @@
 use super::observer::{Control, Limits, Observer, Outcome};
 use super::space::Space;
 use super::trace::StepTrace;
-use super::tree::Tree;
+use super::tree::{Link, Tree};
 use super::trrt::{Added, Counters, Expansion, FirstSolution, Improvement, Params, Rewired};
 use web_time::Instant;
 
@@ -62,6 +62,13 @@ pub trait Planner<S: Space>: Send {
 
     /// Its trees, the start tree first, for drawing and counting (none by default).
     fn trees(&self) -> &[Tree<S::State>] {
+        &[]
+    }
+
+    /// The edges of its graph beyond its trees' parent links, in the order it added them
+    /// (a roadmap's: a PRM keeps its nodes unlinked in one tree and its edges here); only
+    /// ever appended to, so that a drawing extends (none by default).
+    fn links(&self) -> &[Link] {
         &[]
     }
 

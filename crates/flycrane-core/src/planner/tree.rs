@@ -1,7 +1,8 @@
 //! The search tree: nodes with their parent and cost, the cost range (costRange of
 //! Algorithm 2), the count of refinement nodes (Algorithm 3), and nearest and k-nearest
 //! search on the nodes' embeddings ([`NearestIndex`]). The optimal planners re-parent nodes
-//! ([`Tree::set_parent`]); RRT and T-RRT only add them.
+//! ([`Tree::set_parent`]); RRT and T-RRT only add them. A roadmap (a PRM's) keeps its nodes
+//! in a tree without parents ([`Tree::push_unlinked`]) and its edges as [`Link`]s.
 
 use super::nearest::{NearestIndex, NearestStrategy};
 
@@ -14,6 +15,19 @@ pub struct Node<S> {
     pub parent: Option<u32>,
     /// The configuration's cost.
     pub cost: f64,
+}
+
+/// An edge of a planner's graph beyond its trees' parent links (a roadmap's), between two
+/// nodes of one tree ([`Planner::links`](super::Planner::links)): drawn as the parent links
+/// are.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Link {
+    /// The tree both nodes are in.
+    pub tree: usize,
+    /// One end's index.
+    pub a: u32,
+    /// The other end's index.
+    pub b: u32,
 }
 
 /// A tree rooted at the start configuration.
@@ -67,6 +81,19 @@ impl<S> Tree<S> {
         self.min_cost = self.min_cost.min(cost);
         self.max_cost = self.max_cost.max(cost);
         self.refinement_nodes += refinement as usize;
+        (self.nodes.len() - 1) as u32
+    }
+
+    /// Adds a node without a parent (a roadmap's node, whose edges are [`Link`]s).
+    pub fn push_unlinked(&mut self, state: S, cost: f64, embedding: &[f64]) -> u32 {
+        self.nodes.push(Node {
+            state,
+            parent: None,
+            cost,
+        });
+        self.index.push(embedding);
+        self.min_cost = self.min_cost.min(cost);
+        self.max_cost = self.max_cost.max(cost);
         (self.nodes.len() - 1) as u32
     }
 

@@ -18,6 +18,7 @@ use super::observer::{Limits, Outcome};
 use super::space::Space;
 use super::stepwise::Planner;
 use super::trace::StepTrace;
+use super::tree::Link;
 use super::trrt::{Counters, Improvement, Params, Rewired, TreeIndex};
 use std::cell::RefCell;
 use std::collections::VecDeque;
@@ -98,6 +99,9 @@ pub enum Report<St> {
     /// Nodes the batch moved to a new parent (the optimal planners), in order, after the
     /// batch's nodes.
     Rewired(Vec<Rewired>),
+    /// Edges of the planner's graph the batch added beyond the parent links (a roadmap's,
+    /// [`Planner::links`]), in order, after the batch's nodes.
+    Linked(Vec<Link>),
     /// The best path's cost fell during the batch (or the first path was found): the
     /// improvement and the path now (an anytime planner's path, sent as it improves).
     Improved(Improvement, Vec<St>),
@@ -318,6 +322,7 @@ impl<S: Space> Engine<S> {
         let mut nodes = Vec::new();
         let mut rewired = Vec::new();
         let improvements = self.planner.progress().len();
+        let links = self.planner.links().len();
         let mut outcome = None;
         let mut expanded = false;
         while started.elapsed() < budget && (self.running || self.steps_left > 0) {
@@ -349,6 +354,9 @@ impl<S: Space> Engine<S> {
         }
         if !rewired.is_empty() {
             send(Report::Rewired(rewired));
+        }
+        if let Some(new) = planner.links().get(links..).filter(|l| !l.is_empty()) {
+            send(Report::Linked(new.to_vec()));
         }
         if planner.progress().len() > improvements
             && let (Some(&at), Some(path)) = (planner.progress().last(), planner.path())
