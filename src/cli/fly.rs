@@ -4,6 +4,7 @@
 //! time-stamped trajectory and its piecewise polynomials for Crazyflie's high-level commander.
 
 use crate::flight::polynomial::{self, Piece};
+use crate::flight::upload::{self, Memory};
 use crate::flight::{Sample, Schedule, Stretch};
 use crate::kinds::SceneFile;
 use crate::kinds::flycrane::FlyCraneProblem;
@@ -62,6 +63,34 @@ pub struct FlyArgs {
     /// How far the polynomials may stray from the trajectory, m.
     #[arg(long, value_name = "M", default_value_t = 0.005, value_parser = tolerance)]
     tolerance: f64,
+    /// The robots' trajectory memory: with --out, each robot's pieces are split into uploads
+    /// that fit it (robotK_uploadJ.csv, uploads.json); a Crazyflie 2.x has 4096 bytes.
+    #[arg(long, value_name = "BYTES", default_value_t = upload::DEFAULT_MEMORY)]
+    memory_bytes: usize,
+    /// How the uploads store the pieces: poly4d (cflib's Poly4D, 132 bytes a piece) or
+    /// compressed (cflib's compressed format: whole millimetres and milliseconds, 45 bytes a
+    /// piece after 8).
+    #[arg(long, value_name = "FORMAT", default_value = "poly4d")]
+    upload_format: UploadFormat,
+}
+
+/// `--upload-format`.
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum UploadFormat {
+    Poly4d,
+    Compressed,
+}
+
+impl UploadFormat {
+    fn memory(self, args: &FlyArgs) -> Result<Memory> {
+        let format = match self {
+            Self::Poly4d => upload::Format::Poly4d,
+            Self::Compressed => upload::Format::Compressed,
+        };
+        upload::fit_tolerance(args.tolerance, format)
+            .map_err(|e| anyhow!("--tolerance with --upload-format {}: {e}", format.name()))?;
+        Memory::new(args.memory_bytes, format).map_err(|e| anyhow!("--memory-bytes: {e}"))
+    }
 }
 
 fn kappa(text: &str) -> Result<f64, String> {
@@ -152,6 +181,7 @@ pub fn fly(args: &FlyArgs) -> Result<ExitCode> {
             crate::recording::ffmpeg::available()?;
         }
     }
+    let memory = args.upload_format.memory(args)?;
     let path = crate::planning::read_path(&problem, &text)
         .map_err(|e| anyhow!("{}: {e}", args.path.display()))?;
     let kappa = args.kappa.unwrap_or(scene.dynamics.kappa);
@@ -176,7 +206,7 @@ pub fn fly(args: &FlyArgs) -> Result<ExitCode> {
     let binding = Schedule::binding(&samples, BINDING_GAP);
     print!("{}", summary(&scene, &schedule, &samples, &binding, took));
     if let Some(dir) = &args.out {
-        write(dir, &scene, &schedule, &samples, &binding, args)?;
+        write(dir, &scene, &schedule, &samples, &binding, args, &memory)?;
     }
     if let Some(film) = &args.record {
         let options = super::fly_film::FilmOptions {
@@ -350,6 +380,7 @@ fn write(
     dense: &[Sample],
     binding: &[Stretch],
     args: &FlyArgs,
+    memory: &Memory,
 ) -> Result<()> {
     std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
     let at_rate = schedule.samples(scene, args.rate);
@@ -368,34 +399,55 @@ fn write(
     let plot = crate::bench::plot_flight::flight_png(scene, &at_rate, binding)
         .map_err(|e| anyhow!("flight.png: {e}"))?;
     write_whole(&file("flight.png"), "--out", &plot)?;
+    let robots = upload::robot_states(dense);
+    let uploads = upload::split(&robots, args.tolerance, memory)?;
     let mut worst = Vec::new();
-    for k in 0..3 {
+    for (k, states) in robots.iter().enumerate() {
         write_whole(
             &file(&format!("robot{}.csv", k + 1)),
             "--out",
             robot_csv(&at_rate, k).as_bytes(),
         )?;
-        let states: Vec<polynomial::State> = dense
-            .iter()
-            .map(|s| (s.t, s.robots[k][0], s.robots[k][1], s.robots[k][2]))
-            .collect();
-        let pieces = polynomial::fit(&states, args.tolerance);
-        worst.push((pieces.len(), polynomial::max_error(&pieces, &states)));
+        let pieces: Vec<Piece> = uploads.iter().flat_map(|u| u.pieces[k].clone()).collect();
+        let flown: Vec<Piece> = uploads.iter().flat_map(|u| u.flown(k)).collect();
+        worst.push((pieces.len(), polynomial::max_error(&flown, states)));
         write_whole(
             &file(&format!("robot{}_poly.csv", k + 1)),
             "--out",
             poly_csv(&pieces).as_bytes(),
         )?;
+        for (j, u) in uploads.iter().enumerate() {
+            write_whole(
+                &file(&upload::file_name(k, j)),
+                "--out",
+                u.csv(k).as_bytes(),
+            )?;
+        }
     }
+    let report = upload::report_json(&uploads, memory, args.tolerance, &robots);
+    write_whole(
+        &file("uploads.json"),
+        "--out",
+        serde_json::to_string_pretty(&report)?.as_bytes(),
+    )?;
     let pieces: Vec<String> = worst.iter().map(|(n, _)| n.to_string()).collect();
     let error = worst.iter().map(|w| w.1).fold(0.0, f64::max);
     println!(
-        "wrote schedule.json, trajectory.csv, flight.png, robot1..3.csv and robot1..3_poly.csv ({} pieces; \
-         within {:.1} mm of the trajectory at 1 kHz) to {}",
+        "wrote schedule.json, trajectory.csv, flight.png, robot1..3.csv, robot1..3_poly.csv ({} \
+         pieces; {} within {:.1} mm of the trajectory at 1 kHz), {} and uploads.json to {}",
         pieces.join(", "),
+        memory.format.name(),
         1000.0 * error,
+        match uploads.len() {
+            1 => "robot1..3_upload1.csv".to_string(),
+            n => format!("robot1..3_upload1..{n}.csv"),
+        },
         dir.display()
     );
+    println!("{}", upload::summary(&uploads, memory));
+    if let Some(w) = upload::warning(&uploads, memory) {
+        eprintln!("warning: {w}");
+    }
     Ok(())
 }
 

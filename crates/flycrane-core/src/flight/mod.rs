@@ -6,15 +6,19 @@
 //! constraints at one point of it as forms in `(s̈, ṡ²)` ([`constraints`]), the
 //! time-optimal parameterisation by reachability analysis, which knows nothing of FlyCranes
 //! ([`topp`]), the schedule that puts them together ([`schedule`]), its samples in time
-//! and report ([`trajectory`]), and each robot's trajectory as piecewise polynomials
-//! ([`polynomial`]). No I/O: the command line writes the files.
+//! and report ([`trajectory`]), each robot's trajectory as piecewise polynomials
+//! ([`polynomial`]), and those pieces in uploads that fit a Crazyflie's trajectory memory
+//! ([`upload`]), in cflib's `Poly4D` or compressed format ([`compressed`]). No I/O: the
+//! command line writes the files.
 
+pub mod compressed;
 pub mod constraints;
 pub mod path_spline;
 pub mod polynomial;
 pub mod schedule;
 pub mod topp;
 pub mod trajectory;
+pub mod upload;
 
 pub use constraints::Bound;
 pub use schedule::{FlightError, Schedule};

@@ -2,16 +2,20 @@
 //! commander uploads (the `uav_trajectories` CSV: each piece its duration, then eight
 //! coefficients, lowest power first, of x, y, z and yaw in the piece's own time).
 //!
-//! Each piece is the quintic that matches the trajectory's position, velocity and
-//! acceleration at both of its ends (the two top coefficients stay 0), so that the pieces
-//! join twice differentiably; a piece whose polynomial strays from the samples inside it by
-//! more than the tolerance is split in two, down to [`MIN_PIECE`].
+//! Each piece is a 7th-degree polynomial that matches the trajectory's position, velocity and
+//! acceleration at both of its ends, so that the pieces join twice differentiably; its two
+//! remaining coefficients (a multiple of `τ³(T−τ)³` times a line, which leaves the ends alone)
+//! are fitted to the samples inside it by least squares. The pieces are made as long as the
+//! tolerance allows: from each piece's start the farthest end (up to [`MAX_PIECE`]) whose
+//! polynomial stays within the tolerance of every sample inside it, found by doubling and
+//! bisection; a piece never shorter than [`MIN_PIECE`] (unless the trajectory is).
 
 use crate::model::Vec3;
 
-/// The longest piece, s.
-pub const MAX_PIECE: f64 = 2.0;
-/// The shortest piece a split may make, s.
+/// The longest piece, s (well inside the compressed format's 65.5 s, and short enough that
+/// a Crazyflie evaluating the coefficients in single precision loses nothing that counts).
+pub const MAX_PIECE: f64 = 10.0;
+/// The shortest piece the fit makes (where the trajectory is longer), s.
 pub const MIN_PIECE: f64 = 0.02;
 
 /// One piece: its duration and the coefficients of x, y, z and yaw.
@@ -27,7 +31,8 @@ pub struct Piece {
 pub type State = (f64, Vec3, Vec3, Vec3);
 
 impl Piece {
-    /// The quintic from `a` to `b` (yaw 0 all along).
+    /// The quintic from `a` to `b` (yaw 0 all along): the ends' position, velocity and
+    /// acceleration, the two top coefficients 0.
     fn between(a: &State, b: &State) -> Self {
         let t = b.0 - a.0;
         let mut coefficients = [[0.0; 8]; 4];
@@ -51,6 +56,72 @@ impl Piece {
         }
     }
 
+    /// The 7th-degree piece through `states` (its first and last the ends): the quintic
+    /// between the ends plus `(α + β (2u − 1)) u³ (1 − u)³` in each axis, `u = τ / T`, with
+    /// `α`, `β` the least-squares fit to the samples inside.
+    fn fitted(states: &[State]) -> Self {
+        let (a, b) = (&states[0], &states[states.len() - 1]);
+        let mut piece = Self::between(a, b);
+        let t = piece.duration;
+        // φ0 = τ³(T − τ)³ / T⁶ and φ1 = (2τ/T − 1) φ0, in powers of τ.
+        let mut phi0 = [0.0; 8];
+        phi0[3] = 1.0 / t.powi(3);
+        phi0[4] = -3.0 / t.powi(4);
+        phi0[5] = 3.0 / t.powi(5);
+        phi0[6] = -1.0 / t.powi(6);
+        let mut phi1 = [0.0; 8];
+        for k in 0..7 {
+            phi1[k + 1] += 2.0 * phi0[k] / t;
+            phi1[k] -= phi0[k];
+        }
+        let inner = &states[1..states.len() - 1];
+        let mut m = [[0.0; 2]; 2];
+        let mut rhs = [[0.0; 2]; 3];
+        for s in inner {
+            let tau = s.0 - a.0;
+            let u = tau / t;
+            let f0 = (u * (1.0 - u)).powi(3);
+            let f1 = (2.0 * u - 1.0) * f0;
+            m[0][0] += f0 * f0;
+            m[0][1] += f0 * f1;
+            m[1][1] += f1 * f1;
+            let q = piece.position(tau);
+            for (d, r) in rhs.iter_mut().enumerate() {
+                let residual = s.1[d] - q[d];
+                r[0] += f0 * residual;
+                r[1] += f1 * residual;
+            }
+        }
+        let det = m[0][0] * m[1][1] - m[0][1] * m[0][1];
+        let regular = det > 1e-12 * (m[0][0] * m[1][1]).max(f64::MIN_POSITIVE);
+        if !regular {
+            return piece;
+        }
+        for (c, r) in piece.coefficients.iter_mut().zip(rhs) {
+            let alpha = (m[1][1] * r[0] - m[0][1] * r[1]) / det;
+            let beta = (m[0][0] * r[1] - m[0][1] * r[0]) / det;
+            for k in 0..8 {
+                c[k] += alpha * phi0[k] + beta * phi1[k];
+            }
+        }
+        piece
+    }
+
+    /// The position, velocity and acceleration at `tau` s into the piece.
+    pub fn state(&self, tau: f64) -> [Vec3; 3] {
+        let mut out = [Vec3::zeros(); 3];
+        for (d, c) in self.coefficients.iter().take(3).enumerate() {
+            for (order, o) in out.iter_mut().enumerate() {
+                // The `order`-th derivative's coefficients, by Horner's rule.
+                o[d] = (order..8).rev().fold(0.0, |acc, k| {
+                    let falling: f64 = (0..order).map(|j| (k - j) as f64).product();
+                    acc * tau + falling * c[k]
+                });
+            }
+        }
+        out
+    }
+
     /// The position at `tau` s into the piece.
     pub fn position(&self, tau: f64) -> Vec3 {
         let eval = |c: &[f64; 8]| c.iter().rev().fold(0.0, |acc, &k| acc * tau + k);
@@ -63,33 +134,82 @@ impl Piece {
 }
 
 /// The pieces through `states` (in time order, densely sampled), each within `tolerance` m
-/// of the samples inside it where [`MIN_PIECE`] allows.
+/// of the samples inside it where [`MIN_PIECE`] allows, each as long as that allows.
 pub fn fit(states: &[State], tolerance: f64) -> Vec<Piece> {
-    let mut out = Vec::new();
-    if states.len() < 2 {
-        return out;
-    }
-    let span = states[states.len() - 1].0 - states[0].0;
-    let n = (span / MAX_PIECE).ceil().max(1.0) as usize;
-    let mut starts: Vec<usize> = (0..n).map(|k| k * (states.len() - 1) / n).collect();
-    starts.push(states.len() - 1);
-    for w in starts.windows(2) {
-        split(states, w[0], w[1], tolerance, &mut out);
-    }
-    out
+    fit_prefix(states, tolerance, usize::MAX).0
 }
 
-/// The piece from sample `a` to `b`, or its halves where it strays.
-fn split(states: &[State], a: usize, b: usize, tolerance: f64, out: &mut Vec<Piece>) {
-    let piece = Piece::between(&states[a], &states[b]);
-    let strays = deviation(&piece, &states[a..=b]) > tolerance;
-    let mid = (a + b) / 2;
-    if strays && mid > a && mid < b && states[b].0 - states[a].0 >= 2.0 * MIN_PIECE {
-        split(states, a, mid, tolerance, out);
-        split(states, mid, b, tolerance, out);
-    } else {
+/// At most `limit` pieces from the start of `states` (as [`fit`] makes them): the pieces and
+/// the index of the sample where the last one ends (the last sample where they cover all).
+pub fn fit_prefix(states: &[State], tolerance: f64, limit: usize) -> (Vec<Piece>, usize) {
+    let mut out = Vec::new();
+    let mut a = 0;
+    while a + 1 < states.len() && out.len() < limit {
+        let (piece, b) = longest(states, a, tolerance);
         out.push(piece);
+        a = b;
     }
+    (out, a)
+}
+
+/// The longest piece from sample `a` within `tolerance` (at least [`MIN_PIECE`], at most
+/// [`MAX_PIECE`]; no tail shorter than [`MIN_PIECE`] left after it) and the sample it ends at.
+fn longest(states: &[State], a: usize, tolerance: f64) -> (Piece, usize) {
+    let last = states.len() - 1;
+    let t0 = states[a].0;
+    let first_at = |d: f64| (a + states[a..].partition_point(|s| s.0 - t0 < d)).min(last);
+    let shortest = first_at(MIN_PIECE).max(a + 1);
+    let farthest = (a + states[a..].partition_point(|s| s.0 - t0 <= MAX_PIECE) - 1).max(shortest);
+    let within = |b: usize| {
+        let piece = Piece::fitted(&states[a..=b]);
+        (deviation(&piece, &states[a..=b]) <= tolerance).then_some(piece)
+    };
+    let Some(piece) = within(shortest) else {
+        return (Piece::fitted(&states[a..=shortest]), shortest);
+    };
+    let mut best = (piece, shortest);
+    // Doubling, then bisection between the last end that fits and the first that does not.
+    let (mut lo, mut hi) = (shortest, None);
+    let mut step = (shortest - a).max(1);
+    while lo < farthest {
+        let b = (lo + step).min(farthest);
+        match within(b) {
+            Some(piece) => {
+                best = (piece, b);
+                lo = b;
+                step *= 2;
+            }
+            None => {
+                hi = Some(b);
+                break;
+            }
+        }
+    }
+    if let Some(mut hi) = hi {
+        while hi - lo > 1 {
+            let mid = lo + (hi - lo) / 2;
+            match within(mid) {
+                Some(piece) => {
+                    best = (piece, mid);
+                    lo = mid;
+                }
+                None => hi = mid,
+            }
+        }
+    }
+    let b = best.1;
+    if b < last && states[last].0 - states[b].0 < MIN_PIECE {
+        // A sliver would be left: take it in, or leave a piece of MIN_PIECE.
+        if let Some(piece) = within(last) {
+            return (piece, last);
+        }
+        let t_end = states[last].0 - MIN_PIECE;
+        let b = (a + states[a..].partition_point(|s| s.0 <= t_end)).saturating_sub(1);
+        if b > a {
+            return (Piece::fitted(&states[a..=b]), b);
+        }
+    }
+    best
 }
 
 /// The farthest `piece` strays from `states` (its first at the piece's start), m.

@@ -15,3 +15,4 @@ mod planner;
 mod scene_fuzz;
 mod scenes;
 mod step_mode;
+mod uploads;
