@@ -399,6 +399,7 @@ fn the_worker_reports_the_path_once_solved() {
             }
             Some(Report::Status(_) | Report::Trace(_) | Report::Improved(..)) => {}
             Some(Report::Rewired(_)) => panic!("T-RRT rewired a node"),
+            Some(Report::Linked(_)) => panic!("T-RRT linked nodes beyond its trees"),
             None => panic!("not solved in time"),
         }
     };

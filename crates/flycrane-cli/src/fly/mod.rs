@@ -4,8 +4,12 @@
 //! time-stamped trajectory and its piecewise polynomials for Crazyflie's high-level commander.
 
 use crate::Frontend;
+use files::{poly_csv, robot_csv, schedule_json, simulated, simulation_csv, trajectory_csv};
+
+mod files;
 use anyhow::{Context, Result, anyhow, bail};
 use flycrane_core::flight::polynomial::{self, Piece};
+use flycrane_core::flight::upload::{self, Memory};
 use flycrane_core::flight::{Sample, Schedule, Stretch};
 use flycrane_core::kinds::SceneFile;
 use flycrane_core::kinds::flycrane::FlyCraneProblem;
@@ -63,6 +67,34 @@ pub struct FlyArgs {
     /// How far the polynomials may stray from the trajectory, m.
     #[arg(long, value_name = "M", default_value_t = 0.005, value_parser = tolerance)]
     tolerance: f64,
+    /// The robots' trajectory memory: with --out, each robot's pieces are split into uploads
+    /// that fit it (robotK_uploadJ.csv, uploads.json); a Crazyflie 2.x has 4096 bytes.
+    #[arg(long, value_name = "BYTES", default_value_t = upload::DEFAULT_MEMORY)]
+    memory_bytes: usize,
+    /// How the uploads store the pieces: poly4d (cflib's Poly4D, 132 bytes a piece) or
+    /// compressed (cflib's compressed format: whole millimetres and milliseconds, 45 bytes a
+    /// piece after 8).
+    #[arg(long, value_name = "FORMAT", default_value = "poly4d")]
+    upload_format: UploadFormat,
+}
+
+/// `--upload-format`.
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum UploadFormat {
+    Poly4d,
+    Compressed,
+}
+
+impl UploadFormat {
+    fn memory(self, args: &FlyArgs) -> Result<Memory> {
+        let format = match self {
+            Self::Poly4d => upload::Format::Poly4d,
+            Self::Compressed => upload::Format::Compressed,
+        };
+        upload::fit_tolerance(args.tolerance, format)
+            .map_err(|e| anyhow!("--tolerance with --upload-format {}: {e}", format.name()))?;
+        Memory::new(args.memory_bytes, format).map_err(|e| anyhow!("--memory-bytes: {e}"))
+    }
 }
 
 fn kappa(text: &str) -> Result<f64, String> {
@@ -160,6 +192,7 @@ pub fn fly(args: &FlyArgs, frontend: &dyn Frontend) -> Result<ExitCode> {
         // Fail before the schedule; nothing is created.
         frontend.check_film(film)?;
     }
+    let memory = args.upload_format.memory(args)?;
     let path = flycrane_core::planning::read_path(&problem, &text)
         .map_err(|e| anyhow!("{}: {e}", args.path.display()))?;
     let kappa = args.kappa.unwrap_or(scene.dynamics.kappa);
@@ -184,7 +217,7 @@ pub fn fly(args: &FlyArgs, frontend: &dyn Frontend) -> Result<ExitCode> {
     let binding = Schedule::binding(&samples, BINDING_GAP);
     print!("{}", summary(&scene, &schedule, &samples, &binding, took));
     if let Some(dir) = &args.out {
-        write(dir, &scene, &schedule, &samples, &binding, args)?;
+        write(dir, &scene, &schedule, &samples, &binding, args, &memory)?;
     }
     if let Some(film) = &args.record {
         let options = FilmOptions {
@@ -358,6 +391,7 @@ fn write(
     dense: &[Sample],
     binding: &[Stretch],
     args: &FlyArgs,
+    memory: &Memory,
 ) -> Result<()> {
     std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
     let at_rate = schedule.samples(scene, args.rate);
@@ -376,180 +410,54 @@ fn write(
     let plot = flycrane_bench::plot_flight::flight_png(scene, &at_rate, binding)
         .map_err(|e| anyhow!("flight.png: {e}"))?;
     write_whole(&file("flight.png"), "--out", &plot)?;
+    let robots = upload::robot_states(dense);
+    let uploads = upload::split(&robots, args.tolerance, memory)?;
     let mut worst = Vec::new();
-    for k in 0..3 {
+    for (k, states) in robots.iter().enumerate() {
         write_whole(
             &file(&format!("robot{}.csv", k + 1)),
             "--out",
             robot_csv(&at_rate, k).as_bytes(),
         )?;
-        let states: Vec<polynomial::State> = dense
-            .iter()
-            .map(|s| (s.t, s.robots[k][0], s.robots[k][1], s.robots[k][2]))
-            .collect();
-        let pieces = polynomial::fit(&states, args.tolerance);
-        worst.push((pieces.len(), polynomial::max_error(&pieces, &states)));
+        let pieces: Vec<Piece> = uploads.iter().flat_map(|u| u.pieces[k].clone()).collect();
+        let flown: Vec<Piece> = uploads.iter().flat_map(|u| u.flown(k)).collect();
+        worst.push((pieces.len(), polynomial::max_error(&flown, states)));
         write_whole(
             &file(&format!("robot{}_poly.csv", k + 1)),
             "--out",
             poly_csv(&pieces).as_bytes(),
         )?;
+        for (j, u) in uploads.iter().enumerate() {
+            write_whole(
+                &file(&upload::file_name(k, j)),
+                "--out",
+                u.csv(k).as_bytes(),
+            )?;
+        }
     }
+    let report = upload::report_json(&uploads, memory, args.tolerance, &robots);
+    write_whole(
+        &file("uploads.json"),
+        "--out",
+        serde_json::to_string_pretty(&report)?.as_bytes(),
+    )?;
     let pieces: Vec<String> = worst.iter().map(|(n, _)| n.to_string()).collect();
     let error = worst.iter().map(|w| w.1).fold(0.0, f64::max);
     println!(
-        "wrote schedule.json, trajectory.csv, flight.png, robot1..3.csv and robot1..3_poly.csv ({} pieces; \
-         within {:.1} mm of the trajectory at 1 kHz) to {}",
+        "wrote schedule.json, trajectory.csv, flight.png, robot1..3.csv, robot1..3_poly.csv ({} \
+         pieces; {} within {:.1} mm of the trajectory at 1 kHz), {} and uploads.json to {}",
         pieces.join(", "),
+        memory.format.name(),
         1000.0 * error,
+        match uploads.len() {
+            1 => "robot1..3_upload1.csv".to_string(),
+            n => format!("robot1..3_upload1..{n}.csv"),
+        },
         dir.display()
     );
+    println!("{}", upload::summary(&uploads, memory));
+    if let Some(w) = upload::warning(&uploads, memory) {
+        eprintln!("warning: {w}");
+    }
     Ok(())
-}
-
-/// `schedule.json`.
-fn schedule_json(
-    scene: &Scene,
-    schedule: &Schedule,
-    samples: &[Sample],
-    binding: &[Stretch],
-    args: &FlyArgs,
-) -> serde_json::Value {
-    let d = &scene.dynamics;
-    serde_json::json!({
-        "scene": scene.name,
-        "path": args.path.display().to_string(),
-        "kappa": schedule.kappa,
-        "frame": "the scene's world frame: x, y, z in m, z up; angles in degrees",
-        "duration_s": schedule.duration(),
-        "constant_speed_duration_s": schedule.constant_speed.duration(),
-        "dynamics": {
-            "inertia": d.inertia.row_iter().map(|r| [r[0], r[1], r[2]]).collect::<Vec<_>>(),
-            "robot_max_speed": d.robot_max_speed,
-            "robot_max_acceleration": d.robot_max_acceleration,
-        },
-        "binding": binding.iter().map(|s| serde_json::json!({
-            "constraint": s.bound.name(), "t": [s.t.0, s.t.1], "s": [s.s.0, s.s.1],
-        })).collect::<Vec<_>>(),
-        "rate_hz": args.rate,
-        "samples": samples.iter().map(sample_json).collect::<Vec<_>>(),
-    })
-}
-
-fn sample_json(s: &Sample) -> serde_json::Value {
-    let v3 = |v: &flycrane_core::model::Vec3| [v.x, v.y, v.z];
-    serde_json::json!({
-        "t": s.t,
-        "s": s.s,
-        "position": v3(&s.q.position),
-        "tilt_torsion_deg": s.q.tilt_torsion.to_degrees(),
-        "alpha_deg": s.q.alpha_deg(),
-        "robots": s.robots.iter().map(|r| v3(&r[0])).collect::<Vec<_>>(),
-        "robot_velocities": s.robots.iter().map(|r| v3(&r[1])).collect::<Vec<_>>(),
-        "tensions": s.tensions.as_slice(),
-        "thrusts": s.thrusts,
-        "binding": s.binding.0.name(),
-        "binding_share": s.binding.1,
-    })
-}
-
-/// `trajectory.csv`: the platform's pose, the robots, tensions and thrusts.
-fn trajectory_csv(samples: &[Sample]) -> String {
-    let mut out = String::from("t,s,x,y,z,phi_deg,theta_deg,sigma_deg,a16_deg,a23_deg,a45_deg");
-    for k in 1..=3 {
-        let _ = write!(out, ",robot{k}_x,robot{k}_y,robot{k}_z");
-    }
-    for i in 1..=6 {
-        let _ = write!(out, ",tension{i}");
-    }
-    out.push_str(",thrust1,thrust2,thrust3,binding,binding_share\n");
-    for s in samples {
-        let mut row: Vec<f64> = vec![s.t, s.s];
-        row.extend(s.q.position.iter());
-        row.extend(s.q.tilt_torsion.to_degrees());
-        row.extend(s.q.alpha_deg());
-        for r in &s.robots {
-            row.extend(r[0].iter());
-        }
-        row.extend(s.tensions.iter());
-        row.extend(s.thrusts);
-        // Every digit: a reader differentiating the positions twice needs them.
-        let cols: Vec<String> = row.iter().map(|v| format!("{v}")).collect();
-        let _ = writeln!(
-            out,
-            "{},{},{:.4}",
-            cols.join(","),
-            s.binding.0.name(),
-            s.binding.1
-        );
-    }
-    out
-}
-
-/// `robotK.csv`: time, position, velocity, acceleration.
-fn robot_csv(samples: &[Sample], k: usize) -> String {
-    let mut out = String::from("t,x,y,z,vx,vy,vz,ax,ay,az\n");
-    for s in samples {
-        let r = &s.robots[k];
-        let cols: Vec<String> = std::iter::once(s.t)
-            .chain(r.iter().flat_map(|v| v.iter().copied()))
-            .map(|v| format!("{v}"))
-            .collect();
-        let _ = writeln!(out, "{}", cols.join(","));
-    }
-    out
-}
-
-/// `robotK_poly.csv`, in `uav_trajectories`' format.
-fn poly_csv(pieces: &[Piece]) -> String {
-    let mut out = polynomial::csv_header();
-    out.push('\n');
-    for p in pieces {
-        out.push_str(&polynomial::csv_row(p));
-        out.push('\n');
-    }
-    out
-}
-
-/// The simulation's line.
-fn simulated(f: &flycrane_sim::Flight) -> String {
-    let slack = if f.slack_s > 0.0 {
-        format!("slack for {:.3} s", f.slack_s)
-    } else {
-        "never slack".to_string()
-    };
-    format!(
-        "simulated ({} ms steps, {:.0}x real time): platform tracking RMS {:.1} mm, \
-         max {:.1} mm; lowest tension {:.2} N ({slack}); highest thrust {:.2} N (saturated \
-         {:.2} s)",
-        flycrane_sim::STEP * 1000.0,
-        f.real_time_factor,
-        1000.0 * f.tracking.0,
-        1000.0 * f.tracking.1,
-        f.lowest_tension,
-        f.highest_thrust.0,
-        f.highest_thrust.1
-    )
-}
-
-/// `simulation.csv`: the simulated platform point beside the scheduled one, the tensions
-/// and the thrusts.
-fn simulation_csv(f: &flycrane_sim::Flight) -> String {
-    let mut out = String::from("t,x,y,z,x_ref,y_ref,z_ref,error");
-    for i in 1..=6 {
-        let _ = write!(out, ",tension{i}");
-    }
-    out.push_str(",thrust1,thrust2,thrust3\n");
-    for s in &f.samples {
-        let [sim, reference] = &s.platform;
-        let mut row: Vec<f64> = vec![s.t];
-        row.extend(sim.iter());
-        row.extend(reference.iter());
-        row.push((sim - reference).norm());
-        row.extend(s.tensions);
-        row.extend(s.thrusts);
-        let cols: Vec<String> = row.iter().map(|v| format!("{v}")).collect();
-        let _ = writeln!(out, "{}", cols.join(","));
-    }
-    out
 }
