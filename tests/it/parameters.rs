@@ -361,3 +361,89 @@ fn the_table_in_the_design_doc_is_the_code_s() {
         assert_eq!(row[6], want, "{}: read by", p.name);
     }
 }
+
+/// A planner of the tests' own, declaring two rows: RRT underneath (it reads neither; the
+/// viewer's sliders are what is tested).
+struct Declaring;
+
+/// `Declaring`'s rows: one with a slider, one without.
+static DECLARING_ROWS: [Parameter; 2] = [
+    flycrane::planner::parameters::declared(
+        "viewer_test_reach",
+        "r_reach",
+        2.0,
+        (0.0, false),
+        f64::MAX,
+        "m",
+        Some((0.5, 8.0)),
+        "a declared row with a slider",
+    ),
+    flycrane::planner::parameters::declared(
+        "viewer_test_hidden",
+        "h_hidden",
+        1.0,
+        (0.0, false),
+        f64::MAX,
+        "",
+        None,
+        "a declared row without one",
+    ),
+];
+
+impl flycrane::planners::PlannerDef for Declaring {
+    fn info(&self) -> flycrane::planner::registration::PlannerInfo {
+        flycrane::planner::registration::PlannerInfo {
+            name: "viewer_test_declaring",
+            label: "Declaring",
+            doc: "RRT with two declared rows",
+            anytime: false,
+        }
+    }
+
+    fn parameters(&self) -> &'static [Parameter] {
+        &DECLARING_ROWS
+    }
+
+    fn make<S: flycrane::planner::Space + 'static>(
+        &self,
+        space: S,
+        start: S::State,
+        goal: S::State,
+        params: flycrane::planner::Params,
+        seed: u64,
+    ) -> Result<Box<dyn flycrane::planner::Planner<S>>, flycrane::planner::StartError> {
+        flycrane::planner::registration::BuiltIn(Algorithm::Rrt)
+            .make(space, start, goal, params, seed)
+    }
+}
+
+static DECLARING: Declaring = Declaring;
+
+#[test]
+fn the_viewer_shows_a_slider_for_a_declared_row_of_its_planner() {
+    let planner = flycrane::planners::find("viewer_test_declaring").unwrap_or_else(|| {
+        flycrane::planners::register(&DECLARING).expect("a fresh name and fresh rows")
+    });
+    let scene = flycrane::scene::builtin::rescue().expect("the built-in scene");
+    let labels = slider_labels(ViewerState::new(scene, planner, 1).expect("valid ends"));
+    assert!(
+        labels.iter().any(|l| l.starts_with("r_reach")),
+        "the declared row's slider: {labels:?}"
+    );
+    assert!(
+        !labels.iter().any(|l| l.starts_with("h_hidden")),
+        "no slider declared, none shown: {labels:?}"
+    );
+    assert!(
+        labels.iter().any(|l| l.starts_with("δ"))
+            && !labels.iter().any(|l| l.starts_with("T_rate")),
+        "the common rows, not T-RRT's: {labels:?}"
+    );
+    // T-RRT in the same program shows no slider for it.
+    let scene = flycrane::scene::builtin::rescue().expect("the built-in scene");
+    let labels = slider_labels(ViewerState::new(scene, Algorithm::Trrt, 1).expect("valid ends"));
+    assert!(
+        !labels.iter().any(|l| l.starts_with("r_reach")),
+        "{labels:?}"
+    );
+}
