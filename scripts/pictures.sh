@@ -74,6 +74,15 @@ pic docs/images/render_slot_after.png view scenes/slot.toml \
   --render "$out/docs/images/render_slot_after.png" --width 960 --height 540
 pic docs/images/render_slot_compare_after.png view scenes/slot.toml --compare \
   --render "$out/docs/images/render_slot_compare_after.png" --width 640 --height 400
+# A planner from outside the library (docs/architecture.md §5): PRM*'s roadmap on Rescue, by
+# the example's own program beside the binary (cargo build --examples), skipped without it.
+prm=$(dirname "$bin")/examples/prm
+if [ -x "$prm" ]; then
+  "$prm" view --planner prm --render "$out/docs/images/prm_rescue.png" 2>&1 | grep -v '^adapter: '
+  made+=(docs/images/prm_rescue.png)
+else
+  echo "skipped docs/images/prm_rescue.png: no $prm (cargo build --examples)"
+fi
 # A film (README).
 pic assets/ridges_rrt_vs_trrt.gif view scenes/ridges.toml --compare \
   --record "$out/assets/ridges_rrt_vs_trrt.gif" --fps 8 --duration 6 --width 640 --height 270
