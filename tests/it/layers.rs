@@ -159,6 +159,7 @@ fn no_module_imports_round_a_loop() {
         "crates/flycrane-render/src",
         "crates/flycrane-bench/src",
         "crates/flycrane-cli/src",
+        "crates/flycrane-plot/src",
         "crates/flycrane-py/src",
     ] {
         let graph = imports(&manifest_dir().join(src));
@@ -194,7 +195,16 @@ fn the_python_bindings_name_the_core_and_no_gpu_or_program_crate() {
         deps.iter().any(|d| d == "flycrane-core"),
         "the bindings' dependencies: {deps:?}"
     );
-    for banned in ["wgpu", "winit", "egui", "flycrane-render"] {
+    for banned in [
+        "wgpu",
+        "winit",
+        "egui",
+        "flycrane-render",
+        "flycrane-plot",
+        "flycrane-cli",
+        "plotters",
+        "image",
+    ] {
         assert!(
             !deps.iter().any(|d| d.starts_with(banned)),
             "flycrane-py depends on {banned}: {deps:?}"

@@ -2,7 +2,7 @@
 //! first path's time and mechanical work, the MW of the path at the end (both unsmoothed),
 //! and the best path cost (docs/design.md §Path cost) at fixed times; per scene and planner
 //! the medians of those (table.md's second table) and the median best cost against time
-//! (the convergence figure, [`super::plot::convergence_png`]). Planners that stop at their
+//! (the convergence figure, `flycrane_plot::runs::convergence_png`). Planners that stop at their
 //! first path have the same numbers at the first path and at the end.
 
 use super::{Entry, Record};

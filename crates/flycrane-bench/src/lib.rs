@@ -15,15 +15,10 @@ use flycrane_core::planning::{self, Job};
 use rayon::prelude::*;
 
 pub mod anytime;
-pub mod axes;
 pub mod definition;
 pub mod families;
 pub mod merge;
 pub mod ompl_log;
-pub mod plot;
-pub mod plot_flight;
-pub mod plot_suite;
-pub mod plot_sweep;
 pub mod runs;
 pub mod store;
 pub mod sweep;

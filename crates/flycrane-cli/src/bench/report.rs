@@ -164,22 +164,23 @@ pub fn write_figures(
         String::new()
     };
     let mut written = vec!["table.md".to_string(), "runs.csv".to_string()];
-    let mut picture = |name: String, png: Result<Vec<u8>, bench::plot::PlotError>| -> Result<()> {
-        let png = png.map_err(|m| anyhow!("drawing {name}: {m}"))?;
-        write(&name, &png)?;
-        written.push(name);
-        Ok(())
-    };
+    let mut picture =
+        |name: String, png: Result<Vec<u8>, flycrane_plot::runs::PlotError>| -> Result<()> {
+            let png = png.map_err(|m| anyhow!("drawing {name}: {m}"))?;
+            write(&name, &png)?;
+            written.push(name);
+            Ok(())
+        };
     for (s, scene) in bench.scenes.iter().enumerate() {
         picture(
             format!("{sub}convergence_{}.png", file_stem(&scene.name)),
-            bench::plot::convergence_png(&scene.name, s, entries, records, (900, 560)),
+            flycrane_plot::runs::convergence_png(&scene.name, s, entries, records, (900, 560)),
         )?;
     }
     for (k, name) in bench.swept.iter().enumerate() {
         picture(
             format!("sweep_{}.png", file_stem(name)),
-            bench::plot_sweep::sweep_png(bench, k, records, (1100, 520)),
+            flycrane_plot::sweep::sweep_png(bench, k, records, (1100, 520)),
         )?;
     }
     let ranged: Vec<_> = bench
@@ -191,7 +192,7 @@ pub fn write_figures(
     for (s, scene, limits) in &ranged {
         picture(
             format!("{sub}fig6_{}.png", file_stem(&scene.name)),
-            bench::plot::fig6_png((&scene.name, *limits), *s, entries, records, (900, 700)),
+            flycrane_plot::runs::fig6_png((&scene.name, *limits), *s, entries, records, (900, 700)),
         )?;
     }
     if !ranged.is_empty() {
@@ -226,9 +227,9 @@ fn write_families(
         ("families.csv", Ok(families::csv(report).into_bytes())),
         (
             "suite_success.png",
-            bench::plot_suite::success_png(bench, records),
+            flycrane_plot::suite::success_png(bench, records),
         ),
-        ("suite_mw.png", bench::plot_suite::mw_png(bench, records)),
+        ("suite_mw.png", flycrane_plot::suite::mw_png(bench, records)),
     ];
     let mut written = Vec::new();
     for (name, bytes) in files {

@@ -407,7 +407,7 @@ fn write(
         "--out",
         trajectory_csv(&at_rate).as_bytes(),
     )?;
-    let plot = flycrane_bench::plot_flight::flight_png(scene, &at_rate, binding)
+    let plot = flycrane_plot::flight::flight_png(scene, &at_rate, binding)
         .map_err(|e| anyhow!("flight.png: {e}"))?;
     write_whole(&file("flight.png"), "--out", &plot)?;
     let robots = upload::robot_states(dense);

@@ -6,10 +6,10 @@
 //! right panel with "0/4 solved", not a gap; the legend stands beside the panels. Drawn into
 //! memory; no file I/O here.
 
-use super::anytime::median;
 use super::axes::{Axis, draw_legend_beside, draw_mesh, split_for_legend};
-use super::plot::{COLOURS, PlotError, font, png};
-use super::{Bench, Record};
+use super::runs::{COLOURS, PlotError, font, png};
+use flycrane_bench::anytime::median;
+use flycrane_bench::{Bench, Record};
 use plotters::prelude::*;
 
 /// One point of a line: the value, the median time and MW of the solved runs, and how many

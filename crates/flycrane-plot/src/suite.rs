@@ -3,14 +3,14 @@
 //! over all of them, one line per planner; and `suite_mw.png`, the mechanical work of the
 //! final path (after smoothing) per family and planner, log scale, each planner's runs as a
 //! box (quartiles, median) with whiskers to the extremes over its points. Families as
-//! [`super::families::groups`] makes them. Axes and legends as [`super::axes`] draws them
+//! [`flycrane_bench::families::groups`] makes them. Axes and legends as [`super::axes`] draws them
 //! (decade ticks, short labels, the legend beside the data). Drawn into memory; no file I/O
 //! here.
 
 use super::axes::{Axis, Ticked, draw_legend_beside, draw_mesh, split_for_legend};
-use super::families::{ALL, final_mw, groups, solved_by};
-use super::plot::{PlotError, entry_legend, font, png};
-use super::{Bench, Record};
+use super::runs::{PlotError, entry_legend, font, png};
+use flycrane_bench::families::{ALL, final_mw, groups, solved_by};
+use flycrane_bench::{Bench, Record};
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 

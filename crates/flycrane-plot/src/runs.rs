@@ -4,7 +4,7 @@
 //! on a machine with no system fonts), encoded as PNG. No file I/O here.
 
 use super::axes::{Axis, draw_legend_beside, draw_limit, draw_mesh, number, split_for_legend};
-use super::{Entry, PROFILE_STEPS, RangeLimits, Record, envelope};
+use flycrane_bench::{Entry, PROFILE_STEPS, RangeLimits, Record, envelope};
 use plotters::prelude::*;
 use plotters::style::FontStyle;
 use std::sync::Once;
@@ -102,7 +102,7 @@ fn draw_convergence(
             .map(|k| start * (end / start).powf(k as f64 / (CONVERGENCE_POINTS - 1) as f64))
             .collect();
         let lines = (0..entries.len())
-            .map(|e| super::anytime::convergence(records, s, e, &times))
+            .map(|e| flycrane_bench::anytime::convergence(records, s, e, &times))
             .collect();
         (times, lines)
     };

@@ -6,7 +6,7 @@
 use super::axes::{
     AxesChart, Axis, draw_legend_beside, draw_limit, draw_mesh, number, split_for_legend,
 };
-use super::plot::{COLOURS, PlotError, font, png};
+use super::runs::{COLOURS, PlotError, font, png};
 use flycrane_core::flight::{Bound, Sample, Stretch};
 use flycrane_core::scene::Scene;
 use plotters::prelude::*;
