@@ -3,6 +3,12 @@
 //! and its CSV row, one write each; target ≤ 1 ms), and reading back a folder of 1,000 runs
 //! as `--resume` and `bench merge` do.
 
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "a test or a benchmark: a failure should stop it, naming what failed"
+)]
+
 use criterion::{Criterion, criterion_group, criterion_main};
 use flycrane::bench::definition::FORMAT;
 use flycrane::bench::store::{self, Folder};

@@ -20,6 +20,12 @@
 //!     target/release/deps/expansion_instructions-* nearest 18
 //! ```
 
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "a test or a benchmark: a failure should stop it, naming what failed"
+)]
+
 #[path = "support/free_flycrane.rs"]
 mod free_flycrane;
 

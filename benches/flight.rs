@@ -8,6 +8,12 @@
 //! - `sample_1khz/rescue_13_waypoints`: the same flight sampled every millisecond (what the
 //!   report and the polynomials' check read).
 
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "a test or a benchmark: a failure should stop it, naming what failed"
+)]
+
 use criterion::{Criterion, criterion_group, criterion_main};
 use flycrane::flight::Schedule;
 use flycrane::kinds::FlyCraneProblem;

@@ -10,6 +10,12 @@
 //!   thread, from the numbers; `benches/python_bindings.py` times the same rows through
 //!   Python (docs/performance.md §Python).
 
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "a test or a benchmark: a failure should stop it, naming what failed"
+)]
+
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use flycrane::kinds::FlyCraneProblem;
 use flycrane::model::{Configuration, CraneState};

@@ -10,6 +10,12 @@
 //! (k-nearest query, edge costs at the edge resolution, subtree updates): the optimal
 //! planners' overhead beside T-RRT's.
 
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "a test or a benchmark: a failure should stop it, naming what failed"
+)]
+
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use flycrane::planner::nearest::{NearestIndex, NearestStrategy};
 use flycrane::planner::{Algorithm, Params, Planner, TreePlanner};

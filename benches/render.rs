@@ -7,6 +7,12 @@
 //! landscape (a 192-cell grid, contours, walls) with a 20,000-edge tree on it, a path, the
 //! step markers and the overlay.
 
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "a test or a benchmark: a failure should stop it, naming what failed"
+)]
+
 use criterion::{Criterion, criterion_group, criterion_main};
 use flycrane::render::lines::TreeBuffer;
 use flycrane::render::{Headless, TreeLines, TreeSegment};

@@ -3,6 +3,12 @@
 //! ≤ 100 ms on two cores) and with collision checks (opt-in), over two angle axes and over
 //! the position axes where the obstacles stand.
 
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "a test or a benchmark: a failure should stop it, naming what failed"
+)]
+
 use criterion::{Criterion, criterion_group, criterion_main};
 use flycrane::cost_slice::{Coordinate, CostSlice, SliceRequest};
 use flycrane::scene;

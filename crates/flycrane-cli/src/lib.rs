@@ -148,6 +148,7 @@ enum Command {
     Suite(suite::SuiteArgs),
 }
 
+/// `view`'s flags (also the program's own, without a subcommand), as the frontend takes them.
 #[derive(clap::Args)]
 pub struct ViewArgs {
     /// Scene file (TOML); the built-in Rescue scene if omitted.
@@ -226,6 +227,7 @@ pub struct ViewArgs {
     /// With --path: play back a path planned on another scene (its scene_hash differs).
     #[arg(long, requires = "path")]
     pub force: bool,
+    /// The planner's parameters (`--set`, `--NAME`, `--paper`, `--trees`).
     #[command(flatten)]
     pub tuning: TuningArgs,
 }
@@ -389,6 +391,7 @@ pub fn point3(text: &str) -> Result<[f32; 3], String> {
     }
 }
 
+/// A film's or a timed window's camera (`--camera`).
 #[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum CameraArg {
     /// The scene's own view, fixed.
@@ -483,6 +486,7 @@ impl ViewArgs {
     }
 }
 
+/// The smoothing after planning (`--smooth`).
 #[derive(Clone, Copy, clap::ValueEnum)]
 pub enum SmoothArg {
     /// The planner's own: by length after RRT and T-RRT, by cost after an anytime planner.

@@ -1,6 +1,12 @@
 //! The planning core's integration tests, in one binary (one link instead of one per file):
 //! each module tests one thing, named for it. They use the core's public API alone.
 
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "a test or a benchmark: a failure should stop it, naming what failed"
+)]
+
 mod common;
 
 mod collision;
