@@ -12,13 +12,13 @@ use crate::planner::metrics::{arc_lengths, path_metrics, point_at};
 use crate::planner::parameters::Settings;
 use crate::planner::{Control, Expansion, Outcome, Planner, Smoothing};
 use crate::planners::PlannerId;
-use crate::planning::Job;
+use crate::planning::{Job, SceneName, check_scene, read_path};
 use crate::problem::{Problem, StateOf};
 use crate::render::compare::render_side_by_side;
 use crate::render::{FrameDesc, Headless};
 use crate::views::{self, Drawn, Moment, TreeSegments, View, ViewVisit};
 use anyhow::{Result, anyhow, bail};
-use flycrane_cli::{ViewArgs, load_any_scene};
+use flycrane_cli::{ViewArgs, view_scene};
 use std::process::ExitCode;
 use std::sync::Arc;
 use std::time::Instant;
@@ -47,7 +47,7 @@ set); render a picture instead with --render OUT.png, or run under a virtual dis
         // Fail before opening the window; nothing is created.
         Output::check(path, "--screenshot")?;
     }
-    let scene = load_any_scene(args.scene.as_deref())?;
+    let scene = view_scene(args.scene.as_deref(), args.path.as_deref())?;
     // The flags fail here, on any settings, so that the viewer's own can take them as given.
     tune(args, Settings::default())?;
     let mut viewer = Viewer::for_scene_with(scene, args.planner, args.seed, |s| {
@@ -158,7 +158,7 @@ pub fn view(args: &ViewArgs) -> Result<ExitCode> {
         return window(args);
     };
     let out = Output::check(out_path, "--render")?;
-    let scene = load_any_scene(args.scene.as_deref())?;
+    let scene = view_scene(args.scene.as_deref(), args.path.as_deref())?;
     views::dispatch(scene, Render { args, out })?
 }
 
@@ -195,9 +195,20 @@ impl ViewVisit for Render<'_> {
 
     fn visit<K: View>(self, problem: Drawn<K>) -> Result<ExitCode> {
         let args = self.args;
+        let given = args
+            .path
+            .as_deref()
+            .map(|file| given_path(problem.problem(), file, args.force))
+            .transpose()?;
         let (job, mut headless) = headless_job(problem.problem(), args)?;
         png_only(self.out.path())?;
-        let (image, summary) = render(&problem, &job, args, &mut headless)?;
+        let (image, summary) = match given {
+            Some((file, path)) => {
+                let run = pictured_path(&problem, &job, file, path);
+                render_runs(&problem, args, &mut headless, vec![run])?
+            }
+            None => render(&problem, &job, args, &mut headless)?,
+        };
         let mut png = Vec::new();
         image
             .write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)
@@ -358,6 +369,53 @@ fn plan_for_picture<D: View>(
     })
 }
 
+/// `--path FILE` read for a picture, checked against the scene (`--force` to draw another
+/// scene's): its name as given and its waypoints.
+fn given_path<P: Problem>(
+    problem: &P,
+    file: &std::path::Path,
+    force: bool,
+) -> Result<(String, Vec<StateOf<P>>)> {
+    let text = std::fs::read_to_string(file)
+        .map_err(|e| anyhow!("argument --path: cannot read {}: {e}", file.display()))?;
+    flycrane_cli::path_scene_checked(
+        check_scene(problem, &text, force),
+        &SceneName::of(problem),
+        file,
+        "argument --path: ",
+    )?;
+    let path = read_path(problem, &text)
+        .map_err(|e| anyhow!("argument --path: {}: {e}", file.display()))?;
+    Ok((file.display().to_string(), path))
+}
+
+/// A given path as a picture shows it: the path as it is, no tree, the configuration half
+/// way along drawn solid, its metrics in the status lines.
+fn pictured_path<D: View>(
+    domain: &Drawn<D>,
+    job: &Job,
+    file: String,
+    path: Vec<StateOf<D>>,
+) -> Pictured<StateOf<D>> {
+    let space = domain.space();
+    let arc = arc_lengths(space, &path);
+    let half = arc.last().copied().unwrap_or(0.0) * 0.5;
+    let shown = point_at(space, &path, &arc, half).1;
+    let m = path_metrics(space, &path, job.settings.params.edge_resolution);
+    let result = format!("path of {} waypoints from {file}", path.len());
+    Pictured {
+        algorithm: job.planner,
+        tree: TreeSegments::new(1),
+        status: vec![
+            result.clone(),
+            format!("MW {:.3e}, maxC {:.3e}", m.mechanical_work, m.max_cost),
+        ],
+        summary: result,
+        shown,
+        path: Some(path),
+    }
+}
+
 /// Plans on `domain` and draws the final frame (with `--compare`, `--versus`'s beside the planner's, the
 /// two trees on one cost scale); returns the picture and a summary line.
 fn render<D: View>(
@@ -371,6 +429,17 @@ fn render<D: View>(
     for (k, a) in algorithms.into_iter().enumerate() {
         runs.push(plan_for_picture(domain, (job, args), a, k as u64 + 1)?);
     }
+    render_runs(domain, args, headless, runs)
+}
+
+/// Draws the final frame of `runs` (one, or two side by side, their trees on one cost
+/// scale); returns the picture and a summary line.
+fn render_runs<D: View>(
+    domain: &Drawn<D>,
+    args: &ViewArgs,
+    headless: &mut Headless,
+    mut runs: Vec<Pictured<StateOf<D>>>,
+) -> Result<(image::RgbaImage, String)> {
     {
         let mut trees: Vec<_> = runs.iter_mut().map(|r| &mut r.tree).collect();
         picture::robust_colours(&mut trees);

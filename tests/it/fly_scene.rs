@@ -212,3 +212,48 @@ fn the_viewer_checks_a_path_against_its_scene() {
         Some(SceneCheck::Unrecorded)
     );
 }
+
+#[test]
+fn view_path_render_draws_the_file_s_path_on_the_scene_it_names() {
+    if crate::common::gpu_or_skip().is_none() {
+        return;
+    }
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let (slot, json) = plan(Some("scenes/slot.toml"), dir.path(), "slot.json");
+    let (other, _) = plan(None, dir.path(), "rescue.json");
+    let waypoints = serde_json::from_str::<serde_json::Value>(&json).expect("JSON")["waypoints"]
+        .as_array()
+        .map_or(0, Vec::len);
+    let picture = |scene: Option<&str>, path: &str, name: &str| {
+        let png = dir.path().join(name).display().to_string();
+        let mut args = vec!["view"];
+        args.extend(scene);
+        args.extend(["--path", path, "--width", "480", "--height", "270"]);
+        args.extend(["--render", &png]);
+        (run(&args), png)
+    };
+    // Without SCENE, the path's own scene; the file's waypoints as they are.
+    let (r, a) = picture(None, &slot, "a.png");
+    assert!(r.status.success(), "{}", describe(&r));
+    let said = text(&r.stderr);
+    assert!(
+        said.contains(&format!("path of {waypoints} waypoints from {slot}")),
+        "{said}"
+    );
+    // The same file draws the same picture; another path, another picture.
+    let (r, b) = picture(Some("scenes/slot.toml"), &slot, "b.png");
+    assert!(r.status.success(), "{}", describe(&r));
+    let pixels = |png: &str| image::open(png).expect("a PNG").to_rgb8();
+    assert_eq!(pixels(&a), pixels(&b), "one path, one picture");
+    let (r, _) = picture(Some("scenes/slot.toml"), &other, "c.png");
+    assert_eq!(
+        r.status.code(),
+        Some(2),
+        "another scene's path: {}",
+        describe(&r)
+    );
+    assert!(text(&r.stderr).contains("--force"), "{}", describe(&r));
+    let (r, c) = picture(None, &other, "c.png");
+    assert!(r.status.success(), "{}", describe(&r));
+    assert_ne!(pixels(&a), pixels(&c));
+}

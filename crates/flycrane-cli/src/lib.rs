@@ -32,7 +32,7 @@ pub use fly::FilmOptions;
 pub use flycrane_core::planners::register;
 pub use frontend::{Frontend, Headless};
 use scenes::with_scene;
-pub use scenes::{ends_valid, load_any_scene, path_scene_checked};
+pub use scenes::{ends_valid, load_any_scene, named_scene, path_scene_checked, view_scene};
 pub use tuning::TuningArgs;
 
 #[derive(Parser)]
@@ -220,9 +220,10 @@ pub struct ViewArgs {
     /// With --compare: the planner on the left.
     #[arg(long, value_parser = planner_names(), default_value = "rrt", requires = "compare")]
     pub versus: PlannerId,
-    /// Play back this path JSON (`plan --out`'s, or saved by the viewer) in the window; the
-    /// planner waits for Run.
-    #[arg(long, value_name = "PATH.json", conflicts_with = "render")]
+    /// Play back this path JSON (`plan --out`'s, or saved by the viewer or Python) in the
+    /// window, the planner waiting for Run; with --render, draw this path as it is (no
+    /// planning, no smoothing, no tree).
+    #[arg(long, value_name = "PATH.json", conflicts_with = "compare")]
     pub path: Option<PathBuf>,
     /// With --path: play back a path planned on another scene (its scene_hash differs).
     #[arg(long, requires = "path")]

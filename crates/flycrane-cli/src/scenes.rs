@@ -4,9 +4,9 @@
 
 use anyhow::{Context, Result, anyhow, bail};
 use flycrane_core::kinds::{self, SceneFile, Visit};
-use flycrane_core::planning::{PathFileError, SceneCheck, SceneName};
+use flycrane_core::planning::{PathFileError, RecordedScene, SceneCheck, SceneName};
 use flycrane_core::problem::Problem;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// An error naming what makes the problem's start or goal invalid, if either is, and the
 /// command that says more (`flycrane check`, docs/usage.md).
@@ -81,4 +81,41 @@ pub fn path_scene_checked(
         )),
         Err(e) => Err(anyhow!("{what}{file}: {e}")),
     }
+}
+
+/// The scene file the path JSON at `path` names (`None`: a scene built into the binary, or
+/// a path JSON from before `scene_file`): an error naming it where it cannot be read, with the
+/// `command` line that names the scene instead.
+pub fn named_scene(
+    recorded: &RecordedScene,
+    path: &Path,
+    command: &str,
+) -> Result<Option<PathBuf>> {
+    let Some(file) = recorded.name().and_then(|s| s.file) else {
+        return Ok(None);
+    };
+    if let Err(e) = std::fs::metadata(&file) {
+        bail!(
+            "{}: the path was planned on scene \"{}\" from {file}, which cannot be read ({e}); \
+             name the scene: flycrane {command} SCENE {}",
+            path.display(),
+            recorded.scene.as_deref().unwrap_or_default(),
+            path.display()
+        );
+    }
+    Ok(Some(PathBuf::from(file)))
+}
+
+/// The scene `view` opens: SCENE where given, else the one `--path`'s JSON names, else the
+/// built-in; an error naming `--path` where its file cannot be read or parsed.
+pub fn view_scene(scene: Option<&Path>, path: Option<&Path>) -> Result<SceneFile> {
+    if let (None, Some(path)) = (scene, path) {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| anyhow!("argument --path: cannot read {}: {e}", path.display()))?;
+        let recorded = RecordedScene::of(&text)
+            .map_err(|e| anyhow!("argument --path: {}: {e}", path.display()))?;
+        let file = named_scene(&recorded, path, "view --path PATH.json")?;
+        return load_any_scene(file.as_deref());
+    }
+    load_any_scene(scene)
 }

@@ -159,7 +159,7 @@ pub fn fly(args: &FlyArgs, frontend: &dyn Frontend) -> Result<ExitCode> {
     let recorded = RecordedScene::of(&text).map_err(|e| anyhow!("{}: {e}", args.path.display()))?;
     let file = match &args.scene {
         Some(scene) => Some(scene.clone()),
-        None => named_scene(&recorded, &args.path)?,
+        None => crate::scenes::named_scene(&recorded, &args.path, "fly")?,
     };
     let SceneFile::FlyCrane(scene) = super::load_any_scene(file.as_deref())? else {
         bail!(
@@ -240,24 +240,6 @@ pub fn fly(args: &FlyArgs, frontend: &dyn Frontend) -> Result<ExitCode> {
         }
     }
     Ok(ExitCode::SUCCESS)
-}
-
-/// The scene file the path JSON `path` names (`None`: the built-in Rescue scene): an error
-/// naming it where it cannot be read.
-fn named_scene(recorded: &RecordedScene, path: &Path) -> Result<Option<PathBuf>> {
-    let Some(file) = recorded.name().and_then(|s| s.file) else {
-        return Ok(None);
-    };
-    if let Err(e) = std::fs::metadata(&file) {
-        bail!(
-            "{}: the path was planned on scene \"{}\" from {file}, which cannot be read ({e}); \
-             name the scene: flycrane fly SCENE {}",
-            path.display(),
-            recorded.scene.as_deref().unwrap_or_default(),
-            path.display()
-        );
-    }
-    Ok(Some(PathBuf::from(file)))
 }
 
 /// The summary `fly` prints.
