@@ -19,20 +19,19 @@
 //! path. It reads the edge resolution and the limits, and neither δ nor the goal bias: the
 //! tools say so when they are given. The roadmap's nodes are one tree without parents
 //! (`Tree::push_unlinked`) and its edges are `Link`s, which every view draws as it draws a
-//! tree's edges.
+//! tree's edges. It knows no path cost, so it gives none: a feasibility planner implements only
+//! what it has (its path; the tools measure it).
 
 use flycrane_core::planner::parameters::{Parameter, Readers, declared};
-use flycrane_core::planner::path_cost::path_cost;
 use flycrane_core::planner::registration::{PlannerDef, PlannerInfo};
 use flycrane_core::planner::{
-    Added, Counters, Expansion, Improvement, Link, Params, Planner, Space, StartError, Tree,
+    Added, Counters, Expansion, Link, Params, Planner, Space, StartError, Tree,
 };
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 use std::process::ExitCode;
-use std::time::Instant;
 
 /// The parameters PRM\* declares of its own: every tool takes them by these names.
 static PRM_PARAMETERS: [Parameter; 2] = [
@@ -80,8 +79,6 @@ struct Prm<S: Space> {
     scratch: Vec<f64>,
     found: Vec<(f64, u32)>,
     path: Option<Vec<S::State>>,
-    progress: Vec<Improvement>,
-    made: Instant,
 }
 
 impl<S: Space> Prm<S> {
@@ -112,8 +109,6 @@ impl<S: Space> Prm<S> {
             scratch,
             found: Vec::new(),
             path: None,
-            progress: Vec::new(),
-            made: Instant::now(),
         };
         prm.connect(1);
         prm.solve_if_joined();
@@ -181,19 +176,8 @@ impl<S: Space> Prm<S> {
         let Some(nodes) = self.shortest(0, 1) else {
             return false;
         };
-        let path: Vec<S::State> = nodes
-            .iter()
-            .map(|&i| self.roadmap[0].node(i).state.clone())
-            .collect();
-        let resolution = self.params.edge_resolution;
-        let cost = path_cost(&self.space, &path, resolution, self.params.length_weight);
-        self.progress.push(Improvement {
-            time_s: self.made.elapsed().as_secs_f64(),
-            expansions: self.counters.expansions,
-            nodes: self.roadmap[0].len(),
-            cost: cost.unwrap_or(f64::INFINITY),
-        });
-        self.path = Some(path);
+        let path = nodes.iter().map(|&i| self.roadmap[0].node(i).state.clone());
+        self.path = Some(path.collect());
         true
     }
 
@@ -261,10 +245,8 @@ impl<S: Space> Planner<S> for Prm<S> {
     }
 
     fn step(&mut self) -> Expansion {
+        // (The tools never step a finished planner.)
         self.added.clear();
-        if self.path.is_some() {
-            return Expansion::AlreadySolved;
-        }
         self.counters.expansions += 1;
         let q = self.space.sample(&mut self.rng);
         let Some(cost) = self.space.cost(&q) else {
@@ -301,14 +283,6 @@ impl<S: Space> Planner<S> for Prm<S> {
 
     fn counters(&self) -> &Counters {
         &self.counters
-    }
-
-    fn best_cost(&self) -> Option<f64> {
-        self.path.as_ref().and(self.progress.last().map(|i| i.cost))
-    }
-
-    fn progress(&self) -> &[Improvement] {
-        &self.progress
     }
 
     fn trees(&self) -> &[Tree<S::State>] {

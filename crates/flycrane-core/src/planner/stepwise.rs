@@ -3,10 +3,10 @@
 //! `--record`). No layer above names a concrete planner type: they hold a
 //! `Box<dyn Planner<S>>` (docs/decisions/0010-planner-trait.md says why a trait object).
 //!
-//! A planner must step and say whether, and by which path, it has solved the problem; the
-//! rest has defaults for a planner that lacks a part: no tree to draw (the viewer draws
-//! none), no temperature, no trace, no improvements after the first path, no live parameter
-//! changes. RRT, T-RRT, RRT*, T-RRT* and AT-RRT are one implementation,
+//! A planner must step and give its path once it has one; the rest has defaults for a
+//! planner that lacks a part: no cost (a feasibility planner), no tree to draw (the viewer
+//! draws none), no roadmap links, no temperature, no trace, no improvements after the first
+//! path, no live parameter changes. RRT, T-RRT, RRT*, T-RRT* and AT-RRT are one implementation,
 //! [`TreePlanner`](super::trrt::TreePlanner).
 
 use super::observer::{Control, Limits, Observer, Outcome};
@@ -24,7 +24,9 @@ pub trait Planner<S: Space>: Send {
     /// The parameters it was made with (with the live changes since).
     fn params(&self) -> &Params;
 
-    /// One iteration of its main loop; a planner that has finished does nothing and says
+    /// One iteration of its main loop. The tools never step a planner that is finished
+    /// ([`Planner::is_finished`]: `run`, the worker and the race check first), so a planner
+    /// need not guard against it; one stepped all the same may say
     /// [`Expansion::AlreadySolved`].
     fn step(&mut self) -> Expansion;
 
@@ -35,9 +37,9 @@ pub trait Planner<S: Space>: Send {
     /// refuse counts one).
     fn counters(&self) -> &Counters;
 
-    /// True once it has a path.
+    /// True once it has a path (by default: once it has a best cost, or else a path).
     fn is_solved(&self) -> bool {
-        self.best_cost().is_some()
+        self.best_cost().is_some() || self.path().is_some()
     }
 
     /// True when stepping on can change nothing (a planner that stops at its first path:
@@ -47,8 +49,12 @@ pub trait Planner<S: Space>: Send {
     }
 
     /// The best path's cost (docs/design.md §Path cost), once it has a path; what the anytime
-    /// table, `target_cost` and the progress lines read.
-    fn best_cost(&self) -> Option<f64>;
+    /// table, `target_cost` and the progress lines read. By default none: a feasibility
+    /// planner, which knows no cost, implements only [`Planner::path`] (the tools measure the
+    /// path they are given: its MW, maxC and length).
+    fn best_cost(&self) -> Option<f64> {
+        None
+    }
 
     /// Each fall of the best path's cost, the first path's included (none by default).
     fn progress(&self) -> &[Improvement] {
