@@ -7,7 +7,7 @@
 use crate::planner::Planner;
 use crate::render::FrameDesc;
 use crate::views::{Drawn, Framing, NamedView, TreeSegments, View};
-use flycrane_cli::{ViewArg, ViewArgs};
+use flycrane_cli::{OverlayArg, ViewArg, ViewArgs};
 use glam::Vec3;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::time::{Duration, Instant};
@@ -112,7 +112,8 @@ pub fn robust_colours(trees: &mut [&mut TreeSegments]) {
 }
 
 /// `frame` as a picture shows it: the tree faint and thin beneath a path (as `--tree` says),
-/// what would hide `focus` see-through, and the colour bar saying its range is robust.
+/// what would hide `focus` see-through, the overlay as `--overlay` says, and the colour bar
+/// saying its range is robust.
 pub fn finish<D: View>(
     args: &ViewArgs,
     domain: &Drawn<D>,
@@ -122,6 +123,16 @@ pub fn finish<D: View>(
 ) {
     super::tree_style(args.tree).apply(frame, has_path);
     domain.reveal(frame, focus);
+    match args.overlay {
+        OverlayArg::Full => {}
+        OverlayArg::Minimal => {
+            if let Some(overlay) = &mut frame.overlay {
+                overlay.title.clear();
+                overlay.lines.clear();
+            }
+        }
+        OverlayArg::None => frame.overlay = None,
+    }
     if let Some(overlay) = &mut frame.overlay {
         for bar in overlay
             .color_bars

@@ -134,3 +134,50 @@ fn an_anytime_planner_stops_once_its_picture_has_a_path() {
     assert!(took < 30.0, "stopped after {took:.1} s: {err}");
     assert!(err.contains("best path"), "{err}");
 }
+
+#[test]
+fn the_overlay_is_full_minimal_or_none() {
+    if common::gpu_or_skip().is_none() {
+        return;
+    }
+    let dir = tempfile::tempdir().expect("a folder");
+    let picture = |overlay: &str| {
+        let out = dir.path().join(format!("{overlay}.png"));
+        let path = out.to_string_lossy().into_owned();
+        let r = render(&[
+            "view",
+            "--render",
+            &path,
+            "--width",
+            "480",
+            "--height",
+            "270",
+            "--iterations",
+            "300",
+            "--overlay",
+            overlay,
+        ]);
+        assert_eq!(
+            r.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&r.stderr)
+        );
+        image::open(&out).expect("a picture").to_rgba8()
+    };
+    let (full, minimal, none) = (picture("full"), picture("minimal"), picture("none"));
+    // The overlay's panel: the colour just inside its top-left corner in the full picture.
+    let panel = *full.get_pixel(20, 20);
+    let count = |p: &image::RgbaImage| p.pixels().filter(|&&q| q == panel).count();
+    let (f, m, n) = (count(&full), count(&minimal), count(&none));
+    assert!(
+        f > m && m > n,
+        "panel pixels: full {f}, minimal {m}, none {n}"
+    );
+    assert!(n * 20 < f, "no panel without an overlay: {n} of {f}");
+    assert_ne!(none, minimal);
+    // Beyond the panel, the same picture.
+    let (w, h) = full.dimensions();
+    let corner = |p: &image::RgbaImage| *p.get_pixel(w - 5, h - 5);
+    assert_eq!(corner(&full), corner(&none));
+}

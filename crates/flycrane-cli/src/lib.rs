@@ -199,6 +199,11 @@ pub struct ViewArgs {
     /// view's eye).
     #[arg(long, value_name = "X,Y,Z", value_parser = point3, allow_hyphen_values = true)]
     pub look_at: Option<[f32; 3]>,
+    /// With --render or --record: the text and legends over the picture (full: the scene's
+    /// name, the run's lines and the legends; minimal: the legends alone; none: the 3-D view
+    /// alone, for a figure captioned elsewhere).
+    #[arg(long, value_enum, default_value = "full")]
+    pub overlay: OverlayArg,
     /// The tree, in the window and with --render or --record (auto: faint and thin beneath
     /// the path once there is one, full before).
     #[arg(long, value_enum, default_value = "auto")]
@@ -362,6 +367,17 @@ pub enum ViewArg {
     Side,
     /// From straight above.
     Top,
+}
+
+/// What a picture draws over the 3-D view (`--overlay`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum OverlayArg {
+    /// The scene's name, the run's lines (planner, nodes, result) and the legends.
+    Full,
+    /// The legends alone: the colour bars and the swatches.
+    Minimal,
+    /// Nothing: the 3-D view alone.
+    None,
 }
 
 /// How a picture draws the tree.
