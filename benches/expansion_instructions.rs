@@ -96,7 +96,8 @@ fn main() {
         goal_bias: 0.0,
         ..Params::default()
     };
-    let mut planner = free_flycrane::grown(&space, params, false);
+    let mut planner =
+        free_flycrane::grown(&space, (flycrane::planner::Algorithm::Trrt, params), false);
     let t = Instant::now();
     expansions(&mut planner, 3_000);
     println!(

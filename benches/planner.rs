@@ -85,14 +85,13 @@ fn overhead(c: &mut Criterion) {
     ] {
         for &strategy in strategies {
             let params = Params {
-                algorithm,
                 bidirectional: false,
                 step,
                 goal_bias: 0.0,
                 nearest: strategy,
                 ..Params::default()
             };
-            let grown = || free_flycrane::grown(&space, params, tracing);
+            let grown = || free_flycrane::grown(&space, (algorithm, params), tracing);
             let mut planner = grown();
             // Time steps in a tree of 10,000–11,100 nodes: regrown when it passes 11,000.
             group.bench_function(format!("{label}/{strategy:?}"), |b| {
@@ -112,7 +111,13 @@ fn overhead(c: &mut Criterion) {
         goal_bias: 0.0,
         ..Params::default()
     };
-    let grown = || -> Box<dyn Planner<_>> { Box::new(free_flycrane::grown(&space, params, false)) };
+    let grown = || -> Box<dyn Planner<_>> {
+        Box::new(free_flycrane::grown(
+            &space,
+            (Algorithm::Trrt, params),
+            false,
+        ))
+    };
     let mut planner = grown();
     group.bench_function("trrt_as_planner/Buckets", |b| {
         b.iter_custom(|iters| {

@@ -1,7 +1,7 @@
 //! What the planner benches share: FlyCrane embeddings, and a space over them whose own costs
 //! are next to nothing, so that what is measured is the planner.
 
-use flycrane::planner::{Params, Space, TreePlanner};
+use flycrane::planner::{Algorithm, Params, Space, TreePlanner};
 use flycrane::spaces::FlyCraneSpace;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -84,12 +84,12 @@ impl Space for FreeFlyCrane {
 /// that it grows without end.
 pub fn grown(
     space: &Arc<FreeFlyCrane>,
-    params: Params,
+    (algorithm, params): (Algorithm, Params),
     tracing: bool,
 ) -> TreePlanner<Arc<FreeFlyCrane>> {
     let (start, goal) = (space.pool[0], space.pool[1].map(|x| x + 100.0));
-    let mut p =
-        TreePlanner::new(space.clone(), start, goal, params, 3).expect("valid start and goal");
+    let mut p = TreePlanner::new(space.clone(), start, goal, (algorithm, params), 3)
+        .expect("valid start and goal");
     p.set_tracing(tracing);
     while p.nodes() < 10_000 {
         p.step();

@@ -955,6 +955,7 @@ fn ctrl_c_during_an_anytime_plan_writes_the_best_path_so_far() {
         .current_dir(manifest_dir())
         .args([
             "plan",
+            "scenes/open.toml",
             "--planner",
             "rrtstar",
             "--max-time",
@@ -967,7 +968,8 @@ fn ctrl_c_during_an_anytime_plan_writes_the_best_path_so_far() {
         .stderr(std::process::Stdio::piped())
         .spawn()
         .expect("flycrane starts");
-    // Rescue's first RRT* path comes in well under a second; then the run only improves it.
+    // Open's first RRT* path comes in about a hundred expansions (25 ms on a quiet machine,
+    // so well within the 3 s on a loaded one); then the run only improves it.
     std::thread::sleep(std::time::Duration::from_secs(3));
     let sent = std::process::Command::new("kill")
         .args(["-INT", &child.id().to_string()])

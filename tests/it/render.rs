@@ -711,8 +711,14 @@ fn tree_segments_grow_with_the_planner_trees() {
         3,
     );
     let space = flycrane::spaces::FlyCraneSpace::new(&scene);
-    let mut planner =
-        TreePlanner::new(space, scene.start, scene.goal, job.settings.params, 3).expect("valid");
+    let mut planner = TreePlanner::new(
+        space,
+        scene.start,
+        scene.goal,
+        (flycrane::planner::Algorithm::Trrt, job.settings.params),
+        3,
+    )
+    .expect("valid");
     let mut tree = TreeSegments::new(1);
     let mut limits = job.settings.limits();
     limits.max_expansions = Some(100);

@@ -100,13 +100,13 @@ struct Plan {
 
 fn plan(builder: &CostMapFrameBuilder, algorithm: Algorithm, tree_id: u64) -> Plan {
     let params = Params {
-        algorithm,
         bidirectional: false,
         step: 0.35,
         edge_resolution: 0.05,
         ..Params::default()
     };
-    let mut planner = TreePlanner::new(map(), START, GOAL, params, 4).expect("a valid start");
+    let mut planner =
+        TreePlanner::new(map(), START, GOAL, (algorithm, params), 4).expect("a valid start");
     while !planner.is_solved() {
         planner.step();
         assert!(

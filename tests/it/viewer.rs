@@ -45,7 +45,7 @@ fn into_fc(app: App) -> ViewerState<FlyCraneProblem> {
 
 fn harness(app: App) -> Harness<'static, App> {
     let mut h = Harness::builder()
-        .with_size(egui::vec2(320.0, 900.0))
+        .with_size(egui::vec2(320.0, 1100.0))
         .build_ui_state(
             |ui, (view, state): &mut App| {
                 view.controls_ui(ui, state);
@@ -202,7 +202,6 @@ fn choosing_rrt_resets_onto_a_new_planner() {
     assert_eq!(state.algorithm(), Algorithm::Rrt);
     assert_eq!(state.nodes_drawn(), 2);
     let planner = state.into_planner().expect("the planner");
-    assert_eq!(planner.params().algorithm, Algorithm::Rrt);
     assert_eq!(planner.expansions(), 0);
 }
 

@@ -103,12 +103,7 @@ impl PlannerDef for BuiltIn {
     }
 
     fn report_name(&self, params: &Params) -> String {
-        Params {
-            algorithm: self.0,
-            ..*params
-        }
-        .effective()
-        .planner_name()
+        self.0.report_name(&self.0.effective(*params))
     }
 
     fn make<S: Space + 'static>(
@@ -119,12 +114,12 @@ impl PlannerDef for BuiltIn {
         params: Params,
         seed: u64,
     ) -> Result<Box<dyn Planner<S>>, StartError> {
-        let params = Params {
-            algorithm: self.0,
-            ..params
-        };
         Ok(Box::new(TreePlanner::new(
-            space, start, goal, params, seed,
+            space,
+            start,
+            goal,
+            (self.0, params),
+            seed,
         )?))
     }
 }

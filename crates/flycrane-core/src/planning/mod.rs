@@ -43,11 +43,8 @@ pub struct Job {
 impl Job {
     /// `settings` for `planner`, seeded, smoothed as the planner's default
     /// ([`Smoothing::default_for`]).
-    pub fn new(mut settings: Settings, planner: impl Into<PlannerId>, seed: u64) -> Self {
+    pub fn new(settings: Settings, planner: impl Into<PlannerId>, seed: u64) -> Self {
         let planner = planner.into();
-        if let Some(a) = planner.built_in() {
-            settings.params.algorithm = a;
-        }
         Self {
             planner,
             settings,
@@ -353,7 +350,9 @@ impl<W> PathReport<W> {
         let m = run.metrics;
         // As the planner ran them (RRT* grows one tree whatever was asked).
         let mut settings = job.settings;
-        settings.params = settings.params.effective();
+        if let Some(algorithm) = job.planner.built_in() {
+            settings.params = algorithm.effective(settings.params);
+        }
         let parameters = settings.to_json();
         Self {
             scene: scene.name.clone(),

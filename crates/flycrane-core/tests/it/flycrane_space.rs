@@ -87,10 +87,7 @@ fn rrt_crosses_the_open_street_on_valid_edges() {
     let start = Configuration::from_degrees([0.0, -5.5, 1.5], [0.0, 0.0, 90.0], [55.0; 3]);
     let goal = Configuration::from_degrees([-1.5, -5.0, 2.5], [0.0, 0.0, 60.0], [55.0; 3]);
     for algorithm in [Algorithm::Rrt] {
-        let params = Params {
-            algorithm,
-            ..Params::default()
-        };
+        let params = (algorithm, Params::default());
         let mut p = TreePlanner::new(space(), start, goal, params, 1).unwrap();
         while !p.is_solved() && p.expansions() < 50_000 {
             p.step();

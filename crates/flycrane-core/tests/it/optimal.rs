@@ -47,13 +47,17 @@ fn hills() -> flycrane_core::spaces::CostMap {
 }
 
 /// A planner on [`hills`] from (1, 5) to (9, 5).
-fn on_hills(params: Params, seed: u64) -> TreePlanner<flycrane_core::spaces::CostMap> {
-    TreePlanner::new(hills(), [1.0, 5.0], [9.0, 5.0], params, seed).expect("valid ends")
+fn on_hills(
+    algorithm: Algorithm,
+    params: Params,
+    seed: u64,
+) -> TreePlanner<flycrane_core::spaces::CostMap> {
+    TreePlanner::new(hills(), [1.0, 5.0], [9.0, 5.0], (algorithm, params), seed)
+        .expect("valid ends")
 }
 
-fn params(algorithm: Algorithm, step: f64, weight: f64) -> Params {
+fn params(step: f64, weight: f64) -> Params {
     Params {
-        algorithm,
         step,
         edge_resolution: step / 8.0,
         length_weight: weight,
@@ -106,9 +110,9 @@ fn costs_to_come_stay_consistent_after_every_rewire() {
             let what = format!("{algorithm:?} (two trees: {bidirectional}) seed {seed}");
             let p = Params {
                 bidirectional,
-                ..params(algorithm, 0.6, 1e-3)
+                ..params(0.6, 1e-3)
             };
-            let mut p = on_hills(p, seed);
+            let mut p = on_hills(algorithm, p, seed);
             let mut checked = 0;
             for k in 0..1500 {
                 p.step();
@@ -134,7 +138,7 @@ fn two_tree_t_rrt_star_rewires_its_goal_tree_by_cost_to_go_until_the_trees_meet(
             Ramp { wall: true },
             [0.1, 0.2],
             [0.9, 0.2],
-            params(Algorithm::TrrtStar, 0.05, 1e-2),
+            (Algorithm::TrrtStar, params(0.05, 1e-2)),
             seed,
         )
         .expect("valid ends");
@@ -171,7 +175,7 @@ fn two_tree_t_rrt_star_rewires_its_goal_tree_by_cost_to_go_until_the_trees_meet(
 #[test]
 fn the_best_cost_never_rises_and_is_the_paths_cost() {
     for algorithm in OPTIMAL {
-        let mut p = on_hills(params(algorithm, 0.6, 1e-3), 5);
+        let mut p = on_hills(algorithm, params(0.6, 1e-3), 5);
         let mut best = f64::INFINITY;
         for _ in 0..4000 {
             p.step();
@@ -210,7 +214,7 @@ fn the_best_cost_never_rises_and_is_the_paths_cost() {
 #[test]
 fn a_target_cost_stops_the_run_once_reached() {
     for algorithm in OPTIMAL {
-        let mut p = on_hills(params(algorithm, 0.6, 1e-3), 2);
+        let mut p = on_hills(algorithm, params(0.6, 1e-3), 2);
         let limits = Limits {
             max_expansions: Some(3000),
             ..Limits::default()
@@ -223,7 +227,7 @@ fn a_target_cost_stops_the_run_once_reached() {
         );
         let first = p.progress()[0].cost;
         let target = 0.5 * (first + p.best_cost().expect("solved"));
-        let mut again = on_hills(params(algorithm, 0.6, 1e-3), 2);
+        let mut again = on_hills(algorithm, params(0.6, 1e-3), 2);
         let limits = Limits {
             target_cost: Some(target),
             ..limits
@@ -255,10 +259,13 @@ fn mean_best_on_ramp(algorithm: Algorithm, n: u64, weight: f64, beta: f64) -> f6
                 Ramp { wall: false },
                 [0.1, 0.5],
                 [0.9, 0.5],
-                Params {
-                    path_optimisation: beta,
-                    ..params(algorithm, 0.1, weight)
-                },
+                (
+                    algorithm,
+                    Params {
+                        path_optimisation: beta,
+                        ..params(0.1, weight)
+                    },
+                ),
                 seed,
             )
             .expect("valid ends");
@@ -308,13 +315,12 @@ fn on_a_ramp_the_best_cost_approaches_the_closed_form_optimum() {
 #[test]
 fn at_rrt_is_one_tree_t_rrt_until_its_first_path() {
     for seed in 1..=4 {
-        let mut trrt = Params {
+        let trrt = Params {
             bidirectional: false,
-            ..params(Algorithm::Trrt, 0.6, 1e-3)
+            ..params(0.6, 1e-3)
         };
-        let mut t = on_hills(trrt, seed);
-        trrt.algorithm = Algorithm::AtRrt;
-        let mut a = on_hills(trrt, seed);
+        let mut t = on_hills(Algorithm::Trrt, trrt, seed);
+        let mut a = on_hills(Algorithm::AtRrt, trrt, seed);
         while !t.is_solved() {
             t.step();
             a.step();
@@ -333,11 +339,10 @@ fn at_rrt_is_one_tree_t_rrt_until_its_first_path() {
 #[test]
 fn two_tree_at_rrt_is_t_rrt_until_its_first_path_then_one_tree_improves_it() {
     for seed in 1..=4 {
-        let mut p = params(Algorithm::Trrt, 0.6, 1e-3);
+        let p = params(0.6, 1e-3);
         assert!(p.bidirectional, "two trees by default");
-        let mut t = on_hills(p, seed);
-        p.algorithm = Algorithm::AtRrt;
-        let mut a = on_hills(p, seed);
+        let mut t = on_hills(Algorithm::Trrt, p, seed);
+        let mut a = on_hills(Algorithm::AtRrt, p, seed);
         while !t.is_solved() {
             t.step();
             a.step();
@@ -373,7 +378,7 @@ fn the_same_seed_gives_the_same_run() {
                 Ramp { wall: true },
                 [0.1, 0.2],
                 [0.9, 0.2],
-                params(algorithm, 0.1, 1e-2),
+                (algorithm, params(0.1, 1e-2)),
                 seed,
             )
             .expect("valid ends");
@@ -392,7 +397,7 @@ fn the_same_seed_gives_the_same_run() {
 
 #[test]
 fn step_by_step_captions_tell_choose_parent_and_rewire() {
-    let mut p = on_hills(params(Algorithm::TrrtStar, 0.6, 1e-3), 1);
+    let mut p = on_hills(Algorithm::TrrtStar, params(0.6, 1e-3), 1);
     p.set_tracing(true);
     let (mut chose, mut rewired) = (false, false);
     for _ in 0..3000 {

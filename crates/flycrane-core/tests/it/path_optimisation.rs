@@ -108,15 +108,12 @@ fn optimised_paths_join_the_tree_and_the_best_cost_is_the_paths_recomputed() {
     let (space, [a, b]) = downhill();
     let space = std::sync::Arc::new(space);
     for algorithm in [Algorithm::RrtStar, Algorithm::TrrtStar, Algorithm::AtRrt] {
-        let mut params = Params {
-            algorithm,
-            ..Params::default()
-        };
+        let mut params = Params::default();
         // Uniform targets before the first path too: what is counted is what the path
         // optimisation does after it, from the first path these runs were written for.
         params.sampling.guided = 0.0;
-        let mut p =
-            TreePlanner::new(std::sync::Arc::clone(&space), a, b, params, 2).expect("valid ends");
+        let mut p = TreePlanner::new(std::sync::Arc::clone(&space), a, b, (algorithm, params), 2)
+            .expect("valid ends");
         for _ in 0..1500 {
             p.step();
         }
@@ -143,12 +140,11 @@ fn optimised_paths_join_the_tree_and_the_best_cost_is_the_paths_recomputed() {
 fn without_path_optimisation_the_published_planner_runs_and_says_so() {
     let (space, [a, b]) = downhill();
     let params = Params {
-        algorithm: Algorithm::AtRrt,
         path_optimisation: 0.0,
         ..Params::default()
     };
-    assert_eq!(params.planner_name(), "atrrt-published");
-    let mut p = TreePlanner::new(space, a, b, params, 2).expect("valid ends");
+    assert_eq!(Algorithm::AtRrt.report_name(&params), "atrrt-published");
+    let mut p = TreePlanner::new(space, a, b, (Algorithm::AtRrt, params), 2).expect("valid ends");
     for _ in 0..500 {
         p.step();
     }

@@ -38,18 +38,18 @@ pub(crate) fn map() -> CostMap {
 /// Both tree counts: the paper's one tree, then two.
 const TREES: [bool; 2] = [false, true];
 
-fn params(algorithm: Algorithm) -> Params {
+fn params(algorithm: Algorithm) -> (Algorithm, Params) {
     params_with(algorithm, true)
 }
 
-fn params_with(algorithm: Algorithm, bidirectional: bool) -> Params {
-    Params {
-        algorithm,
+fn params_with(algorithm: Algorithm, bidirectional: bool) -> (Algorithm, Params) {
+    let params = Params {
         bidirectional,
         step: 0.4,
         edge_resolution: 0.05,
         ..Params::default()
-    }
+    };
+    (algorithm, params)
 }
 
 fn solve_with(algorithm: Algorithm, bidirectional: bool, seed: u64) -> (Vec<[f64; 2]>, u64) {
@@ -256,7 +256,6 @@ fn set_params_changes_the_live_parameters_only() {
     changed.step = 0.25;
     changed.refinement_ratio = 0.3;
     changed.bidirectional = false;
-    changed.algorithm = Algorithm::Rrt;
     p.set_params(changed);
     let now = p.params();
     assert_eq!(
@@ -267,7 +266,6 @@ fn set_params_changes_the_live_parameters_only() {
         now.bidirectional,
         "the number of trees is fixed once running"
     );
-    assert_eq!(now.algorithm, Algorithm::Trrt);
 }
 
 #[test]
@@ -353,7 +351,7 @@ fn the_worker_runs_pauses_steps_takes_parameters_and_hands_the_planner_back() {
     );
     // Running grows the tree; a parameter change reaches the running planner.
     worker.send(Command::Run);
-    let mut changed = params(Algorithm::Trrt);
+    let (_, mut changed) = params(Algorithm::Trrt);
     changed.temperature_rate = 0.3;
     changed.step = 0.35;
     worker.send(Command::SetParams(changed));

@@ -80,7 +80,6 @@ const FAR_GOAL: Point = [10.0, 10.0];
 /// The paper's planner (one tree, deterministic test) with δ = 0.3, no goal bias and `T_init`.
 fn params(initial_temperature: f64) -> Params {
     Params {
-        algorithm: Algorithm::Trrt,
         bidirectional: false,
         step: STEP,
         edge_resolution: 0.01,
@@ -95,7 +94,8 @@ fn params(initial_temperature: f64) -> Params {
 }
 
 fn traced(space: Scripted, start: Point, goal: Point, params: Params) -> TreePlanner<Scripted> {
-    let mut p = TreePlanner::new(space, start, goal, params, 7).expect("valid start and goal");
+    let mut p = TreePlanner::new(space, start, goal, (Algorithm::Trrt, params), 7)
+        .expect("valid start and goal");
     p.set_tracing(true);
     p
 }
@@ -471,10 +471,17 @@ fn tracing_changes_nothing_the_planner_does_and_off_records_nothing() {
     for bidirectional in [false, true] {
         let params = Params {
             bidirectional,
-            ..Params::paper(Algorithm::Trrt)
+            ..Params::paper()
         };
         let run = |tracing: bool| {
-            let mut p = TreePlanner::new(hilly(), [1.0, 5.0], [9.0, 5.0], params, 11).unwrap();
+            let mut p = TreePlanner::new(
+                hilly(),
+                [1.0, 5.0],
+                [9.0, 5.0],
+                (Algorithm::Trrt, params),
+                11,
+            )
+            .unwrap();
             p.set_tracing(tracing);
             let mut traces = 0;
             for _ in 0..400 {
@@ -504,7 +511,7 @@ fn every_traced_step_agrees_with_the_planners_counters() {
         hilly(),
         [1.0, 5.0],
         [9.0, 5.0],
-        Params::paper(Algorithm::Trrt),
+        (Algorithm::Trrt, Params::paper()),
         5,
     )
     .unwrap();
@@ -535,7 +542,14 @@ fn every_traced_step_agrees_with_the_planners_counters() {
 #[test]
 fn the_worker_sends_the_trace_of_a_single_step() {
     let space = Scripted::new(vec![[0.0, 1.0]], |p| 2.0 + p[1]);
-    let planner = TreePlanner::new(space, [0.0, 0.0], FAR_GOAL, params(1e-6), 3).unwrap();
+    let planner = TreePlanner::new(
+        space,
+        [0.0, 0.0],
+        FAR_GOAL,
+        (Algorithm::Trrt, params(1e-6)),
+        3,
+    )
+    .unwrap();
     let worker = Worker::spawn(Box::new(planner), Limits::default());
     worker.send(Command::SetTracing(true));
     worker.send(Command::Step(1));

@@ -70,7 +70,7 @@ impl<S: Space> Planner<S> for TreePlanner<S> {
     }
 
     fn rewires(&self) -> bool {
-        self.params().algorithm.rewires(self.is_solved())
+        self.algorithm.rewires(self.is_solved())
     }
 
     fn last_rewired(&self) -> &[Rewired] {

@@ -166,9 +166,10 @@ impl<S: Space> TreePlanner<S> {
         target_cost: Option<f64>,
         refine: bool,
     ) -> Extend<S::State> {
-        let p = self.params;
+        // The two numbers it reads, copied: not the whole Params (its declared values).
+        let (step, refinement_ratio) = (self.params.step, self.params.refinement_ratio);
         let solved = self.solution.is_some();
-        let tests_transitions = p.algorithm.tests_transitions(solved);
+        let tests_transitions = self.algorithm.tests_transitions(solved);
         let tree = &self.trees[t];
         let fail = |why| Extend::Failed {
             why,
@@ -176,22 +177,22 @@ impl<S: Space> TreePlanner<S> {
             c_new: None,
         };
         if refine
-            && p.algorithm.controls_refinement(solved)
+            && self.algorithm.controls_refinement(solved)
             && !refinement_control(
                 d,
-                p.step,
+                step,
                 tree.refinement_nodes(),
                 tree.len(),
-                p.refinement_ratio,
+                refinement_ratio,
             )
         {
             self.counters.refinement_rejected += 1;
             return fail(Failure::Refinement(RefinementTrace {
                 distance: d,
-                step: p.step,
+                step,
                 refinement_nodes: tree.refinement_nodes(),
                 nodes: tree.len(),
-                ratio: p.refinement_ratio,
+                ratio: refinement_ratio,
             }));
         }
         if d <= 1e-12 {
@@ -201,12 +202,12 @@ impl<S: Space> TreePlanner<S> {
                 fail(Failure::NoProgress)
             };
         }
-        let reaches = d <= p.step;
+        let reaches = d <= step;
         let (q_new, c_new) = match (reaches, target_cost) {
             (true, Some(c)) => (target.clone(), Some(c)),
             (true, None) => (target.clone(), self.space.cost(target)),
             (false, _) => {
-                let q = self.space.interpolate(near_state, target, p.step / d);
+                let q = self.space.interpolate(near_state, target, step / d);
                 let c = self.space.cost(&q);
                 (q, c)
             }
@@ -252,7 +253,7 @@ impl<S: Space> TreePlanner<S> {
         }
         let d_new = self.space.distance(near_state, &q_new);
         self.space.embed(&q_new, &mut self.scratch);
-        let node = self.trees[t].push(q_new, near, c_new, &self.scratch, d_new < p.step);
+        let node = self.trees[t].push(q_new, near, c_new, &self.scratch, d_new < step);
         self.track(t, node, near, edge_cost);
         self.counters.added += 1;
         self.added.push(Added {

@@ -71,6 +71,8 @@ enum Solution {
 /// the tools run as a [`Planner`](crate::planner::Planner).
 pub struct TreePlanner<S: Space> {
     space: S,
+    /// Which built-in planner it runs (fixed when made).
+    algorithm: Algorithm,
     params: Params,
     trees: Vec<Tree<S::State>>,
     temperatures: Vec<Temperature>,
@@ -103,15 +105,15 @@ pub struct TreePlanner<S: Space> {
 }
 
 impl<S: Space> TreePlanner<S> {
-    /// A planner from `start` to `goal`, seeded.
+    /// `algorithm` from `start` to `goal` with `params`, seeded.
     pub fn new(
         space: S,
         start: S::State,
         goal: S::State,
-        params: Params,
+        (algorithm, params): (Algorithm, Params),
         seed: u64,
     ) -> Result<Self, StartError> {
-        let params = params.effective();
+        let params = algorithm.effective(params);
         let start_cost = space.cost(&start).ok_or(StartError::InvalidStart)?;
         let goal_cost = space.cost(&goal).ok_or(StartError::InvalidGoal)?;
         let mut scratch = vec![0.0; space.embedding_dim()];
@@ -137,6 +139,7 @@ impl<S: Space> TreePlanner<S> {
         };
         Ok(Self {
             space,
+            algorithm,
             params,
             temperatures: vec![temperature; trees.len()],
             trees,
@@ -151,7 +154,7 @@ impl<S: Space> TreePlanner<S> {
             recording: Recording::default(),
             last_transition: None,
             trace: None,
-            costs: Self::cost_trees(&params),
+            costs: Self::cost_trees(algorithm, &params),
             rewired: Vec::new(),
             neighbours: Vec::new(),
             best: None,
@@ -167,8 +170,7 @@ impl<S: Space> TreePlanner<S> {
     /// The trees that keep costs from their roots: the start tree for the anytime planners,
     /// and the goal tree too where T-RRT* grows one (the planners that rewire from the
     /// first iteration).
-    fn cost_trees(params: &Params) -> Vec<CostToCome> {
-        let algorithm = params.algorithm;
+    fn cost_trees(algorithm: Algorithm, params: &Params) -> Vec<CostToCome> {
         let trees = match (algorithm.is_anytime(), params.bidirectional) {
             (false, _) => 0,
             (true, true) if algorithm.rewires(false) => 2,
@@ -193,7 +195,6 @@ impl<S: Space> TreePlanner<S> {
     pub fn set_params(&mut self, params: Params) {
         let fixed = self.params;
         self.params = Params {
-            algorithm: fixed.algorithm,
             bidirectional: fixed.bidirectional,
             initial_temperature: fixed.initial_temperature,
             nearest: fixed.nearest,
@@ -281,7 +282,7 @@ impl<S: Space> TreePlanner<S> {
     /// True when stepping on can change nothing: a planner that is not anytime has its
     /// path.
     pub fn is_finished(&self) -> bool {
-        self.is_solved() && !self.params.algorithm.is_anytime()
+        self.is_solved() && !self.algorithm.is_anytime()
     }
 
     /// The path from start to goal, once solved.

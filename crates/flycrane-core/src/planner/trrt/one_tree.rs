@@ -73,11 +73,7 @@ impl<S: Space> TreePlanner<S> {
             trace.edge_valid = false;
             return false;
         };
-        if self
-            .params
-            .algorithm
-            .tests_transitions(self.solution.is_some())
-        {
+        if self.algorithm.tests_transitions(self.solution.is_some()) {
             let tested = self.transition(0, c_node, self.goal_cost);
             trace.transition = Some(tested);
             if !tested.verdict.accepted() {

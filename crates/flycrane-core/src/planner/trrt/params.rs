@@ -119,6 +119,28 @@ impl Algorithm {
             Algorithm::Rrt | Algorithm::Trrt => false,
         }
     }
+
+    /// `params` as this planner runs them: RRT* grows one tree.
+    pub fn effective(self, params: Params) -> Params {
+        Params {
+            bidirectional: params.bidirectional && self.may_grow_two_trees(),
+            ..params
+        }
+    }
+
+    /// Its name as reports give it with `params`: `trrt`, `rrtstar`, with `-1tree` where a
+    /// planner that may grow two trees grows one (the paper's), and `-published` for an
+    /// anytime planner without path optimisation (the algorithm as published).
+    pub fn report_name(self, params: &Params) -> String {
+        let one_tree = self.may_grow_two_trees() && !params.bidirectional;
+        let published = self.is_anytime() && params.path_optimisation <= 0.0;
+        format!(
+            "{}{}{}",
+            self.name(),
+            if one_tree { "-1tree" } else { "" },
+            if published { "-published" } else { "" }
+        )
+    }
 }
 
 /// The paper's T_rate. The default is 1.0: with two trees on FlyCrane costs it solved the
@@ -130,8 +152,6 @@ pub const PAPER_TEMPERATURE_RATE: f64 = 0.1;
 /// table of names, ranges and units).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Params {
-    /// RRT or T-RRT.
-    pub algorithm: Algorithm,
     /// Grow a second tree from the goal (fixed when the planner is made).
     pub bidirectional: bool,
     /// δ: the largest extension, in the space's distance.
@@ -178,11 +198,10 @@ impl Default for Params {
 }
 
 impl Params {
-    /// T-RRT with deterministic transitions and the default nearest-neighbour search, every
+    /// Deterministic transitions and the default nearest-neighbour search, every
     /// field of the parameter table zero (the table's defaults fill them in).
     pub(in crate::planner) fn untabled() -> Self {
         Self {
-            algorithm: Algorithm::Trrt,
             bidirectional: false,
             step: 0.0,
             edge_resolution: 0.0,
@@ -212,35 +231,11 @@ impl Params {
         self.declared.get(row.name).unwrap_or(row.default)
     }
 
-    /// These parameters as the planner runs them: RRT* grows one tree.
-    pub fn effective(self) -> Self {
-        Self {
-            bidirectional: self.bidirectional && self.algorithm.may_grow_two_trees(),
-            ..self
-        }
-    }
-
-    /// The planner's name as reports give it: `trrt`, `rrtstar`, with `-1tree` where a
-    /// planner that may grow two trees grows one (the paper's), and `-published` for an
-    /// anytime planner without path optimisation (the algorithm as published).
-    pub fn planner_name(&self) -> String {
-        let one_tree = self.algorithm.may_grow_two_trees() && !self.bidirectional;
-        let published = self.algorithm.is_anytime() && self.path_optimisation <= 0.0;
-        format!(
-            "{}{}{}",
-            self.algorithm.name(),
-            if one_tree { "-1tree" } else { "" },
-            if published { "-published" } else { "" }
-        )
-    }
-
-    /// The paper's planner: one tree, Algorithms 1–3 as printed, with the paper's T_rate = 0.1.
-    pub fn paper(algorithm: Algorithm) -> Self {
+    /// The paper's parameters: one tree, Algorithms 1–3 as printed, with the paper's
+    /// T_rate = 0.1.
+    pub fn paper() -> Self {
         let mut s = crate::planner::parameters::Settings::default();
         s.apply_paper();
-        Self {
-            algorithm,
-            ..s.params
-        }
+        s.params
     }
 }

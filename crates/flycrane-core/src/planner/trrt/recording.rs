@@ -61,7 +61,7 @@ impl<S: Space> TreePlanner<S> {
         };
         Some(StepTrace {
             iteration: self.counters.expansions,
-            algorithm: self.params.algorithm,
+            algorithm: self.algorithm,
             target: recording.target,
             q_rand: recording.q_rand?,
             extension,

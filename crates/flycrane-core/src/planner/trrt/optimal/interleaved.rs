@@ -59,7 +59,7 @@ impl<S: Space> TreePlanner<S> {
     /// last graft is [`GRAFT_PERIOD`] iterations old.
     pub(in crate::planner::trrt) fn optimise_path(&mut self) {
         let beta = self.params.path_optimisation;
-        if beta <= 0.0 || !self.params.algorithm.is_anytime() || self.best.is_none() {
+        if beta <= 0.0 || !self.algorithm.is_anytime() || self.best.is_none() {
             return;
         }
         let Some(Solution::Goal(goal)) = self.solution else {

@@ -52,7 +52,7 @@ pub struct FirstSolution<St> {
 impl<S: Space> TreePlanner<S> {
     /// Whether this iteration chooses parents and rewires.
     pub(super) fn rewiring(&self) -> bool {
-        self.params.algorithm.rewires(self.solution.is_some())
+        self.algorithm.rewires(self.solution.is_some())
     }
 
     /// Checks the edge from `a` (cost `c_a`) to `b`: its cost where cost-to-come is kept,
