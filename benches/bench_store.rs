@@ -79,6 +79,7 @@ fn record(seed: u64) -> Record {
             nodes: 26_669,
             cost: 1.6572e9,
         }],
+        counters: vec![("expansions".into(), 189_805), ("added".into(), 26_667)],
     }
 }
 

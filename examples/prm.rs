@@ -25,7 +25,7 @@
 use flycrane_core::planner::parameters::{Parameter, Readers, declared};
 use flycrane_core::planner::registration::{PlannerDef, PlannerInfo};
 use flycrane_core::planner::{
-    Added, Counters, Expansion, Link, Params, Planner, Space, StartError, Tree,
+    Added, Counter, Counters, Expansion, Link, Params, Planner, Space, StartError, Tree,
 };
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -60,6 +60,12 @@ static PRM_PARAMETERS: [Parameter; 2] = [
         "neighbours each new node tries: ceil(factor * e(1 + 1/d) * ln n) nearest (1: PRM*'s)",
     ),
 ];
+
+/// PRM\*'s own counters, shown by name beside the shared ones (`invalid` counts the samples
+/// that were not valid): the roadmap's edges and the candidate edges found invalid.
+const COUNTERS: &[&str] = &["edges", "edges_refused"];
+const EDGES: Counter = Counter::at(0);
+const EDGES_REFUSED: Counter = Counter::at(1);
 
 /// PRM\* in space `S`.
 struct Prm<S: Space> {
@@ -104,7 +110,7 @@ impl<S: Space> Prm<S> {
             links: Vec::new(),
             component: vec![0, 1],
             rng: ChaCha8Rng::seed_from_u64(seed),
-            counters: Counters::default(),
+            counters: Counters::named(COUNTERS),
             added: Vec::new(),
             scratch,
             found: Vec::new(),
@@ -152,9 +158,10 @@ impl<S: Space> Prm<S> {
         for other in candidates {
             let q_other = &self.roadmap[0].node(other).state;
             if !self.space.edge_valid(q_other, &q, resolution) {
-                self.counters.invalid += 1;
+                self.counters[EDGES_REFUSED] += 1;
                 continue;
             }
+            self.counters[EDGES] += 1;
             let length = self.space.distance(q_other, &q);
             self.adjacency[node as usize].push((other, length));
             self.adjacency[other as usize].push((node, length));
@@ -264,7 +271,6 @@ impl<S: Space> Planner<S> for Prm<S> {
             node,
             parent: node,
             cost,
-            transition: None,
         });
         self.connect(node);
         let solved = self.solve_if_joined();
@@ -272,7 +278,6 @@ impl<S: Space> Planner<S> for Prm<S> {
             tree: 0,
             node,
             parent: node,
-            transition: None,
             solved,
         }
     }

@@ -20,12 +20,17 @@ use flycrane_core::planner::parameters::{Parameter, Readers};
 use flycrane_core::planner::path_cost::path_cost;
 use flycrane_core::planner::registration::{PlannerDef, PlannerInfo};
 use flycrane_core::planner::{
-    Added, Counters, Expansion, Improvement, Params, Planner, Space, StartError, Tree,
+    Added, Counter, Counters, Expansion, Improvement, Params, Planner, Space, StartError, Tree,
 };
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::process::ExitCode;
 use std::time::Instant;
+
+/// RRT-Connect's own counter, shown by name beside the shared ones: the nodes its CONNECT
+/// steps added.
+const COUNTERS: &[&str] = &["connect_steps"];
+const CONNECT_STEPS: Counter = Counter::at(0);
 
 /// RRT-Connect running in space `S`.
 struct RrtConnect<S: Space> {
@@ -71,7 +76,7 @@ impl<S: Space> RrtConnect<S> {
             params,
             trees,
             rng: ChaCha8Rng::seed_from_u64(seed),
-            counters: Counters::default(),
+            counters: Counters::named(COUNTERS),
             added: Vec::new(),
             scratch,
             path: None,
@@ -105,14 +110,13 @@ impl<S: Space> RrtConnect<S> {
             return Step::Trapped;
         };
         self.space.embed(&q_new, &mut self.scratch);
-        let node = self.trees[t].push(q_new, near, cost, &self.scratch, d < self.params.step);
+        let node = self.trees[t].push(q_new, near, cost, &self.scratch);
         self.counters.added += 1;
         self.added.push(Added {
             tree: t,
             node,
             parent: near,
             cost,
-            transition: None,
         });
         Step::Added(node, reached)
     }
@@ -120,7 +124,9 @@ impl<S: Space> RrtConnect<S> {
     /// CONNECT: tree `t` extended toward `target` until it reaches it (its node) or is trapped.
     fn connect(&mut self, t: usize, target: &S::State) -> Option<u32> {
         loop {
-            match self.extend(t, target) {
+            let step = self.extend(t, target);
+            self.counters[CONNECT_STEPS] += u64::from(matches!(step, Step::Added(..)));
+            match step {
                 Step::Added(node, true) => return Some(node),
                 Step::Added(_, false) => {}
                 Step::Trapped => return None,
@@ -156,10 +162,8 @@ impl<S: Space> Planner<S> for RrtConnect<S> {
     }
 
     fn step(&mut self) -> Expansion {
+        // (The tools never step a finished planner.)
         self.added.clear();
-        if self.path.is_some() {
-            return Expansion::AlreadySolved;
-        }
         self.counters.expansions += 1;
         // The trees take turns: the start tree on odd iterations.
         let (a, b) = if self.counters.expansions % 2 == 1 {
@@ -185,7 +189,6 @@ impl<S: Space> Planner<S> for RrtConnect<S> {
             tree: a,
             node: new,
             parent: self.trees[a].node(new).parent.unwrap_or(0),
-            transition: None,
             solved: joined.is_some(),
         }
     }

@@ -33,10 +33,9 @@ pub struct Stats {
     pub temperatures: Vec<f64>,
     /// Lowest and highest node cost.
     pub cost_bounds: Option<(f64, f64)>,
-    /// Uphill moves accepted.
-    pub uphill_accepted: u64,
-    /// Uphill moves rejected.
-    pub uphill_rejected: u64,
+    /// The planner's counters by name beside N and X: the shared `invalid` and its own,
+    /// in its order (T-RRT's transition verdicts, refinement refusals, …).
+    pub counters: Vec<(&'static str, u64)>,
     /// Time spent expanding, s.
     pub elapsed_s: f64,
     /// Expansions per second of expanding time.
@@ -270,8 +269,11 @@ impl<D: View> PlannerRun<D> {
             expansions: s.expansions,
             temperatures: s.temperatures.clone(),
             cost_bounds: (s.cost_bounds.0 <= s.cost_bounds.1).then_some(s.cost_bounds),
-            uphill_accepted: s.counters.uphill_accepted,
-            uphill_rejected: s.counters.uphill_rejected,
+            counters: s
+                .counters
+                .all()
+                .filter(|(name, _)| !matches!(*name, "expansions" | "added"))
+                .collect(),
             elapsed_s,
             expansions_per_s: if elapsed_s > 0.0 {
                 s.expansions as f64 / elapsed_s
@@ -351,7 +353,7 @@ impl<D: View> PlannerRun<D> {
                             self.temperature_history.push([x, *t]);
                         }
                     }
-                    self.status = Some(status);
+                    self.status = Some(*status);
                 }
                 Report::Finished(outcome, path) => {
                     self.finished = Some(outcome);

@@ -213,7 +213,7 @@ fn means(scene: &CostMapScene, algorithm: Algorithm) -> (f64, f64, u64) {
             .unwrap_or_else(|| panic!("{}: {algorithm:?} seed {seed} found no path", scene.name));
         mw += m.mechanical_work / 20.0;
         max_cost += m.max_cost / 20.0;
-        refused += run.counters.refinement_rejected;
+        refused += run.counters.get("refinement_rejected").unwrap_or(0);
     }
     (mw, max_cost, refused)
 }

@@ -356,3 +356,66 @@ fn the_roadmap_is_drawn() {
         "{differ} pixels differ with the roadmap drawn"
     );
 }
+
+#[test]
+fn the_roadmap_planner_counts_under_names_of_its_own_in_every_tool() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let json = dir.path().join("p.json");
+    let out = prm()
+        .args(["plan", "scenes/ridges.toml", "--planner", "prm", "--out"])
+        .arg(&json)
+        .output()
+        .expect("the example runs");
+    assert!(out.status.success(), "{}", describe(&out));
+    // The path JSON: the shared counters, then the roadmap's own; none of T-RRT's.
+    let v = path_json(&json);
+    let counters = v["stats"]["counters"].as_object().expect("counters");
+    let mut names: Vec<&str> = counters.keys().map(String::as_str).collect();
+    names.sort_unstable();
+    assert_eq!(
+        names,
+        ["added", "edges", "edges_refused", "expansions", "invalid"],
+        "{v}"
+    );
+    let edges = counters["edges"].as_u64().unwrap_or(0);
+    assert!(edges > 0, "{v}");
+    // The summary names what it counted.
+    let summary = text(&out.stdout);
+    assert!(summary.contains(&format!("edges {edges}")), "{summary}");
+    assert!(!summary.contains("downhill"), "{summary}");
+    // runs.csv: one `counters` column, each planner's own names in it.
+    let bench = dir.path().join("bench");
+    let out = prm()
+        .args([
+            "bench",
+            "scenes/ridges.toml",
+            "--planners",
+            "prm,trrt",
+            "--runs",
+            "1",
+        ])
+        .arg("--out")
+        .arg(&bench)
+        .output()
+        .expect("the example runs");
+    assert!(out.status.success(), "{}", describe(&out));
+    let csv = std::fs::read_to_string(bench.join("runs.csv")).expect("runs.csv");
+    let header: Vec<&str> = csv.lines().next().unwrap_or_default().split(',').collect();
+    assert_eq!(header.last(), Some(&"counters"), "{header:?}");
+    let row = |planner: &str| {
+        csv.lines()
+            .find(|l| l.contains(&format!(",{planner},")))
+            .and_then(|l| l.rsplit(',').next())
+            .unwrap_or_default()
+            .to_string()
+    };
+    let (prm_row, trrt_row) = (row("prm"), row("trrt"));
+    assert!(
+        prm_row.starts_with("expansions=") && prm_row.contains(" edges="),
+        "{prm_row}"
+    );
+    assert!(
+        trrt_row.contains(" downhill=") && !trrt_row.contains("edges"),
+        "{trrt_row}"
+    );
+}

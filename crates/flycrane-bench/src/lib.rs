@@ -82,6 +82,10 @@ pub struct Record {
     pub best_cost: Option<f64>,
     /// Each fall of the best path cost.
     pub progress: Vec<flycrane_core::planner::Improvement>,
+    /// What the planner counted, by name, the shared counters first (runs.csv's `counters`;
+    /// empty in a record kept before it was recorded).
+    #[serde(default)]
+    pub counters: Vec<(String, u64)>,
 }
 
 impl Record {
@@ -195,6 +199,7 @@ fn record<T>(id: RunId, job: &Job, r: &planning::Run<T>, profile: Vec<Ranges>) -
         raw_mechanical_work: r.raw_metrics.map(|m| m.mechanical_work),
         best_cost: r.best_cost,
         progress: r.progress.clone(),
+        counters: r.counters.all().map(|(n, v)| (n.to_string(), v)).collect(),
     }
 }
 
@@ -309,8 +314,9 @@ pub fn table_markdown(scene_names: &[&str], entries: &[Entry], records: &[Record
     out
 }
 
-/// runs.csv's header line: the run, its metrics, the best cost at each of `checkpoints`
-/// and every parameter.
+/// runs.csv's header line: the run, its metrics, the best cost at each of `checkpoints`,
+/// every parameter, and last what the planner counted (`counters`: `name=value` pairs, each
+/// planner's own, so one column whatever the planners).
 pub fn csv_header(checkpoints: &[f64]) -> String {
     let mut out = String::from(
         "scene,planner,seed,solved,time_s,nodes,expansions,avg_cost,max_cost,mechanical_work,integral_cost,length",
@@ -319,7 +325,7 @@ pub fn csv_header(checkpoints: &[f64]) -> String {
     for p in all() {
         let _ = write!(out, ",{}", p.csv_column());
     }
-    out.push('\n');
+    out.push_str(",counters\n");
     out
 }
 
@@ -354,7 +360,8 @@ pub fn csv_row(bench: &Bench, r: &Record, checkpoints: &[f64]) -> String {
     for p in all() {
         let _ = write!(out, ",{}", p.format(p.get(&r.settings)));
     }
-    out.push('\n');
+    let counted: Vec<String> = r.counters.iter().map(|(n, v)| format!("{n}={v}")).collect();
+    let _ = writeln!(out, ",{}", counted.join(" "));
     out
 }
 

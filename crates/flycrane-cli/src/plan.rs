@@ -6,7 +6,7 @@ use super::{PlanArgs, SmoothArg};
 use anyhow::{Context, Result, bail};
 use flycrane_core::kinds::{Kind, Visit};
 use flycrane_core::output::Output;
-use flycrane_core::planner::{Control, Expansion, Outcome, Planner, Smoothing, Space};
+use flycrane_core::planner::{Control, Counters, Expansion, Outcome, Planner, Smoothing, Space};
 use flycrane_core::planners::PlannerId;
 use flycrane_core::planning::{self, Job, PathReport, Run};
 use flycrane_core::problem::Problem;
@@ -203,6 +203,20 @@ impl Visit for Plan<'_> {
     }
 }
 
+/// The planner's counters by name, those it counted at all (X is on the line above): the
+/// shared ones and its own, in its order.
+fn counters_line(c: &Counters) -> String {
+    let counted: Vec<String> = c
+        .all()
+        .filter(|&(name, n)| n > 0 && name != "expansions")
+        .map(|(name, n)| format!("{name} {n}"))
+        .collect();
+    match counted.is_empty() {
+        true => "counters: none".to_string(),
+        false => format!("counters: {}", counted.join(", ")),
+    }
+}
+
 /// The summary, each figure named once in a legend line.
 fn print_summary<P: Problem, W, T>(problem: &P, r: &PathReport<W>, job: &Job, run: &Run<T>) {
     let unit = match problem.length_unit() {
@@ -243,20 +257,12 @@ fn print_summary<P: Problem, W, T>(problem: &P, r: &PathReport<W>, job: &Job, ru
             "  first path at t {:.3} s (X {}): MW {:.4e} as found{smoothed}",
             first.time_s, first.expansions, first.mechanical_work,
         );
-        let c = &s.counters;
-        let moves = if c.path_moves > 0 {
-            format!(
-                " (path optimisation: {} of {} local moves kept, {} joined the tree)",
-                c.path_moves_kept, c.path_moves, c.grafts
-            )
-        } else {
-            String::new()
-        };
         println!(
-            "  best cost {best:.4e} after {} improvement(s){moves}",
+            "  best cost {best:.4e} after {} improvement(s)",
             r.progress.len().saturating_sub(1)
         );
     }
+    println!("  {}", counters_line(&s.counters));
     if let (Some(avg), Some(max), Some(mw), Some(ic), Some(len)) = (
         s.avg_cost,
         s.max_cost,

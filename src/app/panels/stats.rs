@@ -1,5 +1,6 @@
 //! The stats panel: each run's live statistics side by side (N, X, temperature, cost range,
-//! uphill moves, time) and, once found, its path's costs; why a stopped run stopped.
+//! the planner's counters by name, time) and, once found, its path's costs; why a stopped run
+//! stopped.
 
 use crate::app::state::{ViewerState, algorithm_title};
 use crate::planner::parameters::lookup;
@@ -20,6 +21,17 @@ impl StatsPanel {
             table(ui, state, if count > 1 { Some(k) } else { None });
         }
     }
+}
+
+/// The names of the counters any of `stats` has counted, in the first planner's order.
+fn counted(stats: &[crate::app::state::Stats]) -> Vec<&'static str> {
+    let mut names: Vec<&'static str> = Vec::new();
+    for (name, n) in stats.iter().flat_map(|s| s.counters.iter().copied()) {
+        if n > 0 && !names.contains(&name) {
+            names.push(name);
+        }
+    }
+    names
 }
 
 /// The statistics table of run `only` (headed by its planner), or of the one run.
@@ -124,14 +136,15 @@ fn table<D: View>(ui: &mut egui::Ui, state: &ViewerState<D>, only: Option<usize>
                             }),
                             false,
                         );
-                        if any_test {
-                            row(
-                                "uphill acc/rej",
-                                tested(&|s| {
-                                    format!("{} / {}", s.uphill_accepted, s.uphill_rejected)
-                                }),
-                                false,
-                            );
+                        // Each counter the planner names, once it has counted something.
+                        for name in counted(&stats) {
+                            let value = |s: &crate::app::state::Stats| {
+                                s.counters
+                                    .iter()
+                                    .find(|(n, _)| *n == name)
+                                    .map_or("—".into(), |(_, v)| v.to_string())
+                            };
+                            row(&name.replace('_', " "), each(&value), false);
                         }
                         row("elapsed", each(&|s| format!("{:.2} s", s.elapsed_s)), false);
                         row(

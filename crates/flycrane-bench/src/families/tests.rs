@@ -79,6 +79,7 @@ fn run(id: (usize, usize, u64), first: Option<f64>, mw: f64, falls: usize) -> Re
         } else {
             Vec::new()
         },
+        counters: vec![("expansions".into(), 100)],
     }
 }
 

@@ -6,6 +6,7 @@
 //! nothing of FlyCranes: a space supplies sampling, distance, interpolation, cost and validity.
 
 pub(crate) mod bucket_kd;
+pub mod counters;
 pub mod metrics;
 pub mod narrow_passage;
 pub mod nearest;
@@ -24,6 +25,7 @@ pub(crate) mod tree;
 pub(crate) mod trrt;
 pub mod worker;
 
+pub use counters::{Counter, Counters};
 pub use observer::{Control, Limits, Observer, Outcome, Unobserved};
 pub use smoothing::Smoothing;
 pub use space::{Space, bisection_order, gaussian};
@@ -32,6 +34,6 @@ pub use trace::StepTrace;
 pub use transition_test::{Transition, TransitionMode};
 pub use tree::{Link, Tree};
 pub use trrt::{
-    Added, Algorithm, Counters, Expansion, FirstSolution, Improvement, Params, Rewired, StartError,
-    TreePlanner,
+    Added, Algorithm, COUNTER_NAMES, Expansion, FirstSolution, Improvement, Params, Rewired,
+    StartError, TreePlanner,
 };

@@ -9,11 +9,12 @@
 //! path, no live parameter changes. RRT, T-RRT, RRT*, T-RRT* and AT-RRT are one implementation,
 //! [`TreePlanner`](super::trrt::TreePlanner).
 
+use super::counters::Counters;
 use super::observer::{Control, Limits, Observer, Outcome};
 use super::space::Space;
 use super::trace::StepTrace;
 use super::tree::{Link, Tree};
-use super::trrt::{Added, Counters, Expansion, FirstSolution, Improvement, Params, Rewired};
+use super::trrt::{Added, Expansion, FirstSolution, Improvement, Params, Rewired};
 use web_time::Instant;
 
 /// A planner over the space `S`, stepped one iteration (one expansion attempt, X) at a time.
@@ -24,17 +25,19 @@ pub trait Planner<S: Space>: Send {
     /// The parameters it was made with (with the live changes since).
     fn params(&self) -> &Params;
 
-    /// One iteration of its main loop. The tools never step a planner that is finished
+    /// One iteration of its main loop: [`Expansion::Added`] or [`Expansion::Invalid`], the
+    /// outcomes every planner shares, or [`Expansion::Refused`] for a reason it names (one of
+    /// its own counters). The tools never step a planner that is finished
     /// ([`Planner::is_finished`]: `run`, the worker and the race check first), so a planner
-    /// need not guard against it; one stepped all the same may say
-    /// [`Expansion::AlreadySolved`].
+    /// need not guard against it.
     fn step(&mut self) -> Expansion;
 
     /// The path from start to goal, once it has one (an anytime planner's best so far).
     fn path(&self) -> Option<Vec<S::State>>;
 
-    /// What it counted so far; `expansions` at least (each [`Planner::step`] that did not
-    /// refuse counts one).
+    /// What it counted so far: the shared counters, `expansions` at least (each
+    /// [`Planner::step`] counts one), and its own, named by it ([`Counters::named`]), which
+    /// every tool shows by name.
     fn counters(&self) -> &Counters;
 
     /// True once it has a path (by default: once it has a best cost, or else a path).

@@ -1,5 +1,5 @@
 //! The search tree: nodes with their parent and cost, the cost range (costRange of
-//! Algorithm 2), the count of refinement nodes (Algorithm 3), and nearest and k-nearest
+//! Algorithm 2), and nearest and k-nearest
 //! search on the nodes' embeddings ([`NearestIndex`]). The optimal planners re-parent nodes
 //! ([`Tree::set_parent`]); RRT and T-RRT only add them. A roadmap (a PRM's) keeps its nodes
 //! in a tree without parents ([`Tree::push_unlinked`]) and its edges as [`Link`]s.
@@ -37,7 +37,6 @@ pub struct Tree<S> {
     index: NearestIndex,
     min_cost: f64,
     max_cost: f64,
-    refinement_nodes: usize,
 }
 
 impl<S> Tree<S> {
@@ -59,19 +58,11 @@ impl<S> Tree<S> {
             index,
             min_cost: cost,
             max_cost: cost,
-            refinement_nodes: 0,
         }
     }
 
-    /// Adds a node; `refinement` when its distance to the parent is below δ.
-    pub fn push(
-        &mut self,
-        state: S,
-        parent: u32,
-        cost: f64,
-        embedding: &[f64],
-        refinement: bool,
-    ) -> u32 {
+    /// Adds a node, child of `parent`.
+    pub fn push(&mut self, state: S, parent: u32, cost: f64, embedding: &[f64]) -> u32 {
         self.nodes.push(Node {
             state,
             parent: Some(parent),
@@ -80,7 +71,6 @@ impl<S> Tree<S> {
         self.index.push(embedding);
         self.min_cost = self.min_cost.min(cost);
         self.max_cost = self.max_cost.max(cost);
-        self.refinement_nodes += refinement as usize;
         (self.nodes.len() - 1) as u32
     }
 
@@ -125,11 +115,6 @@ impl<S> Tree<S> {
     /// Lowest and highest node cost.
     pub fn cost_bounds(&self) -> (f64, f64) {
         (self.min_cost, self.max_cost)
-    }
-
-    /// Nodes whose distance to their parent is below δ.
-    pub fn refinement_nodes(&self) -> usize {
-        self.refinement_nodes
     }
 
     /// The node nearest to `query` (an embedding) and its squared distance.

@@ -14,12 +14,13 @@
 //! nodes, before its status (after a `Command::Step(1)`, the trace of that one step; its
 //! caption is its `Display`).
 
+use super::counters::Counters;
 use super::observer::{Limits, Outcome};
 use super::space::Space;
 use super::stepwise::Planner;
 use super::trace::StepTrace;
 use super::tree::Link;
-use super::trrt::{Counters, Improvement, Params, Rewired, TreeIndex};
+use super::trrt::{Improvement, Params, Rewired, TreeIndex};
 use std::cell::RefCell;
 use std::collections::VecDeque;
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender, TryRecvError};
@@ -91,7 +92,7 @@ pub enum Report<St> {
     /// Nodes added since the last report, in order.
     Nodes(Vec<NodeEvent<St>>),
     /// The state after a batch or a command.
-    Status(Status),
+    Status(Box<Status>),
     /// The search ended: why, and the path when solved. Sent once.
     Finished(Outcome, Option<Vec<St>>),
     /// The last expansion of a batch, traced (only while tracing is on).
@@ -294,7 +295,11 @@ impl<S: Space> Engine<S> {
             Command::SetParams(p) => self.planner.set_params(p),
             Command::SetTracing(on) => self.planner.set_tracing(on),
         }
-        Report::Status(status(self.planner.as_ref(), self.running, self.elapsed))
+        Report::Status(Box::new(status(
+            self.planner.as_ref(),
+            self.running,
+            self.elapsed,
+        )))
     }
 
     /// The limit that ends the search now, if any (`batch`: the time spent in this batch).
@@ -370,11 +375,11 @@ impl<S: Space> Engine<S> {
             self.running = false;
             self.steps_left = 0;
         }
-        send(Report::Status(status(
+        send(Report::Status(Box::new(status(
             planner.as_ref(),
             self.running,
             self.elapsed,
-        )));
+        ))));
         if let Some(o) = outcome {
             self.finished = true;
             send(Report::Finished(o, planner.path()));

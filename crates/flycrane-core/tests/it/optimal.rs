@@ -123,7 +123,8 @@ fn costs_to_come_stay_consistent_after_every_rewire() {
             }
             assert!(checked > 5, "{what}: only {checked} steps rewired");
             let kept = assert_costs_consistent(&p, &format!("{what} at the end"));
-            assert!(p.counters().rewired > 0 && p.counters().parents_chosen > 0);
+            let c = p.counters();
+            assert!(c.get("rewired") > Some(0) && c.get("parents_chosen") > Some(0));
             let two_tree_star = algorithm == Algorithm::TrrtStar && bidirectional;
             assert_eq!(kept, if two_tree_star { 2 } else { 1 }, "{what}");
         }

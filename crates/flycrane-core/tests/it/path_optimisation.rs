@@ -119,7 +119,7 @@ fn optimised_paths_join_the_tree_and_the_best_cost_is_the_paths_recomputed() {
         }
         let what = format!("{algorithm:?}");
         assert!(
-            p.counters().grafts >= 1,
+            p.counters().get("grafts") >= Some(1),
             "{what}: no optimised path joined the tree"
         );
         let progress = p.progress();
@@ -149,5 +149,6 @@ fn without_path_optimisation_the_published_planner_runs_and_says_so() {
         p.step();
     }
     assert!(p.best_cost().is_some());
-    assert_eq!((p.counters().path_moves, p.counters().grafts), (0, 0));
+    let c = p.counters();
+    assert_eq!((c.get("path_moves"), c.get("grafts")), (Some(0), Some(0)));
 }

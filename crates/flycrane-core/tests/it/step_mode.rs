@@ -207,13 +207,7 @@ fn a_rejected_uphill_move_heats_t_by_two_to_the_rate_and_adds_nothing() {
     let space = Scripted::new(vec![[0.0, 1.0]], |p| 2.0 + p[1]);
     let mut p = traced(space, [0.0, 0.0], FAR_GOAL, params(1e-6));
     let (e, t) = step(&mut p);
-    assert!(
-        matches!(
-            e,
-            Expansion::TransitionRejected(Transition::UphillRejected { .. })
-        ),
-        "{e:?}"
-    );
+    assert!(e == Expansion::Refused("uphill_rejected"), "{e:?}");
     assert_eq!(p.nodes(), 1);
     let x = &t.extension;
     assert!(close(&x.q_new.expect("q_new"), &[0.0, STEP]));
@@ -241,7 +235,7 @@ fn a_move_above_c_max_is_rejected_at_alg2_line1_without_touching_t() {
         },
     );
     let (e, t) = step(&mut p);
-    assert_eq!(e, Expansion::TransitionRejected(Transition::AboveMaxCost));
+    assert_eq!(e, Expansion::Refused("above_max_cost"));
     let ExtendOutcome::TransitionRejected(tr) = t.extension.outcome else {
         panic!("{:?}", t.extension.outcome)
     };
@@ -260,7 +254,7 @@ fn refinement_control_refuses_a_short_expansion_in_an_over_refined_tree() {
     let (first, _) = step(&mut p);
     assert!(matches!(first, Expansion::Added { .. }));
     let (e, t) = step(&mut p);
-    assert_eq!(e, Expansion::RefinementRejected);
+    assert_eq!(e, Expansion::Refused("refinement_rejected"));
     assert_eq!(t.q_rand, [0.15, 0.0]);
     let x = &t.extension;
     assert_eq!((x.near, x.q_near), (1, [0.1, 0.0]));
@@ -518,10 +512,10 @@ fn every_traced_step_agrees_with_the_planners_counters() {
     p.set_tracing(true);
     let (mut added, mut refined, mut invalid) = (0, 0, 0);
     for _ in 0..300 {
-        let e = p.step();
-        if e == Expansion::AlreadySolved {
+        if p.is_finished() {
             break;
         }
+        p.step();
         let t = p.last_trace().unwrap();
         assert_eq!(t.iteration, p.expansions());
         match t.extension.outcome {
@@ -534,7 +528,7 @@ fn every_traced_step_agrees_with_the_planners_counters() {
     }
     let c = p.counters();
     assert!(added > 0);
-    assert_eq!(refined, c.refinement_rejected);
+    assert_eq!(Some(refined), c.get("refinement_rejected"));
     assert_eq!(invalid, c.invalid);
     assert_eq!(added, c.added);
 }

@@ -2,6 +2,9 @@
 //! control (Algorithm 3), the step of at most δ to q_new, the validity of q_new and its edge,
 //! and the transition test (Algorithm 2), counted and, while tracing, recorded.
 
+use super::outcome::{
+    ABOVE_MAX_COST, COUNTER_NAMES, DOWNHILL, REFINEMENT_REJECTED, UPHILL_ACCEPTED, UPHILL_REJECTED,
+};
 use super::{Added, Expansion, TreeIndex, TreePlanner};
 use crate::planner::refinement_control::refinement_control;
 use crate::planner::space::Space;
@@ -26,11 +29,14 @@ pub(super) enum Failure {
 impl Failure {
     pub(super) fn expansion(self) -> Expansion {
         match self {
-            Failure::Refinement(_) => Expansion::RefinementRejected,
+            Failure::Refinement(_) => Expansion::Refused(COUNTER_NAMES[4]),
             Failure::NoProgress | Failure::InvalidState | Failure::InvalidEdge => {
                 Expansion::Invalid
             }
-            Failure::Transition(t) => Expansion::TransitionRejected(t.verdict),
+            Failure::Transition(t) => match t.verdict {
+                Transition::AboveMaxCost => Expansion::Refused(COUNTER_NAMES[3]),
+                _ => Expansion::Refused(COUNTER_NAMES[2]),
+            },
         }
     }
 }
@@ -75,13 +81,12 @@ impl<S: Space> TreePlanner<S> {
             temperature_after: self.temperatures[t].value,
         };
         self.last_transition = Some(tested);
-        let c = &mut self.counters;
-        match verdict {
-            Transition::AboveMaxCost => c.above_max_cost += 1,
-            Transition::Downhill => c.downhill += 1,
-            Transition::UphillAccepted { .. } => c.uphill_accepted += 1,
-            Transition::UphillRejected { .. } => c.uphill_rejected += 1,
-        }
+        self.counters[match verdict {
+            Transition::AboveMaxCost => ABOVE_MAX_COST,
+            Transition::Downhill => DOWNHILL,
+            Transition::UphillAccepted { .. } => UPHILL_ACCEPTED,
+            Transition::UphillRejected { .. } => UPHILL_REJECTED,
+        }] += 1;
         tested
     }
 
@@ -170,7 +175,7 @@ impl<S: Space> TreePlanner<S> {
         let (step, refinement_ratio) = (self.params.step, self.params.refinement_ratio);
         let solved = self.solution.is_some();
         let tests_transitions = self.algorithm.tests_transitions(solved);
-        let tree = &self.trees[t];
+        let (refinement_nodes, nodes) = (self.refinement_nodes[t], self.trees[t].len());
         let fail = |why| Extend::Failed {
             why,
             q_new: None,
@@ -178,20 +183,14 @@ impl<S: Space> TreePlanner<S> {
         };
         if refine
             && self.algorithm.controls_refinement(solved)
-            && !refinement_control(
-                d,
-                step,
-                tree.refinement_nodes(),
-                tree.len(),
-                refinement_ratio,
-            )
+            && !refinement_control(d, step, refinement_nodes, nodes, refinement_ratio)
         {
-            self.counters.refinement_rejected += 1;
+            self.counters[REFINEMENT_REJECTED] += 1;
             return fail(Failure::Refinement(RefinementTrace {
                 distance: d,
                 step,
-                refinement_nodes: tree.refinement_nodes(),
-                nodes: tree.len(),
+                refinement_nodes,
+                nodes,
                 ratio: refinement_ratio,
             }));
         }
@@ -234,26 +233,21 @@ impl<S: Space> TreePlanner<S> {
                 c_new: Some(c_new),
             };
         };
-        let transition = if tests_transitions {
+        if tests_transitions {
             let tested = self.transition(t, near_cost, c_new);
-            let verdict = tested.verdict;
-            if !verdict.accepted() {
+            if !tested.verdict.accepted() {
                 return Extend::Failed {
                     why: Failure::Transition(tested),
                     q_new: Some(q_new),
                     c_new: Some(c_new),
                 };
             }
-            Some(verdict)
-        } else {
-            None
-        };
+        }
         if reaches && target_cost.is_some() {
             return Extend::Reaches;
         }
         let d_new = self.space.distance(near_state, &q_new);
-        self.space.embed(&q_new, &mut self.scratch);
-        let node = self.trees[t].push(q_new, near, c_new, &self.scratch, d_new < step);
+        let node = self.push_node(t, q_new, (near, d_new), c_new);
         self.track(t, node, near, edge_cost);
         self.counters.added += 1;
         self.added.push(Added {
@@ -261,7 +255,6 @@ impl<S: Space> TreePlanner<S> {
             node,
             parent: near,
             cost: c_new,
-            transition,
         });
         Extend::Added { node }
     }

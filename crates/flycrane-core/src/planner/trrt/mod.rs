@@ -44,8 +44,9 @@ mod params;
 mod recording;
 mod two_trees;
 
+pub use crate::planner::counters::Counters;
 pub use optimal::FirstSolution;
-pub use outcome::{Added, Counters, Expansion, Improvement, Rewired, StartError, TreeIndex};
+pub use outcome::{Added, COUNTER_NAMES, Expansion, Improvement, Rewired, StartError, TreeIndex};
 pub use params::{Algorithm, PAPER_TEMPERATURE_RATE, Params};
 
 use super::space::Space;
@@ -75,6 +76,9 @@ pub struct TreePlanner<S: Space> {
     algorithm: Algorithm,
     params: Params,
     trees: Vec<Tree<S::State>>,
+    /// Per tree, the nodes whose distance to their parent is below δ (refinement control's
+    /// count, Algorithm 3).
+    refinement_nodes: Vec<usize>,
     temperatures: Vec<Temperature>,
     goal: S::State,
     goal_cost: f64,
@@ -142,11 +146,12 @@ impl<S: Space> TreePlanner<S> {
             algorithm,
             params,
             temperatures: vec![temperature; trees.len()],
+            refinement_nodes: vec![0; trees.len()],
             trees,
             goal,
             goal_cost,
             rng: ChaCha8Rng::seed_from_u64(seed),
-            counters: Counters::default(),
+            counters: Counters::named(COUNTER_NAMES),
             solution: None,
             added: Vec::new(),
             scratch,
@@ -309,12 +314,32 @@ impl<S: Space> TreePlanner<S> {
         }
     }
 
+    /// Tree `t`'s nodes whose distance to their parent is below δ (Algorithm 3's count).
+    pub fn refinement_nodes(&self, t: TreeIndex) -> usize {
+        self.refinement_nodes[t]
+    }
+
+    /// Adds `state` to tree `t` under `parent`, at distance `d` from it, counting it as a
+    /// refinement node when `d` is below δ; its embedding is written to the scratch space.
+    pub(super) fn push_node(
+        &mut self,
+        t: TreeIndex,
+        state: S::State,
+        (parent, d): (u32, f64),
+        cost: f64,
+    ) -> u32 {
+        self.space.embed(&state, &mut self.scratch);
+        self.refinement_nodes[t] += usize::from(d < self.params.step);
+        self.trees[t].push(state, parent, cost, &self.scratch)
+    }
+
     /// One iteration of the main loop.
     pub fn step(&mut self) -> Expansion {
         self.added.clear();
         self.rewired.clear();
         if self.is_finished() {
-            return Expansion::AlreadySolved;
+            // The tools never step a finished planner; one stepped all the same does nothing.
+            return Expansion::Refused("finished");
         }
         self.counters.expansions += 1;
         let temperatures_before = self.tracing.then(|| self.temperatures());

@@ -18,8 +18,8 @@ impl<S: Space> TreePlanner<S> {
             self.target_in_domain(0)
         };
         self.record_target(target, &q_rand);
-        let (node, transition) = match self.extend(0, near, &q_rand, None, true) {
-            Extend::Added { node, .. } => (node, self.added.last().and_then(|a| a.transition)),
+        let node = match self.extend(0, near, &q_rand, None, true) {
+            Extend::Added { node, .. } => node,
             Extend::Failed { why, .. } => return self.failed(0, near, why),
             Extend::Reaches => return Expansion::Invalid,
         };
@@ -31,7 +31,6 @@ impl<S: Space> TreePlanner<S> {
             tree: 0,
             node,
             parent: near,
-            transition,
             solved,
         }
     }
@@ -80,16 +79,13 @@ impl<S: Space> TreePlanner<S> {
                 return false;
             }
         }
-        self.space.embed(&self.goal, &mut self.scratch);
-        let refinement = goal_distance < self.params.step;
-        let g = self.trees[0].push(goal, node, self.goal_cost, &self.scratch, refinement);
+        let g = self.push_node(0, goal, (node, goal_distance), self.goal_cost);
         self.track(0, g, node, edge_cost);
         self.added.push(Added {
             tree: 0,
             node: g,
             parent: node,
             cost: self.goal_cost,
-            transition: None,
         });
         self.solution = Some(Solution::Goal(g));
         true

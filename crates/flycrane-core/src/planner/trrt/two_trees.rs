@@ -30,7 +30,6 @@ impl<S: Space> TreePlanner<S> {
             Extend::Failed { why, .. } => return self.failed(a, near, why),
             Extend::Reaches => return Expansion::Invalid,
         };
-        let transition = self.added.last().and_then(|x| x.transition);
         let parent = if self.rewiring() {
             self.improve(a, node, near, true)
         } else {
@@ -41,7 +40,6 @@ impl<S: Space> TreePlanner<S> {
             tree: a,
             node,
             parent,
-            transition,
             solved,
         }
     }

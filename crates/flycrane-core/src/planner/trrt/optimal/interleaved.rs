@@ -9,6 +9,7 @@
 //! on any machine: each iteration earns β × the configurations an extension of δ checks,
 //! and each move spends those its edges check.
 
+use super::super::outcome::{GRAFTS, PATH_MOVES, PATH_MOVES_KEPT};
 use super::super::{Rewired, Solution, TreePlanner};
 use crate::planner::path_optimisation::{Moves, PathOptimiser};
 use crate::planner::space::{Space, edge_steps};
@@ -88,8 +89,8 @@ impl<S: Space> TreePlanner<S> {
         while *credit > 0.0 {
             let attempt = optimiser.attempt(&self.space, rng, &moves);
             *credit -= attempt.checked.max(1) as f64;
-            self.counters.path_moves += 1;
-            self.counters.path_moves_kept += u64::from(attempt.improved);
+            self.counters[PATH_MOVES] += 1;
+            self.counters[PATH_MOVES_KEPT] += u64::from(attempt.improved);
         }
         let due = self.counters.expansions >= *last_graft + GRAFT_PERIOD;
         if due && optimiser.cost() < best * (1.0 - GRAFT_MARGIN) {
@@ -122,7 +123,7 @@ impl<S: Space> TreePlanner<S> {
                 new_parent: parent,
             });
         }
-        self.counters.grafts += 1;
+        self.counters[GRAFTS] += 1;
         self.interleaved.last_graft = self.counters.expansions;
         self.interleaved.optimiser = Some(optimiser);
     }

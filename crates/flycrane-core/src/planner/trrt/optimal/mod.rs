@@ -153,7 +153,6 @@ impl<S: Space> TreePlanner<S> {
             Extend::Failed { why, .. } => return self.failed(0, near, why),
             Extend::Reaches => return Expansion::Invalid,
         };
-        let transition = self.added.last().and_then(|a| a.transition);
         let parent = self.choose_parent_traced(0, node, near, true);
         let neighbours = std::mem::take(&mut self.neighbours);
         let solved = self.connect_goal(node);
@@ -163,7 +162,6 @@ impl<S: Space> TreePlanner<S> {
             tree: 0,
             node,
             parent,
-            transition,
             solved,
         }
     }
@@ -242,16 +240,13 @@ impl<S: Space> TreePlanner<S> {
         cost: f64,
         edge: f64,
     ) -> u32 {
-        self.space.embed(&state, &mut self.scratch);
-        let refinement = d < self.params.step;
-        let node = self.trees[0].push(state, parent, cost, &self.scratch, refinement);
+        let node = self.push_node(0, state, (parent, d), cost);
         self.track(0, node, parent, edge);
         self.added.push(super::Added {
             tree: 0,
             node,
             parent,
             cost,
-            transition: None,
         });
         node
     }

@@ -4,6 +4,7 @@
 //! first ([`edge_cost_bound`]), and an edge is checked only while its bound can still win,
 //! so most neighbours cost a subtraction, not an edge's configurations.
 
+use super::super::outcome::{PARENTS_CHOSEN, REWIRED};
 use super::super::{Rewired, Solution, TreeIndex, TreePlanner};
 use crate::planner::path_cost::edge_cost_bound;
 use crate::planner::space::Space;
@@ -107,7 +108,7 @@ impl<S: Space> TreePlanner<S> {
         if let Some(costs) = self.costs.get_mut(t) {
             costs.reparent(n, parent, m, e);
         }
-        self.counters.parents_chosen += 1;
+        self.counters[PARENTS_CHOSEN] += 1;
         m
     }
 
@@ -142,7 +143,7 @@ impl<S: Space> TreePlanner<S> {
             if let Some(costs) = self.costs.get_mut(t) {
                 costs.reparent(m, old, n, e);
             }
-            self.counters.rewired += 1;
+            self.counters[REWIRED] += 1;
             if let Some(trace) = self
                 .recording
                 .optimal
