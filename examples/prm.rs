@@ -25,7 +25,7 @@
 use flycrane_core::planner::parameters::{Parameter, Readers, declared};
 use flycrane_core::planner::registration::{PlannerDef, PlannerInfo};
 use flycrane_core::planner::{
-    Added, Counter, Counters, Expansion, Link, Params, Planner, Space, StartError, Tree,
+    Counter, Counters, Expansion, Link, Params, Planner, Space, StartError, Tree,
 };
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -81,7 +81,6 @@ struct Prm<S: Space> {
     component: Vec<u32>,
     rng: ChaCha8Rng,
     counters: Counters,
-    added: Vec<Added>,
     scratch: Vec<f64>,
     found: Vec<(f64, u32)>,
     path: Option<Vec<S::State>>,
@@ -111,7 +110,6 @@ impl<S: Space> Prm<S> {
             component: vec![0, 1],
             rng: ChaCha8Rng::seed_from_u64(seed),
             counters: Counters::named(COUNTERS),
-            added: Vec::new(),
             scratch,
             found: Vec::new(),
             path: None,
@@ -253,7 +251,6 @@ impl<S: Space> Planner<S> for Prm<S> {
 
     fn step(&mut self) -> Expansion {
         // (The tools never step a finished planner.)
-        self.added.clear();
         self.counters.expansions += 1;
         let q = self.space.sample(&mut self.rng);
         let Some(cost) = self.space.cost(&q) else {
@@ -265,13 +262,6 @@ impl<S: Space> Planner<S> for Prm<S> {
         self.adjacency.push(Vec::new());
         self.component.push(node);
         self.counters.added += 1;
-        // A node without a parent: its parent is itself (the viewer draws no edge for it).
-        self.added.push(Added {
-            tree: 0,
-            node,
-            parent: node,
-            cost,
-        });
         self.connect(node);
         let solved = self.solve_if_joined();
         Expansion::Added {
@@ -296,10 +286,6 @@ impl<S: Space> Planner<S> for Prm<S> {
 
     fn links(&self) -> &[Link] {
         &self.links
-    }
-
-    fn last_added(&self) -> &[Added] {
-        &self.added
     }
 
     fn set_params(&mut self, params: Params) {

@@ -20,12 +20,11 @@ use flycrane_core::planner::parameters::{Parameter, Readers};
 use flycrane_core::planner::path_cost::path_cost;
 use flycrane_core::planner::registration::{PlannerDef, PlannerInfo};
 use flycrane_core::planner::{
-    Added, Counter, Counters, Expansion, Improvement, Params, Planner, Space, StartError, Tree,
+    Counter, Counters, Expansion, Improvement, Params, Planner, Progress, Space, StartError, Tree,
 };
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::process::ExitCode;
-use std::time::Instant;
 
 /// RRT-Connect's own counter, shown by name beside the shared ones: the nodes its CONNECT
 /// steps added.
@@ -40,11 +39,9 @@ struct RrtConnect<S: Space> {
     trees: Vec<Tree<S::State>>,
     rng: ChaCha8Rng,
     counters: Counters,
-    added: Vec<Added>,
     scratch: Vec<f64>,
     path: Option<Vec<S::State>>,
-    progress: Vec<Improvement>,
-    made: Instant,
+    progress: Progress,
 }
 
 /// What one extension did.
@@ -77,11 +74,9 @@ impl<S: Space> RrtConnect<S> {
             trees,
             rng: ChaCha8Rng::seed_from_u64(seed),
             counters: Counters::named(COUNTERS),
-            added: Vec::new(),
             scratch,
             path: None,
-            progress: Vec::new(),
-            made: Instant::now(),
+            progress: Progress::new(),
         })
     }
 
@@ -112,12 +107,6 @@ impl<S: Space> RrtConnect<S> {
         self.space.embed(&q_new, &mut self.scratch);
         let node = self.trees[t].push(q_new, near, cost, &self.scratch);
         self.counters.added += 1;
-        self.added.push(Added {
-            tree: t,
-            node,
-            parent: near,
-            cost,
-        });
         Step::Added(node, reached)
     }
 
@@ -142,12 +131,9 @@ impl<S: Space> RrtConnect<S> {
         path.extend(back.into_iter().rev().skip(1).cloned());
         let resolution = self.params.edge_resolution;
         let cost = path_cost(&self.space, &path, resolution, self.params.length_weight);
-        self.progress.push(Improvement {
-            time_s: self.made.elapsed().as_secs_f64(),
-            expansions: self.counters.expansions,
-            nodes: self.trees.iter().map(Tree::len).sum(),
-            cost: cost.unwrap_or(f64::INFINITY),
-        });
+        let nodes = self.trees.iter().map(Tree::len).sum();
+        let cost = cost.unwrap_or(f64::INFINITY);
+        self.progress.record(self.counters.expansions, nodes, cost);
         self.path = Some(path);
     }
 }
@@ -163,7 +149,6 @@ impl<S: Space> Planner<S> for RrtConnect<S> {
 
     fn step(&mut self) -> Expansion {
         // (The tools never step a finished planner.)
-        self.added.clear();
         self.counters.expansions += 1;
         // The trees take turns: the start tree on odd iterations.
         let (a, b) = if self.counters.expansions % 2 == 1 {
@@ -202,19 +187,17 @@ impl<S: Space> Planner<S> for RrtConnect<S> {
     }
 
     fn best_cost(&self) -> Option<f64> {
-        self.path.as_ref().and(self.progress.last().map(|i| i.cost))
+        self.path
+            .as_ref()
+            .and(self.progress.falls().last().map(|i| i.cost))
     }
 
     fn progress(&self) -> &[Improvement] {
-        &self.progress
+        self.progress.falls()
     }
 
     fn trees(&self) -> &[Tree<S::State>] {
         &self.trees
-    }
-
-    fn last_added(&self) -> &[Added] {
-        &self.added
     }
 
     fn set_params(&mut self, params: Params) {

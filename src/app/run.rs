@@ -126,7 +126,7 @@ impl<D: View> PlannerRun<D> {
         for (t, tree) in planner.trees().iter().enumerate() {
             for n in tree.nodes() {
                 space.embed(&n.state, &mut coordinates);
-                fingerprint.node(t, n.parent, &coordinates);
+                fingerprint.node(t, &coordinates);
             }
         }
         Ok(Self {
@@ -342,8 +342,13 @@ impl<D: View> PlannerRun<D> {
             match report {
                 Report::Nodes(batch) => {
                     added += batch.len();
+                    // The nodes first, then their edges: a node's parent (as it is at the end
+                    // of the batch, after any rewiring) may have come after it.
                     for event in &batch {
                         self.add_node(domain, event);
+                    }
+                    for event in &batch {
+                        self.draw_edge(event);
                     }
                 }
                 Report::Status(status) => {
@@ -446,17 +451,30 @@ impl<D: View> PlannerRun<D> {
         if self.segment_of.len() <= event.tree {
             self.segment_of.resize(event.tree + 1, Vec::new());
         }
-        let tree = &mut self.nodes[event.tree];
-        let mut segment = None;
-        if let Some(&parent) = tree.get(event.parent as usize) {
-            segment = Some(self.tree.segments().len() as u32);
-            self.tree.push_edge(parent, child);
-        }
-        tree.push(child);
-        self.segment_of[event.tree].push(segment);
+        self.nodes[event.tree].push(child);
+        self.segment_of[event.tree].push(None);
         domain.space().embed(&event.state, &mut self.coordinates);
-        self.fingerprint
-            .node(event.tree, Some(event.parent), &self.coordinates);
+        self.fingerprint.node(event.tree, &self.coordinates);
+    }
+
+    /// Draws a new node's edge from its parent (none for a node that is its own parent, a
+    /// roadmap's).
+    fn draw_edge(&mut self, event: &NodeEvent<StateOf<D>>) {
+        let nodes = &self.nodes[event.tree];
+        if event.parent == event.node {
+            return;
+        }
+        let (Some(&parent), Some(&child)) = (
+            nodes.get(event.parent as usize),
+            nodes.get(event.node as usize),
+        ) else {
+            return;
+        };
+        let segment = self.tree.segments().len() as u32;
+        self.tree.push_edge(parent, child);
+        if let Some(s) = self.segment_of[event.tree].get_mut(event.node as usize) {
+            *s = Some(segment);
+        }
     }
 
     /// Draws an edge of the planner's graph beyond the parent links (a roadmap's).
@@ -492,9 +510,10 @@ impl<D: View> PlannerRun<D> {
     }
 }
 
-/// FNV-1a (64 bits) over the nodes of a run's trees as they were added: for each, its tree,
-/// its parent and the bits of its configuration's coordinates (the space's embedding). Two
-/// runs with the same fingerprint grew the same trees. It leaves out costs, which go
+/// FNV-1a (64 bits) over the nodes of a run's trees as they were added: for each, its tree
+/// and the bits of its configuration's coordinates (the space's embedding). Two runs with
+/// the same fingerprint grew the same nodes in the same order (and so, the planner being
+/// deterministic, the same trees). It leaves out costs, which go
 /// through `exp` and `ln`, whose last bits differ between platforms' maths libraries.
 #[derive(Clone, Copy, Debug)]
 pub struct Fingerprint(u64);
@@ -512,10 +531,11 @@ impl Fingerprint {
         }
     }
 
-    /// Takes in a node of `tree` under `parent` (`None`: a root) at `coordinates`.
-    pub fn node(&mut self, tree: usize, parent: Option<u32>, coordinates: &[f64]) {
+    /// Takes in a node of `tree` at `coordinates` (its parent left out: the tools learn a
+    /// new node's parent as it is at the end of a batch of steps, whose length is the
+    /// clock's).
+    pub fn node(&mut self, tree: usize, coordinates: &[f64]) {
         self.eat(&(tree as u32).to_le_bytes());
-        self.eat(&parent.unwrap_or(u32::MAX).to_le_bytes());
         for x in coordinates {
             self.eat(&x.to_bits().to_le_bytes());
         }

@@ -7,6 +7,7 @@
 
 pub(crate) mod bucket_kd;
 pub mod counters;
+pub mod growth;
 pub mod metrics;
 pub mod narrow_passage;
 pub mod nearest;
@@ -14,6 +15,7 @@ pub(crate) mod observer;
 pub mod parameters;
 pub mod path_cost;
 pub mod path_optimisation;
+pub mod progress;
 pub(crate) mod refinement_control;
 pub mod registration;
 pub mod smoothing;
@@ -26,7 +28,9 @@ pub(crate) mod trrt;
 pub mod worker;
 
 pub use counters::{Counter, Counters};
+pub use growth::Growth;
 pub use observer::{Control, Limits, Observer, Outcome, Unobserved};
+pub use progress::Progress;
 pub use smoothing::Smoothing;
 pub use space::{Space, bisection_order, gaussian};
 pub use stepwise::Planner;

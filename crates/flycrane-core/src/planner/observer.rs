@@ -19,7 +19,8 @@ pub enum Control {
 
 /// Watches a planner, one iteration at a time.
 pub trait Observer<S: Space> {
-    /// Called after each iteration; `planner.last_added()` lists the nodes it added.
+    /// Called after each iteration (a [`Growth`](super::growth::Growth) kept beside it lists
+    /// the nodes each added).
     fn observe(&mut self, planner: &dyn Planner<S>, expansion: &Expansion) -> Control;
 }
 

@@ -14,7 +14,7 @@ use super::observer::{Control, Limits, Observer, Outcome};
 use super::space::Space;
 use super::trace::StepTrace;
 use super::tree::{Link, Tree};
-use super::trrt::{Added, Expansion, FirstSolution, Improvement, Params, Rewired};
+use super::trrt::{Expansion, FirstSolution, Improvement, Params, Rewired};
 use web_time::Instant;
 
 /// A planner over the space `S`, stepped one iteration (one expansion attempt, X) at a time.
@@ -104,11 +104,6 @@ pub trait Planner<S: Space>: Send {
                 let (a, b) = t.cost_bounds();
                 (lo.min(a), hi.max(b))
             })
-    }
-
-    /// The nodes the last step added to its trees, in order (the viewer draws them).
-    fn last_added(&self) -> &[Added] {
-        &[]
     }
 
     /// Whether its steps now move nodes to new parents (RRT*'s rewiring), so that a drawing of

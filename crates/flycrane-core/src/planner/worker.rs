@@ -15,6 +15,7 @@
 //! caption is its `Display`).
 
 use super::counters::Counters;
+use super::growth::Growth;
 use super::observer::{Limits, Outcome};
 use super::space::Space;
 use super::stepwise::Planner;
@@ -324,10 +325,10 @@ impl<S: Space> Engine<S> {
             return;
         }
         let started = Instant::now();
-        let mut nodes = Vec::new();
         let mut rewired = Vec::new();
         let improvements = self.planner.progress().len();
         let links = self.planner.links().len();
+        let mut growth = Growth::of(self.planner.as_ref());
         let mut outcome = None;
         let mut expanded = false;
         while started.elapsed() < budget && (self.running || self.steps_left > 0) {
@@ -339,13 +340,6 @@ impl<S: Space> Engine<S> {
             planner.step();
             expanded = true;
             self.steps_left = self.steps_left.saturating_sub(1);
-            nodes.extend(planner.last_added().iter().map(|a| NodeEvent {
-                tree: a.tree,
-                node: a.node,
-                parent: a.parent,
-                cost: a.cost,
-                state: planner.trees()[a.tree].node(a.node).state.clone(),
-            }));
             rewired.extend_from_slice(planner.last_rewired());
             if planner.is_finished() || planner.reached(self.limits.target_cost) {
                 outcome = Some(Outcome::Solved);
@@ -354,6 +348,17 @@ impl<S: Space> Engine<S> {
         }
         self.elapsed += started.elapsed();
         let planner = &self.planner;
+        let nodes: Vec<NodeEvent<S::State>> = growth
+            .added(planner.as_ref())
+            .into_iter()
+            .map(|a| NodeEvent {
+                tree: a.tree,
+                node: a.node,
+                parent: a.parent,
+                cost: a.cost,
+                state: planner.trees()[a.tree].node(a.node).state.clone(),
+            })
+            .collect();
         if !nodes.is_empty() {
             send(Report::Nodes(nodes));
         }

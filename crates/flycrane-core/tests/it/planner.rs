@@ -4,7 +4,7 @@
 use flycrane_core::planner::metrics::{PathMetrics, path_metrics};
 use flycrane_core::planner::smoothing::{Smoothing, shortcut};
 use flycrane_core::planner::{
-    Algorithm, Control, Expansion, Limits, Outcome, Params, Space, TreePlanner, Unobserved,
+    Algorithm, Control, Expansion, Growth, Limits, Outcome, Params, Space, TreePlanner, Unobserved,
 };
 use flycrane_core::spaces::{CostMap, Hill};
 use std::collections::HashSet;
@@ -196,20 +196,18 @@ fn the_observer_sees_every_node_once_and_can_stop_the_run() {
         let mut p = TreePlanner::new(map(), [1.0, 5.0], [9.0, 5.0], params, 5).unwrap();
         let mut seen = HashSet::new();
         let mut calls = 0u64;
+        let mut growth = Growth::of(&p);
         let mut observer = |p: &dyn flycrane_core::planner::Planner<CostMap>, e: &Expansion| {
             calls += 1;
-            for a in p.last_added() {
+            let added = growth.added(p);
+            for a in &added {
                 assert!(seen.insert((a.tree, a.node)), "node reported twice");
                 let tree = &p.trees()[a.tree];
                 assert_eq!(tree.node(a.node).parent, Some(a.parent));
                 assert_eq!(tree.node(a.node).cost, a.cost);
             }
             if let Expansion::Added { tree, node, .. } = *e {
-                assert!(
-                    p.last_added()
-                        .iter()
-                        .any(|a| (a.tree, a.node) == (tree, node))
-                );
+                assert!(added.iter().any(|a| (a.tree, a.node) == (tree, node)));
             }
             if p.expansions() == 150 {
                 Control::Stop

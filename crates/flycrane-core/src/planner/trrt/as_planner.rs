@@ -1,7 +1,7 @@
 //! RRT, T-RRT, RRT*, T-RRT* and AT-RRT as a [`Planner`]: [`TreePlanner`]'s own methods behind
 //! the trait every tool runs, and its `run` to limits through the trait's.
 
-use super::{Added, Counters, Expansion, FirstSolution, Improvement, Params, Rewired, TreePlanner};
+use super::{Counters, Expansion, FirstSolution, Improvement, Params, Rewired, TreePlanner};
 use crate::planner::observer::{Limits, Observer, Outcome};
 use crate::planner::space::Space;
 use crate::planner::stepwise::Planner;
@@ -63,10 +63,6 @@ impl<S: Space> Planner<S> for TreePlanner<S> {
 
     fn cost_bounds(&self) -> (f64, f64) {
         TreePlanner::cost_bounds(self)
-    }
-
-    fn last_added(&self) -> &[Added] {
-        TreePlanner::last_added(self)
     }
 
     fn rewires(&self) -> bool {

@@ -5,7 +5,7 @@
 use super::outcome::{
     ABOVE_MAX_COST, COUNTER_NAMES, DOWNHILL, REFINEMENT_REJECTED, UPHILL_ACCEPTED, UPHILL_REJECTED,
 };
-use super::{Added, Expansion, TreeIndex, TreePlanner};
+use super::{Expansion, TreeIndex, TreePlanner};
 use crate::planner::refinement_control::refinement_control;
 use crate::planner::space::Space;
 use crate::planner::trace::{ExtendOutcome, ExtendTrace, RefinementTrace, TransitionTrace};
@@ -250,12 +250,6 @@ impl<S: Space> TreePlanner<S> {
         let node = self.push_node(t, q_new, (near, d_new), c_new);
         self.track(t, node, near, edge_cost);
         self.counters.added += 1;
-        self.added.push(Added {
-            tree: t,
-            node,
-            parent: near,
-            cost: c_new,
-        });
         Extend::Added { node }
     }
 

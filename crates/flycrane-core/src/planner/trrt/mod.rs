@@ -45,19 +45,21 @@ mod recording;
 mod two_trees;
 
 pub use crate::planner::counters::Counters;
+pub use crate::planner::growth::Added;
+pub use crate::planner::progress::Improvement;
 pub use optimal::FirstSolution;
-pub use outcome::{Added, COUNTER_NAMES, Expansion, Improvement, Rewired, StartError, TreeIndex};
+pub use outcome::{COUNTER_NAMES, Expansion, Rewired, StartError, TreeIndex};
 pub use params::{Algorithm, PAPER_TEMPERATURE_RATE, Params};
 
 use super::space::Space;
 use super::trace::{StepTrace, Target, TransitionTrace};
 use super::transition_test::Temperature;
 use super::tree::Tree;
+use crate::planner::progress::Progress;
 use optimal::{CostToCome, Interleaved};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use recording::Recording;
-use web_time::Instant;
 
 /// How a completed search ends.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -85,7 +87,6 @@ pub struct TreePlanner<S: Space> {
     rng: ChaCha8Rng,
     counters: Counters,
     solution: Option<Solution>,
-    added: Vec<Added>,
     scratch: Vec<f64>,
     tracing: bool,
     recording: Recording<S::State>,
@@ -97,7 +98,7 @@ pub struct TreePlanner<S: Space> {
     rewired: Vec<Rewired>,
     neighbours: Vec<(f64, u32)>,
     best: Option<f64>,
-    progress: Vec<Improvement>,
+    progress: Progress,
     first: Option<FirstSolution<S::State>>,
     /// The anytime planners' path optimisation, once they have a path.
     interleaved: Interleaved<S::State>,
@@ -105,7 +106,6 @@ pub struct TreePlanner<S: Space> {
     passages: Vec<S::State>,
     /// Per tree, the domain radius of each boundary node (∞ beyond the end: dynamic domain).
     domains: Vec<Vec<f64>>,
-    made: Instant,
 }
 
 impl<S: Space> TreePlanner<S> {
@@ -153,7 +153,6 @@ impl<S: Space> TreePlanner<S> {
             rng: ChaCha8Rng::seed_from_u64(seed),
             counters: Counters::named(COUNTER_NAMES),
             solution: None,
-            added: Vec::new(),
             scratch,
             tracing: false,
             recording: Recording::default(),
@@ -163,12 +162,11 @@ impl<S: Space> TreePlanner<S> {
             rewired: Vec::new(),
             neighbours: Vec::new(),
             best: None,
-            progress: Vec::new(),
+            progress: Progress::new(),
             first: None,
             interleaved: Interleaved::new(seed),
             passages: Vec::new(),
             domains: vec![Vec::new(); 2],
-            made: Instant::now(),
         })
     }
 
@@ -254,11 +252,6 @@ impl<S: Space> TreePlanner<S> {
         &self.counters
     }
 
-    /// The nodes added by the last step, in order (with one tree, the goal's node too).
-    pub fn last_added(&self) -> &[Added] {
-        &self.added
-    }
-
     /// Switches step tracing on or off (off when made). While on, each [`TreePlanner::step`]
     /// records a [`StepTrace`] of what it did; while off nothing is recorded or cloned.
     pub fn set_tracing(&mut self, on: bool) {
@@ -335,7 +328,6 @@ impl<S: Space> TreePlanner<S> {
 
     /// One iteration of the main loop.
     pub fn step(&mut self) -> Expansion {
-        self.added.clear();
         self.rewired.clear();
         if self.is_finished() {
             // The tools never step a finished planner; one stepped all the same does nothing.

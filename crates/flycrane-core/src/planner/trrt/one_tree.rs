@@ -3,7 +3,7 @@
 //! to the goal (for T-RRT through the transition test).
 
 use super::extend::Extend;
-use super::{Added, Expansion, Solution, TreePlanner};
+use super::{Expansion, Solution, TreePlanner};
 use crate::planner::space::Space;
 use crate::planner::trace::{GoalTrace, Target};
 use rand::RngExt;
@@ -81,12 +81,6 @@ impl<S: Space> TreePlanner<S> {
         }
         let g = self.push_node(0, goal, (node, goal_distance), self.goal_cost);
         self.track(0, g, node, edge_cost);
-        self.added.push(Added {
-            tree: 0,
-            node: g,
-            parent: node,
-            cost: self.goal_cost,
-        });
         self.solution = Some(Solution::Goal(g));
         true
     }

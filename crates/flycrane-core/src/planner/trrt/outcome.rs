@@ -1,5 +1,4 @@
-//! What the planner reports: the nodes a step added ([`Added`]) and rewired ([`Rewired`]),
-//! the best cost's fall ([`Improvement`]), what the iteration's main
+//! What the planner reports: the nodes a step rewired ([`Rewired`]), what the iteration's main
 //! extension did ([`Expansion`]), T-RRT's own counters ([`COUNTER_NAMES`]), and why a planner cannot start
 //! ([`StartError`]).
 
@@ -7,19 +6,6 @@ use crate::planner::counters::Counter;
 
 /// The start tree (index 0) or the goal tree (index 1).
 pub type TreeIndex = usize;
-
-/// A node added to a tree during a step.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Added {
-    /// Which tree: 0 grows from the start, 1 from the goal.
-    pub tree: TreeIndex,
-    /// The new node's index in its tree.
-    pub node: u32,
-    /// Its parent.
-    pub parent: u32,
-    /// Its cost.
-    pub cost: f64,
-}
 
 /// A node the optimal planners moved to a cheaper parent during a step (RRT*'s rewiring).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -32,19 +18,6 @@ pub struct Rewired {
     pub old_parent: u32,
     /// Its parent now.
     pub new_parent: u32,
-}
-
-/// The best path's cost at a moment it fell (docs/design.md §Path cost).
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct Improvement {
-    /// Seconds since the planner was made.
-    pub time_s: f64,
-    /// Expansion attempts so far (X).
-    pub expansions: u64,
-    /// Nodes so far (N).
-    pub nodes: usize,
-    /// The best path's cost: its mechanical work plus w × length.
-    pub cost: f64,
 }
 
 /// What the main extension of one iteration did: the outcomes every planner shares, and a

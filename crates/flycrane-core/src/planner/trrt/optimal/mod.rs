@@ -123,9 +123,6 @@ impl<S: Space> TreePlanner<S> {
         let g = |planner: &Self| planner.tree_cost(t, n).unwrap_or(f64::NAN);
         let g_via_near = g(self);
         let parent = self.choose_parent(t, n);
-        if let Some(added) = self.added.last_mut() {
-            added.parent = parent;
-        }
         if self.tracing && traced {
             self.recording.optimal = Some(OptimalTrace {
                 neighbours: self.neighbours.len(),
@@ -186,10 +183,7 @@ impl<S: Space> TreePlanner<S> {
         if let Some(Solution::Goal(g)) = self.solution
             && g != node
         {
-            let parent = self.choose_parent(0, g);
-            if let Some(added) = self.added.last_mut() {
-                added.parent = parent;
-            }
+            self.choose_parent(0, g);
         }
         true
     }
@@ -242,12 +236,6 @@ impl<S: Space> TreePlanner<S> {
     ) -> u32 {
         let node = self.push_node(0, state, (parent, d), cost);
         self.track(0, node, parent, edge);
-        self.added.push(super::Added {
-            tree: 0,
-            node,
-            parent,
-            cost,
-        });
         node
     }
 
@@ -266,13 +254,9 @@ impl<S: Space> TreePlanner<S> {
             return;
         }
         self.best = Some(cost);
-        let at = Improvement {
-            time_s: self.made.elapsed().as_secs_f64(),
-            expansions: self.counters.expansions,
-            nodes: self.nodes(),
-            cost,
-        };
-        self.progress.push(at);
+        let at = self
+            .progress
+            .record(self.counters.expansions, self.nodes(), cost);
         if self.first.is_none() {
             let path = self.path().unwrap_or_default();
             self.first = Some(FirstSolution { at, path });
@@ -286,7 +270,7 @@ impl<S: Space> TreePlanner<S> {
 
     /// Each fall of the best path's cost, the first path's included.
     pub fn progress(&self) -> &[Improvement] {
-        &self.progress
+        self.progress.falls()
     }
 
     /// The first path, as found.
