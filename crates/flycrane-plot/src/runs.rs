@@ -74,14 +74,21 @@ pub(super) fn png(
     encode(width, height, rgb)
 }
 
-/// RGB bytes as PNG.
+/// RGB bytes as PNG (8-bit RGB, by the `png` crate the core already reads cost maps with:
+/// the `image` crate and its colour management are no part of the headless program).
 fn encode(width: u32, height: u32, rgb: Vec<u8>) -> Result<Vec<u8>, PlotError> {
-    let mut png = Vec::new();
-    image::RgbImage::from_raw(width, height, rgb)
-        .ok_or_else(|| PlotError("the plot buffer has the wrong size".into()))?
-        .write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)
-        .map_err(|e| PlotError(e.to_string()))?;
-    Ok(png)
+    if rgb.len() != width as usize * height as usize * 3 {
+        return Err(PlotError("the plot buffer has the wrong size".into()));
+    }
+    let failed = |e: png::EncodingError| PlotError(e.to_string());
+    let mut bytes = Vec::new();
+    let mut encoder = png::Encoder::new(&mut bytes, width, height);
+    encoder.set_color(png::ColorType::Rgb);
+    encoder.set_depth(png::BitDepth::Eight);
+    let mut writer = encoder.write_header().map_err(failed)?;
+    writer.write_image_data(&rgb).map_err(failed)?;
+    writer.finish().map_err(failed)?;
+    Ok(bytes)
 }
 
 fn draw_convergence(
