@@ -7,8 +7,9 @@
 //! It owns the conversion of a [`Piece`] to its 7th-degree Bézier control points and back,
 //! their rounding, and the pieces a Crazyflie flies from the rounded numbers (so that the
 //! error of the rounding is measured, not assumed). Every piece is stored in full (format
-//! `11`) in x, y and z, and yaw as constant (format `00`, the start's yaw 0): 3 bytes of
-//! header and 3 × 7 × 2 bytes of control points, 45 bytes a piece, after the start's 8.
+//! `11`) in x, y and z, and yaw as constant (format `00`: the start's yaw, in tenths of a
+//! degree, the first piece's; a fixed `--yaw`): 3 bytes of header and 3 × 7 × 2 bytes of
+//! control points, 45 bytes a piece, after the start's 8.
 
 use super::polynomial::Piece;
 use crate::model::Vec3;
@@ -30,6 +31,8 @@ pub struct Segment {
     pub duration_ms: u16,
     /// `[x, y, z]`, each control points 0 … 7, mm.
     pub points: [[i16; 8]; 3],
+    /// The yaw, constant: the start's, in tenths of a degree.
+    pub yaw_decideg: i16,
 }
 
 /// A number that does not fit the format: an axis beyond ±32.767 m, or a piece longer than
@@ -68,6 +71,11 @@ fn rounded(value: f64, what: &'static str) -> Result<i16, OutOfRange> {
 pub fn encode(pieces: &[Piece], t0: f64) -> Result<Vec<Segment>, OutOfRange> {
     let mut out: Vec<Segment> = Vec::with_capacity(pieces.len());
     let mut t = t0;
+    // Constant: the first piece's yaw, rad to tenths of a degree, within ±180°.
+    let yaw_rad = crate::model::tilt_torsion::wrap_angle(
+        pieces.first().map_or(0.0, |p| p.coefficients[3][0]),
+    );
+    let yaw = (yaw_rad.to_degrees() * 10.0).round().clamp(-1800.0, 1800.0) as i16;
     for piece in pieces {
         let (start_ms, end_ms) = (
             (t * 1000.0).round(),
@@ -101,6 +109,7 @@ pub fn encode(pieces: &[Piece], t0: f64) -> Result<Vec<Segment>, OutOfRange> {
         out.push(Segment {
             duration_ms: ms as u16,
             points,
+            yaw_decideg: yaw,
         });
     }
     Ok(out)
@@ -108,7 +117,7 @@ pub fn encode(pieces: &[Piece], t0: f64) -> Result<Vec<Segment>, OutOfRange> {
 
 impl Segment {
     /// The piece a Crazyflie flies from this segment: the power-basis polynomials of its
-    /// rounded control points over its rounded duration (yaw 0).
+    /// rounded control points over its rounded duration (its yaw the start's, constant).
     pub fn piece(&self) -> Piece {
         let t = f64::from(self.duration_ms) / 1000.0;
         let mut coefficients = [[0.0; 8]; 4];
@@ -126,6 +135,7 @@ impl Segment {
                 *ck = a / t.powi(k as i32);
             }
         }
+        coefficients[3][0] = (f64::from(self.yaw_decideg) / 10.0).to_radians();
         Piece {
             duration: t,
             coefficients,
@@ -143,12 +153,14 @@ impl Segment {
 }
 
 /// The compressed upload's CSV header: the duration in ms, then the eight control points of
-/// x, y and z in mm (point 0 the start point, or the previous row's point 7).
+/// x, y and z in mm (point 0 the start point, or the previous row's point 7), then the
+/// constant yaw in tenths of a degree (the start's, as `CompressedStart` holds it).
 pub fn csv_header() -> String {
     let mut cols = vec!["duration_ms".to_string()];
     for axis in ["x", "y", "z"] {
         cols.extend((0..8).map(|k| format!("{axis}{k}_mm")));
     }
+    cols.push("yaw_decideg".into());
     cols.join(",")
 }
 
@@ -158,6 +170,7 @@ pub fn csv_row(segment: &Segment) -> String {
     for axis in &segment.points {
         cols.extend(axis.iter().map(i16::to_string));
     }
+    cols.push(segment.yaw_decideg.to_string());
     cols.join(",")
 }
 
@@ -170,6 +183,7 @@ mod tests {
         coefficients[0] = c;
         coefficients[1] = c.map(|v| -0.5 * v);
         coefficients[2][0] = 1.0;
+        coefficients[3][0] = -0.5;
         Piece {
             duration,
             coefficients,
@@ -190,14 +204,16 @@ mod tests {
         for d in 0..3 {
             assert_eq!(segments[1].points[d][0], segments[0].points[d][7]);
         }
+        assert_eq!(segments[1].yaw_decideg, -286);
         let flown = segments[0].piece();
+        assert!((flown.yaw(0.3) + 0.5).abs() < 0.1f64.to_radians());
         for k in 0..=100 {
             let tau = 1.25 * k as f64 / 100.0;
             let off = flown.position(tau) - pieces[0].position(tau);
             assert!(off.amax() <= 0.5e-3 + 1e-12, "{off:?} at {tau}");
         }
-        assert_eq!(csv_header().split(',').count(), 25);
-        assert_eq!(csv_row(&segments[0]).split(',').count(), 25);
+        assert_eq!(csv_header().split(',').count(), 26);
+        assert_eq!(csv_row(&segments[0]).split(',').count(), 26);
     }
 
     #[test]

@@ -1,6 +1,7 @@
 //! Each robot's trajectory as piecewise polynomials, in the form Crazyflie's high-level
 //! commander uploads (the `uav_trajectories` CSV: each piece its duration, then eight
-//! coefficients, lowest power first, of x, y, z and yaw in the piece's own time).
+//! coefficients, lowest power first, of x, y, z and yaw in the piece's own time). Yaw is
+//! fitted as the positions are, to within [`YAW_TOLERANCE`].
 //!
 //! Each piece is a 7th-degree polynomial that matches the trajectory's position, velocity and
 //! acceleration at both of its ends, so that the pieces join twice differentiably; its two
@@ -27,18 +28,29 @@ pub struct Piece {
     pub coefficients: [[f64; 8]; 4],
 }
 
-/// A robot's trajectory at one instant: time, position, velocity, acceleration.
-pub type State = (f64, Vec3, Vec3, Vec3);
+/// How far a piece's yaw may stray from the robot's yaw track, rad (1°).
+pub const YAW_TOLERANCE: f64 = 0.017_453_292_519_943_295;
+
+/// A robot's trajectory at one instant: time, position, velocity, acceleration, and its yaw
+/// with the yaw's rate and acceleration (rad, rad/s, rad/s²; [`super::yaw`]).
+pub type State = (f64, Vec3, Vec3, Vec3, [f64; 3]);
 
 impl Piece {
-    /// The quintic from `a` to `b` (yaw 0 all along): the ends' position, velocity and
+    /// The quintic from `a` to `b` in x, y, z and yaw: the ends' value, rate and
     /// acceleration, the two top coefficients 0.
     fn between(a: &State, b: &State) -> Self {
         let t = b.0 - a.0;
         let mut coefficients = [[0.0; 8]; 4];
-        for (d, c) in coefficients.iter_mut().take(3).enumerate() {
-            let (p0, v0, a0) = (a.1[d], a.2[d], a.3[d]);
-            let (p1, v1, a1) = (b.1[d], b.2[d], b.3[d]);
+        let axis = |s: &State, d: usize| {
+            if d < 3 {
+                (s.1[d], s.2[d], s.3[d])
+            } else {
+                (s.4[0], s.4[1], s.4[2])
+            }
+        };
+        for (d, c) in coefficients.iter_mut().enumerate() {
+            let (p0, v0, a0) = axis(a, d);
+            let (p1, v1, a1) = axis(b, d);
             let c2 = 0.5 * a0;
             let big_p = p1 - (p0 + v0 * t + c2 * t * t);
             let big_v = v1 - (v0 + 2.0 * c2 * t);
@@ -76,7 +88,7 @@ impl Piece {
         }
         let inner = &states[1..states.len() - 1];
         let mut m = [[0.0; 2]; 2];
-        let mut rhs = [[0.0; 2]; 3];
+        let mut rhs = [[0.0; 2]; 4];
         for s in inner {
             let tau = s.0 - a.0;
             let u = tau / t;
@@ -86,8 +98,9 @@ impl Piece {
             m[0][1] += f0 * f1;
             m[1][1] += f1 * f1;
             let q = piece.position(tau);
+            let yaw = piece.yaw(tau);
             for (d, r) in rhs.iter_mut().enumerate() {
-                let residual = s.1[d] - q[d];
+                let residual = if d < 3 { s.1[d] - q[d] } else { s.4[0] - yaw };
                 r[0] += f0 * residual;
                 r[1] += f1 * residual;
             }
@@ -122,6 +135,14 @@ impl Piece {
         out
     }
 
+    /// The yaw at `tau` s into the piece, rad.
+    pub fn yaw(&self, tau: f64) -> f64 {
+        self.coefficients[3]
+            .iter()
+            .rev()
+            .fold(0.0, |acc, &k| acc * tau + k)
+    }
+
     /// The position at `tau` s into the piece.
     pub fn position(&self, tau: f64) -> Vec3 {
         let eval = |c: &[f64; 8]| c.iter().rev().fold(0.0, |acc, &k| acc * tau + k);
@@ -134,7 +155,7 @@ impl Piece {
 }
 
 /// The pieces through `states` (in time order, densely sampled), each within `tolerance` m
-/// of the samples inside it where [`MIN_PIECE`] allows, each as long as that allows.
+/// (and [`YAW_TOLERANCE`] in yaw) of the samples inside it where [`MIN_PIECE`] allows, each as long as that allows.
 pub fn fit(states: &[State], tolerance: f64) -> Vec<Piece> {
     fit_prefix(states, tolerance, usize::MAX).0
 }
@@ -162,7 +183,8 @@ fn longest(states: &[State], a: usize, tolerance: f64) -> (Piece, usize) {
     let farthest = (a + states[a..].partition_point(|s| s.0 - t0 <= MAX_PIECE) - 1).max(shortest);
     let within = |b: usize| {
         let piece = Piece::fitted(&states[a..=b]);
-        (deviation(&piece, &states[a..=b]) <= tolerance).then_some(piece)
+        let (off, yaw_off) = deviation(&piece, &states[a..=b]);
+        (off <= tolerance && yaw_off <= YAW_TOLERANCE).then_some(piece)
     };
     let Some(piece) = within(shortest) else {
         return (Piece::fitted(&states[a..=shortest]), shortest);
@@ -212,37 +234,51 @@ fn longest(states: &[State], a: usize, tolerance: f64) -> (Piece, usize) {
     best
 }
 
-/// The farthest `piece` strays from `states` (its first at the piece's start), m.
-fn deviation(piece: &Piece, states: &[State]) -> f64 {
+/// The farthest `piece` strays from `states` (its first at the piece's start): in position,
+/// m, and in yaw, rad.
+fn deviation(piece: &Piece, states: &[State]) -> (f64, f64) {
     let t0 = states[0].0;
-    states
-        .iter()
-        .map(|s| (piece.position(s.0 - t0) - s.1).norm())
-        .fold(0.0, f64::max)
+    states.iter().fold((0.0, 0.0), |(p, y), s| {
+        let tau = s.0 - t0;
+        (
+            p.max((piece.position(tau) - s.1).norm()),
+            y.max((piece.yaw(tau) - s.4[0]).abs()),
+        )
+    })
 }
 
 /// The farthest `pieces` (played one after the other from `states[0]`'s time) stray from
 /// `states`, m.
 pub fn max_error(pieces: &[Piece], states: &[State]) -> f64 {
+    max_errors(pieces, states).0
+}
+
+/// The farthest `pieces` (played one after the other from `states[0]`'s time) stray from
+/// `states` in position, m, and in yaw, rad.
+pub fn max_errors(pieces: &[Piece], states: &[State]) -> (f64, f64) {
     let Some(first) = states.first() else {
-        return 0.0;
+        return (0.0, 0.0);
     };
+    if pieces.is_empty() {
+        return (0.0, 0.0);
+    }
     let mut starts = Vec::with_capacity(pieces.len());
     let mut t = first.0;
     for p in pieces {
         starts.push(t);
         t += p.duration;
     }
-    states
-        .iter()
-        .map(|s| {
-            let k = starts
-                .partition_point(|&t0| t0 <= s.0)
-                .clamp(1, pieces.len())
-                - 1;
-            (pieces[k].position(s.0 - starts[k]) - s.1).norm()
-        })
-        .fold(0.0, f64::max)
+    states.iter().fold((0.0, 0.0), |(e, y), s| {
+        let k = starts
+            .partition_point(|&t0| t0 <= s.0)
+            .clamp(1, pieces.len())
+            - 1;
+        let tau = s.0 - starts[k];
+        (
+            e.max((pieces[k].position(tau) - s.1).norm()),
+            y.max((pieces[k].yaw(tau) - s.4[0]).abs()),
+        )
+    })
 }
 
 /// The `uav_trajectories` CSV's header.
@@ -277,6 +313,7 @@ mod tests {
             Vec3::new(p(1.0), p(2.0), p(0.5)),
             Vec3::new(v(1.0), v(2.0), v(0.5)),
             Vec3::new(a(1.0), a(2.0), a(0.5)),
+            [0.2 * t * t, 0.4 * t, 0.4],
         )
     }
 
@@ -286,6 +323,8 @@ mod tests {
         let pieces = fit(&states, 1e-9);
         assert_eq!(pieces.len(), 1);
         assert!(max_error(&pieces, &states) < 1e-9);
+        // The yaw too: a quadratic, reproduced.
+        assert!(max_errors(&pieces, &states).1 < 1e-9);
     }
 
     #[test]
@@ -296,12 +335,18 @@ mod tests {
                 Vec3::new((7.0 * t).sin(), 0.0, 1.0),
                 Vec3::new(7.0 * (7.0 * t).cos(), 0.0, 0.0),
                 Vec3::new(-49.0 * (7.0 * t).sin(), 0.0, 0.0),
+                [
+                    (3.0 * t).sin(),
+                    3.0 * (3.0 * t).cos(),
+                    -9.0 * (3.0 * t).sin(),
+                ],
             )
         };
         let states: Vec<State> = (0..=3000).map(|k| w(k as f64 * 0.001)).collect();
         let pieces = fit(&states, 1e-3);
         assert!(pieces.len() > 2);
         assert!(max_error(&pieces, &states) <= 1e-3);
+        assert!(max_errors(&pieces, &states).1 <= YAW_TOLERANCE);
         let total: f64 = pieces.iter().map(|p| p.duration).sum();
         assert!((total - 3.0).abs() < 1e-9);
         assert_eq!(csv_header().split(',').count(), 33);

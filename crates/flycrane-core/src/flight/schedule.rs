@@ -6,6 +6,7 @@
 
 use super::constraints::{PointLimits, PointModel, TIGHTEN};
 use super::path_spline::{PathSpline, Point, configuration_of, point_of};
+use super::ramps::{Ramp, RampError, Which};
 use super::topp::{Profile, ToppError, cruise_cap, parameterise};
 use crate::model::Configuration;
 use crate::scene::Scene;
@@ -40,6 +41,10 @@ pub struct Schedule {
     pub knots_added: usize,
     /// Where the planned path itself is invalid (the schedule follows it there).
     pub contacts: Vec<Contact>,
+    /// The take-off ramp before the path, if any ([`Self::with_ramps`]).
+    pub takeoff: Option<Ramp>,
+    /// The landing ramp after it, if any.
+    pub landing: Option<Ramp>,
 }
 
 /// Why a path cannot be scheduled.
@@ -280,11 +285,40 @@ impl Schedule {
             kappa,
             knots_added,
             contacts,
+            takeoff: None,
+            landing: None,
         })
     }
 
-    /// The schedule's duration, s.
+    /// The same schedule with a take-off ramp up from a hover with P at `takeoff` m to the
+    /// path's start and a landing ramp down from its end to a hover at `landing` m, each
+    /// where given ([`super::ramps`]).
+    pub fn with_ramps(
+        mut self,
+        scene: &Scene,
+        validator: &Validator,
+        takeoff: Option<f64>,
+        landing: Option<f64>,
+    ) -> Result<Self, RampError> {
+        let path = |s: f64| configuration_of(&self.spline.eval(s)[0]);
+        let (first, last) = (path(0.0), path(self.spline.length()));
+        self.takeoff = takeoff
+            .map(|z| Ramp::new(scene, validator, Which::Takeoff, &first, z, self.kappa))
+            .transpose()?;
+        self.landing = landing
+            .map(|z| Ramp::new(scene, validator, Which::Landing, &last, z, self.kappa))
+            .transpose()?;
+        Ok(self)
+    }
+
+    /// The flight's duration, s: the path's and the ramps'.
     pub fn duration(&self) -> f64 {
+        let ramp = |r: &Option<Ramp>| r.as_ref().map_or(0.0, |r| r.duration);
+        ramp(&self.takeoff) + self.path_duration() + ramp(&self.landing)
+    }
+
+    /// The path's own duration (without the ramps), s.
+    pub fn path_duration(&self) -> f64 {
         self.profile.duration()
     }
 }

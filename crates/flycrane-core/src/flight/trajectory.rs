@@ -1,9 +1,10 @@
-//! A schedule sampled in time: the platform's pose, each robot's position, velocity and
+//! A schedule sampled in time (its ramps included, [`super::ramps`]): the platform's pose, each robot's position, velocity and
 //! acceleration, the nominal cable tensions and thrusts, and how much of each limit is in
 //! use; and the flight's report: its duration against the constant-speed schedule's, which
 //! constraint binds over which stretch, and the margins left (docs/design.md §Flight).
 
 use super::constraints::{Bound, PointModel};
+use super::ramps::Ramp;
 use super::schedule::Schedule;
 use crate::model::{Configuration, Vec3, Vec6};
 use crate::scene::Scene;
@@ -49,48 +50,89 @@ pub struct Stretch {
 /// The share of a limit at which it counts as binding.
 pub const BINDING: f64 = 0.97;
 
+/// The sample of `model` (the crane at one point of a path) at time `t`, moving with
+/// `(s, ṡ, s̈)` along that path, with `kappa`.
+pub(super) fn sample_of(
+    scene: &Scene,
+    kappa: f64,
+    model: &PointModel,
+    t: f64,
+    (s, sdot, sddot): (f64, f64, f64),
+) -> Sample {
+    let x = sdot * sdot;
+    let limits = model.limits(&scene.crane, &scene.dynamics, kappa, 0.0);
+    let shares = limits.utilisation(sddot, x);
+    let binding = shares
+        .iter()
+        .copied()
+        .fold((Bound::Wrench, f64::NEG_INFINITY), |a, b| {
+            if b.1 > a.1 { b } else { a }
+        });
+    let wrench_share = shares
+        .iter()
+        .find(|(b, _)| *b == Bound::Wrench)
+        .map_or(0.0, |w| w.1);
+    let robots = [0, 1, 2].map(|k| {
+        let (v, a) = model.robot_motion(k, sdot, sddot);
+        [model.state.robots[k], v, a]
+    });
+    Sample {
+        t,
+        s,
+        sdot,
+        sddot,
+        q: model.q,
+        robots,
+        tensions: model.tensions(sddot, x),
+        tension_spread: model.tension_spread(kappa),
+        thrusts: model.thrusts(&scene.crane, sddot, x),
+        binding,
+        wrench_share,
+    }
+}
+
+/// Where an instant of the flight falls: on the take-off ramp, the path or the landing ramp,
+/// and how far into it, s.
+enum Phase<'a> {
+    Ramp(&'a Ramp, f64, f64),
+    Path(f64),
+}
+
 impl Schedule {
-    /// The schedule at time `t` in `scene`.
+    /// Where `t` falls.
+    fn phase(&self, t: f64) -> Phase<'_> {
+        let up = self.takeoff.as_ref().map_or(0.0, |r| r.duration);
+        let path = self.path_duration();
+        if let Some(r) = self.takeoff.as_ref().filter(|_| t < up) {
+            return Phase::Ramp(r, t, 0.0);
+        }
+        if let Some(r) = self.landing.as_ref().filter(|_| t > up + path) {
+            return Phase::Ramp(r, t - up - path, self.spline.length());
+        }
+        Phase::Path(t - up)
+    }
+
+    /// The schedule at time `t` in `scene` (the ramps included, where there are any).
     pub fn sample(&self, scene: &Scene, t: f64) -> Sample {
-        let (s, sdot, sddot) = self.profile.at(t);
+        let tau = match self.phase(t) {
+            Phase::Ramp(ramp, tau, path_s) => return ramp.sample(scene, tau, t, path_s),
+            Phase::Path(tau) => tau,
+        };
+        let (s, sdot, sddot) = self.profile.at(tau);
         let model = PointModel::at(&scene.crane, &scene.dynamics, &self.spline, s)
             .unwrap_or_else(|_| self.nearest_point(s).clone());
-        let x = sdot * sdot;
-        let limits = model.limits(&scene.crane, &scene.dynamics, self.kappa, 0.0);
-        let shares = limits.utilisation(sddot, x);
-        let binding = shares.iter().copied().fold(
-            (super::constraints::Bound::Wrench, f64::NEG_INFINITY),
-            |a, b| {
-                if b.1 > a.1 { b } else { a }
-            },
-        );
-        let wrench_share = shares
-            .iter()
-            .find(|(b, _)| *b == Bound::Wrench)
-            .map_or(0.0, |w| w.1);
-        let robots = [0, 1, 2].map(|k| {
-            let (v, a) = model.robot_motion(k, sdot, sddot);
-            [model.state.robots[k], v, a]
-        });
-        Sample {
-            t,
-            s,
-            sdot,
-            sddot,
-            q: model.q,
-            robots,
-            tensions: model.tensions(sddot, x),
-            tension_spread: model.tension_spread(self.kappa),
-            thrusts: model.thrusts(&scene.crane, sddot, x),
-            binding,
-            wrench_share,
-        }
+        sample_of(scene, self.kappa, &model, t, (s, sdot, sddot))
     }
 
     /// The configuration at time `t` alone (no statics: cheaper than [`Self::sample`]).
     pub fn configuration_at(&self, t: f64) -> Configuration {
-        let (s, _, _) = self.profile.at(t);
-        super::path_spline::configuration_of(&self.spline.eval(s)[0])
+        match self.phase(t) {
+            Phase::Ramp(ramp, tau, _) => ramp.configuration_at(tau),
+            Phase::Path(tau) => {
+                let (s, _, _) = self.profile.at(tau);
+                super::path_spline::configuration_of(&self.spline.eval(s)[0])
+            }
+        }
     }
 
     /// The grid point nearest `s` (where the spline's Jacobian is singular between them).

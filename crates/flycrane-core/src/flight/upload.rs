@@ -13,6 +13,7 @@
 use super::compressed::{self, OutOfRange, Segment};
 use super::polynomial::{self, Piece, State};
 use super::trajectory::Sample;
+use super::yaw::YawMode;
 use crate::model::Vec3;
 
 /// cflib's `Poly4D`: eight `f32` coefficients in each of x, y, z and yaw, and the duration.
@@ -100,6 +101,15 @@ pub enum UploadError {
         tolerance: f64,
         /// The format.
         format: Format,
+    },
+    /// A yaw that turns, which the compressed pieces here do not store.
+    #[error(
+        "the compressed format's pieces here hold a constant yaw, and robot {robot}'s turns \
+         (a fixed yaw, or the poly4d format)"
+    )]
+    YawTurns {
+        /// The robot, from 1.
+        robot: usize,
     },
     /// A number the compressed format cannot hold.
     #[error("robot {robot}: {source}")]
@@ -215,13 +225,18 @@ pub fn fit_tolerance(tolerance: f64, format: Format) -> Result<f64, UploadError>
     }
 }
 
-/// Each robot's trajectory in `samples`: its states for [`split`].
-pub fn robot_states(samples: &[Sample]) -> Vec<Vec<State>> {
+/// Each robot's trajectory in `samples` (in the frame its files are written in), its yaw
+/// as `yaw` makes it ([`super::yaw::track`]): its states for [`split`].
+pub fn robot_states(samples: &[Sample], yaw: YawMode) -> Vec<Vec<State>> {
+    let times: Vec<f64> = samples.iter().map(|s| s.t).collect();
     (0..3)
         .map(|k| {
+            let velocities: Vec<Vec3> = samples.iter().map(|s| s.robots[k][1]).collect();
+            let yaws = super::yaw::track(yaw, &times, &velocities);
             samples
                 .iter()
-                .map(|s| (s.t, s.robots[k][0], s.robots[k][1], s.robots[k][2]))
+                .zip(yaws)
+                .map(|(s, y)| (s.t, s.robots[k][0], s.robots[k][1], s.robots[k][2], y))
                 .collect()
         })
         .collect()
@@ -266,6 +281,8 @@ pub fn report_json(
                         "start": state(&u.start[k]),
                         "end": state(&u.end[k]),
                         "max_error_m": polynomial::max_error(&u.flown(k), &inside),
+                        "max_yaw_error_deg":
+                            polynomial::max_errors(&u.flown(k), &inside).1.to_degrees(),
                     })
                 })
                 .collect();
@@ -387,6 +404,13 @@ pub fn split(
     if len < 2 {
         return Ok(uploads);
     }
+    if memory.format == Format::Compressed {
+        for (k, r) in robots.iter().enumerate() {
+            if r.iter().any(|s| s.4 != r[0].4) {
+                return Err(UploadError::YawTurns { robot: k + 1 });
+            }
+        }
+    }
     let last = len - 1;
     let mut a = 0;
     while a < last {
@@ -453,6 +477,7 @@ mod tests {
                     Vec3::new(phase.sin(), 0.5 * phase.cos(), 1.0 + 0.1 * t),
                     Vec3::new(w * phase.cos(), -0.5 * w * phase.sin(), 0.1),
                     Vec3::new(-w * w * phase.sin(), -0.5 * w * w * phase.cos(), 0.0),
+                    [0.0; 3],
                 )
             })
             .collect()

@@ -34,7 +34,15 @@ fn long_rrt_flight() -> Vec<Vec<State>> {
         .map(|k| {
             samples
                 .iter()
-                .map(|s| (s.t, s.robots[k][0], s.robots[k][1], s.robots[k][2]))
+                .map(|s| {
+                    (
+                        s.t,
+                        s.robots[k][0],
+                        s.robots[k][1],
+                        s.robots[k][2],
+                        [0.0; 3],
+                    )
+                })
                 .collect()
         })
         .collect()
