@@ -19,6 +19,7 @@ mod doc_paths;
 mod example_planner;
 mod first_hour;
 mod flight;
+mod fly_robots;
 mod fly_scene;
 mod layers;
 mod ompl_log;

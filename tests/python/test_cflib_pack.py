@@ -154,10 +154,11 @@ def test_every_poly4d_piece_packs_with_cflib_into_the_memory(tmp_path, memory):
     assert uploads[0]["starts_at_rest"] and uploads[-1]["ends_at_rest"]
 
 
-def cflib_metres(q):
-    """The value to hand cflib for the integer `q` (mm, ms) it should store: it truncates
-    (`int(v * 1000)`), and q / 1000 * 1000 falls just below q for some q (1001, 1003, …)."""
-    return 0.0 if q == 0 else (q + math.copysign(0.5, q)) / 1000
+def cflib_metres(q, scale=1000):
+    """The value to hand cflib for the integer `q` (mm, ms; tenths of a degree with `scale`
+    10) it should store: it truncates (`int(v * 1000)`), and q / 1000 * 1000 falls just below
+    q for some q (1001, 1003, …)."""
+    return 0.0 if q == 0 else (q + math.copysign(0.5, q)) / scale
 
 
 def bezier(points, u):
@@ -165,8 +166,9 @@ def bezier(points, u):
     return sum(math.comb(n, i) * u**i * (1 - u) ** (n - i) * p for i, p in enumerate(points))
 
 
-def test_the_compressed_upload_packs_with_cflib_into_the_memory(tmp_path):
-    r, report = fly(tmp_path, "--upload-format", "compressed")
+@pytest.mark.parametrize("yaw", ["fixed", "fixed:-33.3"])
+def test_the_compressed_upload_packs_with_cflib_into_the_memory(tmp_path, yaw):
+    r, report = fly(tmp_path, "--upload-format", "compressed", "--yaw", yaw)
     assert report["format"] == "compressed" and report["capacity_pieces"] == (4096 - 8) // 45
     uploads = report["uploads"]
     assert len(uploads) == 1, "90 compressed pieces hold the flight"
@@ -174,17 +176,21 @@ def test_the_compressed_upload_packs_with_cflib_into_the_memory(tmp_path):
     for k in (1, 2, 3):
         entry = uploads[0]["robots"][k - 1]
         header, segments = rows(tmp_path / entry["file"])
-        assert header[0] == "duration_ms" and len(header) == 25
+        assert header[0] == "duration_ms" and len(header) == 26 and header[25] == "yaw_decideg"
         segments = [[int(v) for v in s] for s in segments]
         start = [segments[0][1 + 8 * a] for a in range(3)]
-        trajectory = [CompressedStart(*(cflib_metres(q) for q in start), 0.0)]
+        # The yaw, constant, in tenths of a degree: cflib takes radians and truncates.
+        yaw = segments[0][25]
+        assert all(s[25] == yaw for s in segments)
+        trajectory = [CompressedStart(*(cflib_metres(q) for q in start),
+                                      math.radians(cflib_metres(yaw, 10)))]
         for s in segments:
             axes = [s[1 + 8 * a:9 + 8 * a] for a in range(3)]
             trajectory.append(CompressedSegment(
                 cflib_metres(s[0]), *([cflib_metres(q) for q in axis[1:]] for axis in axes), []))
         data = memory_bytes(trajectory, 4096)
         assert len(data) == 8 + 45 * len(segments) == entry["bytes"] <= 4096
-        assert list(struct.unpack_from("<hhhh", data, 0)) == start + [0]
+        assert list(struct.unpack_from("<hhhh", data, 0)) == start + [yaw]
         flown, previous = [], start
         for n, s in enumerate(segments):
             types, ms, *points = struct.unpack_from("<BH21h", data, 8 + 45 * n)

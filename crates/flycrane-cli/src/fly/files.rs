@@ -2,8 +2,8 @@
 //! robot's CSV, the polynomials' CSV, and the simulation's summary and CSV.
 
 use super::FlyArgs;
-use flycrane_core::flight::polynomial::{self, Piece};
-use flycrane_core::flight::{Sample, Schedule, Stretch};
+use flycrane_core::flight::polynomial::{self, Piece, State};
+use flycrane_core::flight::{MocapFrame, Sample, Schedule, Stretch};
 use flycrane_core::scene::Scene;
 use std::fmt::Write as _;
 
@@ -16,11 +16,24 @@ pub(super) fn schedule_json(
     args: &FlyArgs,
 ) -> serde_json::Value {
     let d = &scene.dynamics;
+    let ramps: Vec<serde_json::Value> = [&schedule.takeoff, &schedule.landing]
+        .into_iter()
+        .flatten()
+        .map(|r| {
+            serde_json::json!({
+                "ramp": r.which.name(), "duration_s": r.duration, "z": [r.z.0, r.z.1],
+                "binding": r.binding.0.name(), "binding_share": r.binding.1,
+            })
+        })
+        .collect();
     serde_json::json!({
         "scene": scene.name,
         "path": args.path.display().to_string(),
         "kappa": schedule.kappa,
-        "frame": "the scene's world frame: x, y, z in m, z up; angles in degrees",
+        "frame": args.frame.describe(),
+        "yaw": args.yaw.name(),
+        "ramps": ramps,
+        "path_duration_s": schedule.path_duration(),
         "duration_s": schedule.duration(),
         "constant_speed_duration_s": schedule.constant_speed.duration(),
         "dynamics": {
@@ -86,18 +99,31 @@ pub(super) fn trajectory_csv(samples: &[Sample]) -> String {
     out
 }
 
-/// `robotK.csv`: time, position, velocity, acceleration.
-pub(super) fn robot_csv(samples: &[Sample], k: usize) -> String {
-    let mut out = String::from("t,x,y,z,vx,vy,vz,ax,ay,az\n");
+/// `robotK.csv`: time, position, velocity, acceleration, each at `states`' times, and the
+/// yaw (degrees) interpolated from `states` (the robot's dense track with its yaw).
+pub(super) fn robot_csv(samples: &[Sample], k: usize, states: &[State]) -> String {
+    let mut out = String::from("t,x,y,z,vx,vy,vz,ax,ay,az,yaw_deg\n");
     for s in samples {
         let r = &s.robots[k];
         let cols: Vec<String> = std::iter::once(s.t)
             .chain(r.iter().flat_map(|v| v.iter().copied()))
+            .chain(std::iter::once(yaw_at(states, s.t).to_degrees()))
             .map(|v| format!("{v}"))
             .collect();
         let _ = writeln!(out, "{}", cols.join(","));
     }
     out
+}
+
+/// The yaw of `states` at `t`, rad (linear between the samples around it).
+fn yaw_at(states: &[State], t: f64) -> f64 {
+    let i = states.partition_point(|s| s.0 < t);
+    match (i.checked_sub(1).and_then(|a| states.get(a)), states.get(i)) {
+        (Some(a), Some(b)) if b.0 > a.0 => a.4[0] + (b.4[0] - a.4[0]) * (t - a.0) / (b.0 - a.0),
+        (_, Some(b)) => b.4[0],
+        (Some(a), None) => a.4[0],
+        (None, None) => 0.0,
+    }
 }
 
 /// `robotK_poly.csv`, in `uav_trajectories`' format.
@@ -134,14 +160,15 @@ pub(super) fn simulated(f: &flycrane_sim::Flight) -> String {
 
 /// `simulation.csv`: the simulated platform point beside the scheduled one, the tensions
 /// and the thrusts.
-pub(super) fn simulation_csv(f: &flycrane_sim::Flight) -> String {
+/// `frame`: the frame of the robots' files.
+pub(super) fn simulation_csv(f: &flycrane_sim::Flight, frame: &MocapFrame) -> String {
     let mut out = String::from("t,x,y,z,x_ref,y_ref,z_ref,error");
     for i in 1..=6 {
         let _ = write!(out, ",tension{i}");
     }
     out.push_str(",thrust1,thrust2,thrust3\n");
     for s in &f.samples {
-        let [sim, reference] = &s.platform;
+        let [sim, reference] = [frame.point(&s.platform[0]), frame.point(&s.platform[1])];
         let mut row: Vec<f64> = vec![s.t];
         row.extend(sim.iter());
         row.extend(reference.iter());

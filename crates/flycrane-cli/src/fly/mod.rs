@@ -6,11 +6,13 @@
 use crate::Frontend;
 use files::{poly_csv, robot_csv, schedule_json, simulated, simulation_csv, trajectory_csv};
 
+mod crazyswarm;
 mod files;
+mod flying;
 use anyhow::{Context, Result, anyhow, bail};
 use flycrane_core::flight::polynomial::{self, Piece};
 use flycrane_core::flight::upload::{self, Memory};
-use flycrane_core::flight::{Sample, Schedule, Stretch};
+use flycrane_core::flight::{MocapFrame, Sample, Schedule, Stretch, YawMode};
 use flycrane_core::kinds::SceneFile;
 use flycrane_core::kinds::flycrane::FlyCraneProblem;
 use flycrane_core::output::write_whole;
@@ -76,6 +78,23 @@ pub struct FlyArgs {
     /// piece after 8).
     #[arg(long, value_name = "FORMAT", default_value = "poly4d")]
     upload_format: UploadFormat,
+    /// The motion-capture frame the robots fly in: its origin (m) and yaw (degrees) in the
+    /// scene's world frame; every file --out writes is in it [default: the scene's frame].
+    #[arg(long, value_name = "X,Y,Z,YAW_DEG", default_value = "0,0,0,0", hide_default_value = true, value_parser = flying::frame)]
+    frame: MocapFrame,
+    /// Each robot's yaw in the files: fixed (0), fixed:DEG, or along (facing along its
+    /// horizontal motion, held where it is slow).
+    #[arg(long, value_name = "MODE", default_value = "fixed", value_parser = flying::yaw)]
+    yaw: YawMode,
+    /// Add a take-off ramp: the whole crane, in the path's first shape, rises straight up from
+    /// a hover with P at this height (m, scene frame) to the path's start, at rest at both
+    /// ends; and a landing ramp down to it at the end (unless --landing-height).
+    #[arg(long, value_name = "Z", value_parser = flying::height)]
+    takeoff_height: Option<f64>,
+    /// Add a landing ramp: the crane, in the path's last shape, descends straight down to a
+    /// hover with P at this height (m, scene frame); off: none [default: --takeoff-height].
+    #[arg(long, value_name = "Z|off", value_parser = flying::hover)]
+    landing_height: Option<flying::Hover>,
 }
 
 /// `--upload-format`.
@@ -193,6 +212,13 @@ pub fn fly(args: &FlyArgs, frontend: &dyn Frontend) -> Result<ExitCode> {
         frontend.check_film(film)?;
     }
     let memory = args.upload_format.memory(args)?;
+    if memory.format == upload::Format::Compressed && !args.yaw.is_constant() {
+        bail!(
+            "--yaw {}: the compressed upload format here stores a constant yaw; give a fixed \
+             --yaw or --upload-format poly4d",
+            args.yaw.name()
+        );
+    }
     let path = flycrane_core::planning::read_path(&problem, &text)
         .map_err(|e| anyhow!("{}: {e}", args.path.display()))?;
     let kappa = args.kappa.unwrap_or(scene.dynamics.kappa);
@@ -200,6 +226,7 @@ pub fn fly(args: &FlyArgs, frontend: &dyn Frontend) -> Result<ExitCode> {
     let validator = Validator::new(&scene);
     let schedule = Schedule::new(&scene, &validator, &path, kappa)
         .map_err(|e| anyhow!("{}: {e}", args.path.display()))?;
+    let schedule = flying::with_ramps(schedule, &scene, &validator, args)?;
     let took = started.elapsed().as_secs_f64();
     for c in &schedule.contacts {
         eprintln!(
@@ -216,6 +243,7 @@ pub fn fly(args: &FlyArgs, frontend: &dyn Frontend) -> Result<ExitCode> {
     let samples = schedule.samples(&scene, args.rate.max(CHECK_RATE));
     let binding = Schedule::binding(&samples, BINDING_GAP);
     print!("{}", summary(&scene, &schedule, &samples, &binding, took));
+    print!("{}", flying::summary(&schedule, args));
     if let Some(dir) = &args.out {
         write(dir, &scene, &schedule, &samples, &binding, args, &memory)?;
     }
@@ -234,7 +262,7 @@ pub fn fly(args: &FlyArgs, frontend: &dyn Frontend) -> Result<ExitCode> {
             write_whole(
                 &dir.join("simulation.csv"),
                 "--out",
-                simulation_csv(&flight).as_bytes(),
+                simulation_csv(&flight, &args.frame).as_bytes(),
             )?;
             println!("wrote simulation.csv to {}", dir.display());
         }
@@ -251,7 +279,7 @@ fn summary(
     took: f64,
 ) -> String {
     let mut out = String::new();
-    let (d, c) = (schedule.duration(), schedule.constant_speed.duration());
+    let (d, c) = (schedule.path_duration(), schedule.constant_speed.duration());
     let _ = writeln!(
         out,
         "flight of {:.2} s over {} waypoints (kappa {}, scheduled in {:.3} s); constant speed \
@@ -289,7 +317,7 @@ fn summary(
     }
     let shares: Vec<String> = shares
         .iter()
-        .map(|(n, t)| format!("{n} {:.0}%", 100.0 * t / d))
+        .map(|(n, t)| format!("{n} {:.0}%", 100.0 * t / schedule.duration()))
         .collect();
     let _ = writeln!(
         out,
@@ -376,7 +404,13 @@ fn write(
     memory: &Memory,
 ) -> Result<()> {
     std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
-    let at_rate = schedule.samples(scene, args.rate);
+    let frame = &args.frame;
+    let at_rate: Vec<Sample> = schedule
+        .samples(scene, args.rate)
+        .iter()
+        .map(|s| frame.sample(s))
+        .collect();
+    let dense: Vec<Sample> = dense.iter().map(|s| frame.sample(s)).collect();
     let file = |name: &str| dir.join(name);
     let json = schedule_json(scene, schedule, &at_rate, binding, args);
     write_whole(
@@ -392,14 +426,14 @@ fn write(
     let plot = flycrane_plot::flight::flight_png(scene, &at_rate, binding)
         .map_err(|e| anyhow!("flight.png: {e}"))?;
     write_whole(&file("flight.png"), "--out", &plot)?;
-    let robots = upload::robot_states(dense);
+    let robots = upload::robot_states(&dense, args.yaw);
     let uploads = upload::split(&robots, args.tolerance, memory)?;
     let mut worst = Vec::new();
     for (k, states) in robots.iter().enumerate() {
         write_whole(
             &file(&format!("robot{}.csv", k + 1)),
             "--out",
-            robot_csv(&at_rate, k).as_bytes(),
+            robot_csv(&at_rate, k, states).as_bytes(),
         )?;
         let pieces: Vec<Piece> = uploads.iter().flat_map(|u| u.pieces[k].clone()).collect();
         let flown: Vec<Piece> = uploads.iter().flat_map(|u| u.flown(k)).collect();
@@ -417,7 +451,16 @@ fn write(
             )?;
         }
     }
-    let report = upload::report_json(&uploads, memory, args.tolerance, &robots);
+    let mut report = upload::report_json(&uploads, memory, args.tolerance, &robots);
+    report["frame"] = frame.describe().into();
+    report["yaw"] = args.yaw.name().into();
+    if let Some(first) = at_rate.first() {
+        write_whole(
+            &file("crazyflies.yaml"),
+            "--out",
+            crazyswarm::crazyflies_yaml(first, &uploads, &frame.describe()).as_bytes(),
+        )?;
+    }
     write_whole(
         &file("uploads.json"),
         "--out",
@@ -427,7 +470,8 @@ fn write(
     let error = worst.iter().map(|w| w.1).fold(0.0, f64::max);
     println!(
         "wrote schedule.json, trajectory.csv, flight.png, robot1..3.csv, robot1..3_poly.csv ({} \
-         pieces; {} within {:.1} mm of the trajectory at 1 kHz), {} and uploads.json to {}",
+         pieces; {} within {:.1} mm of the trajectory at 1 kHz), {}, uploads.json and \
+         crazyflies.yaml to {}",
         pieces.join(", "),
         memory.format.name(),
         1000.0 * error,

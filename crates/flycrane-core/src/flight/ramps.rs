@@ -150,7 +150,14 @@ impl Ramp {
             let mut q = hover;
             q.position.z = (height + k as f64 * COLLISION_STEP).min(z_end);
             if !validator.collision_free(&q) {
-                let why = validator.inspect(&q).violations.join("; ");
+                // The contacts alone: the scene's bounds are the planner's, not the ramp's.
+                let why = validator
+                    .inspect(&q)
+                    .violations
+                    .into_iter()
+                    .filter(|v| v.contains("collide"))
+                    .collect::<Vec<_>>()
+                    .join("; ");
                 return Err(RampError::Contact {
                     which,
                     z: q.position.z,
