@@ -35,6 +35,8 @@ SHORTEST_MOVE = 2.0
 GO_TO_START = 2.0
 # How long they hover before the start and after each command, s.
 SETTLE = 1.0
+# How late a hand-over may start before the script warns, s.
+LATE = 0.05
 
 
 class BadInput(Exception):
@@ -225,7 +227,13 @@ def fly(robots, flight, clock, say, floor=0.0):
         for j, (t, uploads) in enumerate(zip(flight.times, flight.uploads)):
             slot = j % 2
             if j > 0:
-                clock.sleep(max(0.0, start + (t[0] - flight.times[0][0]) - clock.now()))
+                due = start + (t[0] - flight.times[0][0])
+                late = clock.now() - due
+                if late > LATE:
+                    # The robots reached the end of the last upload moving, and stopped there.
+                    say(f"warning: upload {j + 1} starts {late:.3f} s late (writing it took longer "
+                        f"than upload {j} flew): the robots stopped at the hand-over")
+                clock.sleep(max(0.0, due - clock.now()))
             for r in robots:
                 r.hl.start_trajectory(slot + 1)
             say(f"upload {j + 1}: started at {t[0]:.3f} s of the flight")
