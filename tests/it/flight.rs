@@ -17,9 +17,9 @@ use std::path::Path;
 
 /// How far past a limit the recomputed numbers may go (finite differences, and the
 /// constraints' variation between two grid points).
-const SLACK: f64 = 0.005;
+pub(crate) const SLACK: f64 = 0.005;
 
-fn scene(name: &str) -> Scene {
+pub(crate) fn scene(name: &str) -> Scene {
     flycrane::scene::load_file(&manifest_dir().join(format!("scenes/{name}.toml")))
         .expect("a shipped scene")
 }
@@ -35,7 +35,12 @@ fn fixture_path(scene: &Scene, name: &str) -> Vec<Configuration> {
 /// The largest share of each limit over `qs`, configurations `dt` apart in time, recomputed
 /// from their finite differences: `[wrench, tension, thrust, speed, acceleration]` (1: at
 /// the limit).
-fn recomputed_shares(scene: &Scene, kappa: f64, qs: &[Configuration], dt: f64) -> [f64; 5] {
+pub(crate) fn recomputed_shares(
+    scene: &Scene,
+    kappa: f64,
+    qs: &[Configuration],
+    dt: f64,
+) -> [f64; 5] {
     let p = scene.crane.params();
     let d = &scene.dynamics;
     let states: Vec<CraneState> = qs
@@ -99,7 +104,7 @@ fn recomputed_shares(scene: &Scene, kappa: f64, qs: &[Configuration], dt: f64) -
 }
 
 /// The configurations of `trajectory.csv`'s rows.
-fn csv_configurations(file: &Path) -> (Vec<f64>, Vec<Configuration>) {
+pub(crate) fn csv_configurations(file: &Path) -> (Vec<f64>, Vec<Configuration>) {
     let text = std::fs::read_to_string(file).expect("trajectory.csv");
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().expect("a header").split(',').collect();

@@ -245,3 +245,41 @@ fn yaw_along_faces_the_motion_in_the_yaw_polynomial() {
             .all(|p| (p[25] - 45f64.to_radians()).abs() < 1e-12)
     );
 }
+
+#[test]
+fn the_ramps_keep_every_limit_recomputed_from_their_samples() {
+    // Independently of the schedule's own check: finite differences of trajectory.csv's
+    // configurations at 1 kHz through a separate statics model (tests/it/flight.rs).
+    use crate::flight::{SLACK, csv_configurations, recomputed_shares, scene};
+    let (out, _) = fly_on(
+        "scenes/open.toml",
+        "tests/fixtures/paths/open_trrt_1.json",
+        &["--takeoff-height", "0.6", "--rate", "1000"],
+    );
+    let schedule: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.path().join("schedule.json")).unwrap())
+            .unwrap();
+    let up = schedule["ramps"][0]["duration_s"].as_f64().unwrap();
+    let down = schedule["ramps"][1]["duration_s"].as_f64().unwrap();
+    let (ts, qs) = csv_configurations(&out.path().join("trajectory.csv"));
+    let end = ts[ts.len() - 1];
+    let open = scene("open");
+    for (what, range) in [("take-off", (0.0, up)), ("landing", (end - down, end))] {
+        let inside: Vec<_> = ts
+            .iter()
+            .zip(&qs)
+            .filter(|(t, _)| **t >= range.0 - 1e-9 && **t <= range.1 + 1e-9)
+            .map(|(_, q)| *q)
+            .collect();
+        assert!(inside.len() > 100, "{what}: {} samples", inside.len());
+        let shares = recomputed_shares(&open, open.dynamics.kappa, &inside, 1e-3);
+        for (limit, share) in ["wrench", "tension", "thrust", "speed", "acceleration"]
+            .iter()
+            .zip(shares)
+        {
+            assert!(share <= 1.0 + SLACK, "{what}: {limit} at {share}");
+        }
+        // As short as the limits allow: one of them binds.
+        assert!(shares.iter().any(|&s| s > 0.95), "{what}: {shares:?}");
+    }
+}
