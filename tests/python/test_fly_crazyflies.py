@@ -268,3 +268,24 @@ def test_a_dry_run_packs_every_piece_and_sends_nothing(tmp_path, script, capsys)
     out = capsys.readouterr().out
     assert "dry run" in out and "yaw 30.0°" in out
     assert not FIRMWARES
+
+
+def test_a_compressed_upload_lands_in_memory_as_our_integers(tmp_path, script):
+    _, report = fly(tmp_path, "--upload-format", "compressed", "--yaw", "fixed:-45", "--takeoff-height", "0.6")
+    assert script.main([*URIS, str(tmp_path)], clock=CLOCK) == 0
+    for k, uri in enumerate(URIS, start=1):
+        fw = FIRMWARES[uri]
+        segments = [[int(v) for v in r] for r in rows(tmp_path / f"robot{k}_upload1.csv")]
+        entry = report["uploads"][0]["robots"][k - 1]
+        assert sum(n for _, n in fw.written) == entry["bytes"] == 8 + 45 * len(segments)
+        start = [segments[0][1 + 8 * a] for a in range(3)] + [segments[0][25]]
+        assert list(struct.unpack_from("<hhhh", fw.memory, 0)) == start
+        assert start[3] == -450
+        for n, s in enumerate(segments):
+            types, ms, *points = struct.unpack_from("<BH21h", fw.memory, 8 + 45 * n)
+            axes = [s[1 + 8 * a:9 + 8 * a] for a in range(3)]
+            assert (types, ms, points) == (0b00111111, s[0], [q for a in axes for q in a[1:]])
+        [(_, define)] = commands(fw, DEFINE_TRAJECTORY)
+        assert struct.unpack("<BBBBIB", define) == (DEFINE_TRAJECTORY, 1, 1, 1, 0, len(segments))
+        [(_, takeoff)] = commands(fw, TAKEOFF_2)
+        assert abs(struct.unpack("<BBff?f", takeoff)[3] + 0.25 * 3.141592653589793) < 1e-3
