@@ -67,7 +67,7 @@ def read_rows(path):
 class Upload:
     """One robot's upload: its pieces, as cflib's trajectory elements, and where it starts."""
 
-    def __init__(self, path, fmt, entry):
+    def __init__(self, path, fmt, entry, yaw_curve=True):
         self.path = path
         header, rows = read_rows(path)
         if not rows:
@@ -87,8 +87,8 @@ class Upload:
             last = rows[-1]
             self.end = [sum(c * last[0] ** k for k, c in enumerate(last[1 + 8 * a:9 + 8 * a])) for a in range(3)]
         elif fmt == "compressed":
-            if header[0] != "duration_ms" or len(header) != 26:
-                raise BadInput(f"{path}: not a compressed upload CSV (duration_ms, 24 control points, yaw)")
+            if header[0] != "duration_ms" or len(header) != 33:
+                raise BadInput(f"{path}: not a compressed upload CSV (duration_ms, then 32 control points)")
             self.rows = [[int(v) for v in r] for r in rows]
             self.duration = sum(r[0] for r in self.rows) / 1000
             first = self.rows[0]
@@ -98,6 +98,7 @@ class Upload:
         else:
             raise BadInput(f"uploads.json: unknown format {fmt!r} (poly4d or compressed)")
         self.format = fmt
+        self.yaw_curve = yaw_curve
 
     def trajectory(self, mem_module):
         """The pieces as cflib's trajectory elements (from `cflib.crazyflie.mem`)."""
@@ -110,9 +111,11 @@ class Upload:
         yaw = cflib_metres(first[25], 10)
         out = [mem_module.CompressedStart(*(cflib_metres(first[1 + 8 * a]) for a in range(3)), math.radians(yaw))]
         for r in self.rows:
-            axes = [r[1 + 8 * a:9 + 8 * a] for a in range(3)]
+            axes = [r[1 + 8 * a:9 + 8 * a] for a in range(4)]
+            # The yaw's tenths of a degree as radians; none where it is constant (the start's).
+            turns = [math.radians(cflib_metres(q, 10)) for q in axes[3][1:]] if self.yaw_curve else []
             out.append(mem_module.CompressedSegment(
-                cflib_metres(r[0]), *([cflib_metres(q) for q in axis[1:]] for axis in axes), []))
+                cflib_metres(r[0]), *([cflib_metres(q) for q in axis[1:]] for axis in axes[:3]), turns))
         return out
 
 
@@ -139,7 +142,8 @@ class Flight:
             if len(robots) != ROBOTS:
                 raise BadInput(f"{report}: upload {u.get('upload')} has {len(robots)} robots, not {ROBOTS}")
             self.times.append(tuple(u["t"]))
-            self.uploads.append([Upload(folder / r["file"], self.format, r) for r in robots])
+            curve = data.get("yaw_stored", "curve") == "curve"
+            self.uploads.append([Upload(folder / r["file"], self.format, r, curve) for r in robots])
 
     def duration(self):
         return self.times[-1][1] - self.times[0][0]

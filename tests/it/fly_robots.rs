@@ -50,7 +50,7 @@ fn header(file: &Path) -> Vec<String> {
 
 #[test]
 fn malformed_values_exit_2_naming_the_flag() {
-    let cases: [(&[&str], &str); 11] = [
+    let cases: [(&[&str], &str); 10] = [
         (&["--frame", "1,2,3"], "--frame"),
         (&["--frame", "a,b,c,d"], "--frame"),
         (&["--frame", "1,2,3,nan"], "--frame"),
@@ -65,10 +65,6 @@ fn malformed_values_exit_2_naming_the_flag() {
         (&["--landing-height", "soon"], "--landing-height"),
         // Between Rescue's roofs, the landing would put the load into the buildings.
         (&["--takeoff-height", "0.6"], "landing ramp touches"),
-        (
-            &["--yaw", "along", "--upload-format", "compressed"],
-            "--yaw",
-        ),
     ];
     for (extra, flag) in cases {
         let out = tempfile::tempdir().unwrap();
@@ -237,6 +233,17 @@ fn yaw_along_faces_the_motion_in_the_yaw_polynomial() {
                 row[0]
             );
         }
+    }
+    // The compressed format stores it as a curve of its own, 59 bytes a piece.
+    let (small, _) = fly(&["--yaw", "along", "--upload-format", "compressed"]);
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(small.path().join("uploads.json")).unwrap())
+            .unwrap();
+    assert_eq!(json["yaw_stored"], "curve");
+    assert_eq!(json["capacity_pieces"], (4096 - 8) / 59);
+    for r in json["uploads"][0]["robots"].as_array().unwrap() {
+        assert_eq!(r["bytes"], 8 + 59 * r["pieces"].as_u64().unwrap());
+        assert!(r["max_yaw_error_deg"].as_f64().unwrap() <= 1.0 + 1e-9);
     }
     let (fixed, _) = fly(&["--yaw", "fixed:45"]);
     let poly = rows(&fixed.path().join("robot1_poly.csv"));

@@ -166,46 +166,63 @@ def bezier(points, u):
     return sum(math.comb(n, i) * u**i * (1 - u) ** (n - i) * p for i, p in enumerate(points))
 
 
-@pytest.mark.parametrize("yaw", ["fixed", "fixed:-33.3"])
+def yaw_track(out, k):
+    """robotK.csv: (t, yaw in degrees) rows."""
+    _, samples = rows(out / f"robot{k}.csv")
+    return [(s[0], [s[10]]) for s in samples]
+
+
+@pytest.mark.parametrize("yaw", ["fixed", "fixed:-33.3", "along"])
 def test_the_compressed_upload_packs_with_cflib_into_the_memory(tmp_path, yaw):
     r, report = fly(tmp_path, "--upload-format", "compressed", "--yaw", yaw)
-    assert report["format"] == "compressed" and report["capacity_pieces"] == (4096 - 8) // 45
+    curve = yaw == "along"
+    piece = 59 if curve else 45
+    assert report["format"] == "compressed" and report["capacity_pieces"] == (4096 - 8) // piece
+    assert report["yaw_stored"] == ("curve" if curve else "constant")
     uploads = report["uploads"]
-    assert len(uploads) == 1, "90 compressed pieces hold the flight"
+    assert len(uploads) == 1, f"{(4096 - 8) // piece} compressed pieces hold the flight"
     assert "warning:" not in r.stderr
     for k in (1, 2, 3):
         entry = uploads[0]["robots"][k - 1]
         header, segments = rows(tmp_path / entry["file"])
-        assert header[0] == "duration_ms" and len(header) == 26 and header[25] == "yaw_decideg"
+        assert header[0] == "duration_ms" and len(header) == 33 and header[25] == "yaw0_decideg"
         segments = [[int(v) for v in s] for s in segments]
-        start = [segments[0][1 + 8 * a] for a in range(3)]
-        # The yaw, constant, in tenths of a degree: cflib takes radians and truncates.
-        yaw = segments[0][25]
-        assert all(s[25] == yaw for s in segments)
-        trajectory = [CompressedStart(*(cflib_metres(q) for q in start),
-                                      math.radians(cflib_metres(yaw, 10)))]
+        # x, y, z in mm and the yaw in tenths of a degree: cflib takes metres and radians and
+        # truncates.
+        start = [segments[0][1 + 8 * a] for a in range(4)]
+        if not curve:
+            assert all(s[25:33] == [start[3]] * 8 for s in segments), "a constant yaw"
+        trajectory = [CompressedStart(*(cflib_metres(q) for q in start[:3]),
+                                      math.radians(cflib_metres(start[3], 10)))]
         for s in segments:
-            axes = [s[1 + 8 * a:9 + 8 * a] for a in range(3)]
+            axes = [s[1 + 8 * a:9 + 8 * a] for a in range(4)]
+            yaw_points = [math.radians(cflib_metres(q, 10)) for q in axes[3][1:]] if curve else []
             trajectory.append(CompressedSegment(
-                cflib_metres(s[0]), *([cflib_metres(q) for q in axis[1:]] for axis in axes), []))
+                cflib_metres(s[0]), *([cflib_metres(q) for q in axis[1:]] for axis in axes[:3]),
+                yaw_points))
         data = memory_bytes(trajectory, 4096)
-        assert len(data) == 8 + 45 * len(segments) == entry["bytes"] <= 4096
-        assert list(struct.unpack_from("<hhhh", data, 0)) == start + [yaw]
-        flown, previous = [], start
+        assert len(data) == 8 + piece * len(segments) == entry["bytes"] <= 4096
+        assert list(struct.unpack_from("<hhhh", data, 0)) == start
+        flown, turned, previous = [], [], start
         for n, s in enumerate(segments):
-            types, ms, *points = struct.unpack_from("<BH21h", data, 8 + 45 * n)
-            # x, y and z full 7th-degree Bézier curves (11), yaw constant (00).
-            assert types == 0b00111111 and ms == s[0]
-            axes = [s[1 + 8 * a:9 + 8 * a] for a in range(3)]
-            assert points == [q for axis in axes for q in axis[1:]]
+            axes = [s[1 + 8 * a:9 + 8 * a] for a in range(4)]
+            stored = axes if curve else axes[:3]
+            types, ms, *points = struct.unpack_from(f"<BH{7 * len(stored)}h", data, 8 + piece * n)
+            # x, y and z full 7th-degree Bézier curves (11); yaw too (11) or constant (00).
+            assert types == (0b11111111 if curve else 0b00111111) and ms == s[0]
+            assert points == [q for axis in stored for q in axis[1:]]
             assert [axis[0] for axis in axes] == previous, "point 0 is the last one's 7"
             previous = [axis[7] for axis in axes]
-            curves = [[q / 1000 for q in axis] for axis in axes]
+            curves = [[q / 1000 for q in axis] for axis in axes[:3]]
             d = ms / 1000
             flown.append((d, lambda tau, c=curves, d=d: [bezier(a, tau / d) for a in c]))
+            degrees = [q / 10 for q in axes[3]]
+            turned.append((d, lambda tau, c=degrees, d=d: [bezier(c, tau / d)]))
         worst, end = worst_error(flown, track(tmp_path, k))
         assert worst <= TOLERANCE, f"robot {k}: {worst} m off"
         assert abs(sum(d for d, _ in flown) - end) <= 0.0005
+        worst_yaw, _ = worst_error(turned, yaw_track(tmp_path, k))
+        assert worst_yaw <= 1.0 + 1e-6, f"robot {k}: yaw {worst_yaw}° off"
 
 
 def test_a_memory_too_small_for_one_piece_exits_2_naming_it(tmp_path):

@@ -75,7 +75,7 @@ pub struct FlyArgs {
     memory_bytes: usize,
     /// How the uploads store the pieces: poly4d (cflib's Poly4D, 132 bytes a piece) or
     /// compressed (cflib's compressed format: whole millimetres and milliseconds, 45 bytes a
-    /// piece after 8).
+    /// piece after 8; 59 with --yaw along, the yaw in tenths of a degree).
     #[arg(long, value_name = "FORMAT", default_value = "poly4d")]
     upload_format: UploadFormat,
     /// The motion-capture frame the robots fly in: its origin (m) and yaw (degrees) in the
@@ -108,7 +108,7 @@ impl UploadFormat {
     fn memory(self, args: &FlyArgs) -> Result<Memory> {
         let format = match self {
             Self::Poly4d => upload::Format::Poly4d,
-            Self::Compressed => upload::Format::Compressed,
+            Self::Compressed => upload::Format::Compressed.with_yaw(!args.yaw.is_constant()),
         };
         upload::fit_tolerance(args.tolerance, format)
             .map_err(|e| anyhow!("--tolerance with --upload-format {}: {e}", format.name()))?;
@@ -212,13 +212,6 @@ pub fn fly(args: &FlyArgs, frontend: &dyn Frontend) -> Result<ExitCode> {
         frontend.check_film(film)?;
     }
     let memory = args.upload_format.memory(args)?;
-    if memory.format == upload::Format::Compressed && !args.yaw.is_constant() {
-        bail!(
-            "--yaw {}: the compressed upload format here stores a constant yaw; give a fixed \
-             --yaw or --upload-format poly4d",
-            args.yaw.name()
-        );
-    }
     let path = flycrane_core::planning::read_path(&problem, &text)
         .map_err(|e| anyhow!("{}: {e}", args.path.display()))?;
     let kappa = args.kappa.unwrap_or(scene.dynamics.kappa);

@@ -30,6 +30,9 @@ pub struct Piece {
 
 /// How far a piece's yaw may stray from the robot's yaw track, rad (1°).
 pub const YAW_TOLERANCE: f64 = 0.017_453_292_519_943_295;
+/// How far the fit lets it stray: [`YAW_TOLERANCE`] less the compressed format's rounding to
+/// tenths of a degree, so that stored either way the yaw keeps within the tolerance.
+pub const YAW_FIT: f64 = YAW_TOLERANCE - super::compressed::YAW_ROUNDING;
 
 /// A robot's trajectory at one instant: time, position, velocity, acceleration, and its yaw
 /// with the yaw's rate and acceleration (rad, rad/s, rad/s²; [`super::yaw`]).
@@ -155,7 +158,7 @@ impl Piece {
 }
 
 /// The pieces through `states` (in time order, densely sampled), each within `tolerance` m
-/// (and [`YAW_TOLERANCE`] in yaw) of the samples inside it where [`MIN_PIECE`] allows, each as long as that allows.
+/// (and [`YAW_FIT`] in yaw) of the samples inside it where [`MIN_PIECE`] allows, each as long as that allows.
 pub fn fit(states: &[State], tolerance: f64) -> Vec<Piece> {
     fit_prefix(states, tolerance, usize::MAX).0
 }
@@ -184,7 +187,7 @@ fn longest(states: &[State], a: usize, tolerance: f64) -> (Piece, usize) {
     let within = |b: usize| {
         let piece = Piece::fitted(&states[a..=b]);
         let (off, yaw_off) = deviation(&piece, &states[a..=b]);
-        (off <= tolerance && yaw_off <= YAW_TOLERANCE).then_some(piece)
+        (off <= tolerance && yaw_off <= YAW_FIT).then_some(piece)
     };
     let Some(piece) = within(shortest) else {
         return (Piece::fitted(&states[a..=shortest]), shortest);

@@ -28,8 +28,10 @@ pub const REST_SPEED: f64 = 1e-3;
 pub enum Format {
     /// cflib's `Poly4D`: every coefficient a 32-bit float, [`POLY4D_BYTES`] a piece.
     Poly4d,
-    /// cflib's `CompressedStart` and `CompressedSegment` ([`compressed`]).
+    /// cflib's `CompressedStart` and `CompressedSegment` ([`compressed`]), the yaw constant.
     Compressed,
+    /// The same with the yaw a curve of its own (14 bytes more a piece).
+    CompressedYaw,
 }
 
 impl Format {
@@ -37,7 +39,25 @@ impl Format {
     pub fn name(self) -> &'static str {
         match self {
             Self::Poly4d => "poly4d",
-            Self::Compressed => "compressed",
+            Self::Compressed | Self::CompressedYaw => "compressed",
+        }
+    }
+
+    /// The compressed format holding a yaw that turns where `turns` (poly4d holds any).
+    pub fn with_yaw(self, turns: bool) -> Self {
+        match self {
+            Self::Compressed | Self::CompressedYaw if turns => Self::CompressedYaw,
+            Self::Compressed | Self::CompressedYaw => Self::Compressed,
+            Self::Poly4d => Self::Poly4d,
+        }
+    }
+
+    /// How the yaw is stored: `curve` (poly4d, or compressed with its own curve) or
+    /// `constant`.
+    pub fn yaw_stored(self) -> &'static str {
+        match self {
+            Self::Compressed => "constant",
+            Self::Poly4d | Self::CompressedYaw => "curve",
         }
     }
 
@@ -45,7 +65,7 @@ impl Format {
     pub fn header_bytes(self) -> usize {
         match self {
             Self::Poly4d => 0,
-            Self::Compressed => compressed::START_BYTES,
+            Self::Compressed | Self::CompressedYaw => compressed::START_BYTES,
         }
     }
 
@@ -54,6 +74,7 @@ impl Format {
         match self {
             Self::Poly4d => POLY4D_BYTES,
             Self::Compressed => compressed::PIECE_BYTES,
+            Self::CompressedYaw => compressed::PIECE_BYTES + compressed::YAW_BYTES,
         }
     }
 
@@ -67,7 +88,7 @@ impl Format {
     pub fn rounding(self) -> f64 {
         match self {
             Self::Poly4d => 0.0,
-            Self::Compressed => compressed::ROUNDING,
+            Self::Compressed | Self::CompressedYaw => compressed::ROUNDING,
         }
     }
 }
@@ -105,7 +126,7 @@ pub enum UploadError {
     /// A yaw that turns, which the compressed pieces here do not store.
     #[error(
         "the compressed format's pieces here hold a constant yaw, and robot {robot}'s turns \
-         (a fixed yaw, or the poly4d format)"
+         (store it as a curve: Format::CompressedYaw)"
     )]
     YawTurns {
         /// The robot, from 1.
@@ -176,7 +197,9 @@ impl Upload {
     pub fn flown(&self, k: usize) -> Vec<Piece> {
         match self.format {
             Format::Poly4d => self.pieces[k].clone(),
-            Format::Compressed => self.segments[k].iter().map(Segment::piece).collect(),
+            Format::Compressed | Format::CompressedYaw => {
+                self.segments[k].iter().map(Segment::piece).collect()
+            }
         }
     }
 
@@ -199,7 +222,7 @@ impl Upload {
                 polynomial::csv_header(),
                 self.pieces[k].iter().map(polynomial::csv_row).collect(),
             ),
-            Format::Compressed => (
+            Format::Compressed | Format::CompressedYaw => (
                 compressed::csv_header(),
                 self.segments[k].iter().map(compressed::csv_row).collect(),
             ),
@@ -297,6 +320,7 @@ pub fn report_json(
         .collect();
     serde_json::json!({
         "format": memory.format.name(),
+        "yaw_stored": memory.format.yaw_stored(),
         "memory_bytes": memory.bytes,
         "capacity_pieces": memory.capacity(),
         "tolerance_m": tolerance,
@@ -375,9 +399,13 @@ pub fn warning(uploads: &[Upload], memory: &Memory) -> Option<String> {
         memory.bytes
     );
     if memory.format == Format::Poly4d {
+        let turns = uploads
+            .iter()
+            .flat_map(|u| u.pieces.iter().flatten())
+            .any(|p| p.coefficients[3][1..].iter().any(|c| *c != 0.0));
         let compressed = Memory {
             bytes: memory.bytes,
-            format: Format::Compressed,
+            format: Format::Compressed.with_yaw(turns),
         };
         out.push_str(&format!(
             "; --upload-format compressed holds {} pieces in the same memory",
@@ -434,11 +462,12 @@ pub fn split(
         let state = |k: usize, i: usize| [robots[k][i].1, robots[k][i].2, robots[k][i].3];
         let segments = match memory.format {
             Format::Poly4d => Vec::new(),
-            Format::Compressed => pieces
+            Format::Compressed | Format::CompressedYaw => pieces
                 .iter()
                 .enumerate()
                 .map(|(k, p)| {
-                    compressed::encode(p, robots[k][a].0).map_err(|source| {
+                    let curve = memory.format == Format::CompressedYaw;
+                    compressed::encode(p, robots[k][a].0, curve).map_err(|source| {
                         UploadError::OutOfRange {
                             robot: k + 1,
                             source,
@@ -491,6 +520,13 @@ mod tests {
         let c = Memory::new(DEFAULT_MEMORY, Format::Compressed).unwrap();
         assert_eq!(c.capacity(), 90);
         assert_eq!(Format::Compressed.bytes(90), 4058);
+        let y = Memory::new(DEFAULT_MEMORY, Format::CompressedYaw).unwrap();
+        assert_eq!(
+            (y.capacity(), Format::CompressedYaw.piece_bytes()),
+            (69, 59)
+        );
+        assert_eq!(Format::Compressed.with_yaw(true), Format::CompressedYaw);
+        assert_eq!(Format::Poly4d.with_yaw(true), Format::Poly4d);
         assert!(matches!(
             Memory::new(131, Format::Poly4d),
             Err(UploadError::MemoryTooSmall { bytes: 131, .. })
@@ -502,7 +538,7 @@ mod tests {
     #[test]
     fn uploads_end_together_and_hand_over_where_the_last_ended() {
         let robots: Vec<Vec<State>> = (0..3).map(|k| wiggle(20.0, 2.0, k)).collect();
-        for format in [Format::Poly4d, Format::Compressed] {
+        for format in [Format::Poly4d, Format::Compressed, Format::CompressedYaw] {
             let memory = Memory::new(format.bytes(8), format).unwrap();
             let uploads = split(&robots, 2e-3, &memory).unwrap();
             assert!(uploads.len() > 1, "{format:?}");
