@@ -252,7 +252,8 @@ def fly(robots, flight, clock, say, floor=0.0):
             height = max(u.end[2] for u in last) - floor
             land = max(SHORTEST_MOVE, height / CLIMB_SPEED)
             for r in robots:
-                r.hl.land(floor, land)
+                # Keeping the yaw it has (cflib's default would turn it to 0 on the way down).
+                r.hl.land(floor, land, yaw=None)
             say(f"landing ({land:.1f} s)")
             clock.sleep(land + SETTLE)
             for r in robots:

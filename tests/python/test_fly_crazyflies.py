@@ -214,7 +214,8 @@ def test_the_script_uploads_our_pieces_and_starts_the_three_at_once(tmp_path, sc
         [(t_start, start)] = commands(fw, START_TRAJECTORY_2)
         assert struct.unpack("<BBBBBBf", start) == (START_TRAJECTORY_2, 0, 0, 0, 0, 1, 1.0)
         [(t_land, land)] = commands(fw, LAND_2)
-        assert struct.unpack("<BBff?f", land)[2] == 0.0
+        # Down to the floor, keeping the yaw it has.
+        assert struct.unpack("<BBff?f", land)[2:5] == (0.0, 0.0, True)
         assert commands(fw, STOP) and t_up < t_go < t_start < t_land
         # The landing waits for the whole flight.
         assert t_land - t_start >= sum(p[0] for p in pieces)
