@@ -13,6 +13,7 @@
 use super::compressed::{self, OutOfRange, Segment};
 use super::polynomial::{self, Piece, State};
 use super::trajectory::Sample;
+use super::yaw::YawMode;
 use crate::model::Vec3;
 
 /// cflib's `Poly4D`: eight `f32` coefficients in each of x, y, z and yaw, and the duration.
@@ -27,8 +28,10 @@ pub const REST_SPEED: f64 = 1e-3;
 pub enum Format {
     /// cflib's `Poly4D`: every coefficient a 32-bit float, [`POLY4D_BYTES`] a piece.
     Poly4d,
-    /// cflib's `CompressedStart` and `CompressedSegment` ([`compressed`]).
+    /// cflib's `CompressedStart` and `CompressedSegment` ([`compressed`]), the yaw constant.
     Compressed,
+    /// The same with the yaw a curve of its own (14 bytes more a piece).
+    CompressedYaw,
 }
 
 impl Format {
@@ -36,7 +39,25 @@ impl Format {
     pub fn name(self) -> &'static str {
         match self {
             Self::Poly4d => "poly4d",
-            Self::Compressed => "compressed",
+            Self::Compressed | Self::CompressedYaw => "compressed",
+        }
+    }
+
+    /// The compressed format holding a yaw that turns where `turns` (poly4d holds any).
+    pub fn with_yaw(self, turns: bool) -> Self {
+        match self {
+            Self::Compressed | Self::CompressedYaw if turns => Self::CompressedYaw,
+            Self::Compressed | Self::CompressedYaw => Self::Compressed,
+            Self::Poly4d => Self::Poly4d,
+        }
+    }
+
+    /// How the yaw is stored: `curve` (poly4d, or compressed with its own curve) or
+    /// `constant`.
+    pub fn yaw_stored(self) -> &'static str {
+        match self {
+            Self::Compressed => "constant",
+            Self::Poly4d | Self::CompressedYaw => "curve",
         }
     }
 
@@ -44,7 +65,7 @@ impl Format {
     pub fn header_bytes(self) -> usize {
         match self {
             Self::Poly4d => 0,
-            Self::Compressed => compressed::START_BYTES,
+            Self::Compressed | Self::CompressedYaw => compressed::START_BYTES,
         }
     }
 
@@ -53,6 +74,7 @@ impl Format {
         match self {
             Self::Poly4d => POLY4D_BYTES,
             Self::Compressed => compressed::PIECE_BYTES,
+            Self::CompressedYaw => compressed::PIECE_BYTES + compressed::YAW_BYTES,
         }
     }
 
@@ -66,7 +88,7 @@ impl Format {
     pub fn rounding(self) -> f64 {
         match self {
             Self::Poly4d => 0.0,
-            Self::Compressed => compressed::ROUNDING,
+            Self::Compressed | Self::CompressedYaw => compressed::ROUNDING,
         }
     }
 }
@@ -100,6 +122,15 @@ pub enum UploadError {
         tolerance: f64,
         /// The format.
         format: Format,
+    },
+    /// A yaw that turns, which the compressed pieces here do not store.
+    #[error(
+        "the compressed format's pieces here hold a constant yaw, and robot {robot}'s turns \
+         (store it as a curve: Format::CompressedYaw)"
+    )]
+    YawTurns {
+        /// The robot, from 1.
+        robot: usize,
     },
     /// A number the compressed format cannot hold.
     #[error("robot {robot}: {source}")]
@@ -166,7 +197,9 @@ impl Upload {
     pub fn flown(&self, k: usize) -> Vec<Piece> {
         match self.format {
             Format::Poly4d => self.pieces[k].clone(),
-            Format::Compressed => self.segments[k].iter().map(Segment::piece).collect(),
+            Format::Compressed | Format::CompressedYaw => {
+                self.segments[k].iter().map(Segment::piece).collect()
+            }
         }
     }
 
@@ -189,7 +222,7 @@ impl Upload {
                 polynomial::csv_header(),
                 self.pieces[k].iter().map(polynomial::csv_row).collect(),
             ),
-            Format::Compressed => (
+            Format::Compressed | Format::CompressedYaw => (
                 compressed::csv_header(),
                 self.segments[k].iter().map(compressed::csv_row).collect(),
             ),
@@ -215,13 +248,18 @@ pub fn fit_tolerance(tolerance: f64, format: Format) -> Result<f64, UploadError>
     }
 }
 
-/// Each robot's trajectory in `samples`: its states for [`split`].
-pub fn robot_states(samples: &[Sample]) -> Vec<Vec<State>> {
+/// Each robot's trajectory in `samples` (in the frame its files are written in), its yaw
+/// as `yaw` makes it ([`super::yaw::track`]): its states for [`split`].
+pub fn robot_states(samples: &[Sample], yaw: YawMode) -> Vec<Vec<State>> {
+    let times: Vec<f64> = samples.iter().map(|s| s.t).collect();
     (0..3)
         .map(|k| {
+            let velocities: Vec<Vec3> = samples.iter().map(|s| s.robots[k][1]).collect();
+            let yaws = super::yaw::track(yaw, &times, &velocities);
             samples
                 .iter()
-                .map(|s| (s.t, s.robots[k][0], s.robots[k][1], s.robots[k][2]))
+                .zip(yaws)
+                .map(|(s, y)| (s.t, s.robots[k][0], s.robots[k][1], s.robots[k][2], y))
                 .collect()
         })
         .collect()
@@ -266,6 +304,8 @@ pub fn report_json(
                         "start": state(&u.start[k]),
                         "end": state(&u.end[k]),
                         "max_error_m": polynomial::max_error(&u.flown(k), &inside),
+                        "max_yaw_error_deg":
+                            polynomial::max_errors(&u.flown(k), &inside).1.to_degrees(),
                     })
                 })
                 .collect();
@@ -280,6 +320,7 @@ pub fn report_json(
         .collect();
     serde_json::json!({
         "format": memory.format.name(),
+        "yaw_stored": memory.format.yaw_stored(),
         "memory_bytes": memory.bytes,
         "capacity_pieces": memory.capacity(),
         "tolerance_m": tolerance,
@@ -358,9 +399,13 @@ pub fn warning(uploads: &[Upload], memory: &Memory) -> Option<String> {
         memory.bytes
     );
     if memory.format == Format::Poly4d {
+        let turns = uploads
+            .iter()
+            .flat_map(|u| u.pieces.iter().flatten())
+            .any(|p| p.coefficients[3][1..].iter().any(|c| *c != 0.0));
         let compressed = Memory {
             bytes: memory.bytes,
-            format: Format::Compressed,
+            format: Format::Compressed.with_yaw(turns),
         };
         out.push_str(&format!(
             "; --upload-format compressed holds {} pieces in the same memory",
@@ -387,6 +432,13 @@ pub fn split(
     if len < 2 {
         return Ok(uploads);
     }
+    if memory.format == Format::Compressed {
+        for (k, r) in robots.iter().enumerate() {
+            if r.iter().any(|s| s.4 != r[0].4) {
+                return Err(UploadError::YawTurns { robot: k + 1 });
+            }
+        }
+    }
     let last = len - 1;
     let mut a = 0;
     while a < last {
@@ -410,11 +462,12 @@ pub fn split(
         let state = |k: usize, i: usize| [robots[k][i].1, robots[k][i].2, robots[k][i].3];
         let segments = match memory.format {
             Format::Poly4d => Vec::new(),
-            Format::Compressed => pieces
+            Format::Compressed | Format::CompressedYaw => pieces
                 .iter()
                 .enumerate()
                 .map(|(k, p)| {
-                    compressed::encode(p, robots[k][a].0).map_err(|source| {
+                    let curve = memory.format == Format::CompressedYaw;
+                    compressed::encode(p, robots[k][a].0, curve).map_err(|source| {
                         UploadError::OutOfRange {
                             robot: k + 1,
                             source,
@@ -453,6 +506,7 @@ mod tests {
                     Vec3::new(phase.sin(), 0.5 * phase.cos(), 1.0 + 0.1 * t),
                     Vec3::new(w * phase.cos(), -0.5 * w * phase.sin(), 0.1),
                     Vec3::new(-w * w * phase.sin(), -0.5 * w * w * phase.cos(), 0.0),
+                    [0.0; 3],
                 )
             })
             .collect()
@@ -466,6 +520,13 @@ mod tests {
         let c = Memory::new(DEFAULT_MEMORY, Format::Compressed).unwrap();
         assert_eq!(c.capacity(), 90);
         assert_eq!(Format::Compressed.bytes(90), 4058);
+        let y = Memory::new(DEFAULT_MEMORY, Format::CompressedYaw).unwrap();
+        assert_eq!(
+            (y.capacity(), Format::CompressedYaw.piece_bytes()),
+            (69, 59)
+        );
+        assert_eq!(Format::Compressed.with_yaw(true), Format::CompressedYaw);
+        assert_eq!(Format::Poly4d.with_yaw(true), Format::Poly4d);
         assert!(matches!(
             Memory::new(131, Format::Poly4d),
             Err(UploadError::MemoryTooSmall { bytes: 131, .. })
@@ -477,7 +538,7 @@ mod tests {
     #[test]
     fn uploads_end_together_and_hand_over_where_the_last_ended() {
         let robots: Vec<Vec<State>> = (0..3).map(|k| wiggle(20.0, 2.0, k)).collect();
-        for format in [Format::Poly4d, Format::Compressed] {
+        for format in [Format::Poly4d, Format::Compressed, Format::CompressedYaw] {
             let memory = Memory::new(format.bytes(8), format).unwrap();
             let uploads = split(&robots, 2e-3, &memory).unwrap();
             assert!(uploads.len() > 1, "{format:?}");
