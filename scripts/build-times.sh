@@ -2,7 +2,8 @@
 # Clean release builds, one after the other, each in a target folder of its own
 # (docs/performance.md §Build times): the planning core, the headless program, the whole
 # program, and an outside planner project (examples/rrt_connect.rs in a folder outside the
-# repository) on the headless crate and on the whole program. Prints wall and CPU time and the
+# repository) on the headless crate (with its pictures and without: default-features =
+# false) and on the whole program. Prints wall and CPU time and the
 # packages in each tree. Usage: scripts/build-times.sh [SCRATCH_DIR]   (about 25 min, 2 cores)
 set -euo pipefail
 repo=$(cd "$(dirname "$0")/.." && pwd)
@@ -54,4 +55,5 @@ timed core "$repo" -p flycrane-core
 timed headless "$repo" -p flycrane-cli
 timed program "$repo" -p flycrane
 timed outside-headless "$(outside outside-headless 'flycrane-cli = { path = "'"$repo"'/crates/flycrane-cli" }' 'flycrane_cli::main()')"
+timed outside-lean "$(outside outside-lean 'flycrane-cli = { path = "'"$repo"'/crates/flycrane-cli", default-features = false }' 'flycrane_cli::main()')"
 timed outside-program "$(outside outside-program 'flycrane = { path = "'"$repo"'" }' 'flycrane::cli::main()')"

@@ -13,6 +13,7 @@
 //! generated problems; `view`'s flags, which the frontend runs.
 
 mod bench;
+mod figures;
 mod fly;
 mod frontend;
 mod inspect;

@@ -5,6 +5,7 @@
 //! the per-family report (printed, `families.md`, `families.csv`) and its two pictures; and
 //! OMPL's benchmark log with `--ompl-log`. Every file is written whole.
 
+use crate::figures;
 use anyhow::{Result, anyhow};
 use flycrane_bench::{self as bench, Bench, Record, families, ompl_log};
 use flycrane_core::kinds::{self, Kind, Visit};
@@ -164,23 +165,27 @@ pub fn write_figures(
         String::new()
     };
     let mut written = vec!["table.md".to_string(), "runs.csv".to_string()];
-    let mut picture =
-        |name: String, png: Result<Vec<u8>, flycrane_plot::runs::PlotError>| -> Result<()> {
-            let png = png.map_err(|m| anyhow!("drawing {name}: {m}"))?;
-            write(&name, &png)?;
-            written.push(name);
-            Ok(())
-        };
+    let mut left_out = false;
+    let mut picture = |name: String, png: figures::Png| -> Result<()> {
+        match png.map_err(|m| anyhow!("drawing {name}: {m}"))? {
+            Some(png) => {
+                write(&name, &png)?;
+                written.push(name);
+            }
+            None => left_out = true,
+        }
+        Ok(())
+    };
     for (s, scene) in bench.scenes.iter().enumerate() {
         picture(
             format!("{sub}convergence_{}.png", file_stem(&scene.name)),
-            flycrane_plot::runs::convergence_png(&scene.name, s, entries, records, (900, 560)),
+            figures::convergence(&scene.name, s, entries, records),
         )?;
     }
     for (k, name) in bench.swept.iter().enumerate() {
         picture(
             format!("sweep_{}.png", file_stem(name)),
-            flycrane_plot::sweep::sweep_png(bench, k, records, (1100, 520)),
+            figures::sweep(bench, k, records),
         )?;
     }
     let ranged: Vec<_> = bench
@@ -192,7 +197,7 @@ pub fn write_figures(
     for (s, scene, limits) in &ranged {
         picture(
             format!("{sub}fig6_{}.png", file_stem(&scene.name)),
-            flycrane_plot::runs::fig6_png((&scene.name, *limits), *s, entries, records, (900, 700)),
+            figures::fig6((&scene.name, *limits), *s, entries, records),
         )?;
     }
     if !ranged.is_empty() {
@@ -203,41 +208,48 @@ pub fn write_figures(
         written.push("fig6.csv".to_string());
     }
     if let Some(report) = &printed.families {
-        written.extend(write_families(dir, bench, records, report)?);
+        let (files, left) = write_families(dir, bench, records, report)?;
+        written.extend(files);
+        left_out |= left;
     }
     if suite {
         let inside = written.iter().filter(|w| w.starts_with(&sub)).count();
         written.retain(|w| !w.starts_with(&sub));
         written.push(format!("{inside} per-problem figures in {sub}"));
     }
+    if left_out {
+        written.push(figures::NOT_DRAWN.to_string());
+    }
     Ok(written)
 }
 
 /// For a suite, writes `families.md` (Table I's header line, then the report),
-/// `families.csv` and the two pictures into `dir`; returns the names written.
+/// `families.csv` and the two pictures into `dir`; returns the names written and whether a
+/// picture was left out (a program built without them).
 fn write_families(
     dir: &Path,
     bench: &Bench,
     records: &[Record],
     report: &families::Report,
-) -> Result<Vec<String>> {
+) -> Result<(Vec<String>, bool)> {
     let md = format!("{}\n\n{}", header(bench), families::markdown(report));
     let files = [
-        ("families.md", Ok(md.into_bytes())),
-        ("families.csv", Ok(families::csv(report).into_bytes())),
-        (
-            "suite_success.png",
-            flycrane_plot::suite::success_png(bench, records),
-        ),
-        ("suite_mw.png", flycrane_plot::suite::mw_png(bench, records)),
+        ("families.md", Ok(Some(md.into_bytes()))),
+        ("families.csv", Ok(Some(families::csv(report).into_bytes()))),
+        ("suite_success.png", figures::suite_success(bench, records)),
+        ("suite_mw.png", figures::suite_mw(bench, records)),
     ];
-    let mut written = Vec::new();
+    let (mut written, mut left_out) = (Vec::new(), false);
     for (name, bytes) in files {
-        let bytes = bytes.map_err(|m| anyhow!("drawing {name}: {m}"))?;
-        write_whole(&dir.join(name), "--out", &bytes)?;
-        written.push(name.to_string());
+        match bytes.map_err(|m| anyhow!("drawing {name}: {m}"))? {
+            Some(bytes) => {
+                write_whole(&dir.join(name), "--out", &bytes)?;
+                written.push(name.to_string());
+            }
+            None => left_out = true,
+        }
     }
-    Ok(written)
+    Ok((written, left_out))
 }
 
 /// Where `--ompl-log FILE` puts each scene's experiment.

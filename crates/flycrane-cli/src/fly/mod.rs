@@ -416,9 +416,11 @@ fn write(
         "--out",
         trajectory_csv(&at_rate).as_bytes(),
     )?;
-    let plot = flycrane_plot::flight::flight_png(scene, &at_rate, binding)
-        .map_err(|e| anyhow!("flight.png: {e}"))?;
-    write_whole(&file("flight.png"), "--out", &plot)?;
+    let plot =
+        crate::figures::flight(scene, &at_rate, binding).map_err(|e| anyhow!("flight.png: {e}"))?;
+    if let Some(plot) = &plot {
+        write_whole(&file("flight.png"), "--out", plot)?;
+    }
     let robots = upload::robot_states(&dense, args.yaw);
     let uploads = upload::split(&robots, args.tolerance, memory)?;
     let mut worst = Vec::new();
@@ -462,9 +464,10 @@ fn write(
     let pieces: Vec<String> = worst.iter().map(|(n, _)| n.to_string()).collect();
     let error = worst.iter().map(|w| w.1).fold(0.0, f64::max);
     println!(
-        "wrote schedule.json, trajectory.csv, flight.png, robot1..3.csv, robot1..3_poly.csv ({} \
+        "wrote schedule.json, trajectory.csv, {}robot1..3.csv, robot1..3_poly.csv ({} \
          pieces; {} within {:.1} mm of the trajectory at 1 kHz), {}, uploads.json and \
          crazyflies.yaml to {}",
+        if plot.is_some() { "flight.png, " } else { "" },
         pieces.join(", "),
         memory.format.name(),
         1000.0 * error,
@@ -474,6 +477,9 @@ fn write(
         },
         dir.display()
     );
+    if plot.is_none() {
+        println!("{}", crate::figures::NOT_DRAWN);
+    }
     println!("{}", upload::summary(&uploads, memory));
     if let Some(w) = upload::warning(&uploads, memory) {
         eprintln!("warning: {w}");
