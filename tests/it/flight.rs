@@ -396,6 +396,19 @@ fn a_simulated_flight_tracks_its_schedule_with_every_cable_taut() {
         let schedule =
             Schedule::new(&scene, &validator, &path, scene.dynamics.kappa).expect("a schedule");
         let flight = flycrane_sim::fly(&scene, &schedule, 100.0);
+        // The first sample already carries the load: each cable at its static tension at the
+        // start (Eq. 4's f0), none slack while the cables take a first stretch.
+        let state = CraneState::new(&scene.crane, &path[0]);
+        let f0 = flycrane::model::Statics::at(&scene.crane, &state).expect("regular").f0;
+        let first = flight.samples.first().expect("samples");
+        for (c, t) in first.tensions.iter().enumerate() {
+            assert!(
+                (t - f0[c]).abs() < 0.02 * f0[c],
+                "{fixture}: cable {} starts at {t} N, its static tension {} N",
+                c + 1,
+                f0[c]
+            );
+        }
         let (rms, max) = flight.tracking;
         assert!(
             rms <= 0.05 && max <= 0.15,

@@ -52,7 +52,8 @@ pub struct Flight {
     pub samples: Vec<Sample>,
     /// The platform's tracking error at P: RMS and max over every step, m.
     pub tracking: (f64, f64),
-    /// The lowest tension of any cable at any step (after the first 0.1 s), N.
+    /// The lowest tension of any cable at any step, N (the cables start stretched to their
+    /// static tensions, so from the first).
     pub lowest_tension: f64,
     /// How long some cable was slack, s.
     pub slack_s: f64,
@@ -61,9 +62,6 @@ pub struct Flight {
     /// The flight's duration over the wall time it took to simulate.
     pub real_time_factor: f64,
 }
-
-/// Settle time before the tensions count (the cables' first stretch), s.
-const SETTLE: f64 = 0.1;
 
 /// Flies `schedule` in `scene`, sampling every `1 / rate` s.
 pub fn fly(scene: &Scene, schedule: &Schedule, rate: f64) -> Flight {
@@ -96,12 +94,10 @@ pub fn fly(scene: &Scene, schedule: &Schedule, rate: f64) -> Flight {
         let err = (platform - scheduled).norm();
         sum_sq += err * err;
         max_err = max_err.max(err);
-        if t >= SETTLE {
-            let low = tensions.iter().copied().fold(f64::INFINITY, f64::min);
-            lowest = lowest.min(low);
-            if low < SLACK_TENSION {
-                slack += STEP;
-            }
+        let low = tensions.iter().copied().fold(f64::INFINITY, f64::min);
+        lowest = lowest.min(low);
+        if low < SLACK_TENSION {
+            slack += STEP;
         }
         for c in &thrusts {
             highest = highest.max(c.force.norm());

@@ -14,7 +14,8 @@
 //! forces its bodies gained energy at every step tried (1 ms to 0.1 ms), a platform hanging
 //! still from fixed robots bouncing apart within 50 ms; this integrator holds it.
 
-use flycrane_core::model::{Configuration, CraneState, Mat3, ROBOT_OF_CABLE, Vec3};
+use flycrane_core::model::statics::Statics;
+use flycrane_core::model::{Configuration, CraneState, Mat3, ROBOT_CABLES, ROBOT_OF_CABLE, Vec3};
 use flycrane_core::scene::Scene;
 use nalgebra::UnitQuaternion;
 
@@ -43,10 +44,25 @@ pub struct World {
 }
 
 impl World {
-    /// The crane of `scene` at rest at `q`.
+    /// The crane of `scene` at rest at `q`, each cable stretched to carry its static tension
+    /// (Eq. 4's `f0`; unstretched where the statics are singular), so that the first step
+    /// already holds the load.
     pub fn new(scene: &Scene, q: &Configuration) -> Self {
         let p = scene.crane.params();
         let state = CraneState::new(&scene.crane, q);
+        let tensions = Statics::at(&scene.crane, &state)
+            .map_or([0.0; 6], |s| std::array::from_fn(|c| s.f0[c].max(0.0)));
+        let bottoms: [Vec3; 6] =
+            std::array::from_fn(|c| state.position + state.rotation * p.attachments[c]);
+        let robots = std::array::from_fn(|k| {
+            let (i, j) = ROBOT_CABLES[k];
+            let stretched = |c: usize| p.cable_lengths[c] + tensions[c] / STIFFNESS;
+            pre_stretched(
+                state.robots[k],
+                [bottoms[i], bottoms[j]],
+                [stretched(i), stretched(j)],
+            )
+        });
         let damping = std::array::from_fn(|c| {
             2.0 * DAMPING_RATIO * (STIFFNESS * p.robot_mass[ROBOT_OF_CABLE[c]]).sqrt()
         });
@@ -60,12 +76,12 @@ impl World {
             rotation: UnitQuaternion::from_matrix(&state.rotation),
             omega: Vec3::zeros(),
             robot_mass: p.robot_mass,
-            robots: state.robots,
+            robots,
             robot_velocity: [Vec3::zeros(); 3],
             lengths: p.cable_lengths,
             attachments: p.attachments,
             damping,
-            tensions: [0.0; 6],
+            tensions,
         }
     }
 
@@ -123,7 +139,8 @@ impl World {
         }
     }
 
-    /// Each cable's tension at the last step's start, N (0 where slack).
+    /// Each cable's tension at the last step's start, N (0 where slack; before the first
+    /// step, the ones it starts with).
     pub fn tensions(&self) -> [f64; 6] {
         self.tensions
     }
@@ -139,10 +156,35 @@ impl World {
     }
 }
 
+/// `robot` moved the least distance that puts it `lengths` from its two cables' platform
+/// ends `bottoms` (Newton's method on the two distances, from the unstretched position a
+/// millimetre or so away).
+fn pre_stretched(robot: Vec3, bottoms: [Vec3; 2], lengths: [f64; 2]) -> Vec3 {
+    let mut r = robot;
+    for _ in 0..4 {
+        let d = bottoms.map(|b| r - b);
+        let n = d.map(|v| v.norm());
+        if n.iter().any(|&x| x <= 0.0) {
+            return robot;
+        }
+        let u = [d[0] / n[0], d[1] / n[1]];
+        let residual = [lengths[0] - n[0], lengths[1] - n[1]];
+        // The least-norm step δ with u_i · δ = residual_i: δ = Σ w_i u_i, (U Uᵀ) w = residual.
+        let (a, b, c) = (1.0, u[0].dot(&u[1]), 1.0);
+        let det = a * c - b * b;
+        if det.abs() < 1e-12 {
+            return robot;
+        }
+        let w0 = (c * residual[0] - b * residual[1]) / det;
+        let w1 = (a * residual[1] - b * residual[0]) / det;
+        r += u[0] * w0 + u[1] * w1;
+    }
+    r
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use flycrane_core::model::ROBOT_CABLES;
 
     /// The crane hanging still: each robot's thrust its weight and its cables' static pull.
     #[test]
@@ -159,12 +201,21 @@ mod tests {
         });
         let mut world = World::new(&scene, &q);
         let start = world.platform_point();
+        // Stretched from the start: the first step's tensions are the static ones.
+        world.step(&thrusts, 2e-4);
+        for (i, t) in world.tensions().iter().enumerate() {
+            assert!(
+                (t - f0[i]).abs() < 1e-6 * f0[i].max(1.0),
+                "cable {}: {t} N first",
+                i + 1
+            );
+        }
         for _ in 0..5000 {
             world.step(&thrusts, 2e-4);
         }
-        // The cables stretch a millimetre under their load; nothing drifts or bounces.
+        // Nothing drifts or bounces.
         let moved = (world.platform_point() - start).norm();
-        assert!(moved < 3e-3, "the platform moved {moved} m");
+        assert!(moved < 1e-4, "the platform moved {moved} m");
         for (i, t) in world.tensions().iter().enumerate() {
             assert!(
                 (t - f0[i]).abs() < 0.05 * f0[i],
