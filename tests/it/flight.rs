@@ -399,7 +399,9 @@ fn a_simulated_flight_tracks_its_schedule_with_every_cable_taut() {
         // The first sample already carries the load: each cable at its static tension at the
         // start (Eq. 4's f0), none slack while the cables take a first stretch.
         let state = CraneState::new(&scene.crane, &path[0]);
-        let f0 = flycrane::model::Statics::at(&scene.crane, &state).expect("regular").f0;
+        let f0 = flycrane::model::Statics::at(&scene.crane, &state)
+            .expect("regular")
+            .f0;
         let first = flight.samples.first().expect("samples");
         for (c, t) in first.tensions.iter().enumerate() {
             assert!(
