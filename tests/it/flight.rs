@@ -491,3 +491,81 @@ fn fly_plots_the_flight_and_films_it() {
         text(&bad.stderr)
     );
 }
+
+#[test]
+fn fly_trials_count_each_batch_and_write_a_row_per_trial() {
+    let out = tempfile::tempdir().unwrap();
+    let dir = out.path().to_str().unwrap().to_string();
+    let path = "tests/fixtures/paths/rescue_trrt_1.json";
+    let r = run(&[
+        "fly",
+        "scenes/rescue.toml",
+        path,
+        "--simulate",
+        "--trials",
+        "2",
+        "--gusts",
+        "worst",
+        "--disturbance-scale",
+        "1,2",
+        "--out",
+        &dir,
+    ]);
+    assert!(r.status.success(), "{}", describe(&r));
+    let said = text(&r.stdout);
+    // One line per size, each with its shares; inside the budget nothing slackens.
+    let inside = said
+        .lines()
+        .find(|l| l.contains("worst x1 (inside)"))
+        .unwrap_or_else(|| panic!("{said}"));
+    assert!(
+        inside.contains("slack 0%") && inside.contains("tension out of range 0%"),
+        "{inside}"
+    );
+    assert!(said.contains("worst x2 (outside the budget)"), "{said}");
+    let csv = std::fs::read_to_string(out.path().join("trials.csv")).expect("trials.csv");
+    let rows: Vec<&str> = csv.lines().collect();
+    assert!(rows[0].starts_with("gusts,scale,trial,slack"), "{csv}");
+    assert_eq!(rows.len(), 1 + 2 * 2, "{csv}");
+    assert!(rows[1..].iter().all(|r| r.starts_with("worst,")), "{csv}");
+    // A bigger disturbance pulls the tightest cable lower.
+    let lowest = |scale: &str| -> f64 {
+        rows[1..]
+            .iter()
+            .filter(|r| r.split(',').nth(1) == Some(scale))
+            .map(|r| {
+                r.rsplit(',')
+                    .next()
+                    .and_then(|v| v.parse().ok())
+                    .unwrap_or(f64::NAN)
+            })
+            .fold(f64::INFINITY, f64::min)
+    };
+    assert!(lowest("2") < lowest("1"), "{csv}");
+    // Bad values are refused, named.
+    for (flag, value) in [
+        ("--gusts", "breeze"),
+        ("--disturbance-scale", "0"),
+        ("--position-sigma", "-1"),
+    ] {
+        let arg = format!("{flag}={value}");
+        let r = run(&[
+            "fly",
+            "scenes/rescue.toml",
+            path,
+            "--simulate",
+            "--trials",
+            "2",
+            &arg,
+        ]);
+        assert_eq!(r.status.code(), Some(2), "{}", describe(&r));
+        assert!(text(&r.stderr).contains(flag), "{}", describe(&r));
+    }
+    let r = run(&["fly", "scenes/rescue.toml", path, "--trials", "2"]);
+    assert_eq!(
+        r.status.code(),
+        Some(2),
+        "--trials needs --simulate: {}",
+        describe(&r)
+    );
+}

@@ -10,11 +10,12 @@
 //! how long any cable was slack, and the highest thrust, over the flight ([`Flight`]).
 
 pub mod controller;
+pub mod trials;
 mod world;
 
 use controller::Controller;
-use flycrane_core::flight::Schedule;
-use flycrane_core::model::Vec3;
+use flycrane_core::flight::{Sample as Reference, Schedule};
+use flycrane_core::model::{Vec3, Vec6};
 use flycrane_core::scene::Scene;
 use std::time::Instant;
 use world::World;
@@ -55,6 +56,8 @@ pub struct Flight {
     /// The lowest tension of any cable at any step, N (the cables start stretched to their
     /// static tensions, so from the first).
     pub lowest_tension: f64,
+    /// How long some cable's tension was outside `[tension_min, tension_max]`, s.
+    pub out_of_range_s: f64,
     /// How long some cable was slack, s.
     pub slack_s: f64,
     /// The highest thrust commanded, N, and how long a robot's thrust was saturated, s.
@@ -63,10 +66,41 @@ pub struct Flight {
     pub real_time_factor: f64,
 }
 
+/// What a trial adds to a flight ([`trials`]): a wrench on the platform and an error in each
+/// robot's position estimate.
+pub struct Perturbation<'a> {
+    /// The disturbance at P (world axes: force, then torque about P) given the time and the
+    /// scheduled state, asked once a control step and held between.
+    pub disturbance: &'a mut dyn FnMut(f64, &Reference) -> Vec6,
+    /// Each robot's position estimate off by this (its controller steers the estimate onto
+    /// the schedule, the robot itself this much beside it), m.
+    pub robot_errors: [Vec3; 3],
+}
+
 /// Flies `schedule` in `scene`, sampling every `1 / rate` s.
 pub fn fly(scene: &Scene, schedule: &Schedule, rate: f64) -> Flight {
+    let mut none = |_: f64, _: &Reference| Vec6::zeros();
+    let mut calm = Perturbation {
+        disturbance: &mut none,
+        robot_errors: [Vec3::zeros(); 3],
+    };
+    fly_perturbed(scene, schedule, rate, &mut calm)
+}
+
+/// Flies `schedule` in `scene` with `perturbation`, sampling every `1 / rate` s.
+pub fn fly_perturbed(
+    scene: &Scene,
+    schedule: &Schedule,
+    rate: f64,
+    perturbation: &mut Perturbation,
+) -> Flight {
     let started = Instant::now();
     let start = schedule.sample(scene, 0.0);
+    let (t_min, t_max) = {
+        let p = scene.crane.params();
+        (p.tension_min, p.tension_max)
+    };
+    let mut out_of_range = 0.0;
     let mut world = World::new(scene, &start.q);
     let controller = Controller::new(scene);
     let duration = schedule.duration();
@@ -81,7 +115,9 @@ pub fn fly(scene: &Scene, schedule: &Schedule, rate: f64) -> Flight {
         let t = (k as f64 * STEP).min(duration);
         if k % CONTROL_EVERY == 0 {
             reference = schedule.sample(scene, t);
-            thrusts = controller.thrusts(&world, &reference);
+            let d = (perturbation.disturbance)(t, &reference);
+            world.set_disturbance(d.fixed_rows::<3>(0).into(), d.fixed_rows::<3>(3).into());
+            thrusts = controller.thrusts(&world, &estimated(&reference, perturbation));
         }
         world.step(&thrusts.map(|c| c.force), STEP);
         let tensions = world.tensions();
@@ -98,6 +134,9 @@ pub fn fly(scene: &Scene, schedule: &Schedule, rate: f64) -> Flight {
         lowest = lowest.min(low);
         if low < SLACK_TENSION {
             slack += STEP;
+        }
+        if (0..6).any(|c| tensions[c] < t_min[c] || tensions[c] > t_max[c]) {
+            out_of_range += STEP;
         }
         for c in &thrusts {
             highest = highest.max(c.force.norm());
@@ -120,8 +159,19 @@ pub fn fly(scene: &Scene, schedule: &Schedule, rate: f64) -> Flight {
         samples,
         tracking: ((sum_sq / (steps + 1) as f64).sqrt(), max_err),
         lowest_tension: lowest,
+        out_of_range_s: out_of_range,
         slack_s: slack,
         highest_thrust: (highest, saturated),
         real_time_factor: duration / wall,
     }
+}
+
+/// `reference` as a robot whose position estimate is off by its error steers by: the
+/// schedule's positions less the errors (so that the estimate, not the robot, follows them).
+fn estimated(reference: &Reference, perturbation: &Perturbation) -> Reference {
+    let mut r = reference.clone();
+    for (k, e) in perturbation.robot_errors.iter().enumerate() {
+        r.robots[k][0] -= e;
+    }
+    r
 }

@@ -41,6 +41,8 @@ pub struct World {
     attachments: [Vec3; 6],
     damping: [f64; 6],
     tensions: [f64; 6],
+    /// An external wrench on the platform at P (world axes): force, then torque about P.
+    disturbance: (Vec3, Vec3),
 }
 
 impl World {
@@ -82,7 +84,14 @@ impl World {
             attachments: p.attachments,
             damping,
             tensions,
+            disturbance: (Vec3::zeros(), Vec3::zeros()),
         }
+    }
+
+    /// The external wrench on the platform from now on: a force and a torque about P (world
+    /// axes), as the wrench ellipsoid's disturbances are written (frame PXYZ).
+    pub fn set_disturbance(&mut self, force: Vec3, torque: Vec3) {
+        self.disturbance = (force, torque);
     }
 
     /// The platform point P, m.
@@ -114,8 +123,9 @@ impl World {
     pub fn step(&mut self, thrusts: &[Vec3; 3], dt: f64) {
         let cables = self.cables();
         self.tensions = cables.map(|c| c.0);
-        let mut force = self.gravity * self.mass;
-        let mut torque = Vec3::zeros();
+        let (push, twist) = self.disturbance;
+        let mut force = self.gravity * self.mass + push;
+        let mut torque = twist + (self.platform_point() - self.com).cross(&push);
         let mut robot_force: [Vec3; 3] =
             std::array::from_fn(|k| thrusts[k] + self.gravity * self.robot_mass[k]);
         for (c, (_, pull, at)) in cables.iter().enumerate() {

@@ -9,6 +9,7 @@ use files::{poly_csv, robot_csv, schedule_json, simulated, simulation_csv, traje
 mod crazyswarm;
 mod files;
 mod flying;
+mod gusts;
 use anyhow::{Context, Result, anyhow, bail};
 use flycrane_core::flight::polynomial::{self, Piece};
 use flycrane_core::flight::upload::{self, Memory};
@@ -95,6 +96,8 @@ pub struct FlyArgs {
     /// hover with P at this height (m, scene frame); off: none [default: --takeoff-height].
     #[arg(long, value_name = "Z|off", value_parser = flying::hover)]
     landing_height: Option<flying::Hover>,
+    #[command(flatten)]
+    trials: gusts::TrialArgs,
 }
 
 /// `--upload-format`.
@@ -259,6 +262,7 @@ pub fn fly(args: &FlyArgs, frontend: &dyn Frontend) -> Result<ExitCode> {
             )?;
             println!("wrote simulation.csv to {}", dir.display());
         }
+        gusts::run(&scene, &schedule, kappa, &args.trials, args.out.as_deref())?;
     }
     Ok(ExitCode::SUCCESS)
 }
