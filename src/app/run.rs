@@ -510,40 +510,46 @@ impl<D: View> PlannerRun<D> {
     }
 }
 
-/// FNV-1a (64 bits) over the nodes of a run's trees as they were added: for each, its tree
-/// and the bits of its configuration's coordinates (the space's embedding). Two runs with
-/// the same fingerprint grew the same nodes in the same order (and so, the planner being
-/// deterministic, the same trees). It leaves out costs, which go
-/// through `exp` and `ln`, whose last bits differ between platforms' maths libraries.
-#[derive(Clone, Copy, Debug)]
-pub struct Fingerprint(u64);
+/// FNV-1a (64 bits) over each of a run's trees, its nodes in the order they joined it (each
+/// node's tree and the bits of its configuration's coordinates, the space's embedding), then
+/// over the trees' hashes in order. Two runs with the same fingerprint grew the same nodes in
+/// each tree (and so, the planner being deterministic, the same trees), however the steps
+/// were batched: the tools learn a batch's new nodes tree by tree, and a node's parent as it
+/// is at the batch's end, so neither the order across trees nor the parents go in. It leaves
+/// out costs, which go through `exp` and `ln`, whose last bits differ between platforms'
+/// maths libraries.
+#[derive(Clone, Debug, Default)]
+pub struct Fingerprint(Vec<u64>);
 
-impl Default for Fingerprint {
-    fn default() -> Self {
-        Self(0xcbf2_9ce4_8422_2325)
+/// FNV-1a's offset basis and prime (64 bits).
+const FNV: (u64, u64) = (0xcbf2_9ce4_8422_2325, 0x0000_0100_0000_01b3);
+
+fn eat(hash: &mut u64, bytes: &[u8]) {
+    for b in bytes {
+        *hash = (*hash ^ u64::from(*b)).wrapping_mul(FNV.1);
     }
 }
 
 impl Fingerprint {
-    fn eat(&mut self, bytes: &[u8]) {
-        for b in bytes {
-            self.0 = (self.0 ^ u64::from(*b)).wrapping_mul(0x0000_0100_0000_01b3);
-        }
-    }
-
-    /// Takes in a node of `tree` at `coordinates` (its parent left out: the tools learn a
-    /// new node's parent as it is at the end of a batch of steps, whose length is the
-    /// clock's).
+    /// Takes in a node of `tree` at `coordinates`.
     pub fn node(&mut self, tree: usize, coordinates: &[f64]) {
-        self.eat(&(tree as u32).to_le_bytes());
+        if self.0.len() <= tree {
+            self.0.resize(tree + 1, FNV.0);
+        }
+        let hash = &mut self.0[tree];
+        eat(hash, &(tree as u32).to_le_bytes());
         for x in coordinates {
-            self.eat(&x.to_bits().to_le_bytes());
+            eat(hash, &x.to_bits().to_le_bytes());
         }
     }
 
     /// The fingerprint so far.
-    pub fn value(self) -> u64 {
-        self.0
+    pub fn value(&self) -> u64 {
+        let mut hash = FNV.0;
+        for tree in &self.0 {
+            eat(&mut hash, &tree.to_le_bytes());
+        }
+        hash
     }
 }
 
