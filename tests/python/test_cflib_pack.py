@@ -8,13 +8,10 @@ The CLI is the debug build `cargo test` made (FLYCRANE_BIN overrides). Where cfl
 installed the tests skip, naming it, except with FLYCRANE_REQUIRE_CFLIB=1 (CI), where they
 fail."""
 
-import csv
-import json
 import math
 import os
 import struct
 import subprocess
-from pathlib import Path
 
 import pytest
 
@@ -31,8 +28,8 @@ except ImportError as e:  # pragma: no cover - which branch depends on the machi
         raise
     pytest.skip(f"cflib is not installed ({e}): pip install cflib", allow_module_level=True)
 
-ROOT = Path(__file__).resolve().parents[2]
-CLI = os.environ.get("FLYCRANE_BIN", str(ROOT / "target" / "debug" / "flycrane"))
+import fly_files
+from fly_files import CLI, ROOT, csv_rows, f32
 # Puzzle's unsmoothed RRT path, seed 2: a 97 s flight, more than 31 pieces a robot.
 SCENE = ROOT / "scenes" / "puzzle.toml"
 PATH = ROOT / "tests" / "fixtures" / "puzzle_rrt_2_unsmoothed.json"
@@ -62,22 +59,11 @@ def memory_bytes(trajectory, size):
     return data
 
 
-def rows(path):
-    with open(path, newline="") as f:
-        reader = csv.reader(f)
-        header = next(reader)
-        return header, [[float(c) for c in r] for r in reader]
-
-
-def f32(v):
-    return struct.unpack("<f", struct.pack("<f", v))[0]
+rows = csv_rows
 
 
 def fly(out, *extra):
-    r = subprocess.run([CLI, "fly", str(SCENE), str(PATH), "--out", str(out), *extra],
-                       capture_output=True, text=True, timeout=300)
-    assert r.returncode == 0, r.stderr
-    return r, json.loads((out / "uploads.json").read_text())
+    return fly_files.fly(out, SCENE, PATH, *extra)
 
 
 def horner(coefficients, tau):

@@ -13,16 +13,12 @@ back (at one time of the flight's clock), between take-off and landing. The scri
 on hardware. Where cflib is not installed the tests skip, naming it, except with
 FLYCRANE_REQUIRE_CFLIB=1 (CI), where they fail."""
 
-import csv
 import importlib.util
-import json
 import os
 import queue
 import struct
-import subprocess
 import sys
 import threading
-from pathlib import Path
 
 import pytest
 
@@ -36,8 +32,8 @@ except ImportError as e:  # pragma: no cover - which branch depends on the machi
         raise
     pytest.skip(f"cflib is not installed ({e}): pip install cflib", allow_module_level=True)
 
-ROOT = Path(__file__).resolve().parents[2]
-CLI = os.environ.get("FLYCRANE_BIN", str(ROOT / "target" / "debug" / "flycrane"))
+import fly_files
+from fly_files import CLI, ROOT, csv_rows, f32
 SCRIPT = ROOT / "scripts" / "fly_crazyflies.py"
 # Open has room to land; Rescue's longer flight needs several small uploads.
 OPEN = (ROOT / "scenes" / "open.toml", ROOT / "tests" / "fixtures" / "paths" / "open_trrt_1.json")
@@ -164,21 +160,11 @@ def script(monkeypatch):
 
 
 def fly(out, *extra, on=OPEN):
-    r = subprocess.run([CLI, "fly", str(on[0]), str(on[1]), "--out", str(out), *extra],
-                       capture_output=True, text=True, timeout=300)
-    assert r.returncode == 0, r.stderr
-    return r, json.loads((out / "uploads.json").read_text())
+    return fly_files.fly(out, on[0], on[1], *extra)
 
 
 def rows(path):
-    with open(path, newline="") as f:
-        reader = csv.reader(f)
-        next(reader)
-        return [[float(c) for c in r] for r in reader]
-
-
-def f32(v):
-    return struct.unpack("<f", struct.pack("<f", v))[0]
+    return csv_rows(path)[1]
 
 
 def commands(firmware, code):
