@@ -136,16 +136,6 @@ fn table<D: View>(ui: &mut egui::Ui, state: &ViewerState<D>, only: Option<usize>
                             }),
                             false,
                         );
-                        // Each counter the planner names, once it has counted something.
-                        for name in counted(&stats) {
-                            let value = |s: &crate::app::state::Stats| {
-                                s.counters
-                                    .iter()
-                                    .find(|(n, _)| *n == name)
-                                    .map_or("—".into(), |(_, v)| v.to_string())
-                            };
-                            row(&name.replace('_', " "), each(&value), false);
-                        }
                         row("elapsed", each(&|s| format!("{:.2} s", s.elapsed_s)), false);
                         row(
                             "expansions/s",
@@ -193,6 +183,17 @@ fn table<D: View>(ui: &mut egui::Ui, state: &ViewerState<D>, only: Option<usize>
                                     .collect(),
                                 false,
                             );
+                        }
+                        // Last, each counter the planner names, once it has counted something
+                        // (below the path's figures, which matter more).
+                        for name in counted(&stats) {
+                            let value = |s: &crate::app::state::Stats| {
+                                s.counters
+                                    .iter()
+                                    .find(|(n, _)| *n == name)
+                                    .map_or("—".into(), |(_, v)| v.to_string())
+                            };
+                            row(&name.replace('_', " "), each(&value), false);
                         }
                     });
             });
